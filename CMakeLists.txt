@@ -1,0 +1,91 @@
+cmake_minimum_required(VERSION 3.25)
+project(oqbench VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OQ_BUILD_TESTS "Build the test suite" ON)
+option(OQ_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+# Warnings for our own code only (third-party headers come in as SYSTEM includes).
+set(OQ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
+if(OQ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies: Debian's packages only --------------------------------------------
+find_package(PkgConfig REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(glm REQUIRED)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(LibLZMA REQUIRED)
+find_package(Threads REQUIRED)
+# OpenImageIO through pkg-config: Debian 12's CMake config of it names /usr/include/opencv4,
+# which only exists with libopencv-dev installed.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_program(GLAD_EXECUTABLE glad REQUIRED DOC "glad 2 generator (Debian: python3-glad)")
+
+include(cmake/OqLibrary.cmake)
+include(cmake/Glad.cmake)
+include(cmake/EmbedShaders.cmake)
+
+# ---- libraries, one per folder ---------------------------------------------------------
+# renderer/core: shared value types (scene model, rays, camera, the RayCaster interface)
+oq_library(oq_core renderer/core
+  PUBLIC glm::glm fmt::fmt)
+# renderer/scene: OBJ/MTL loading and the procedural scenes
+oq_library(oq_scene renderer/scene
+  PUBLIC oq_core
+  PRIVATE tinyobjloader::tinyobjloader LibLZMA::LibLZMA)
+# renderer/camera: camera paths and the Aila-Laine signature decoder
+oq_library(oq_camera renderer/camera
+  PUBLIC oq_core)
+# renderer/bvh: the SAH BVH shared by the ground truth and the OQ method
+oq_library(oq_bvh renderer/bvh
+  PUBLIC oq_core)
+# renderer/gl: headless contexts (EGL surfaceless / EGL device / OSMesa), loader, shader programs
+oq_library(oq_gl renderer/gl
+  PUBLIC oq_core oq_glad
+  PRIVATE PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+# renderer/oq: the OQ method (Bvh, ScreenPatchHierarchy, QueryPair hierarchy, GL passes)
+oq_library(oq_method renderer/oq
+  PUBLIC oq_core oq_bvh oq_gl oq_shaders)
+# reference: Embree tracers and the ground truth
+oq_library(oq_reference reference
+  PUBLIC oq_core oq_bvh
+  PRIVATE embree TBB::tbb)
+# bench: configuration, run plan, frame loop, CSV/JSON output (everything but main())
+oq_library(oq_bench bench
+  EXCLUDE bench/main.cpp
+  PUBLIC oq_core oq_scene oq_camera oq_reference oq_method tomlplusplus::tomlplusplus
+  PRIVATE PkgConfig::OIIO TBB::tbb embree)
+
+# git revision and build facts, for run.json
+add_custom_target(oq_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/oq_build_info.hpp
+          -DCOMPILER=${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -P ${CMAKE_SOURCE_DIR}/cmake/BuildInfo.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/oq_build_info.hpp)
+add_dependencies(oq_bench oq_build_info)
+target_include_directories(oq_bench PRIVATE ${CMAKE_BINARY_DIR}/generated)
+
+add_executable(oqbench bench/main.cpp)
+target_link_libraries(oqbench PRIVATE oq_bench CLI11::CLI11)
+target_compile_options(oqbench PRIVATE ${OQ_WARNINGS})
+
+if(OQ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,57 @@
+#pragma once
+// Reading one TOML table of a config with typed getters that take the key's default, remember the
+// keys they read, and reject what they do not know. Every error is an InputError of one line:
+//   "<file>:<line>:<column>: <section.key>: <what is wrong>"
+#include "renderer/core/errors.hpp"
+
+#include <glm/glm.hpp>
+#include <toml++/toml.h>
+
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace oq {
+
+class ConfigTable {
+ public:
+  // `table` belongs to a document parsed from `file`; `path` is its dotted name ("camera").
+  ConfigTable(const toml::table& table, std::string path, std::string file);
+
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+  bool has(std::string_view key) const { return table_->contains(key); }
+
+  bool get_bool(std::string_view key, bool def);
+  long long get_int(std::string_view key, long long def, long long min, long long max);
+  double get_double(std::string_view key, double def);
+  std::string get_string(std::string_view key, const std::string& def);
+  // A string that must be one of `choices`.
+  std::string get_choice(std::string_view key, const std::string& def,
+                         const std::vector<std::string>& choices);
+  glm::vec3 get_vec3(std::string_view key, const glm::vec3& def);
+  std::vector<std::string> get_strings(std::string_view key, const std::vector<std::string>& def);
+
+  // A sub-table (nullopt if absent); an array of tables (empty if absent).
+  std::optional<ConfigTable> table(std::string_view key);
+  std::vector<ConfigTable> tables(std::string_view key);
+
+  // Throws for the first key of the table that no getter asked for.
+  void finish() const;
+
+  // "<file>:<line>:<col>: <path.key>: message" for the key (or the table if absent).
+  [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+  std::string where(std::string_view key) const;
+  std::string key_path(std::string_view key) const;
+
+ private:
+  const toml::node* node(std::string_view key);
+  const toml::table* table_;
+  std::string path_;
+  std::string file_;
+  std::set<std::string, std::less<>> used_;
+};
+
+}  // namespace oq

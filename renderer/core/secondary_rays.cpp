@@ -1,0 +1,49 @@
+#include "renderer/core/secondary_rays.hpp"
+
+#include <cmath>
+
+namespace oq {
+
+glm::vec3 hit_position(const Scene& scene, const Hit& hit) {
+  const glm::vec3 a = scene.corner(hit.prim, 0);
+  const glm::vec3 b = scene.corner(hit.prim, 1);
+  const glm::vec3 c = scene.corner(hit.prim, 2);
+  return (1.f - hit.u - hit.v) * a + hit.u * b + hit.v * c;
+}
+
+float offset_epsilon(const glm::vec3& p, float scene_diagonal) {
+  const float m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  const float ulp = std::nextafter(m, kInfinity) - m;
+  return 1e-5f * scene_diagonal + 64.f * ulp;
+}
+
+glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& unit_normal, float scene_diagonal) {
+  return p + offset_epsilon(p, scene_diagonal) * unit_normal;
+}
+
+RayImage make_shadow_rays(const Scene& scene, std::span<const Hit> primary, int width, int height,
+                          const glm::vec3& eye, const glm::vec3& light) {
+  RayImage out(width, height);
+  const float diag = scene.bounds().diagonal();
+  for (std::size_t i = 0; i < out.rays.size(); ++i) {
+    const Hit& h = primary[i];
+    if (!h.hit()) continue;
+    const glm::vec3 ng = scene.geometric_normal(h.prim);
+    const float len = glm::length(ng);
+    if (!(len > 0.f)) continue;
+    const glm::vec3 p = hit_position(scene, h);
+    glm::vec3 n = ng / len;
+    if (glm::dot(n, eye - p) < 0.f) n = -n;  // the viewer's side of the surface
+    if (!(glm::dot(n, light - p) > 0.f)) continue;  // faces away from the light: unlit
+    const glm::vec3 o = offset_origin(p, n, diag);
+    Ray r;
+    r.org = o;
+    r.dir = light - o;
+    r.tnear = 0.f;
+    r.tfar = 1.f - 1e-4f;
+    out.rays[i] = r;
+  }
+  return out;
+}
+
+}  // namespace oq
