@@ -80,6 +80,7 @@ add_custom_target(oq_build_info
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/oq_build_info.hpp)
 add_dependencies(oq_bench oq_build_info)
 target_include_directories(oq_bench PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(oq_bench PRIVATE OQ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(oqbench bench/main.cpp)
 target_link_libraries(oqbench PRIVATE oq_bench CLI11::CLI11)

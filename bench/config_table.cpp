@@ -116,6 +116,20 @@ std::vector<std::string> ConfigTable::get_strings(std::string_view key,
   return out;
 }
 
+std::vector<long long> ConfigTable::get_ints(std::string_view key, const std::vector<long long>& def) {
+  const toml::node* n = node(key);
+  if (!n) return def;
+  const toml::array* a = n->as_array();
+  if (!a) fail(key, "expected an array of integers, like [0, -1]");
+  std::vector<long long> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    auto v = a->get(i)->value_exact<int64_t>();
+    if (!v) fail(key, "expected an array of integers, element " + std::to_string(i) + " is " + type_name(*a->get(i)));
+    out.push_back(*v);
+  }
+  return out;
+}
+
 std::optional<ConfigTable> ConfigTable::table(std::string_view key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;

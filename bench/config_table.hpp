@@ -33,6 +33,7 @@ class ConfigTable {
                          const std::vector<std::string>& choices);
   glm::vec3 get_vec3(std::string_view key, const glm::vec3& def);
   std::vector<std::string> get_strings(std::string_view key, const std::vector<std::string>& def);
+  std::vector<long long> get_ints(std::string_view key, const std::vector<long long>& def);
 
   // A sub-table (nullopt if absent); an array of tables (empty if absent).
   std::optional<ConfigTable> table(std::string_view key);

@@ -1,1 +1,81 @@
-int main() { return 0; }
+// oqbench: the command line. See README.md ("Usage") and `oqbench --help`.
+#include "bench/config.hpp"
+#include "bench/frame_loop.hpp"
+#include "bench/method_registry.hpp"
+#include "renderer/core/errors.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <exception>
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "oqbench - ray casting with occlusion queries in the OpenGL pipeline (the OQ method) against\n"
+      "Embree packet tracers and a double-precision ground truth, on the same scenes, cameras and rays.\n"
+      "Without a subcommand it runs the embedded default scene (builtin:default-room).\n"
+      "Output: DIR/frames.csv (one row per frame x method x ray type) and DIR/run.json (metadata)."};
+  app.require_subcommand(0, 1);
+  std::string out_dir, scenes_dir;
+  std::vector<std::string> overrides;
+  bool quiet = false, no_progress = false;
+  auto add_common = [&](CLI::App* a) {
+    a->add_option("--out", out_dir, "output folder (default: results/runs/<UTC time>-<config name>)");
+    a->add_option("--set", overrides, "override a config key, e.g. --set render.width=640 "
+                                      "--set 'run.methods=[\"embree-packet16\",\"truth\"]' (repeatable)");
+    a->add_option("--scenes", scenes_dir, "folder that \"scenes:...\" paths refer to "
+                                          "(default: $OQBENCH_SCENES, else ../shared/scenes)");
+    a->add_flag("--quiet", quiet, "print nothing but errors");
+    a->add_flag("--no-progress", no_progress, "no progress line on stderr");
+  };
+  add_common(&app);
+  CLI::App* run = app.add_subcommand("run", "run the benchmark described by a TOML config");
+  std::string config_file;
+  run->add_option("config", config_file, "config file (see configs/ and the README)")->required();
+  add_common(run);
+  CLI::App* list = app.add_subcommand("methods", "list the method names");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  try {
+    if (*list) {
+      for (const auto& n : oq::method_names()) fmt::print("{}\n", n);
+      return 0;
+    }
+    const oq::BenchConfig config = *run ? oq::load_config(config_file, overrides, scenes_dir)
+                                        : oq::default_config(overrides, scenes_dir);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    oq::RunOptions options;
+    options.out_dir = out_dir;
+    options.command_line.assign(argv, argv + argc);
+    options.progress = !no_progress && !quiet;
+    options.quiet = quiet;
+    options.stop = &g_stop;
+    const oq::RunResult r = oq::run_benchmark(config, options);
+    if (r.interrupted) {
+      fmt::print(stderr, "interrupted after {} of {} frames; {} keeps them\n", r.frames_done,
+                 r.frames_planned, (r.out_dir / "frames.csv").string());
+      return 130;
+    }
+    return 0;
+  } catch (const oq::InputError& e) {
+    fmt::print(stderr, "oqbench: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "oqbench: error: {}\n", e.what());
+    return 1;
+  }
+}

@@ -7,6 +7,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DOUT_DIR=${CMAKE_BINARY_DIR}/generated "-DFILES=${OQ_SHADER_FILES}"
           -P ${CMAKE_SOURCE_DIR}/cmake/EmbedShadersScript.cmake
   DEPENDS ${OQ_SHADER_FILES} ${CMAKE_SOURCE_DIR}/cmake/EmbedShadersScript.cmake
-  COMMENT "Embedding GLSL shaders")
+  COMMENT "Embedding GLSL shaders"
+  VERBATIM)
 add_library(oq_shaders STATIC ${OQ_SHADER_CPP})
 target_include_directories(oq_shaders PUBLIC ${CMAKE_BINARY_DIR}/generated)

@@ -1,0 +1,175 @@
+#include "bench/config.hpp"
+
+#include "bench/config_table.hpp"
+#include "renderer/core/errors.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#ifndef OQ_SOURCE_DIR
+#define OQ_SOURCE_DIR "."
+#endif
+
+namespace oq {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kSections = {"scene", "render", "camera", "run", "oq", "gl"};
+const std::vector<std::string> kRayTypes = {"primary", "shadow"};
+
+toml::table parse_document(const std::string& text, const std::string& file) {
+  try {
+    return toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw InputError(fmt::format("{}:{}:{}: {}", file, b.line, b.column, e.description()));
+  }
+}
+
+void set_path(toml::table& doc, const std::vector<std::string>& keys, toml::node&& value) {
+  toml::table* t = &doc;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    toml::node* n = t->get(keys[i]);
+    if (!n) {
+      t->insert(keys[i], toml::table{});
+      n = t->get(keys[i]);
+    }
+    t = n->as_table();
+    if (!t) throw InputError(fmt::format("--set: '{}' is not a table", keys[i]));
+  }
+  t->insert_or_assign(keys.back(), std::move(value));
+}
+
+std::string file_stem_name(const fs::path& p) {
+  std::string s = p.filename().string();
+  for (const char* ext : {".xz", ".obj", ".toml"})
+    if (s.size() > std::strlen(ext) && s.ends_with(ext)) s.resize(s.size() - std::strlen(ext));
+  return s;
+}
+
+}  // namespace
+
+void apply_override(toml::table& doc, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("--set '{}': expected section.key=value", assignment));
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  std::vector<std::string> keys;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) {
+    if (part.empty()) throw InputError(fmt::format("--set '{}': empty key part", assignment));
+    keys.push_back(part);
+  }
+  if (keys.size() < 2)
+    throw InputError(fmt::format("--set '{}': expected section.key=value (e.g. render.width=640)", assignment));
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, std::string_view("--set"));
+  } catch (const toml::parse_error&) {
+    parsed.insert("v", value);  // plain text: a string
+  }
+  toml::node* v = parsed.get("v");
+  set_path(doc, keys, std::move(*v));
+}
+
+fs::path scenes_root(const fs::path& scenes_dir) {
+  if (!scenes_dir.empty()) return fs::absolute(scenes_dir);
+  if (const char* env = std::getenv("OQBENCH_SCENES"); env && *env) return fs::absolute(env);
+  const fs::path beside_source = fs::path(OQ_SOURCE_DIR) / ".." / "shared" / "scenes";
+  if (fs::exists(beside_source)) return fs::weakly_canonical(beside_source);
+  return fs::absolute(fs::path("..") / "shared" / "scenes");
+}
+
+namespace {
+
+BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& base_dir,
+                    const fs::path& scenes_dir) {
+  BenchConfig c;
+  c.file = file;
+  c.name = file == "<builtin>" ? "default" : file_stem_name(file);
+  c.input = doc;
+  ConfigTable root(doc, "", file);
+
+  for (const auto& [k, v] : doc) {
+    bool known = false;
+    for (const auto& s : kSections) known = known || s == k.str();
+    if (!known) root.fail(k.str(), fmt::format("unknown section (known: {})", fmt::join(kSections, ", ")));
+    if (!v.is_table()) root.fail(k.str(), "expected a table ([" + std::string(k.str()) + "])");
+  }
+
+  if (auto t = root.table("scene")) {
+    c.scene.path = t->get_string("path", c.scene.path);
+    c.scene.name = t->get_string("name", "");
+    if (t->has("light")) c.scene.light = t->get_vec3("light", glm::vec3(0.f));
+    c.scene.object_triangles = t->get_int("object_triangles", c.scene.object_triangles, 1, 50'000'000);
+    t->finish();
+    if (c.scene.path.empty()) t->fail("path", "must not be empty");
+  }
+  const std::string& p = c.scene.path;
+  if (p.starts_with("builtin:")) {
+    if (p != "builtin:default-room")
+      throw InputError(fmt::format("{}: scene.path: unknown builtin scene '{}' (known: builtin:default-room)", file, p));
+    if (c.scene.name.empty()) c.scene.name = "default-room";
+  } else {
+    fs::path resolved = p.starts_with("scenes:") ? scenes_root(scenes_dir) / p.substr(7) : fs::path(p);
+    if (resolved.is_relative()) resolved = base_dir / resolved;
+    c.scene.resolved = fs::weakly_canonical(resolved);
+    if (c.scene.name.empty()) c.scene.name = file_stem_name(c.scene.resolved);
+  }
+
+  if (auto t = root.table("render")) {
+    c.render.width = int(t->get_int("width", c.render.width, 1, 16384));
+    c.render.height = int(t->get_int("height", c.render.height, 1, 16384));
+    t->finish();
+  }
+  if (auto t = root.table("run")) {
+    c.run.methods = t->get_strings("methods", c.run.methods);
+    c.run.ray_types = t->get_strings("ray_types", c.run.ray_types);
+    c.run.validate = t->get_bool("validate", c.run.validate);
+    c.run.images = t->get_bool("images", c.run.images);
+    c.run.image_frames = t->get_ints("image_frames", c.run.image_frames);
+    t->finish();
+    if (c.run.methods.empty()) t->fail("methods", "must name at least one method");
+    if (c.run.ray_types.empty()) t->fail("ray_types", "must name at least one ray type");
+    for (const auto& r : c.run.ray_types) {
+      bool ok = false;
+      for (const auto& k : kRayTypes) ok = ok || k == r;
+      if (!ok) t->fail("ray_types", fmt::format("unknown ray type '{}' (known: {})", r, fmt::join(kRayTypes, ", ")));
+    }
+  }
+  for (const char* s : {"camera", "oq", "gl"})
+    if (const toml::table* t = doc[s].as_table()) {
+      if (std::string_view(s) == "camera") c.camera = *t;
+      else if (std::string_view(s) == "oq") c.oq = *t;
+      else c.gl = *t;
+    }
+  return c;
+}
+
+}  // namespace
+
+BenchConfig load_config(const fs::path& file, const std::vector<std::string>& overrides,
+                        const fs::path& scenes_dir) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot open the config file", file.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  toml::table doc = parse_document(ss.str(), file.string());
+  for (const auto& o : overrides) apply_override(doc, o);
+  return resolve(std::move(doc), file.string(), fs::absolute(file).parent_path(), scenes_dir);
+}
+
+BenchConfig default_config(const std::vector<std::string>& overrides, const fs::path& scenes_dir) {
+  toml::table doc;
+  for (const auto& o : overrides) apply_override(doc, o);
+  return resolve(std::move(doc), "<builtin>", fs::current_path(), scenes_dir);
+}
+
+}  // namespace oq

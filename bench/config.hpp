@@ -1,0 +1,65 @@
+#pragma once
+// The resolved configuration of a run: [scene], [render], [camera], [run], [oq], [gl].
+// Every key has a default (README, "Configuration"); unknown keys and wrong types are errors.
+#include "renderer/camera/camera_path.hpp"
+
+#include <glm/glm.hpp>
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace oq {
+
+struct SceneConfig {
+  std::string path = "builtin:default-room";  // as written in the config
+  std::filesystem::path resolved;             // absolute file path (empty for builtin scenes)
+  std::string name;                           // CSV scene name (default: file stem / builtin name)
+  std::optional<glm::vec3> light;             // point light; default: the scene's own or derived
+  long long object_triangles = 100000;        // builtin:default-room only
+};
+
+struct RenderConfig {
+  int width = 1024;
+  int height = 768;
+};
+
+struct RunConfig {
+  std::vector<std::string> methods = {"embree-single", "embree-packet16", "truth"};
+  std::vector<std::string> ray_types = {"primary", "shadow"};
+  bool validate = true;
+  bool images = false;
+  std::vector<long long> image_frames = {0, -1};  // frames whose images are written; < 0 counts from the end
+};
+
+struct BenchConfig {
+  std::string file;  // the config file ("<builtin>" for the embedded default)
+  std::string name;  // config name used in the output folder (file stem)
+  SceneConfig scene;
+  RenderConfig render;
+  RunConfig run;
+  toml::table camera;  // the [camera] table as given (parsed by the camera code)
+  toml::table oq;      // the [oq] table as given
+  toml::table gl;      // the [gl] table as given
+  toml::table input;   // the whole document after --set overrides, for run.json
+};
+
+// Where "scenes:<relative>" paths are looked up: `scenes_dir` if non-empty, else $OQBENCH_SCENES,
+// else <source tree>/../shared/scenes, else ./../shared/scenes.
+std::filesystem::path scenes_root(const std::filesystem::path& scenes_dir);
+
+// Parses `file` (TOML), applies "section.key=value" overrides (value parsed as TOML, or taken as a
+// string when it is not TOML), resolves the scene path. Throws InputError naming file/line/key.
+BenchConfig load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                        const std::filesystem::path& scenes_dir = {});
+// The embedded default run (builtin:default-room) with the overrides applied.
+BenchConfig default_config(const std::vector<std::string>& overrides,
+                           const std::filesystem::path& scenes_dir = {});
+
+// Applies one "section.key=value" override to a document (exposed for tests).
+void apply_override(toml::table& doc, const std::string& assignment);
+
+}  // namespace oq

@@ -1,0 +1,78 @@
+#include "bench/csv_writer.hpp"
+
+#include "bench/csv_schema.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace oq {
+
+namespace {
+std::string num(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) return "nan";
+  return fmt::format("{:.6g}", v);
+}
+std::string opt(const std::optional<double>& v) { return v ? num(*v) : std::string(); }
+}  // namespace
+
+std::string csv_escape(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + "\"";
+}
+
+CsvWriter::CsvWriter(const std::filesystem::path& file) : out_(file), file_(file) {
+  if (!out_) throw std::runtime_error("cannot write " + file.string());
+  const auto& cols = csv_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) out_ << (i ? "," : "") << cols[i];
+  out_ << '\n';
+  out_.flush();
+}
+
+void CsvWriter::write(const FrameRow& r) {
+  for (const auto& [k, v] : r.stats.pass_ms) {
+    bool known = false;
+    for (const auto& p : pass_names()) known = known || p == k;
+    if (!known) throw std::logic_error("FrameStats pass '" + k + "' has no CSV column");
+  }
+  for (const auto& [k, v] : r.stats.counters) {
+    bool known = false;
+    for (const auto& p : counter_names()) known = known || p == k;
+    if (!known) throw std::logic_error("FrameStats counter '" + k + "' has no CSV column");
+  }
+  std::string line = fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                                 csv_escape(r.scene), csv_escape(r.method), r.ray_type, r.frame,
+                                 r.width, r.height, r.rays, r.hits, num(r.cast_ms), num(r.wall_ms),
+                                 num(r.mrays_s()), r.clock, num(r.build_ms), opt(r.hit_agreement),
+                                 opt(r.shadow_agreement), opt(r.rmse), opt(r.psnr_db));
+  for (const auto& p : pass_names()) {
+    auto it = r.stats.pass_ms.find(p);
+    line += ",";
+    if (it != r.stats.pass_ms.end()) line += num(it->second);
+  }
+  for (const auto& n : counter_names()) {
+    auto it = r.stats.counters.find(n);
+    line += ",";
+    if (it != r.stats.counters.end()) line += std::to_string(it->second);
+  }
+  for (const char* n : {"box_tests", "tri_tests"}) {
+    auto it = r.stats.counters.find(n);
+    line += ",";
+    if (it != r.stats.counters.end() && r.rays > 0) line += num(double(it->second) / double(r.rays));
+  }
+  out_ << line << '\n';
+}
+
+void CsvWriter::flush() {
+  out_.flush();
+  if (!out_) throw std::runtime_error("writing " + file_.string() + " failed");
+}
+
+}  // namespace oq

@@ -1,0 +1,34 @@
+#include "bench/image_output.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace oq {
+
+namespace {
+void write_one(const std::filesystem::path& file, const OIIO::ImageSpec& spec, const void* data) {
+  auto out = OIIO::ImageOutput::create(file.string());
+  if (!out || !out->open(file.string(), spec) || !out->write_image(spec.format, data) || !out->close())
+    throw std::runtime_error("cannot write image " + file.string() + ": " + OIIO::geterror());
+}
+float to_srgb(float c) {
+  c = std::clamp(c, 0.f, 1.f);
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.f / 2.4f) - 0.055f;
+}
+}  // namespace
+
+void write_image(const RgbImage& image, const std::filesystem::path& base) {
+  std::vector<std::uint8_t> srgb(image.pixels.size() * 3);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      srgb[3 * i + std::size_t(c)] = std::uint8_t(std::lround(255.f * to_srgb(image.pixels[i][c])));
+  write_one(std::filesystem::path(base.string() + ".png"),
+            OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::UINT8), srgb.data());
+  write_one(std::filesystem::path(base.string() + ".exr"),
+            OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT), image.pixels.data());
+}
+
+}  // namespace oq

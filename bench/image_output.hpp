@@ -1,0 +1,12 @@
+#pragma once
+// Writes shaded frames through OpenImageIO: PNG (8-bit sRGB) and EXR (linear float).
+#include "bench/shading.hpp"
+
+#include <filesystem>
+
+namespace oq {
+
+// Writes `base`.png and `base`.exr; throws std::runtime_error naming the file on failure.
+void write_image(const RgbImage& image, const std::filesystem::path& base);
+
+}  // namespace oq

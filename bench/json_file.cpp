@@ -1,0 +1,19 @@
+#include "bench/json_file.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace oq {
+
+void write_json_file(const toml::table& doc, const std::filesystem::path& file) {
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << toml::json_formatter(doc) << '\n';
+    if (!out) throw std::runtime_error("writing " + tmp.string() + " failed");
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace oq

@@ -1,0 +1,23 @@
+#include "bench/method_registry.hpp"
+
+#include "reference/reference_casters.hpp"
+#include "renderer/core/errors.hpp"
+
+#include <fmt/format.h>
+
+namespace oq {
+
+std::vector<std::string> method_names() {
+  std::vector<std::string> names = reference_caster_names();
+  return names;
+}
+
+std::unique_ptr<RayCaster> make_method(const std::string& name, const BenchConfig& config) {
+  (void)config;
+  for (const auto& n : reference_caster_names())
+    if (n == name) return make_reference_caster(name);
+  throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})", config.file, name,
+                               fmt::join(method_names(), ", ")));
+}
+
+}  // namespace oq

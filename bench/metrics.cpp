@@ -1,0 +1,46 @@
+#include "bench/metrics.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace oq {
+
+double hit_agreement(std::span<const Hit> a, std::span<const Hit> b) {
+  if (a.size() != b.size()) throw std::logic_error("hit_agreement: sizes differ");
+  if (a.empty()) return 1.0;
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) same += a[i].prim == b[i].prim ? 1 : 0;
+  return double(same) / double(a.size());
+}
+
+double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a,
+                        std::span<const std::uint8_t> b) {
+  if (a.size() != rays.rays.size() || b.size() != rays.rays.size())
+    throw std::logic_error("shadow_agreement: sizes differ");
+  std::size_t active = 0, same = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!rays.rays[i].active()) continue;
+    ++active;
+    same += (a[i] != 0) == (b[i] != 0) ? 1 : 0;
+  }
+  return active ? double(same) / double(active) : 1.0;
+}
+
+double rmse(const RgbImage& a, const RgbImage& b) {
+  if (a.pixels.size() != b.pixels.size()) throw std::logic_error("rmse: sizes differ");
+  if (a.pixels.empty()) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double d = double(a.pixels[i][c]) - double(b.pixels[i][c]);
+      sum += d * d;
+    }
+  return std::sqrt(sum / (3.0 * double(a.pixels.size())));
+}
+
+double psnr_db(double e) {
+  return e > 0.0 ? 20.0 * std::log10(1.0 / e) : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace oq

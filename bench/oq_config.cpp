@@ -1,0 +1,35 @@
+#include "bench/oq_config.hpp"
+
+#include "renderer/gl/gl_context.hpp"
+#include "renderer/oq/screen_patch_hierarchy.hpp"
+
+namespace oq {
+
+OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl) {
+  OqParams p;
+  if (oq) {
+    p.max_leaf_triangles = int(oq->get_int("max_leaf_triangles", p.max_leaf_triangles, 1, 1 << 24));
+    p.bvh_bins = int(oq->get_int("bvh_bins", p.bvh_bins, 2, 1024));
+    p.sph_depth = int(oq->get_int("sph_depth", p.sph_depth, 0, ScreenPatchHierarchy::kMaxDepth));
+    p.min_patch_pixels = int(oq->get_int("min_patch_pixels", p.min_patch_pixels, 0, 1 << 24));
+    const std::string split = oq->get_choice("split", std::string(split_criterion_name(p.split)),
+                                             {"relative_area", "first_sph"});
+    p.split = *parse_split_criterion(split);
+    p.temporal_coherence = oq->get_bool("temporal_coherence", p.temporal_coherence);
+    p.requery_probability = oq->get_double("requery_probability", p.requery_probability);
+    if (p.requery_probability < 0.0 || p.requery_probability > 1.0)
+      oq->fail("requery_probability", "must be within [0, 1]");
+    p.query_batch = int(oq->get_int("query_batch", p.query_batch, 1, 1 << 16));
+    p.seed = std::uint64_t(oq->get_int("seed", 1, 0, (1LL << 62)));
+    oq->finish();
+  }
+  if (gl) {
+    p.gl_backend = gl->get_choice("backend", p.gl_backend, gl_backend_names());
+    p.gl_device = int(gl->get_int("device", p.gl_device, 0, 255));
+    p.gl_debug = gl->get_bool("debug", p.gl_debug);
+    gl->finish();
+  }
+  return p;
+}
+
+}  // namespace oq

@@ -1,0 +1,99 @@
+#include "bench/run_metadata.hpp"
+
+#include "bench/csv_schema.hpp"
+#include "bench/system_info.hpp"
+#include "reference/reference_casters.hpp"
+
+#include <ctime>
+
+namespace oq {
+
+namespace {
+toml::array vec3(const glm::vec3& v) { return toml::array{double(v.x), double(v.y), double(v.z)}; }
+toml::array strings(const std::vector<std::string>& v) {
+  toml::array a;
+  for (const auto& s : v) a.push_back(s);
+  return a;
+}
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+}  // namespace
+
+toml::table resolved_config(const BenchConfig& c) {
+  toml::table scene{{"path", c.scene.path}, {"resolved", c.scene.resolved.string()}, {"name", c.scene.name},
+                    {"object_triangles", c.scene.object_triangles}};
+  if (c.scene.light) scene.insert("light", vec3(*c.scene.light));
+  toml::array frames;
+  for (long long f : c.run.image_frames) frames.push_back(int64_t(f));
+  return toml::table{
+      {"file", c.file},
+      {"scene", scene},
+      {"render", toml::table{{"width", c.render.width}, {"height", c.render.height}}},
+      {"run", toml::table{{"methods", strings(c.run.methods)}, {"ray_types", strings(c.run.ray_types)},
+                          {"validate", c.run.validate}, {"images", c.run.images}, {"image_frames", frames}}},
+      {"camera", c.camera},
+      {"oq", c.oq},
+      {"gl", c.gl},
+      {"input", c.input}};
+}
+
+RunMetadata::RunMetadata(const BenchConfig& config, const Scene& scene, const SceneStats& stats,
+                         const glm::vec3& light, const std::vector<std::string>& command_line) {
+  const SystemInfo sys = system_info();
+  doc_.insert("oqbench", toml::table{{"git_revision", sys.git_revision}, {"git_dirty", sys.git_dirty},
+                                     {"compiler", sys.compiler}, {"build_type", sys.build_type},
+                                     {"command_line", strings(command_line)}});
+  doc_.insert("machine", toml::table{{"cpu_model", sys.cpu_model}, {"hardware_threads", int64_t(sys.hardware_threads)},
+                                     {"memory_gib", sys.memory_gib}, {"os", sys.os}, {"hostname", sys.hostname}});
+  doc_.insert("libraries", toml::table{{"embree", embree_version()}});
+  doc_.insert("config", resolved_config(config));
+  doc_.insert("scene", toml::table{{"name", scene.name}, {"source", scene.source},
+                                   {"triangles", int64_t(stats.triangles)},
+                                   {"degenerate_triangles", int64_t(stats.degenerate_triangles)},
+                                   {"source_vertices", int64_t(stats.vertices)},
+                                   {"materials", int64_t(stats.materials)},
+                                   {"has_vertex_normals", stats.has_vertex_normals},
+                                   {"bounds_min", vec3(stats.bounds.lo)}, {"bounds_max", vec3(stats.bounds.hi)},
+                                   {"light", vec3(light)}, {"warnings", strings(scene.warnings)}});
+  doc_.insert("csv_columns", strings(csv_columns()));
+  doc_.insert("methods", toml::table{});
+  doc_.insert("summary", toml::array{});
+  doc_.insert("started_utc", utc_now());
+}
+
+void RunMetadata::set_status(const std::string& status, int frames_done, int frames_planned) {
+  doc_.insert_or_assign("status", status);
+  doc_.insert_or_assign("frames_done", frames_done);
+  doc_.insert_or_assign("frames_planned", frames_planned);
+  doc_.insert_or_assign("updated_utc", utc_now());
+}
+
+void RunMetadata::add_method(const std::string& name, double build_ms,
+                             const std::map<std::string, double>& build_info,
+                             const std::map<std::string, std::string>& description) {
+  toml::table m{{"build_ms", build_ms}};
+  toml::table info;
+  for (const auto& [k, v] : build_info) info.insert(k, v);
+  m.insert("build_info", info);
+  toml::table desc;
+  for (const auto& [k, v] : description) desc.insert(k, v);
+  m.insert("description", desc);
+  doc_["methods"].as_table()->insert_or_assign(name, m);
+}
+
+void RunMetadata::add_summary(const std::string& method, const std::string& ray_type, std::uint64_t rays,
+                              double cast_ms, int frames, std::optional<double> min_agreement) {
+  toml::table s{{"method", method}, {"ray_type", ray_type}, {"frames", frames},
+                {"rays", int64_t(rays)}, {"cast_ms", cast_ms},
+                {"mrays_s", cast_ms > 0 ? double(rays) / (cast_ms * 1e3) : 0.0}};
+  if (min_agreement) s.insert("min_agreement", *min_agreement);
+  doc_["summary"].as_array()->push_back(s);
+}
+
+}  // namespace oq

@@ -1,0 +1,34 @@
+#pragma once
+// run.json: what a reader needs to trust and reproduce a run — git revision, machine, library
+// versions, the full resolved config, scene statistics, per-method build facts, status.
+#include "bench/config.hpp"
+#include "renderer/core/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace oq {
+
+class RunMetadata {
+ public:
+  RunMetadata(const BenchConfig& config, const Scene& scene, const SceneStats& stats,
+              const glm::vec3& light, const std::vector<std::string>& command_line);
+  void set_status(const std::string& status, int frames_done, int frames_planned);
+  void add_method(const std::string& name, double build_ms, const std::map<std::string, double>& build_info,
+                  const std::map<std::string, std::string>& description);
+  void add_summary(const std::string& method, const std::string& ray_type, std::uint64_t rays,
+                   double cast_ms, int frames, std::optional<double> min_agreement);
+  const toml::table& document() const { return doc_; }
+
+ private:
+  toml::table doc_;
+};
+
+// The config with every default filled in (the "resolved" config of run.json).
+toml::table resolved_config(const BenchConfig& config);
+
+}  // namespace oq

@@ -1,0 +1,48 @@
+#include "bench/scene_source.hpp"
+
+#include "renderer/scene/default_room.hpp"
+#include "renderer/scene/obj_loader.hpp"
+
+namespace oq {
+
+namespace {
+bool builtin(const SceneConfig& c) { return c.resolved.empty(); }
+}  // namespace
+
+Scene load_scene(const SceneConfig& config) {
+  Scene s;
+  if (builtin(config)) {
+    DefaultRoomParams p;
+    p.object_triangles = std::size_t(config.object_triangles);
+    s = make_default_room(p);
+  } else {
+    s = load_obj(config.resolved);
+  }
+  s.name = config.name;
+  return s;
+}
+
+glm::vec3 scene_light(const SceneConfig& config, const Scene& scene) {
+  if (config.light) return *config.light;
+  if (builtin(config)) return default_room_light();
+  const Bounds b = scene.bounds();
+  const glm::vec3 c = b.center();
+  return {c.x, b.lo.y + 0.9f * (b.hi.y - b.lo.y), c.z};
+}
+
+CameraPose default_pose(const SceneConfig& config, const Scene& scene) {
+  if (builtin(config)) return default_room_camera();
+  const Bounds b = scene.bounds();
+  const glm::vec3 e = b.extent();
+  const float r = std::max({e.x, e.y, e.z});
+  CameraPose pose;
+  pose.position = b.center() + glm::vec3(0.f, 0.1f * e.y, 0.5f * e.z + 1.2f * r);
+  pose.forward = b.center() - pose.position;
+  pose.up = {0.f, 1.f, 0.f};
+  pose.fov_y_deg = 50.f;
+  pose.near = 1e-3f * r;
+  pose.far = 10.f * r;
+  return pose;
+}
+
+}  // namespace oq

@@ -1,0 +1,17 @@
+#pragma once
+// Turns a [scene] config into a Scene, its point light and a default view.
+#include "bench/config.hpp"
+#include "renderer/core/pinhole_camera.hpp"
+#include "renderer/core/scene.hpp"
+
+namespace oq {
+
+Scene load_scene(const SceneConfig& config);
+// [scene] light if given; else the builtin scene's own; else a point below the top of the bounds
+// (centre in x and z, 90% of the height in y).
+glm::vec3 scene_light(const SceneConfig& config, const Scene& scene);
+// The view used when the config has no [camera] position: the builtin scene's own camera, else a
+// view of the whole bounding box from its +z side.
+CameraPose default_pose(const SceneConfig& config, const Scene& scene);
+
+}  // namespace oq

@@ -1,0 +1,21 @@
+#pragma once
+// Facts about the machine and the build for run.json.
+#include <string>
+
+namespace oq {
+
+struct SystemInfo {
+  std::string cpu_model;
+  unsigned hardware_threads = 0;
+  double memory_gib = 0.0;
+  std::string os;           // uname: sysname release machine
+  std::string hostname;
+  std::string git_revision;  // of the source tree at build time
+  bool git_dirty = false;
+  std::string compiler;
+  std::string build_type;
+};
+
+SystemInfo system_info();
+
+}  // namespace oq

@@ -1,0 +1,33 @@
+#pragma once
+// The Embree 3 tracers: "embree-single" (rtcIntersect1 / rtcOccluded1) and "embree-packet4/8/16"
+// (rtcIntersect4/8/16 / rtcOccluded4/8/16 over 2x2 / 4x2 / 4x4 pixel blocks, lanes of pixels
+// outside the image or with inactive rays masked off). Work is split over 16x16-pixel tiles with
+// TBB, every task with FTZ/DAZ (ftz_daz.hpp). Primary rays are generated on the fly from
+// PinholeCamera::direction and traced with RTC_INTERSECT_CONTEXT_FLAG_COHERENT. Embree has no
+// per-ray work counters, so these methods report none.
+#include "reference/embree_scene.hpp"
+#include "renderer/core/ray_caster.hpp"
+
+namespace oq {
+
+class EmbreeCaster final : public RayCaster {
+ public:
+  // packet_width: 1, 4, 8 or 16 (std::invalid_argument otherwise).
+  explicit EmbreeCaster(int packet_width);
+
+  std::string name() const override;
+  void build(const Scene& scene) override;
+  // embree_build_ms, embree_triangles, embree_degenerate_triangles, embree_packet_width.
+  std::map<std::string, double> build_info() const override;
+
+  void trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) override;
+  void trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) override;
+  void trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) override;
+
+ private:
+  int packet_width_;
+  EmbreeScene scene_;
+  double build_ms_ = 0.0;
+};
+
+}  // namespace oq

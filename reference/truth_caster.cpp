@@ -1,0 +1,198 @@
+#include "reference/truth_caster.hpp"
+
+#include "reference/screen_tiles.hpp"
+#include "reference/watertight.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <vector>
+
+namespace oq {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void require_size(std::size_t got, int width, int height, const char* what) {
+  if (width < 0 || height < 0 || got != std::size_t(width) * std::size_t(height))
+    throw std::invalid_argument(std::string("TruthCaster: ") + what + " span does not match the image size");
+}
+
+// Runs body(tile, work) over all tiles in parallel and adds the work to `stats`.
+template <typename F>
+void for_each_tile(int width, int height, FrameStats& stats, const F& body) {
+  const ScreenTiles tiles(width, height);
+  std::atomic<std::uint64_t> box_tests{0}, tri_tests{0};
+  tbb::parallel_for(tbb::blocked_range<int>(0, tiles.count()), [&](const tbb::blocked_range<int>& r) {
+    TruthCaster::Work work;
+    for (int i = r.begin(); i != r.end(); ++i) body(tiles[i], work);
+    box_tests.fetch_add(work.box_tests, std::memory_order_relaxed);
+    tri_tests.fetch_add(work.tri_tests, std::memory_order_relaxed);
+  });
+  stats.add("box_tests", box_tests.load());
+  stats.add("tri_tests", tri_tests.load());
+}
+
+}  // namespace
+
+TruthCaster::TruthCaster(const BvhBuildParams& params) : params_(params) {}
+
+void TruthCaster::build(const Scene& scene) {
+  const auto start = Clock::now();
+  bvh_ = Bvh::build(scene, params_);
+  const auto& order = bvh_.triangle_indices();
+  triangles_.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::uint32_t t = order[k];
+    const glm::vec3 a = scene.corner(t, 0), b = scene.corner(t, 1), c = scene.corner(t, 2);
+    triangles_[k] = {glm::dvec3(a), glm::dvec3(b), glm::dvec3(c), t, is_degenerate(a, b, c)};
+  }
+  build_ms_ = ms_since(start);
+  built_ = true;
+}
+
+std::map<std::string, double> TruthCaster::build_info() const {
+  auto info = bvh_.build_info();
+  info["truth_build_ms"] = build_ms_;
+  return info;
+}
+
+template <bool AnyHit>
+bool TruthCaster::traverse(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Hit& hit,
+                           Work& work, StackEntry* stack) const {
+  if (bvh_.empty() || !(tmax >= tmin)) return false;
+  const truth::PreparedRay ray(org, dir);
+  if (!ray.valid) return false;
+  const auto& nodes = bvh_.nodes();
+  double best = tmax;
+  bool found = false;
+  double t_entry = 0.0;
+  ++work.box_tests;
+  if (!truth::intersect_box(ray, nodes[0].lo, nodes[0].hi, tmin, best, t_entry)) return false;
+
+  int sp = 0;
+  std::int32_t current = 0;
+  while (true) {
+    const BvhNode& node = nodes[std::size_t(current)];
+    if (node.leaf()) {
+      work.tri_tests += node.count();
+      for (std::uint32_t k = node.first; k <= node.last; ++k) {
+        const Triangle& tri = triangles_[k];
+        truth::TriangleHit th;
+        if (tri.degenerate || !truth::intersect_triangle(ray, tri.a, tri.b, tri.c, tmin, best, th)) continue;
+        best = th.t;
+        found = true;
+        hit = Hit{float(th.t), tri.prim, float(th.u), float(th.v)};
+        if constexpr (AnyHit) return true;
+      }
+    } else {
+      double tl = 0.0, tr = 0.0;
+      work.box_tests += 2;
+      const BvhNode& l = nodes[std::size_t(node.left)];
+      const BvhNode& r = nodes[std::size_t(node.right)];
+      const bool hl = truth::intersect_box(ray, l.lo, l.hi, tmin, best, tl);
+      const bool hr = truth::intersect_box(ray, r.lo, r.hi, tmin, best, tr);
+      if (hl && hr) {
+        const bool left_first = tl <= tr;
+        stack[sp++] = {left_first ? node.right : node.left, left_first ? tr : tl};
+        current = left_first ? node.left : node.right;
+        continue;
+      }
+      if (hl || hr) {
+        current = hl ? node.left : node.right;
+        continue;
+      }
+    }
+    // Next pending node, skipping those whose box starts beyond the closest hit so far (the same
+    // comparison, with the same slack, as intersect_box would make).
+    const double limit = best * (1.0 + truth::kSlabSlack);
+    do {
+      if (sp == 0) return found;
+      --sp;
+    } while (stack[sp].t_entry > limit);
+    current = stack[sp].node;
+  }
+}
+
+Hit TruthCaster::closest(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Work& work) const {
+  std::vector<StackEntry> stack(stack_size());
+  Hit hit;
+  traverse<false>(org, dir, tmin, tmax, hit, work, stack.data());
+  return hit;
+}
+
+bool TruthCaster::occluded(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Work& work) const {
+  std::vector<StackEntry> stack(stack_size());
+  Hit hit;
+  return traverse<true>(org, dir, tmin, tmax, hit, work, stack.data());
+}
+
+void TruthCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
+  require_size(hits.size(), camera.width(), camera.height(), "hits");
+  if (!built_) throw std::logic_error("TruthCaster: trace before build");
+  const auto start = Clock::now();
+  const glm::dvec3 eye(camera.origin());
+  const auto width = std::size_t(camera.width());
+  for_each_tile(camera.width(), camera.height(), stats,
+                [&](const ScreenTile& t, Work& work) {
+                  std::vector<StackEntry> stack(stack_size());
+                  for (int y = t.y0; y < t.y1; ++y)
+                    for (int x = t.x0; x < t.x1; ++x) {
+                      Hit hit;
+                      traverse<false>(eye, camera.direction_d(x, y), 0.0, std::numeric_limits<double>::infinity(), hit,
+                                      work, stack.data());
+                      hits[std::size_t(y) * width + std::size_t(x)] = hit;
+                    }
+                });
+  stats.cast_ms = ms_since(start);
+}
+
+void TruthCaster::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
+  require_size(rays.rays.size(), rays.width, rays.height, "rays");
+  require_size(hits.size(), rays.width, rays.height, "hits");
+  if (!built_) throw std::logic_error("TruthCaster: trace before build");
+  const auto start = Clock::now();
+  const auto width = std::size_t(rays.width);
+  for_each_tile(rays.width, rays.height, stats, [&](const ScreenTile& t, Work& work) {
+    std::vector<StackEntry> stack(stack_size());
+    for (int y = t.y0; y < t.y1; ++y)
+      for (int x = t.x0; x < t.x1; ++x) {
+        const Ray& r = rays.at(x, y);
+        Hit hit;
+        if (r.active())
+          traverse<false>(glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar, hit, work, stack.data());
+        hits[std::size_t(y) * width + std::size_t(x)] = hit;
+      }
+  });
+  stats.cast_ms = ms_since(start);
+}
+
+void TruthCaster::trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
+  require_size(rays.rays.size(), rays.width, rays.height, "rays");
+  require_size(occluded.size(), rays.width, rays.height, "occluded");
+  if (!built_) throw std::logic_error("TruthCaster: trace before build");
+  const auto start = Clock::now();
+  const auto width = std::size_t(rays.width);
+  for_each_tile(rays.width, rays.height, stats, [&](const ScreenTile& t, Work& work) {
+    std::vector<StackEntry> stack(stack_size());
+    for (int y = t.y0; y < t.y1; ++y)
+      for (int x = t.x0; x < t.x1; ++x) {
+        const Ray& r = rays.at(x, y);
+        Hit hit;
+        const bool blocked =
+            r.active() && traverse<true>(glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar, hit, work, stack.data());
+        occluded[std::size_t(y) * width + std::size_t(x)] = blocked ? 1 : 0;
+      }
+  });
+  stats.cast_ms = ms_since(start);
+}
+
+}  // namespace oq

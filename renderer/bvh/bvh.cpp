@@ -1,0 +1,29 @@
+#include "renderer/bvh/bvh.hpp"
+
+namespace oq {
+
+double sah_cost(const std::vector<BvhNode>& nodes, float traversal_cost, float intersection_cost) {
+  if (nodes.empty()) return 0.0;
+  const double root_area = double(nodes.front().bounds().area());
+  double cost = 0.0;
+  for (const BvhNode& node : nodes) {
+    const double ratio = root_area > 0.0 ? double(node.bounds().area()) / root_area : 1.0;
+    cost += node.leaf() ? double(intersection_cost) * double(node.count()) * ratio : double(traversal_cost) * ratio;
+  }
+  return cost;
+}
+
+std::map<std::string, double> Bvh::build_info() const {
+  return {
+      {"bvh_nodes", double(node_count())},
+      {"bvh_leaves", double(leaf_count())},
+      {"bvh_max_depth", double(max_depth())},
+      {"bvh_max_leaf_size", double(max_leaf_size())},
+      {"bvh_sah_cost", cost()},
+      {"bvh_build_ms", build_ms()},
+      {"bvh_max_leaf_triangles", double(params_.max_leaf_triangles)},
+      {"bvh_bins", double(params_.bins)},
+  };
+}
+
+}  // namespace oq

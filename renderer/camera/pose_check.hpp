@@ -1,0 +1,15 @@
+#pragma once
+// Validation shared by the camera paths: a pose the ray generation and the rasterization passes can
+// use (finite, a non-zero forward, 0 < fov < 180, 0 < near < far). Failures are InputErrors whose
+// message starts with `what` (e.g. "keyframe 2").
+#include "renderer/core/pinhole_camera.hpp"
+
+#include <string_view>
+
+namespace oq {
+
+void check_pose(const CameraPose& pose, std::string_view what);
+// Throws InputError unless frames >= 1.
+void check_frame_count(int frames);
+
+}  // namespace oq

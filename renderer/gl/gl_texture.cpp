@@ -1,0 +1,104 @@
+#include "renderer/gl/gl_texture.hpp"
+
+#include "renderer/gl/gl_error.hpp"
+
+#include <fmt/format.h>
+
+#include <utility>
+
+namespace oq {
+
+const TextureFormatInfo& texture_format_info(TextureFormat format) {
+  static const TextureFormatInfo table[] = {
+      {"R8", GL_R8, GL_RED, GL_UNSIGNED_BYTE, 1, 1, false, false},
+      {"RG8", GL_RG8, GL_RG, GL_UNSIGNED_BYTE, 2, 2, false, false},
+      {"RGBA8", GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4, false, false},
+      {"R16F", GL_R16F, GL_RED, GL_FLOAT, 1, 4, false, false},
+      {"RG16F", GL_RG16F, GL_RG, GL_FLOAT, 2, 8, false, false},
+      {"RGB16F", GL_RGB16F, GL_RGB, GL_FLOAT, 3, 12, false, false},
+      {"RGBA16F", GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, 16, false, false},
+      {"R32F", GL_R32F, GL_RED, GL_FLOAT, 1, 4, false, false},
+      {"RG32F", GL_RG32F, GL_RG, GL_FLOAT, 2, 8, false, false},
+      {"RGB32F", GL_RGB32F, GL_RGB, GL_FLOAT, 3, 12, false, false},
+      {"RGBA32F", GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, 16, false, false},
+      {"R32UI", GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, 1, 4, false, true},
+      {"RG32UI", GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, 2, 8, false, true},
+      {"RGBA32UI", GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT, 4, 16, false, true},
+      {"R32I", GL_R32I, GL_RED_INTEGER, GL_INT, 1, 4, false, true},
+      {"Depth24", GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false},
+      {"Depth32F", GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false},
+      {"Depth24Stencil8", GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, 1, 4, true,
+       false},
+  };
+  static_assert(std::size(table) == static_cast<std::size_t>(TextureFormat::Depth24Stencil8) + 1);
+  return table[static_cast<std::size_t>(format)];
+}
+
+GlTexture2D::GlTexture2D(int width, int height, TextureFormat format, int levels)
+    : width_(width), height_(height), format_(format) {
+  if (width <= 0 || height <= 0 || levels <= 0)
+    throw GlError(fmt::format("GlTexture2D: invalid size {}x{} ({} levels)", width, height, levels));
+  glCreateTextures(GL_TEXTURE_2D, 1, &id_);
+  glTextureStorage2D(id_, levels, format_info().internal_format, width, height);
+  glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTextureParameteri(id_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(id_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+GlTexture2D::~GlTexture2D() { release(); }
+
+GlTexture2D::GlTexture2D(GlTexture2D&& other) noexcept
+    : id_(std::exchange(other.id_, 0)),
+      width_(std::exchange(other.width_, 0)),
+      height_(std::exchange(other.height_, 0)),
+      format_(other.format_) {}
+
+GlTexture2D& GlTexture2D::operator=(GlTexture2D&& other) noexcept {
+  if (this != &other) {
+    release();
+    id_ = std::exchange(other.id_, 0);
+    width_ = std::exchange(other.width_, 0);
+    height_ = std::exchange(other.height_, 0);
+    format_ = other.format_;
+  }
+  return *this;
+}
+
+void GlTexture2D::release() {
+  if (id_) glDeleteTextures(1, &id_);
+  id_ = 0;
+}
+
+void GlTexture2D::upload(const void* data, std::size_t bytes) {
+  const TextureFormatInfo& f = format_info();
+  const std::size_t expected =
+      static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * f.cpu_bytes;
+  if (bytes != expected)
+    throw GlError(fmt::format("GlTexture2D::upload: {} bytes for a {}x{} {} texture ({} expected)",
+                              bytes, width_, height_, f.name, expected));
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage2D(id_, 0, 0, 0, width_, height_, f.pixel_format, f.pixel_type, data);
+}
+
+void GlTexture2D::clear(const void* value) {
+  const TextureFormatInfo& f = format_info();
+  glClearTexImage(id_, 0, f.pixel_format, f.pixel_type, value);
+}
+
+void GlTexture2D::set_filter(GLenum min_filter, GLenum mag_filter) {
+  glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min_filter));
+  glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(mag_filter));
+}
+
+void GlTexture2D::bind_unit(GLuint unit) const { glBindTextureUnit(unit, id_); }
+
+void GlTexture2D::bind_image(GLuint unit, GLenum access) const {
+  const TextureFormatInfo& f = format_info();
+  if (f.channels == 3 || f.depth)
+    throw GlError(fmt::format("a {} texture cannot be bound as an image (use a 1-, 2- or 4-channel "
+                              "colour format)", f.name));
+  glBindImageTexture(unit, id_, 0, GL_FALSE, 0, access, f.internal_format);
+}
+
+}  // namespace oq

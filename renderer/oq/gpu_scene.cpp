@@ -1,0 +1,30 @@
+#include "renderer/oq/gpu_scene.hpp"
+
+#include <vector>
+
+namespace oq {
+
+OqGpuScene::OqGpuScene(const Scene& scene, const Bvh& bvh)
+    : node_count_(bvh.node_count()), triangle_count_(bvh.triangle_indices().size()) {
+  std::vector<GpuTriangle> tris(triangle_count_);
+  for (std::size_t k = 0; k < tris.size(); ++k) {
+    const std::uint32_t id = bvh.triangle_indices()[k];
+    GpuTriangle& t = tris[k];
+    t.a = scene.corner(id, 0);
+    t.b = scene.corner(id, 1);
+    t.c = scene.corner(id, 2);
+    t.id = id;
+    t.degenerate = is_degenerate(t.a, t.b, t.c) ? 1u : 0u;
+    t.pad = 0;
+  }
+  // Empty buffers still get storage, so binding them is valid.
+  nodes_.allocate(bvh.nodes().size() * sizeof(BvhNode), bvh.nodes().data(), GL_STATIC_DRAW);
+  triangles_.allocate(tris.size() * sizeof(GpuTriangle), tris.data(), GL_STATIC_DRAW);
+}
+
+void OqGpuScene::bind() const {
+  nodes_.bind_base(GL_SHADER_STORAGE_BUFFER, 0);
+  triangles_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
+}
+
+}  // namespace oq

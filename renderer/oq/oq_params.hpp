@@ -1,0 +1,30 @@
+#pragma once
+// Parameters of the OQ method (config tables [oq] and [gl], parsed by bench/oq_config.hpp).
+#include "renderer/oq/split_criterion.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace oq {
+
+struct OqParams {
+  // BVH (thesis sweep: 4..64 triangles per leaf).
+  int max_leaf_triangles = 16;
+  int bvh_bins = 32;
+  // SPH: maximum depth (thesis sweep: 3..6) and minimum patch size (0 = depth only).
+  int sph_depth = 4;
+  int min_patch_pixels = 0;
+  // QPH.
+  SplitCriterion split = SplitCriterion::RelativeArea;
+  bool temporal_coherence = true;
+  double requery_probability = 0.1;
+  int query_batch = 64;
+  std::uint64_t seed = 1;
+  // GL context: backend "auto" | "egl" | "egl-device" | "osmesa", the EGL device index, and
+  // whether to create a debug context (KHR_debug callback aborting on GL errors).
+  std::string gl_backend = "auto";
+  int gl_device = 0;
+  bool gl_debug = false;
+};
+
+}  // namespace oq

@@ -1,0 +1,207 @@
+#include "renderer/oq/pair_passes.hpp"
+
+#include "renderer/gl/gl_error.hpp"
+
+#include <bit>
+#include <stdexcept>
+
+namespace oq {
+
+GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPatchHierarchy& sph,
+                           const PairProgramPair& programs, RaySource source, bool any_hit)
+    : gpu_(gpu), bvh_(bvh), sph_(sph), programs_(programs), source_(source), any_hit_(any_hit),
+      width_(sph.width()), height_(sph.height()),
+      hit_(sph.width(), sph.height(), TextureFormat::RGBA32UI),
+      depth_(sph.width(), sph.height(), TextureFormat::Depth32F) {
+  fbo_.attach_color(0, hit_);
+  fbo_.attach_depth(depth_);
+  fbo_.check_complete();
+  glCreateVertexArrays(1, &vao_);
+  glVertexArrayAttribIFormat(vao_, 0, 4, GL_INT, 0);
+  glVertexArrayAttribIFormat(vao_, 1, 1, GL_UNSIGNED_INT, 16);
+  glVertexArrayAttribBinding(vao_, 0, 0);
+  glVertexArrayAttribBinding(vao_, 1, 0);
+  glEnableVertexArrayAttrib(vao_, 0);
+  glEnableVertexArrayAttrib(vao_, 1);
+  glVertexArrayBindingDivisor(vao_, 0, 1);
+  items_.allocate(sizeof(PairItem) * 256, nullptr, GL_STREAM_DRAW);
+  glVertexArrayVertexBuffer(vao_, 0, items_.id(), 0, sizeof(PairItem));
+  active_.set_all_active(width_, height_);
+  for (const GlShaderProgram* p : {&programs_.query, &programs_.render}) {
+    p->set("u_size", glm::ivec2(width_, height_));
+    p->set("u_depth_scale", 1.f);
+  }
+}
+
+GlPairPasses::~GlPairPasses() {
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+}
+
+void GlPairPasses::set_camera(const PinholeCamera& camera) {
+  if (source_ != RaySource::Camera) throw std::logic_error("GlPairPasses: camera rays on a texture pass");
+  if (camera.width() != width_ || camera.height() != height_)
+    throw std::logic_error("GlPairPasses: camera resolution differs from the target");
+  for (const GlShaderProgram* p : {&programs_.query, &programs_.render}) {
+    p->set("u_cam_org", camera.origin());
+    p->set("u_cam_w", camera.forward());
+    p->set("u_cam_du", camera.du());
+    p->set("u_cam_dv", camera.dv());
+  }
+  active_.set_all_active(width_, height_);
+}
+
+void GlPairPasses::upload_rays(const RayImage& rays) {
+  if (source_ != RaySource::Textures) throw std::logic_error("GlPairPasses: ray upload on a camera pass");
+  if (rays.width != width_ || rays.height != height_ || rays.rays.size() != std::size_t(width_) * height_)
+    throw std::invalid_argument("GlPairPasses: ray image size differs from the target");
+  if (!ray_org_) {
+    ray_org_ = GlTexture2D(width_, height_, TextureFormat::RGBA32F);
+    ray_dir_ = GlTexture2D(width_, height_, TextureFormat::RGBA32F);
+  }
+  upload_org_.resize(rays.rays.size() * 4);
+  upload_dir_.resize(rays.rays.size() * 4);
+  for (std::size_t i = 0; i < rays.rays.size(); ++i) {
+    const Ray& r = rays.rays[i];
+    // Rays the shaders would see as active only when ray_is_castable() agrees.
+    const bool castable = ray_is_castable(r);
+    upload_org_[4 * i + 0] = r.org.x;
+    upload_org_[4 * i + 1] = r.org.y;
+    upload_org_[4 * i + 2] = r.org.z;
+    upload_org_[4 * i + 3] = castable ? r.tnear : 0.f;
+    upload_dir_[4 * i + 0] = r.dir.x;
+    upload_dir_[4 * i + 1] = r.dir.y;
+    upload_dir_[4 * i + 2] = r.dir.z;
+    upload_dir_[4 * i + 3] = castable ? r.tfar : -1.f;
+  }
+  ray_org_.upload(upload_org_.data(), upload_org_.size() * sizeof(float));
+  ray_dir_.upload(upload_dir_.data(), upload_dir_.size() * sizeof(float));
+  rays_org_ = &ray_org_;
+  rays_dir_ = &ray_dir_;
+  active_.set_from_rays(rays);
+}
+
+void GlPairPasses::use_ray_textures(const GlTexture2D& origin, const GlTexture2D& direction) {
+  if (source_ != RaySource::Textures) throw std::logic_error("GlPairPasses: ray textures on a camera pass");
+  rays_org_ = &origin;
+  rays_dir_ = &direction;
+  active_.set_all_active(width_, height_);  // unknown on the CPU: counters are upper bounds
+}
+
+void GlPairPasses::set_depth_scale(float scale) {
+  for (const GlShaderProgram* p : {&programs_.query, &programs_.render}) p->set("u_depth_scale", scale);
+}
+
+void GlPairPasses::clear_target() {
+  fbo_.clear_color_uint(0, kNoHit, 0u, 0u, 0u);
+  fbo_.clear_depth(1.f);
+}
+
+PairItem GlPairPasses::item(const PairRef& p) const {
+  const ScreenPatch& s = sph_.patch(std::size_t(p.patch));
+  return PairItem{s.x0, s.y0, s.x1, s.y1, std::uint32_t(p.node), {0, 0, 0}};
+}
+
+void GlPairPasses::bind_common(const GlShaderProgram& program) {
+  program.use();
+  gpu_.bind();
+  if (source_ == RaySource::Textures) {
+    if (!rays_org_ || !rays_dir_) throw std::logic_error("GlPairPasses: no rays for a texture pass");
+    rays_org_->bind_unit(0);
+    rays_dir_->bind_unit(1);
+  }
+  glBindVertexArray(vao_);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_STENCIL_TEST);
+  glEnable(GL_DEPTH_TEST);
+}
+
+void GlPairPasses::upload_items(const std::vector<PairItem>& items) {
+  // Fresh storage each time (orphaning): earlier draws may still read the old contents.
+  items_.allocate(items.size() * sizeof(PairItem), items.data(), GL_STREAM_DRAW);
+}
+
+void GlPairPasses::render_pairs(std::span<const PairRef> pairs) {
+  if (pairs.empty()) return;
+  render_items_.clear();
+  for (const PairRef& p : pairs) {
+    render_items_.push_back(item(p));
+    const BvhNode& n = bvh_.node(std::size_t(p.node));
+    tri_tests_ += active_.count(sph_.patch(std::size_t(p.patch))) * n.count();
+  }
+  upload_items(render_items_);
+  fbo_.bind({0});
+  bind_common(programs_.render);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(render_items_.size()));
+}
+
+void GlPairPasses::issue_query(std::int32_t slot, const PairRef& pair) {
+  if (std::size_t(slot) >= slot_queries_.size()) slot_queries_.resize(std::size_t(slot) + 1, 0);
+  if (slot_queries_[std::size_t(slot)] == 0) slot_queries_[std::size_t(slot)] = query_pool_.acquire();
+  pending_slots_.push_back(slot);
+  pending_items_.push_back(item(pair));
+  box_tests_ += active_.count(sph_.patch(std::size_t(pair.patch)));
+}
+
+void GlPairPasses::flush_queries() {
+  if (pending_items_.empty()) return;
+  upload_items(pending_items_);
+  fbo_.bind({});
+  bind_common(programs_.query);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  for (std::size_t i = 0; i < pending_slots_.size(); ++i) {
+    query_pool_.begin(slot_queries_[std::size_t(pending_slots_[i])]);
+    glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, 1, GLuint(i));
+    query_pool_.end();
+  }
+  glDepthMask(GL_TRUE);
+  glFlush();
+  pending_slots_.clear();
+  pending_items_.clear();
+}
+
+bool GlPairPasses::query_ready(std::int32_t slot) {
+  return GlQueryPool::available(slot_queries_[std::size_t(slot)]);
+}
+
+std::uint64_t GlPairPasses::query_samples(std::int32_t slot) {
+  return GlQueryPool::result(slot_queries_[std::size_t(slot)]);
+}
+
+void GlPairPasses::read_hits(std::span<Hit> hits) {
+  const std::size_t n = std::size_t(width_) * std::size_t(height_);
+  if (hits.size() != n) throw std::invalid_argument("GlPairPasses::read_hits: wrong size");
+  std::vector<std::uint32_t> raw(4 * n);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glGetTextureImage(hit_.id(), 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, GLsizei(raw.size() * 4), raw.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t* r = &raw[4 * i];
+    if (r[0] == kNoHit) {
+      hits[i] = Hit{};
+      continue;
+    }
+    Hit h;
+    h.prim = r[0];
+    h.u = std::bit_cast<float>(r[1]);
+    h.v = std::bit_cast<float>(r[2]);
+    h.t = std::bit_cast<float>(r[3]);
+    hits[i] = h;
+  }
+  gl_check("reading the hit target");
+}
+
+void GlPairPasses::read_occluded(std::span<std::uint8_t> occluded) {
+  const std::size_t n = std::size_t(width_) * std::size_t(height_);
+  if (occluded.size() != n) throw std::invalid_argument("GlPairPasses::read_occluded: wrong size");
+  std::vector<std::uint32_t> ids(n);  // only the id channel travels
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glGetTextureImage(hit_.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, GLsizei(ids.size() * 4), ids.data());
+  for (std::size_t i = 0; i < n; ++i) occluded[i] = ids[i] != kNoHit ? 1 : 0;
+  gl_check("reading the hit target");
+}
+
+}  // namespace oq

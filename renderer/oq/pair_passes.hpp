@@ -1,0 +1,107 @@
+#pragma once
+// The GL side of the pairing for one ray type: the hit target (RGBA32UI hit record + 32-bit float
+// depth holding the hit distance), the ray textures, and the two pair passes as a PairingBackend:
+//  - query:  per pair one draw of its patch rectangle inside a GL_SAMPLES_PASSED query; the
+//            fragment shader discards inactive pixels and box misses, and the depth test (LEQUAL,
+//            no writes) discards boxes that start behind the pixel's closest hit so far.
+//            Queries are recorded by issue_query() and drawn as one batch by flush_queries().
+//  - render: all pairs of a call in one instanced draw; the fragment shader intersects the node's
+//            triangles, the depth test (LESS) keeps the closest hit over all pairs.
+// Hit distances t are written as depth t * 2^-k (exact in float) with 2^k above any distance.
+#include "renderer/bvh/bvh.hpp"
+#include "renderer/core/pinhole_camera.hpp"
+#include "renderer/core/ray.hpp"
+#include "renderer/core/ray_image.hpp"
+#include "renderer/gl/gl_buffer.hpp"
+#include "renderer/gl/gl_framebuffer.hpp"
+#include "renderer/gl/gl_query_pool.hpp"
+#include "renderer/gl/gl_texture.hpp"
+#include "renderer/oq/active_pixel_table.hpp"
+#include "renderer/oq/gpu_scene.hpp"
+#include "renderer/oq/pair_programs.hpp"
+#include "renderer/oq/pairing.hpp"
+#include "renderer/oq/screen_patch_hierarchy.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace oq {
+
+// One pair as the pair vertex shader reads it (instanced attributes).
+struct PairItem {
+  std::int32_t x0, y0, x1, y1;
+  std::uint32_t node;
+  std::uint32_t pad[3];
+};
+static_assert(sizeof(PairItem) == 32);
+
+class GlPairPasses : public PairingBackend {
+ public:
+  GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPatchHierarchy& sph,
+               const PairProgramPair& programs, RaySource source, bool any_hit);
+  ~GlPairPasses() override;
+  GlPairPasses(const GlPairPasses&) = delete;
+  GlPairPasses& operator=(const GlPairPasses&) = delete;
+
+  RaySource source() const { return source_; }
+  bool any_hit() const { return any_hit_; }
+
+  // Per frame, before the pairing: rays (camera uniforms, uploaded RayImage, or textures filled
+  // on the GPU), the distance scale, and a cleared target.
+  void set_camera(const PinholeCamera& camera);
+  void upload_rays(const RayImage& rays);
+  void use_ray_textures(const GlTexture2D& origin, const GlTexture2D& direction);
+  void set_depth_scale(float scale);
+  void clear_target();
+
+  // After the pairing.
+  void read_hits(std::span<Hit> hits);
+  void read_occluded(std::span<std::uint8_t> occluded);
+
+  // Active pixels of the current rays (for the test counters).
+  ActivePixelTable& active() { return active_; }
+  std::uint64_t box_tests() const { return box_tests_; }
+  std::uint64_t tri_tests() const { return tri_tests_; }
+  void reset_counters() { box_tests_ = tri_tests_ = 0; }
+
+  const GlTexture2D& hit_texture() const { return hit_; }
+
+  // PairingBackend
+  void render_pairs(std::span<const PairRef> pairs) override;
+  void issue_query(std::int32_t slot, const PairRef& pair) override;
+  void flush_queries() override;
+  bool query_ready(std::int32_t slot) override;
+  std::uint64_t query_samples(std::int32_t slot) override;
+
+ private:
+  PairItem item(const PairRef& p) const;
+  void bind_common(const GlShaderProgram& program);
+  void upload_items(const std::vector<PairItem>& items);
+
+  const OqGpuScene& gpu_;
+  const Bvh& bvh_;
+  const ScreenPatchHierarchy& sph_;
+  const PairProgramPair& programs_;
+  RaySource source_;
+  bool any_hit_;
+  int width_, height_;
+  GlTexture2D hit_;
+  GlTexture2D depth_;
+  GlTexture2D ray_org_, ray_dir_;  // owned ray textures (upload_rays)
+  const GlTexture2D* rays_org_ = nullptr;  // the textures in use
+  const GlTexture2D* rays_dir_ = nullptr;
+  GlFramebuffer fbo_{"oq-pair-target"};
+  GLuint vao_ = 0;
+  GlBuffer items_;
+  GlQueryPool query_pool_{GL_SAMPLES_PASSED};
+  std::vector<GLuint> slot_queries_;
+  std::vector<std::int32_t> pending_slots_;
+  std::vector<PairItem> pending_items_;
+  std::vector<PairItem> render_items_;
+  ActivePixelTable active_;
+  std::uint64_t box_tests_ = 0, tri_tests_ = 0;
+  std::vector<float> upload_org_, upload_dir_;
+};
+
+}  // namespace oq

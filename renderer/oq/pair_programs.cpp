@@ -1,0 +1,39 @@
+#include "renderer/oq/pair_programs.hpp"
+
+#include "oq_shaders.hpp"
+
+#include <string>
+
+namespace oq {
+
+namespace {
+// "#version" + pair_common.glsl + the stage's body (GLSL has no #include).
+std::string assemble_fragment(const char* body) {
+  std::string s = "#version 450 core\n";
+  s += shader_source("pair_common.glsl");
+  s += "\n#line 1\n";
+  s += shader_source(body);
+  return s;
+}
+}  // namespace
+
+const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit) {
+  const auto key = std::make_pair(int(source), int(any_hit));
+  if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+  ShaderDefines defines;
+  defines.set("RAY_SOURCE_CAMERA", source == RaySource::Camera ? 1LL : 0LL);
+  defines.set("ANY_HIT", any_hit ? 1LL : 0LL);
+  const std::string variant = std::string(source == RaySource::Camera ? "camera" : "textures") +
+                              (any_hit ? "-any" : "-closest");
+  const std::string query_src = assemble_fragment("pair_query.frag.glsl");
+  const std::string render_src = assemble_fragment("pair_render.frag.glsl");
+  const ShaderStage vertex{GL_VERTEX_SHADER, "pair.vert.glsl", shader_source("pair.vert.glsl")};
+  PairProgramPair p;
+  p.query = GlShaderProgram::graphics("pair-query-" + variant, vertex,
+                                      {GL_FRAGMENT_SHADER, "pair_query.frag.glsl", query_src}, defines);
+  p.render = GlShaderProgram::graphics("pair-render-" + variant, vertex,
+                                       {GL_FRAGMENT_SHADER, "pair_render.frag.glsl", render_src}, defines);
+  return programs_.emplace(key, std::move(p)).first->second;
+}
+
+}  // namespace oq

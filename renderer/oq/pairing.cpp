@@ -1,0 +1,189 @@
+#include "renderer/oq/pairing.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace oq {
+
+Pairing::Pairing(std::span<const BvhNode> nodes, const ScreenPatchHierarchy& sph,
+                 const PairingOptions& options)
+    : nodes_(nodes), sph_(&sph), options_(options), rng_(options.seed) {
+  if (options.query_batch < 1) throw std::invalid_argument("pairing: query_batch < 1");
+  if (!(options.requery_probability >= 0.0 && options.requery_probability <= 1.0))
+    throw std::invalid_argument("pairing: requery_probability outside [0, 1]");
+  if (!nodes_.empty()) root_area_ = nodes_[0].bounds().area();
+}
+
+void Pairing::reset() { qph_.reset(0, 0); }
+
+void Pairing::begin_frame(bool temporal_coherence) {
+  ++frame_;
+  counters_ = PairingCounters{};
+  if (!temporal_coherence) reset();
+  traversal_queue_.clear();
+  query_queue_.clear();
+  newly_visible_.clear();
+}
+
+bool Pairing::terminal(const QueryPair& q) const {
+  return nodes_[std::size_t(q.node)].leaf() && sph_->is_leaf(std::size_t(q.patch));
+}
+
+// Step 1. Children before parents, so a chain of all-invisible subtrees collapses in one pass.
+void Pairing::merge_previously_invisible_pairs() {
+  if (nodes_.empty()) return;
+  std::vector<std::int32_t> preorder, stack{QueryPairHierarchy::root()};
+  while (!stack.empty()) {
+    const std::int32_t i = stack.back();
+    stack.pop_back();
+    const QueryPair& q = qph_.pair(i);
+    if (q.leaf()) continue;
+    preorder.push_back(i);
+    for (int k = 0; k < q.child_count; ++k) stack.push_back(q.children[std::size_t(k)]);
+  }
+  for (auto it = preorder.rbegin(); it != preorder.rend(); ++it) {
+    const QueryPair& q = qph_.pair(*it);
+    bool all_invisible = true;
+    for (int k = 0; k < q.child_count && all_invisible; ++k) {
+      const QueryPair& c = qph_.pair(q.children[std::size_t(k)]);
+      all_invisible = c.leaf() && !c.visible;
+    }
+    if (!all_invisible) continue;
+    qph_.remove_children(*it);
+    qph_.pair(*it).visible = false;
+    ++counters_.merges;
+  }
+}
+
+// Step 2.
+void Pairing::render_previously_visible_pairs(PairingBackend& backend) {
+  if (nodes_.empty()) return;
+  render_list_.clear();
+  for (const std::int32_t i : qph_.leaves()) {
+    QueryPair& q = qph_.pair(i);
+    traversal_queue_.push_back(i);
+    if (!q.visible) continue;
+    q.rendered_frame = frame_;
+    render_list_.push_back(PairRef{q.node, q.patch});
+  }
+  if (!render_list_.empty()) backend.render_pairs(render_list_);
+  counters_.pairs_rendered += render_list_.size();
+}
+
+bool Pairing::requery_now() {
+  const double p = options_.requery_probability;
+  if (p <= 0.0) return false;
+  if (p >= 1.0) return true;
+  // 53 random bits -> [0, 1): the same sequence on every platform (mt19937_64 is fully specified).
+  return double(rng_() >> 11) * 0x1.0p-53 < p;
+}
+
+std::int32_t Pairing::acquire_slot() {
+  if (!free_slots_.empty()) {
+    const std::int32_t s = free_slots_.back();
+    free_slots_.pop_back();
+    return s;
+  }
+  return slot_count_++;
+}
+
+// Step 3.
+void Pairing::recursive_pairing(PairingBackend& backend) {
+  if (nodes_.empty()) return;
+  const std::size_t batch = std::size_t(options_.query_batch);
+  // Queries in flight are bounded so that the pool of GL query objects stays small.
+  const std::size_t max_in_flight = 4 * batch;
+  using clock = std::chrono::steady_clock;
+  while (!traversal_queue_.empty() || !query_queue_.empty()) {
+    std::size_t issued = 0;
+    while (!traversal_queue_.empty() && issued < batch && query_queue_.size() < max_in_flight) {
+      const std::int32_t id = traversal_queue_.front();
+      traversal_queue_.pop_front();
+      QueryPair& q = qph_.pair(id);
+      if (q.visible) {
+        if (!requery_now()) continue;  // rendered in step 2; stays a visible leaf
+        ++counters_.requeries;
+      }
+      q.query = acquire_slot();
+      backend.issue_query(q.query, PairRef{q.node, q.patch});
+      query_queue_.push_back(id);
+      ++issued;
+    }
+    counters_.queries += issued;
+    if (issued > 0) backend.flush_queries();
+    // Read what is ready; wait only when there is nothing left to issue (or too much in flight).
+    while (!query_queue_.empty()) {
+      const std::int32_t id = query_queue_.front();
+      const std::int32_t slot = qph_.pair(id).query;
+      const bool ready = backend.query_ready(slot);
+      if (!ready && !traversal_queue_.empty() && query_queue_.size() < max_in_flight) break;
+      std::uint64_t samples;
+      if (ready) {
+        samples = backend.query_samples(slot);
+      } else {
+        const auto t0 = clock::now();
+        samples = backend.query_samples(slot);
+        counters_.query_wait_ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+      }
+      query_queue_.pop_front();
+      qph_.pair(id).query = -1;
+      free_slots_.push_back(slot);
+      handle_result(id, samples > 0);
+    }
+  }
+}
+
+void Pairing::handle_result(std::int32_t id, bool visible) {
+  QueryPair& q = qph_.pair(id);
+  const bool was_visible = q.visible;
+  q.visible = visible;
+  if (!visible) return;  // an invisible pair stays a leaf
+  ++counters_.queries_visible;
+  const SplitChoice choice = choose_split(options_.split, nodes_[std::size_t(q.node)], root_area_, *sph_,
+                                          std::size_t(q.patch));
+  if (choice == SplitChoice::None) {
+    if (!was_visible) newly_visible_.push_back(id);
+    return;
+  }
+  split(id, choice);
+}
+
+void Pairing::split(std::int32_t id, SplitChoice choice) {
+  ++counters_.splits;
+  const std::int32_t node = qph_.pair(id).node;
+  const std::int32_t patch = qph_.pair(id).patch;
+  if (choice == SplitChoice::Bvh) {
+    const BvhNode& n = nodes_[std::size_t(node)];
+    traversal_queue_.push_back(qph_.add_child(id, n.left, patch));
+    traversal_queue_.push_back(qph_.add_child(id, n.right, patch));
+    return;
+  }
+  const ScreenPatchHierarchy::Children ch = sph_->children(std::size_t(patch));
+  for (int k = 0; k < ch.count; ++k)
+    traversal_queue_.push_back(qph_.add_child(id, node, std::int32_t(ch.index[std::size_t(k)])));
+}
+
+// Step 4.
+void Pairing::render_newly_visible_pairs(PairingBackend& backend) {
+  if (nodes_.empty()) return;
+  render_list_.clear();
+  for (const std::int32_t i : newly_visible_) {
+    QueryPair& q = qph_.pair(i);
+    q.rendered_frame = frame_;
+    render_list_.push_back(PairRef{q.node, q.patch});
+  }
+  if (!render_list_.empty()) backend.render_pairs(render_list_);
+  counters_.pairs_rendered += render_list_.size();
+  counters_.pairs_rendered_new += render_list_.size();
+  newly_visible_.clear();
+}
+
+void Pairing::run_frame(PairingBackend& backend, bool temporal_coherence) {
+  begin_frame(temporal_coherence);
+  merge_previously_invisible_pairs();
+  render_previously_visible_pairs(backend);
+  recursive_pairing(backend);
+  render_newly_visible_pairs(backend);
+}
+
+}  // namespace oq

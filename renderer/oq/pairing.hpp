@@ -1,0 +1,124 @@
+#pragma once
+// The pairing of BVH nodes with screen patches by occlusion queries: the four steps of the method
+// (thesis 4.3.4), run once per frame and ray type on a QueryPairHierarchy kept across frames.
+//
+//   1. merge_previously_invisible_pairs()  inner pairs whose children are all invisible leaves lose
+//                                          their children and become (invisible) leaves, bottom-up
+//   2. render_previously_visible_pairs()   renders every visible QPH leaf and fills TraversalQueue
+//                                          with all leaves, visible and invisible
+//   3. recursive_pairing()                 the loop over TraversalQueue and QueryQueue: queries the
+//                                          invisible leaves (visible ones with probability
+//                                          requery_probability), in batches; results are read only
+//                                          after a batch is issued; visible non-terminal pairs are
+//                                          split and their children queued; newly visible terminal
+//                                          pairs are collected
+//   4. render_newly_visible_pairs()        renders the pairs found in step 3
+//
+// The GL work goes through PairingBackend, so the logic is testable without a GL context.
+#include "renderer/bvh/bvh.hpp"
+#include "renderer/oq/query_pair_hierarchy.hpp"
+#include "renderer/oq/screen_patch_hierarchy.hpp"
+#include "renderer/oq/split_criterion.hpp"
+
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <span>
+#include <vector>
+
+namespace oq {
+
+struct PairRef {
+  std::int32_t node = 0;   // BVH node
+  std::int32_t patch = 0;  // SPH index
+};
+
+// What the pairing asks of the renderer. Queries are identified by small integer slots that the
+// pairing reuses once their result is read.
+class PairingBackend {
+ public:
+  virtual ~PairingBackend() = default;
+  // Casts the rays of each pair's patch against the triangles of its node.
+  virtual void render_pairs(std::span<const PairRef> pairs) = 0;
+  // Starts an occlusion query in `slot` that counts the patch's rays hitting the node's box.
+  virtual void issue_query(std::int32_t slot, const PairRef& pair) = 0;
+  // Called after each batch of issued queries (e.g. glFlush).
+  virtual void flush_queries() = 0;
+  // Whether the result of `slot` can be read without waiting.
+  virtual bool query_ready(std::int32_t slot) = 0;
+  // The number of samples that passed in `slot` (waits for the result).
+  virtual std::uint64_t query_samples(std::int32_t slot) = 0;
+};
+
+struct PairingOptions {
+  SplitCriterion split = SplitCriterion::RelativeArea;
+  double requery_probability = 0.1;  // visible leaves re-queried per frame with this probability
+  int query_batch = 64;              // queries issued before results are read (>= 1)
+  std::uint64_t seed = 1;            // of the re-query random choice (deterministic)
+};
+
+// Per-frame counters of the pairing (zeroed by begin_frame()).
+struct PairingCounters {
+  std::uint64_t queries = 0;          // occlusion queries issued
+  std::uint64_t queries_visible = 0;  // of those, with samples passed > 0
+  std::uint64_t requeries = 0;        // queries of visible leaves (part of `queries`)
+  std::uint64_t pairs_rendered = 0;   // pairs rendered in steps 2 and 4
+  std::uint64_t pairs_rendered_new = 0;  // of those, in step 4
+  std::uint64_t splits = 0;           // pairs split in step 3
+  std::uint64_t merges = 0;           // pairs that lost their children in step 1
+  double query_wait_ms = 0.0;         // CPU time blocked in query_samples() on unready results
+};
+
+// The two queues of step 3 (thesis names): QPH leaves still to process, and pairs whose query was
+// issued but not yet read.
+using TraversalQueue = std::deque<std::int32_t>;
+using QueryQueue = std::deque<std::int32_t>;
+
+class Pairing {
+ public:
+  // `nodes` (the BVH, may be empty: nothing is ever rendered) and `sph` must outlive the pairing.
+  Pairing(std::span<const BvhNode> nodes, const ScreenPatchHierarchy& sph, const PairingOptions& options);
+
+  // Starts a frame: zeroes the counters, and rebuilds the QPH from the roots when
+  // `temporal_coherence` is false.
+  void begin_frame(bool temporal_coherence);
+  void reset();  // forgets the QPH (next frame starts from the roots)
+
+  // The four steps, in this order, once per frame.
+  void merge_previously_invisible_pairs();
+  void render_previously_visible_pairs(PairingBackend& backend);
+  void recursive_pairing(PairingBackend& backend);
+  void render_newly_visible_pairs(PairingBackend& backend);
+
+  // All four steps (tests; the OQ method times each step itself).
+  void run_frame(PairingBackend& backend, bool temporal_coherence);
+
+  const QueryPairHierarchy& qph() const { return qph_; }
+  const PairingCounters& counters() const { return counters_; }
+  const PairingOptions& options() const { return options_; }
+  int frame() const { return frame_; }
+  bool terminal(const QueryPair& q) const;
+
+ private:
+  void handle_result(std::int32_t id, bool visible);
+  void split(std::int32_t id, SplitChoice choice);
+  std::int32_t acquire_slot();
+  bool requery_now();
+
+  std::span<const BvhNode> nodes_;
+  const ScreenPatchHierarchy* sph_;
+  PairingOptions options_;
+  float root_area_ = 0.f;
+  QueryPairHierarchy qph_;
+  int frame_ = -1;
+  PairingCounters counters_;
+  TraversalQueue traversal_queue_;
+  QueryQueue query_queue_;
+  std::vector<std::int32_t> newly_visible_;
+  std::vector<std::int32_t> free_slots_;
+  std::int32_t slot_count_ = 0;
+  std::vector<PairRef> render_list_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace oq

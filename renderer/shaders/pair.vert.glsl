@@ -1,0 +1,14 @@
+#version 450 core
+// The patch rectangle of one query pair: a 4-vertex strip from gl_VertexID, its rectangle
+// (x0, y0, x1, y1 in pixels, half-open) and BVH node from instanced attributes, so a batch of
+// pairs is one buffer and either one draw per pair (queries) or one instanced draw (rendering).
+layout(location = 0) in ivec4 a_rect;
+layout(location = 1) in uint a_node;
+uniform ivec2 u_size;
+flat out uint v_node;
+void main() {
+  const vec2 p = vec2((gl_VertexID & 1) != 0 ? a_rect.z : a_rect.x,
+                      (gl_VertexID & 2) != 0 ? a_rect.w : a_rect.y);
+  gl_Position = vec4(p / vec2(u_size) * 2.0 - 1.0, 0.0, 1.0);
+  v_node = a_node;
+}

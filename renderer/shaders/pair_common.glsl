@@ -1,0 +1,159 @@
+// Shared by the pair passes of the OQ method (query and render): rays, the BVH in an SSBO, the
+// triangles in BVH order, and the robust ray/box and ray/triangle tests. The C++ side assembles
+//   "#version 450 core" + defines + this file + the stage's file
+// with the defines RAY_SOURCE_CAMERA (1: primary rays generated from the camera uniforms, 0: rays
+// read from the origin/direction textures) and ANY_HIT (1: shadow rays, 0: closest hit).
+//
+// Framebuffer row y holds image row y (y = 0 the TOP row of the image, as in RayImage and
+// PinholeCamera): nothing is flipped anywhere, the read-back rows come out in image order.
+
+// renderer/bvh/bvh.hpp BvhNode: four 16-byte rows.
+struct BvhNode {
+  vec3 lo; uint first;
+  vec3 hi; uint last;
+  int left; int right; int parent; int depth;
+  int axis; uint pad0; uint pad1; uint pad2;
+};
+layout(std430, binding = 0) readonly buffer NodeBuffer { BvhNode nodes[]; };
+
+// Triangle slot k of the BVH's reordered array: corners, the Scene triangle id and a flag that
+// marks degenerate triangles (zero area in single precision), which never hit.
+struct Triangle {
+  vec3 a; uint id;
+  vec3 b; uint degenerate;
+  vec3 c; uint pad;
+};
+layout(std430, binding = 1) readonly buffer TriangleBuffer { Triangle triangles[]; };
+
+float positive_infinity() { return uintBitsToFloat(0x7F800000u); }
+
+struct Ray {
+  vec3 org;
+  float tnear;
+  vec3 dir;
+  float tfar;
+};
+
+#if RAY_SOURCE_CAMERA
+// PinholeCamera: dir = normalize(forward + (x + 0.5 - W/2) du + (H/2 - y - 0.5) dv), evaluated in
+// the same order as the C++ code and without fused multiply-adds.
+uniform vec3 u_cam_org;
+uniform vec3 u_cam_w;
+uniform vec3 u_cam_du;
+uniform vec3 u_cam_dv;
+uniform ivec2 u_size;
+bool load_ray(ivec2 px, out Ray r) {
+  precise float sx = float(px.x) + 0.5 - 0.5 * float(u_size.x);
+  precise float sy = 0.5 * float(u_size.y) - float(px.y) - 0.5;
+  precise vec3 d = u_cam_w + sx * u_cam_du + sy * u_cam_dv;
+  precise float len2 = d.x * d.x + d.y * d.y + d.z * d.z;
+  precise float inv_len = 1.0 / sqrt(len2);
+  r.org = u_cam_org;
+  r.dir = d * inv_len;
+  r.tnear = 0.0;
+  r.tfar = positive_infinity();
+  return true;
+}
+#else
+// RayImage uploaded as two RGBA32F textures: (org, tnear) and (dir, tfar). Inactive rays have
+// tfar < tnear; a zero direction hits nothing either.
+layout(binding = 0) uniform sampler2D u_ray_org;
+layout(binding = 1) uniform sampler2D u_ray_dir;
+bool load_ray(ivec2 px, out Ray r) {
+  const vec4 o = texelFetch(u_ray_org, px, 0);
+  const vec4 d = texelFetch(u_ray_dir, px, 0);
+  r.org = o.xyz;
+  r.tnear = o.w;
+  r.dir = d.xyz;
+  r.tfar = d.w;
+  return r.tfar >= r.tnear && (r.dir.x != 0.0 || r.dir.y != 0.0 || r.dir.z != 0.0);
+}
+#endif
+
+// Conservative slab test (Ize, "Robust BVH Ray Traversal", JCGT 2013): the far slab distances get
+// a relative slack, and since GPU reciprocals may be approximate and the triangle test rounds too,
+// the box is also padded by ~8 float ulps of the largest coordinate involved. Zero direction
+// components are handled explicitly (the slab is all or nothing), so no 0 * inf NaN arises.
+// Returns the entry distance (a lower bound of the distance of any hit inside the box).
+const float kFarSlack = 1.0 + 4.0e-6;
+const float kNearSlack = 1.0 - 4.0e-6;
+bool ray_box(Ray r, vec3 lo, vec3 hi, out float entry) {
+  const vec3 m = max(max(abs(lo), abs(hi)), abs(r.org));
+  const float pad = 1.0e-6 * max(max(m.x, m.y), m.z) + 1.0e-30;
+  lo -= vec3(pad);
+  hi += vec3(pad);
+  float t0 = r.tnear;
+  float t1 = r.tfar;
+  for (int a = 0; a < 3; ++a) {
+    if (r.dir[a] == 0.0) {
+      if (r.org[a] < lo[a] || r.org[a] > hi[a]) return false;
+      continue;
+    }
+    const float inv = 1.0 / r.dir[a];
+    const float ta = (lo[a] - r.org[a]) * inv;
+    const float tb = (hi[a] - r.org[a]) * inv;
+    t0 = max(t0, min(ta, tb));
+    t1 = min(t1, max(ta, tb) * kFarSlack);
+  }
+  entry = t0 > 0.0 ? t0 * kNearSlack : t0;
+  return t0 <= t1;
+}
+
+// The watertight ray/triangle test of Woop, Benthin and Wald (JCGT 2013) in float: vertices are
+// sheared into the ray's space (z = the dominant direction axis) and the 2D edge functions decide;
+// `precise` forbids fused multiply-adds so that an edge shared by two triangles gives exactly
+// opposite values. Edge functions that are exactly 0 are recomputed in double from the same
+// float inputs (products of floats are exact in double), as the paper prescribes.
+struct RayShear {
+  int kx, ky, kz;
+  vec3 s;  // Sx, Sy, Sz
+};
+RayShear ray_shear(vec3 d) {
+  const vec3 a = abs(d);
+  RayShear sh;
+  sh.kz = (a.x >= a.y && a.x >= a.z) ? 0 : (a.y >= a.z ? 1 : 2);
+  sh.kx = sh.kz == 2 ? 0 : sh.kz + 1;
+  sh.ky = sh.kx == 2 ? 0 : sh.kx + 1;
+  if (d[sh.kz] < 0.0) {  // keeps the winding of the projected triangle
+    const int t = sh.kx;
+    sh.kx = sh.ky;
+    sh.ky = t;
+  }
+  sh.s = vec3(d[sh.kx] / d[sh.kz], d[sh.ky] / d[sh.kz], 1.0 / d[sh.kz]);
+  return sh;
+}
+
+// Hit with t in (r.tnear, tmax); u, v are the barycentrics of corners b and c.
+bool ray_triangle(Ray r, RayShear sh, vec3 a, vec3 b, vec3 c, float tmax, out float t, out float u,
+                  out float v) {
+  precise vec3 A = a - r.org;
+  precise vec3 B = b - r.org;
+  precise vec3 C = c - r.org;
+  precise float ax = A[sh.kx] - sh.s.x * A[sh.kz];
+  precise float ay = A[sh.ky] - sh.s.y * A[sh.kz];
+  precise float bx = B[sh.kx] - sh.s.x * B[sh.kz];
+  precise float by = B[sh.ky] - sh.s.y * B[sh.kz];
+  precise float cx = C[sh.kx] - sh.s.x * C[sh.kz];
+  precise float cy = C[sh.ky] - sh.s.y * C[sh.kz];
+  precise float U = cx * by - cy * bx;
+  precise float V = ax * cy - ay * cx;
+  precise float W = bx * ay - by * ax;
+  if (U == 0.0 || V == 0.0 || W == 0.0) {
+    precise double du = double(cx) * double(by) - double(cy) * double(bx);
+    precise double dv = double(ax) * double(cy) - double(ay) * double(cx);
+    precise double dw = double(bx) * double(ay) - double(by) * double(ax);
+    U = float(du);
+    V = float(dv);
+    W = float(dw);
+  }
+  if ((U < 0.0 || V < 0.0 || W < 0.0) && (U > 0.0 || V > 0.0 || W > 0.0)) return false;
+  precise float det = U + V + W;
+  if (det == 0.0) return false;
+  precise float T = U * (sh.s.z * A[sh.kz]) + V * (sh.s.z * B[sh.kz]) + W * (sh.s.z * C[sh.kz]);
+  const float inv_det = 1.0 / det;
+  t = T * inv_det;
+  if (!(t > r.tnear && t < tmax)) return false;
+  u = V * inv_det;
+  v = W * inv_det;
+  return true;
+}

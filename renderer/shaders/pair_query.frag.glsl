@@ -1,0 +1,17 @@
+// Query pass: does any ray of the patch hit the node's box before its current closest hit?
+// Discards inactive pixels and misses; the depth test (LEQUAL, no depth writes) against the hit
+// distances of the pairs rendered so far culls boxes that start behind the closest hit. Any hit:
+// occluded pixels hold depth 0 and every query writes 0.5, so they never pass again.
+flat in uint v_node;
+uniform float u_depth_scale;  // 2^-k: hit distance -> depth, exact in a 32-bit float depth buffer
+void main() {
+  Ray r;
+  if (!load_ray(ivec2(gl_FragCoord.xy), r)) discard;
+  float entry;
+  if (!ray_box(r, nodes[v_node].lo, nodes[v_node].hi, entry)) discard;
+#if ANY_HIT
+  gl_FragDepth = 0.5;
+#else
+  gl_FragDepth = max(entry, 0.0) * u_depth_scale;
+#endif
+}

@@ -1,0 +1,36 @@
+// Render pass: intersects the pixel's ray with the node's triangles (slots first..last of the
+// reordered triangle array). The closest hit over all pairs of a pixel wins through the depth test
+// (LESS) on the hit distance; any hit: the first hit ends the loop and writes depth 0.
+flat in uint v_node;
+uniform float u_depth_scale;
+layout(location = 0) out uvec4 o_hit;  // Scene triangle id and the bits of u, v, t
+void main() {
+  Ray r;
+  if (!load_ray(ivec2(gl_FragCoord.xy), r)) discard;
+  const RayShear sh = ray_shear(r.dir);
+  const uint first = nodes[v_node].first;
+  const uint last = nodes[v_node].last;
+  float best = r.tfar;
+  uint id = 0xFFFFFFFFu;
+  float bu = 0.0;
+  float bv = 0.0;
+  for (uint k = first; k <= last; ++k) {
+    if (triangles[k].degenerate != 0u) continue;
+    float t, u, v;
+    if (!ray_triangle(r, sh, triangles[k].a, triangles[k].b, triangles[k].c, best, t, u, v)) continue;
+    best = t;
+    id = triangles[k].id;
+    bu = u;
+    bv = v;
+#if ANY_HIT
+    break;
+#endif
+  }
+  if (id == 0xFFFFFFFFu) discard;
+#if ANY_HIT
+  gl_FragDepth = 0.0;
+#else
+  gl_FragDepth = best * u_depth_scale;
+#endif
+  o_hit = uvec4(id, floatBitsToUint(bu), floatBitsToUint(bv), floatBitsToUint(best));
+}

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages oqbench needs (only those missing), then configures and builds
+# the release preset. Idempotent, and fast when nothing is missing. Run as root (or with sudo).
+#   scripts/bootstrap.sh [--preset release|debug|asan] [--no-build]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+preset=release
+build=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --preset) preset="$2"; shift 2 ;;
+    --no-build) build=0; shift ;;
+    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
+    *) echo "bootstrap: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+
+packages=(
+  g++ cmake ninja-build pkg-config git xz-utils ca-certificates
+  libembree-dev libtbb-dev libglm-dev libfmt-dev libtomlplusplus-dev libcli11-dev
+  libtinyobjloader-dev libopenimageio-dev liblzma-dev
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev python3-glad
+  libgtest-dev python3 python3-pytest
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "bootstrap: installing ${missing[*]}"
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "bootstrap: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+    sudo=sudo
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+if [ "$build" -eq 1 ]; then
+  [ -f "build/$preset/CMakeCache.txt" ] || cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset"
+fi

@@ -1,0 +1,108 @@
+#include "bench/config.hpp"
+#include "renderer/core/errors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace oq {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path write_config(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "oqbench-test-config";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string error_of(const fs::path& p, const std::vector<std::string>& sets = {}) {
+  try {
+    load_config(p, sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, DefaultsWhenEmpty) {
+  const BenchConfig c = load_config(write_config("empty.toml", ""), {});
+  EXPECT_EQ(c.scene.path, "builtin:default-room");
+  EXPECT_EQ(c.scene.name, "default-room");
+  EXPECT_EQ(c.render.width, 1024);
+  EXPECT_EQ(c.render.height, 768);
+  EXPECT_TRUE(c.run.validate);
+  EXPECT_FALSE(c.run.images);
+  EXPECT_EQ(c.run.ray_types, (std::vector<std::string>{"primary", "shadow"}));
+  EXPECT_EQ(c.name, "empty");
+}
+
+TEST(Config, UnknownKeyNamesFileLineAndKey) {
+  const auto p = write_config("unknown.toml", "[render]\nwidth = 64\nhieght = 48\n");
+  const std::string e = error_of(p);
+  EXPECT_NE(e.find("unknown.toml:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("render.hieght"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+}
+
+TEST(Config, UnknownSectionIsAnError) {
+  const std::string e = error_of(write_config("section.toml", "[rendr]\nwidth = 64\n"));
+  EXPECT_NE(e.find("rendr"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown section"), std::string::npos) << e;
+}
+
+TEST(Config, WrongTypeNamesKey) {
+  const std::string e = error_of(write_config("type.toml", "[render]\nwidth = \"wide\"\n"));
+  EXPECT_NE(e.find("type.toml:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("render.width"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected an integer"), std::string::npos) << e;
+}
+
+TEST(Config, OutOfRangeAndBadRayType) {
+  EXPECT_NE(error_of(write_config("range.toml", "[render]\nwidth = 0\n")).find("out of range"), std::string::npos);
+  const std::string e = error_of(write_config("ray.toml", "[run]\nray_types = [\"primary\", \"ambient\"]\n"));
+  EXPECT_NE(e.find("run.ray_types"), std::string::npos) << e;
+  EXPECT_NE(e.find("ambient"), std::string::npos) << e;
+}
+
+TEST(Config, SyntaxErrorHasLine) {
+  const std::string e = error_of(write_config("syntax.toml", "[render]\nwidth = = 3\n"));
+  EXPECT_NE(e.find("syntax.toml:2:"), std::string::npos) << e;
+}
+
+TEST(Config, OverridesParseAsTomlOrString) {
+  const auto p = write_config("over.toml", "[render]\nwidth = 64\n");
+  const BenchConfig c = load_config(p, {"render.width=32", "run.methods=[\"truth\"]", "scene.path=foo/bar.obj",
+                                        "run.validate=false"});
+  EXPECT_EQ(c.render.width, 32);
+  EXPECT_EQ(c.run.methods, std::vector<std::string>{"truth"});
+  EXPECT_FALSE(c.run.validate);
+  EXPECT_EQ(c.scene.path, "foo/bar.obj");
+  EXPECT_EQ(c.scene.resolved, fs::weakly_canonical(p.parent_path() / "foo/bar.obj"));
+  EXPECT_EQ(c.scene.name, "bar");
+}
+
+TEST(Config, BadOverrides) {
+  const auto p = write_config("over2.toml", "");
+  EXPECT_NE(error_of(p, {"render.width"}).find("expected section.key=value"), std::string::npos);
+  EXPECT_NE(error_of(p, {"width=3"}).find("expected section.key=value"), std::string::npos);
+  EXPECT_NE(error_of(p, {"render.width=abc"}).find("render.width"), std::string::npos);
+}
+
+TEST(Config, ScenesPrefixUsesScenesDir) {
+  const auto p = write_config("scenes.toml", "[scene]\npath = \"scenes:sibenik/sibenik.obj\"\n");
+  const BenchConfig c = load_config(p, {}, "/data/my-scenes");
+  EXPECT_EQ(c.scene.resolved, fs::path("/data/my-scenes/sibenik/sibenik.obj"));
+  EXPECT_EQ(c.scene.name, "sibenik");
+}
+
+TEST(Config, XzSceneName) {
+  const BenchConfig c = load_config(write_config("xz.toml", "[scene]\npath = \"/x/conference.obj.xz\"\n"), {});
+  EXPECT_EQ(c.scene.name, "conference");
+}
+
+}  // namespace
+}  // namespace oq

@@ -1,0 +1,331 @@
+// The OQ method on a real GL context (llvmpipe here): hits agree with the double-precision ground
+// truth for every parameter combination, shadows too, and temporal coherence saves queries.
+#include "oq_test_support.hpp"
+#include "renderer/oq/frame_path.hpp"
+#include "renderer/scene/test_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace oq {
+namespace {
+
+using test::compare_hits;
+
+PinholeCamera grid_camera(int w, int h) {
+  CameraPose pose;
+  pose.position = {0.3f, 1.2f, 2.2f};
+  pose.forward = glm::vec3(0.f) - pose.position;
+  pose.fov_y_deg = 55.f;
+  return PinholeCamera(pose, w, h);
+}
+
+struct Frames {
+  std::vector<FrameStats> stats;
+};
+
+// Traces `frames` primary frames with oq and checks each against truth.
+Frames expect_primary_agreement(const Scene& scene, const PinholeCamera& cam, const OqParams& params,
+                                int frames = 2, double required = 0.999, bool edge_ties = false) {
+  auto truth = test::truth_for(scene);
+  const std::size_t n = std::size_t(cam.width()) * std::size_t(cam.height());
+  std::vector<Hit> expected(n), got(n);
+  FrameStats ts;
+  truth->trace_primary(cam, expected, ts);
+  std::size_t hits = 0;
+  for (const Hit& h : expected) hits += h.hit();
+  EXPECT_GE(5 * hits, n) << "the view should see the scene";
+  OqMethod oq(params);
+  oq.build(scene);
+  Frames out;
+  for (int f = 0; f < frames; ++f) {
+    FrameStats s;
+    std::fill(got.begin(), got.end(), Hit{});
+    oq.trace_primary(cam, got, s);
+    const auto g = edge_ties ? test::compare_hits_allowing_edge_ties(got, expected) : compare_hits(got, expected);
+    EXPECT_GE(g.fraction(), required) << "frame " << f << ": " << g.agree << " of " << g.rays;
+    EXPECT_LE(g.t_off, n / 1000) << "frame " << f;
+    EXPECT_GT(s.cast_ms, 0.0);
+    out.stats.push_back(s);
+  }
+  return out;
+}
+
+TEST(OqMethod, PrimaryHitsAgreeWithTruthForBothSplitsAndCoherence) {
+  const Scene scene = make_grid_scene(8);
+  const PinholeCamera cam = grid_camera(64, 48);
+  for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
+    for (bool coherence : {true, false}) {
+      SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence);
+      OqParams p = test::small_params();
+      p.split = split;
+      p.temporal_coherence = coherence;
+      expect_primary_agreement(scene, cam, p);
+    }
+}
+
+TEST(OqMethod, RequeryProbabilityZeroAndOne) {
+  const Scene scene = make_grid_scene(8);
+  const PinholeCamera cam = grid_camera(64, 48);
+  for (double p : {0.0, 1.0}) {
+    SCOPED_TRACE(testing::Message() << "requery " << p);
+    OqParams params = test::small_params();
+    params.requery_probability = p;
+    const Frames f = expect_primary_agreement(scene, cam, params, 3);
+    if (p == 0.0) {
+      EXPECT_LT(f.stats[2].counters.at("queries"), f.stats[0].counters.at("queries"));
+    }
+  }
+}
+
+TEST(OqMethod, ExtremeLeafSizesAndSphDepths) {
+  const Scene scene = make_grid_scene(6);
+  const PinholeCamera cam = grid_camera(61, 37);  // odd, non-power-of-two
+  OqParams p = test::small_params();
+  p.max_leaf_triangles = 1;
+  expect_primary_agreement(scene, cam, p);
+  p.max_leaf_triangles = 1 << 20;  // one leaf holding the whole scene
+  expect_primary_agreement(scene, cam, p);
+  p.max_leaf_triangles = 4;
+  p.sph_depth = 16;  // deeper than 61x37 allows: single-pixel leaves
+  expect_primary_agreement(scene, cam, p);
+  p.sph_depth = 0;
+  p.min_patch_pixels = 0;
+  expect_primary_agreement(scene, cam, p);
+  p.sph_depth = 8;
+  p.min_patch_pixels = 50;
+  expect_primary_agreement(scene, cam, p);
+}
+
+TEST(OqMethod, TinyResolutionSmallerThanLeafPatches) {
+  const Scene scene = make_grid_scene(4);
+  OqParams p = test::small_params();
+  p.sph_depth = 5;
+  for (glm::ivec2 size : {glm::ivec2(3, 2), glm::ivec2(1, 1), glm::ivec2(5, 1)}) {
+    CameraPose pose;
+    pose.position = {0.3f, 1.2f, 2.2f};
+    pose.forward = glm::vec3(0.13f, 0.f, 0.27f) - pose.position;  // not at a grid vertex
+    pose.fov_y_deg = 10.f;
+    expect_primary_agreement(scene, PinholeCamera(pose, size.x, size.y), p, 2, 1.0);
+  }
+}
+
+TEST(OqMethod, AxisParallelRaysInABoxRoom) {
+  // Odd sizes put exact zero direction components on the centre row and column.
+  const Scene scene = make_box_room(4.f);
+  for (glm::vec3 fwd : {glm::vec3(0, 0, -1), glm::vec3(1, 0, 0), glm::vec3(0, -1, 0)}) {
+    CameraPose pose;
+    pose.position = {0.f, 0.f, 0.f};
+    pose.forward = fwd;
+    pose.up = std::abs(fwd.y) > 0.5f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+    pose.fov_y_deg = 90.f;
+    // The room's wall diagonals are hit exactly: either triangle of the shared edge is right.
+    expect_primary_agreement(scene, PinholeCamera(pose, 63, 47), test::small_params(), 2, 0.999, true);
+  }
+}
+
+TEST(OqMethod, DegenerateTrianglesNeverHit) {
+  const Scene scene = make_random_soup(2000, 11, 0.2f);
+  CameraPose pose;
+  pose.position = {0.5f, 0.5f, 2.4f};
+  pose.forward = {0.f, 0.f, -1.f};
+  pose.fov_y_deg = 45.f;
+  const PinholeCamera cam(pose, 64, 48);
+  expect_primary_agreement(scene, cam, test::small_params());
+  OqMethod oq(test::small_params());
+  oq.build(scene);
+  std::vector<Hit> hits(64 * 48);
+  FrameStats s;
+  oq.trace_primary(cam, hits, s);
+  for (const Hit& h : hits)
+    if (h.hit()) {
+      EXPECT_FALSE(is_degenerate(scene.corner(h.prim, 0), scene.corner(h.prim, 1), scene.corner(h.prim, 2)));
+    }
+}
+
+TEST(OqMethod, TinyAndHugeScenes) {
+  for (float scale : {1e-4f, 1e4f}) {
+    SCOPED_TRACE(testing::Message() << "scale " << scale);
+    const glm::vec3 offset = glm::vec3(3.f, -2.f, 5.f) * scale;
+    const Scene scene = transformed(make_grid_scene(6), scale, offset);
+    CameraPose pose;
+    pose.position = glm::vec3(0.3f, 1.2f, 2.2f) * scale + offset;
+    pose.forward = offset - pose.position;
+    pose.fov_y_deg = 55.f;
+    pose.near = 0.01f * scale;
+    pose.far = 1000.f * scale;
+    expect_primary_agreement(scene, PinholeCamera(pose, 64, 48), test::small_params());
+  }
+}
+
+TEST(OqMethod, StaticCameraLaterFramesIssueFarFewerQueries) {
+  const Scene scene = make_grid_scene(12);
+  const PinholeCamera cam = grid_camera(96, 72);
+  OqParams p;
+  p.max_leaf_triangles = 4;
+  p.sph_depth = 4;
+  const Frames on = expect_primary_agreement(scene, cam, p, 4);
+  const double first = double(on.stats[0].counters.at("queries"));
+  for (int f = 1; f < 4; ++f) {
+    const double later = double(on.stats[std::size_t(f)].counters.at("queries"));
+    EXPECT_LT(later, 0.55 * first) << "frame " << f << ": " << later << " vs " << first;
+    EXPECT_LT(on.stats[std::size_t(f)].counters.at("box_tests"), on.stats[0].counters.at("box_tests"));
+  }
+  p.temporal_coherence = false;
+  const Frames off = expect_primary_agreement(scene, cam, p, 3);
+  EXPECT_EQ(off.stats[1].counters.at("queries"), off.stats[0].counters.at("queries"));
+  EXPECT_EQ(off.stats[2].counters.at("queries"), off.stats[0].counters.at("queries"));
+}
+
+TEST(OqMethod, StatsNameTheFixedColumns) {
+  const Scene scene = make_grid_scene(4);
+  OqMethod oq(test::small_params());
+  oq.build(scene);
+  std::vector<Hit> hits(32 * 24);
+  FrameStats s;
+  oq.trace_primary(grid_camera(32, 24), hits, s);
+  for (const char* k : {"merge", "render_visible", "query", "render_new", "query_wait", "upload", "readback"})
+    EXPECT_TRUE(s.pass_ms.contains(k)) << k;
+  for (const char* k : {"queries", "queries_visible", "qph_pairs", "qph_leaves", "pairs_rendered", "box_tests", "tri_tests"})
+    EXPECT_TRUE(s.counters.contains(k)) << k;
+  EXPECT_EQ(s.clock, oq.gl_info().timer_queries_trustworthy ? "timer_query" : "cpu_finish");
+  EXPECT_NEAR(s.cast_ms, s.pass_ms["merge"] + s.pass_ms["render_visible"] + s.pass_ms["query"] + s.pass_ms["render_new"], 1e-9);
+  EXPECT_LE(s.counters["queries_visible"], s.counters["queries"]);
+  EXPECT_FALSE(oq.description().at("gl_renderer").empty());
+  EXPECT_GT(oq.build_info().at("bvh_nodes"), 0.0);
+}
+
+TEST(OqMethod, ShadowRaysAgreeWithTruth) {
+  const Scene scene = make_grid_scene(8);
+  const int w = 64, h = 48;
+  const PinholeCamera cam = grid_camera(w, h);
+  auto truth = test::truth_for(scene);
+  std::vector<Hit> primary(std::size_t(w) * h);
+  FrameStats ts;
+  truth->trace_primary(cam, primary, ts);
+  const glm::vec3 light(1.5f, 0.45f, 1.2f);
+  const RayImage rays = make_shadow_rays(scene, primary, w, h, cam.origin(), light);
+  std::vector<std::uint8_t> expected(rays.rays.size()), got(rays.rays.size());
+  truth->trace_occluded(rays, expected, ts);
+  std::size_t occluded = 0;
+  for (auto o : expected) occluded += o;
+  ASSERT_GT(occluded, rays.active_count() / 20) << "the light should cast shadows";
+  for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
+    for (bool coherence : {true, false})
+      for (double requery : {0.0, 1.0}) {
+        SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence << " requery " << requery);
+        OqParams p = test::small_params();
+        p.split = split;
+        p.temporal_coherence = coherence;
+        p.requery_probability = requery;
+        OqMethod oq(p);
+        oq.build(scene);
+        for (int f = 0; f < 2; ++f) {
+          FrameStats s;
+          oq.trace_occluded(rays, got, s);
+          const auto g = test::compare_occlusion(rays, got, expected);
+          EXPECT_GE(g.fraction(), 0.995) << g.agree << " of " << g.rays;
+          EXPECT_LE(s.counters["box_tests"] / std::max<std::uint64_t>(1, s.counters["queries"]),
+                    std::uint64_t(w * h));
+        }
+      }
+}
+
+TEST(OqMethod, ClosestHitsOfArbitraryRaysAgreeWithTruth) {
+  const Scene scene = make_grid_scene(8);
+  const int w = 64, h = 48;
+  const PinholeCamera cam = grid_camera(w, h);
+  auto truth = test::truth_for(scene);
+  std::vector<Hit> primary(std::size_t(w) * h);
+  FrameStats ts;
+  truth->trace_primary(cam, primary, ts);
+  // Mirror rays off the floor (unnormalised directions, a finite tfar on some).
+  RayImage rays(w, h);
+  const float diag = scene.bounds().diagonal();
+  for (std::size_t i = 0; i < rays.rays.size(); ++i) {
+    if (!primary[i].hit()) continue;
+    const glm::vec3 n = glm::normalize(scene.geometric_normal(primary[i].prim));
+    const glm::vec3 p = hit_position(scene, primary[i]);
+    const glm::vec3 d = cam.direction(int(i) % w, int(i) / w);
+    const glm::vec3 nn = glm::dot(n, d) < 0.f ? n : -n;
+    Ray r;
+    r.org = offset_origin(p, nn, diag);
+    r.dir = 3.f * glm::reflect(d, nn);
+    r.tfar = (i % 7 == 0) ? 0.2f : kInfinity;
+    rays.rays[i] = r;
+  }
+  std::vector<Hit> expected(rays.rays.size()), got(rays.rays.size());
+  truth->trace_closest(rays, expected, ts);
+  std::size_t hits = 0;
+  for (const Hit& hh : expected) hits += hh.hit();
+  ASSERT_GT(hits, 100u);
+  OqMethod oq(test::small_params());
+  oq.build(scene);
+  for (int f = 0; f < 2; ++f) {
+    FrameStats s;
+    oq.trace_closest(rays, got, s);
+    std::size_t agree = 0, active = 0;
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      if (!rays.rays[i].active()) {
+        EXPECT_FALSE(got[i].hit());
+        continue;
+      }
+      ++active;
+      agree += got[i].prim == expected[i].prim;
+    }
+    EXPECT_GE(double(agree), 0.999 * double(active));
+  }
+}
+
+TEST(OqMethod, InactiveRaysAreNeverOccluded) {
+  const Scene scene = make_grid_scene(4);
+  OqMethod oq(test::small_params());
+  oq.build(scene);
+  RayImage rays(16, 8);  // every ray inactive except one that is blocked by the floor
+  Ray r;
+  r.org = {0.f, 1.f, 0.f};
+  r.dir = {0.f, -2.f, 0.f};
+  r.tfar = 1.f;
+  rays.rays[5] = r;
+  Ray zero = r;
+  zero.dir = glm::vec3(0.f);  // a zero direction hits nothing
+  rays.rays[6] = zero;
+  std::vector<std::uint8_t> occ(rays.rays.size(), 7);
+  FrameStats s;
+  oq.trace_occluded(rays, occ, s);
+  for (std::size_t i = 0; i < occ.size(); ++i) EXPECT_EQ(occ[i], i == 5 ? 1 : 0) << i;
+  // One castable ray: each query tests it at most once.
+  EXPECT_GT(s.counters["box_tests"], 0u);
+  EXPECT_LE(s.counters["box_tests"], s.counters["queries"]);
+}
+
+TEST(OqMethod, EmptySceneMissesEverything) {
+  Scene empty;
+  empty.materials.push_back(Material{});
+  OqMethod oq(test::small_params());
+  oq.build(empty);
+  std::vector<Hit> hits(16 * 12, Hit{1.f, 3, 0.f, 0.f});
+  FrameStats s;
+  oq.trace_primary(grid_camera(16, 12), hits, s);
+  for (const Hit& h : hits) EXPECT_FALSE(h.hit());
+}
+
+TEST(OqMethod, RenderFrameShadesAndTimesEveryPass) {
+  const Scene scene = make_grid_scene(8);
+  OqMethod oq(test::small_params());
+  oq.build(scene);
+  FrameStats s;
+  const FrameImage img = oq.render_frame(grid_camera(64, 48), glm::vec3(1.5f, 0.45f, 1.2f), s);
+  ASSERT_EQ(img.rgb.size(), 64u * 48u * 3u);
+  for (const char* k : {"gbuffer", "shading", "ray_init", "merge", "render_visible", "query", "render_new", "composite"})
+    EXPECT_TRUE(s.pass_ms.contains(k)) << k;
+  // Lit floor, shadowed floor and background differ.
+  std::set<int> levels;
+  for (std::size_t i = 0; i < img.rgb.size(); i += 3) levels.insert(img.rgb[i] / 16);
+  EXPECT_GE(levels.size(), 4u);
+  EXPECT_GT(s.counters["queries"], 0u);
+}
+
+}  // namespace
+}  // namespace oq

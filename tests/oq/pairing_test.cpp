@@ -1,0 +1,222 @@
+// The four steps of the pairing against a CPU test double of the GL passes: the hits found through
+// the pairing are exactly those of brute force, for every parameter combination, and temporal
+// coherence saves queries.
+#include "cpu_pairing_backend.hpp"
+#include "renderer/oq/pairing.hpp"
+#include "renderer/scene/test_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+namespace oq {
+namespace {
+
+using test::CpuPairingBackend;
+
+PinholeCamera grid_camera(int w, int h) {
+  CameraPose pose;
+  pose.position = {0.3f, 1.2f, 2.2f};
+  pose.forward = glm::vec3(0.f) - pose.position;
+  pose.fov_y_deg = 55.f;
+  return PinholeCamera(pose, w, h);
+}
+
+struct Case {
+  int leaf = 4;
+  int sph_depth = 3;
+  SplitCriterion split = SplitCriterion::RelativeArea;
+  bool coherence = true;
+  double requery = 0.1;
+  int batch = 8;
+};
+
+// Runs `frames` frames and checks each against brute force.
+void expect_exact(const Scene& scene, const std::vector<Ray>& rays, int w, int h, const Case& c, bool any_hit,
+                  int frames = 3) {
+  BvhBuildParams bp;
+  bp.max_leaf_triangles = c.leaf;
+  const Bvh bvh = Bvh::build(scene, bp);
+  ScreenPatchHierarchy sph(w, h, c.sph_depth);
+  PairingOptions o;
+  o.split = c.split;
+  o.requery_probability = c.requery;
+  o.query_batch = c.batch;
+  Pairing pairing(bvh.nodes(), sph, o);
+  CpuPairingBackend backend(scene, bvh, sph, any_hit);
+  std::vector<std::uint32_t> prims;
+  std::vector<double> ts;
+  test::brute_force(scene, rays, any_hit, prims, ts);
+  std::size_t hits = 0;
+  for (auto p : prims) hits += p != kNoHit;
+  ASSERT_GT(hits, rays.size() / (any_hit ? 20 : 10)) << "the view should see the scene";
+  for (int f = 0; f < frames; ++f) {
+    backend.set_rays(rays);
+    pairing.run_frame(backend, c.coherence);
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      if (any_hit) {
+        ASSERT_EQ(backend.prims()[i] != kNoHit, prims[i] != kNoHit) << "frame " << f << " pixel " << i;
+        continue;
+      }
+      ASSERT_EQ(backend.best_t()[i], ts[i]) << "frame " << f << " pixel " << i;
+      same += backend.prims()[i] == prims[i];
+    }
+    if (!any_hit) {
+      EXPECT_GE(double(same), 0.999 * double(rays.size()));  // ties at shared edges
+    }
+    const PairingCounters& k = pairing.counters();
+    EXPECT_LE(k.queries_visible, k.queries);
+  }
+}
+
+TEST(Pairing, ExactClosestHitsForEveryParameterCombination) {
+  const int w = 40, h = 30;
+  const Scene scene = make_grid_scene(6);
+  const auto rays = CpuPairingBackend::camera_rays(grid_camera(w, h));
+  for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
+    for (bool coherence : {true, false})
+      for (double requery : {0.0, 1.0, 0.3}) {
+        SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence
+                                        << " requery " << requery);
+        expect_exact(scene, rays, w, h, Case{4, 3, split, coherence, requery, 8}, false);
+      }
+}
+
+TEST(Pairing, ExtremeLeafSizesAndSphDepths) {
+  const int w = 33, h = 21;  // odd sizes
+  const Scene scene = make_grid_scene(5);
+  const auto rays = CpuPairingBackend::camera_rays(grid_camera(w, h));
+  expect_exact(scene, rays, w, h, Case{1, 3}, false);
+  expect_exact(scene, rays, w, h, Case{1 << 20, 3}, false);  // one leaf for the whole scene
+  expect_exact(scene, rays, w, h, Case{4, 16}, false);       // deeper than the resolution allows
+  expect_exact(scene, rays, w, h, Case{4, 0}, false);        // the SPH is one patch
+  expect_exact(scene, rays, w, h, Case{4, 3, SplitCriterion::FirstSph, true, 0.1, 1}, false);  // batch 1
+}
+
+TEST(Pairing, ExactAnyHitWithInactiveRays) {
+  const int w = 40, h = 30;
+  const Scene scene = make_grid_scene(6);
+  const PinholeCamera cam = grid_camera(w, h);
+  // Shadow-like rays: from the floor points towards a light, every third ray inactive.
+  std::vector<Ray> rays;
+  const glm::vec3 light(1.5f, 0.45f, 1.2f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const glm::vec3 d = cam.direction(x, y);
+      const float t = d.y < 0.f ? -cam.origin().y / d.y : -1.f;
+      if (t < 0.f || (x + y) % 3 == 0) {
+        rays.push_back(Ray::inactive());
+        continue;
+      }
+      Ray r;
+      r.org = cam.origin() + t * d + glm::vec3(0.f, 1e-4f, 0.f);
+      r.dir = light - r.org;
+      r.tfar = 1.f - 1e-4f;
+      rays.push_back(r);
+    }
+  for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
+    for (bool coherence : {true, false}) {
+      expect_exact(scene, rays, w, h, Case{4, 3, split, coherence, 0.1, 16}, true);
+    }
+}
+
+TEST(Pairing, TemporalCoherenceIssuesFewerQueriesInLaterFrames) {
+  const int w = 64, h = 48;
+  const Scene scene = make_grid_scene(8);
+  const Bvh bvh = Bvh::build(scene, BvhBuildParams{4});
+  ScreenPatchHierarchy sph(w, h, 4);
+  const auto rays = CpuPairingBackend::camera_rays(grid_camera(w, h));
+  for (bool coherence : {true, false}) {
+    PairingOptions o;
+    o.requery_probability = 0.1;
+    Pairing pairing(bvh.nodes(), sph, o);
+    CpuPairingBackend backend(scene, bvh, sph, false);
+    std::vector<std::uint64_t> queries;
+    for (int f = 0; f < 4; ++f) {
+      backend.set_rays(rays);
+      pairing.run_frame(backend, coherence);
+      queries.push_back(pairing.counters().queries);
+    }
+    if (coherence) {
+      // Frame 0 queries every pair it creates; later frames only the invisible leaves (here about
+      // 70% of the leaves), the re-queried visible ones and what merging and splitting changed.
+      for (int f = 1; f < 4; ++f) EXPECT_LT(double(queries[f]), 0.55 * double(queries[0])) << "frame " << f;
+      // A static view: the second frame renders what the first found, in step 2.
+      EXPECT_EQ(pairing.counters().pairs_rendered_new, 0u);
+    } else {
+      for (int f = 1; f < 4; ++f) EXPECT_EQ(queries[f], queries[0]);
+    }
+  }
+}
+
+TEST(Pairing, MergesPairsThatBecameInvisible) {
+  const int w = 32, h = 24;
+  const Scene scene = make_grid_scene(4);
+  const Bvh bvh = Bvh::build(scene, BvhBuildParams{2});
+  ScreenPatchHierarchy sph(w, h, 3);
+  // Re-query every visible leaf, so that stale visibility is noticed at once.
+  Pairing pairing(bvh.nodes(), sph, PairingOptions{SplitCriterion::RelativeArea, 1.0, 8, 1});
+  CpuPairingBackend backend(scene, bvh, sph, false);
+  const auto rays = CpuPairingBackend::camera_rays(grid_camera(w, h));
+  backend.set_rays(rays);
+  pairing.run_frame(backend, true);
+  const std::size_t full = pairing.qph().pair_count();
+  ASSERT_GT(full, 10u);
+  EXPECT_EQ(pairing.counters().merges, 0u);
+  // Every ray now points away from the scene: the next frame's queries find every leaf invisible,
+  // and step 1 of the frame after merges the whole hierarchy back into the root pair.
+  std::vector<Ray> away = rays;
+  for (Ray& r : away) r.dir = -r.dir;
+  backend.set_rays(away);
+  pairing.run_frame(backend, true);
+  EXPECT_EQ(pairing.counters().queries_visible, 0u);
+  backend.set_rays(away);
+  pairing.run_frame(backend, true);
+  EXPECT_EQ(pairing.qph().pair_count(), 1u) << "from " << full;
+  EXPECT_GT(pairing.counters().merges, 0u);
+  EXPECT_EQ(pairing.counters().queries, 1u);  // only the root is left to query
+  for (auto p : backend.prims()) EXPECT_EQ(p, kNoHit);
+}
+
+TEST(Pairing, DeterministicForASeed) {
+  const int w = 32, h = 24;
+  const Scene scene = make_random_soup(300, 7);
+  const Bvh bvh = Bvh::build(scene, BvhBuildParams{4});
+  ScreenPatchHierarchy sph(w, h, 3);
+  CameraPose pose;
+  pose.position = {0.5f, 0.5f, 2.5f};
+  pose.forward = {0.f, 0.f, -1.f};
+  const auto rays = CpuPairingBackend::camera_rays(PinholeCamera(pose, w, h));
+  auto run = [&](std::uint64_t seed) {
+    Pairing p(bvh.nodes(), sph, PairingOptions{SplitCriterion::RelativeArea, 0.5, 8, seed});
+    CpuPairingBackend b(scene, bvh, sph, false);
+    std::vector<std::uint64_t> q;
+    for (int f = 0; f < 4; ++f) {
+      b.set_rays(rays);
+      p.run_frame(b, true);
+      q.push_back(p.counters().requeries);
+    }
+    return q;
+  };
+  EXPECT_EQ(run(3), run(3));
+  EXPECT_NE(run(3), run(4));
+}
+
+TEST(Pairing, EmptyBvhDoesNothing) {
+  ScreenPatchHierarchy sph(8, 8, 2);
+  Pairing pairing({}, sph, PairingOptions{});
+  Scene empty;
+  Bvh bvh;
+  CpuPairingBackend backend(empty, bvh, sph, false);
+  pairing.run_frame(backend, true);
+  EXPECT_EQ(pairing.counters().queries, 0u);
+  EXPECT_EQ(pairing.counters().pairs_rendered, 0u);
+}
+
+TEST(Pairing, RejectsBadOptions) {
+  ScreenPatchHierarchy sph(8, 8, 2);
+  EXPECT_THROW(Pairing({}, sph, PairingOptions{SplitCriterion::RelativeArea, 1.5, 8, 1}), std::invalid_argument);
+  EXPECT_THROW(Pairing({}, sph, PairingOptions{SplitCriterion::RelativeArea, 0.1, 0, 1}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace oq
