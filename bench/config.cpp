@@ -108,7 +108,7 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
     c.scene.path = t->get_string("path", c.scene.path);
     c.scene.name = t->get_string("name", "");
     if (t->has("light")) c.scene.light = t->get_vec3("light", glm::vec3(0.f));
-    c.scene.object_triangles = t->get_int("object_triangles", c.scene.object_triangles, 1, 50'000'000);
+    c.scene.object_triangles = t->get_int("object_triangles", c.scene.object_triangles, 18, 20'000'000);
     t->finish();
     if (c.scene.path.empty()) t->fail("path", "must not be empty");
   }

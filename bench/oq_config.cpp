@@ -21,6 +21,7 @@ OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl) {
       oq->fail("requery_probability", "must be within [0, 1]");
     p.query_batch = int(oq->get_int("query_batch", p.query_batch, 1, 1 << 16));
     p.seed = std::uint64_t(oq->get_int("seed", 1, 0, (1LL << 62)));
+    p.gpu_counters = oq->get_bool("gpu_counters", p.gpu_counters);
     oq->finish();
   }
   if (gl) {

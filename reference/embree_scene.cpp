@@ -2,9 +2,25 @@
 
 #include "reference/embree_device.hpp"
 
+#include <tbb/task_arena.h>
+
 #include <utility>
 
 namespace oq {
+
+namespace {
+
+// rtcCommitScene sets FTZ/DAZ on the calling thread while it builds with TBB. If that is the
+// thread's first TBB call, oneTBB creates the thread's implicit arena right then and captures
+// FTZ/DAZ into it, and every later TBB task the thread starts (the ground truth's, the harness's)
+// would run with them. So the thread enters TBB once before, in IEEE mode.
+void commit(RTCScene scene) {
+  tbb::this_task_arena::isolate([] {});
+  rtcCommitScene(scene);
+  check_embree("scene build");
+}
+
+}  // namespace
 
 EmbreeScene::EmbreeScene(const Scene& scene) : triangles_(scene.triangle_count()) {
   RTCDevice device = embree_device();
@@ -17,8 +33,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) : triangles_(scene.triangle_count()
 
   const std::size_t n = triangles_;
   if (n == 0) {  // nothing to hit
-    rtcCommitScene(scene_);
-    check_embree("scene build");
+    commit(scene_);
     return;
   }
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -44,8 +59,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) : triangles_(scene.triangle_count()
   rtcCommitGeometry(geom);
   rtcAttachGeometryByID(scene_, geom, 0);
   rtcReleaseGeometry(geom);
-  rtcCommitScene(scene_);
-  check_embree("scene build");
+  commit(scene_);
 }
 
 EmbreeScene::~EmbreeScene() {

@@ -121,7 +121,8 @@ void OqMethod::ensure_resolution(int width, int height) {
 
 OqMethod::RayType& OqMethod::ensure(RayType& t, RaySource source, bool any_hit) {
   if (t.passes) return t;
-  t.passes = std::make_unique<GlPairPasses>(*gpu_, bvh_, *sph_, programs_->get(source, any_hit), source, any_hit);
+  t.passes = std::make_unique<GlPairPasses>(*gpu_, bvh_, *sph_, programs_->get(source, any_hit, params_.gpu_counters),
+                                            source, any_hit, params_.gpu_counters);
   PairingOptions o;
   o.split = params_.split;
   o.requery_probability = params_.requery_probability;
@@ -166,6 +167,7 @@ void OqMethod::report(RayType& t, FrameStats& stats, bool test_counters) {
   stats.add("qph_pairs", t.pairing->qph().pair_count());
   stats.add("qph_leaves", t.pairing->qph().leaf_count());
   if (!test_counters) return;
+  t.passes->read_counters();
   stats.add("box_tests", t.passes->box_tests());
   stats.add("tri_tests", t.passes->tri_tests());
 }

@@ -13,11 +13,13 @@
 //   cast_ms = merge + render_visible + query + render_new (upload and readback excluded, as the
 //   Embree tracers' cast time excludes building their ray packets and storing hits).
 // Counters: queries, queries_visible, qph_pairs, qph_leaves (after the frame), pairs_rendered,
-//   box_tests = active pixels of every queried patch (each runs one slab test in the query pass),
-//   tri_tests = active pixels x node triangles of every rendered pair (fragments x triangles; the
-//   any-hit loop of shadow rays may stop earlier, so for them it is an upper bound),
-//   counted on the CPU from the patch rectangles (pixel-aligned rectangles rasterize exactly
-//   their pixels) and a summed-area table of the active rays.
+//   box_tests  ray-box (slab) tests: one per active fragment of every query pass, plus one per
+//              active fragment of every render pass (which skips the triangle loop on a miss),
+//   tri_tests  ray-triangle tests actually run in the render passes,
+//   both counted by the shaders with atomicAdd into an SSBO (OqParams::gpu_counters, the default);
+//   without GPU counters they are estimated on the CPU from the patch rectangles (a pixel-aligned
+//   rectangle rasterizes exactly its pixels) and a summed-area table of the active rays: box_tests
+//   is then still exact, tri_tests = active fragments x node triangles, an upper bound.
 #include "renderer/bvh/bvh.hpp"
 #include "renderer/core/ray_caster.hpp"
 #include "renderer/gl/gl_context.hpp"

@@ -20,6 +20,9 @@ struct OqParams {
   double requery_probability = 0.1;
   int query_batch = 64;
   std::uint64_t seed = 1;
+  // Count ray-box and ray-triangle tests in the shaders with atomics (exact); false: estimate
+  // them on the CPU from the patch rectangles (see OqMethod) and leave the shaders without atomics.
+  bool gpu_counters = true;
   // GL context: backend "auto" | "egl" | "egl-device" | "osmesa", the EGL device index, and
   // whether to create a debug context (KHR_debug callback aborting on GL errors).
   std::string gl_backend = "auto";

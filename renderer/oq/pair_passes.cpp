@@ -8,7 +8,8 @@
 namespace oq {
 
 GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPatchHierarchy& sph,
-                           const PairProgramPair& programs, RaySource source, bool any_hit)
+                           const PairProgramPair& programs, RaySource source, bool any_hit,
+                           bool gpu_counters)
     : gpu_(gpu), bvh_(bvh), sph_(sph), programs_(programs), source_(source), any_hit_(any_hit),
       width_(sph.width()), height_(sph.height()),
       hit_(sph.width(), sph.height(), TextureFormat::RGBA32UI),
@@ -27,6 +28,9 @@ GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPa
   items_.allocate(sizeof(PairItem) * 256, nullptr, GL_STREAM_DRAW);
   glVertexArrayVertexBuffer(vao_, 0, items_.id(), 0, sizeof(PairItem));
   active_.set_all_active(width_, height_);
+  gpu_counters_ = gpu_counters;
+  if (gpu_counters_) counters_.allocate(4 * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_READ);
+  reset_counters();
   for (const GlShaderProgram* p : {&programs_.query, &programs_.render}) {
     p->set("u_size", glm::ivec2(width_, height_));
     p->set("u_depth_scale", 1.f);
@@ -104,6 +108,7 @@ PairItem GlPairPasses::item(const PairRef& p) const {
 void GlPairPasses::bind_common(const GlShaderProgram& program) {
   program.use();
   gpu_.bind();
+  if (gpu_counters_) counters_.bind_base(GL_SHADER_STORAGE_BUFFER, 3);
   if (source_ == RaySource::Textures) {
     if (!rays_org_ || !rays_dir_) throw std::logic_error("GlPairPasses: no rays for a texture pass");
     rays_org_->bind_unit(0);
@@ -127,8 +132,10 @@ void GlPairPasses::render_pairs(std::span<const PairRef> pairs) {
   render_items_.clear();
   for (const PairRef& p : pairs) {
     render_items_.push_back(item(p));
-    const BvhNode& n = bvh_.node(std::size_t(p.node));
-    tri_tests_ += active_.count(sph_.patch(std::size_t(p.patch))) * n.count();
+    if (gpu_counters_) continue;
+    const std::uint64_t active = active_.count(sph_.patch(std::size_t(p.patch)));
+    box_tests_ += active;
+    tri_tests_ += active * bvh_.node(std::size_t(p.node)).count();
   }
   upload_items(render_items_);
   fbo_.bind({0});
@@ -143,7 +150,7 @@ void GlPairPasses::issue_query(std::int32_t slot, const PairRef& pair) {
   if (slot_queries_[std::size_t(slot)] == 0) slot_queries_[std::size_t(slot)] = query_pool_.acquire();
   pending_slots_.push_back(slot);
   pending_items_.push_back(item(pair));
-  box_tests_ += active_.count(sph_.patch(std::size_t(pair.patch)));
+  if (!gpu_counters_) box_tests_ += active_.count(sph_.patch(std::size_t(pair.patch)));
 }
 
 void GlPairPasses::flush_queries() {
@@ -170,6 +177,19 @@ bool GlPairPasses::query_ready(std::int32_t slot) {
 
 std::uint64_t GlPairPasses::query_samples(std::int32_t slot) {
   return GlQueryPool::result(slot_queries_[std::size_t(slot)]);
+}
+
+void GlPairPasses::reset_counters() {
+  box_tests_ = tri_tests_ = 0;
+  if (gpu_counters_) counters_.clear_to_zero();
+}
+
+void GlPairPasses::read_counters() {
+  if (!gpu_counters_) return;
+  std::uint32_t c[4] = {0, 0, 0, 0};
+  counters_.download(c, sizeof(c));
+  box_tests_ = (std::uint64_t(c[1]) << 32) | c[0];
+  tri_tests_ = (std::uint64_t(c[3]) << 32) | c[2];
 }
 
 void GlPairPasses::read_hits(std::span<Hit> hits) {

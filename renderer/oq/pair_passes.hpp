@@ -38,8 +38,9 @@ static_assert(sizeof(PairItem) == 32);
 
 class GlPairPasses : public PairingBackend {
  public:
+  // gpu_counters: the programs count tests with atomics (they must have been built so).
   GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPatchHierarchy& sph,
-               const PairProgramPair& programs, RaySource source, bool any_hit);
+               const PairProgramPair& programs, RaySource source, bool any_hit, bool gpu_counters);
   ~GlPairPasses() override;
   GlPairPasses(const GlPairPasses&) = delete;
   GlPairPasses& operator=(const GlPairPasses&) = delete;
@@ -59,11 +60,16 @@ class GlPairPasses : public PairingBackend {
   void read_hits(std::span<Hit> hits);
   void read_occluded(std::span<std::uint8_t> occluded);
 
-  // Active pixels of the current rays (for the test counters).
-  ActivePixelTable& active() { return active_; }
+  // Ray-box and ray-triangle tests since reset_counters(): counted by the shaders (exact) with
+  // gpu_counters, else estimated on the CPU: box tests = active pixels of the queried and rendered
+  // patches (exact for the query pass), triangle tests = active pixels x triangles of the rendered
+  // pairs (an upper bound: pixels missing the node's box skip the loop).
+  // read_counters() fetches the GPU counts (a sync); call it after the frame's passes.
+  void reset_counters();
+  void read_counters();
   std::uint64_t box_tests() const { return box_tests_; }
   std::uint64_t tri_tests() const { return tri_tests_; }
-  void reset_counters() { box_tests_ = tri_tests_ = 0; }
+  bool gpu_counters() const { return gpu_counters_; }
 
   const GlTexture2D& hit_texture() const { return hit_; }
 
@@ -100,6 +106,8 @@ class GlPairPasses : public PairingBackend {
   std::vector<PairItem> pending_items_;
   std::vector<PairItem> render_items_;
   ActivePixelTable active_;
+  bool gpu_counters_;
+  GlBuffer counters_;
   std::uint64_t box_tests_ = 0, tri_tests_ = 0;
   std::vector<float> upload_org_, upload_dir_;
 };

@@ -17,12 +17,13 @@ std::string assemble_fragment(const char* body) {
 }
 }  // namespace
 
-const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit) {
-  const auto key = std::make_pair(int(source), int(any_hit));
+const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit, bool gpu_counters) {
+  const int key = int(source) * 4 + int(any_hit) * 2 + int(gpu_counters);
   if (auto it = programs_.find(key); it != programs_.end()) return it->second;
   ShaderDefines defines;
   defines.set("RAY_SOURCE_CAMERA", source == RaySource::Camera ? 1LL : 0LL);
   defines.set("ANY_HIT", any_hit ? 1LL : 0LL);
+  defines.set("GPU_COUNTERS", gpu_counters ? 1LL : 0LL);
   const std::string variant = std::string(source == RaySource::Camera ? "camera" : "textures") +
                               (any_hit ? "-any" : "-closest");
   const std::string query_src = assemble_fragment("pair_query.frag.glsl");

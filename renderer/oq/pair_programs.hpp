@@ -1,10 +1,10 @@
 #pragma once
 // The shader programs of the pair passes, one query and one render program per variant:
-// rays from the camera (primary) or from textures, closest hit or any hit. Compiled on first use.
+// rays from the camera (primary) or from textures, closest hit or any hit, with or without the
+// GPU test counters. Compiled on first use.
 #include "renderer/gl/gl_shader_program.hpp"
 
 #include <map>
-#include <utility>
 
 namespace oq {
 
@@ -17,10 +17,10 @@ struct PairProgramPair {
 
 class PairPrograms {
  public:
-  const PairProgramPair& get(RaySource source, bool any_hit);
+  const PairProgramPair& get(RaySource source, bool any_hit, bool gpu_counters);
 
  private:
-  std::map<std::pair<int, int>, PairProgramPair> programs_;
+  std::map<int, PairProgramPair> programs_;
 };
 
 }  // namespace oq

@@ -35,39 +35,9 @@ glm::vec3 at3(const std::vector<tinyobj::real_t>& v, int i) {
   return {float(v[3 * std::size_t(i)]), float(v[3 * std::size_t(i) + 1]), float(v[3 * std::size_t(i) + 2])};
 }
 
-}  // namespace
-
-Scene load_obj(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  std::string text = read_text_file(path);
-  const ObjTextFacts facts = check_obj_text(text, file);
-
-  tinyobj::attrib_t attrib;
-  std::vector<tinyobj::shape_t> shapes;
-  std::vector<tinyobj::material_t> tmaterials;
-  std::string warn, err;
-  MtlReader mtl(path.parent_path(), file, facts.mtllibs);
-  bool ok = false;
-  {
-    std::istringstream in(std::move(text));
-    // triangulate = false: tinyobjloader 2.0rc10 splits quads along the shorter diagonal and
-    // ear-clips larger polygons; we fan-triangulate ourselves so triangle counts and order
-    // follow the file exactly.
-    ok = tinyobj::LoadObj(&attrib, &shapes, &tmaterials, &warn, &err, &in, &mtl, false);
-  }
-  if (!ok) {
-    const std::string first = err.substr(0, err.find('\n'));
-    throw InputError(fmt::format("{}: {}", file, first.empty() ? "cannot parse" : first));
-  }
-
-  Scene s;
-  s.name = scene_name(path);
-  std::error_code ec;
-  s.source = std::filesystem::absolute(path, ec).lexically_normal().string();
-  if (s.source.empty()) s.source = file;
-  s.source_vertices = attrib.vertices.size() / 3;
-
-  // Warnings from the text facts: missing libraries and unknown material names.
+// Warnings for mtllib files that were not found and usemtl names no MTL defines.
+void add_material_warnings(Scene& s, const std::string& file, const ObjTextFacts& facts,
+                           const MtlReader& mtl, const std::vector<tinyobj::material_t>& materials) {
   std::set<std::string> reported;
   for (const std::string& name : mtl.missing())
     for (const ObjTextFacts::NamedLine& lib : facts.mtllibs)
@@ -76,38 +46,54 @@ Scene load_obj(const std::filesystem::path& path) {
                                          "materials are replaced by the default material",
                                          file, lib.line, name, mtl.resolve(name).string()));
   std::set<std::string> defined;
-  for (const tinyobj::material_t& m : tmaterials) defined.insert(m.name);
+  for (const tinyobj::material_t& m : materials) defined.insert(m.name);
   for (const ObjTextFacts::NamedLine& use : facts.usemtls)
     if (!defined.count(use.name))
       s.warnings.push_back(fmt::format("{}:{}: usemtl '{}' names no material of the material "
                                        "libraries; the default material is used",
                                        file, use.line, use.name));
+}
 
-  // Materials actually used, in MTL order, then the default one if needed.
-  std::vector<int> remap(tmaterials.size(), -1);
+// Fills s.materials with the materials faces use, in MTL order, then the default one if any face
+// has none; returns the Scene material id of every tinyobjloader material id, and of -1 (the
+// default) at the end.
+std::vector<std::uint32_t> add_used_materials(Scene& s, const std::vector<tinyobj::shape_t>& shapes,
+                                              const std::vector<tinyobj::material_t>& materials,
+                                              const MtlReader& mtl) {
+  std::vector<bool> used(materials.size(), false);
   bool uses_default = false;
   for (const tinyobj::shape_t& shape : shapes)
     for (int id : shape.mesh.material_ids) {
-      if (id >= 0 && std::size_t(id) < tmaterials.size())
-        remap[std::size_t(id)] = 0;
+      if (id >= 0 && std::size_t(id) < materials.size())
+        used[std::size_t(id)] = true;
       else
         uses_default = true;
     }
-  for (std::size_t i = 0; i < tmaterials.size(); ++i)
-    if (remap[i] == 0) {
-      remap[i] = int(s.materials.size());
-      s.materials.push_back(to_material(tmaterials[i], mtl.facts(tmaterials[i].name), s.warnings));
+  std::vector<std::uint32_t> scene_id(materials.size() + 1, 0);
+  for (std::size_t i = 0; i < materials.size(); ++i)
+    if (used[i]) {
+      scene_id[i] = std::uint32_t(s.materials.size());
+      s.materials.push_back(to_material(materials[i], mtl.facts(materials[i].name), s.warnings));
     }
-  const std::uint32_t default_id = std::uint32_t(s.materials.size());
+  scene_id.back() = std::uint32_t(s.materials.size());
   if (uses_default || s.materials.empty()) s.materials.push_back(Material{});
+  return scene_id;
+}
 
-  // Triangles: fan per face, corners with their own normal and texcoord where they have one.
+// Appends every face, fan-triangulated, with per-corner normals (the file's, else the face
+// normal) and texcoords (when the file has any).
+void add_triangles(Scene& s, const std::string& file, const tinyobj::attrib_t& attrib,
+                   const std::vector<tinyobj::shape_t>& shapes,
+                   const std::vector<std::uint32_t>& scene_material, std::size_t expected) {
   const bool keep_texcoords = !attrib.texcoords.empty();
-  s.positions.reserve(3 * facts.triangles);
-  s.normals.reserve(3 * facts.triangles);
-  s.material_ids.reserve(facts.triangles);
-  if (keep_texcoords) s.texcoords.reserve(3 * facts.triangles);
-  std::size_t corners_with_normals = 0, corners_with_bad_normals = 0;
+  s.positions.reserve(3 * expected);
+  s.normals.reserve(3 * expected);
+  s.material_ids.reserve(expected);
+  if (keep_texcoords) s.texcoords.reserve(3 * expected);
+  const std::size_t n_positions = attrib.vertices.size() / 3, n_normals = attrib.normals.size() / 3,
+                    n_texcoords = attrib.texcoords.size() / 2;
+  const std::uint32_t default_material = scene_material.back();
+  std::size_t corners_with_normals = 0, bad_normals = 0;
   for (const tinyobj::shape_t& shape : shapes) {
     const tinyobj::mesh_t& mesh = shape.mesh;
     std::size_t base = 0;
@@ -115,18 +101,19 @@ Scene load_obj(const std::filesystem::path& path) {
       const std::size_t nv = mesh.num_face_vertices[f];
       const int mid = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
       const std::uint32_t material =
-          (mid >= 0 && std::size_t(mid) < remap.size()) ? std::uint32_t(remap[std::size_t(mid)]) : default_id;
+          (mid >= 0 && std::size_t(mid) + 1 < scene_material.size()) ? scene_material[std::size_t(mid)]
+                                                                     : default_material;
       for (std::size_t k = 1; k + 1 < nv; ++k) {
         const tinyobj::index_t idx[3] = {mesh.indices[base], mesh.indices[base + k],
                                          mesh.indices[base + k + 1]};
         // check_obj_text has validated every index; this guards against tinyobjloader reading
         // a line differently, so that a disagreement is an error and never a wild read.
         for (const tinyobj::index_t& i : idx)
-          if (i.vertex_index < 0 || std::size_t(i.vertex_index) >= attrib.vertices.size() / 3 ||
-              std::size_t(i.normal_index + 1) > attrib.normals.size() / 3 ||
-              std::size_t(i.texcoord_index + 1) > attrib.texcoords.size() / 2)
-            throw InputError(fmt::format("{}: triangle {} has a corner index out of range",
-                                         file, s.triangle_count()));
+          if (i.vertex_index < 0 || std::size_t(i.vertex_index) >= n_positions ||
+              std::size_t(i.normal_index + 1) > n_normals ||
+              std::size_t(i.texcoord_index + 1) > n_texcoords)
+            throw InputError(fmt::format("{}: triangle {} has a corner index out of range", file,
+                                         s.triangle_count()));
         glm::vec3 p[3];
         for (int c = 0; c < 3; ++c) p[c] = at3(attrib.vertices, idx[c].vertex_index);
         const glm::vec3 fn = face_normal(p[0], p[1], p[2]);
@@ -140,7 +127,7 @@ Scene load_obj(const std::filesystem::path& path) {
               n = vn / len;
               ++corners_with_normals;
             } else {
-              ++corners_with_bad_normals;
+              ++bad_normals;
             }
           }
           s.normals.push_back(n);
@@ -160,9 +147,44 @@ Scene load_obj(const std::filesystem::path& path) {
   const std::size_t corners = s.positions.size();
   if (s.has_vertex_normals && corners_with_normals < corners)
     s.warnings.push_back(fmt::format("{}: {} of {} triangle corners have no usable vertex normal "
-                                     "({} zero-length); they get their face normal",
-                                     file, corners - corners_with_normals, corners,
-                                     corners_with_bad_normals));
+                                     "({} of zero or non-finite length); they get their face normal",
+                                     file, corners - corners_with_normals, corners, bad_normals));
+}
+
+}  // namespace
+
+Scene load_obj(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::string text = read_text_file(path);
+  const ObjTextFacts facts = check_obj_text(text, file);
+
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warn, err;  // tinyobjloader's warnings are replaced by ours (with line numbers)
+  MtlReader mtl(path.parent_path(), file, facts.mtllibs);
+  bool ok = false;
+  {
+    std::istringstream in(std::move(text));
+    // triangulate = false: tinyobjloader 2.0rc10 splits quads along the shorter diagonal and
+    // ear-clips larger polygons; we fan-triangulate ourselves so triangle counts and order
+    // follow the file exactly.
+    ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, false);
+  }
+  if (!ok) {
+    const std::string first = err.substr(0, err.find('\n'));
+    throw InputError(fmt::format("{}: {}", file, first.empty() ? "cannot parse" : first));
+  }
+
+  Scene s;
+  s.name = scene_name(path);
+  std::error_code ec;
+  s.source = std::filesystem::absolute(path, ec).lexically_normal().string();
+  if (s.source.empty()) s.source = file;
+  s.source_vertices = attrib.vertices.size() / 3;
+  add_material_warnings(s, file, facts, mtl, materials);
+  const std::vector<std::uint32_t> scene_material = add_used_materials(s, shapes, materials, mtl);
+  add_triangles(s, file, attrib, shapes, scene_material, facts.triangles);
   if (s.triangle_count() != facts.triangles)
     s.warnings.push_back(fmt::format("{}: read {} triangles, but the text has {} (after fan "
                                      "triangulation)",

@@ -79,7 +79,7 @@ constexpr const char* kKindLine[3] = {"v", "vt", "vn"};
 
 class Checker {
  public:
-  Checker(const std::string& file) : file_(file) {}
+  explicit Checker(const std::string& file) : file_(file) {}
 
   [[noreturn]] void fail(std::size_t line, const std::string& what) const {
     throw InputError(fmt::format("{}:{}: {}", file_, line, what));
@@ -96,7 +96,8 @@ class Checker {
     }
   }
 
-  // One index of a face/line/point corner; `counts` are the v/vt/vn lines so far.
+  // One index of a face (or l/p) corner, checked against the v/vt/vn lines so far (relative)
+  // or, at the end, against all of them (absolute).
   void index(std::string_view text, Kind kind, std::size_t line, std::string_view corner) {
     std::string_view t = text;
     if (!t.empty() && t.front() == '+') t.remove_prefix(1);

@@ -2,7 +2,8 @@
 // triangles in BVH order, and the robust ray/box and ray/triangle tests. The C++ side assembles
 //   "#version 450 core" + defines + this file + the stage's file
 // with the defines RAY_SOURCE_CAMERA (1: primary rays generated from the camera uniforms, 0: rays
-// read from the origin/direction textures) and ANY_HIT (1: shadow rays, 0: closest hit).
+// read from the origin/direction textures), ANY_HIT (1: shadow rays, 0: closest hit) and
+// GPU_COUNTERS (1: count ray-box and ray-triangle tests with atomics).
 //
 // Framebuffer row y holds image row y (y = 0 the TOP row of the image, as in RayImage and
 // PinholeCamera): nothing is flipped anywhere, the read-back rows come out in image order.
@@ -24,6 +25,20 @@ struct Triangle {
   vec3 c; uint pad;
 };
 layout(std430, binding = 1) readonly buffer TriangleBuffer { Triangle triangles[]; };
+
+#if GPU_COUNTERS
+// 64-bit counters as (low, high) pairs: box tests at 0/1, triangle tests at 2/3.
+layout(std430, binding = 3) buffer CounterBuffer { uint counters[4]; };
+void count_tests(uint which, uint n) {
+  if (n == 0u) return;
+  const uint old = atomicAdd(counters[which], n);
+  if (old + n < old) atomicAdd(counters[which + 1u], 1u);  // carry into the high word
+}
+#else
+void count_tests(uint which, uint n) {}
+#endif
+const uint kBoxTests = 0u;
+const uint kTriangleTests = 2u;
 
 float positive_infinity() { return uintBitsToFloat(0x7F800000u); }
 

@@ -7,6 +7,7 @@ uniform float u_depth_scale;  // 2^-k: hit distance -> depth, exact in a 32-bit 
 void main() {
   Ray r;
   if (!load_ray(ivec2(gl_FragCoord.xy), r)) discard;
+  count_tests(kBoxTests, 1u);
   float entry;
   if (!ray_box(r, nodes[v_node].lo, nodes[v_node].hi, entry)) discard;
 #if ANY_HIT

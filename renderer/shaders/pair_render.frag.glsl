@@ -1,12 +1,17 @@
 // Render pass: intersects the pixel's ray with the node's triangles (slots first..last of the
 // reordered triangle array). The closest hit over all pairs of a pixel wins through the depth test
-// (LESS) on the hit distance; any hit: the first hit ends the loop and writes depth 0.
+// (LESS) on the hit distance; any hit: the first hit ends the loop and writes depth 0. Pixels whose
+// ray misses the node's box skip the loop (the pair is visible, but most of its patch's rays
+// usually pass the box by; the slab test is conservative, so no hit is lost).
 flat in uint v_node;
 uniform float u_depth_scale;
 layout(location = 0) out uvec4 o_hit;  // Scene triangle id and the bits of u, v, t
 void main() {
   Ray r;
   if (!load_ray(ivec2(gl_FragCoord.xy), r)) discard;
+  count_tests(kBoxTests, 1u);
+  float entry;
+  if (!ray_box(r, nodes[v_node].lo, nodes[v_node].hi, entry)) discard;
   const RayShear sh = ray_shear(r.dir);
   const uint first = nodes[v_node].first;
   const uint last = nodes[v_node].last;
@@ -14,8 +19,10 @@ void main() {
   uint id = 0xFFFFFFFFu;
   float bu = 0.0;
   float bv = 0.0;
+  uint tested = 0u;
   for (uint k = first; k <= last; ++k) {
     if (triangles[k].degenerate != 0u) continue;
+    ++tested;
     float t, u, v;
     if (!ray_triangle(r, sh, triangles[k].a, triangles[k].b, triangles[k].c, best, t, u, v)) continue;
     best = t;
@@ -26,6 +33,7 @@ void main() {
     break;
 #endif
   }
+  count_tests(kTriangleTests, tested);
   if (id == 0xFFFFFFFFu) discard;
 #if ANY_HIT
   gl_FragDepth = 0.0;

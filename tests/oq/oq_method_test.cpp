@@ -27,7 +27,7 @@ struct Frames {
 
 // Traces `frames` primary frames with oq and checks each against truth.
 Frames expect_primary_agreement(const Scene& scene, const PinholeCamera& cam, const OqParams& params,
-                                int frames = 2, double required = 0.999, bool edge_ties = false) {
+                                int frames = 2, double required = 0.999, bool ties = false) {
   auto truth = test::truth_for(scene);
   const std::size_t n = std::size_t(cam.width()) * std::size_t(cam.height());
   std::vector<Hit> expected(n), got(n);
@@ -43,8 +43,9 @@ Frames expect_primary_agreement(const Scene& scene, const PinholeCamera& cam, co
     FrameStats s;
     std::fill(got.begin(), got.end(), Hit{});
     oq.trace_primary(cam, got, s);
-    const auto g = edge_ties ? test::compare_hits_allowing_edge_ties(got, expected) : compare_hits(got, expected);
-    EXPECT_GE(g.fraction(), required) << "frame " << f << ": " << g.agree << " of " << g.rays;
+    const auto g = compare_hits(got, expected);
+    EXPECT_GE(ties ? g.fraction_with_ties() : g.fraction(), required)
+        << "frame " << f << ": " << g.agree << " (+" << g.ties << " ties) of " << g.rays;
     EXPECT_LE(g.t_off, n / 1000) << "frame " << f;
     EXPECT_GT(s.cast_ms, 0.0);
     out.stats.push_back(s);
@@ -325,6 +326,37 @@ TEST(OqMethod, RenderFrameShadesAndTimesEveryPass) {
   for (std::size_t i = 0; i < img.rgb.size(); i += 3) levels.insert(img.rgb[i] / 16);
   EXPECT_GE(levels.size(), 4u);
   EXPECT_GT(s.counters["queries"], 0u);
+}
+
+}  // namespace
+}  // namespace oq
+
+namespace oq {
+namespace {
+
+TEST(OqMethod, GpuCountersMatchTheCpuCount) {
+  const Scene scene = make_grid_scene(8);
+  const PinholeCamera cam = grid_camera(64, 48);
+  std::vector<Hit> a(64 * 48), b(64 * 48);
+  OqParams p = test::small_params();
+  p.gpu_counters = true;
+  OqMethod gpu(p);
+  p.gpu_counters = false;
+  OqMethod cpu(p);
+  gpu.build(scene);
+  cpu.build(scene);
+  for (int f = 0; f < 2; ++f) {
+    FrameStats sg, sc;
+    gpu.trace_primary(cam, a, sg);
+    cpu.trace_primary(cam, b, sc);
+    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i].prim, b[i].prim);
+    EXPECT_EQ(sg.counters["queries"], sc.counters["queries"]);
+    // Every active fragment of a pair pass runs exactly one slab test.
+    EXPECT_EQ(sg.counters["box_tests"], sc.counters["box_tests"]);
+    // The CPU's fragments x triangles bounds what the shaders ran (pixels off the box skip).
+    EXPECT_LT(sg.counters["tri_tests"], sc.counters["tri_tests"]);
+    EXPECT_GT(sg.counters["tri_tests"], 0u);
+  }
 }
 
 }  // namespace

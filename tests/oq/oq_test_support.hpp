@@ -16,32 +16,25 @@ namespace oq::test {
 struct Agreement {
   std::size_t rays = 0;    // compared rays (active ones for secondary rays)
   std::size_t agree = 0;   // same triangle (or same occlusion)
+  std::size_t ties = 0;    // different triangles hit at the same distance (coplanar overlapping or
+                           // duplicate triangles, or a shared edge): either answer is right
   std::size_t t_off = 0;   // same triangle but t off by more than 1e-4 relative
   double fraction() const { return rays ? double(agree) / double(rays) : 1.0; }
+  double fraction_with_ties() const { return rays ? double(agree + ties) / double(rays) : 1.0; }
 };
 
-inline Agreement compare_hits(std::span<const Hit> a, std::span<const Hit> b) {
-  Agreement g;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ++g.rays;
-    if (a[i].prim != b[i].prim) continue;
-    ++g.agree;
-    if (a[i].hit() && std::abs(a[i].t - b[i].t) > 1e-4f * std::max(1.f, std::abs(b[i].t))) ++g.t_off;
-  }
-  return g;
-}
-
-// As compare_hits, but a different triangle at the same distance where oq's hit lies on an edge of
-// its triangle counts as agreeing: a ray through an edge shared by two triangles may report either.
-inline Agreement compare_hits_allowing_edge_ties(std::span<const Hit> oq, std::span<const Hit> truth) {
+inline Agreement compare_hits(std::span<const Hit> oq, std::span<const Hit> truth) {
   Agreement g;
   for (std::size_t i = 0; i < oq.size(); ++i) {
     ++g.rays;
     const Hit& a = oq[i];
     const Hit& b = truth[i];
-    const bool tie = a.hit() && b.hit() && std::abs(a.t - b.t) <= 1e-5f * std::max(1.f, b.t) &&
-                     std::min({a.u, a.v, 1.f - a.u - a.v}) <= 1e-5f;
-    if (a.prim == b.prim || tie) ++g.agree;
+    if (a.prim == b.prim) {
+      ++g.agree;
+      if (a.hit() && std::abs(a.t - b.t) > 1e-4f * std::max(1.f, std::abs(b.t))) ++g.t_off;
+    } else if (a.hit() && b.hit() && std::abs(a.t - b.t) <= 1e-5f * std::max(1.f, b.t)) {
+      ++g.ties;
+    }
   }
   return g;
 }

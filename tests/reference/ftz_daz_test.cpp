@@ -1,11 +1,14 @@
 // FTZ/DAZ is on in every task of parallel_for_ftz_daz, on whichever thread, and off elsewhere.
 #include "reference/ftz_daz.hpp"
+#include "reference/reference_casters.hpp"
+#include "renderer/scene/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <thread>
 
 namespace oq {
 namespace {
@@ -50,6 +53,27 @@ TEST(FtzDaz, EveryTaskAndNoneOutside) {
     spin();
   });
   EXPECT_EQ(with.load(), 0);
+}
+
+// Embree's scene build sets FTZ/DAZ on the calling thread while it runs TBB tasks; a thread whose
+// first TBB call that is must not keep them for its later TBB work (see embree_scene.cpp).
+TEST(FtzDaz, EmbreeBuildOnAFreshThreadDoesNotLeak) {
+  int with = -1;
+  bool main_thread_ftz = true;
+  std::thread fresh([&] {
+    const auto caster = make_reference_caster("embree-packet16");
+    caster->build(make_random_soup(20000, 3));
+    main_thread_ftz = ftz_daz_enabled();
+    std::atomic<int> n{0};
+    tbb::parallel_for(0, 2000, [&](int) {
+      if (ftz_daz_enabled()) ++n;
+      spin();
+    });
+    with = n.load();
+  });
+  fresh.join();
+  EXPECT_FALSE(main_thread_ftz);
+  EXPECT_EQ(with, 0);
 }
 
 }  // namespace

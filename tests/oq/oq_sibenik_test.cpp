@@ -1,0 +1,71 @@
+// The OQ method on a real scene at a small resolution: Sibenik (skipped when ../shared is absent).
+#include "oq_test_support.hpp"
+#include "renderer/scene/obj_loader.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+namespace oq {
+namespace {
+
+const Scene& sibenik() {
+  static const Scene scene = load_obj(test::shared_scenes_dir() / "sibenik" / "sibenik.obj");
+  return scene;
+}
+
+// Inside the nave, looking down it towards the altar.
+PinholeCamera nave_camera(int w, int h) {
+  CameraPose pose;
+  pose.position = {-18.f, -10.f, 0.f};
+  pose.forward = {1.f, 0.1f, 0.f};
+  pose.fov_y_deg = 60.f;
+  return PinholeCamera(pose, w, h);
+}
+
+TEST(OqSibenik, PrimaryAndShadowRaysAgreeWithTruth) {
+  OQ_REQUIRE_FILE(test::shared_scenes_dir() / "sibenik" / "sibenik.obj");
+  const Scene& scene = sibenik();
+  const int w = 128, h = 96;
+  const PinholeCamera cam = nave_camera(w, h);
+  auto truth = test::truth_for(scene);
+  std::vector<Hit> expected(std::size_t(w) * h), got(expected.size());
+  FrameStats ts;
+  truth->trace_primary(cam, expected, ts);
+  const glm::vec3 light(0.f, -5.f, 0.f);
+  const RayImage rays = make_shadow_rays(scene, expected, w, h, cam.origin(), light);
+  std::vector<std::uint8_t> occ_expected(rays.rays.size()), occ_got(rays.rays.size());
+  truth->trace_occluded(rays, occ_expected, ts);
+  for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
+    for (bool coherence : {true, false}) {
+      SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence);
+      OqParams p;
+      p.max_leaf_triangles = 16;
+      p.sph_depth = 4;
+      p.split = split;
+      p.temporal_coherence = coherence;
+      OqMethod oq(p);
+      oq.build(scene);
+      std::vector<std::uint64_t> queries;
+      for (int f = 0; f < 2; ++f) {
+        FrameStats s;
+        oq.trace_primary(cam, got, s);
+        queries.push_back(s.counters["queries"]);
+        const auto g = test::compare_hits(got, expected);
+        // Sibenik has 217 duplicate and many coplanar overlapping triangles: where two are hit at
+        // the same distance either is right (truth picks by its traversal order).
+        EXPECT_GE(g.fraction_with_ties(), 0.999) << g.agree << " + " << g.ties << " ties of " << g.rays;
+        EXPECT_GE(g.fraction(), 0.99) << g.agree << " of " << g.rays;
+        EXPECT_LE(g.t_off, g.rays / 1000);
+        FrameStats ss;
+        oq.trace_occluded(rays, occ_got, ss);
+        const auto o = test::compare_occlusion(rays, occ_got, occ_expected);
+        EXPECT_GE(o.fraction(), 0.995) << o.agree << " of " << o.rays;
+      }
+      if (coherence) {
+        EXPECT_LT(2 * queries[1], queries[0]);
+      }
+    }
+}
+
+}  // namespace
+}  // namespace oq
