@@ -239,11 +239,25 @@ std::unique_ptr<GlContext::Backend> create_egl_device_backend(int device_index, 
   EGLint count = 0;
   if (!eglQueryDevicesEXT(0, nullptr, &count)) fail_egl("eglQueryDevicesEXT");
   if (count <= 0) throw std::runtime_error("eglQueryDevicesEXT found no EGL devices");
+  std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
+  if (!eglQueryDevicesEXT(count, devices.data(), &count)) fail_egl("eglQueryDevicesEXT");
+  if (device_index == kFirstHardwareDevice) {
+    // libglvnd lists every vendor's devices: Mesa's software device may come before the GPU.
+    for (EGLint i = 0; i < count; ++i) {
+      const char* extensions = eglQueryDeviceStringEXT
+                                   ? eglQueryDeviceStringEXT(devices[std::size_t(i)], EGL_EXTENSIONS)
+                                   : nullptr;
+      if (!has_extension(extensions, "EGL_MESA_device_software")) {
+        device_index = i;
+        break;
+      }
+    }
+    if (device_index == kFirstHardwareDevice)
+      throw std::runtime_error(fmt::format("none of the {} EGL devices is hardware", count));
+  }
   if (device_index < 0 || device_index >= count)
     throw std::runtime_error(fmt::format("device index {} out of range (eglQueryDevicesEXT found {})",
                                          device_index, count));
-  std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
-  if (!eglQueryDevicesEXT(count, devices.data(), &count)) fail_egl("eglQueryDevicesEXT");
   EGLDeviceEXT device = devices[static_cast<std::size_t>(device_index)];
   std::string description = describe_device(device, device_index, count);
   EGLDisplay display = platform_display(EGL_PLATFORM_DEVICE_EXT, device);

@@ -75,14 +75,14 @@ GlContextInfo read_info(const GlContext::Backend& backend) {
 // left current (the backend's destructor releases its context).
 std::unique_ptr<GlContext::Backend> open_backend(const std::string& name,
                                                  const GlContextOptions& options,
-                                                 GlContextInfo& info) {
+                                                 GlContextInfo& info, int device_index) {
   release_any_current();
   const bool debug = options.debug.value_or(gl_debug_build());
   std::unique_ptr<GlContext::Backend> backend;
   if (name == "egl") {
     backend = create_egl_surfaceless_backend(debug);
   } else if (name == "egl-device") {
-    backend = create_egl_device_backend(options.device_index, debug);
+    backend = create_egl_device_backend(device_index, debug);
   } else {
     backend = create_osmesa_backend(debug);
   }
@@ -121,17 +121,18 @@ GlContext::GlContext(const GlContextOptions& options) {
   std::vector<std::string> failures;
   for (const std::string& name : order) {
     try {
-      backend_ = open_backend(name, options, info_);
+      backend_ = open_backend(name, options, info_, options.device_index);
     } catch (const std::exception& e) {
       failures.push_back(fmt::format("{}: {}", name, e.what()));
       continue;
     }
     // "auto": a software surfaceless context (Mesa's llvmpipe, e.g. on an NVIDIA machine that also
-    // has Mesa installed) yields to the device platform when that reaches real hardware.
+    // has Mesa installed) yields to the first hardware EGL device when there is one.
     if (options.backend == "auto" && name == "egl" && info_.software) {
       try {
         GlContextInfo device_info;
-        std::unique_ptr<Backend> device = open_backend("egl-device", options, device_info);
+        std::unique_ptr<Backend> device =
+            open_backend("egl-device", options, device_info, kFirstHardwareDevice);
         if (!device_info.software) {
           backend_ = std::move(device);  // the software context goes
           info_ = std::move(device_info);

@@ -28,10 +28,12 @@ struct GlContextInfo {
 };
 
 struct GlContextOptions {
-  // "auto" (egl, then egl-device, then osmesa; a software egl context yields to a hardware
-  // egl-device one), "egl", "egl-device" or "osmesa".
+  // "auto" (egl, then egl-device, then osmesa; a software egl context yields to the first
+  // hardware EGL device if there is one), "egl", "egl-device" or "osmesa".
   std::string backend = "auto";
-  int device_index = 0;          // egl-device: which of the devices eglQueryDevicesEXT lists
+  // egl-device: which of the devices eglQueryDevicesEXT lists; -1: the first that is not Mesa's
+  // software device.
+  int device_index = 0;
   // Debug context + KHR_debug callback that aborts on GL errors; unset: gl_debug_build().
   std::optional<bool> debug;
 };

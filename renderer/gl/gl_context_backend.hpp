@@ -26,6 +26,8 @@ class GlContext::Backend {
 // Each creates a GL 4.5 core context (a debug context when `debug`) and makes it current; on
 // failure they throw std::runtime_error with the reason only (GlContext adds the backend's name).
 std::unique_ptr<GlContext::Backend> create_egl_surfaceless_backend(bool debug);
+// device_index kFirstHardwareDevice: the first device that is not Mesa's software device.
+inline constexpr int kFirstHardwareDevice = -1;
 std::unique_ptr<GlContext::Backend> create_egl_device_backend(int device_index, bool debug);
 std::unique_ptr<GlContext::Backend> create_osmesa_backend(bool debug);
 

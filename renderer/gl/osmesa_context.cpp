@@ -44,20 +44,15 @@ class OsMesaBackend final : public GlContext::Backend {
 
   std::string name() const override { return "osmesa"; }
   void make_current() override {
-    if (!OSMesaMakeCurrent(context_, default_framebuffer().data(), GL_UNSIGNED_BYTE, 1, 1))
+    if (!OSMesaMakeCurrent(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1))
       throw std::runtime_error("OSMesaMakeCurrent failed");
   }
   void release_current() override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
   GLADuserptrloadfunc gl_loader() const override { return load_gl_function; }
 
  private:
-  // The 1x1 default framebuffer, one for all contexts: OSMesa keeps a buffer record per colour
-  // buffer it has seen and never frees them.
-  static std::array<std::uint8_t, 4>& default_framebuffer() {
-    static std::array<std::uint8_t, 4> pixel{};
-    return pixel;
-  }
   OSMesaContext context_ = nullptr;
+  std::array<std::uint8_t, 4> pixel_{};  // the 1x1 default framebuffer
 };
 
 }  // namespace

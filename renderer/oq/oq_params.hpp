@@ -1,5 +1,6 @@
 #pragma once
 // Parameters of the OQ method (config tables [oq] and [gl], parsed by bench/oq_config.hpp).
+#include "renderer/gl/gl_debug.hpp"
 #include "renderer/oq/split_criterion.hpp"
 
 #include <cstdint>
@@ -24,10 +25,11 @@ struct OqParams {
   // them on the CPU from the patch rectangles (see OqMethod) and leave the shaders without atomics.
   bool gpu_counters = true;
   // GL context: backend "auto" | "egl" | "egl-device" | "osmesa", the EGL device index, and
-  // whether to create a debug context (KHR_debug callback aborting on GL errors).
+  // whether to create a debug context (KHR_debug callback aborting on GL errors; default: in
+  // debug builds).
   std::string gl_backend = "auto";
   int gl_device = 0;
-  bool gl_debug = false;
+  bool gl_debug = gl_debug_build();
 };
 
 }  // namespace oq

@@ -136,6 +136,24 @@ TEST(KeyframePath, UpIsInterpolatedAndNormalised) {
   EXPECT_EQ(path.at(10).up, glm::vec3(0, 1, 0));
 }
 
+TEST(KeyframePath, PansInPlace) {
+  std::vector<Keyframe> keys(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    keys[i].time = double(i);
+    keys[i].position = {1, 2, 3};
+  }
+  keys[0].look_at = {5, 2, 3};
+  keys[1].look_at = {1, 2, -1};
+  keys[2].look_at = {-3, 2, 3};
+  const KeyframePath path(keys, 21);
+  for (int f = 0; f < 21; ++f) {
+    const CameraPose p = path.at(f);
+    EXPECT_EQ(p.position, glm::vec3(1, 2, 3)) << f;
+    EXPECT_GT(glm::length(p.forward), 0.f) << f;
+    EXPECT_NEAR(p.forward.y, 0.f, 1e-6f) << f;
+  }
+}
+
 TEST(KeyframePath, RejectsBadKeyframes) {
   std::vector<Keyframe> keys = walk();
   EXPECT_THROW(KeyframePath({keys[0]}, 10), InputError);

@@ -55,6 +55,7 @@ TEST(GlContext, EglSurfacelessWorksOrSaysWhy) {
     EXPECT_TRUE(context->info().device.empty());
   } else {
     expect_clear_failure(why, "egl");
+    std::printf("[gl] egl unavailable here: %s\n", why.c_str());
   }
 }
 
@@ -83,6 +84,24 @@ TEST(GlContext, EglDeviceIndexOutOfRangeIsReported) {
                              message.find("libEGL") != std::string::npos ||
                              message.find("no EGL devices") != std::string::npos;
     EXPECT_TRUE(names_index || no_platform) << message;
+  }
+}
+
+// Device -1 (what "auto" falls back to when surfaceless EGL is software): a GPU, or a clear "no".
+TEST(GlContext, FirstHardwareDeviceIsHardwareOrSaysSo) {
+  try {
+    GlContext context(GlContextOptions{"egl-device", -1, std::nullopt});
+    EXPECT_FALSE(context.info().software) << context.info().renderer;
+    expect_usable(context, "egl-device");
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    expect_clear_failure(message, "egl-device");
+    const bool no_hardware = message.find("EGL devices is hardware") != std::string::npos;
+    const bool no_platform = message.find("EGL_EXT_") != std::string::npos ||
+                             message.find("libEGL") != std::string::npos ||
+                             message.find("no EGL devices") != std::string::npos;
+    EXPECT_TRUE(no_hardware || no_platform) << message;
+    std::printf("[gl] %s\n", message.c_str());
   }
 }
 

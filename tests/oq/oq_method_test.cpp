@@ -163,7 +163,7 @@ TEST(OqMethod, TinyAndHugeScenes) {
 TEST(OqMethod, StaticCameraLaterFramesIssueFarFewerQueries) {
   const Scene scene = make_grid_scene(12);
   const PinholeCamera cam = grid_camera(96, 72);
-  OqParams p;
+  OqParams p = test::test_params();
   p.max_leaf_triangles = 4;
   p.sph_depth = 4;
   const Frames on = expect_primary_agreement(scene, cam, p, 4);

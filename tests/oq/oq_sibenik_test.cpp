@@ -38,7 +38,7 @@ TEST(OqSibenik, PrimaryAndShadowRaysAgreeWithTruth) {
   for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
     for (bool coherence : {true, false}) {
       SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence);
-      OqParams p;
+      OqParams p = test::test_params();
       p.max_leaf_triangles = 16;
       p.sph_depth = 4;
       p.split = split;

@@ -53,8 +53,14 @@ inline Agreement compare_occlusion(const RayImage& rays, std::span<const std::ui
   return g;
 }
 
-inline OqParams small_params() {
+// Small leaves and patches, and a debug context: a GL error aborts in the call that caused it.
+inline OqParams test_params() {
   OqParams p;
+  p.gl_debug = true;
+  return p;
+}
+inline OqParams small_params() {
+  OqParams p = test_params();
   p.max_leaf_triangles = 4;
   p.sph_depth = 3;
   return p;
