@@ -52,6 +52,9 @@ oq_library(oq_scene renderer/scene
 # renderer/camera: camera paths and the Aila-Laine signature decoder
 oq_library(oq_camera renderer/camera
   PUBLIC oq_core)
+# renderer/shading: materials for ray tracing (mirror, transparency, IOR), Fresnel, Snell, Phong
+oq_library(oq_shading renderer/shading
+  PUBLIC oq_core)
 # renderer/bvh: the SAH BVH shared by the ground truth and the OQ method
 oq_library(oq_bvh renderer/bvh
   PUBLIC oq_core)
@@ -69,7 +72,7 @@ oq_library(oq_reference reference
 # bench: configuration, run plan, frame loop, CSV/JSON output (everything but main())
 oq_library(oq_bench bench
   EXCLUDE bench/main.cpp
-  PUBLIC oq_core oq_scene oq_camera oq_reference oq_method tomlplusplus::tomlplusplus
+  PUBLIC oq_core oq_scene oq_camera oq_shading oq_reference oq_method tomlplusplus::tomlplusplus
   PRIVATE PkgConfig::OIIO TBB::tbb embree)
 
 # git revision and build facts, for run.json

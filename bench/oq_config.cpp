@@ -1,6 +1,7 @@
 #include "bench/oq_config.hpp"
 
 #include "renderer/gl/gl_context.hpp"
+#include "renderer/oq/oq_method.hpp"
 #include "renderer/oq/screen_patch_hierarchy.hpp"
 
 namespace oq {
@@ -31,6 +32,16 @@ OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl) {
     gl->finish();
   }
   return p;
+}
+
+OqParams parse_oq_config(const BenchConfig& config) {
+  ConfigTable oq(config.oq, "oq", config.file);
+  ConfigTable gl(config.gl, "gl", config.file);
+  return parse_oq_config(&oq, &gl);
+}
+
+std::unique_ptr<RayCaster> make_oq_method(const BenchConfig& config) {
+  return std::make_unique<OqMethod>(parse_oq_config(config));
 }
 
 }  // namespace oq

@@ -5,12 +5,22 @@
 //        requery_probability = 0.1, query_batch = 64, seed = 1, gpu_counters = true
 //   [gl] backend = "auto" | "egl" | "egl-device" | "osmesa", device = 0, debug = false
 // Unknown keys and out-of-range values are InputErrors naming file, line and key.
+#include "bench/config.hpp"
 #include "bench/config_table.hpp"
+#include "renderer/core/ray_caster.hpp"
 #include "renderer/oq/oq_params.hpp"
+
+#include <memory>
 
 namespace oq {
 
 // Either table may be null (defaults). Calls finish() on both.
 OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl);
+// The [oq] and [gl] tables of a run's configuration.
+OqParams parse_oq_config(const BenchConfig& config);
+
+// The method "oq" for a run (creates its GL context; throws std::runtime_error naming every
+// backend tried when there is none).
+std::unique_ptr<RayCaster> make_oq_method(const BenchConfig& config);
 
 }  // namespace oq

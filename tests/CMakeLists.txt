@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test executable per area (tests/<area>/*.cpp -> test_<area>), so that a broken area
 # does not hide the others.
-set(OQ_TEST_AREAS core scene camera bvh reference gl oq bench)
+set(OQ_TEST_AREAS core scene camera shading bvh reference gl oq bench)
 foreach(area IN LISTS OQ_TEST_AREAS)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(NOT srcs)

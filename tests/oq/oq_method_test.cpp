@@ -194,6 +194,7 @@ TEST(OqMethod, StatsNameTheFixedColumns) {
   EXPECT_NEAR(s.cast_ms, s.pass_ms["merge"] + s.pass_ms["render_visible"] + s.pass_ms["query"] + s.pass_ms["render_new"], 1e-9);
   EXPECT_LE(s.counters["queries_visible"], s.counters["queries"]);
   EXPECT_FALSE(oq.description().at("gl_renderer").empty());
+  EXPECT_TRUE(oq.gl_info().debug);  // the tests run on debug contexts: GL errors abort
   EXPECT_GT(oq.build_info().at("bvh_nodes"), 0.0);
 }
 
