@@ -171,7 +171,7 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     t.passes->use_ray_textures(shadow_org_, shadow_dir_);
     t.passes->clear_target();
   }
-  m_.cast(t, stats);
+  m_.cast(t);
   {
     auto s = clock.scope("composite");
     glDisable(GL_DEPTH_TEST);

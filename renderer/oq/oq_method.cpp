@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -132,14 +133,15 @@ OqMethod::RayType& OqMethod::ensure(RayType& t, RaySource source, bool any_hit) 
   return t;
 }
 
-void OqMethod::cast(RayType& t, FrameStats& stats) {
-  (void)stats;
+void OqMethod::cast(RayType& t) {
   Pairing& p = *t.pairing;
   t.passes->reset_counters();
   {
-    auto s = clock_.scope("merge");
+    // CPU work only: timed on the CPU (a GPU timer would see nothing of it).
+    const auto t0 = std::chrono::steady_clock::now();
     p.begin_frame(params_.temporal_coherence);
     p.merge_previously_invisible_pairs();
+    merge_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   {
     auto s = clock_.scope("render_visible");
@@ -157,6 +159,7 @@ void OqMethod::cast(RayType& t, FrameStats& stats) {
 
 void OqMethod::report(RayType& t, FrameStats& stats, bool test_counters) {
   clock_.report(stats);
+  stats.pass_ms["merge"] += merge_ms_;
   const PairingCounters& k = t.pairing->counters();
   stats.pass_ms["query_wait"] += k.query_wait_ms;
   stats.cast_ms = stats.pass_ms["merge"] + stats.pass_ms["render_visible"] + stats.pass_ms["query"] +
@@ -185,7 +188,7 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
     t.passes->set_depth_scale(depth_scale_for(farthest_corner(scene_->bounds(), camera.origin())));
     t.passes->clear_target();
   }
-  cast(t, stats);
+  cast(t);
   {
     auto s = clock_.scope("readback");
     t.passes->read_hits(hits);
@@ -214,7 +217,7 @@ void OqMethod::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameSta
     t.passes->set_depth_scale(depth_scale_for(max_t));
     t.passes->clear_target();
   }
-  cast(t, stats);
+  cast(t);
   {
     auto s = clock_.scope("readback");
     t.passes->read_hits(hits);
@@ -234,7 +237,7 @@ void OqMethod::trace_occluded(const RayImage& rays, std::span<std::uint8_t> occl
     t.passes->upload_rays(rays);
     t.passes->clear_target();
   }
-  cast(t, stats);
+  cast(t);
   {
     auto s = clock_.scope("readback");
     t.passes->read_occluded(occluded);

@@ -7,7 +7,8 @@
 // Timing (FrameStats, clock from PassClock: "timer_query" on a GPU, "cpu_finish" on llvmpipe):
 //   upload          clearing the hit target and, for shadow/closest rays, uploading the RayImage
 //                   into the RGBA32F origin/direction textures
-//   merge, render_visible, query, render_new   the four steps of the pairing
+//   merge, render_visible, query, render_new   the four steps of the pairing (merge is CPU work
+//                   and always timed with the CPU clock)
 //   query_wait      CPU time blocked on unready query results (part of "query")
 //   readback        copying the hits back to the CPU
 //   cast_ms = merge + render_visible + query + render_new (upload and readback excluded, as the
@@ -87,7 +88,7 @@ class OqMethod : public RayCaster {
   void require_built() const;
   void ensure_resolution(int width, int height);
   RayType& ensure(RayType& t, RaySource source, bool any_hit);
-  void cast(RayType& t, FrameStats& stats);
+  void cast(RayType& t);  // the four steps
   // Pass times and counters into `stats`; test_counters: the ray-box / ray-triangle counts (only
   // exact when the active rays are known on the CPU).
   void report(RayType& t, FrameStats& stats, bool test_counters = true);
@@ -102,6 +103,7 @@ class OqMethod : public RayCaster {
   std::unique_ptr<ScreenPatchHierarchy> sph_;
   RayType primary_, shadow_, closest_, frame_shadow_;
   std::unique_ptr<OqFramePath> frame_path_;
+  double merge_ms_ = 0.0;  // step 1 of the last cast (CPU clock)
 };
 
 // 2^-k with 2^k >= 2 * max_distance (so every hit distance maps into [0, 0.5] exactly).

@@ -34,7 +34,8 @@ struct PairRef {
 };
 
 // What the pairing asks of the renderer. Queries are identified by small integer slots that the
-// pairing reuses once their result is read.
+// pairing reuses once their result is read. A backend may defer the work of issue_query() until
+// flush_queries(); the pairing asks for a result only after the flush that follows its issue.
 class PairingBackend {
  public:
   virtual ~PairingBackend() = default;

@@ -11,6 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <string>
+
 namespace oq {
 namespace {
 
@@ -90,11 +93,13 @@ TEST_P(PassClockTiming, TimesNamedPassesIntoFrameStats) {
   if (GetParam() == PassClockKind::cpu_finish) {
     // The clock measures the rendering itself: 2000 iterations per pixel take longer than two
     // passes of one iteration, and no pass takes seconds. (llvmpipe's GL_TIME_ELAPSED results
-    // are not checked: they are the garbage that makes cpu_finish necessary, ~1e6 ms here.)
+    // are not checked: they are the garbage that makes cpu_finish necessary, ~2e6 ms here.)
     EXPECT_GT(stats.pass_ms.at("gbuffer"), stats.pass_ms.at("query"));
     for (const char* pass : {"gbuffer", "query", "shading"})
       EXPECT_LT(stats.pass_ms.at(pass), 10000.0) << pass;
   }
+  std::printf("[gl] %s: gbuffer %.3f ms, query %.3f ms, shading %.3f ms\n", stats.clock.c_str(),
+              stats.pass_ms.at("gbuffer"), stats.pass_ms.at("query"), stats.pass_ms.at("shading"));
   EXPECT_TRUE(clock.pass_ms().empty()) << "report() resets";
   gl_check("pass clock");
 }

@@ -1,0 +1,432 @@
+#!/usr/bin/env python3
+"""Summarizes oqbench runs: one line per scene x method x ray type.
+
+    summarize.py RUN_DIR [RUN_DIR...] [--format text|markdown|csv] [--skip-frames K]
+
+Reads RUN_DIR/frames.csv (one row per frame x method x ray type) and RUN_DIR/run.json (machine, GL
+renderer, git revision). Throughput is MRays/s = sum(rays) / sum(cast time) over the frames, the
+way Aila & Laine report it (not the mean of per-frame rates, which overweights fast frames).
+Python standard library only, so that it runs wherever oqbench does. Also a module: sweep.py and
+perf_check.py use load_run() and summarize_run().
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import pathlib
+import statistics
+import sys
+from dataclasses import dataclass, field
+
+REFERENCE_METHOD = "embree-packet16"  # the ratio column compares every method with this one
+
+# frames.csv columns that are not pass times or counters (bench/csv_schema.cpp).
+TEXT_COLUMNS = ("scene", "method", "ray_type", "clock")
+INT_COLUMNS = ("frame", "width", "height", "rays", "hits")
+FLOAT_COLUMNS = ("cast_ms", "wall_ms", "mrays_s", "build_ms", "hit_agreement", "shadow_agreement",
+                 "rmse", "psnr_db")
+BASE_COLUMNS = TEXT_COLUMNS + INT_COLUMNS + FLOAT_COLUMNS
+REQUIRED_COLUMNS = ("scene", "method", "ray_type", "frame", "rays", "cast_ms")
+
+# Order of the per-frame summary fields; pass_*_ms means and counter means follow, in CSV order,
+# then the temporal-coherence fields.
+LEADING_FIELDS = ("scene", "method", "ray_type", "clock", "width", "height", "frames", "rays_per_frame",
+                  "cast_ms_mean", "cast_ms_stdev", "cast_ms_median", "cast_ms_min", "cast_ms_max",
+                  "mrays_s", "vs_" + REFERENCE_METHOD, "build_ms",
+                  "min_hit_agreement", "min_shadow_agreement", "min_psnr_db")
+TEMPORAL_FIELDS = ("first_frame_queries", "later_queries_mean", "first_frame_cast_ms", "later_cast_ms_mean")
+
+
+class InputError(Exception):
+    """Bad input (missing file, malformed CSV): reported as one line, exit status 2."""
+
+
+@dataclass
+class Run:
+    path: pathlib.Path
+    meta: dict                      # run.json, {} when the run has none
+    columns: list[str]              # frames.csv header
+    rows: list[dict] = field(default_factory=list)  # parsed values; None where the cell is empty
+
+    @property
+    def pass_columns(self) -> list[str]:
+        return [c for c in self.columns if c.startswith("pass_") and c.endswith("_ms")]
+
+    @property
+    def counter_columns(self) -> list[str]:
+        return [c for c in self.columns if c not in BASE_COLUMNS and c not in self.pass_columns]
+
+
+def _number(text: str, column: str, where: str) -> float | int | None:
+    if text == "":
+        return None
+    try:
+        return int(text) if column in INT_COLUMNS else float(text)  # float() accepts inf and nan
+    except ValueError:
+        raise InputError(f"{where}: {column}: {text!r} is not a number") from None
+
+
+def load_run(path: str | pathlib.Path) -> Run:
+    """Reads RUN_DIR/frames.csv and, when present, RUN_DIR/run.json."""
+    path = pathlib.Path(path)
+    csv_path = path / "frames.csv"
+    if not path.is_dir():
+        raise InputError(f"{path}: not a run folder (no such directory)")
+    if not csv_path.is_file():
+        raise InputError(f"{csv_path}: no such file (is {path} an oqbench --out folder?)")
+    meta: dict = {}
+    json_path = path / "run.json"
+    if json_path.is_file():
+        try:
+            meta = json.loads(json_path.read_text())
+        except (json.JSONDecodeError, UnicodeDecodeError) as e:
+            raise InputError(f"{json_path}: not valid JSON ({e})") from None
+    with open(csv_path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader, None)
+        if not header:
+            raise InputError(f"{csv_path}: empty file (no header)")
+        missing = [c for c in REQUIRED_COLUMNS if c not in header]
+        if missing:
+            raise InputError(f"{csv_path}:1: missing column(s) {', '.join(missing)}")
+        run = Run(path, meta, header)
+        for line_no, cells in enumerate(reader, start=2):
+            if not cells:
+                continue
+            if len(cells) != len(header):
+                raise InputError(f"{csv_path}:{line_no}: {len(cells)} fields, the header has {len(header)}")
+            where = f"{csv_path}:{line_no}"
+            row = {}
+            for column, text in zip(header, cells):
+                row[column] = text if column in TEXT_COLUMNS else _number(text, column, where)
+            if row["frame"] is None or row["rays"] is None or row["cast_ms"] is None:
+                raise InputError(f"{where}: frame, rays and cast_ms must not be empty")
+            run.rows.append(row)
+    if not run.rows:
+        raise InputError(f"{csv_path}: no frames (status in run.json: {meta.get('status', 'unknown')})")
+    return run
+
+
+def _mean(values: list[float]) -> float | None:
+    return sum(values) / len(values) if values else None
+
+
+def _present(rows: list[dict], column: str) -> list[float]:
+    return [r[column] for r in rows if r.get(column) is not None]
+
+
+def _min_or_none(values: list[float]) -> float | None:
+    return min(values) if values else None
+
+
+def summarize_run(run: Run, skip_frames: int = 0) -> list[dict]:
+    """One record per scene x method x ray type (fields: LEADING_FIELDS, the run's pass_*_ms and
+    counter columns as per-frame means, TEMPORAL_FIELDS), in order of first appearance.
+    skip_frames drops each group's first K frames (warm-up) from every figure but the temporal
+    coherence ones, which compare the very first frame with the others."""
+    groups: dict[tuple, list[dict]] = {}
+    for row in run.rows:
+        groups.setdefault((row["scene"], row["method"], row["ray_type"]), []).append(row)
+    records = []
+    for (scene, method, ray_type), all_rows in groups.items():
+        all_rows = sorted(all_rows, key=lambda r: r["frame"])
+        rows = all_rows[skip_frames:]
+        if not rows:
+            raise InputError(f"{run.path}: --skip-frames {skip_frames} leaves no frames of "
+                             f"{scene}/{method}/{ray_type} ({len(all_rows)} frames)")
+        casts = [r["cast_ms"] for r in rows]
+        total_rays = sum(r["rays"] for r in rows)
+        total_ms = sum(casts)
+        rec = {
+            "scene": scene, "method": method, "ray_type": ray_type,
+            "clock": "+".join(sorted({r.get("clock") or "?" for r in rows})),
+            "width": rows[0].get("width"), "height": rows[0].get("height"),
+            "frames": len(rows),
+            "rays_per_frame": total_rays / len(rows),
+            "cast_ms_mean": total_ms / len(rows),
+            "cast_ms_stdev": statistics.stdev(casts) if len(casts) > 1 else None,
+            "cast_ms_median": statistics.median(casts),
+            "cast_ms_min": min(casts), "cast_ms_max": max(casts),
+            # Aila & Laine: total rays over total time (ms -> s and rays -> Mrays cancel to 1e3).
+            "mrays_s": total_rays / (total_ms * 1e3) if total_ms > 0 else None,
+            "vs_" + REFERENCE_METHOD: None,
+            "build_ms": _mean(_present(rows, "build_ms")),
+            "min_hit_agreement": _min_or_none(_present(rows, "hit_agreement")),
+            "min_shadow_agreement": _min_or_none(_present(rows, "shadow_agreement")),
+            "min_psnr_db": _min_or_none(_present(rows, "psnr_db")),
+        }
+        for column in run.pass_columns + run.counter_columns:
+            rec[column] = _mean(_present(rows, column))
+        for name in TEMPORAL_FIELDS:
+            rec[name] = None
+        # Temporal coherence of the OQ method: the first frame pairs from the roots, later frames
+        # start from the previous frame's cut, so they should need far fewer queries.
+        queries = [r.get("queries") for r in all_rows]
+        if len(all_rows) > 1 and all(q is not None for q in queries):
+            rec["first_frame_queries"] = queries[0]
+            rec["later_queries_mean"] = _mean(queries[1:])
+            rec["first_frame_cast_ms"] = all_rows[0]["cast_ms"]
+            rec["later_cast_ms_mean"] = _mean([r["cast_ms"] for r in all_rows[1:]])
+        records.append(rec)
+    reference = {(r["scene"], r["ray_type"]): r["mrays_s"] for r in records if r["method"] == REFERENCE_METHOD}
+    for rec in records:
+        ref = reference.get((rec["scene"], rec["ray_type"]))
+        if ref and rec["mrays_s"] is not None:
+            rec["vs_" + REFERENCE_METHOD] = rec["mrays_s"] / ref
+    return records
+
+
+def summary_fields(run: Run) -> list[str]:
+    return list(LEADING_FIELDS) + run.pass_columns + run.counter_columns + list(TEMPORAL_FIELDS)
+
+
+# ---------------------------------------------------------------------------------------------
+# The run header (from run.json)
+
+
+def gl_description(meta: dict) -> dict | None:
+    """The GL context of the first method that reports one (the OQ method's description)."""
+    for info in (meta.get("methods") or {}).values():
+        desc = (info or {}).get("description") or {}
+        if desc.get("gl_renderer"):
+            return desc
+    return None
+
+
+def header_lines(run: Run) -> list[tuple[str, str]]:
+    meta = run.meta
+    lines = [("run", str(run.path))]
+    if not meta:
+        lines.append(("warning", "no run.json: machine, revision and status unknown"))
+        return lines
+    status = meta.get("status", "unknown")
+    done, planned = meta.get("frames_done"), meta.get("frames_planned")
+    state = f"{status}, {done} of {planned} frames" if done is not None else status
+    if meta.get("started_utc"):
+        state += f", started {meta['started_utc']}"
+    lines.append(("status", state))
+    if status != "complete":
+        lines.append(("warning", f"run is {status}: the figures cover the completed frames only"))
+    ob = meta.get("oqbench") or {}
+    if ob:
+        rev = (ob.get("git_revision") or "?")[:12] + (" (dirty)" if ob.get("git_dirty") else "")
+        lines.append(("oqbench", f"{rev}, {ob.get('build_type', '?')} build, {ob.get('compiler', '?')}"))
+    m = meta.get("machine") or {}
+    if m:
+        mem = m.get("memory_gib")
+        mem_text = f", {mem:.1f} GiB" if isinstance(mem, (int, float)) else ""
+        lines.append(("machine", f"{m.get('cpu_model', '?')}, {m.get('hardware_threads', '?')} threads{mem_text}; "
+                                 f"{m.get('os', '?')}; host {m.get('hostname', '?')}"))
+    gl = gl_description(meta)
+    if gl:
+        text = f"{gl.get('gl_renderer')} | {gl.get('gl_vendor', '?')} | {gl.get('gl_version', '?')}"
+        if gl.get("gl_backend"):
+            text += f" via {gl['gl_backend']}"
+        if str(gl.get("gl_software")).lower() == "true":
+            text += " (software renderer: not GPU timings)"
+        lines.append(("GL", text))
+    libs = meta.get("libraries") or {}
+    if libs:
+        lines.append(("libraries", ", ".join(f"{k} {v}" for k, v in sorted(libs.items()))))
+    sc = meta.get("scene") or {}
+    if sc:
+        tris = sc.get("triangles")
+        tris_text = f"{tris:,} triangles" if isinstance(tris, int) else "? triangles"
+        render = (meta.get("config") or {}).get("render") or {}
+        res = f"; {render['width']}x{render['height']}" if "width" in render and "height" in render else ""
+        lines.append(("scene", f"{sc.get('name', '?')}: {tris_text} ({sc.get('source', '?')}){res}"))
+    oq_config = (meta.get("config") or {}).get("oq") or {}
+    if oq_config:
+        lines.append(("[oq]", ", ".join(f"{k}={v}" for k, v in sorted(oq_config.items()))))
+    return lines
+
+
+# ---------------------------------------------------------------------------------------------
+# Formatting
+
+
+def fmt_value(value, kind: str) -> str:
+    """kind: ms, rate, ratio, agree, db, count, per_ray, int, text."""
+    if value is None:
+        return "-"
+    if kind == "text":
+        return str(value)
+    if isinstance(value, float) and math.isinf(value):
+        return "inf"
+    if isinstance(value, float) and math.isnan(value):
+        return "nan"
+    if kind == "ms":
+        return f"{value:.3f}"
+    if kind == "rate":
+        return f"{value:.2f}"
+    if kind == "ratio":
+        return f"{value:.2f}x"
+    if kind == "agree":
+        # Rounded down, so that a single disagreeing ray in a million never shows as 1.000000.
+        return f"{math.floor(value * 1e6) / 1e6:.6f}"
+    if kind == "db":
+        return f"{value:.1f}"
+    if kind == "per_ray":
+        return f"{value:.1f}"
+    if kind in ("count", "int"):
+        return f"{value:,.0f}"
+    return str(value)
+
+
+def _agreement(rec: dict) -> float | None:
+    if rec["ray_type"] == "shadow" or rec["min_hit_agreement"] is None:
+        return rec["min_shadow_agreement"]
+    return rec["min_hit_agreement"]
+
+
+def _has(records: list[dict], key: str) -> bool:
+    return any(r.get(key) is not None for r in records)
+
+
+def tables(records: list[dict], run: Run) -> list[tuple[str, list[str], list[str], list[list[str]]]]:
+    """(title, headers, alignments, rows) for every table worth printing."""
+    out = []
+    key = [("scene", "text", "<"), ("method", "text", "<"), ("rays", "text", "<")]
+
+    def table(title, columns, recs):
+        headers = [c[0] for c in columns]
+        aligns = [c[2] for c in columns]
+        rows = [[fmt_value(c[3](r) if len(c) > 3 else r.get(c[0]), c[1]) for c in columns] for r in recs]
+        out.append((title, headers, aligns, rows))
+
+    ray_type = lambda r: r["ray_type"]  # noqa: E731 -- column getters, kept next to their column
+    main = [("scene", "text", "<"), ("method", "text", "<"), ("rays", "text", "<", ray_type),
+            ("frames", "int", ">"), ("rays/frame", "count", ">", lambda r: r["rays_per_frame"]),
+            ("mean ms", "ms", ">", lambda r: r["cast_ms_mean"]),
+            ("± σ", "ms", ">", lambda r: r["cast_ms_stdev"]),
+            ("median ms", "ms", ">", lambda r: r["cast_ms_median"]),
+            ("min ms", "ms", ">", lambda r: r["cast_ms_min"]),
+            ("max ms", "ms", ">", lambda r: r["cast_ms_max"]),
+            ("MRays/s", "rate", ">", lambda r: r["mrays_s"]),
+            ("vs p16", "ratio", ">", lambda r: r["vs_" + REFERENCE_METHOD]),
+            ("min agree", "agree", ">", _agreement),
+            ("min PSNR", "db", ">", lambda r: r["min_psnr_db"]),
+            ("clock", "text", "<")]
+    table("Ray casting (cast time per frame; MRays/s = sum of rays / sum of cast time; "
+          f"vs p16 = MRays/s relative to {REFERENCE_METHOD})", main, records)
+
+    passes = [c for c in run.pass_columns if _has(records, c)]
+    with_passes = [r for r in records if any(r.get(c) is not None for c in passes)]
+    if passes:
+        cols = key[:2] + [("rays", "text", "<", ray_type)]
+        cols += [(c[len("pass_"):-len("_ms")], "ms", ">", (lambda c: lambda r: r.get(c))(c)) for c in passes]
+        table("Passes (mean ms per frame)", cols, with_passes)
+
+    shown = [("queries", "count"), ("queries_visible", "count"), ("qph_pairs", "count"),
+             ("qph_leaves", "count"), ("pairs_rendered", "count"), ("nodes_visited", "count"),
+             ("box_tests_per_ray", "per_ray"), ("tri_tests_per_ray", "per_ray")]
+    shown = [(c, k) for c, k in shown if c in run.counter_columns and _has(records, c)]
+    if shown:
+        names = {"queries_visible": "visible", "pairs_rendered": "pairs rendered", "qph_pairs": "QPH pairs",
+                 "qph_leaves": "QPH leaves", "nodes_visited": "nodes visited", "box_tests_per_ray": "box/ray",
+                 "tri_tests_per_ray": "tri/ray"}
+        cols = key[:2] + [("rays", "text", "<", ray_type)]
+        cols += [(names.get(c, c), k, ">", (lambda c: lambda r: r.get(c))(c)) for c, k in shown]
+        with_counters = [r for r in records if any(r.get(c) is not None for c, _ in shown)]
+        table("Counters (mean per frame)", cols, with_counters)
+
+    temporal = [r for r in records if r["first_frame_queries"] is not None]
+    if temporal:
+        def ratio(a, b):
+            return a / b if a is not None and b else None
+        cols = key[:2] + [("rays", "text", "<", ray_type),
+                          ("queries f0", "count", ">", lambda r: r["first_frame_queries"]),
+                          ("queries later", "count", ">", lambda r: r["later_queries_mean"]),
+                          ("later/f0", "ratio", ">", lambda r: ratio(r["later_queries_mean"], r["first_frame_queries"])),
+                          ("ms f0", "ms", ">", lambda r: r["first_frame_cast_ms"]),
+                          ("ms later", "ms", ">", lambda r: r["later_cast_ms_mean"]),
+                          ("later/f0 ", "ratio", ">", lambda r: ratio(r["later_cast_ms_mean"], r["first_frame_cast_ms"]))]
+        table("Temporal coherence (first frame against the mean of the later frames, all frames)", cols, temporal)
+    return out
+
+
+def text_table(headers: list[str], aligns: list[str], rows: list[list[str]]) -> str:
+    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(headers)]
+
+    def line(cells):
+        parts = [c.ljust(w) if a == "<" else c.rjust(w) for c, w, a in zip(cells, widths, aligns)]
+        return "  ".join(parts).rstrip()
+    return "\n".join([line(headers), line(["-" * w for w in widths])] + [line(r) for r in rows])
+
+
+def markdown_table(headers: list[str], aligns: list[str], rows: list[list[str]]) -> str:
+    def esc(s):
+        return s.replace("|", "\\|")
+    out = ["| " + " | ".join(esc(h) for h in headers) + " |",
+           "|" + "|".join("---:" if a == ">" else ":---" for a in aligns) + "|"]
+    out += ["| " + " | ".join(esc(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def csv_cell(value) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, float):
+        return f"{value:.10g}"
+    return str(value)
+
+
+def render_text(runs: list[tuple[Run, list[dict]]], markdown: bool) -> str:
+    chunks = []
+    for run, records in runs:
+        head = header_lines(run)
+        if markdown:
+            chunks.append(f"### {run.path}\n\n" + "\n".join(f"- **{k}**: {v}" for k, v in head[1:]))
+        else:
+            width = max(len(k) for k, _ in head)
+            chunks.append("\n".join(f"{k.ljust(width)}  {v}" for k, v in head))
+        for title, headers, aligns, rows in tables(records, run):
+            if markdown:
+                chunks.append(f"**{title}**\n\n" + markdown_table(headers, aligns, rows))
+            else:
+                chunks.append(f"{title}\n" + text_table(headers, aligns, rows))
+    return "\n\n".join(chunks) + "\n"
+
+
+def write_csv(runs: list[tuple[Run, list[dict]]], out) -> None:
+    fields = ["run"]
+    for run, _ in runs:
+        fields += [f for f in summary_fields(run) if f not in fields]
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(fields)
+    for run, records in runs:
+        for rec in records:
+            writer.writerow([csv_cell(str(run.path) if f == "run" else rec.get(f)) for f in fields])
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        description="Summarize oqbench runs (RUN_DIR/frames.csv + run.json): per scene x method x ray type "
+                    "cast time, MRays/s = sum(rays)/sum(cast time), agreement with the ground truth, "
+                    "pass times, counters and the OQ method's temporal coherence.")
+    parser.add_argument("runs", nargs="+", metavar="RUN_DIR", help="an oqbench --out folder")
+    parser.add_argument("--format", choices=("text", "markdown", "csv"), default="text")
+    parser.add_argument("--skip-frames", type=int, default=0, metavar="K",
+                        help="leave out each group's first K frames (warm-up); default 0")
+    args = parser.parse_args(argv)
+    if args.skip_frames < 0:
+        parser.error("--skip-frames must be >= 0")
+    try:
+        runs = []
+        for path in args.runs:
+            run = load_run(path)
+            runs.append((run, summarize_run(run, args.skip_frames)))
+    except InputError as e:
+        print(f"summarize.py: error: {e}", file=sys.stderr)
+        return 2
+    if args.format == "csv":
+        write_csv(runs, sys.stdout)
+    else:
+        sys.stdout.write(render_text(runs, markdown=args.format == "markdown"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
