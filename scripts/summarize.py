@@ -285,65 +285,63 @@ def _has(records: list[dict], key: str) -> bool:
     return any(r.get(key) is not None for r in records)
 
 
+def _get(name: str):
+    return lambda rec: rec.get(name)
+
+
+def _ratio(numerator: str, denominator: str):
+    def get(rec):
+        a, b = rec.get(numerator), rec.get(denominator)
+        return a / b if a is not None and b else None
+    return get
+
+
+# (header, format kind, alignment, getter) of the leading columns of every table.
+KEY_COLUMNS = [("scene", "text", "<", _get("scene")), ("method", "text", "<", _get("method")),
+               ("rays", "text", "<", _get("ray_type"))]
+MAIN_COLUMNS = KEY_COLUMNS + [
+    ("frames", "int", ">", _get("frames")), ("rays/frame", "count", ">", _get("rays_per_frame")),
+    ("mean ms", "ms", ">", _get("cast_ms_mean")), ("± σ", "ms", ">", _get("cast_ms_stdev")),
+    ("median ms", "ms", ">", _get("cast_ms_median")), ("min ms", "ms", ">", _get("cast_ms_min")),
+    ("max ms", "ms", ">", _get("cast_ms_max")), ("MRays/s", "rate", ">", _get("mrays_s")),
+    ("vs p16", "ratio", ">", _get("vs_" + REFERENCE_METHOD)), ("min agree", "agree", ">", _agreement),
+    ("min PSNR", "db", ">", _get("min_psnr_db")), ("clock", "text", "<", _get("clock"))]
+COUNTER_COLUMNS = [("queries", "queries", "count"), ("visible", "queries_visible", "count"),
+                   ("QPH pairs", "qph_pairs", "count"), ("QPH leaves", "qph_leaves", "count"),
+                   ("pairs rendered", "pairs_rendered", "count"), ("nodes visited", "nodes_visited", "count"),
+                   ("box/ray", "box_tests_per_ray", "per_ray"), ("tri/ray", "tri_tests_per_ray", "per_ray")]
+TEMPORAL_COLUMNS = KEY_COLUMNS + [
+    ("queries f0", "count", ">", _get("first_frame_queries")),
+    ("queries later", "count", ">", _get("later_queries_mean")),
+    ("queries later/f0", "ratio", ">", _ratio("later_queries_mean", "first_frame_queries")),
+    ("ms f0", "ms", ">", _get("first_frame_cast_ms")), ("ms later", "ms", ">", _get("later_cast_ms_mean")),
+    ("ms later/f0", "ratio", ">", _ratio("later_cast_ms_mean", "first_frame_cast_ms"))]
+
+
 def tables(records: list[dict], run: Run) -> list[tuple[str, list[str], list[str], list[list[str]]]]:
-    """(title, headers, alignments, rows) for every table worth printing."""
+    """(title, headers, alignments, rows) for every table worth printing: the main one, and the
+    pass, counter and temporal-coherence ones where some method reports those figures."""
     out = []
-    key = [("scene", "text", "<"), ("method", "text", "<"), ("rays", "text", "<")]
 
     def table(title, columns, recs):
-        headers = [c[0] for c in columns]
-        aligns = [c[2] for c in columns]
-        rows = [[fmt_value(c[3](r) if len(c) > 3 else r.get(c[0]), c[1]) for c in columns] for r in recs]
-        out.append((title, headers, aligns, rows))
+        rows = [[fmt_value(get(r), kind) for _, kind, _, get in columns] for r in recs]
+        out.append((title, [c[0] for c in columns], [c[2] for c in columns], rows))
 
-    ray_type = lambda r: r["ray_type"]  # noqa: E731 -- column getters, kept next to their column
-    main = [("scene", "text", "<"), ("method", "text", "<"), ("rays", "text", "<", ray_type),
-            ("frames", "int", ">"), ("rays/frame", "count", ">", lambda r: r["rays_per_frame"]),
-            ("mean ms", "ms", ">", lambda r: r["cast_ms_mean"]),
-            ("± σ", "ms", ">", lambda r: r["cast_ms_stdev"]),
-            ("median ms", "ms", ">", lambda r: r["cast_ms_median"]),
-            ("min ms", "ms", ">", lambda r: r["cast_ms_min"]),
-            ("max ms", "ms", ">", lambda r: r["cast_ms_max"]),
-            ("MRays/s", "rate", ">", lambda r: r["mrays_s"]),
-            ("vs p16", "ratio", ">", lambda r: r["vs_" + REFERENCE_METHOD]),
-            ("min agree", "agree", ">", _agreement),
-            ("min PSNR", "db", ">", lambda r: r["min_psnr_db"]),
-            ("clock", "text", "<")]
     table("Ray casting (cast time per frame; MRays/s = sum of rays / sum of cast time; "
-          f"vs p16 = MRays/s relative to {REFERENCE_METHOD})", main, records)
-
+          f"vs p16 = MRays/s relative to {REFERENCE_METHOD})", MAIN_COLUMNS, records)
     passes = [c for c in run.pass_columns if _has(records, c)]
-    with_passes = [r for r in records if any(r.get(c) is not None for c in passes)]
     if passes:
-        cols = key[:2] + [("rays", "text", "<", ray_type)]
-        cols += [(c[len("pass_"):-len("_ms")], "ms", ">", (lambda c: lambda r: r.get(c))(c)) for c in passes]
-        table("Passes (mean ms per frame)", cols, with_passes)
-
-    shown = [("queries", "count"), ("queries_visible", "count"), ("qph_pairs", "count"),
-             ("qph_leaves", "count"), ("pairs_rendered", "count"), ("nodes_visited", "count"),
-             ("box_tests_per_ray", "per_ray"), ("tri_tests_per_ray", "per_ray")]
-    shown = [(c, k) for c, k in shown if c in run.counter_columns and _has(records, c)]
-    if shown:
-        names = {"queries_visible": "visible", "pairs_rendered": "pairs rendered", "qph_pairs": "QPH pairs",
-                 "qph_leaves": "QPH leaves", "nodes_visited": "nodes visited", "box_tests_per_ray": "box/ray",
-                 "tri_tests_per_ray": "tri/ray"}
-        cols = key[:2] + [("rays", "text", "<", ray_type)]
-        cols += [(names.get(c, c), k, ">", (lambda c: lambda r: r.get(c))(c)) for c, k in shown]
-        with_counters = [r for r in records if any(r.get(c) is not None for c, _ in shown)]
-        table("Counters (mean per frame)", cols, with_counters)
-
+        cols = KEY_COLUMNS + [(c[len("pass_"):-len("_ms")], "ms", ">", _get(c)) for c in passes]
+        table("Passes (mean ms per frame)", cols, [r for r in records if any(r.get(c) is not None for c in passes)])
+    counters = [(h, c, k) for h, c, k in COUNTER_COLUMNS if c in run.counter_columns and _has(records, c)]
+    if counters:
+        cols = KEY_COLUMNS + [(h, k, ">", _get(c)) for h, c, k in counters]
+        table("Counters (mean per frame)", cols,
+              [r for r in records if any(r.get(c) is not None for _, c, _ in counters)])
     temporal = [r for r in records if r["first_frame_queries"] is not None]
     if temporal:
-        def ratio(a, b):
-            return a / b if a is not None and b else None
-        cols = key[:2] + [("rays", "text", "<", ray_type),
-                          ("queries f0", "count", ">", lambda r: r["first_frame_queries"]),
-                          ("queries later", "count", ">", lambda r: r["later_queries_mean"]),
-                          ("later/f0", "ratio", ">", lambda r: ratio(r["later_queries_mean"], r["first_frame_queries"])),
-                          ("ms f0", "ms", ">", lambda r: r["first_frame_cast_ms"]),
-                          ("ms later", "ms", ">", lambda r: r["later_cast_ms_mean"]),
-                          ("later/f0 ", "ratio", ">", lambda r: ratio(r["later_cast_ms_mean"], r["first_frame_cast_ms"]))]
-        table("Temporal coherence (first frame against the mean of the later frames, all frames)", cols, temporal)
+        table("Temporal coherence (first frame against the mean of the later frames, all frames)",
+              TEMPORAL_COLUMNS, temporal)
     return out
 
 

@@ -1,0 +1,71 @@
+#pragma once
+// "Model only what the scene needs": from the scene's materials (those some triangle uses), its
+// point light, the requested ray types and the recursion depth, which ray types a run casts, which
+// G-buffer channels and passes they need, and why each other ray type does not run.
+#include "renderer/core/scene.hpp"
+#include "renderer/shading/optical_properties.hpp"
+
+#include <glm/glm.hpp>
+#include <toml++/toml.h>
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace oq {
+
+enum class RayType { primary, shadow, reflection, refraction };
+inline constexpr std::array<RayType, 4> kAllRayTypes = {RayType::primary, RayType::shadow,
+                                                        RayType::reflection, RayType::refraction};
+std::string_view ray_type_name(RayType type);
+std::optional<RayType> ray_type_from_name(std::string_view name);
+// "primary", "shadow", "reflection", "refraction".
+std::vector<std::string> ray_type_names();
+
+struct RayTypePlan {
+  RayType type = RayType::primary;
+  bool requested = false;   // asked for (in run.ray_types, or by the default list)
+  bool producible = false;  // the scene can produce rays of this type at this depth
+  bool run = false;         // requested && producible
+  int first_bounce = 0, last_bounce = 0;  // bounce levels cast when run (primary 0..0, shadow
+                                          // 0..max_depth, reflection/refraction 1..max_depth)
+  std::string reason;                // why it does not run; empty when it runs
+  std::vector<std::string> sources;  // what produces the rays (material names, "camera", "light")
+};
+
+struct RayPlan {
+  int max_depth = 0;
+  std::array<RayTypePlan, 4> types;  // in kAllRayTypes order
+  // G-buffer channels a rasterizing method needs: "depth", "normal", "diffuse", "specular",
+  // "shininess" always (Phong), "mirror" with reflection rays, "transparency" and "ior" with
+  // refraction rays.
+  std::vector<std::string> gbuffer_channels;
+  // Passes (FrameStats pass names): "gbuffer", "shading"; "ray_init" with any secondary ray type;
+  // "composite" with reflection or refraction rays.
+  std::vector<std::string> passes;
+  // One line per ray type asked for explicitly that the scene cannot produce; its rows are to
+  // show 0 rays.
+  std::vector<std::string> warnings;
+
+  const RayTypePlan& at(RayType t) const { return types[std::size_t(t)]; }
+  bool runs(RayType t) const { return at(t).run; }
+  // Requested but not run: rows with zero rays.
+  bool zero_rows(RayType t) const { return at(t).requested && !at(t).run; }
+};
+
+// `optics`: one per scene material (same index). `requested`: ray type names (unknown names throw
+// InputError "run.ray_types: unknown ray type ..."). `explicit_request`: the names come from the
+// user (run.ray_types was set), so types the scene cannot produce are warned about. `light`:
+// nullopt when the scene has no point light.
+RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> optics,
+                      const std::optional<glm::vec3>& light, const std::vector<std::string>& requested,
+                      bool explicit_request, int max_depth);
+
+// The plan for run.json: {max_depth, gbuffer_channels, passes, warnings,
+//   ray_types: {<type>: {run, requested, producible, bounces: [first, last], reason, sources}}}.
+toml::table ray_plan_table(const RayPlan& plan);
+
+}  // namespace oq

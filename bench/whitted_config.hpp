@@ -1,0 +1,41 @@
+#pragma once
+// The [shading] section of a config: what the Whitted tracer needs besides [render] max_depth.
+//
+//   [shading]
+//   environment = [0.05, 0.05, 0.08]  # radiance of secondary rays that leave the scene
+//                                     # (default: the background colour of missed primary rays)
+//   min_throughput = 0.001            # a ray whose weight falls below this in every channel is
+//                                     # not cast (its contribution is below 8-bit resolution)
+//   [shading.materials.<name>]        # override the MTL mapping of one material of the scene
+//   mirror = 0.9                      # reflection weight: a number or [r, g, b] in [0, 1]
+//   transmission = [0.9, 0.9, 0.9]    # refraction weight: a number or [r, g, b] in [0, 1]
+//   ior = 1.5                         # index of refraction, > 0
+//   fresnel = true                    # weight reflection/refraction by the Fresnel equations
+//   direct = 1.0                      # weight of the surface's own Phong term, in [0, 1]
+#include "bench/config_table.hpp"
+#include "bench/shading.hpp"
+#include "renderer/core/scene.hpp"
+#include "renderer/shading/optical_properties.hpp"
+
+#include <glm/glm.hpp>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace oq {
+
+struct ShadingConfig {
+  glm::vec3 environment = kBackground;
+  float min_throughput = 1e-3f;
+  std::map<std::string, MaterialOverride> materials;  // by material name
+};
+
+// Reads the [shading] table. Material names are checked against `scene` (after it is loaded):
+// a name that is not one of its materials is an InputError naming the key and listing them.
+ShadingConfig parse_shading_config(ConfigTable& shading, const Scene& scene);
+
+// The optical properties of every scene material: the MTL mapping, then the config's overrides.
+std::vector<OpticalProperties> scene_optics(const Scene& scene, const ShadingConfig& config);
+
+}  // namespace oq

@@ -1,0 +1,74 @@
+#pragma once
+// The rays of one Whitted frame, flattened by ray type and bounce level so that every method can
+// be handed (and timed on) exactly the same rays, one RayCaster call per (ray type, bounce):
+//
+//   bounce 0: primary (the camera's rays), shadow (from the primary hits)
+//   bounce k: reflection, refraction (from the hits of bounce k-1), shadow (from their hits)
+//
+// A pixel may own several rays of one type at bounce k (a glass sphere in a mirror: the
+// reflection of the refracted ray and of the reflected one), so a set holds `layers` screens of
+// width x height stacked vertically: ray i belongs to pixel i % (width * height), and each layer
+// keeps the screen's layout (coherent for packet tracers and for screen-patch methods). Every
+// (type, bounce) the plan runs is present in every frame, with at least one layer (possibly no
+// active ray), so CSV rows stay the same from frame to frame.
+#include "bench/ray_plan.hpp"
+#include "renderer/core/frame_stats.hpp"
+#include "renderer/core/pinhole_camera.hpp"
+#include "renderer/core/ray_caster.hpp"
+#include "renderer/core/ray_image.hpp"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace oq {
+
+struct RaySet {
+  RayType type = RayType::primary;
+  int bounce = 0;
+  int layers = 1;                  // rays.height == height * layers
+  RayImage rays;                   // primary: the camera's rays (methods generate their own)
+  std::vector<glm::vec3> weight;   // closest-hit sets: each ray's throughput (0 when inactive)
+  int shadow_set = -1;             // closest-hit sets: the set holding the shadow rays of their
+  std::size_t shadow_offset = 0;   //   hits, and where in it their ray 0 is (-1: no shadow rays)
+  std::size_t active = 0;          // active rays
+
+  bool occlusion() const { return type == RayType::shadow; }  // cast with trace_occluded
+};
+
+struct RayTree {
+  int width = 0, height = 0;
+  std::vector<RaySet> sets;  // in casting order (a set depends only on earlier ones)
+
+  std::size_t pixels() const { return std::size_t(width) * std::size_t(height); }
+  // Index of the set of (type, bounce), or nullopt.
+  std::optional<std::size_t> find(RayType type, int bounce) const;
+  int max_bounce() const;
+};
+
+// One method's answers for the sets of a tree (same indices): hits for primary / closest-hit sets,
+// occlusion (1 = occluded) for shadow sets; the other vector of a set stays empty.
+struct RayTreeResults {
+  std::vector<std::vector<Hit>> hits;
+  std::vector<std::vector<std::uint8_t>> occluded;
+
+  // Makes room for every set of `tree` (existing answers are kept).
+  void resize_for(const RayTree& tree);
+};
+
+// Casts set `index` of `tree` with `caster` into `results` (trace_primary with `camera` for the
+// primary set, trace_closest for reflection/refraction, trace_occluded for shadow sets).
+void trace_set(RayCaster& caster, const PinholeCamera& camera, const RayTree& tree, std::size_t index,
+               RayTreeResults& results, FrameStats& stats);
+
+// Rays of set `index` that hit (closest-hit sets) or are occluded (shadow sets), active ones only.
+std::uint64_t set_hits(const RayTree& tree, std::size_t index, const RayTreeResults& r);
+// Fraction of the set's active rays on which `a` and `b` agree (same triangle or both missing; same
+// occlusion); 1 when no ray is active.
+double set_agreement(const RayTree& tree, std::size_t index, const RayTreeResults& a,
+                     const RayTreeResults& b);
+
+}  // namespace oq

@@ -1,0 +1,196 @@
+#!/usr/bin/env python3
+"""Checks a run against a committed performance baseline (CI-style performance tracking).
+
+    perf_check.py RUN_DIR --baseline results/baseline-NAME.csv [--tolerance 0.15] [--skip-frames K]
+    perf_check.py RUN_DIR --baseline results/baseline-NAME.csv --write-baseline
+
+Compares every scene x method x ray type of the baseline with the run: FAIL where MRays/s dropped
+by more than the tolerance (default 15%), where the agreement with the ground truth fell below the
+baseline's minimum, where the baseline's row is missing from the run, or where the run's
+resolution or rays per frame differ (another workload, not comparable). Exit status 0 when every
+row passes, 1 on a regression, 2 on bad input. Prints a table either way. Standard library only.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import datetime
+import os
+import pathlib
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import summarize  # noqa: E402 -- the sibling module, found through the line above
+
+BASELINE_FIELDS = ("scene", "method", "ray_type", "width", "height", "rays_per_frame", "frames", "clock",
+                   "mrays_s", "cast_ms_mean", "min_hit_agreement", "min_shadow_agreement", "min_psnr_db",
+                   "git_revision", "cpu_model", "gl_renderer", "created_utc")
+AGREEMENT_EPSILON = 1e-9  # agreements are ray fractions: equal runs give equal numbers
+
+
+def provenance(run: summarize.Run) -> dict:
+    meta = run.meta
+    gl = summarize.gl_description(meta) or {}
+    return {"git_revision": (meta.get("oqbench") or {}).get("git_revision", ""),
+            "cpu_model": (meta.get("machine") or {}).get("cpu_model", ""),
+            "gl_renderer": gl.get("gl_renderer", "")}
+
+
+def write_baseline(path: pathlib.Path, run: summarize.Run, records: list[dict]) -> None:
+    if run.meta.get("status") not in (None, "complete"):
+        raise summarize.InputError(f"{run.path}: run is {run.meta.get('status')}; a baseline needs a complete run")
+    info = provenance(run)
+    info["created_utc"] = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", newline="") as f:
+        writer = csv.writer(f, lineterminator="\n")
+        writer.writerow(BASELINE_FIELDS)
+        for rec in records:
+            writer.writerow([summarize.csv_cell(info.get(k, rec.get(k))) for k in BASELINE_FIELDS])
+    os.replace(tmp, path)
+
+
+def _float(text: str, where: str, column: str) -> float | None:
+    if text in ("", None):
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise summarize.InputError(f"{where}: {column}: {text!r} is not a number") from None
+
+
+def read_baseline(path: pathlib.Path) -> list[dict]:
+    if not path.is_file():
+        raise summarize.InputError(f"{path}: no such baseline (write one with --write-baseline)")
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in ("scene", "method", "ray_type", "mrays_s") if c not in (reader.fieldnames or [])]
+        if missing:
+            raise summarize.InputError(f"{path}:1: missing column(s) {', '.join(missing)}")
+        rows = []
+        for line_no, row in enumerate(reader, start=2):
+            where = f"{path}:{line_no}"
+            for column in ("width", "height", "rays_per_frame", "mrays_s", "min_hit_agreement",
+                           "min_shadow_agreement", "min_psnr_db", "cast_ms_mean"):
+                row[column] = _float(row.get(column), where, column)
+            if row["mrays_s"] is None:
+                raise summarize.InputError(f"{where}: mrays_s is empty")
+            rows.append(row)
+    if not rows:
+        raise summarize.InputError(f"{path}: no rows")
+    return rows
+
+
+def compare(baseline: list[dict], records: list[dict], tolerance: float) -> list[dict]:
+    """One verdict per baseline row, then one per run row the baseline lacks. Each: the key,
+    base/run MRays/s, change, base/run agreement, ok (bool) and why (text)."""
+    by_key = {(r["scene"], r["method"], r["ray_type"]): r for r in records}
+    results = []
+    for b in baseline:
+        key = (b["scene"], b["method"], b["ray_type"])
+        r = by_key.pop(key, None)
+        res = {"scene": key[0], "method": key[1], "ray_type": key[2], "base_mrays_s": b["mrays_s"],
+               "run_mrays_s": None, "change": None, "base_agreement": None, "run_agreement": None,
+               "ok": False, "why": ""}
+        if r is None:
+            res["why"] = "missing from the run"
+            results.append(res)
+            continue
+        problems = []
+        if (b["width"], b["height"]) != (None, None) and (b["width"], b["height"]) != (r["width"], r["height"]):
+            problems.append(f"resolution {r['width']}x{r['height']}, baseline {b['width']:.0f}x{b['height']:.0f}")
+        elif b["rays_per_frame"] is not None and abs(r["rays_per_frame"] - b["rays_per_frame"]) > 0.5:
+            problems.append(f"{r['rays_per_frame']:.0f} rays/frame, baseline {b['rays_per_frame']:.0f}")
+        res["run_mrays_s"] = r["mrays_s"]
+        if r["mrays_s"] is not None and b["mrays_s"] > 0:
+            res["change"] = r["mrays_s"] / b["mrays_s"] - 1.0
+            if res["change"] < -tolerance:
+                problems.append(f"MRays/s {-res['change']:.1%} lower (tolerance {tolerance:.0%})")
+        elif r["mrays_s"] is None:
+            problems.append("no cast time")
+        for kind in ("hit", "shadow"):
+            base, run = b[f"min_{kind}_agreement"], r[f"min_{kind}_agreement"]
+            if base is None:
+                continue
+            res["base_agreement"], res["run_agreement"] = base, run
+            if run is None:
+                problems.append(f"{kind} agreement not measured (run.validate off?)")
+            elif run < base - AGREEMENT_EPSILON:
+                problems.append(f"{kind} agreement {run:.6f} below the baseline's {base:.6f}")
+        res["ok"] = not problems
+        notes = []
+        if b.get("clock") and r["clock"] != b["clock"]:
+            notes.append(f"clock {r['clock']}, baseline {b['clock']}")
+        if not problems and res["change"] is not None and res["change"] > tolerance:
+            notes.append(f"{res['change']:.0%} faster: consider --write-baseline")
+        res["why"] = "; ".join(problems + notes)
+        results.append(res)
+    for key, r in by_key.items():
+        results.append({"scene": key[0], "method": key[1], "ray_type": key[2], "base_mrays_s": None,
+                        "run_mrays_s": r["mrays_s"], "change": None, "base_agreement": None,
+                        "run_agreement": r["min_hit_agreement"] if key[2] != "shadow" else r["min_shadow_agreement"],
+                        "ok": True, "why": "not in the baseline"})
+    return results
+
+
+def report(results: list[dict]) -> str:
+    headers = ["scene", "method", "rays", "base MRays/s", "run MRays/s", "change", "base agree",
+               "run agree", "verdict", "note"]
+    aligns = ["<", "<", "<", ">", ">", ">", ">", ">", "<", "<"]
+    rows = []
+    for r in results:
+        change = "-" if r["change"] is None else f"{r['change']:+.1%}"
+        rows.append([r["scene"], r["method"], r["ray_type"], summarize.fmt_value(r["base_mrays_s"], "rate"),
+                     summarize.fmt_value(r["run_mrays_s"], "rate"), change,
+                     summarize.fmt_value(r["base_agreement"], "agree"), summarize.fmt_value(r["run_agreement"], "agree"),
+                     "ok" if r["ok"] else "FAIL", r["why"]])
+    return summarize.text_table(headers, aligns, rows)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        description="Compare a run's MRays/s and agreement with a committed baseline CSV; exit 1 on a regression.")
+    parser.add_argument("run", metavar="RUN_DIR", help="an oqbench --out folder")
+    parser.add_argument("--baseline", required=True, metavar="CSV", help="e.g. results/baseline-default.csv")
+    parser.add_argument("--write-baseline", action="store_true", help="write the run's summary as the baseline and exit")
+    parser.add_argument("--tolerance", type=float, default=0.15,
+                        help="allowed relative MRays/s drop (default 0.15 = 15%%)")
+    parser.add_argument("--skip-frames", type=int, default=0, metavar="K", help="warm-up frames to leave out")
+    args = parser.parse_args(argv)
+    if not 0 <= args.tolerance < 1:
+        parser.error("--tolerance must be in [0, 1)")
+    if args.skip_frames < 0:
+        parser.error("--skip-frames must be >= 0")
+    baseline_path = pathlib.Path(args.baseline)
+    try:
+        run = summarize.load_run(args.run)
+        records = summarize.summarize_run(run, args.skip_frames)
+        if args.write_baseline:
+            write_baseline(baseline_path, run, records)
+            print(f"wrote {baseline_path}: {len(records)} rows from {run.path}")
+            return 0
+        baseline = read_baseline(baseline_path)
+    except summarize.InputError as e:
+        print(f"perf_check.py: error: {e}", file=sys.stderr)
+        return 2
+    results = compare(baseline, records, args.tolerance)
+    now, then = provenance(run), {k: baseline[0].get(k, "") for k in ("git_revision", "cpu_model", "gl_renderer")}
+    print(f"baseline {baseline_path} (revision {then['git_revision'][:12] or '?'}, {baseline[0].get('created_utc') or '?'})")
+    print(f"run      {run.path} (revision {now['git_revision'][:12] or '?'})")
+    for k, label in (("cpu_model", "CPU"), ("gl_renderer", "GL renderer")):
+        if then[k] != now[k]:
+            print(f"warning: {label} differs: baseline {then[k] or '-'}, run {now[k] or '-'}; timings may not compare")
+    print()
+    print(report(results))
+    failures = [r for r in results if not r["ok"]]
+    print()
+    if failures:
+        print(f"FAIL: {len(failures)} of {len(results)} rows regressed (tolerance {args.tolerance:.0%})")
+        return 1
+    print(f"ok: {len(results)} rows within {args.tolerance:.0%} of the baseline")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

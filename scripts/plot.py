@@ -1,0 +1,249 @@
+#!/usr/bin/env python3
+"""Draws oqbench results (pandas + matplotlib: pip install -r scripts/requirements.txt).
+
+    plot.py sweep SWEEP_DIR|sweep.csv [--out DIR] [--method oq] [--stat mean|median|min] [--where KEY=VALUE]
+    plot.py run RUN_DIR [--out DIR]
+
+`sweep` draws the thesis's Figures 6.2 (primary rays) and 6.4 (shadow rays): frame time against
+the maximum triangles per BVH leaf, one curve per SPH depth, one panel per split criterion, one
+file per ray type (sweep-primary.png, sweep-shadow.png). --x, --curve and --panel pick other grid
+keys. `run` draws per-frame cast time (and occlusion queries, where a method counts them) of every
+method of one run, one panel per ray type (frames.png).
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import pathlib
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")  # files only, no display needed
+    import matplotlib.pyplot as plt
+    import pandas as pd
+except ImportError as e:  # pragma: no cover -- depends on the environment
+    sys.exit(f"plot.py: error: {e.name} is missing: pip install -r {pathlib.Path(__file__).parent / 'requirements.txt'}")
+
+STATS = {"mean": "cast_ms_mean", "median": "cast_ms_median", "min": "cast_ms_min"}
+LABELS = {"oq.max_leaf_triangles": "maximum triangles per BVH leaf", "oq.sph_depth": "SPH depth",
+          "oq.split": "split criterion"}
+THESIS_FIGURE = {"primary": "Figure 6.2", "shadow": "Figure 6.4"}
+
+
+class PlotError(Exception):
+    """Bad input: one line, exit status 2."""
+
+
+def read_sweep(path: pathlib.Path) -> tuple[pd.DataFrame, list[str]]:
+    """sweep.csv and its grid columns (those between "point" and "scene")."""
+    csv_path = path / "sweep.csv" if path.is_dir() else path
+    if not csv_path.is_file():
+        raise PlotError(f"{csv_path}: no such file (run sweep.py first)")
+    cols = list(pd.read_csv(csv_path, nrows=0).columns)
+    if "point" not in cols or "scene" not in cols or cols.index("point") > cols.index("scene"):
+        raise PlotError(f"{csv_path}: not a sweep.csv (no point ... scene columns)")
+    grid = cols[cols.index("point") + 1:cols.index("scene")]
+    # Grid values stay text as given on the command line ("4", not 4.0), for labels and --where.
+    df = pd.read_csv(csv_path, dtype={c: str for c in ["point"] + grid})
+    if df.empty:
+        raise PlotError(f"{csv_path}: no rows (no point of the sweep is complete yet)")
+    return df, grid
+
+
+def grid_key(name: str | None, grid: list[str], option: str) -> str | None:
+    """A grid column by its full key (oq.sph_depth) or its last part (sph_depth); None stays None."""
+    if name is None or name in grid:
+        return name
+    matches = [g for g in grid if g.split(".")[-1] == name]
+    if len(matches) == 1:
+        return matches[0]
+    raise PlotError(f"{option} {name}: not a grid key of this sweep (grid: {', '.join(grid) or 'none'})")
+
+
+def sort_key(value):
+    """Numbers by value; text keeps its order of appearance (the sweep's grid order), as sorted()
+    is stable."""
+    try:
+        return (0, float(value))
+    except (TypeError, ValueError):
+        return (1, 0.0)
+
+
+def pick(df: pd.DataFrame, column: str, wanted: str | None, option: str) -> tuple[pd.DataFrame, str]:
+    values = sorted(df[column].dropna().unique(), key=sort_key)
+    if wanted is None:
+        if len(values) > 1:
+            raise PlotError(f"the sweep has several {column}s ({', '.join(map(str, values))}): choose one with {option}")
+        wanted = values[0]
+    if wanted not in values:
+        raise PlotError(f"{option} {wanted}: not in the sweep ({', '.join(map(str, values))})")
+    return df[df[column] == wanted], wanted
+
+
+def plot_sweep(args) -> list[pathlib.Path]:
+    src = pathlib.Path(args.sweep)
+    df, grid = read_sweep(src)
+    # Given keys must exist; the default curve and panel keys are used where the sweep has them.
+    x = grid_key(args.x, grid, "--x")
+    curve = grid_key(args.curve, grid, "--curve") if args.curve else (
+        "oq.sph_depth" if "oq.sph_depth" in grid and x != "oq.sph_depth" else None)
+    panel = grid_key(args.panel, grid, "--panel") if args.panel else (
+        "oq.split" if "oq.split" in grid and "oq.split" not in (x, curve) else None)
+    if len({x, curve, panel} - {None}) != len([k for k in (x, curve, panel) if k]):
+        raise PlotError("--x, --curve and --panel must be different grid keys")
+    for w in args.where:
+        key, eq, value = w.partition("=")
+        if not eq:
+            raise PlotError(f"--where {w!r}: expected KEY=VALUE")
+        key = grid_key(key, grid, "--where")
+        df = df[df[key].astype(str) == value]
+        if df.empty:
+            raise PlotError(f"--where {w}: no rows left")
+    df, scene = pick(df, "scene", args.scene, "--scene")
+    reference = df[df["method"] == args.reference] if args.reference else None
+    df, method = pick(df, "method", args.method, "--method")
+    for g in grid:
+        if g not in (x, curve, panel) and df[g].nunique() > 1:
+            raise PlotError(f"the sweep also varies {g} ({', '.join(map(str, sorted(df[g].unique(), key=sort_key)))}): "
+                            f"fix it with --where {g}=VALUE or plot it with --curve/--panel")
+    y = STATS[args.stat]
+    out_dir = pathlib.Path(args.out) if args.out else (src if src.is_dir() else src.parent)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = []
+    for ray_type in args.ray_types:
+        sub = df[df["ray_type"] == ray_type]
+        if sub.empty:
+            print(f"plot.py: no {ray_type} rays in the sweep; skipped", file=sys.stderr)
+            continue
+        panels = sorted(sub[panel].unique(), key=sort_key) if panel else [None]
+        fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2), sharey=True, squeeze=False)
+        for ax, pv in zip(axes[0], panels):
+            part = sub if pv is None else sub[sub[panel] == pv]
+            curves = sorted(part[curve].unique(), key=sort_key) if curve else [None]
+            for cv in curves:
+                line = (part if cv is None else part[part[curve] == cv]).copy()
+                line["_x"] = pd.to_numeric(line[x], errors="coerce")
+                line = line.sort_values("_x")
+                label = method if cv is None else f"{LABELS.get(curve, curve)} {cv}"
+                ax.plot(line["_x"], line[y], marker="o", label=label)
+            if reference is not None and not reference.empty:
+                ref = reference[reference["ray_type"] == ray_type][y]
+                if not ref.empty:
+                    ax.axhline(ref.mean(), color="gray", linestyle="--", label=f"{args.reference}")
+            xs = sorted(pd.to_numeric(part[x], errors="coerce").dropna().unique())
+            if xs and min(xs) > 0 and max(xs) / min(xs) >= 8:
+                ax.set_xscale("log", base=2)
+            ax.set_xticks(xs)
+            ax.set_xticklabels([f"{v:g}" for v in xs])
+            ax.minorticks_off()
+            ax.set_xlabel(LABELS.get(x, x))
+            ax.grid(True, alpha=0.3)
+            if pv is not None:
+                ax.set_title(f"{LABELS.get(panel, panel)}: {pv}")
+        axes[0][0].set_ylabel(f"frame time, {args.stat} cast ms")
+        axes[0][0].set_ylim(bottom=0)
+        axes[0][-1].legend(fontsize="small")
+        clock = ",".join(sorted(map(str, sub["clock"].dropna().unique())))
+        res = f"{int(sub['width'].iloc[0])}x{int(sub['height'].iloc[0])}"
+        where = "; " + ", ".join(args.where) if args.where else ""
+        fig.suptitle(f"{scene}, {method}, {ray_type} rays, {res}\n"
+                     f"({THESIS_FIGURE.get(ray_type, 'thesis')} layout; clock {clock}{where})", fontsize="medium")
+        fig.tight_layout()
+        path = out_dir / f"sweep-{ray_type}.{args.format}"
+        fig.savefig(path, dpi=args.dpi)
+        plt.close(fig)
+        written.append(path)
+    if not written:
+        raise PlotError(f"no rows for the ray types {', '.join(args.ray_types)}")
+    return written
+
+
+def plot_run(args) -> list[pathlib.Path]:
+    run_dir = pathlib.Path(args.run)
+    csv_path = run_dir / "frames.csv"
+    if not csv_path.is_file():
+        raise PlotError(f"{csv_path}: no such file (is {run_dir} an oqbench --out folder?)")
+    df = pd.read_csv(csv_path)
+    if df.empty:
+        raise PlotError(f"{csv_path}: no frames")
+    ray_types = list(dict.fromkeys(df["ray_type"]))
+    with_queries = "queries" in df.columns and df["queries"].notna().any()
+    rows = 2 if with_queries else 1
+    fig, axes = plt.subplots(rows, len(ray_types), figsize=(5.5 * len(ray_types), 3.6 * rows), squeeze=False,
+                             sharex=True)
+    for col, ray_type in enumerate(ray_types):
+        sub = df[df["ray_type"] == ray_type]
+        ax = axes[0][col]
+        for (scene, method), line in sub.groupby(["scene", "method"], sort=False):
+            label = method if sub["scene"].nunique() == 1 else f"{scene} {method}"
+            ax.plot(line["frame"], line["cast_ms"], marker=".", label=label)
+        positive = sub["cast_ms"][sub["cast_ms"] > 0]
+        if not positive.empty and positive.max() / positive.min() > 30:
+            ax.set_yscale("log")  # methods 10-40x apart would flatten each other on a linear axis
+        else:
+            ax.set_ylim(bottom=0)
+        ax.set_title(f"{ray_type} rays")
+        ax.set_ylabel("cast ms per frame")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small")
+        if with_queries:
+            ax = axes[1][col]
+            for (scene, method), line in sub[sub["queries"].notna()].groupby(["scene", "method"], sort=False):
+                ax.plot(line["frame"], line["queries"], marker=".", label=method)
+                if "pairs_rendered" in line and line["pairs_rendered"].notna().any():
+                    ax.plot(line["frame"], line["pairs_rendered"], marker=".", linestyle=":",
+                            label=f"{method} pairs rendered")
+            ax.set_ylabel("per frame: occlusion queries\n(dotted: pairs rendered)")
+            ax.set_ylim(bottom=0)
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize="small")
+        axes[-1][col].set_xlabel("frame")
+        if not math.isnan(df["frame"].max()) and df["frame"].max() < 20:
+            axes[-1][col].set_xticks(sorted(df["frame"].unique()))
+    fig.suptitle(f"{run_dir} ({int(df['width'].iloc[0])}x{int(df['height'].iloc[0])})", fontsize="medium")
+    fig.tight_layout()
+    out_dir = pathlib.Path(args.out) if args.out else run_dir
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / f"frames.{args.format}"
+    fig.savefig(path, dpi=args.dpi)
+    plt.close(fig)
+    return [path]
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description="Plot oqbench sweeps (thesis Figures 6.2/6.4) and runs.")
+    sub = parser.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("sweep", help="frame time vs a grid key, one curve and one panel per other key")
+    s.add_argument("sweep", metavar="SWEEP", help="a sweep.py --out folder or its sweep.csv")
+    s.add_argument("--method", default="oq", help="method to plot (default oq)")
+    s.add_argument("--scene", help="scene to plot (needed when the sweep has several)")
+    s.add_argument("--stat", choices=sorted(STATS), default="mean", help="frame time statistic (default mean)")
+    s.add_argument("--x", default="oq.max_leaf_triangles", help="grid key on the x axis")
+    s.add_argument("--curve", help="grid key with one curve per value (default oq.sph_depth, where swept)")
+    s.add_argument("--panel", help="grid key with one panel per value (default oq.split, where swept)")
+    s.add_argument("--where", action="append", default=[], metavar="KEY=VALUE",
+                   help="keep only the points with this grid value (repeatable)")
+    s.add_argument("--ray-types", type=lambda t: [x for x in t.split(",") if x], default=["primary", "shadow"],
+                   help="comma-separated (default primary,shadow)")
+    s.add_argument("--reference", metavar="METHOD",
+                   help="also draw this method's mean frame time as a dashed line (e.g. embree-packet16)")
+    r = sub.add_parser("run", help="per-frame cast time and queries of one run")
+    r.add_argument("run", metavar="RUN_DIR")
+    for p in (s, r):
+        p.add_argument("--out", metavar="DIR", help="output folder (default: the input folder)")
+        p.add_argument("--format", choices=("png", "pdf", "svg"), default="png")
+        p.add_argument("--dpi", type=int, default=150)
+    args = parser.parse_args(argv)
+    try:
+        written = plot_sweep(args) if args.command == "sweep" else plot_run(args)
+    except PlotError as e:
+        print(f"plot.py: error: {e}", file=sys.stderr)
+        return 2
+    for path in written:
+        print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
