@@ -28,7 +28,7 @@ void trace_set(RayCaster& caster, const PinholeCamera& camera, const RayTree& tr
   results.resize_for(tree);
   const RaySet& s = tree.sets[index];
   const std::size_t n = s.rays.rays.size();
-  if (s.type == RayType::primary) {
+  if (s.camera) {
     results.hits[index].assign(n, Hit{});
     caster.trace_primary(camera, results.hits[index], stats);
   } else if (s.occlusion()) {

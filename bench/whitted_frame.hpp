@@ -29,6 +29,7 @@ namespace oq {
 struct RaySet {
   RayType type = RayType::primary;
   int bounce = 0;
+  bool camera = false;             // the primary set of a camera: cast with trace_primary
   int layers = 1;                  // rays.height == height * layers
   RayImage rays;                   // primary: the camera's rays (methods generate their own)
   std::vector<glm::vec3> weight;   // closest-hit sets: each ray's throughput (0 when inactive)

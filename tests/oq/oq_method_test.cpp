@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <memory>
 #include <set>
 
 namespace oq {
@@ -329,11 +331,6 @@ TEST(OqMethod, RenderFrameShadesAndTimesEveryPass) {
   EXPECT_GT(s.counters["queries"], 0u);
 }
 
-}  // namespace
-}  // namespace oq
-
-namespace oq {
-namespace {
 
 TEST(OqMethod, GpuCountersMatchTheCpuCount) {
   const Scene scene = make_grid_scene(8);
@@ -357,6 +354,34 @@ TEST(OqMethod, GpuCountersMatchTheCpuCount) {
     // The CPU's fragments x triangles bounds what the shaders ran (pixels off the box skip).
     EXPECT_LT(sg.counters["tri_tests"], sc.counters["tri_tests"]);
     EXPECT_GT(sg.counters["tri_tests"], 0u);
+  }
+}
+
+
+TEST(OqMethod, EglAndOsMesaGiveIdenticalHits) {
+  const Scene scene = make_grid_scene(8);
+  const PinholeCamera cam = grid_camera(64, 48);
+  std::vector<std::vector<Hit>> results;
+  for (const char* backend : {"egl", "osmesa"}) {
+    OqParams p = test::small_params();
+    p.gl_backend = backend;
+    std::unique_ptr<OqMethod> oq;
+    try {
+      oq = std::make_unique<OqMethod>(p);
+    } catch (const std::exception& e) {
+      GTEST_SKIP() << backend << " is not available here: " << e.what();
+    }
+    EXPECT_EQ(oq->gl_info().backend, backend);
+    oq->build(scene);
+    std::vector<Hit> hits(64 * 48);
+    FrameStats s;
+    oq->trace_primary(cam, hits, s);
+    results.push_back(hits);
+  }
+  ASSERT_EQ(results.size(), 2u);
+  for (std::size_t i = 0; i < results[0].size(); ++i) {
+    EXPECT_EQ(results[0][i].prim, results[1][i].prim) << i;
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(results[0][i].t), std::bit_cast<std::uint32_t>(results[1][i].t)) << i;
   }
 }
 

@@ -1,0 +1,286 @@
+#include "bench/whitted_tracer.hpp"
+
+#include "renderer/core/secondary_rays.hpp"
+#include "renderer/shading/phong.hpp"
+#include "renderer/shading/scatter.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace oq {
+
+namespace {
+
+bool any_positive(const glm::vec3& v) { return v.x > 0.f || v.y > 0.f || v.z > 0.f; }
+
+float max_component(const glm::vec3& v) { return std::max({v.x, v.y, v.z}); }
+
+bool takes_direct_light(const Material& m, const OpticalProperties& o) {
+  return o.direct > 0.f && (any_positive(m.kd) || (any_positive(m.ks) && m.ns > 0.f));
+}
+
+// The closest-hit sets of one bounce, in order.
+std::vector<std::size_t> closest_sets(const RayTree& tree, int bounce) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < tree.sets.size(); ++i)
+    if (!tree.sets[i].occlusion() && tree.sets[i].bounce == bounce) out.push_back(i);
+  return out;
+}
+
+const std::vector<Hit>& hits_of(const RayTreeResults& r, const RayTree& tree, std::size_t set) {
+  if (set >= r.hits.size() || r.hits[set].size() != tree.sets[set].rays.rays.size())
+    throw std::invalid_argument("WhittedTracer: the results lack the hits of a ray set");
+  return r.hits[set];
+}
+
+RaySet make_set(RayType type, int bounce, int width, int height, int layers) {
+  RaySet s;
+  s.type = type;
+  s.bounce = bounce;
+  s.layers = layers;
+  s.rays = RayImage(width, height * layers);
+  if (type != RayType::shadow) s.weight.assign(s.rays.rays.size(), glm::vec3(0.f));
+  return s;
+}
+
+std::size_t count_active(const RayImage& img) { return img.active_count(); }
+
+}  // namespace
+
+WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading) {
+  WhittedParams p;
+  p.max_depth = plan.max_depth;
+  p.shadows = plan.runs(RayType::shadow);
+  p.reflection = plan.runs(RayType::reflection);
+  p.refraction = plan.runs(RayType::refraction);
+  p.min_throughput = shading.min_throughput;
+  p.environment = shading.environment;
+  return p;
+}
+
+WhittedTracer::WhittedTracer(const Scene& scene, std::vector<OpticalProperties> optics,
+                             const glm::vec3& light, const WhittedParams& params)
+    : scene_(&scene), optics_(std::move(optics)), light_(light), params_(params),
+      diagonal_(scene.bounds().diagonal()) {
+  if (optics_.size() != scene.materials.size())
+    throw std::invalid_argument("WhittedTracer: one OpticalProperties per material expected");
+  if (params_.max_depth < 0) throw std::invalid_argument("WhittedTracer: max_depth < 0");
+}
+
+RayTree WhittedTracer::begin(const PinholeCamera& camera) const {
+  RayImage rays(camera.width(), camera.height());
+  for (int y = 0; y < camera.height(); ++y)
+    for (int x = 0; x < camera.width(); ++x) {
+      Ray& r = rays.rays[std::size_t(y) * std::size_t(camera.width()) + std::size_t(x)];
+      r.org = camera.origin();
+      r.dir = camera.direction(x, y);
+      r.tnear = 0.f;
+      r.tfar = kInfinity;
+    }
+  RayTree tree = begin(rays);
+  tree.sets[0].camera = true;
+  return tree;
+}
+
+RayTree WhittedTracer::begin(const RayImage& rays) const {
+  RayTree tree;
+  tree.width = rays.width;
+  tree.height = rays.height;
+  RaySet s;
+  s.type = RayType::primary;
+  s.bounce = 0;
+  s.layers = 1;
+  s.rays = rays;
+  s.weight.resize(rays.rays.size());
+  for (std::size_t i = 0; i < rays.rays.size(); ++i) s.weight[i] = glm::vec3(rays.rays[i].active() ? 1.f : 0.f);
+  s.active = count_active(s.rays);
+  tree.sets.push_back(std::move(s));
+  return tree;
+}
+
+int WhittedTracer::add_shadow_set(RayTree& tree, int bounce, const RayTreeResults& feed) const {
+  if (!params_.shadows) return -1;
+  const std::vector<std::size_t> sources = closest_sets(tree, bounce);
+  if (sources.empty()) return -1;
+  int layers = 0;
+  for (std::size_t s : sources) layers += tree.sets[s].layers;
+  RaySet out = make_set(RayType::shadow, bounce, tree.width, tree.height, layers);
+  const int index = int(tree.sets.size());
+  std::size_t offset = 0;
+  for (std::size_t s : sources) {
+    RaySet& src = tree.sets[s];
+    const std::vector<Hit>& hits = hits_of(feed, tree, s);
+    src.shadow_set = index;
+    src.shadow_offset = offset;
+    const std::size_t n = src.rays.rays.size();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        const Ray& ray = src.rays.rays[i];
+        const Hit& h = hits[i];
+        if (!ray.active() || !h.hit()) continue;
+        const std::uint32_t mid = scene_->material_ids[h.prim];
+        if (!takes_direct_light(scene_->materials[mid], optics_[mid])) continue;
+        // make_shadow_rays' rule, with the ray's origin as the eye.
+        const glm::vec3 ng = scene_->geometric_normal(h.prim);
+        const float len = glm::length(ng);
+        if (!(len > 0.f)) continue;
+        const glm::vec3 p = hit_position(*scene_, h);
+        glm::vec3 nrm = ng / len;
+        if (glm::dot(nrm, ray.org - p) < 0.f) nrm = -nrm;
+        if (!(glm::dot(nrm, light_ - p) > 0.f)) continue;
+        const glm::vec3 o = offset_origin(p, nrm, diagonal_);
+        Ray sr;
+        sr.org = o;
+        sr.dir = light_ - o;
+        sr.tnear = 0.f;
+        sr.tfar = 1.f - 1e-4f;
+        out.rays.rays[offset + i] = sr;
+      }
+    });
+    offset += n;
+  }
+  out.active = count_active(out.rays);
+  tree.sets.push_back(std::move(out));
+  return index;
+}
+
+int WhittedTracer::add_next_bounce(RayTree& tree, int bounce, const RayTreeResults& feed) const {
+  const int next = bounce + 1;
+  if (next > params_.max_depth) return 0;
+  const bool want[2] = {params_.reflection, params_.refraction};
+  if (!want[0] && !want[1]) return 0;
+  const std::vector<std::size_t> sources = closest_sets(tree, bounce);
+  const std::size_t P = tree.pixels();
+
+  // Children of every node (ray of bounce `bounce`), in node order: sources, then rays.
+  std::size_t nodes = 0;
+  for (std::size_t s : sources) nodes += tree.sets[s].rays.rays.size();
+  std::vector<Ray> kid_ray[2] = {std::vector<Ray>(nodes, Ray::inactive()), std::vector<Ray>(nodes, Ray::inactive())};
+  std::vector<glm::vec3> kid_weight[2] = {std::vector<glm::vec3>(nodes), std::vector<glm::vec3>(nodes)};
+  std::size_t base = 0;
+  for (std::size_t s : sources) {
+    const RaySet& src = tree.sets[s];
+    const std::vector<Hit>& hits = hits_of(feed, tree, s);
+    const std::size_t n = src.rays.rays.size();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        const Ray& ray = src.rays.rays[i];
+        const Hit& h = hits[i];
+        if (!ray.active() || !h.hit()) continue;
+        const OpticalProperties& o = optics_[scene_->material_ids[h.prim]];
+        if (!o.reflective && !o.refractive) continue;
+        const SurfacePoint sp = surface_point(*scene_, h, ray.org);
+        if (sp.degenerate) continue;
+        const Scatter sc = scatter(glm::normalize(ray.dir), sp, o);
+        const glm::vec3 w[2] = {src.weight[i] * sc.reflect_weight, src.weight[i] * sc.refract_weight};
+        const glm::vec3 dir[2] = {sc.reflect_dir, sc.refract_dir};
+        const glm::vec3 side[2] = {sc.incident_side, -sc.incident_side};
+        for (int k = 0; k < 2; ++k) {
+          if (!want[k] || !(max_component(w[k]) >= params_.min_throughput) || !any_positive(w[k])) continue;
+          Ray c;
+          c.org = offset_origin(sp.p, side[k], diagonal_);
+          c.dir = dir[k];
+          c.tnear = 0.f;
+          c.tfar = kInfinity;
+          kid_ray[k][base + i] = c;
+          kid_weight[k][base + i] = w[k];
+        }
+      }
+    });
+    base += n;
+  }
+
+  // Layer of each child: its rank among the children of the same type of its pixel.
+  int added = 0;
+  for (int k = 0; k < 2; ++k) {
+    if (!want[k]) continue;
+    std::vector<std::uint32_t> count(P, 0);
+    auto for_pixel_nodes = [&](std::size_t p, auto&& f) {
+      std::size_t off = 0;
+      for (std::size_t s : sources) {
+        const RaySet& src = tree.sets[s];
+        for (int l = 0; l < src.layers; ++l) f(off + std::size_t(l) * P + p);
+        off += src.rays.rays.size();
+      }
+    };
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t p = r.begin(); p != r.end(); ++p)
+        for_pixel_nodes(p, [&](std::size_t node) { count[p] += kid_ray[k][node].active() ? 1u : 0u; });
+    });
+    const std::uint32_t layers = std::max<std::uint32_t>(1, *std::max_element(count.begin(), count.end()));
+    RaySet out = make_set(k == 0 ? RayType::reflection : RayType::refraction, next, tree.width,
+                          tree.height, int(layers));
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t p = r.begin(); p != r.end(); ++p) {
+        std::size_t rank = 0;
+        for_pixel_nodes(p, [&](std::size_t node) {
+          if (!kid_ray[k][node].active()) return;
+          out.rays.rays[rank * P + p] = kid_ray[k][node];
+          out.weight[rank * P + p] = kid_weight[k][node];
+          ++rank;
+        });
+      }
+    });
+    out.active = count_active(out.rays);
+    tree.sets.push_back(std::move(out));
+    ++added;
+  }
+  return added;
+}
+
+RgbImage WhittedTracer::composite(const RayTree& tree, const RayTreeResults& results) const {
+  RgbImage img;
+  img.width = tree.width;
+  img.height = tree.height;
+  const std::size_t P = tree.pixels();
+  img.pixels.assign(P, glm::vec3(0.f));
+  std::vector<std::size_t> sets;
+  for (std::size_t s = 0; s < tree.sets.size(); ++s) {
+    if (tree.sets[s].occlusion()) continue;
+    hits_of(results, tree, s);
+    const int sh = tree.sets[s].shadow_set;
+    if (sh >= 0 && (std::size_t(sh) >= results.occluded.size() ||
+                    results.occluded[std::size_t(sh)].size() != tree.sets[std::size_t(sh)].rays.rays.size()))
+      throw std::invalid_argument("WhittedTracer: the results lack the occlusion of a shadow set");
+    sets.push_back(s);
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t p = r.begin(); p != r.end(); ++p) {
+      glm::vec3 c(0.f);
+      for (std::size_t s : sets) {
+        const RaySet& set = tree.sets[s];
+        const std::vector<Hit>& hits = results.hits[s];
+        for (int l = 0; l < set.layers; ++l) {
+          const std::size_t i = std::size_t(l) * P + p;
+          const Ray& ray = set.rays.rays[i];
+          if (!ray.active()) continue;
+          const Hit& h = hits[i];
+          if (!h.hit()) {
+            c += set.weight[i] * (set.bounce == 0 ? params_.background : params_.environment);
+            continue;
+          }
+          const std::uint32_t mid = scene_->material_ids[h.prim];
+          const SurfacePoint sp = surface_point(*scene_, h, ray.org);
+          bool lit;
+          if (set.shadow_set >= 0) {
+            const RaySet& shadow = tree.sets[std::size_t(set.shadow_set)];
+            const std::size_t j = set.shadow_offset + i;
+            lit = shadow.rays.rays[j].active() && results.occluded[std::size_t(set.shadow_set)][j] == 0;
+          } else {
+            lit = faces_light(sp, light_);
+          }
+          const glm::vec3 local = glm::clamp(phong(scene_->materials[mid], sp, light_, params_.ambient, lit),
+                                             glm::vec3(0.f), glm::vec3(1.f));
+          c += set.weight[i] * optics_[mid].direct * local;
+        }
+      }
+      img.pixels[p] = glm::clamp(c, glm::vec3(0.f), glm::vec3(1.f));
+    }
+  });
+  return img;
+}
+
+}  // namespace oq

@@ -1,0 +1,76 @@
+#pragma once
+// A recursive Whitted ray tracer built only on the RayCaster interface: it makes the rays of each
+// bounce from the hits of the previous one, and composites the image from any method's answers on
+// those rays. Whose hits feed the next bounce is the caller's choice (bench/whitted_render.hpp:
+// one shared set of rays per frame from a setup caster, or a method's own rays).
+//
+// Per hit (renderer/shading/scatter.hpp): reflection ray with origin pushed to the incident side,
+// refraction ray with origin pushed to the transmitted side (the offset rule of
+// renderer/core/secondary_rays.hpp), each carrying throughput = parent throughput x its weight
+// (Fresnel-weighted where the material says so); a ray is cast only while some channel of its
+// throughput is >= min_throughput and its bounce <= max_depth. Shadow rays at every hit whose
+// material takes direct light, with make_shadow_rays' rule (from the ray's origin as the eye).
+// Colour: sum over the tree of throughput x clamp(Phong, 0, 1) x direct weight; a ray that misses
+// adds throughput x background (bounce 0) or x environment (later); the sum is clamped to [0, 1].
+#include "bench/ray_plan.hpp"
+#include "bench/shading.hpp"
+#include "bench/whitted_config.hpp"
+#include "bench/whitted_frame.hpp"
+#include "renderer/core/pinhole_camera.hpp"
+#include "renderer/core/scene.hpp"
+#include "renderer/shading/optical_properties.hpp"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace oq {
+
+struct WhittedParams {
+  int max_depth = 3;          // bounces of reflection/refraction rays ([render] max_depth)
+  bool shadows = true;        // cast shadow rays (else a surface facing the light is lit)
+  bool reflection = true;     // cast reflection rays
+  bool refraction = true;     // cast refraction rays
+  float min_throughput = 1e-3f;
+  float ambient = kAmbient;
+  glm::vec3 background = kBackground;   // missed primary rays
+  glm::vec3 environment = kBackground;  // missed secondary rays
+};
+
+// The ray types the plan runs, its depth, and the [shading] settings.
+WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading);
+
+class WhittedTracer {
+ public:
+  // `optics`: one per scene material. The scene must outlive the tracer.
+  WhittedTracer(const Scene& scene, std::vector<OpticalProperties> optics, const glm::vec3& light,
+                const WhittedParams& params);
+
+  const WhittedParams& params() const { return params_; }
+  const Scene& scene() const { return *scene_; }
+  const std::vector<OpticalProperties>& optics() const { return optics_; }
+
+  // A new tree whose only set is bounce 0's closest-hit set: the camera's rays (cast by methods
+  // with trace_primary), or arbitrary rays (cast with trace_closest; e.g. tests).
+  RayTree begin(const PinholeCamera& camera) const;
+  RayTree begin(const RayImage& rays) const;
+
+  // Adds the shadow set of bounce `bounce` from `feed`'s hits of that bounce's closest-hit sets
+  // (no-op when shadows are off). Returns its index, or -1.
+  int add_shadow_set(RayTree& tree, int bounce, const RayTreeResults& feed) const;
+  // Adds the reflection / refraction sets of bounce `bounce` + 1 from `feed`'s hits of bounce
+  // `bounce` (those the params cast; none beyond max_depth). Returns how many sets it added.
+  int add_next_bounce(RayTree& tree, int bounce, const RayTreeResults& feed) const;
+
+  // The image from `results` (one method's answers on `tree`'s rays; every set answered).
+  RgbImage composite(const RayTree& tree, const RayTreeResults& results) const;
+
+ private:
+  const Scene* scene_;
+  std::vector<OpticalProperties> optics_;
+  glm::vec3 light_;
+  WhittedParams params_;
+  float diagonal_;
+};
+
+}  // namespace oq

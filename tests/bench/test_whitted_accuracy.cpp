@@ -1,0 +1,120 @@
+// Every Embree variant renders the same Whitted image as the ground truth: on its own rays
+// (render_whitted) and on the shared rays of a setup caster, as the harness times them.
+#include "bench/camera_config.hpp"
+#include "bench/config.hpp"
+#include "bench/config_table.hpp"
+#include "bench/metrics.hpp"
+#include "bench/scene_source.hpp"
+#include "bench/whitted_render.hpp"
+#include "reference/reference_casters.hpp"
+#include "renderer/scene/default_room.hpp"
+#include "test_support.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace oq {
+namespace {
+
+const std::vector<std::string> kEmbree = {"embree-single", "embree-packet4", "embree-packet8", "embree-packet16"};
+
+struct Case {
+  Scene scene;
+  glm::vec3 light{0.f};
+  CameraPose pose;
+};
+
+Case from_config(const std::string& name, int width, int height) {
+  const BenchConfig c = load_config(test::source_dir() / "configs" / name,
+                                    {fmt::format("render.width={}", width), fmt::format("render.height={}", height)});
+  Case k;
+  k.scene = load_scene(c.scene);
+  k.light = scene_light(c.scene, k.scene);
+  toml::table camera = c.camera;
+  ConfigTable t(camera, "camera", c.file);
+  k.pose = parse_camera_config(t, default_pose(c.scene, k.scene))->at(0);
+  return k;
+}
+
+std::filesystem::path cornell(const std::string& file) {
+  return test::shared_scenes_dir() / "cornell_box" / file;
+}
+
+// Clear glass and water (their MTL Tf of 0.1 would hide refraction errors in the PSNR).
+std::vector<OpticalProperties> clear_glass(const Scene& s) {
+  std::vector<OpticalProperties> o = optical_properties(s);
+  for (std::size_t i = 0; i < o.size(); ++i)
+    if (o[i].refractive) {
+      MaterialOverride v;
+      v.transmission = glm::vec3(0.9f);
+      o[i] = apply_override(o[i], v);
+    }
+  return o;
+}
+
+void expect_all_agree(const Case& k, int width, int height, double min_psnr) {
+  WhittedParams params;
+  params.max_depth = 3;
+  const WhittedTracer tracer(k.scene, clear_glass(k.scene), k.light, params);
+  const PinholeCamera camera(k.pose, width, height);
+  auto truth = make_reference_caster("truth");
+  truth->build(k.scene);
+  const RgbImage truth_own = render_whitted(*truth, tracer, camera);
+
+  // The harness's way: one shared ray tree from embree-packet16's hits.
+  auto setup = make_reference_caster("embree-packet16");
+  setup->build(k.scene);
+  const RayTree tree = trace_ray_tree(*setup, tracer, camera);
+  std::size_t secondary = 0;
+  for (const RaySet& s : tree.sets)
+    if (s.bounce > 0 && !s.occlusion()) secondary += s.active;
+  EXPECT_GT(secondary, std::size_t(width) * std::size_t(height) / 20) << "the view sees mirrors and glass";
+  const RayTreeResults truth_shared = trace_tree(*truth, camera, tree);
+  const RgbImage truth_image = tracer.composite(tree, truth_shared);
+
+  for (const std::string& name : kEmbree) {
+    auto m = make_reference_caster(name);
+    m->build(k.scene);
+    const double own = psnr_db(rmse(render_whitted(*m, tracer, camera), truth_own));
+    const RayTreeResults r = trace_tree(*m, camera, tree);
+    const double shared = psnr_db(rmse(tracer.composite(tree, r), truth_image));
+    EXPECT_GE(own, min_psnr) << name << " on its own rays";
+    EXPECT_GE(shared, min_psnr) << name << " on the shared rays";
+    for (std::size_t i = 0; i < tree.sets.size(); ++i) {
+      const RaySet& s = tree.sets[i];
+      EXPECT_GE(set_agreement(tree, i, r, truth_shared), 0.99)
+          << name << " " << ray_type_name(s.type) << " bounce " << s.bounce;
+    }
+    std::printf("  %-16s own %6.1f dB  shared %6.1f dB\n", name.c_str(), own, shared);
+  }
+}
+
+TEST(WhittedAccuracy, DefaultRoom) {
+  DefaultRoomParams p;
+  p.object_triangles = 3000;
+  Case k;
+  k.scene = make_default_room(p);
+  k.light = default_room_light();
+  k.pose = default_room_camera();
+  expect_all_agree(k, 128, 96, 40.0);
+}
+
+TEST(WhittedAccuracy, CornellBoxSphere) {
+  OQ_REQUIRE_FILE(cornell("CornellBox-Sphere.obj"));
+  expect_all_agree(from_config("cornellbox-sphere.toml", 160, 120), 160, 120, 40.0);
+}
+
+TEST(WhittedAccuracy, CornellBoxWater) {
+  OQ_REQUIRE_FILE(cornell("CornellBox-Water.obj"));
+  expect_all_agree(from_config("cornellbox-water.toml", 160, 120), 160, 120, 40.0);
+}
+
+TEST(WhittedAccuracy, CornellBoxMirror) {
+  OQ_REQUIRE_FILE(cornell("CornellBox-Mirror.obj"));
+  expect_all_agree(from_config("cornellbox-mirror.toml", 160, 120), 160, 120, 40.0);
+}
+
+}  // namespace
+}  // namespace oq
