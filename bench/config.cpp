@@ -1,6 +1,7 @@
 #include "bench/config.hpp"
 
 #include "bench/config_table.hpp"
+#include "bench/oq_config.hpp"
 #include "renderer/core/errors.hpp"
 
 #include <fmt/format.h>
@@ -150,6 +151,7 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
       else if (std::string_view(s) == "oq") c.oq = *t;
       else c.gl = *t;
     }
+  (void)parse_oq_config(c);  // [oq] and [gl] are checked even when "oq" does not run
   return c;
 }
 

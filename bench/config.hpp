@@ -28,7 +28,7 @@ struct RenderConfig {
 };
 
 struct RunConfig {
-  std::vector<std::string> methods = {"embree-single", "embree-packet16", "truth"};
+  std::vector<std::string> methods = {"oq", "embree-single", "embree-packet16", "truth"};
   std::vector<std::string> ray_types = {"primary", "shadow"};
   bool validate = true;
   bool images = false;

@@ -21,7 +21,7 @@ const std::vector<std::string>& csv_columns() {
     std::vector<std::string> c = {
         "scene", "method", "ray_type", "frame", "width", "height", "rays", "hits",
         "cast_ms", "wall_ms", "mrays_s", "clock", "build_ms",
-        "hit_agreement", "shadow_agreement", "rmse", "psnr_db"};
+        "hit_agreement", "triangle_agreement", "shadow_agreement", "rmse", "psnr_db"};
     for (const auto& p : pass_names()) c.push_back("pass_" + p + "_ms");
     for (const auto& n : counter_names()) c.push_back(n);
     c.push_back("box_tests_per_ray");

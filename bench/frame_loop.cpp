@@ -211,7 +211,10 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
           row.wall_ms = ms_since(t0);
           row.rays = N;
           for (const Hit& h : res.primary) row.hits += h.hit() ? 1 : 0;
-          if (truth) row.hit_agreement = hit_agreement(res.primary, truth_primary);
+          if (truth) {
+            row.hit_agreement = hit_agreement(res.primary, truth_primary);
+            row.triangle_agreement = triangle_agreement(res.primary, truth_primary);
+          }
         } else {
           m.caster->trace_occluded(shadow_rays, res.occluded, row.stats);
           row.wall_ms = ms_since(t0);

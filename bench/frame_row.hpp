@@ -17,7 +17,7 @@ struct FrameRow {
   double wall_ms = 0.0;     // CPU wall time around the whole call
   double build_ms = 0.0;    // the method's acceleration-structure build (once per run)
   std::string clock;
-  std::optional<double> hit_agreement, shadow_agreement, rmse, psnr_db;
+  std::optional<double> hit_agreement, triangle_agreement, shadow_agreement, rmse, psnr_db;
   FrameStats stats;
 
   double mrays_s() const { return cast_ms > 0.0 ? double(rays) / (cast_ms * 1e3) : 0.0; }

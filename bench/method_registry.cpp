@@ -1,5 +1,6 @@
 #include "bench/method_registry.hpp"
 
+#include "bench/oq_config.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/errors.hpp"
 
@@ -9,11 +10,12 @@ namespace oq {
 
 std::vector<std::string> method_names() {
   std::vector<std::string> names = reference_caster_names();
+  names.push_back("oq");
   return names;
 }
 
 std::unique_ptr<RayCaster> make_method(const std::string& name, const BenchConfig& config) {
-  (void)config;
+  if (name == "oq") return make_oq_method(config);
   for (const auto& n : reference_caster_names())
     if (n == name) return make_reference_caster(name);
   throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})", config.file, name,

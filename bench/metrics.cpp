@@ -1,5 +1,6 @@
 #include "bench/metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -10,8 +11,22 @@ double hit_agreement(std::span<const Hit> a, std::span<const Hit> b) {
   if (a.size() != b.size()) throw std::logic_error("hit_agreement: sizes differ");
   if (a.empty()) return 1.0;
   std::size_t same = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) same += same_hit(a[i], b[i]) ? 1 : 0;
+  return double(same) / double(a.size());
+}
+
+double triangle_agreement(std::span<const Hit> a, std::span<const Hit> b) {
+  if (a.size() != b.size()) throw std::logic_error("triangle_agreement: sizes differ");
+  if (a.empty()) return 1.0;
+  std::size_t same = 0;
   for (std::size_t i = 0; i < a.size(); ++i) same += a[i].prim == b[i].prim ? 1 : 0;
   return double(same) / double(a.size());
+}
+
+bool same_hit(const Hit& a, const Hit& b) {
+  if (a.prim == b.prim) return true;
+  if (!a.hit() || !b.hit()) return false;
+  return std::abs(a.t - b.t) <= kTieTolerance * std::max(a.t, b.t);
 }
 
 double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a,

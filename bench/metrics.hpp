@@ -9,8 +9,15 @@
 
 namespace oq {
 
-// Fraction of rays whose hit/miss and triangle agree (1 when there are no rays).
+// Two hits agree when both miss, both hit the same triangle, or both hit at the same distance
+// (|ta - tb| <= kTieTolerance * max(ta, tb)): a tie between coplanar duplicate or overlapping
+// triangles (Sibenik has hundreds) or on a shared edge, where "the" triangle is not defined.
+inline constexpr float kTieTolerance = 1e-5f;
+bool same_hit(const Hit& a, const Hit& b);
+// Fraction of rays whose hits agree as in same_hit (1 when there are no rays).
 double hit_agreement(std::span<const Hit> a, std::span<const Hit> b);
+// Fraction of rays with exactly the same triangle id (or both missing): ties count as disagreement.
+double triangle_agreement(std::span<const Hit> a, std::span<const Hit> b);
 // Fraction of active rays of `rays` whose occlusion agrees (1 when none is active).
 double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a,
                         std::span<const std::uint8_t> b);

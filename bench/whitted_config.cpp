@@ -63,8 +63,11 @@ ShadingConfig parse_shading_config(ConfigTable& t, const Scene& scene) {
     } catch (const InputError& e) {
       std::vector<std::string> names;
       for (const Material& m : scene.materials) names.push_back(m.name);
-      throw InputError(fmt::format("{}: not a material of scene '{}' (its materials: {})", e.what(),
-                                   scene.name, fmt::join(names, ", ")));
+      // finish() says "<where>: <key>: unknown key (...)"; say what the key should have been.
+      std::string msg = e.what();
+      if (const auto pos = msg.find(": unknown key"); pos != std::string::npos) msg.resize(pos);
+      throw InputError(fmt::format("{}: not a material of scene '{}' (its materials: {})", msg, scene.name,
+                                   fmt::join(names, ", ")));
     }
   }
   t.finish();

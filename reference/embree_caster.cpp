@@ -217,7 +217,7 @@ void require_size(std::size_t got, int width, int height, const char* what) {
 
 }  // namespace
 
-EmbreeCaster::EmbreeCaster(int packet_width) : packet_width_(packet_width) {
+EmbreeCaster::EmbreeCaster(int packet_width, bool robust) : packet_width_(packet_width), robust_(robust) {
   if (packet_width != 1 && packet_width != 4 && packet_width != 8 && packet_width != 16)
     throw std::invalid_argument("EmbreeCaster: packet width must be 1, 4, 8 or 16");
 }
@@ -228,7 +228,7 @@ std::string EmbreeCaster::name() const {
 
 void EmbreeCaster::build(const Scene& scene) {
   const auto start = Clock::now();
-  scene_ = EmbreeScene(scene);
+  scene_ = EmbreeScene(scene, robust_);
   build_ms_ = ms_since(start);
 }
 
@@ -236,7 +236,8 @@ std::map<std::string, double> EmbreeCaster::build_info() const {
   return {{"embree_build_ms", build_ms_},
           {"embree_triangles", double(scene_.triangles())},
           {"embree_degenerate_triangles", double(scene_.degenerate())},
-          {"embree_packet_width", double(packet_width_)}};
+          {"embree_packet_width", double(packet_width_)},
+          {"embree_robust", robust_ ? 1.0 : 0.0}};
 }
 
 void EmbreeCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {

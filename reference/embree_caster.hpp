@@ -5,6 +5,11 @@
 // TBB, every task with FTZ/DAZ (ftz_daz.hpp). Primary rays are generated on the fly from
 // PinholeCamera::direction and traced with RTC_INTERSECT_CONTEXT_FLAG_COHERENT. Embree has no
 // per-ray work counters, so these methods report none.
+//
+// robust (the default) sets RTC_SCENE_FLAG_ROBUST: Embree's conservative traversal and
+// intersection, without which it misses rays that run inside a box face and meet the next
+// face's edge (tests/reference/axis_parallel_test.cpp). It costs about 20-25% of the ray rate
+// (readme-reference.md); robust = false gives Embree's default, fastest mode.
 #include "reference/embree_scene.hpp"
 #include "renderer/core/ray_caster.hpp"
 
@@ -13,11 +18,12 @@ namespace oq {
 class EmbreeCaster final : public RayCaster {
  public:
   // packet_width: 1, 4, 8 or 16 (std::invalid_argument otherwise).
-  explicit EmbreeCaster(int packet_width);
+  explicit EmbreeCaster(int packet_width, bool robust = true);
 
   std::string name() const override;
   void build(const Scene& scene) override;
-  // embree_build_ms, embree_triangles, embree_degenerate_triangles, embree_packet_width.
+  // embree_build_ms, embree_triangles, embree_degenerate_triangles, embree_packet_width,
+  // embree_robust (1 or 0).
   std::map<std::string, double> build_info() const override;
 
   void trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) override;
@@ -26,6 +32,7 @@ class EmbreeCaster final : public RayCaster {
 
  private:
   int packet_width_;
+  bool robust_;
   EmbreeScene scene_;
   double build_ms_ = 0.0;
 };

@@ -22,13 +22,11 @@ void commit(RTCScene scene) {
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(const Scene& scene) : triangles_(scene.triangle_count()) {
+EmbreeScene::EmbreeScene(const Scene& scene, bool robust) : triangles_(scene.triangle_count()) {
   RTCDevice device = embree_device();
   scene_ = rtcNewScene(device);
   check_embree("rtcNewScene");
-  // Robust mode: conservative traversal, so that rays along box faces and through shared edges
-  // are not lost (the ground truth is watertight; see readme-reference.md for its cost).
-  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  if (robust) rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
 
   const std::size_t n = triangles_;

@@ -14,7 +14,9 @@ namespace oq {
 class EmbreeScene {
  public:
   EmbreeScene() = default;
-  explicit EmbreeScene(const Scene& scene);  // builds and commits; throws std::runtime_error
+  // Builds and commits; throws std::runtime_error. robust: RTC_SCENE_FLAG_ROBUST (see
+  // EmbreeCaster).
+  EmbreeScene(const Scene& scene, bool robust);
   ~EmbreeScene();
   EmbreeScene(EmbreeScene&& other) noexcept;
   EmbreeScene& operator=(EmbreeScene&& other) noexcept;

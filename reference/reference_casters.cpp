@@ -11,19 +11,16 @@ std::vector<std::string> reference_caster_names() {
   return {"embree-single", "embree-packet4", "embree-packet8", "embree-packet16", "truth"};
 }
 
-std::unique_ptr<RayCaster> make_reference_caster(std::string_view name) {
-  if (name == "embree-single") return std::make_unique<EmbreeCaster>(1);
-  if (name == "embree-packet4") return std::make_unique<EmbreeCaster>(4);
-  if (name == "embree-packet8") return std::make_unique<EmbreeCaster>(8);
-  if (name == "embree-packet16") return std::make_unique<EmbreeCaster>(16);
-  if (name == "truth") return std::make_unique<TruthCaster>();
+std::unique_ptr<RayCaster> make_reference_caster(std::string_view name, const ReferenceOptions& options) {
+  const bool robust = options.embree_robust;
+  if (name == "embree-single") return std::make_unique<EmbreeCaster>(1, robust);
+  if (name == "embree-packet4") return std::make_unique<EmbreeCaster>(4, robust);
+  if (name == "embree-packet8") return std::make_unique<EmbreeCaster>(8, robust);
+  if (name == "embree-packet16") return std::make_unique<EmbreeCaster>(16, robust);
+  if (name == "truth") return std::make_unique<TruthCaster>(options.truth_bvh);
   std::string known;
   for (const auto& n : reference_caster_names()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("unknown reference method '" + std::string(name) + "' (known: " + known + ")");
-}
-
-std::unique_ptr<RayCaster> make_truth_caster(const BvhBuildParams& params) {
-  return std::make_unique<TruthCaster>(params);
 }
 
 std::string embree_version() {

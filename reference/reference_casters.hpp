@@ -13,11 +13,16 @@ namespace oq {
 
 std::vector<std::string> reference_caster_names();
 
-// Throws InputError "unknown reference method 'x' (known: ...)" for an unknown name.
-std::unique_ptr<RayCaster> make_reference_caster(std::string_view name);
+struct ReferenceOptions {
+  // Embree's RTC_SCENE_FLAG_ROBUST (see EmbreeCaster): correct at the extremes, about 20-25%
+  // slower; false = Embree's default mode.
+  bool embree_robust = true;
+  // The ground truth's BVH.
+  BvhBuildParams truth_bvh;
+};
 
-// The ground truth over a Bvh built with `params` (make_reference_caster("truth") uses the defaults).
-std::unique_ptr<RayCaster> make_truth_caster(const BvhBuildParams& params);
+// Throws InputError "unknown reference method 'x' (known: ...)" for an unknown name.
+std::unique_ptr<RayCaster> make_reference_caster(std::string_view name, const ReferenceOptions& options = {});
 
 // Version of the Embree library in use, e.g. "3.13.5" (from the device, so it is the runtime's).
 std::string embree_version();

@@ -24,7 +24,7 @@ TEST(Csv, ColumnsAreUniqueAndIncludeTheDocumentedOnes) {
   std::set<std::string> s(cols.begin(), cols.end());
   EXPECT_EQ(s.size(), cols.size());
   for (const char* c : {"scene", "method", "ray_type", "frame", "width", "height", "rays", "cast_ms",
-                        "mrays_s", "hits", "clock", "hit_agreement", "shadow_agreement", "rmse",
+                        "mrays_s", "hits", "clock", "hit_agreement", "triangle_agreement", "shadow_agreement", "rmse",
                         "psnr_db", "pass_query_ms", "queries", "box_tests", "tri_tests"})
     EXPECT_TRUE(s.contains(c)) << c;
 }

@@ -35,3 +35,18 @@ TEST(Metrics, RmseAndPsnr) {
 
 }  // namespace
 }  // namespace oq
+
+namespace oq {
+namespace {
+TEST(Metrics, TiesAtTheSameDistanceAgreeButNotAsTriangles) {
+  std::vector<Hit> a(3), b(3);
+  a[0] = Hit{2.0f, 7, 0.1f, 0.1f};
+  b[0] = Hit{2.0f + 1e-6f, 9, 0.2f, 0.2f};  // coplanar duplicate: a tie
+  a[1] = Hit{2.0f, 7, 0.f, 0.f};
+  b[1] = Hit{2.1f, 9, 0.f, 0.f};             // a different surface
+  a[2] = Hit{3.0f, 4, 0.f, 0.f};             // hit vs miss
+  EXPECT_NEAR(hit_agreement(a, b), 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(triangle_agreement(a, b), 0.0, 1e-12);
+}
+}  // namespace
+}  // namespace oq

@@ -13,6 +13,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace oq {
@@ -54,6 +56,25 @@ std::vector<OpticalProperties> clear_glass(const Scene& s) {
   return o;
 }
 
+// Like set_agreement, but a hit on a different triangle of the same material at the same distance
+// counts as agreeing: CornellBox-Mirror's blocks have every face twice (coincident duplicates).
+double surface_agreement(const Scene& scene, const RayTree& tree, std::size_t set, const RayTreeResults& a,
+                         const RayTreeResults& b) {
+  const RaySet& s = tree.sets[set];
+  if (s.occlusion()) return set_agreement(tree, set, a, b);
+  std::size_t active = 0, agree = 0;
+  for (std::size_t i = 0; i < s.rays.rays.size(); ++i) {
+    if (!s.rays.rays[i].active()) continue;
+    ++active;
+    const Hit& x = a.hits[set][i];
+    const Hit& y = b.hits[set][i];
+    agree += x.prim == y.prim ||
+             (x.hit() && y.hit() && scene.material_ids[x.prim] == scene.material_ids[y.prim] &&
+              std::abs(x.t - y.t) <= 1e-5f * std::max(1.f, y.t));
+  }
+  return active ? double(agree) / double(active) : 1.0;
+}
+
 void expect_all_agree(const Case& k, int width, int height, double min_psnr) {
   WhittedParams params;
   params.max_depth = 3;
@@ -84,7 +105,7 @@ void expect_all_agree(const Case& k, int width, int height, double min_psnr) {
     EXPECT_GE(shared, min_psnr) << name << " on the shared rays";
     for (std::size_t i = 0; i < tree.sets.size(); ++i) {
       const RaySet& s = tree.sets[i];
-      EXPECT_GE(set_agreement(tree, i, r, truth_shared), 0.99)
+      EXPECT_GE(surface_agreement(k.scene, tree, i, r, truth_shared), 0.999)
           << name << " " << ray_type_name(s.type) << " bounce " << s.bounce;
     }
     std::printf("  %-16s own %6.1f dB  shared %6.1f dB\n", name.c_str(), own, shared);
@@ -113,7 +134,11 @@ TEST(WhittedAccuracy, CornellBoxWater) {
 
 TEST(WhittedAccuracy, CornellBoxMirror) {
   OQ_REQUIRE_FILE(cornell("CornellBox-Mirror.obj"));
-  expect_all_agree(from_config("cornellbox-mirror.toml", 160, 120), 160, 120, 40.0);
+  // The config's camera (x = 0, y = 1) sees the floor / right-wall edge (x = 1, y = 0) along the
+  // image diagonal: with an even width and height, the diagonal pixels' rays meet that edge exactly,
+  // a tie between a white and a green triangle that the tracers break differently. An odd width
+  // moves the pixel centres off it.
+  expect_all_agree(from_config("cornellbox-mirror.toml", 161, 120), 161, 120, 40.0);
 }
 
 }  // namespace

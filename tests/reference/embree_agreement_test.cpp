@@ -73,16 +73,22 @@ void expect_same_hits(const std::vector<Hit>& ref, const std::vector<Hit>& got, 
 }
 
 TEST(EmbreeAgreement, PrimaryHitsOfEveryVariantMatchSingleRays) {
-  for (const Case& c : cases()) {
-    const PinholeCamera cam(c.pose, kW, kH);
-    const auto single = test::built("embree-single", c.scene);
-    const auto ref = test::trace_primary(*single, cam);
-    std::size_t hits = 0;
-    for (const Hit& h : ref) hits += h.hit() ? 1 : 0;
-    EXPECT_GT(hits, ref.size() / 4) << c.label << ": the camera should see the scene";
-    for (const std::string& name : test::embree_names()) {
-      const auto caster = test::built(name, c.scene);
-      expect_same_hits(ref, test::trace_primary(*caster, cam), std::string(c.label) + " " + name);
+  for (const bool robust : {true, false}) {
+    ReferenceOptions options;
+    options.embree_robust = robust;
+    for (const Case& c : cases()) {
+      const std::string label = std::string(c.label) + (robust ? " robust" : " default mode");
+      const PinholeCamera cam(c.pose, kW, kH);
+      const auto single = test::built("embree-single", c.scene, options);
+      EXPECT_EQ(single->build_info().at("embree_robust"), robust ? 1.0 : 0.0);
+      const auto ref = test::trace_primary(*single, cam);
+      std::size_t hits = 0;
+      for (const Hit& h : ref) hits += h.hit() ? 1 : 0;
+      EXPECT_GT(hits, ref.size() / 4) << label << ": the camera should see the scene";
+      for (const std::string& name : test::embree_names()) {
+        const auto caster = test::built(name, c.scene, options);
+        expect_same_hits(ref, test::trace_primary(*caster, cam), label + " " + name);
+      }
     }
   }
 }

@@ -32,6 +32,18 @@ TEST(ReferenceCasters, UnknownNameListsTheKnownOnes) {
   }
 }
 
+TEST(ReferenceCasters, OptionsReachTheCasters) {
+  const Scene scene = make_random_soup(200, 2);
+  ReferenceOptions options;
+  options.embree_robust = false;
+  options.truth_bvh.max_leaf_triangles = 1;
+  EXPECT_EQ(test::built("embree-packet8", scene, options)->build_info().at("embree_robust"), 0.0);
+  EXPECT_EQ(test::built("embree-packet8", scene)->build_info().at("embree_robust"), 1.0);
+  const auto truth = test::built("truth", scene, options)->build_info();
+  EXPECT_EQ(truth.at("bvh_max_leaf_triangles"), 1.0);
+  EXPECT_EQ(truth.at("bvh_leaves"), 200.0);
+}
+
 TEST(ReferenceCasters, EmbreeVersionIsThree) {
   EXPECT_TRUE(std::regex_match(embree_version(), std::regex(R"(3\.\d+\.\d+)"))) << embree_version();
 }

@@ -18,8 +18,9 @@ inline const std::vector<std::string>& embree_names() {
   return names;
 }
 
-inline std::unique_ptr<RayCaster> built(const std::string& name, const Scene& scene) {
-  auto caster = make_reference_caster(name);
+inline std::unique_ptr<RayCaster> built(const std::string& name, const Scene& scene,
+                                        const ReferenceOptions& options = {}) {
+  auto caster = make_reference_caster(name, options);
   caster->build(scene);
   return caster;
 }

@@ -45,6 +45,10 @@ TEST(Truth, AgreesWithEmbreeOnProceduralScenes) {
     const test::Agreement a = test::compare(th, eh);
     EXPECT_GE(a.with_ties(), 0.999) << a.same << " same, " << a.ties << " ties of " << a.rays;
     EXPECT_GE(a.strict(), 0.99) << a.same << " same of " << a.rays;
+    ReferenceOptions default_mode;
+    default_mode.embree_robust = false;
+    const test::Agreement d = test::compare(th, test::trace_primary(*test::built("embree-packet16", c.scene, default_mode), cam));
+    EXPECT_GE(d.with_ties(), 0.999) << "Embree's default mode: " << d.same << " same, " << d.ties << " ties of " << d.rays;
     for (std::size_t i = 0; i < th.size(); ++i)
       if (th[i].prim == eh[i].prim && th[i].hit()) {
         ASSERT_NEAR(th[i].t, eh[i].t, 1e-5f * th[i].t) << "ray " << i;

@@ -1,0 +1,143 @@
+// "Model only what the scene needs": the ray types a run casts and why the others are not cast.
+#include "bench/ray_plan.hpp"
+
+#include "bench/whitted_render.hpp"
+#include "reference/reference_casters.hpp"
+#include "renderer/scene/default_room.hpp"
+#include "renderer/scene/test_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+namespace oq {
+namespace {
+
+const std::vector<std::string> kAll = {"primary", "shadow", "reflection", "refraction"};
+const glm::vec3 kLight(0.f, 2.f, 0.f);
+
+Scene room() {
+  DefaultRoomParams p;
+  p.object_triangles = 500;
+  return make_default_room(p);
+}
+
+bool has(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+TEST(RayPlan, DefaultRoomNeedsEverything) {
+  const Scene s = room();
+  const RayPlan plan = make_ray_plan(s, optical_properties(s), kLight, kAll, false, 3);
+  for (RayType t : kAllRayTypes) {
+    EXPECT_TRUE(plan.runs(t)) << ray_type_name(t);
+    EXPECT_TRUE(plan.at(t).reason.empty()) << plan.at(t).reason;
+  }
+  EXPECT_EQ(plan.at(RayType::reflection).first_bounce, 1);
+  EXPECT_EQ(plan.at(RayType::reflection).last_bounce, 3);
+  EXPECT_EQ(plan.at(RayType::shadow).last_bounce, 3);
+  EXPECT_TRUE(has(plan.at(RayType::reflection).sources, "mirror"));
+  EXPECT_TRUE(has(plan.at(RayType::reflection).sources, "glass"));
+  EXPECT_EQ(plan.at(RayType::refraction).sources, std::vector<std::string>{"glass"});
+  for (const char* c : {"depth", "normal", "diffuse", "mirror", "transparency", "ior"})
+    EXPECT_TRUE(has(plan.gbuffer_channels, c)) << c;
+  for (const char* p : {"gbuffer", "shading", "ray_init", "composite"}) EXPECT_TRUE(has(plan.passes, p)) << p;
+  EXPECT_TRUE(plan.warnings.empty());
+}
+
+TEST(RayPlan, NoGlassNoRefractionNoMirrorNoReflection) {
+  const Scene grid = make_grid_scene(4);  // diffuse only
+  const RayPlan plan = make_ray_plan(grid, optical_properties(grid), kLight, kAll, false, 3);
+  EXPECT_TRUE(plan.runs(RayType::primary));
+  EXPECT_TRUE(plan.runs(RayType::shadow));
+  EXPECT_FALSE(plan.runs(RayType::reflection));
+  EXPECT_FALSE(plan.runs(RayType::refraction));
+  EXPECT_NE(plan.at(RayType::reflection).reason.find("no material with mirror weight"), std::string::npos);
+  EXPECT_NE(plan.at(RayType::refraction).reason.find("no transparent material"), std::string::npos);
+  EXPECT_FALSE(has(plan.gbuffer_channels, "transparency"));
+  EXPECT_FALSE(has(plan.gbuffer_channels, "mirror"));
+  EXPECT_FALSE(has(plan.passes, "composite"));
+  EXPECT_TRUE(has(plan.passes, "ray_init"));  // shadow rays
+  EXPECT_TRUE(plan.warnings.empty()) << "the default list is no explicit request";
+
+  // A mirror but no glass: reflection only.
+  Scene mirror = make_grid_scene(4);
+  mirror.materials[0].illum = 3;
+  mirror.materials[0].ks = glm::vec3(0.8f);
+  const RayPlan m = make_ray_plan(mirror, optical_properties(mirror), kLight, kAll, false, 3);
+  EXPECT_TRUE(m.runs(RayType::reflection));
+  EXPECT_FALSE(m.runs(RayType::refraction));
+  EXPECT_TRUE(has(m.gbuffer_channels, "mirror"));
+  EXPECT_FALSE(has(m.gbuffer_channels, "ior"));
+}
+
+TEST(RayPlan, ExplicitRequestsTheSceneCannotServeAreWarnedAbout) {
+  const Scene grid = make_grid_scene(2);
+  const RayPlan plan = make_ray_plan(grid, optical_properties(grid), kLight, {"primary", "refraction"}, true, 3);
+  ASSERT_EQ(plan.warnings.size(), 1u);
+  EXPECT_NE(plan.warnings[0].find("'refraction'"), std::string::npos) << plan.warnings[0];
+  EXPECT_NE(plan.warnings[0].find("0 rays"), std::string::npos) << plan.warnings[0];
+  EXPECT_TRUE(plan.zero_rows(RayType::refraction));
+  EXPECT_FALSE(plan.zero_rows(RayType::reflection));  // not asked for: no rows at all
+  EXPECT_FALSE(plan.at(RayType::shadow).run);
+  EXPECT_NE(plan.at(RayType::shadow).reason.find("not in run.ray_types"), std::string::npos);
+}
+
+TEST(RayPlan, LightDepthAndUnusedMaterials) {
+  const Scene s = room();
+  const RayPlan dark = make_ray_plan(s, optical_properties(s), std::nullopt, kAll, true, 3);
+  EXPECT_FALSE(dark.runs(RayType::shadow));
+  EXPECT_NE(dark.at(RayType::shadow).reason.find("no point light"), std::string::npos);
+  EXPECT_EQ(dark.warnings.size(), 1u);
+
+  const RayPlan flat = make_ray_plan(s, optical_properties(s), kLight, kAll, false, 0);
+  EXPECT_FALSE(flat.runs(RayType::reflection));
+  EXPECT_FALSE(flat.runs(RayType::refraction));
+  EXPECT_EQ(flat.at(RayType::refraction).reason, "render.max_depth = 0");
+
+  // A glass material that no triangle uses does not count.
+  Scene grid = make_grid_scene(2);
+  Material glass;
+  glass.name = "unused-glass";
+  glass.illum = 7;
+  glass.ni = 1.5f;
+  grid.materials.push_back(glass);
+  const RayPlan p = make_ray_plan(grid, optical_properties(grid), kLight, kAll, false, 3);
+  EXPECT_FALSE(p.runs(RayType::refraction));
+
+  EXPECT_THROW(make_ray_plan(s, optical_properties(s), kLight, {"primary", "ambient"}, true, 3), InputError);
+}
+
+TEST(RayPlan, Table) {
+  const Scene grid = make_grid_scene(2);
+  const RayPlan plan = make_ray_plan(grid, optical_properties(grid), kLight, kAll, false, 2);
+  const toml::table t = ray_plan_table(plan);
+  EXPECT_EQ(t["max_depth"].value<int64_t>(), 2);
+  EXPECT_EQ(t["ray_types"]["primary"]["run"].value<bool>(), true);
+  EXPECT_EQ(t["ray_types"]["refraction"]["run"].value<bool>(), false);
+  EXPECT_NE(t["ray_types"]["refraction"]["reason"].value<std::string>()->find("transparent"), std::string::npos);
+  EXPECT_EQ(t["ray_types"]["shadow"]["bounces"][1].value<int64_t>(), 2);
+}
+
+// A scene without glass does no refraction work at all: the tree has no refraction set.
+TEST(RayPlan, SceneWithoutGlassCastsNoRefractionRays) {
+  Scene s = room();
+  std::vector<OpticalProperties> optics = optical_properties(s);
+  for (std::size_t i = 0; i < s.materials.size(); ++i)
+    if (s.materials[i].name == "glass") {  // the sphere made opaque
+      MaterialOverride o;
+      o.transmission = glm::vec3(0.f);
+      o.mirror = glm::vec3(0.f);
+      optics[i] = apply_override(optics[i], o);
+    }
+  const RayPlan plan = make_ray_plan(s, optics, default_room_light(), kAll, false, 3);
+  EXPECT_FALSE(plan.runs(RayType::refraction));
+  EXPECT_TRUE(plan.runs(RayType::reflection));
+  const WhittedTracer tracer(s, optics, default_room_light(), whitted_params(plan, ShadingConfig{}));
+  auto caster = make_reference_caster("embree-packet8");
+  caster->build(s);
+  const RayTree tree = trace_ray_tree(*caster, tracer, PinholeCamera(default_room_camera(), 64, 48));
+  for (const RaySet& set : tree.sets) EXPECT_NE(set.type, RayType::refraction);
+  EXPECT_TRUE(tree.find(RayType::reflection, 3).has_value());
+}
+
+}  // namespace
+}  // namespace oq
