@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kSections = {"scene", "render", "camera", "run", "oq", "gl"};
-const std::vector<std::string> kRayTypes = {"primary", "shadow"};
+const std::vector<std::string> kRayTypes = {"primary", "shadow", "frame"};
 
 toml::table parse_document(const std::string& text, const std::string& file) {
   try {

@@ -14,6 +14,7 @@
 #include "reference/reference_casters.hpp"
 #include "renderer/core/errors.hpp"
 #include "renderer/core/secondary_rays.hpp"
+#include "renderer/oq/oq_method.hpp"
 
 #include <fmt/format.h>
 
@@ -110,6 +111,9 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   const int W = config.render.width, H = config.render.height;
   const bool want_primary = contains(config.run.ray_types, "primary");
   const bool want_shadow = contains(config.run.ray_types, "shadow");
+  const bool want_frame = contains(config.run.ray_types, "frame");
+  // Shadow rays are made when shadow rows are asked for, or as the ground truth of frame rows.
+  const bool make_shadows = want_shadow || want_frame;
 
   // ---- output folder, run.json (status "running"), frames.csv ---------------------------------
   result.out_dir = options.out_dir.empty() ? default_out_dir(config.name) : options.out_dir;
@@ -144,7 +148,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   // Secondary rays are derived from one set of primary hits (an Embree 16-wide packet tracer of
   // its own, untimed), so that every method casts exactly the same shadow rays.
   std::unique_ptr<RayCaster> setup;
-  if (want_shadow) {
+  if (make_shadows) {
     setup = make_reference_caster("embree-packet16");
     setup->build(scene);
   }
@@ -173,7 +177,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
     const bool write_images = config.run.images && std::find(image_frames.begin(), image_frames.end(), frame) != image_frames.end();
 
     // Shared rays of this frame.
-    if (want_shadow) {
+    if (make_shadows) {
       FrameStats ignored;
       setup->trace_primary(camera, setup_primary, ignored);
       shadow_rays = make_shadow_rays(scene, setup_primary, W, H, camera.origin(), light);
@@ -182,8 +186,8 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
     if (truth && !(truth_valid && same_pose(pose, truth_pose))) {
       FrameStats ignored;
       truth->trace_primary(camera, truth_primary, ignored);
-      if (want_shadow) truth->trace_occluded(shadow_rays, truth_occluded, ignored);
-      truth_image = shade_direct(scene, camera, light, truth_primary, want_shadow ? &shadow_rays : nullptr,
+      if (make_shadows) truth->trace_occluded(shadow_rays, truth_occluded, ignored);
+      truth_image = shade_direct(scene, camera, light, truth_primary, make_shadows ? &shadow_rays : nullptr,
                                  truth_occluded);
       truth_valid = true;
       truth_pose = pose;
@@ -215,6 +219,29 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
             row.hit_agreement = hit_agreement(res.primary, truth_primary);
             row.triangle_agreement = triangle_agreement(res.primary, truth_primary);
           }
+        } else if (rt == "frame") {
+          // The thesis's whole frame (only the OQ method has one): rasterized G-buffer, Phong,
+          // shadow rays initialised on the GPU and cast through the pairing, composite.
+          auto* oqm = dynamic_cast<OqMethod*>(m.caster.get());
+          if (!oqm) continue;
+          const FrameImage fi = oqm->render_frame(camera, light, row.stats);
+          row.wall_ms = ms_since(t0);
+          row.rays = N;
+          double total = 0.0;
+          for (const auto& [pass, ms] : row.stats.pass_ms)
+            if (pass != "readback" && pass != "query_wait") total += ms;
+          row.stats.cast_ms = total;
+          RgbImage img{fi.width, fi.height, std::vector<glm::vec3>(N)};
+          for (std::size_t i = 0; i < N; ++i)
+            img.pixels[i] = glm::vec3(fi.rgb[3 * i], fi.rgb[3 * i + 1], fi.rgb[3 * i + 2]) / 255.f;
+          if (truth) {
+            row.rmse = rmse(img, truth_image);
+            row.psnr_db = psnr_db(*row.rmse);
+          }
+          if (write_images) {
+            fs::create_directories(result.out_dir / "images");
+            write_image(img, result.out_dir / "images" / fmt::format("{}-{}-frame-f{:04d}", scene.name, m.name, frame));
+          }
         } else {
           m.caster->trace_occluded(shadow_rays, res.occluded, row.stats);
           row.wall_ms = ms_since(t0);
@@ -229,13 +256,17 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
       // The shaded image of the frame: the method's own primary hits (or the shared ones when
       // primary rays are not benchmarked) and its shadow results.
       if (truth || write_images) {
-        const std::vector<Hit>& prim = want_primary ? res.primary : (want_shadow ? setup_primary : truth_primary);
-        RgbImage img = shade_direct(scene, camera, light, prim, want_shadow ? &shadow_rays : nullptr,
-                                    want_shadow ? std::span<const std::uint8_t>(res.occluded)
-                                                : std::span<const std::uint8_t>());
+        // Ray types the method did not cast this run come from the shared set-up (primary hits)
+        // or the ground truth (occlusion), so the error shows only what it did cast.
+        const std::vector<Hit>& prim = want_primary ? res.primary : (make_shadows ? setup_primary : truth_primary);
+        const std::vector<std::uint8_t>& occ = want_shadow ? res.occluded : truth_occluded;
+        RgbImage img = shade_direct(scene, camera, light, prim, make_shadows ? &shadow_rays : nullptr,
+                                    make_shadows ? std::span<const std::uint8_t>(occ)
+                                                 : std::span<const std::uint8_t>());
         if (truth) {
           const double e = rmse(img, truth_image);
           for (auto& r : mrows) {
+            if (r.ray_type == "frame") continue;  // its own image, compared above
             r.rmse = e;
             r.psnr_db = psnr_db(e);
           }

@@ -177,7 +177,7 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     glDisable(GL_DEPTH_TEST);
     composite_fbo_.bind();
     composite_.use();
-    composite_.set("u_ambient", glm::vec3(0.15f));
+    composite_.set("u_ambient", glm::vec3(0.1f));  // = kAmbient of the CPU shading (bench/shading.hpp)
     composite_.set("u_background", glm::vec3(0.05f, 0.05f, 0.08f));
     glBindVertexArray(empty_vao_);
     depth_.bind_unit(0);
