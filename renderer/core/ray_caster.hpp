@@ -34,6 +34,12 @@ class RayCaster {
   // Closest hits of arbitrary rays (inactive ones get Hit{}), e.g. reflection rays.
   virtual void trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) = 0;
 
+  // Names the set of rays the next trace_closest / trace_occluded calls cast: a ray type
+  // ("shadow", "reflection", "refraction") and its bounce level (0 = from the primary hits).
+  // Methods that keep state per set of rays (the OQ method keeps one query-pair hierarchy per ray
+  // type and bounce level, across frames) switch to it; others ignore it.
+  virtual void select_ray_set(const std::string& ray_type, int bounce) { (void)ray_type; (void)bounce; }
+
   // Any-hit test of rays over (tnear, tfar): 1 = occluded, 0 = not (or inactive).
   virtual void trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded,
                               FrameStats& stats) = 0;
