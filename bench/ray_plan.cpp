@@ -1,7 +1,5 @@
 #include "bench/ray_plan.hpp"
 
-#include "renderer/core/errors.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -36,13 +34,8 @@ RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> opt
   RayPlan plan;
   plan.max_depth = std::max(0, max_depth);
   for (RayType t : kAllRayTypes) plan.types[std::size_t(t)].type = t;
-  for (const std::string& name : requested) {
-    const auto t = ray_type_from_name(name);
-    if (!t)
-      throw InputError(fmt::format("run.ray_types: unknown ray type '{}' (known: {})", name,
-                                   join(ray_type_names())));
-    plan.types[std::size_t(*t)].requested = true;
-  }
+  for (const std::string& name : requested)
+    if (const auto t = ray_type_from_name(name)) plan.types[std::size_t(*t)].requested = true;
 
   // Only materials that some triangle uses count.
   std::vector<bool> used(scene.materials.size(), false);
@@ -73,8 +66,7 @@ RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> opt
   }
 
   RayTypePlan& refraction = plan.types[std::size_t(RayType::refraction)];
-  refraction.first_bounce = 1;
-  refraction.last_bounce = plan.max_depth;
+  refraction.last_bounce = plan.max_depth - 1;
   if (transparent.empty())
     refraction.reason = "no transparent material (MTL illum 4/6/7/9 or d < 1, or a [shading.materials] transmission)";
   else if (plan.max_depth == 0) refraction.reason = "render.max_depth = 0";
@@ -85,8 +77,7 @@ RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> opt
   refraction.run = refraction.requested && refraction.producible;
 
   RayTypePlan& reflection = plan.types[std::size_t(RayType::reflection)];
-  reflection.first_bounce = 1;
-  reflection.last_bounce = plan.max_depth;
+  reflection.last_bounce = plan.max_depth - 1;
   // Refracted rays inside a material of ior > 1 reflect totally beyond the critical angle.
   std::vector<std::string> reflecting = mirrors;
   if (refraction.run)

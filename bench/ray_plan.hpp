@@ -30,8 +30,9 @@ struct RayTypePlan {
   bool requested = false;   // asked for (in run.ray_types, or by the default list)
   bool producible = false;  // the scene can produce rays of this type at this depth
   bool run = false;         // requested && producible
-  int first_bounce = 0, last_bounce = 0;  // bounce levels cast when run (primary 0..0, shadow
-                                          // 0..max_depth, reflection/refraction 1..max_depth)
+  // Bounce levels cast when run (RayCaster::select_ray_set's numbering: the level of the hits a
+  // ray starts from): primary 0..0, shadow 0..max_depth, reflection/refraction 0..max_depth-1.
+  int first_bounce = 0, last_bounce = 0;
   std::string reason;                // why it does not run; empty when it runs
   std::vector<std::string> sources;  // what produces the rays (material names, "camera", "light")
 };
@@ -56,8 +57,9 @@ struct RayPlan {
   bool zero_rows(RayType t) const { return at(t).requested && !at(t).run; }
 };
 
-// `optics`: one per scene material (same index). `requested`: ray type names (unknown names throw
-// InputError "run.ray_types: unknown ray type ..."). `explicit_request`: the names come from the
+// `optics`: one per scene material (same index). `requested`: run.ray_types; names that are not
+// ray types (e.g. "frame", the OQ method's whole frame) are left to the harness.
+// `explicit_request`: the names come from the
 // user (run.ray_types was set), so types the scene cannot produce are warned about. `light`:
 // nullopt when the scene has no point light.
 RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> optics,

@@ -32,9 +32,11 @@ void trace_set(RayCaster& caster, const PinholeCamera& camera, const RayTree& tr
     results.hits[index].assign(n, Hit{});
     caster.trace_primary(camera, results.hits[index], stats);
   } else if (s.occlusion()) {
+    caster.select_ray_set(std::string(ray_type_name(s.type)), s.bounce);
     results.occluded[index].assign(n, 0);
     caster.trace_occluded(s.rays, results.occluded[index], stats);
   } else {
+    caster.select_ray_set(std::string(ray_type_name(s.type)), s.bounce);
     results.hits[index].assign(n, Hit{});
     caster.trace_closest(s.rays, results.hits[index], stats);
   }

@@ -1,16 +1,19 @@
 #pragma once
 // The rays of one Whitted frame, flattened by ray type and bounce level so that every method can
-// be handed (and timed on) exactly the same rays, one RayCaster call per (ray type, bounce):
+// be handed (and timed on) exactly the same rays, one RayCaster call per (ray type, bounce).
+// Bounce levels follow RayCaster::select_ray_set: a ray's bounce is the level of the hits it
+// starts from (0 = the primary hits); the camera's rays are bounce 0 too.
 //
-//   bounce 0: primary (the camera's rays), shadow (from the primary hits)
-//   bounce k: reflection, refraction (from the hits of bounce k-1), shadow (from their hits)
+//   hit level 0: primary rays (bounce 0) -> shadow, reflection, refraction rays of bounce 0
+//   hit level k: reflection/refraction rays of bounce k-1 hit -> shadow, reflection, refraction
+//                rays of bounce k (reflection/refraction only while k < max_depth)
 //
-// A pixel may own several rays of one type at bounce k (a glass sphere in a mirror: the
+// A pixel may own several rays of one type and bounce (a glass sphere in a mirror: the
 // reflection of the refracted ray and of the reflected one), so a set holds `layers` screens of
 // width x height stacked vertically: ray i belongs to pixel i % (width * height), and each layer
-// keeps the screen's layout (coherent for packet tracers and for screen-patch methods). Every
-// (type, bounce) the plan runs is present in every frame, with at least one layer (possibly no
-// active ray), so CSV rows stay the same from frame to frame.
+// keeps the screen's layout (coherent for packet tracers and for screen-patch methods; layer 0
+// holds every pixel's first ray). Every (type, bounce) the plan runs is present in every frame,
+// with at least one layer (possibly no active ray), so CSV rows stay the same from frame to frame.
 #include "bench/ray_plan.hpp"
 #include "renderer/core/frame_stats.hpp"
 #include "renderer/core/pinhole_camera.hpp"
@@ -38,6 +41,9 @@ struct RaySet {
   std::size_t active = 0;          // active rays
 
   bool occlusion() const { return type == RayType::shadow; }  // cast with trace_occluded
+  // Level of the hits these rays find (closest-hit sets): 0 for primary rays, bounce + 1 for
+  // reflection and refraction rays.
+  int hit_level() const { return type == RayType::primary ? 0 : bounce + 1; }
 };
 
 struct RayTree {

@@ -12,14 +12,14 @@ void grow(RayCaster& setup, const WhittedTracer& tracer, const PinholeCamera& ca
   RayTreeResults& feed = setup_results ? *setup_results : own;
   feed = RayTreeResults{};
   std::size_t done = 0;  // sets answered so far
-  for (int bounce = 0;; ++bounce) {
+  for (int level = 0;; ++level) {  // hit levels: answer the rays that find them, then grow
     FrameStats ignored;
     for (; done < tree.sets.size(); ++done)
       if (!tree.sets[done].occlusion()) trace_set(setup, camera, tree, done, feed, ignored);
-    const int shadow = tracer.add_shadow_set(tree, bounce, feed);
+    const int shadow = tracer.add_shadow_set(tree, level, feed);
     if (shadow >= 0 && setup_results) trace_set(setup, camera, tree, std::size_t(shadow), feed, ignored);
     done = tree.sets.size();
-    if (tracer.add_next_bounce(tree, bounce, feed) == 0) break;
+    if (tracer.add_next_bounce(tree, level, feed) == 0) break;
   }
   feed.resize_for(tree);
 }

@@ -9,8 +9,8 @@
 
 namespace oq {
 
-// The frame's ray tree, bounce by bounce: `setup` answers each bounce's closest-hit sets and its
-// hits give the shadow rays of that bounce and the rays of the next. When `setup_results` is
+// The frame's ray tree, hit level by hit level: `setup` answers the closest-hit sets that find
+// the hits of a level, and those hits give that level's shadow, reflection and refraction rays. When `setup_results` is
 // given it receives every answer of `setup`, shadow occlusion included (its own image is then
 // tracer.composite(tree, *setup_results)); otherwise shadow sets are not cast by `setup`.
 RayTree trace_ray_tree(RayCaster& setup, const WhittedTracer& tracer, const PinholeCamera& camera,

@@ -22,11 +22,11 @@ bool takes_direct_light(const Material& m, const OpticalProperties& o) {
   return o.direct > 0.f && (any_positive(m.kd) || (any_positive(m.ks) && m.ns > 0.f));
 }
 
-// The closest-hit sets of one bounce, in order.
-std::vector<std::size_t> closest_sets(const RayTree& tree, int bounce) {
+// The closest-hit sets whose hits are at `level`, in order.
+std::vector<std::size_t> closest_sets(const RayTree& tree, int level) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < tree.sets.size(); ++i)
-    if (!tree.sets[i].occlusion() && tree.sets[i].bounce == bounce) out.push_back(i);
+    if (!tree.sets[i].occlusion() && tree.sets[i].hit_level() == level) out.push_back(i);
   return out;
 }
 
@@ -101,13 +101,13 @@ RayTree WhittedTracer::begin(const RayImage& rays) const {
   return tree;
 }
 
-int WhittedTracer::add_shadow_set(RayTree& tree, int bounce, const RayTreeResults& feed) const {
+int WhittedTracer::add_shadow_set(RayTree& tree, int level, const RayTreeResults& feed) const {
   if (!params_.shadows) return -1;
-  const std::vector<std::size_t> sources = closest_sets(tree, bounce);
+  const std::vector<std::size_t> sources = closest_sets(tree, level);
   if (sources.empty()) return -1;
   int layers = 0;
   for (std::size_t s : sources) layers += tree.sets[s].layers;
-  RaySet out = make_set(RayType::shadow, bounce, tree.width, tree.height, layers);
+  RaySet out = make_set(RayType::shadow, level, tree.width, tree.height, layers);
   const int index = int(tree.sets.size());
   std::size_t offset = 0;
   for (std::size_t s : sources) {
@@ -147,15 +147,14 @@ int WhittedTracer::add_shadow_set(RayTree& tree, int bounce, const RayTreeResult
   return index;
 }
 
-int WhittedTracer::add_next_bounce(RayTree& tree, int bounce, const RayTreeResults& feed) const {
-  const int next = bounce + 1;
-  if (next > params_.max_depth) return 0;
+int WhittedTracer::add_next_bounce(RayTree& tree, int level, const RayTreeResults& feed) const {
+  if (level >= params_.max_depth) return 0;
   const bool want[2] = {params_.reflection, params_.refraction};
   if (!want[0] && !want[1]) return 0;
-  const std::vector<std::size_t> sources = closest_sets(tree, bounce);
+  const std::vector<std::size_t> sources = closest_sets(tree, level);
   const std::size_t P = tree.pixels();
 
-  // Children of every node (ray of bounce `bounce`), in node order: sources, then rays.
+  // Children of every node (ray whose hit is at `level`), in node order: sources, then rays.
   std::size_t nodes = 0;
   for (std::size_t s : sources) nodes += tree.sets[s].rays.rays.size();
   std::vector<Ray> kid_ray[2] = {std::vector<Ray>(nodes, Ray::inactive()), std::vector<Ray>(nodes, Ray::inactive())};
@@ -211,7 +210,7 @@ int WhittedTracer::add_next_bounce(RayTree& tree, int bounce, const RayTreeResul
         for_pixel_nodes(p, [&](std::size_t node) { count[p] += kid_ray[k][node].active() ? 1u : 0u; });
     });
     const std::uint32_t layers = std::max<std::uint32_t>(1, *std::max_element(count.begin(), count.end()));
-    RaySet out = make_set(k == 0 ? RayType::reflection : RayType::refraction, next, tree.width,
+    RaySet out = make_set(k == 0 ? RayType::reflection : RayType::refraction, level, tree.width,
                           tree.height, int(layers));
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t p = r.begin(); p != r.end(); ++p) {
@@ -259,7 +258,7 @@ RgbImage WhittedTracer::composite(const RayTree& tree, const RayTreeResults& res
           if (!ray.active()) continue;
           const Hit& h = hits[i];
           if (!h.hit()) {
-            c += set.weight[i] * (set.bounce == 0 ? params_.background : params_.environment);
+            c += set.weight[i] * (set.type == RayType::primary ? params_.background : params_.environment);
             continue;
           }
           const std::uint32_t mid = scene_->material_ids[h.prim];

@@ -8,10 +8,11 @@
 // refraction ray with origin pushed to the transmitted side (the offset rule of
 // renderer/core/secondary_rays.hpp), each carrying throughput = parent throughput x its weight
 // (Fresnel-weighted where the material says so); a ray is cast only while some channel of its
-// throughput is >= min_throughput and its bounce <= max_depth. Shadow rays at every hit whose
+// throughput is >= min_throughput and its bounce < max_depth. Shadow rays at every hit whose
 // material takes direct light, with make_shadow_rays' rule (from the ray's origin as the eye).
 // Colour: sum over the tree of throughput x clamp(Phong, 0, 1) x direct weight; a ray that misses
-// adds throughput x background (bounce 0) or x environment (later); the sum is clamped to [0, 1].
+// adds throughput x background (primary rays) or x environment (secondary rays); the sum is
+// clamped to [0, 1].
 #include "bench/ray_plan.hpp"
 #include "bench/shading.hpp"
 #include "bench/whitted_config.hpp"
@@ -27,7 +28,8 @@
 namespace oq {
 
 struct WhittedParams {
-  int max_depth = 3;          // bounces of reflection/refraction rays ([render] max_depth)
+  int max_depth = 3;          // [render] max_depth: hit levels after the primary one, i.e.
+                              // reflection/refraction rays of bounces 0 .. max_depth - 1
   bool shadows = true;        // cast shadow rays (else a surface facing the light is lit)
   bool reflection = true;     // cast reflection rays
   bool refraction = true;     // cast refraction rays
@@ -55,12 +57,13 @@ class WhittedTracer {
   RayTree begin(const PinholeCamera& camera) const;
   RayTree begin(const RayImage& rays) const;
 
-  // Adds the shadow set of bounce `bounce` from `feed`'s hits of that bounce's closest-hit sets
-  // (no-op when shadows are off). Returns its index, or -1.
-  int add_shadow_set(RayTree& tree, int bounce, const RayTreeResults& feed) const;
-  // Adds the reflection / refraction sets of bounce `bounce` + 1 from `feed`'s hits of bounce
-  // `bounce` (those the params cast; none beyond max_depth). Returns how many sets it added.
-  int add_next_bounce(RayTree& tree, int bounce, const RayTreeResults& feed) const;
+  // Adds the shadow set of bounce `level`: shadow rays from `feed`'s hits at hit level `level`
+  // (the closest-hit sets whose hit_level() is `level`), stacked in set order. No-op when shadows
+  // are off. Returns its index, or -1.
+  int add_shadow_set(RayTree& tree, int level, const RayTreeResults& feed) const;
+  // Adds the reflection and refraction sets of bounce `level` (those the params cast) from
+  // `feed`'s hits at hit level `level`; none once level >= max_depth. Returns how many it added.
+  int add_next_bounce(RayTree& tree, int level, const RayTreeResults& feed) const;
 
   // The image from `results` (one method's answers on `tree`'s rays; every set answered).
   RgbImage composite(const RayTree& tree, const RayTreeResults& results) const;

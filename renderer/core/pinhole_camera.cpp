@@ -23,12 +23,6 @@ PinholeCamera::PinholeCamera(const CameraPose& pose, int width, int height)
   dv_ = glm::vec3(dvd_);
 }
 
-glm::vec3 PinholeCamera::direction(int x, int y) const {
-  const float sx = float(x) + 0.5f - 0.5f * float(width_);
-  const float sy = 0.5f * float(height_) - float(y) - 0.5f;
-  return glm::normalize(w_ + sx * du_ + sy * dv_);
-}
-
 glm::dvec3 PinholeCamera::direction_d(int x, int y) const {
   const double sx = double(x) + 0.5 - 0.5 * double(width_);
   const double sy = 0.5 * double(height_) - double(y) - 0.5;

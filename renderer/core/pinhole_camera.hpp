@@ -24,8 +24,12 @@ class PinholeCamera {
   int height() const { return height_; }
   const CameraPose& pose() const { return pose_; }
   glm::vec3 origin() const { return pose_.position; }
-  // Unit direction through the centre of pixel (x, y).
-  glm::vec3 direction(int x, int y) const;
+  // Unit direction through the centre of pixel (x, y). Inline: it sits in the tracers' packet loops.
+  glm::vec3 direction(int x, int y) const {
+    const float sx = float(x) + 0.5f - 0.5f * float(width_);
+    const float sy = 0.5f * float(height_) - float(y) - 0.5f;
+    return glm::normalize(w_ + sx * du_ + sy * dv_);
+  }
   // The same in double precision (the ground truth).
   glm::dvec3 direction_d(int x, int y) const;
 
