@@ -46,8 +46,6 @@ RaySet make_set(RayType type, int bounce, int width, int height, int layers) {
   return s;
 }
 
-std::size_t count_active(const RayImage& img) { return img.active_count(); }
-
 }  // namespace
 
 WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading) {
@@ -96,7 +94,7 @@ RayTree WhittedTracer::begin(const RayImage& rays) const {
   s.rays = rays;
   s.weight.resize(rays.rays.size());
   for (std::size_t i = 0; i < rays.rays.size(); ++i) s.weight[i] = glm::vec3(rays.rays[i].active() ? 1.f : 0.f);
-  s.active = count_active(s.rays);
+  s.active = s.rays.active_count();
   tree.sets.push_back(std::move(s));
   return tree;
 }
@@ -142,7 +140,7 @@ int WhittedTracer::add_shadow_set(RayTree& tree, int level, const RayTreeResults
     });
     offset += n;
   }
-  out.active = count_active(out.rays);
+  out.active = out.rays.active_count();
   tree.sets.push_back(std::move(out));
   return index;
 }
@@ -223,7 +221,7 @@ int WhittedTracer::add_next_bounce(RayTree& tree, int level, const RayTreeResult
         });
       }
     });
-    out.active = count_active(out.rays);
+    out.active = out.rays.active_count();
     tree.sets.push_back(std::move(out));
     ++added;
   }

@@ -8,8 +8,9 @@
 //
 // robust (the default) sets RTC_SCENE_FLAG_ROBUST: Embree's conservative traversal and
 // intersection, without which it misses rays that run inside a box face and meet the next
-// face's edge (tests/reference/axis_parallel_test.cpp). It costs about 20-25% of the ray rate
-// (readme-reference.md); robust = false gives Embree's default, fastest mode.
+// face's edge (tests/reference/axis_parallel_test.cpp). It costs up to ~30% of the ray rate,
+// depending on scene and ray type (readme-reference.md); robust = false gives Embree's default
+// mode.
 #include "reference/embree_scene.hpp"
 #include "renderer/core/ray_caster.hpp"
 

@@ -14,7 +14,7 @@ namespace oq {
 std::vector<std::string> reference_caster_names();
 
 struct ReferenceOptions {
-  // Embree's RTC_SCENE_FLAG_ROBUST (see EmbreeCaster): correct at the extremes, about 20-25%
+  // Embree's RTC_SCENE_FLAG_ROBUST (see EmbreeCaster): correct at the extremes, up to ~30%
   // slower; false = Embree's default mode.
   bool embree_robust = true;
   // The ground truth's BVH.

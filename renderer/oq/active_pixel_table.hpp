@@ -21,6 +21,8 @@ class ActivePixelTable {
 
   std::uint64_t count(const ScreenPatch& p) const;
   std::uint64_t total() const;
+  // True after set_all_active() (camera rays, or rays whose activity the CPU does not know).
+  bool all_active() const { return all_active_; }
 
  private:
   int width_ = 0, height_ = 0;

@@ -1,12 +1,20 @@
 #pragma once
 // The OQ method as a RayCaster: ray casting inside the OpenGL rasterization pipeline by pairing BVH
 // nodes with screen patches through occlusion queries (renderer/oq/pairing.hpp), on a headless
-// GL 4.5 core context. One query-pair hierarchy per ray type (primary, shadow, closest), kept
-// across frames while temporal_coherence is on.
+// GL 4.5 core context. One query-pair hierarchy per ray set (ray type and bounce level, closest or
+// any hit: renderer/oq/ray_set.hpp), created on first use and kept across frames while
+// temporal_coherence is on (off: each is rebuilt from the roots before every use).
+//
+// Ray sets: trace_primary casts "primary"; trace_closest / trace_occluded cast the set named by
+// the last select_ray_set(type, bounce) ("closest" / "shadow", bounce 0, before any selection).
+// The selection stays until the next one. A set's rays go through RayTexturePool's pair for
+// (type, bounce parity): ping-pong between bounces. Only live rays take part: patches without a
+// castable ray are neither queried nor rendered (Pairing::set_live_patches; the mask comes from
+// the summed-area table of the uploaded rays, or from the GPU for rays built there).
 //
 // Timing (FrameStats, clock from PassClock: "timer_query" on a GPU, "cpu_finish" on llvmpipe):
 //   upload          clearing the hit target and, for shadow/closest rays, uploading the RayImage
-//                   into the RGBA32F origin/direction textures
+//                   into the RGBA32F origin/direction textures and finding the live patches
 //   merge, render_visible, query, render_new   the four steps of the pairing (merge is CPU work
 //                   and always timed with the CPU clock)
 //   query_wait      CPU time blocked on unready query results (part of "query")
@@ -30,11 +38,16 @@
 #include "renderer/oq/pair_passes.hpp"
 #include "renderer/oq/pair_programs.hpp"
 #include "renderer/oq/pairing.hpp"
+#include "renderer/oq/ray_set.hpp"
+#include "renderer/oq/ray_textures.hpp"
 #include "renderer/oq/screen_patch_hierarchy.hpp"
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace oq {
 
@@ -64,34 +77,55 @@ class OqMethod : public RayCaster {
   void trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) override;
   void trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) override;
   void trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) override;
+  // The set the next trace_closest / trace_occluded calls cast (its own QPH, created on first
+  // use). Throws std::invalid_argument for an empty type, one starting with "frame:" (the frame
+  // path's own sets) or a negative bounce.
+  void select_ray_set(const std::string& ray_type, int bounce) override;
 
   // The full frame of the thesis: G-buffer, Phong shading, shadow-ray initialisation on the GPU,
-  // shadow rays through the pairing, composite (pass_ms "gbuffer", "shading", "ray_init", the
+  // shadow rays through the pairing, mirror reflections (OqParams::frame_reflections bounces, each
+  // with its own QPH and shadow rays), composite (pass_ms "gbuffer", "shading", "ray_init", the
   // four steps, "composite", "readback").
   FrameImage render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats);
+  // The frame path of the last render_frame (nullptr before one), for tests and diagnostics.
+  const OqFramePath* frame_path() const { return frame_path_.get(); }
 
   const OqParams& params() const { return params_; }
   const GlContextInfo& gl_info() const { return context_->info(); }
   const char* clock_name() const { return clock_.clock_name(); }
   const Bvh& bvh() const { return bvh_; }
-  // The SPH of the current resolution (nullptr before the first trace).
-  const ScreenPatchHierarchy* sph() const { return sph_.get(); }
-  // Forgets every ray type's QPH (the next frame starts from the roots).
+  // The SPH of the last cast (nullptr before the first trace).
+  const ScreenPatchHierarchy* sph() const { return last_ ? last_->sph.get() : nullptr; }
+  // Forgets every ray set's QPH (the next frame of each starts from the roots).
   void reset_pairing();
 
+  // Every ray set so far, in key order; the pairing counters of the last cast (pairs_skipped:
+  // leaves not queried nor rendered for want of a live ray; not a FrameStats column).
+  std::vector<RaySetInfo> ray_sets() const;
+  const PairingCounters& last_counters() const;
+  std::string selected_ray_type() const { return selected_ ? selected_->first : std::string(); }
+
  private:
-  struct RayType {
+  struct CastSet {
+    RaySetKey key;
+    std::unique_ptr<ScreenPatchHierarchy> sph;
     std::unique_ptr<GlPairPasses> passes;
     std::unique_ptr<Pairing> pairing;
+    int frames = 0;
+    std::size_t live_patches = 0;
   };
   friend class OqFramePath;
   void require_built() const;
-  void ensure_resolution(int width, int height);
-  RayType& ensure(RayType& t, RaySource source, bool any_hit);
-  void cast(RayType& t);  // the four steps
-  // Pass times and counters into `stats`; test_counters: the ray-box / ray-triangle counts (only
-  // exact when the active rays are known on the CPU).
-  void report(RayType& t, FrameStats& stats, bool test_counters = true);
+  // The set of `key` at width x height (created, or rebuilt when its resolution changed).
+  CastSet& ensure_set(const RaySetKey& key, int width, int height);
+  // The key trace_closest / trace_occluded cast next.
+  RaySetKey selected_key(bool any_hit) const;
+  // Rays of a texture set from the CPU: upload into the pool, live patches from the active table.
+  void use_uploaded_rays(CastSet& s, const RayImage& rays);
+  void cast(CastSet& s);  // the four steps
+  // Pass times and counters into `stats`; test_counters: report the ray-box / ray-triangle counts
+  // (exact with GPU counters or rays known on the CPU, else CPU upper bounds).
+  void report(CastSet& s, FrameStats& stats, bool test_counters = true);
 
   OqParams params_;
   std::unique_ptr<GlContext> context_;
@@ -100,8 +134,10 @@ class OqMethod : public RayCaster {
   Bvh bvh_;
   std::unique_ptr<OqGpuScene> gpu_;
   std::unique_ptr<PairPrograms> programs_;
-  std::unique_ptr<ScreenPatchHierarchy> sph_;
-  RayType primary_, shadow_, closest_, frame_shadow_;
+  RayTexturePool ray_textures_;
+  std::map<RaySetKey, CastSet> sets_;  // node-based: references stay valid as sets are added
+  CastSet* last_ = nullptr;
+  std::optional<std::pair<std::string, int>> selected_;
   std::unique_ptr<OqFramePath> frame_path_;
   double merge_ms_ = 0.0;  // step 1 of the last cast (CPU clock)
 };

@@ -54,41 +54,17 @@ void GlPairPasses::set_camera(const PinholeCamera& camera) {
   active_.set_all_active(width_, height_);
 }
 
-void GlPairPasses::upload_rays(const RayImage& rays) {
-  if (source_ != RaySource::Textures) throw std::logic_error("GlPairPasses: ray upload on a camera pass");
-  if (rays.width != width_ || rays.height != height_ || rays.rays.size() != std::size_t(width_) * height_)
-    throw std::invalid_argument("GlPairPasses: ray image size differs from the target");
-  if (!ray_org_) {
-    ray_org_ = GlTexture2D(width_, height_, TextureFormat::RGBA32F);
-    ray_dir_ = GlTexture2D(width_, height_, TextureFormat::RGBA32F);
-  }
-  upload_org_.resize(rays.rays.size() * 4);
-  upload_dir_.resize(rays.rays.size() * 4);
-  for (std::size_t i = 0; i < rays.rays.size(); ++i) {
-    const Ray& r = rays.rays[i];
-    // Rays the shaders would see as active only when ray_is_castable() agrees.
-    const bool castable = ray_is_castable(r);
-    upload_org_[4 * i + 0] = r.org.x;
-    upload_org_[4 * i + 1] = r.org.y;
-    upload_org_[4 * i + 2] = r.org.z;
-    upload_org_[4 * i + 3] = castable ? r.tnear : 0.f;
-    upload_dir_[4 * i + 0] = r.dir.x;
-    upload_dir_[4 * i + 1] = r.dir.y;
-    upload_dir_[4 * i + 2] = r.dir.z;
-    upload_dir_[4 * i + 3] = castable ? r.tfar : -1.f;
-  }
-  ray_org_.upload(upload_org_.data(), upload_org_.size() * sizeof(float));
-  ray_dir_.upload(upload_dir_.data(), upload_dir_.size() * sizeof(float));
-  rays_org_ = &ray_org_;
-  rays_dir_ = &ray_dir_;
-  active_.set_from_rays(rays);
-}
-
-void GlPairPasses::use_ray_textures(const GlTexture2D& origin, const GlTexture2D& direction) {
+void GlPairPasses::use_ray_textures(const GlTexture2D& origin, const GlTexture2D& direction, const RayImage* rays) {
   if (source_ != RaySource::Textures) throw std::logic_error("GlPairPasses: ray textures on a camera pass");
+  if (origin.width() < width_ || origin.height() < height_ || direction.width() < width_ ||
+      direction.height() < height_)
+    throw std::logic_error("GlPairPasses: ray textures smaller than the target");
+  if (rays && (rays->width != width_ || rays->height != height_))
+    throw std::invalid_argument("GlPairPasses: ray image size differs from the target");
   rays_org_ = &origin;
   rays_dir_ = &direction;
-  active_.set_all_active(width_, height_);  // unknown on the CPU: counters are upper bounds
+  if (rays) active_.set_from_rays(*rays);
+  else active_.set_all_active(width_, height_);  // unknown on the CPU: counters are upper bounds
 }
 
 void GlPairPasses::set_depth_scale(float scale) {

@@ -1,6 +1,7 @@
 #pragma once
-// The GL side of the pairing for one ray type: the hit target (RGBA32UI hit record + 32-bit float
-// depth holding the hit distance), the ray textures, and the two pair passes as a PairingBackend:
+// The GL side of the pairing for one ray set: the hit target (RGBA32UI hit record + 32-bit float
+// depth holding the hit distance), the ray textures it reads (renderer/oq/ray_textures.hpp), and
+// the two pair passes as a PairingBackend:
 //  - query:  per pair one draw of its patch rectangle inside a GL_SAMPLES_PASSED query; the
 //            fragment shader discards inactive pixels and box misses, and the depth test (LEQUAL,
 //            no writes) discards boxes that start behind the pixel's closest hit so far.
@@ -48,13 +49,19 @@ class GlPairPasses : public PairingBackend {
   RaySource source() const { return source_; }
   bool any_hit() const { return any_hit_; }
 
-  // Per frame, before the pairing: rays (camera uniforms, uploaded RayImage, or textures filled
-  // on the GPU), the distance scale, and a cleared target.
+  // Per frame, before the pairing: rays (camera uniforms, or ray textures: uploaded from a
+  // RayImage or filled on the GPU), the distance scale, and a cleared target.
   void set_camera(const PinholeCamera& camera);
-  void upload_rays(const RayImage& rays);
-  void use_ray_textures(const GlTexture2D& origin, const GlTexture2D& direction);
+  // The textures may be larger than the target (texels outside it are never read); they must
+  // stay alive and unchanged until the pairing of this frame is done. `rays`: the same rays on
+  // the CPU, for the active-ray table (nullptr when only the GPU knows them: every pixel then
+  // counts as active in the CPU estimates of the test counters).
+  void use_ray_textures(const GlTexture2D& origin, const GlTexture2D& direction, const RayImage* rays = nullptr);
   void set_depth_scale(float scale);
   void clear_target();
+  // Active rays as the CPU knows them (all active for camera rays and GPU-built rays).
+  const ActivePixelTable& active() const { return active_; }
+  GLuint ray_origin_texture() const { return rays_org_ ? rays_org_->id() : 0; }
 
   // After the pairing.
   void read_hits(std::span<Hit> hits);
@@ -94,8 +101,7 @@ class GlPairPasses : public PairingBackend {
   int width_, height_;
   GlTexture2D hit_;
   GlTexture2D depth_;
-  GlTexture2D ray_org_, ray_dir_;  // owned ray textures (upload_rays)
-  const GlTexture2D* rays_org_ = nullptr;  // the textures in use
+  const GlTexture2D* rays_org_ = nullptr;  // the textures in use (not owned)
   const GlTexture2D* rays_dir_ = nullptr;
   GlFramebuffer fbo_{"oq-pair-target"};
   GLuint vao_ = 0;
@@ -109,7 +115,6 @@ class GlPairPasses : public PairingBackend {
   bool gpu_counters_;
   GlBuffer counters_;
   std::uint64_t box_tests_ = 0, tri_tests_ = 0;
-  std::vector<float> upload_org_, upload_dir_;
 };
 
 }  // namespace oq

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <string>
 
 namespace oq {
 
@@ -15,6 +16,13 @@ Pairing::Pairing(std::span<const BvhNode> nodes, const ScreenPatchHierarchy& sph
 }
 
 void Pairing::reset() { qph_.reset(0, 0); }
+
+void Pairing::set_live_patches(std::vector<std::uint8_t> live) {
+  if (!live.empty() && live.size() != sph_->size())
+    throw std::invalid_argument("pairing: live patch mask of " + std::to_string(live.size()) +
+                                " entries for an SPH of " + std::to_string(sph_->size()));
+  live_ = std::move(live);
+}
 
 void Pairing::begin_frame(bool temporal_coherence) {
   ++frame_;
@@ -61,6 +69,11 @@ void Pairing::render_previously_visible_pairs(PairingBackend& backend) {
   render_list_.clear();
   for (const std::int32_t i : qph_.leaves()) {
     QueryPair& q = qph_.pair(i);
+    if (!patch_live(q.patch)) {  // nothing to cast there this frame
+      q.visible = false;
+      ++counters_.pairs_skipped;
+      continue;
+    }
     traversal_queue_.push_back(i);
     if (!q.visible) continue;
     q.rendered_frame = frame_;
@@ -100,6 +113,11 @@ void Pairing::recursive_pairing(PairingBackend& backend) {
       const std::int32_t id = traversal_queue_.front();
       traversal_queue_.pop_front();
       QueryPair& q = qph_.pair(id);
+      if (!patch_live(q.patch)) {  // a child of a split whose quarter holds no live ray
+        q.visible = false;
+        ++counters_.pairs_skipped;
+        continue;
+      }
       if (q.visible) {
         if (!requery_now()) continue;  // rendered in step 2; stays a visible leaf
         ++counters_.requeries;

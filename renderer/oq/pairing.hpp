@@ -14,6 +14,10 @@
 //                                          pairs are collected
 //   4. render_newly_visible_pairs()        renders the pairs found in step 3
 //
+// Only live rays take part: with set_live_patches(), a pair whose patch holds no live (castable)
+// ray is never queried nor rendered in steps 2 and 3; it becomes an invisible leaf without a query
+// (counted in pairs_skipped), so step 1 of the next frame merges what died with it.
+//
 // The GL work goes through PairingBackend, so the logic is testable without a GL context.
 #include "renderer/bvh/bvh.hpp"
 #include "renderer/oq/query_pair_hierarchy.hpp"
@@ -67,6 +71,7 @@ struct PairingCounters {
   std::uint64_t pairs_rendered_new = 0;  // of those, in step 4
   std::uint64_t splits = 0;           // pairs split in step 3
   std::uint64_t merges = 0;           // pairs that lost their children in step 1
+  std::uint64_t pairs_skipped = 0;    // leaves left unqueried and unrendered: no live ray in the patch
   double query_wait_ms = 0.0;         // CPU time blocked in query_samples() on unready results
 };
 
@@ -84,6 +89,12 @@ class Pairing {
   // `temporal_coherence` is false.
   void begin_frame(bool temporal_coherence);
   void reset();  // forgets the QPH (next frame starts from the roots)
+
+  // Which SPH patches hold at least one live ray (by SPH index, sph.size() entries, nonzero =
+  // live); an empty vector means every patch is live (e.g. camera rays). Kept until replaced.
+  // Throws std::invalid_argument for a size other than 0 or sph.size().
+  void set_live_patches(std::vector<std::uint8_t> live);
+  bool patch_live(std::int32_t patch) const { return live_.empty() || live_[std::size_t(patch)] != 0; }
 
   // The four steps, in this order, once per frame.
   void merge_previously_invisible_pairs();
@@ -120,6 +131,7 @@ class Pairing {
   std::int32_t slot_count_ = 0;
   std::vector<PairRef> render_list_;
   std::mt19937_64 rng_;
+  std::vector<std::uint8_t> live_;  // by SPH index; empty: all live
 };
 
 }  // namespace oq

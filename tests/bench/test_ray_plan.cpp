@@ -31,8 +31,10 @@ TEST(RayPlan, DefaultRoomNeedsEverything) {
     EXPECT_TRUE(plan.runs(t)) << ray_type_name(t);
     EXPECT_TRUE(plan.at(t).reason.empty()) << plan.at(t).reason;
   }
-  EXPECT_EQ(plan.at(RayType::reflection).first_bounce, 1);
-  EXPECT_EQ(plan.at(RayType::reflection).last_bounce, 3);
+  // Bounces as RayCaster::select_ray_set counts them: from the hits at level 0 (primary) on.
+  EXPECT_EQ(plan.at(RayType::reflection).first_bounce, 0);
+  EXPECT_EQ(plan.at(RayType::reflection).last_bounce, 2);
+  EXPECT_EQ(plan.at(RayType::shadow).first_bounce, 0);
   EXPECT_EQ(plan.at(RayType::shadow).last_bounce, 3);
   EXPECT_TRUE(has(plan.at(RayType::reflection).sources, "mirror"));
   EXPECT_TRUE(has(plan.at(RayType::reflection).sources, "glass"));
@@ -103,7 +105,10 @@ TEST(RayPlan, LightDepthAndUnusedMaterials) {
   const RayPlan p = make_ray_plan(grid, optical_properties(grid), kLight, kAll, false, 3);
   EXPECT_FALSE(p.runs(RayType::refraction));
 
-  EXPECT_THROW(make_ray_plan(s, optical_properties(s), kLight, {"primary", "ambient"}, true, 3), InputError);
+  // "frame" (the OQ method's whole frame) is no ray type: left to the harness.
+  const RayPlan frame = make_ray_plan(s, optical_properties(s), kLight, {"frame"}, true, 3);
+  for (RayType t : kAllRayTypes) EXPECT_FALSE(frame.at(t).requested);
+  EXPECT_TRUE(frame.warnings.empty());
 }
 
 TEST(RayPlan, Table) {
@@ -136,7 +141,8 @@ TEST(RayPlan, SceneWithoutGlassCastsNoRefractionRays) {
   caster->build(s);
   const RayTree tree = trace_ray_tree(*caster, tracer, PinholeCamera(default_room_camera(), 64, 48));
   for (const RaySet& set : tree.sets) EXPECT_NE(set.type, RayType::refraction);
-  EXPECT_TRUE(tree.find(RayType::reflection, 3).has_value());
+  EXPECT_TRUE(tree.find(RayType::reflection, 2).has_value());
+  EXPECT_FALSE(tree.find(RayType::reflection, 3).has_value());
 }
 
 }  // namespace

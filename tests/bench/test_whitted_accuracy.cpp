@@ -1,4 +1,4 @@
-// Every Embree variant renders the same Whitted image as the ground truth: on its own rays
+// Every Embree variant and the OQ method render the same Whitted image as the ground truth: on its own rays
 // (render_whitted) and on the shared rays of a setup caster, as the harness times them.
 #include "bench/camera_config.hpp"
 #include "bench/config.hpp"
@@ -7,6 +7,7 @@
 #include "bench/scene_source.hpp"
 #include "bench/whitted_render.hpp"
 #include "reference/reference_casters.hpp"
+#include "renderer/oq/oq_method.hpp"
 #include "renderer/scene/default_room.hpp"
 #include "test_support.hpp"
 
@@ -20,7 +21,13 @@
 namespace oq {
 namespace {
 
-const std::vector<std::string> kEmbree = {"embree-single", "embree-packet4", "embree-packet8", "embree-packet16"};
+// Every Embree variant, and the OQ method (through the same RayCaster interface, on llvmpipe here).
+const std::vector<std::string> kMethods = {"embree-single", "embree-packet4", "embree-packet8", "embree-packet16", "oq"};
+
+std::unique_ptr<RayCaster> make_caster(const std::string& name) {
+  if (name == "oq") return std::make_unique<OqMethod>(OqParams{});
+  return make_reference_caster(name);
+}
 
 struct Case {
   Scene scene;
@@ -90,13 +97,13 @@ void expect_all_agree(const Case& k, int width, int height, double min_psnr) {
   const RayTree tree = trace_ray_tree(*setup, tracer, camera);
   std::size_t secondary = 0;
   for (const RaySet& s : tree.sets)
-    if (s.bounce > 0 && !s.occlusion()) secondary += s.active;
+    if (s.type == RayType::reflection || s.type == RayType::refraction) secondary += s.active;
   EXPECT_GT(secondary, std::size_t(width) * std::size_t(height) / 20) << "the view sees mirrors and glass";
   const RayTreeResults truth_shared = trace_tree(*truth, camera, tree);
   const RgbImage truth_image = tracer.composite(tree, truth_shared);
 
-  for (const std::string& name : kEmbree) {
-    auto m = make_reference_caster(name);
+  for (const std::string& name : kMethods) {
+    auto m = make_caster(name);
     m->build(k.scene);
     const double own = psnr_db(rmse(render_whitted(*m, tracer, camera), truth_own));
     const RayTreeResults r = trace_tree(*m, camera, tree);

@@ -61,9 +61,11 @@ TEST(WhittedGlass, SlabShiftsButDoesNotBendARay) {
   truth->build(scene);
   RayTreeResults res;
   const RayTree tree = trace_ray_tree(*truth, tracer, rays, &res);
-  const RaySet& inside = set_of(tree, RayType::refraction, 1);
-  const RaySet& out = set_of(tree, RayType::refraction, 2);
-  const RaySet& after = set_of(tree, RayType::refraction, 3);
+  // Bounce 0 starts at the front face (inside), bounce 1 at the back face (out), bounce 2 would
+  // start wherever the outgoing ray hits (nothing).
+  const RaySet& inside = set_of(tree, RayType::refraction, 0);
+  const RaySet& out = set_of(tree, RayType::refraction, 1);
+  const RaySet& after = set_of(tree, RayType::refraction, 2);
   for (std::size_t i = 0; i < angles.size(); ++i) {
     const double a = angles[i];
     const glm::vec3 d = rays.rays[i].dir;
@@ -71,7 +73,7 @@ TEST(WhittedGlass, SlabShiftsButDoesNotBendARay) {
     // Inside: bent towards the normal, and the next hit is the back face, not the front again.
     const double t_in = std::asin(std::sin(a) / 1.5);
     EXPECT_NEAR(inside.rays.rays[i].dir.x, std::sin(t_in), 1e-5) << a;
-    const Hit& back = res.hits[*tree.find(RayType::refraction, 1)][i];
+    const Hit& back = res.hits[*tree.find(RayType::refraction, 0)][i];
     ASSERT_TRUE(back.hit());
     EXPECT_LT(scene.geometric_normal(back.prim).z, 0.f) << "the back face (z = -0.1), a = " << a;
     // Out: the entry direction again, shifted sideways by 0.2 tan(t_in), origin just behind the slab.
@@ -86,7 +88,7 @@ TEST(WhittedGlass, SlabShiftsButDoesNotBendARay) {
     EXPECT_NEAR(r.org.x, entry_x + (0.2 - eps_in) * std::tan(t_in), 2e-5) << a;
     EXPECT_NEAR(r.org.y, 0.3f, 1e-5f);
     EXPECT_NEAR(r.org.z, -0.1f - eps_out, 1e-6f) << "just behind the back face";
-    EXPECT_FALSE(res.hits[*tree.find(RayType::refraction, 2)][i].hit()) << "leaves the slab for good";
+    EXPECT_FALSE(res.hits[*tree.find(RayType::refraction, 1)][i].hit()) << "leaves the slab for good";
     // Throughput: (1 - R) at each face, the same R both ways.
     const float r_in = fresnel_dielectric(float(std::cos(a)), 1.f, 1.5f);
     EXPECT_NEAR(out.weight[i].x, (1.f - r_in) * (1.f - r_in), 1e-4f) << a;
@@ -111,7 +113,7 @@ TEST(WhittedGlass, RayThroughASphereExitsOnTheFarSide) {
   truth->build(scene);
   RayTreeResults res;
   const RayTree tree = trace_ray_tree(*truth, tracer, rays, &res);
-  const RaySet& out = set_of(tree, RayType::refraction, 2);
+  const RaySet& out = set_of(tree, RayType::refraction, 1);
   for (std::size_t i = 0; i < offsets.size(); ++i) {
     const double b = offsets[i];
     const double ti = std::asin(b), tt = std::asin(b / 1.5);
@@ -128,7 +130,7 @@ TEST(WhittedGlass, RayThroughASphereExitsOnTheFarSide) {
     EXPECT_NEAR(r.dir.x, -std::sin(dev), 3e-3) << b;
     EXPECT_NEAR(r.dir.z, -std::cos(dev), 3e-3) << b;
     EXPECT_GT(glm::dot(glm::dvec3(r.dir), exit), 0.0) << "pointing out of the sphere, b = " << b;
-    EXPECT_FALSE(res.hits[*tree.find(RayType::refraction, 2)][i].hit()) << "it does not re-enter, b = " << b;
+    EXPECT_FALSE(res.hits[*tree.find(RayType::refraction, 1)][i].hit()) << "it does not re-enter, b = " << b;
   }
 }
 
@@ -147,8 +149,8 @@ TEST(WhittedGlass, IndexOneSphereLeavesRaysUnbent) {
   auto truth = make_reference_caster("truth");
   truth->build(scene);
   const RayTree tree = trace_ray_tree(*truth, tracer, rays);
-  const RaySet& out = set_of(tree, RayType::refraction, 2);
-  EXPECT_TRUE(tree.find(RayType::reflection, 1) == std::nullopt);
+  const RaySet& out = set_of(tree, RayType::refraction, 1);
+  EXPECT_TRUE(tree.find(RayType::reflection, 0) == std::nullopt);
   for (int i = 0; i < 3; ++i) {
     const Ray& r = out.rays.rays[std::size_t(i)];
     ASSERT_TRUE(r.active());

@@ -36,22 +36,32 @@ TEST(WhittedTree, SetsInCastingOrder) {
   ASSERT_EQ(tree.sets.size(), 11u);
   EXPECT_EQ(tree.sets[0].type, RayType::primary);
   EXPECT_TRUE(tree.sets[0].camera);
-  EXPECT_EQ(tree.sets[1].type, RayType::shadow);
-  for (int b = 1; b <= 3; ++b) {
-    const std::size_t base = 2 + 3 * std::size_t(b - 1);
-    EXPECT_EQ(tree.sets[base].type, RayType::reflection);
-    EXPECT_EQ(tree.sets[base + 1].type, RayType::refraction);
-    EXPECT_EQ(tree.sets[base + 2].type, RayType::shadow);
-    for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(tree.sets[base + k].bounce, b);
-    // The shadow set stacks the shadow rays of both closest-hit sets of its bounce.
-    const RaySet& shadow = tree.sets[base + 2];
-    EXPECT_EQ(shadow.layers, tree.sets[base].layers + tree.sets[base + 1].layers);
-    EXPECT_EQ(tree.sets[base].shadow_set, int(base + 2));
-    EXPECT_EQ(tree.sets[base].shadow_offset, 0u);
-    EXPECT_EQ(tree.sets[base + 1].shadow_offset, tree.sets[base].rays.rays.size());
+  // Per hit level k = 0..3: its shadow rays (bounce k), then for k < max_depth the reflection and
+  // refraction rays that start there (bounce k).
+  for (int k = 0; k <= 3; ++k) {
+    const std::size_t shadow = 1 + 3 * std::size_t(k);
+    EXPECT_EQ(tree.sets[shadow].type, RayType::shadow);
+    EXPECT_EQ(tree.sets[shadow].bounce, k);
+    if (k < 3) {
+      EXPECT_EQ(tree.sets[shadow + 1].type, RayType::reflection);
+      EXPECT_EQ(tree.sets[shadow + 2].type, RayType::refraction);
+      EXPECT_EQ(tree.sets[shadow + 1].bounce, k);
+      EXPECT_EQ(tree.sets[shadow + 2].bounce, k);
+      EXPECT_EQ(tree.sets[shadow + 1].hit_level(), k + 1);
+    }
+    if (k == 0) {
+      EXPECT_EQ(tree.sets[0].shadow_set, 1);
+      continue;
+    }
+    // The shadow set stacks the shadow rays of both closest-hit sets whose hits are at level k.
+    const std::size_t refl = shadow - 2, refr = shadow - 1;
+    EXPECT_EQ(tree.sets[shadow].layers, tree.sets[refl].layers + tree.sets[refr].layers);
+    EXPECT_EQ(tree.sets[refl].shadow_set, int(shadow));
+    EXPECT_EQ(tree.sets[refl].shadow_offset, 0u);
+    EXPECT_EQ(tree.sets[refr].shadow_offset, tree.sets[refl].rays.rays.size());
   }
-  EXPECT_EQ(*tree.find(RayType::refraction, 2), 6u);
-  EXPECT_FALSE(tree.find(RayType::reflection, 4).has_value());
+  EXPECT_EQ(*tree.find(RayType::refraction, 1), 6u);
+  EXPECT_FALSE(tree.find(RayType::reflection, 3).has_value());
   EXPECT_EQ(tree.max_bounce(), 3);
   for (const RaySet& s : tree.sets) {
     EXPECT_EQ(s.rays.width, 96);
@@ -72,11 +82,11 @@ TEST(WhittedTree, SetsInCastingOrder) {
   }
   // The room's mirror and glass sphere are in view: every bounce has reflection and refraction
   // rays, and glass makes a second layer (reflection of the inside ray, besides the mirror's).
-  for (int b = 1; b <= 3; ++b) {
+  for (int b = 0; b <= 2; ++b) {
     EXPECT_GT(tree.sets[*tree.find(RayType::reflection, b)].active, 100u) << b;
     EXPECT_GT(tree.sets[*tree.find(RayType::refraction, b)].active, 100u) << b;
   }
-  EXPECT_GE(tree.sets[*tree.find(RayType::reflection, 2)].layers, 2);
+  EXPECT_GE(tree.sets[*tree.find(RayType::reflection, 1)].layers, 2);
 }
 
 TEST(WhittedTree, BounceZeroIsTheHarnessDirectShading) {
@@ -115,7 +125,7 @@ TEST(WhittedTree, DepthAndRayTypesAsAsked) {
   ASSERT_EQ(tree.sets.size(), 2u);
   EXPECT_EQ(tree.sets[0].type, RayType::primary);
   EXPECT_EQ(tree.sets[1].type, RayType::reflection);
-  EXPECT_EQ(tree.sets[1].bounce, 1);
+  EXPECT_EQ(tree.sets[1].bounce, 0);
   EXPECT_EQ(tree.sets[0].shadow_set, -1);
   // Fewer rays when weak ones are cut off earlier.
   WhittedParams all;
@@ -124,8 +134,8 @@ TEST(WhittedTree, DepthAndRayTypesAsAsked) {
   const RayTree full = trace_ray_tree(*room.caster, room.tracer(all), room.camera);
   const RayTree cut = trace_ray_tree(*room.caster, room.tracer(strict), room.camera);
   std::size_t n_full = 0, n_cut = 0;
-  for (const RaySet& s : full.sets) n_full += s.bounce > 0 ? s.active : 0;
-  for (const RaySet& s : cut.sets) n_cut += s.bounce > 0 ? s.active : 0;
+  for (const RaySet& s : full.sets) n_full += s.type == RayType::primary || s.occlusion() ? 0 : s.active;
+  for (const RaySet& s : cut.sets) n_cut += s.type == RayType::primary || s.occlusion() ? 0 : s.active;
   EXPECT_LT(n_cut, n_full);
   EXPECT_GT(n_cut, 0u);
 }
@@ -137,7 +147,7 @@ TEST(WhittedTree, NoSecondaryRayHitsItsOwnSurface) {
   const RayTree tree = trace_ray_tree(*room.caster, tracer, room.camera, &res);
   const float min_t = 1e-4f * room.scene.bounds().diagonal();
   for (std::size_t s = 0; s < tree.sets.size(); ++s) {
-    if (tree.sets[s].bounce == 0 || tree.sets[s].occlusion()) continue;
+    if (tree.sets[s].type == RayType::primary || tree.sets[s].occlusion()) continue;
     std::size_t near = 0;
     for (std::size_t i = 0; i < res.hits[s].size(); ++i)
       near += tree.sets[s].rays.rays[i].active() && res.hits[s][i].hit() && res.hits[s][i].t < min_t;

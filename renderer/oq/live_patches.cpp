@@ -1,0 +1,76 @@
+#include "renderer/oq/live_patches.hpp"
+
+#include "oq_shaders.hpp"
+#include "renderer/gl/gl_error.hpp"
+
+#include <glm/glm.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace oq {
+
+std::vector<std::uint8_t> live_patch_mask(const ScreenPatchHierarchy& sph, const ActivePixelTable& active) {
+  if (active.all_active()) return {};
+  std::vector<std::uint8_t> live(sph.size(), 0);
+  for (std::size_t i = 0; i < sph.size(); ++i) live[i] = active.count(sph.patch(i)) > 0 ? 1 : 0;
+  return live;
+}
+
+void propagate_live_leaves(const ScreenPatchHierarchy& sph, std::vector<std::uint8_t>& live) {
+  if (live.size() != sph.size()) throw std::invalid_argument("propagate_live_leaves: wrong mask size");
+  for (const std::uint32_t leaf : sph.leaves()) {
+    if (!live[leaf]) continue;
+    for (std::size_t i = leaf; i > 0;) {
+      i = ScreenPatchHierarchy::parent(i);
+      if (live[i]) break;  // the rest of the path is marked already
+      live[i] = 1;
+    }
+  }
+}
+
+std::size_t live_patch_count(const ScreenPatchHierarchy& sph, const std::vector<std::uint8_t>& live) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < sph.size(); ++i)
+    n += !sph.patch(i).empty() && (live.empty() || live[i] != 0);
+  return n;
+}
+
+GpuLivePatches::GpuLivePatches(const ScreenPatchHierarchy& sph) : sph_(sph) {
+  std::string source = "#version 450 core\n";
+  source += shader_source("live_patches.comp.glsl");
+  program_ = GlShaderProgram::compute("oq-live-patches", {GL_COMPUTE_SHADER, "live_patches.comp.glsl", source});
+  std::vector<glm::ivec4> rects(sph.size());
+  std::vector<std::uint32_t> leaf(sph.size());
+  for (std::size_t i = 0; i < sph.size(); ++i) {
+    const ScreenPatch& p = sph.patch(i);
+    rects[i] = glm::ivec4(p.x0, p.y0, p.x1, p.y1);
+    leaf[i] = sph.is_leaf(i) ? 1u : 0u;
+  }
+  patches_.allocate(rects.size() * sizeof(glm::ivec4), rects.data(), GL_STATIC_DRAW);
+  leaf_flags_.allocate(leaf.size() * sizeof(std::uint32_t), leaf.data(), GL_STATIC_DRAW);
+  live_.allocate(sph.size() * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_READ);
+  program_.set("u_size", glm::ivec2(sph.width(), sph.height()));
+  gl_check("creating the live patch pass");
+}
+
+std::vector<std::uint8_t> GpuLivePatches::mask(const GlTexture2D& origin, const GlTexture2D& direction) {
+  live_.clear_to_zero();
+  program_.use();
+  origin.bind_unit(0);
+  direction.bind_unit(1);
+  patches_.bind_base(GL_SHADER_STORAGE_BUFFER, 4);
+  leaf_flags_.bind_base(GL_SHADER_STORAGE_BUFFER, 5);
+  live_.bind_base(GL_SHADER_STORAGE_BUFFER, 6);
+  program_.dispatch_covering(unsigned(sph_.width()), unsigned(sph_.height()));
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  readback_.resize(sph_.size());
+  live_.download(readback_.data(), readback_.size() * sizeof(std::uint32_t));
+  std::vector<std::uint8_t> live(sph_.size());
+  for (std::size_t i = 0; i < live.size(); ++i) live[i] = readback_[i] != 0 ? 1 : 0;
+  propagate_live_leaves(sph_, live);
+  gl_check("finding the live patches");
+  return live;
+}
+
+}  // namespace oq
