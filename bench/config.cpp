@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kSections = {"scene", "render", "camera", "run", "oq", "gl"};
+const std::vector<std::string> kSections = {"scene", "render", "camera", "run", "reference", "oq", "gl"};
 const std::vector<std::string> kRayTypes = {"primary", "shadow", "frame"};
 
 toml::table parse_document(const std::string& text, const std::string& file) {
@@ -144,6 +144,12 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
       for (const auto& k : kRayTypes) ok = ok || k == r;
       if (!ok) t->fail("ray_types", fmt::format("unknown ray type '{}' (known: {})", r, fmt::join(kRayTypes, ", ")));
     }
+  }
+  if (auto t = root.table("reference")) {
+    c.reference.embree_robust = t->get_bool("embree_robust", c.reference.embree_robust);
+    c.reference.truth_bvh.max_leaf_triangles =
+        int(t->get_int("truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles, 1, 1 << 20));
+    t->finish();
   }
   for (const char* s : {"camera", "oq", "gl"})
     if (const toml::table* t = doc[s].as_table()) {

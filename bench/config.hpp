@@ -1,6 +1,7 @@
 #pragma once
 // The resolved configuration of a run: [scene], [render], [camera], [run], [oq], [gl].
 // Every key has a default (README, "Configuration"); unknown keys and wrong types are errors.
+#include "reference/reference_casters.hpp"
 #include "renderer/camera/camera_path.hpp"
 
 #include <glm/glm.hpp>
@@ -41,6 +42,7 @@ struct BenchConfig {
   SceneConfig scene;
   RenderConfig render;
   RunConfig run;
+  ReferenceOptions reference;  // [reference] embree_robust, truth_max_leaf_triangles
   toml::table camera;  // the [camera] table as given (parsed by the camera code)
   toml::table oq;      // the [oq] table as given
   toml::table gl;      // the [gl] table as given

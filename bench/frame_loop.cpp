@@ -140,7 +140,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
     for (auto& m : methods)
       if (m.name == "truth") truth = m.caster.get();
     if (!truth) {
-      own_truth = make_reference_caster("truth");
+      own_truth = make_reference_caster("truth", config.reference);
       own_truth->build(scene);
       truth = own_truth.get();
     }
@@ -149,7 +149,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   // its own, untimed), so that every method casts exactly the same shadow rays.
   std::unique_ptr<RayCaster> setup;
   if (make_shadows) {
-    setup = make_reference_caster("embree-packet16");
+    setup = make_reference_caster("embree-packet16", config.reference);
     setup->build(scene);
   }
   write_json_file(meta.document(), result.out_dir / "run.json");

@@ -17,7 +17,7 @@ std::vector<std::string> method_names() {
 std::unique_ptr<RayCaster> make_method(const std::string& name, const BenchConfig& config) {
   if (name == "oq") return make_oq_method(config);
   for (const auto& n : reference_caster_names())
-    if (n == name) return make_reference_caster(name);
+    if (n == name) return make_reference_caster(name, config.reference);
   throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})", config.file, name,
                                fmt::join(method_names(), ", ")));
 }

@@ -37,6 +37,8 @@ toml::table resolved_config(const BenchConfig& c) {
       {"render", toml::table{{"width", c.render.width}, {"height", c.render.height}}},
       {"run", toml::table{{"methods", strings(c.run.methods)}, {"ray_types", strings(c.run.ray_types)},
                           {"validate", c.run.validate}, {"images", c.run.images}, {"image_frames", frames}}},
+      {"reference", toml::table{{"embree_robust", c.reference.embree_robust},
+                                {"truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles}}},
       {"camera", c.camera},
       {"oq", c.oq},
       {"gl", c.gl},

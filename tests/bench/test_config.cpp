@@ -106,3 +106,19 @@ TEST(Config, XzSceneName) {
 
 }  // namespace
 }  // namespace oq
+
+namespace oq {
+namespace {
+TEST(Config, ReferenceSection) {
+  const auto p = write_config("ref.toml", "[reference]\nembree_robust = false\ntruth_max_leaf_triangles = 4\n");
+  const BenchConfig c = load_config(p, {});
+  EXPECT_FALSE(c.reference.embree_robust);
+  EXPECT_EQ(c.reference.truth_bvh.max_leaf_triangles, 4);
+  EXPECT_NE(error_of(write_config("ref2.toml", "[reference]\nrobust = false\n")).find("reference.robust"), std::string::npos);
+}
+TEST(Config, OqKeysAreCheckedEvenWithoutTheOqMethod) {
+  const std::string e = error_of(write_config("oqk.toml", "[run]\nmethods = [\"truth\"]\n[oq]\nsph_dpth = 3\n"));
+  EXPECT_NE(e.find("oq.sph_dpth"), std::string::npos) << e;
+}
+}  // namespace
+}  // namespace oq
