@@ -23,6 +23,7 @@ OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl) {
     p.query_batch = int(oq->get_int("query_batch", p.query_batch, 1, 1 << 16));
     p.seed = std::uint64_t(oq->get_int("seed", 1, 0, (1LL << 62)));
     p.gpu_counters = oq->get_bool("gpu_counters", p.gpu_counters);
+    p.frame_reflections = int(oq->get_int("frame_reflections", p.frame_reflections, 0, 16));
     oq->finish();
   }
   if (gl) {

@@ -2,9 +2,13 @@
 
 #include "oq_shaders.hpp"
 #include "renderer/gl/gl_error.hpp"
+#include "renderer/oq/frame_materials.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <initializer_list>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,14 +23,28 @@ struct GpuVertex {
 };
 static_assert(sizeof(GpuVertex) == 32);
 
+// As frame_hits.glsl / gbuffer.frag.glsl (std430: six 16-byte rows).
 struct GpuMaterial {
-  glm::vec4 kd_d, ks_ns, ka_ni, ke_illum;
+  glm::vec4 kd_d, ks_ns, ka_ni, ke_illum, mirror_fresnel, optics;
 };
+static_assert(sizeof(GpuMaterial) == 96);
 
-std::string with_frame_common(const char* body) {
+// The ambient intensity and the colour of rays that leave the scene: kAmbient and kBackground of
+// the CPU shading (bench/shading.hpp; the Whitted tracer's default environment is the background).
+constexpr float kAmbient = 0.1f;
+const glm::vec3 kBackground(0.05f, 0.05f, 0.08f);
+// A reflection ray whose weight falls below this in every channel is not cast (WhittedParams'
+// default min_throughput).
+constexpr float kMinThroughput = 1e-3f;
+
+// "#version" + the named shared files + the body (GLSL has no #include).
+std::string assemble(std::initializer_list<const char*> parts, const char* body) {
   std::string s = "#version 450 core\n";
-  s += shader_source("frame_common.glsl");
-  s += "\n#line 1\n";
+  for (const char* p : parts) {
+    s += shader_source(p);
+    s += "\n";
+  }
+  s += "#line 1\n";
   s += shader_source(body);
   return s;
 }
@@ -43,18 +61,25 @@ glm::mat4 view_projection(const PinholeCamera& camera) {
 }
 }  // namespace
 
-OqFramePath::OqFramePath(OqMethod& method)
-    : m_(method), width_(method.sph()->width()), height_(method.sph()->height()),
+OqFramePath::OqFramePath(OqMethod& method, int width, int height)
+    : m_(method), width_(width), height_(height),
+      sph_(width, height, method.params_.sph_depth, method.params_.min_patch_pixels), live_(sph_),
       depth_(width_, height_, TextureFormat::Depth24), normal_(width_, height_, TextureFormat::RG16F),
       diffuse_(width_, height_, TextureFormat::RGBA8), specular_(width_, height_, TextureFormat::RGBA8),
       optical_(width_, height_, TextureFormat::RGB16F), direct_(width_, height_, TextureFormat::RGBA16F),
-      shadow_org_(width_, height_, TextureFormat::RGBA32F), shadow_dir_(width_, height_, TextureFormat::RGBA32F),
       color_(width_, height_, TextureFormat::RGBA8) {
+  const Scene& scene = *m_.scene_;
+  reflections_ = scene_has_mirrors(scene) ? m_.params_.frame_reflections : 0;
+
   gbuffer_fbo_.attach_depth(depth_);
   gbuffer_fbo_.attach_color(0, normal_);
   gbuffer_fbo_.attach_color(1, diffuse_);
   gbuffer_fbo_.attach_color(2, specular_);
   gbuffer_fbo_.attach_color(3, optical_);
+  if (reflections_ > 0) {
+    triangle_ = GlTexture2D(width_, height_, TextureFormat::R32UI);
+    gbuffer_fbo_.attach_color(4, triangle_);
+  }
   try {
     gbuffer_fbo_.check_complete();
   } catch (const GlError&) {
@@ -65,19 +90,50 @@ OqFramePath::OqFramePath(OqMethod& method)
   }
   shading_fbo_.attach_color(0, direct_);
   shading_fbo_.check_complete();
-  ray_init_fbo_.attach_color(0, shadow_org_);
-  ray_init_fbo_.attach_color(1, shadow_dir_);
-  ray_init_fbo_.check_complete();
   composite_fbo_.attach_color(0, color_);
   composite_fbo_.check_complete();
+  // Shadow rays: bounce 0 from the G-buffer, bounce k + 1 at reflection bounce k's hits.
+  const int shadow_pairs = reflections_ > 0 ? 2 : 1;
+  for (int p = 0; p < shadow_pairs; ++p) {
+    RayTextures& t = rays_.get("frame:shadow", p);
+    t.reserve(width_, height_);
+    shadow_fbo_[std::size_t(p)].attach_color(0, t.origin());
+    shadow_fbo_[std::size_t(p)].attach_color(1, t.direction());
+    shadow_fbo_[std::size_t(p)].check_complete();
+  }
+  if (reflections_ > 0) {
+    reflected_ = GlTexture2D(width_, height_, TextureFormat::RGBA16F);
+    reflected_fbo_.attach_color(0, reflected_);
+    reflected_fbo_.check_complete();
+    for (int p = 0; p < std::min(reflections_, 2); ++p) {
+      RayTextures& t = rays_.get("frame:reflection", p);
+      t.reserve(width_, height_);
+      throughput_[std::size_t(p)] = GlTexture2D(width_, height_, TextureFormat::RGBA16F);
+      GlFramebuffer& f = reflect_fbo_[std::size_t(p)];
+      f.attach_color(0, t.origin());
+      f.attach_color(1, t.direction());
+      f.attach_color(2, throughput_[std::size_t(p)]);
+      f.check_complete();
+    }
+  }
 
+  ShaderDefines gbuffer_defines;
+  gbuffer_defines.set("TRIANGLE_ID", reflections_ > 0 ? 1LL : 0LL);
   gbuffer_ = GlShaderProgram::graphics("oq-gbuffer", {GL_VERTEX_SHADER, "gbuffer.vert.glsl", shader_source("gbuffer.vert.glsl")},
-                                       {GL_FRAGMENT_SHADER, "gbuffer.frag.glsl", shader_source("gbuffer.frag.glsl")});
-  shading_ = fullscreen_program("shading.frag.glsl", with_frame_common("shading.frag.glsl"));
-  ray_init_ = fullscreen_program("ray_init.frag.glsl", with_frame_common("ray_init.frag.glsl"));
-  composite_ = fullscreen_program("composite.frag.glsl", with_frame_common("composite.frag.glsl"));
+                                       {GL_FRAGMENT_SHADER, "gbuffer.frag.glsl", shader_source("gbuffer.frag.glsl")},
+                                       gbuffer_defines);
+  shading_ = fullscreen_program("shading.frag.glsl", assemble({"frame_common.glsl"}, "shading.frag.glsl"));
+  ray_init_ = fullscreen_program("ray_init.frag.glsl", assemble({"frame_common.glsl"}, "ray_init.frag.glsl"));
+  composite_ = fullscreen_program("composite.frag.glsl", assemble({"frame_common.glsl"}, "composite.frag.glsl"));
+  if (reflections_ > 0) {
+    reflect_init_ = fullscreen_program("reflect_init.frag.glsl",
+                                       assemble({"frame_common.glsl", "frame_hits.glsl"}, "reflect_init.frag.glsl"));
+    reflect_shadow_ = fullscreen_program("reflect_shadow_init.frag.glsl",
+                                         assemble({"frame_common.glsl", "frame_hits.glsl"}, "reflect_shadow_init.frag.glsl"));
+    reflect_shade_ = fullscreen_program("reflect_shade.frag.glsl",
+                                        assemble({"frame_common.glsl", "frame_hits.glsl"}, "reflect_shade.frag.glsl"));
+  }
 
-  const Scene& scene = *m_.scene_;
   std::vector<GpuVertex> vertices(scene.positions.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const std::size_t tri = i / 3;
@@ -88,10 +144,17 @@ OqFramePath::OqFramePath(OqMethod& method)
   }
   vertex_count_ = GLsizei(vertices.size());
   std::vector<GpuMaterial> materials;
-  for (const Material& mt : scene.materials)
+  for (const Material& mt : scene.materials) {
+    const FrameMaterialOptics o = frame_material_optics(mt);
     materials.push_back({glm::vec4(mt.kd, mt.d), glm::vec4(mt.ks, mt.ns), glm::vec4(mt.ka, mt.ni),
-                         glm::vec4(mt.ke, float(mt.illum))});
-  if (materials.empty()) materials.push_back({glm::vec4(0.7f, 0.7f, 0.7f, 1.f), glm::vec4(0.f), glm::vec4(0.f, 0.f, 0.f, 1.f), glm::vec4(0.f, 0.f, 0.f, 2.f)});
+                         glm::vec4(mt.ke, float(mt.illum)), glm::vec4(o.mirror, o.fresnel_ior),
+                         glm::vec4(o.direct, o.takes_direct_light ? 1.f : 0.f, 0.f, 0.f)});
+  }
+  if (materials.empty())
+    materials.push_back({glm::vec4(0.7f, 0.7f, 0.7f, 1.f), glm::vec4(0.f), glm::vec4(0.f, 0.f, 0.f, 1.f),
+                         glm::vec4(0.f, 0.f, 0.f, 2.f), glm::vec4(0.f), glm::vec4(1.f, 1.f, 0.f, 0.f)});
+  // A buffer of at least one element: an empty SSBO cannot be bound.
+  if (vertices.empty()) vertices.push_back(GpuVertex{});
   vertices_.allocate(vertices.size() * sizeof(GpuVertex), vertices.data(), GL_STATIC_DRAW);
   materials_.allocate(materials.size() * sizeof(GpuMaterial), materials.data(), GL_STATIC_DRAW);
   glCreateVertexArrays(1, &scene_vao_);
@@ -112,10 +175,32 @@ OqFramePath::~OqFramePath() {
   if (empty_vao_) glDeleteVertexArrays(1, &empty_vao_);
 }
 
+std::vector<std::uint8_t> OqFramePath::live_mask(const RayTextures& rays) {
+  auto sc = m_.clock_.scope("upload");
+  return live_.mask(rays.origin(), rays.direction());
+}
+
+OqMethod::CastSet& OqFramePath::cast_gpu_rays(const RaySetKey& key, const RayTextures& rays, float depth_scale,
+                                              std::vector<std::uint8_t> live) {
+  OqMethod::CastSet& s = m_.ensure_set(key, width_, height_);
+  {
+    auto sc = m_.clock_.scope("upload");
+    s.passes->use_ray_textures(rays.origin(), rays.direction());
+    s.live_patches = live_patch_count(sph_, live);
+    s.pairing->set_live_patches(std::move(live));
+    if (!key.any_hit) s.passes->set_depth_scale(depth_scale);
+    s.passes->clear_target();
+  }
+  m_.cast(s);
+  return s;
+}
+
 FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats) {
   if (camera.width() != width_ || camera.height() != height_)
     throw std::logic_error("OqFramePath: camera resolution differs from the frame path's");
   PassClock& clock = m_.clock_;
+  const Scene& scene = *m_.scene_;
+  const float diagonal = scene.bounds().diagonal();
   const glm::mat4 vp = view_projection(camera);
   const glm::mat4 inv_vp = glm::inverse(vp);
   const glm::vec3 eye = camera.origin();
@@ -127,6 +212,7 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     gbuffer_fbo_.bind();
     gbuffer_fbo_.clear_depth(1.f);
     for (int i = 0; i < 4; ++i) gbuffer_fbo_.clear_color(i, 0.f, 0.f, 0.f, 0.f);
+    if (reflections_ > 0) gbuffer_fbo_.clear_color_uint(4, kNoHit);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -138,16 +224,25 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     if (vertex_count_ > 0) glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
   }
   glDisable(GL_DEPTH_TEST);
-  glBindVertexArray(empty_vao_);
-  depth_.bind_unit(0);
-  normal_.bind_unit(1);
-  diffuse_.bind_unit(2);
-  specular_.bind_unit(3);
-  for (const GlShaderProgram* p : {&shading_, &ray_init_, &composite_}) {
+  // Full-screen passes: the G-buffer at units 0..3 (frame_common.glsl), the scene's buffers.
+  auto bind_frame_inputs = [&] {
+    glDisable(GL_DEPTH_TEST);
+    glBindVertexArray(empty_vao_);
+    depth_.bind_unit(0);
+    normal_.bind_unit(1);
+    diffuse_.bind_unit(2);
+    specular_.bind_unit(3);
+    materials_.bind_base(GL_SHADER_STORAGE_BUFFER, 2);
+    vertices_.bind_base(GL_SHADER_STORAGE_BUFFER, 7);
+  };
+  bind_frame_inputs();
+  for (const GlShaderProgram* p : {&shading_, &ray_init_, &composite_, &reflect_init_, &reflect_shadow_, &reflect_shade_}) {
+    if (!*p) continue;
     p->set("u_inverse_view_projection", inv_vp);
     p->set("u_size", glm::ivec2(width_, height_));
-    p->set("u_eye", eye);
-    p->set("u_light", light);
+    if (p->has_uniform("u_eye")) p->set("u_eye", eye);
+    if (p->has_uniform("u_light")) p->set("u_light", light);
+    if (p->has_uniform("u_scene_diagonal")) p->set("u_scene_diagonal", diagonal);
   }
   {
     auto s = clock.scope("shading");
@@ -158,34 +253,106 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
   {
     auto s = clock.scope("ray_init");
     const CameraPose& pose = camera.pose();
-    ray_init_.set("u_scene_diagonal", m_.scene_->bounds().diagonal());
     ray_init_.set("u_depth_error", float((double(pose.far) - pose.near) / (double(pose.near) * pose.far) * 0x1p-24));
-    ray_init_fbo_.bind();
+    shadow_fbo_[0].bind();
     ray_init_.use();
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
-  // The shadow rays, from the textures just written, through the pairing (its own QPH).
-  OqMethod::RayType& t = m_.ensure(m_.frame_shadow_, RaySource::Textures, true);
-  {
-    auto s = clock.scope("upload");
-    t.passes->use_ray_textures(shadow_org_, shadow_dir_);
-    t.passes->clear_target();
+  // The shadow rays, from the textures just written, through the pairing (their own QPH).
+  std::vector<OqMethod::CastSet*> cast_sets;
+  shadow_written_ = {0, -1};
+  reflection_written_ = {-1, -1};
+  RayTextures& primary_shadow_rays = rays_.get("frame:shadow", 0);
+  shadow_live_ = live_mask(primary_shadow_rays);
+  OqMethod::CastSet& shadows =
+      cast_gpu_rays(RaySetKey{"frame:shadow", 0, true, RaySource::Textures}, primary_shadow_rays, 1.f, shadow_live_);
+  cast_sets.push_back(&shadows);
+
+  bounces_cast_ = 0;
+  if (reflections_ > 0) reflected_fbo_.clear_color(0, 0.f, 0.f, 0.f, 0.f);
+  const float reflection_depth_scale = depth_scale_for(2.0 * double(diagonal));
+  const OqMethod::CastSet* previous = nullptr;
+  for (int k = 0; k < reflections_; ++k) {
+    const std::size_t p = std::size_t(k & 1), q = 1 - p;  // this bounce's parity, the previous one's
+    RayTextures& rays = rays_.get("frame:reflection", k);
+    {
+      auto s = clock.scope("ray_init");
+      bind_frame_inputs();
+      reflect_fbo_[p].bind();
+      reflect_init_.use();
+      reflect_init_.set("u_bounce", k);
+      reflect_init_.set("u_cam_org", camera.origin());
+      reflect_init_.set("u_cam_w", camera.forward());
+      reflect_init_.set("u_cam_du", camera.du());
+      reflect_init_.set("u_cam_dv", camera.dv());
+      reflect_init_.set("u_min_throughput", kMinThroughput);
+      triangle_.bind_unit(6);
+      if (previous) {
+        const RayTextures& prev = rays_.get("frame:reflection", k - 1);
+        prev.origin().bind_unit(7);
+        prev.direction().bind_unit(8);
+        previous->passes->hit_texture().bind_unit(9);
+        throughput_[q].bind_unit(10);
+      }
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    reflection_written_[p] = k;
+    // No live reflection ray left: the later bounces have none either.
+    std::vector<std::uint8_t> live = live_mask(rays);
+    if (live.empty() || live[0] == 0) break;
+    OqMethod::CastSet& refl = cast_gpu_rays(RaySetKey{"frame:reflection", k, false, RaySource::Textures}, rays,
+                                            reflection_depth_scale, std::move(live));
+    cast_sets.push_back(&refl);
+    bounces_cast_ = k + 1;
+    const std::size_t shadow_parity = std::size_t((k + 1) & 1);
+    RayTextures& shadow_rays = rays_.get("frame:shadow", k + 1);
+    {
+      auto s = clock.scope("ray_init");
+      bind_frame_inputs();
+      shadow_fbo_[shadow_parity].bind();
+      reflect_shadow_.use();
+      rays.origin().bind_unit(7);
+      rays.direction().bind_unit(8);
+      refl.passes->hit_texture().bind_unit(9);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    shadow_written_[shadow_parity] = k + 1;
+    OqMethod::CastSet& shadow = cast_gpu_rays(RaySetKey{"frame:shadow", k + 1, true, RaySource::Textures},
+                                              shadow_rays, 1.f, live_mask(shadow_rays));
+    cast_sets.push_back(&shadow);
+    {
+      auto s = clock.scope("shading");
+      bind_frame_inputs();
+      reflected_fbo_.bind();
+      reflect_shade_.use();
+      reflect_shade_.set("u_ambient", kAmbient);
+      reflect_shade_.set("u_environment", kBackground);
+      rays.origin().bind_unit(7);
+      rays.direction().bind_unit(8);
+      refl.passes->hit_texture().bind_unit(9);
+      throughput_[p].bind_unit(10);
+      shadow_rays.origin().bind_unit(11);
+      shadow_rays.direction().bind_unit(12);
+      shadow.passes->hit_texture().bind_unit(13);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_ONE);
+      glBlendEquation(GL_FUNC_ADD);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glDisable(GL_BLEND);
+    }
+    previous = &refl;
   }
-  m_.cast(t);
   {
     auto s = clock.scope("composite");
-    glDisable(GL_DEPTH_TEST);
+    bind_frame_inputs();
     composite_fbo_.bind();
     composite_.use();
-    composite_.set("u_ambient", glm::vec3(0.1f));  // = kAmbient of the CPU shading (bench/shading.hpp)
-    composite_.set("u_background", glm::vec3(0.05f, 0.05f, 0.08f));
-    glBindVertexArray(empty_vao_);
-    depth_.bind_unit(0);
-    normal_.bind_unit(1);
-    diffuse_.bind_unit(2);
-    specular_.bind_unit(3);
+    composite_.set("u_ambient", glm::vec3(kAmbient));
+    composite_.set("u_background", kBackground);
+    composite_.set("u_reflections", bounces_cast_ > 0);
     direct_.bind_unit(4);
-    t.passes->hit_texture().bind_unit(5);
+    shadows.passes->hit_texture().bind_unit(5);
+    if (bounces_cast_ > 0) reflected_.bind_unit(6);
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
   FrameImage image;
@@ -197,9 +364,49 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glGetTextureImage(color_.id(), 0, GL_RGB, GL_UNSIGNED_BYTE, GLsizei(image.rgb.size()), image.rgb.data());
   }
-  m_.report(t, stats, false);
+  m_.report_times(stats);
+  for (OqMethod::CastSet* s : cast_sets) m_.add_counters(*s, stats, m_.params_.gpu_counters);
   gl_check("rendering a frame");
   return image;
+}
+
+RayImage OqFramePath::read_rays(const char* type, int bounce, const std::array<int, 2>& written) const {
+  const RayTextures* t = rays_.find(type, bounce);
+  if (bounce < 0 || !t || written[std::size_t(bounce & 1)] != bounce)
+    throw std::out_of_range(std::string("OqFramePath: the ") + type + " rays of bounce " + std::to_string(bounce) +
+                            " are not held (each ping-pong pair holds the last bounce written into it)");
+  const std::size_t n = std::size_t(width_) * std::size_t(height_);
+  std::vector<float> org(4 * n), dir(4 * n);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glGetTextureSubImage(t->origin().id(), 0, 0, 0, 0, width_, height_, 1, GL_RGBA, GL_FLOAT, GLsizei(org.size() * 4), org.data());
+  glGetTextureSubImage(t->direction().id(), 0, 0, 0, 0, width_, height_, 1, GL_RGBA, GL_FLOAT, GLsizei(dir.size() * 4), dir.data());
+  gl_check("reading rays back");
+  RayImage out(width_, height_);
+  for (std::size_t i = 0; i < n; ++i) {
+    Ray& r = out.rays[i];
+    r.org = glm::vec3(org[4 * i], org[4 * i + 1], org[4 * i + 2]);
+    r.tnear = org[4 * i + 3];
+    r.dir = glm::vec3(dir[4 * i], dir[4 * i + 1], dir[4 * i + 2]);
+    r.tfar = dir[4 * i + 3];
+  }
+  return out;
+}
+
+RayImage OqFramePath::read_reflection_rays(int bounce) const {
+  return read_rays("frame:reflection", bounce, reflection_written_);
+}
+
+std::vector<Hit> OqFramePath::read_reflection_hits(int bounce) const {
+  if (bounce < 0 || bounce >= bounces_cast_)
+    throw std::out_of_range("OqFramePath: reflection bounce " + std::to_string(bounce) + " was not cast");
+  const auto it = m_.sets_.find(RaySetKey{"frame:reflection", bounce, false, RaySource::Textures});
+  std::vector<Hit> hits(std::size_t(width_) * std::size_t(height_));
+  it->second.passes->read_hits(hits);
+  return hits;
+}
+
+RayImage OqFramePath::read_shadow_rays(int bounce) const {
+  return read_rays("frame:shadow", bounce, shadow_written_);
 }
 
 }  // namespace oq

@@ -1,42 +1,91 @@
 #pragma once
 // The full frame of the thesis on top of the pairing: G-buffer (depth 24, normal RG16F spherical,
-// diffuse RGBA8, specular RGBA8, optical properties RGB16F), Phong shading with the world position
-// reconstructed from depth, shadow-ray initialisation into RGBA32F origin/direction textures
-// (RGB32F is not a colour-renderable format GL requires; the 4th channel carries tnear / tfar),
-// the shadow rays cast through the pairing straight from those textures, and the composite.
+// diffuse RGBA8, specular RGBA8, optical properties RGB16F; plus the triangle id R32UI when the
+// frame has reflection rays), Phong shading with the world position reconstructed from depth,
+// shadow-ray initialisation into RGBA32F origin/direction textures (RGB32F is not a colour-
+// renderable format GL requires; the 4th channel carries tnear / tfar), the shadow rays cast
+// through the pairing straight from those textures, and the composite.
+//
+// Mirror reflections (OqParams::frame_reflections bounces, only when a material of the scene
+// reflects): per bounce k, reflection rays initialised on the GPU (k = 0 from the G-buffer, k > 0
+// from bounce k - 1's hits) into ping-pong textures (RayTexturePool pair of parity k & 1, so bounce
+// k + 1's rays are written while bounce k's are read), cast through the pairing with their own QPH
+// ("frame:reflection", k), shadow rays at their hits ("frame:shadow", k + 1), and their light added
+// into an accumulation texture. Rays without mirror weight are inactive, and patches without a
+// live ray are never queried (their live mask comes from the GPU: GpuLivePatches). Refraction is
+// not part of the frame path (the CPU Whitted tracer casts it through trace_closest).
 #include "renderer/gl/gl_buffer.hpp"
 #include "renderer/gl/gl_framebuffer.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
 #include "renderer/gl/gl_texture.hpp"
+#include "renderer/oq/live_patches.hpp"
 #include "renderer/oq/oq_method.hpp"
+#include "renderer/oq/ray_textures.hpp"
+
+#include <array>
+#include <memory>
+#include <vector>
 
 namespace oq {
 
 class OqFramePath {
  public:
-  // Uses the method's context, scene and pairing; built for the method's current resolution.
-  explicit OqFramePath(OqMethod& method);
+  // Uses the method's context, scene and pairing; built for width x height.
+  OqFramePath(OqMethod& method, int width, int height);
   ~OqFramePath();
   OqFramePath(const OqFramePath&) = delete;
   OqFramePath& operator=(const OqFramePath&) = delete;
 
   FrameImage render(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats);
 
+  int width() const { return width_; }
+  int height() const { return height_; }
   // The optical-properties format actually used (RGB16F, or RGBA16F where RGB16F is not
   // renderable on the driver).
   TextureFormat optical_format() const { return optical_.format(); }
+  // Reflection bounces this frame path casts (0 without mirrors or with frame_reflections = 0).
+  int reflection_bounces() const { return reflections_; }
+  // Bounces of the last frame that had a live reflection ray (later ones were not cast).
+  int reflection_bounces_cast() const { return bounces_cast_; }
+
+  // Read-backs of the last frame, for tests: the reflection rays of a bounce and their hits, the
+  // shadow rays of a bounce (0: from the primary surfaces, k + 1: at reflection bounce k's hits).
+  // Rays are held for the last bounce written into each ping-pong pair; others throw
+  // std::out_of_range.
+  RayImage read_reflection_rays(int bounce) const;
+  std::vector<Hit> read_reflection_hits(int bounce) const;
+  RayImage read_shadow_rays(int bounce) const;
+  // The live mask the pairing used for the shadow rays of bounce 0 (GpuLivePatches).
+  const std::vector<std::uint8_t>& shadow_live_mask() const { return shadow_live_; }
 
  private:
+  // The live patches of GPU-built rays (timed as "upload").
+  std::vector<std::uint8_t> live_mask(const RayTextures& rays);
+  // Casts one GPU-built ray set through its own QPH.
+  OqMethod::CastSet& cast_gpu_rays(const RaySetKey& key, const RayTextures& rays, float depth_scale,
+                                   std::vector<std::uint8_t> live);
+  RayImage read_rays(const char* type, int bounce, const std::array<int, 2>& written) const;
+
   OqMethod& m_;
   int width_, height_;
-  GlTexture2D depth_, normal_, diffuse_, specular_, optical_;
-  GlTexture2D direct_, shadow_org_, shadow_dir_, color_;
-  GlFramebuffer gbuffer_fbo_{"oq-gbuffer"}, shading_fbo_{"oq-shading"}, ray_init_fbo_{"oq-ray-init"},
-      composite_fbo_{"oq-composite"};
-  GlShaderProgram gbuffer_, shading_, ray_init_, composite_;
+  int reflections_ = 0;
+  int bounces_cast_ = 0;
+  ScreenPatchHierarchy sph_;  // the same as every frame set's (same resolution and parameters)
+  GpuLivePatches live_;
+  RayTexturePool rays_;       // "frame:shadow" / "frame:reflection" x bounce parity, screen-sized
+  GlTexture2D depth_, normal_, diffuse_, specular_, optical_, triangle_;
+  GlTexture2D direct_, color_, reflected_;
+  std::array<GlTexture2D, 2> throughput_;  // reflection weights, per bounce parity
+  GlFramebuffer gbuffer_fbo_{"oq-gbuffer"}, shading_fbo_{"oq-shading"}, composite_fbo_{"oq-composite"},
+      reflected_fbo_{"oq-reflected"};
+  std::array<GlFramebuffer, 2> shadow_fbo_, reflect_fbo_;  // per bounce parity
+  GlShaderProgram gbuffer_, shading_, ray_init_, reflect_init_, reflect_shadow_, reflect_shade_, composite_;
   GlBuffer vertices_, materials_;
   GLuint scene_vao_ = 0, empty_vao_ = 0;
   GLsizei vertex_count_ = 0;
+  std::vector<std::uint8_t> shadow_live_;
+  // The bounce whose rays each ping-pong pair holds (-1: none yet).
+  std::array<int, 2> reflection_written_{-1, -1}, shadow_written_{-1, -1};
 };
 
 }  // namespace oq

@@ -2,6 +2,7 @@
 
 #include "renderer/gl/gl_error.hpp"
 #include "renderer/oq/frame_path.hpp"
+#include "renderer/oq/live_patches.hpp"
 
 #include <fmt/format.h>
 
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace oq {
 
@@ -50,10 +52,9 @@ OqMethod::~OqMethod() {
   // GL objects go while their context is current.
   context_->make_current();
   frame_path_.reset();
-  primary_ = {};
-  shadow_ = {};
-  closest_ = {};
-  frame_shadow_ = {};
+  last_ = nullptr;
+  sets_.clear();
+  ray_textures_.clear();
   programs_.reset();
   gpu_.reset();
 }
@@ -64,12 +65,9 @@ void OqMethod::build(const Scene& scene) {
   BvhBuildParams bp;
   bp.max_leaf_triangles = params_.max_leaf_triangles;
   bp.bins = params_.bvh_bins;
-  reset_pairing();
-  primary_ = {};
-  shadow_ = {};
-  closest_ = {};
-  frame_shadow_ = {};
   frame_path_.reset();
+  last_ = nullptr;
+  sets_.clear();
   bvh_ = Bvh::build(scene, bp);
   gpu_ = std::make_unique<OqGpuScene>(scene, bvh_);
   gl_check("uploading the scene");
@@ -83,6 +81,7 @@ std::map<std::string, double> OqMethod::build_info() const {
   info["oq_requery_probability"] = params_.requery_probability;
   info["oq_query_batch"] = params_.query_batch;
   info["oq_temporal_coherence"] = params_.temporal_coherence ? 1.0 : 0.0;
+  info["oq_frame_reflections"] = params_.frame_reflections;
   return info;
 }
 
@@ -102,77 +101,133 @@ std::map<std::string, std::string> OqMethod::description() const {
 }
 
 void OqMethod::reset_pairing() {
-  for (RayType* t : {&primary_, &shadow_, &closest_, &frame_shadow_})
-    if (t->pairing) t->pairing->reset();
+  for (auto& [key, set] : sets_)
+    if (set.pairing) set.pairing->reset();
+}
+
+std::vector<RaySetInfo> OqMethod::ray_sets() const {
+  std::vector<RaySetInfo> out;
+  for (const auto& [key, s] : sets_) {
+    RaySetInfo i;
+    i.key = key;
+    i.width = s.sph->width();
+    i.height = s.sph->height();
+    i.frames = s.frames;
+    i.last = s.pairing->counters();
+    i.qph_pairs = s.pairing->qph().pair_count();
+    i.qph_leaves = s.pairing->qph().leaf_count();
+    i.live_patches = s.live_patches;
+    i.ray_origin_texture = s.passes->ray_origin_texture();
+    out.push_back(i);
+  }
+  return out;
+}
+
+const PairingCounters& OqMethod::last_counters() const {
+  static const PairingCounters none{};
+  return last_ ? last_->pairing->counters() : none;
+}
+
+void OqMethod::select_ray_set(const std::string& ray_type, int bounce) {
+  if (ray_type.empty()) throw std::invalid_argument("OqMethod::select_ray_set: empty ray type");
+  if (ray_type.starts_with("frame:"))
+    throw std::invalid_argument("OqMethod::select_ray_set: '" + ray_type + "' is a name of the frame path's own sets");
+  if (bounce < 0)
+    throw std::invalid_argument("OqMethod::select_ray_set: bounce " + std::to_string(bounce) + " of '" + ray_type +
+                                "' is negative");
+  selected_ = std::make_pair(ray_type, bounce);
+}
+
+RaySetKey OqMethod::selected_key(bool any_hit) const {
+  if (selected_) return RaySetKey{selected_->first, selected_->second, any_hit, RaySource::Textures};
+  return RaySetKey{any_hit ? "shadow" : "closest", 0, any_hit, RaySource::Textures};
 }
 
 void OqMethod::require_built() const {
   if (!gpu_) throw std::logic_error("OqMethod: build() a scene before tracing");
 }
 
-void OqMethod::ensure_resolution(int width, int height) {
-  if (sph_ && sph_->width() == width && sph_->height() == height) return;
-  primary_ = {};
-  shadow_ = {};
-  closest_ = {};
-  frame_shadow_ = {};
-  frame_path_.reset();
-  sph_ = std::make_unique<ScreenPatchHierarchy>(width, height, params_.sph_depth, params_.min_patch_pixels);
-}
-
-OqMethod::RayType& OqMethod::ensure(RayType& t, RaySource source, bool any_hit) {
-  if (t.passes) return t;
-  t.passes = std::make_unique<GlPairPasses>(*gpu_, bvh_, *sph_, programs_->get(source, any_hit, params_.gpu_counters),
-                                            source, any_hit, params_.gpu_counters);
+OqMethod::CastSet& OqMethod::ensure_set(const RaySetKey& key, int width, int height) {
+  CastSet& s = sets_[key];
+  last_ = &s;
+  if (s.sph && s.sph->width() == width && s.sph->height() == height) return s;
+  // New, or its resolution changed (e.g. a bounce with more layers): a QPH over another SPH.
+  s.key = key;
+  s.frames = 0;
+  s.passes.reset();
+  s.pairing.reset();
+  s.sph = std::make_unique<ScreenPatchHierarchy>(width, height, params_.sph_depth, params_.min_patch_pixels);
+  s.passes = std::make_unique<GlPairPasses>(*gpu_, bvh_, *s.sph,
+                                            programs_->get(key.source, key.any_hit, params_.gpu_counters),
+                                            key.source, key.any_hit, params_.gpu_counters);
   PairingOptions o;
   o.split = params_.split;
   o.requery_probability = params_.requery_probability;
   o.query_batch = params_.query_batch;
   o.seed = params_.seed;
-  t.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *sph_, o);
-  return t;
+  s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, o);
+  return s;
 }
 
-void OqMethod::cast(RayType& t) {
-  Pairing& p = *t.pairing;
-  t.passes->reset_counters();
+void OqMethod::use_uploaded_rays(CastSet& s, const RayImage& rays) {
+  RayTextures& tex = ray_textures_.get(s.key.type, s.key.bounce);
+  tex.upload(rays);
+  s.passes->use_ray_textures(tex.origin(), tex.direction(), &rays);
+  std::vector<std::uint8_t> live = live_patch_mask(*s.sph, s.passes->active());
+  s.live_patches = live_patch_count(*s.sph, live);
+  s.pairing->set_live_patches(std::move(live));
+}
+
+void OqMethod::cast(CastSet& s) {
+  Pairing& p = *s.pairing;
+  ++s.frames;
+  s.passes->reset_counters();
   {
     // CPU work only: timed on the CPU (a GPU timer would see nothing of it).
     const auto t0 = std::chrono::steady_clock::now();
     p.begin_frame(params_.temporal_coherence);
     p.merge_previously_invisible_pairs();
-    merge_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    merge_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   {
-    auto s = clock_.scope("render_visible");
-    p.render_previously_visible_pairs(*t.passes);
+    auto sc = clock_.scope("render_visible");
+    p.render_previously_visible_pairs(*s.passes);
   }
   {
-    auto s = clock_.scope("query");
-    p.recursive_pairing(*t.passes);
+    auto sc = clock_.scope("query");
+    p.recursive_pairing(*s.passes);
   }
   {
-    auto s = clock_.scope("render_new");
-    p.render_newly_visible_pairs(*t.passes);
+    auto sc = clock_.scope("render_new");
+    p.render_newly_visible_pairs(*s.passes);
   }
 }
 
-void OqMethod::report(RayType& t, FrameStats& stats, bool test_counters) {
+void OqMethod::report_times(FrameStats& stats) {
   clock_.report(stats);
   stats.pass_ms["merge"] += merge_ms_;
-  const PairingCounters& k = t.pairing->counters();
-  stats.pass_ms["query_wait"] += k.query_wait_ms;
+  merge_ms_ = 0.0;
   stats.cast_ms = stats.pass_ms["merge"] + stats.pass_ms["render_visible"] + stats.pass_ms["query"] +
                   stats.pass_ms["render_new"];
+}
+
+void OqMethod::add_counters(CastSet& s, FrameStats& stats, bool test_counters) {
+  const PairingCounters& k = s.pairing->counters();
+  stats.pass_ms["query_wait"] += k.query_wait_ms;
   stats.add("queries", k.queries);
   stats.add("queries_visible", k.queries_visible);
   stats.add("pairs_rendered", k.pairs_rendered);
-  stats.add("qph_pairs", t.pairing->qph().pair_count());
-  stats.add("qph_leaves", t.pairing->qph().leaf_count());
+  stats.add("qph_pairs", s.pairing->qph().pair_count());
+  stats.add("qph_leaves", s.pairing->qph().leaf_count());
   if (!test_counters) return;
-  t.passes->read_counters();
-  stats.add("box_tests", t.passes->box_tests());
-  stats.add("tri_tests", t.passes->tri_tests());
+  s.passes->read_counters();
+  stats.add("box_tests", s.passes->box_tests());
+  stats.add("tri_tests", s.passes->tri_tests());
+}
+
+void OqMethod::report(CastSet& s, FrameStats& stats) {
+  report_times(stats);
+  add_counters(s, stats, true);
 }
 
 void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
@@ -180,20 +235,21 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
   context_->make_current();
   if (hits.size() != std::size_t(camera.width()) * std::size_t(camera.height()))
     throw std::invalid_argument("OqMethod::trace_primary: hits must hold width * height entries");
-  ensure_resolution(camera.width(), camera.height());
-  RayType& t = ensure(primary_, RaySource::Camera, false);
+  CastSet& s = ensure_set(RaySetKey{"primary", 0, false, RaySource::Camera}, camera.width(), camera.height());
   {
-    auto s = clock_.scope("upload");
-    t.passes->set_camera(camera);
-    t.passes->set_depth_scale(depth_scale_for(farthest_corner(scene_->bounds(), camera.origin())));
-    t.passes->clear_target();
+    auto sc = clock_.scope("upload");
+    s.passes->set_camera(camera);
+    s.passes->set_depth_scale(depth_scale_for(farthest_corner(scene_->bounds(), camera.origin())));
+    s.passes->clear_target();
+    s.pairing->set_live_patches({});  // every camera ray is live
+    s.live_patches = live_patch_count(*s.sph, {});
   }
-  cast(t);
+  cast(s);
   {
-    auto s = clock_.scope("readback");
-    t.passes->read_hits(hits);
+    auto sc = clock_.scope("readback");
+    s.passes->read_hits(hits);
   }
-  report(t, stats);
+  report(s, stats);
 }
 
 void OqMethod::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
@@ -201,8 +257,7 @@ void OqMethod::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameSta
   context_->make_current();
   if (hits.size() != rays.rays.size())
     throw std::invalid_argument("OqMethod::trace_closest: hits must hold one entry per ray");
-  ensure_resolution(rays.width, rays.height);
-  RayType& t = ensure(closest_, RaySource::Textures, false);
+  CastSet& s = ensure_set(selected_key(false), rays.width, rays.height);
   // The largest distance a hit can have, in units of each ray's direction.
   const Bounds b = scene_->bounds();
   double max_t = 0.0;
@@ -212,17 +267,17 @@ void OqMethod::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameSta
     max_t = std::max(max_t, std::min(reach, double(r.tfar)));
   }
   {
-    auto s = clock_.scope("upload");
-    t.passes->upload_rays(rays);
-    t.passes->set_depth_scale(depth_scale_for(max_t));
-    t.passes->clear_target();
+    auto sc = clock_.scope("upload");
+    use_uploaded_rays(s, rays);
+    s.passes->set_depth_scale(depth_scale_for(max_t));
+    s.passes->clear_target();
   }
-  cast(t);
+  cast(s);
   {
-    auto s = clock_.scope("readback");
-    t.passes->read_hits(hits);
+    auto sc = clock_.scope("readback");
+    s.passes->read_hits(hits);
   }
-  report(t, stats);
+  report(s, stats);
 }
 
 void OqMethod::trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
@@ -230,26 +285,26 @@ void OqMethod::trace_occluded(const RayImage& rays, std::span<std::uint8_t> occl
   context_->make_current();
   if (occluded.size() != rays.rays.size())
     throw std::invalid_argument("OqMethod::trace_occluded: occluded must hold one entry per ray");
-  ensure_resolution(rays.width, rays.height);
-  RayType& t = ensure(shadow_, RaySource::Textures, true);
+  CastSet& s = ensure_set(selected_key(true), rays.width, rays.height);
   {
-    auto s = clock_.scope("upload");
-    t.passes->upload_rays(rays);
-    t.passes->clear_target();
+    auto sc = clock_.scope("upload");
+    use_uploaded_rays(s, rays);
+    s.passes->clear_target();
   }
-  cast(t);
+  cast(s);
   {
-    auto s = clock_.scope("readback");
-    t.passes->read_occluded(occluded);
+    auto sc = clock_.scope("readback");
+    s.passes->read_occluded(occluded);
   }
-  report(t, stats);
+  report(s, stats);
 }
 
 FrameImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats) {
   require_built();
   context_->make_current();
-  ensure_resolution(camera.width(), camera.height());
-  if (!frame_path_) frame_path_ = std::make_unique<OqFramePath>(*this);
+  if (frame_path_ && (frame_path_->width() != camera.width() || frame_path_->height() != camera.height()))
+    frame_path_.reset();
+  if (!frame_path_) frame_path_ = std::make_unique<OqFramePath>(*this, camera.width(), camera.height());
   return frame_path_->render(camera, light, stats);
 }
 

@@ -123,9 +123,12 @@ class OqMethod : public RayCaster {
   // Rays of a texture set from the CPU: upload into the pool, live patches from the active table.
   void use_uploaded_rays(CastSet& s, const RayImage& rays);
   void cast(CastSet& s);  // the four steps
-  // Pass times and counters into `stats`; test_counters: report the ray-box / ray-triangle counts
-  // (exact with GPU counters or rays known on the CPU, else CPU upper bounds).
-  void report(CastSet& s, FrameStats& stats, bool test_counters = true);
+  // Into `stats`: the pass times since the last report (and cast_ms), then the counters of one
+  // set's last cast; test_counters: the ray-box / ray-triangle counts (exact with GPU counters or
+  // rays known on the CPU, else CPU upper bounds). report() = both for a single set.
+  void report_times(FrameStats& stats);
+  void add_counters(CastSet& s, FrameStats& stats, bool test_counters);
+  void report(CastSet& s, FrameStats& stats);
 
   OqParams params_;
   std::unique_ptr<GlContext> context_;
@@ -139,7 +142,7 @@ class OqMethod : public RayCaster {
   CastSet* last_ = nullptr;
   std::optional<std::pair<std::string, int>> selected_;
   std::unique_ptr<OqFramePath> frame_path_;
-  double merge_ms_ = 0.0;  // step 1 of the last cast (CPU clock)
+  double merge_ms_ = 0.0;  // step 1 of the casts since the last report (CPU clock)
 };
 
 // 2^-k with 2^k >= 2 * max_distance (so every hit distance maps into [0, 0.5] exactly).

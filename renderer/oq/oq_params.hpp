@@ -24,6 +24,10 @@ struct OqParams {
   // Count ray-box and ray-triangle tests in the shaders with atomics (exact); false: estimate
   // them on the CPU from the patch rectangles (see OqMethod) and leave the shaders without atomics.
   bool gpu_counters = true;
+  // Frame path (render_frame): mirror reflection bounces cast through the pairing, each with its
+  // own QPH and shadow rays (0 = none: the thesis's frame of primary visibility and shadows).
+  // Only scenes with a mirror material get them.
+  int frame_reflections = 0;
   // GL context: backend "auto" | "egl" | "egl-device" | "osmesa", the EGL device index, and
   // whether to create a debug context (KHR_debug callback aborting on GL errors; default: in
   // debug builds).

@@ -49,3 +49,13 @@ RayTextures& RayTexturePool::get(const std::string& ray_type, int bounce) {
 }
 
 }  // namespace oq
+
+namespace oq {
+
+const RayTextures* RayTexturePool::find(const std::string& ray_type, int bounce) const {
+  if (bounce < 0) return nullptr;
+  const auto it = pairs_.find({ray_type, bounce & 1});
+  return it == pairs_.end() ? nullptr : &it->second;
+}
+
+}  // namespace oq

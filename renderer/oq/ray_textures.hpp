@@ -38,6 +38,8 @@ class RayTexturePool {
  public:
   // The pair of `ray_type` for `bounce` (parity bounce & 1), created on first use.
   RayTextures& get(const std::string& ray_type, int bounce);
+  // The pair if it exists (nullptr otherwise).
+  const RayTextures* find(const std::string& ray_type, int bounce) const;
   std::size_t size() const { return pairs_.size(); }
   void clear() { pairs_.clear(); }
 

@@ -1,12 +1,16 @@
 #version 450 core
 // The thesis's G-buffer: depth (the depth attachment), the normal in spherical coordinates (RG16F),
 // diffuse rgb + opacity (RGBA8), specular rgb + shininess / 1000 (RGBA8), optical properties
-// (RGB16F: transparency, index of refraction, illumination model).
+// (RGB16F: transparency, index of refraction, illumination model); with TRIANGLE_ID (frames with
+// reflection rays) also the Scene triangle id (R32UI), from which the reflection passes rebuild
+// the exact hit point and the material.
 struct GpuMaterial {
-  vec4 kd_d;          // diffuse, opacity
-  vec4 ks_ns;         // specular, exponent
-  vec4 ka_ni;         // ambient, index of refraction
-  vec4 ke_illum;      // emission, illumination model
+  vec4 kd_d;            // diffuse, opacity
+  vec4 ks_ns;           // specular, exponent
+  vec4 ka_ni;           // ambient, index of refraction
+  vec4 ke_illum;        // emission, illumination model
+  vec4 mirror_fresnel;  // (frame_hits.glsl)
+  vec4 optics;
 };
 layout(std430, binding = 2) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
 uniform vec3 u_eye;
@@ -17,6 +21,9 @@ layout(location = 0) out vec2 o_normal;
 layout(location = 1) out vec4 o_diffuse;
 layout(location = 2) out vec4 o_specular;
 layout(location = 3) out vec3 o_optical;
+#if TRIANGLE_ID
+layout(location = 4) out uint o_triangle;
+#endif
 void main() {
   vec3 n = normalize(v_normal);
   if (dot(n, u_eye - v_position) < 0.0) n = -n;  // the viewer's side of the surface
@@ -25,4 +32,7 @@ void main() {
   o_diffuse = vec4(m.kd_d.rgb, m.kd_d.a);
   o_specular = vec4(m.ks_ns.rgb, clamp(m.ks_ns.a / 1000.0, 0.0, 1.0));
   o_optical = vec3(1.0 - m.kd_d.a, m.ka_ni.a, m.ke_illum.a);
+#if TRIANGLE_ID
+  o_triangle = uint(gl_PrimitiveID);  // one glDrawArrays over the Scene's triangles, in order
+#endif
 }

@@ -21,9 +21,9 @@
 namespace oq {
 namespace {
 
-// Every Embree variant, and the OQ method (through the same RayCaster interface, on llvmpipe here).
-const std::vector<std::string> kMethods = {"embree-single", "embree-packet4", "embree-packet8", "embree-packet16", "oq"};
+const std::vector<std::string> kEmbree = {"embree-single", "embree-packet4", "embree-packet8", "embree-packet16"};
 
+// The OQ method comes through the same RayCaster interface (on llvmpipe here).
 std::unique_ptr<RayCaster> make_caster(const std::string& name) {
   if (name == "oq") return std::make_unique<OqMethod>(OqParams{});
   return make_reference_caster(name);
@@ -82,7 +82,11 @@ double surface_agreement(const Scene& scene, const RayTree& tree, std::size_t se
   return active ? double(agree) / double(active) : 1.0;
 }
 
-void expect_all_agree(const Case& k, int width, int height, double min_psnr) {
+// Each method renders alone (its own rays), then answers the shared rays of `frames` frames (the
+// same view: methods that keep state across frames, like the OQ method's query-pair hierarchies,
+// must give the same answers again).
+void expect_all_agree(const Case& k, int width, int height, double min_psnr,
+                      const std::vector<std::string>& methods = kEmbree, int frames = 1) {
   WhittedParams params;
   params.max_depth = 3;
   const WhittedTracer tracer(k.scene, clear_glass(k.scene), k.light, params);
@@ -102,20 +106,22 @@ void expect_all_agree(const Case& k, int width, int height, double min_psnr) {
   const RayTreeResults truth_shared = trace_tree(*truth, camera, tree);
   const RgbImage truth_image = tracer.composite(tree, truth_shared);
 
-  for (const std::string& name : kMethods) {
+  for (const std::string& name : methods) {
     auto m = make_caster(name);
     m->build(k.scene);
     const double own = psnr_db(rmse(render_whitted(*m, tracer, camera), truth_own));
-    const RayTreeResults r = trace_tree(*m, camera, tree);
-    const double shared = psnr_db(rmse(tracer.composite(tree, r), truth_image));
     EXPECT_GE(own, min_psnr) << name << " on its own rays";
-    EXPECT_GE(shared, min_psnr) << name << " on the shared rays";
-    for (std::size_t i = 0; i < tree.sets.size(); ++i) {
-      const RaySet& s = tree.sets[i];
-      EXPECT_GE(surface_agreement(k.scene, tree, i, r, truth_shared), 0.999)
-          << name << " " << ray_type_name(s.type) << " bounce " << s.bounce;
+    for (int f = 0; f < frames; ++f) {
+      const RayTreeResults r = trace_tree(*m, camera, tree);
+      const double shared = psnr_db(rmse(tracer.composite(tree, r), truth_image));
+      EXPECT_GE(shared, min_psnr) << name << " on the shared rays, frame " << f;
+      for (std::size_t i = 0; i < tree.sets.size(); ++i) {
+        const RaySet& s = tree.sets[i];
+        EXPECT_GE(surface_agreement(k.scene, tree, i, r, truth_shared), 0.999)
+            << name << " " << ray_type_name(s.type) << " bounce " << s.bounce << ", frame " << f;
+      }
+      std::printf("  %-16s own %6.1f dB  shared %6.1f dB (frame %d)\n", name.c_str(), own, shared, f);
     }
-    std::printf("  %-16s own %6.1f dB  shared %6.1f dB\n", name.c_str(), own, shared);
   }
 }
 
@@ -146,6 +152,22 @@ TEST(WhittedAccuracy, CornellBoxMirror) {
   // a tie between a white and a green triangle that the tracers break differently. An odd width
   // moves the pixel centres off it.
   expect_all_agree(from_config("cornellbox-mirror.toml", 161, 120), 161, 120, 40.0);
+}
+
+// The OQ method on the same Whitted rays, frame after frame.
+TEST(WhittedAccuracy, OqMethodDefaultRoom) {
+  DefaultRoomParams p;
+  p.object_triangles = 3000;
+  Case k;
+  k.scene = make_default_room(p);
+  k.light = default_room_light();
+  k.pose = default_room_camera();
+  expect_all_agree(k, 128, 96, 40.0, {"oq"}, 2);
+}
+
+TEST(WhittedAccuracy, OqMethodCornellBoxSphere) {
+  OQ_REQUIRE_FILE(cornell("CornellBox-Sphere.obj"));
+  expect_all_agree(from_config("cornellbox-sphere.toml", 160, 120), 160, 120, 40.0, {"oq"}, 2);
 }
 
 }  // namespace

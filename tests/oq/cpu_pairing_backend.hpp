@@ -83,6 +83,7 @@ class CpuPairingBackend : public PairingBackend {
 
   void render_pairs(std::span<const PairRef> pairs) override {
     for (const PairRef& p : pairs) {
+      rendered_patches.push_back(p.patch);
       const BvhNode& n = bvh_.node(std::size_t(p.node));
       const ScreenPatch& patch = sph_.patch(std::size_t(p.patch));
       for (int y = patch.y0; y < patch.y1; ++y)
@@ -105,6 +106,7 @@ class CpuPairingBackend : public PairingBackend {
   }
   void issue_query(std::int32_t slot, const PairRef& pair) override {
     if (std::size_t(slot) >= pending_.size()) pending_.resize(std::size_t(slot) + 1);
+    queried_patches.push_back(pair.patch);
     const BvhNode& n = bvh_.node(std::size_t(pair.node));
     const ScreenPatch& patch = sph_.patch(std::size_t(pair.patch));
     std::uint64_t samples = 0;
@@ -143,6 +145,7 @@ class CpuPairingBackend : public PairingBackend {
   void clear_hits() { set_rays(rays_); }
 
   std::uint64_t tri_tests = 0, box_tests = 0, rendered = 0, flushes = 0;
+  std::vector<std::int32_t> queried_patches, rendered_patches;  // every call's patch, in order
 
  private:
   struct Pending {

@@ -32,6 +32,7 @@ TEST(OqConfig, DefaultsWithoutTables) {
   EXPECT_EQ(p.split, SplitCriterion::RelativeArea);
   EXPECT_TRUE(p.temporal_coherence);
   EXPECT_EQ(p.gl_backend, "auto");
+  EXPECT_EQ(p.frame_reflections, 0);
 }
 
 TEST(OqConfig, ReadsEveryKey) {
@@ -46,6 +47,7 @@ temporal_coherence = false
 requery_probability = 1
 query_batch = 128
 seed = 9
+frame_reflections = 3
 [gl]
 backend = "osmesa"
 device = 1
@@ -60,6 +62,7 @@ debug = true
   EXPECT_EQ(p.requery_probability, 1.0);
   EXPECT_EQ(p.query_batch, 128);
   EXPECT_EQ(p.seed, 9u);
+  EXPECT_EQ(p.frame_reflections, 3);
   EXPECT_EQ(p.gl_backend, "osmesa");
   EXPECT_EQ(p.gl_device, 1);
   EXPECT_TRUE(p.gl_debug);
@@ -71,6 +74,8 @@ TEST(OqConfig, OneLineErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of("[oq]\nmax_leaf_triangles = 0\n").find("test.toml:2:22: oq.max_leaf_triangles:"),
             std::string::npos);
   EXPECT_NE(error_of("[oq]\nrequery_probability = 1.5\n").find("oq.requery_probability: must be within [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of("[oq]\nframe_reflections = -1\n").find("test.toml:2:21: oq.frame_reflections:"),
             std::string::npos);
   EXPECT_NE(error_of("[oq]\nsph_depth = 40\n").find("oq.sph_depth"), std::string::npos);
   EXPECT_NE(error_of("[oq]\nleaf_size = 4\n").find("test.toml:2:13: oq.leaf_size: unknown key"), std::string::npos);

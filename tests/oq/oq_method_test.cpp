@@ -299,9 +299,11 @@ TEST(OqMethod, InactiveRaysAreNeverOccluded) {
   FrameStats s;
   oq.trace_occluded(rays, occ, s);
   for (std::size_t i = 0; i < occ.size(); ++i) EXPECT_EQ(occ[i], i == 5 ? 1 : 0) << i;
-  // One castable ray: each query tests it at most once.
+  // One castable ray, and only patches holding it are queried or rendered: every query and every
+  // rendered pair runs exactly one slab test.
   EXPECT_GT(s.counters["box_tests"], 0u);
-  EXPECT_LE(s.counters["box_tests"], s.counters["queries"]);
+  EXPECT_EQ(s.counters["box_tests"], s.counters["queries"] + s.counters["pairs_rendered"]);
+  EXPECT_GT(oq.last_counters().pairs_skipped, 0u);
 }
 
 TEST(OqMethod, EmptySceneMissesEverything) {

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers of the OQ method's GL tests: running `oq` and `truth` on the same rays and comparing.
+#include "bench/metrics.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/oq/oq_method.hpp"
@@ -8,7 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <random>
 #include <vector>
 
 namespace oq::test {
@@ -71,6 +74,64 @@ inline std::unique_ptr<RayCaster> truth_for(const Scene& scene) {
   auto t = make_reference_caster("truth");
   t->build(scene);
   return t;
+}
+
+// Fraction of the active rays whose hits agree as bench/metrics.hpp's same_hit (same triangle, both
+// missing, or a tie at the same distance); 1 when none is active.
+inline double active_hit_agreement(const RayImage& rays, std::span<const Hit> a, std::span<const Hit> b) {
+  std::size_t active = 0, same = 0;
+  for (std::size_t i = 0; i < rays.rays.size(); ++i) {
+    if (!rays.rays[i].active()) {
+      EXPECT_FALSE(a[i].hit()) << "an inactive ray hit something at " << i;
+      continue;
+    }
+    ++active;
+    same += same_hit(a[i], b[i]) ? 1 : 0;
+  }
+  return active ? double(same) / double(active) : 1.0;
+}
+
+// `b` appended to `a` (its triangles after a's, its materials after a's).
+inline Scene merged(Scene a, const Scene& b) {
+  const auto base = std::uint32_t(a.materials.size());
+  a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
+  a.normals.insert(a.normals.end(), b.normals.begin(), b.normals.end());
+  if (!a.texcoords.empty() || !b.texcoords.empty()) a.texcoords.resize(a.positions.size());
+  for (std::uint32_t m : b.material_ids) a.material_ids.push_back(base + m);
+  a.materials.insert(a.materials.end(), b.materials.begin(), b.materials.end());
+  a.name += "+" + b.name;
+  return a;
+}
+
+// Deterministic unit vectors (mt19937 is fully specified; its bits are mapped by hand, since the
+// standard leaves the distributions to the implementation).
+class UnitVectors {
+ public:
+  explicit UnitVectors(std::uint32_t seed) : rng_(seed) {}
+  float uniform() { return float(rng_() >> 8) * 0x1p-24f; }  // [0, 1)
+  glm::vec3 next() {
+    for (;;) {
+      const glm::vec3 v(2.f * uniform() - 1.f, 2.f * uniform() - 1.f, 2.f * uniform() - 1.f);
+      const float l2 = glm::dot(v, v);
+      if (l2 > 1e-4f && l2 <= 1.f) return v / std::sqrt(l2);
+    }
+  }
+  // A unit vector in the hemisphere around unit n.
+  glm::vec3 hemisphere(const glm::vec3& n) {
+    const glm::vec3 v = next();
+    return glm::dot(v, n) < 0.f ? -v : v;
+  }
+
+ private:
+  std::mt19937 rng_;
+};
+
+// Primary hits of `camera` by `caster`.
+inline std::vector<Hit> primary_hits(RayCaster& caster, const PinholeCamera& camera) {
+  std::vector<Hit> hits(std::size_t(camera.width()) * std::size_t(camera.height()));
+  FrameStats s;
+  caster.trace_primary(camera, hits, s);
+  return hits;
 }
 
 }  // namespace oq::test

@@ -2,6 +2,7 @@
 // the pairing are exactly those of brute force, for every parameter combination, and temporal
 // coherence saves queries.
 #include "cpu_pairing_backend.hpp"
+#include "renderer/oq/live_patches.hpp"
 #include "renderer/oq/pairing.hpp"
 #include "renderer/scene/test_scenes.hpp"
 
@@ -199,6 +200,74 @@ TEST(Pairing, DeterministicForASeed) {
   };
   EXPECT_EQ(run(3), run(3));
   EXPECT_NE(run(3), run(4));
+}
+
+TEST(Pairing, PatchesWithoutLiveRaysAreNeitherQueriedNorRendered) {
+  const int w = 40, h = 30;
+  const Scene scene = make_grid_scene(6);
+  const Bvh bvh = Bvh::build(scene, BvhBuildParams{4});
+  ScreenPatchHierarchy sph(w, h, 3);
+  const std::vector<Ray> all = CpuPairingBackend::camera_rays(grid_camera(w, h));
+  // Live: the left third and a few scattered pixels; the rest inactive.
+  RayImage part(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * w + std::size_t(x);
+      if (x < w / 3 || i % 97 == 0) part.rays[i] = all[i];
+    }
+  RayImage full(w, h);
+  full.rays = all;
+  for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph}) {
+    SCOPED_TRACE(split_criterion_name(split));
+    Pairing pairing(bvh.nodes(), sph, PairingOptions{split, 0.3, 8, 1});
+    CpuPairingBackend backend(scene, bvh, sph, false);
+    // Frames: partly live, all live (the QPH grows into what was skipped), partly live again.
+    for (const RayImage* rays : {&part, &full, &part}) {
+      ActivePixelTable active;
+      active.set_from_rays(*rays);
+      pairing.set_live_patches(live_patch_mask(sph, active));
+      backend.set_rays(rays->rays);
+      backend.queried_patches.clear();
+      backend.rendered_patches.clear();
+      pairing.run_frame(backend, true);
+      for (std::int32_t p : backend.queried_patches) EXPECT_GT(active.count(sph.patch(std::size_t(p))), 0u) << p;
+      for (std::int32_t p : backend.rendered_patches) EXPECT_GT(active.count(sph.patch(std::size_t(p))), 0u) << p;
+      EXPECT_EQ(pairing.counters().pairs_skipped > 0, rays == &part);
+      std::vector<std::uint32_t> prims;
+      std::vector<double> ts;
+      test::brute_force(scene, rays->rays, false, prims, ts);
+      std::size_t same = 0;
+      for (std::size_t i = 0; i < prims.size(); ++i) {
+        ASSERT_EQ(backend.best_t()[i], ts[i]) << i;
+        same += backend.prims()[i] == prims[i];
+      }
+      EXPECT_GE(double(same), 0.999 * double(prims.size()));
+    }
+  }
+  ScreenPatchHierarchy small(8, 8, 2);
+  Pairing p(bvh.nodes(), small, PairingOptions{});
+  EXPECT_THROW(p.set_live_patches(std::vector<std::uint8_t>(3, 1)), std::invalid_argument);
+}
+
+TEST(Pairing, LivePatchMasks) {
+  ScreenPatchHierarchy sph(9, 7, 2);
+  RayImage rays(9, 7);
+  rays.rays[std::size_t(6) * 9 + 8] = Ray{};  // the bottom-right pixel only
+  ActivePixelTable active;
+  active.set_from_rays(rays);
+  const std::vector<std::uint8_t> live = live_patch_mask(sph, active);
+  ASSERT_EQ(live.size(), sph.size());
+  // Exactly the path from the root to the leaf holding (8, 6).
+  for (std::size_t i = 0; i < sph.size(); ++i) EXPECT_EQ(live[i] != 0, sph.patch(i).contains(8, 6)) << i;
+  EXPECT_EQ(live_patch_count(sph, live), 3u);
+  // Leaves only, then propagated: the same mask.
+  std::vector<std::uint8_t> leaves(sph.size(), 0);
+  for (std::uint32_t l : sph.leaves()) leaves[l] = live[l];
+  propagate_live_leaves(sph, leaves);
+  EXPECT_EQ(leaves, live);
+  active.set_all_active(9, 7);
+  EXPECT_TRUE(live_patch_mask(sph, active).empty());
+  EXPECT_EQ(live_patch_count(sph, {}), live_patch_count(sph, std::vector<std::uint8_t>(sph.size(), 1)));
 }
 
 TEST(Pairing, EmptyBvhDoesNothing) {

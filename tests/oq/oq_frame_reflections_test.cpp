@@ -1,0 +1,224 @@
+// The frame path's mirror reflections (OqParams::frame_reflections): reflection rays built on the
+// GPU from the G-buffer and from the previous bounce's hits, cast through the pairing with their
+// own QPHs, shadow rays at their hits; checked against rays built on the CPU and against truth.
+#include "oq_test_support.hpp"
+#include "renderer/oq/frame_materials.hpp"
+#include "renderer/oq/frame_path.hpp"
+#include "renderer/oq/live_patches.hpp"
+#include "renderer/scene/test_scenes.hpp"
+#include "renderer/shading/optical_properties.hpp"
+#include "renderer/shading/scatter.hpp"
+#include "secondary_ray_builders.hpp"
+
+#include <gtest/gtest.h>
+
+namespace oq {
+namespace {
+
+using test::closest;
+
+// The box room with its two x walls as facing mirrors (bounces go back and forth between them).
+Scene mirror_room() {
+  Scene s = make_box_room(4.f);
+  for (int k : {0, 1}) {
+    s.materials[std::size_t(k)].illum = 3;
+    s.materials[std::size_t(k)].ks = glm::vec3(0.8f);
+    s.materials[std::size_t(k)].kd = glm::vec3(0.1f);
+  }
+  return s;
+}
+
+PinholeCamera mirror_camera(int w, int h) {
+  CameraPose pose;
+  pose.position = {0.3f, 0.5f, 1.7f};
+  pose.forward = glm::vec3(-1.f, -0.3f, -0.8f);
+  pose.fov_y_deg = 75.f;
+  return PinholeCamera(pose, w, h);
+}
+
+const glm::vec3 kLight(0.6f, 1.5f, 0.4f);
+
+std::map<std::string, std::uint64_t> queries_by_set(const OqMethod& oq) {
+  std::map<std::string, std::uint64_t> q;
+  for (const RaySetInfo& i : oq.ray_sets()) q[i.key.type + "/" + std::to_string(i.key.bounce)] = i.last.queries;
+  return q;
+}
+
+TEST(OqFrameReflections, GpuReflectionRaysMatchTheCpusAndTheirHitsTruth) {
+  const Scene scene = mirror_room();
+  const PinholeCamera cam = mirror_camera(64, 48);
+  OqParams p = test::small_params();
+  p.frame_reflections = 2;
+  OqMethod oq(p);
+  oq.build(scene);
+  FrameStats s0;
+  oq.render_frame(cam, kLight, s0);
+  const OqFramePath& fp = *oq.frame_path();
+  ASSERT_EQ(fp.reflection_bounces(), 2);
+  ASSERT_EQ(fp.reflection_bounces_cast(), 2);
+  const auto first = queries_by_set(oq);
+  for (const char* k : {"frame:shadow/0", "frame:reflection/0", "frame:shadow/1", "frame:reflection/1", "frame:shadow/2"})
+    ASSERT_TRUE(first.contains(k)) << k;
+
+  // Bounce 0 against rays built on the CPU from truth's primary hits by the CPU Whitted rule.
+  auto truth = test::truth_for(scene);
+  const std::vector<Hit> h0 = test::primary_hits(*truth, cam);
+  const std::vector<OpticalProperties> optics = optical_properties(scene);
+  const RayImage gpu0 = fp.read_reflection_rays(0);
+  std::size_t both = 0, only_one = 0, mirror_pixels = 0;
+  const float diag = scene.bounds().diagonal();
+  for (int y = 0; y < cam.height(); ++y)
+    for (int x = 0; x < cam.width(); ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(cam.width()) + std::size_t(x);
+      const bool cpu_active = h0[i].hit() && optics[scene.material_ids[h0[i].prim]].reflective;
+      mirror_pixels += cpu_active;
+      const Ray& g = gpu0.rays[i];
+      if (cpu_active != g.active()) {
+        ++only_one;  // a pixel on the edge of a mirror: rasterizer and ray disagree on the triangle
+        continue;
+      }
+      if (!cpu_active) continue;
+      ++both;
+      const SurfacePoint sp = surface_point(scene, h0[i], cam.origin());
+      const Scatter sc = scatter(cam.direction(x, y), sp, optics[scene.material_ids[h0[i].prim]]);
+      EXPECT_LT(glm::length(g.dir - sc.reflect_dir), 1e-4f) << x << "," << y;
+      EXPECT_LT(glm::length(g.org - offset_origin(sp.p, sc.incident_side, diag)), 1e-5f * diag) << x << "," << y;
+      EXPECT_EQ(g.tnear, 0.f);
+    }
+  EXPECT_GT(mirror_pixels, 500u);
+  EXPECT_LE(only_one, mirror_pixels / 50);
+  EXPECT_GE(both, mirror_pixels * 95 / 100);
+
+  // Every bounce's hits agree with truth on the very rays the GPU made; so do its shadow rays.
+  for (int b = 0; b < 2; ++b) {
+    SCOPED_TRACE(testing::Message() << "bounce " << b);
+    const RayImage rays = fp.read_reflection_rays(b);
+    EXPECT_GT(rays.active_count(), 300u);
+    EXPECT_GE(test::active_hit_agreement(rays, fp.read_reflection_hits(b), closest(*truth, rays)), 0.999);
+  }
+  // Kept across frames: each set queries less in the second frame.
+  FrameStats s1;
+  oq.render_frame(cam, kLight, s1);
+  for (const auto& [k, q] : queries_by_set(oq)) {
+    if (!k.starts_with("frame:")) continue;
+    EXPECT_LT(double(q), 0.6 * double(first.at(k))) << k << ": " << q << " vs " << first.at(k);
+  }
+  EXPECT_LT(s1.counters.at("queries"), s0.counters.at("queries"));
+}
+
+TEST(OqFrameReflections, MirrorsChangeOnlyMirrorPixels) {
+  const Scene scene = mirror_room();
+  const PinholeCamera cam = mirror_camera(48, 36);
+  auto render = [&](int bounces) {
+    OqParams p = test::small_params();
+    p.frame_reflections = bounces;
+    OqMethod oq(p);
+    oq.build(scene);
+    FrameStats s;
+    FrameImage img = oq.render_frame(cam, kLight, s);
+    for (const char* k : {"gbuffer", "shading", "ray_init", "query", "composite"}) EXPECT_TRUE(s.pass_ms.contains(k)) << k;
+    // The live masks the pairing got from the GPU are the CPU's masks of the same rays.
+    const OqFramePath& fp = *oq.frame_path();
+    ActivePixelTable active;
+    active.set_from_rays(fp.read_shadow_rays(0));
+    const ScreenPatchHierarchy sph(cam.width(), cam.height(), p.sph_depth, p.min_patch_pixels);
+    EXPECT_EQ(fp.shadow_live_mask(), live_patch_mask(sph, active));
+    for (const RaySetInfo& i : oq.ray_sets()) {
+      if (i.key.type != "frame:reflection") continue;
+      active.set_from_rays(fp.read_reflection_rays(i.key.bounce));
+      EXPECT_EQ(i.live_patches, live_patch_count(sph, live_patch_mask(sph, active)));
+      EXPECT_LT(i.live_patches, live_patch_count(sph, {}));  // only the mirrors' patches
+      EXPECT_GT(i.last.pairs_skipped, 0u);
+    }
+    return img;
+  };
+  const FrameImage plain = render(0), mirrored = render(1);
+  auto truth = test::truth_for(scene);
+  const std::vector<Hit> h0 = test::primary_hits(*truth, cam);
+  std::size_t changed = 0, mirrors = 0;
+  for (std::size_t i = 0; i < h0.size(); ++i) {
+    const bool mirror = h0[i].hit() && scene.material_ids[h0[i].prim] < 2;
+    mirrors += mirror;
+    bool differs = false;
+    for (int c = 0; c < 3; ++c) differs = differs || plain.rgb[3 * i + c] != mirrored.rgb[3 * i + c];
+    if (mirror) changed += differs;
+  }
+  EXPECT_GT(changed, mirrors * 9 / 10);
+  // Other pixels are identical (reflected light is added only where reflection rays start), up to
+  // mirror edges, where the rasterizer and truth's ray may pick different triangles.
+  std::size_t far_differs = 0;
+  for (std::size_t i = 0; i < h0.size(); ++i) {
+    if (h0[i].hit() && scene.material_ids[h0[i].prim] < 2) continue;
+    for (int c = 0; c < 3; ++c) far_differs += plain.rgb[3 * i + c] != mirrored.rgb[3 * i + c];
+  }
+  EXPECT_LE(far_differs, h0.size() / 50);
+}
+
+TEST(OqFrameReflections, ShadowRaysOfBackgroundAndUnlitPixelsAreNeverQueried) {
+  const Scene scene = make_grid_scene(8);
+  CameraPose pose;
+  pose.position = {0.3f, 0.6f, 1.6f};
+  pose.forward = glm::vec3(0.f, 0.2f, 0.f) - pose.position;  // the horizon across the image
+  pose.fov_y_deg = 60.f;
+  const PinholeCamera cam(pose, 64, 48);
+  OqParams p = test::small_params();
+  p.sph_depth = 4;
+  OqMethod oq(p);
+  oq.build(scene);
+  FrameStats s;
+  oq.render_frame(cam, glm::vec3(1.5f, 0.45f, 1.2f), s);
+  const OqFramePath& fp = *oq.frame_path();
+  const RayImage rays = fp.read_shadow_rays(0);
+  ActivePixelTable active;
+  active.set_from_rays(rays);
+  const ScreenPatchHierarchy sph(cam.width(), cam.height(), p.sph_depth, p.min_patch_pixels);
+  EXPECT_EQ(fp.shadow_live_mask(), live_patch_mask(sph, active));
+  EXPECT_LT(live_patch_count(sph, fp.shadow_live_mask()), live_patch_count(sph, {}) * 9 / 10);
+  EXPECT_GT(oq.last_counters().pairs_skipped, 0u);
+  // And the shadows themselves agree with truth on the GPU's rays.
+  auto truth = test::truth_for(scene);
+  std::vector<std::uint8_t> got(rays.rays.size());
+  FrameStats t;
+  oq.trace_occluded(rays, got, t);
+  EXPECT_GE(shadow_agreement(rays, got, test::occluded(*truth, rays)), 0.995);
+}
+
+TEST(OqFrameReflections, NoMirrorsNoReflectionRays) {
+  const Scene scene = make_box_room(4.f);
+  OqParams p = test::small_params();
+  p.frame_reflections = 3;
+  OqMethod oq(p);
+  oq.build(scene);
+  FrameStats s;
+  oq.render_frame(mirror_camera(32, 24), kLight, s);
+  EXPECT_EQ(oq.frame_path()->reflection_bounces(), 0);
+  for (const RaySetInfo& i : oq.ray_sets()) EXPECT_EQ(i.key.type, "frame:shadow");
+  EXPECT_EQ(oq.ray_sets().size(), 1u);
+}
+
+TEST(OqFrameReflections, MaterialMappingMatchesTheShadingLibrary) {
+  for (int illum = 0; illum <= 10; ++illum)
+    for (float d : {1.f, 0.4f})
+      for (glm::vec3 ks : {glm::vec3(0.f), glm::vec3(0.5f, 0.2f, 0.f), glm::vec3(2.f)})
+        for (float ns : {0.f, 50.f})
+          for (float ni : {1.f, 1.5f, 0.f})
+            for (glm::vec3 tf : {glm::vec3(1.f), glm::vec3(0.f)}) {
+              Material m;
+              m.illum = illum;
+              m.d = d;
+              m.ks = ks;
+              m.ns = ns;
+              m.ni = ni;
+              m.tf = tf;
+              const OpticalProperties o = optical_properties(m);
+              const FrameMaterialOptics f = frame_material_optics(m);
+              SCOPED_TRACE(testing::Message() << "illum " << illum << " d " << d << " ks " << ks.x << " ns " << ns
+                                              << " ni " << ni << " tf " << tf.x);
+              EXPECT_EQ(f.mirror, o.reflective ? o.mirror : glm::vec3(0.f));
+              EXPECT_EQ(f.fresnel_ior, o.fresnel ? o.ior : 0.f);
+              EXPECT_EQ(f.direct, o.direct);
+            }
+}
+
+}  // namespace
+}  // namespace oq
