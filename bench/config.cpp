@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kSections = {"scene", "render", "camera", "run", "reference", "oq", "gl"};
-const std::vector<std::string> kRayTypes = {"primary", "shadow", "frame"};
+const std::vector<std::string> kSections = {"scene", "render", "camera", "run", "shading", "reference", "oq", "gl"};
+const std::vector<std::string> kRayTypes = {"primary", "shadow", "reflection", "refraction", "frame"};
 
 toml::table parse_document(const std::string& text, const std::string& file) {
   try {
@@ -128,10 +128,12 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
   if (auto t = root.table("render")) {
     c.render.width = int(t->get_int("width", c.render.width, 1, 16384));
     c.render.height = int(t->get_int("height", c.render.height, 1, 16384));
+    c.render.max_depth = int(t->get_int("max_depth", c.render.max_depth, 0, 8));
     t->finish();
   }
   if (auto t = root.table("run")) {
     c.run.methods = t->get_strings("methods", c.run.methods);
+    c.run.ray_types_explicit = t->has("ray_types");
     c.run.ray_types = t->get_strings("ray_types", c.run.ray_types);
     c.run.validate = t->get_bool("validate", c.run.validate);
     c.run.images = t->get_bool("images", c.run.images);
@@ -151,11 +153,10 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
         int(t->get_int("truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles, 1, 1 << 20));
     t->finish();
   }
-  for (const char* s : {"camera", "oq", "gl"})
+  for (const char* s : {"camera", "shading", "oq", "gl"})
     if (const toml::table* t = doc[s].as_table()) {
-      if (std::string_view(s) == "camera") c.camera = *t;
-      else if (std::string_view(s) == "oq") c.oq = *t;
-      else c.gl = *t;
+      const std::string_view n(s);
+      (n == "camera" ? c.camera : n == "shading" ? c.shading : n == "oq" ? c.oq : c.gl) = *t;
     }
   (void)parse_oq_config(c);  // [oq] and [gl] are checked even when "oq" does not run
   return c;
@@ -175,7 +176,8 @@ BenchConfig load_config(const fs::path& file, const std::vector<std::string>& ov
 }
 
 BenchConfig default_config(const std::vector<std::string>& overrides, const fs::path& scenes_dir) {
-  toml::table doc;
+  // The embedded default run: configs/default.toml written out (10 frames of the room's view).
+  toml::table doc{{"camera", toml::table{{"frames", 10}}}};
   for (const auto& o : overrides) apply_override(doc, o);
   return resolve(std::move(doc), "<builtin>", fs::current_path(), scenes_dir);
 }

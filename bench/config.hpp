@@ -26,11 +26,13 @@ struct SceneConfig {
 struct RenderConfig {
   int width = 1024;
   int height = 768;
+  int max_depth = 3;  // bounces of reflection / refraction rays (0: direct light only)
 };
 
 struct RunConfig {
   std::vector<std::string> methods = {"oq", "embree-single", "embree-packet16", "truth"};
-  std::vector<std::string> ray_types = {"primary", "shadow"};
+  std::vector<std::string> ray_types = {"primary", "shadow", "reflection", "refraction"};
+  bool ray_types_explicit = false;  // ray_types was given: types the scene cannot produce warn
   bool validate = true;
   bool images = false;
   std::vector<long long> image_frames = {0, -1};  // frames whose images are written; < 0 counts from the end
@@ -44,6 +46,7 @@ struct BenchConfig {
   RunConfig run;
   ReferenceOptions reference;  // [reference] embree_robust, truth_max_leaf_triangles
   toml::table camera;  // the [camera] table as given (parsed by the camera code)
+  toml::table shading;  // the [shading] table as given (parsed once the scene is loaded)
   toml::table oq;      // the [oq] table as given
   toml::table gl;      // the [gl] table as given
   toml::table input;   // the whole document after --set overrides, for run.json

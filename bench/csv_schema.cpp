@@ -19,7 +19,7 @@ const std::vector<std::string>& counter_names() {
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> cols = [] {
     std::vector<std::string> c = {
-        "scene", "method", "ray_type", "frame", "width", "height", "rays", "hits",
+        "scene", "method", "ray_type", "bounce", "frame", "width", "height", "rays", "hits",
         "cast_ms", "wall_ms", "mrays_s", "clock", "build_ms",
         "hit_agreement", "triangle_agreement", "shadow_agreement", "rmse", "psnr_db"};
     for (const auto& p : pass_names()) c.push_back("pass_" + p + "_ms");

@@ -10,7 +10,11 @@
 #include "bench/progress.hpp"
 #include "bench/run_metadata.hpp"
 #include "bench/scene_source.hpp"
+#include "bench/ray_plan.hpp"
 #include "bench/shading.hpp"
+#include "bench/whitted_config.hpp"
+#include "bench/whitted_render.hpp"
+#include "bench/whitted_tracer.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/errors.hpp"
 #include "renderer/core/secondary_rays.hpp"
@@ -39,12 +43,6 @@ struct MethodState {
   std::string name;
   std::unique_ptr<RayCaster> caster;  // null for "truth" when it is the validator (see below)
   double build_ms = 0.0;
-};
-
-// Per frame results of one method.
-struct FrameResults {
-  std::vector<Hit> primary;
-  std::vector<std::uint8_t> occluded;
 };
 
 bool same_pose(const CameraPose& a, const CameraPose& b) {
@@ -109,16 +107,23 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   result.frames_planned = frames;
 
   const int W = config.render.width, H = config.render.height;
-  const bool want_primary = contains(config.run.ray_types, "primary");
-  const bool want_shadow = contains(config.run.ray_types, "shadow");
   const bool want_frame = contains(config.run.ray_types, "frame");
-  // Shadow rays are made when shadow rows are asked for, or as the ground truth of frame rows.
-  const bool make_shadows = want_shadow || want_frame;
+
+  // ---- what the scene needs: materials for ray tracing, the ray plan, the Whitted tracer -------
+  toml::table shading_table = config.shading;
+  ConfigTable shading_reader(shading_table, "shading", config.file);
+  const ShadingConfig shading = parse_shading_config(shading_reader, scene);
+  const std::vector<OpticalProperties> optics = scene_optics(scene, shading);
+  const RayPlan plan = make_ray_plan(scene, optics, light, config.run.ray_types,
+                                     config.run.ray_types_explicit, config.render.max_depth);
+  for (const auto& w : plan.warnings) fmt::print(stderr, "warning: {}\n", w);
+  const WhittedTracer tracer(scene, optics, light, whitted_params(plan, shading));
 
   // ---- output folder, run.json (status "running"), frames.csv ---------------------------------
   result.out_dir = options.out_dir.empty() ? default_out_dir(config.name) : options.out_dir;
   fs::create_directories(result.out_dir);
   RunMetadata meta(config, scene, stats, light, options.command_line);
+  meta.set_ray_plan(ray_plan_table(plan));
   meta.set_status("running", 0, frames);
   write_json_file(meta.document(), result.out_dir / "run.json");
   CsvWriter csv(result.out_dir / "frames.csv");
@@ -145,27 +150,23 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
       truth = own_truth.get();
     }
   }
-  // Secondary rays are derived from one set of primary hits (an Embree 16-wide packet tracer of
-  // its own, untimed), so that every method casts exactly the same shadow rays.
-  std::unique_ptr<RayCaster> setup;
-  if (make_shadows) {
-    setup = make_reference_caster("embree-packet16", config.reference);
-    setup->build(scene);
-  }
+  // The frame's rays are derived from one set of hits (an Embree 16-wide packet tracer of its own,
+  // untimed), so that every method casts exactly the same secondary rays.
+  std::unique_ptr<RayCaster> setup = make_reference_caster("embree-packet16", config.reference);
+  setup->build(scene);
   write_json_file(meta.document(), result.out_dir / "run.json");
 
   // ---- frames -----------------------------------------------------------------------------------
   Progress progress(frames, options.progress && stderr_is_terminal());
-  std::map<std::string, std::map<std::string, Totals>> totals;  // method -> ray type
+  std::map<std::string, std::map<std::string, Totals>> totals;  // method -> "type/bounce"
   const std::size_t N = std::size_t(W) * std::size_t(H);
-  std::vector<Hit> setup_primary(N), truth_primary(N);
-  std::vector<std::uint8_t> truth_occluded(N);
-  RgbImage truth_image;
-  RayImage shadow_rays;
+  RayTreeResults truth_res;
+  RgbImage truth_image, truth_direct;
   bool truth_valid = false;
   CameraPose truth_pose;
   std::vector<long long> image_frames;
   for (long long f : config.run.image_frames) image_frames.push_back(f < 0 ? frames + f : f);
+  auto requested = [&](RayType t) { return plan.at(t).run; };
 
   for (int frame = 0; frame < frames; ++frame) {
     if (options.stop && options.stop->load()) {
@@ -174,99 +175,86 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
     }
     const CameraPose pose = path->at(frame);
     const PinholeCamera camera(pose, W, H);
-    const bool write_images = config.run.images && std::find(image_frames.begin(), image_frames.end(), frame) != image_frames.end();
+    const bool write_images = config.run.images &&
+                              std::find(image_frames.begin(), image_frames.end(), frame) != image_frames.end();
 
-    // Shared rays of this frame.
-    if (make_shadows) {
-      FrameStats ignored;
-      setup->trace_primary(camera, setup_primary, ignored);
-      shadow_rays = make_shadow_rays(scene, setup_primary, W, H, camera.origin(), light);
-    }
-    // Ground truth of this frame (reused while the camera does not move).
+    // The shared rays of this frame: every (ray type, bounce) set the plan casts.
+    RayTreeResults setup_res;
+    const RayTree tree = trace_ray_tree(*setup, tracer, camera, &setup_res);
+    const std::optional<std::size_t> primary_set = tree.find(RayType::primary, 0);
+    const std::optional<std::size_t> shadow0 = tree.find(RayType::shadow, 0);
+    // Ground truth of this frame (reused while the camera does not move: same rays).
     if (truth && !(truth_valid && same_pose(pose, truth_pose))) {
-      FrameStats ignored;
-      truth->trace_primary(camera, truth_primary, ignored);
-      if (make_shadows) truth->trace_occluded(shadow_rays, truth_occluded, ignored);
-      truth_image = shade_direct(scene, camera, light, truth_primary, make_shadows ? &shadow_rays : nullptr,
-                                 truth_occluded);
+      truth_res = trace_tree(*truth, camera, tree);
+      truth_image = tracer.composite(tree, truth_res);
+      // Direct light only (what the OQ method's frame path renders).
+      truth_direct = shade_direct(scene, camera, light, truth_res.hits[*primary_set],
+                                  shadow0 ? &tree.sets[*shadow0].rays : nullptr,
+                                  shadow0 ? std::span<const std::uint8_t>(truth_res.occluded[*shadow0])
+                                          : std::span<const std::uint8_t>());
       truth_valid = true;
       truth_pose = pose;
     }
 
     std::vector<FrameRow> rows;
     for (auto& m : methods) {
-      FrameResults res;
-      res.primary.assign(N, Hit{});
-      res.occluded.assign(N, 0);
+      RayTreeResults res;
+      res.resize_for(tree);
       std::vector<FrameRow> mrows;
-      for (const auto& rt : config.run.ray_types) {
-        progress.update(frame, fmt::format("frame {} {} {}", frame, m.name, rt));
+      auto new_row = [&](const std::string& type, int bounce) {
         FrameRow row;
         row.scene = scene.name;
         row.method = m.name;
-        row.ray_type = rt;
+        row.ray_type = type;
+        row.bounce = bounce;
         row.frame = frame;
         row.width = W;
         row.height = H;
         row.build_ms = m.build_ms;
+        return row;
+      };
+      for (std::size_t i = 0; i < tree.sets.size(); ++i) {
+        const RaySet& set = tree.sets[i];
+        if (!requested(set.type)) {
+          // Not benchmarked in this run (e.g. primary rays of a shadow-only run): the shared
+          // answers stand in, so the image shows only what the method did cast.
+          res.hits[i] = setup_res.hits[i];
+          res.occluded[i] = setup_res.occluded[i];
+          continue;
+        }
+        const std::string type(ray_type_name(set.type));
+        progress.update(frame, fmt::format("frame {} {} {} {}", frame, m.name, type, set.bounce));
+        FrameRow row = new_row(type, set.bounce);
         const auto t0 = Clock::now();
-        if (rt == "primary") {
-          m.caster->trace_primary(camera, res.primary, row.stats);
-          row.wall_ms = ms_since(t0);
-          row.rays = N;
-          for (const Hit& h : res.primary) row.hits += h.hit() ? 1 : 0;
-          if (truth) {
-            row.hit_agreement = hit_agreement(res.primary, truth_primary);
-            row.triangle_agreement = triangle_agreement(res.primary, truth_primary);
+        trace_set(*m.caster, camera, tree, i, res, row.stats);
+        row.wall_ms = ms_since(t0);
+        row.rays = set.camera ? N : set.active;
+        row.hits = set_hits(tree, i, res);
+        if (truth) {
+          if (set.occlusion()) {
+            row.shadow_agreement = set_agreement(tree, i, res, truth_res);
+          } else {
+            row.hit_agreement = hit_agreement(res.hits[i], truth_res.hits[i], set.rays, set.camera);
+            row.triangle_agreement = triangle_agreement(res.hits[i], truth_res.hits[i], set.rays, set.camera);
           }
-        } else if (rt == "frame") {
-          // The thesis's whole frame (only the OQ method has one): rasterized G-buffer, Phong,
-          // shadow rays initialised on the GPU and cast through the pairing, composite.
-          auto* oqm = dynamic_cast<OqMethod*>(m.caster.get());
-          if (!oqm) continue;
-          const FrameImage fi = oqm->render_frame(camera, light, row.stats);
-          row.wall_ms = ms_since(t0);
-          row.rays = N;
-          double total = 0.0;
-          for (const auto& [pass, ms] : row.stats.pass_ms)
-            if (pass != "readback" && pass != "query_wait") total += ms;
-          row.stats.cast_ms = total;
-          RgbImage img{fi.width, fi.height, std::vector<glm::vec3>(N)};
-          for (std::size_t i = 0; i < N; ++i)
-            img.pixels[i] = glm::vec3(fi.rgb[3 * i], fi.rgb[3 * i + 1], fi.rgb[3 * i + 2]) / 255.f;
-          if (truth) {
-            row.rmse = rmse(img, truth_image);
-            row.psnr_db = psnr_db(*row.rmse);
-          }
-          if (write_images) {
-            fs::create_directories(result.out_dir / "images");
-            write_image(img, result.out_dir / "images" / fmt::format("{}-{}-frame-f{:04d}", scene.name, m.name, frame));
-          }
-        } else {
-          m.caster->trace_occluded(shadow_rays, res.occluded, row.stats);
-          row.wall_ms = ms_since(t0);
-          row.rays = shadow_rays.active_count();
-          for (std::size_t i = 0; i < N; ++i) row.hits += shadow_rays.rays[i].active() && res.occluded[i] ? 1 : 0;
-          if (truth) row.shadow_agreement = shadow_agreement(shadow_rays, res.occluded, truth_occluded);
         }
         row.cast_ms = row.stats.cast_ms >= 0.0 ? row.stats.cast_ms : row.wall_ms;
         row.clock = row.stats.clock;
         mrows.push_back(std::move(row));
       }
-      // The shaded image of the frame: the method's own primary hits (or the shared ones when
-      // primary rays are not benchmarked) and its shadow results.
+      // Ray types asked for that the scene cannot produce: rows with zero rays.
+      for (RayType t : kAllRayTypes)
+        if (plan.zero_rows(t)) {
+          FrameRow row = new_row(std::string(ray_type_name(t)), 0);
+          row.clock = "none";
+          mrows.push_back(std::move(row));
+        }
+      // The method's Whitted image, from its own answers on the shared rays.
       if (truth || write_images) {
-        // Ray types the method did not cast this run come from the shared set-up (primary hits)
-        // or the ground truth (occlusion), so the error shows only what it did cast.
-        const std::vector<Hit>& prim = want_primary ? res.primary : (make_shadows ? setup_primary : truth_primary);
-        const std::vector<std::uint8_t>& occ = want_shadow ? res.occluded : truth_occluded;
-        RgbImage img = shade_direct(scene, camera, light, prim, make_shadows ? &shadow_rays : nullptr,
-                                    make_shadows ? std::span<const std::uint8_t>(occ)
-                                                 : std::span<const std::uint8_t>());
+        const RgbImage img = tracer.composite(tree, res);
         if (truth) {
           const double e = rmse(img, truth_image);
           for (auto& r : mrows) {
-            if (r.ray_type == "frame") continue;  // its own image, compared above
             r.rmse = e;
             r.psnr_db = psnr_db(e);
           }
@@ -276,12 +264,41 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
           write_image(img, result.out_dir / "images" / fmt::format("{}-{}-f{:04d}", scene.name, m.name, frame));
         }
       }
+      if (want_frame) {
+        // The thesis's whole frame (only the OQ method has one): rasterized G-buffer, Phong,
+        // shadow rays initialised on the GPU and cast through the pairing, composite.
+        if (auto* oqm = dynamic_cast<OqMethod*>(m.caster.get())) {
+          progress.update(frame, fmt::format("frame {} {} frame", frame, m.name));
+          FrameRow row = new_row("frame", 0);
+          const auto t0 = Clock::now();
+          const FrameImage fi = oqm->render_frame(camera, light, row.stats);
+          row.wall_ms = ms_since(t0);
+          row.rays = N;
+          double total = 0.0;
+          for (const auto& [pass, ms] : row.stats.pass_ms)
+            if (pass != "readback" && pass != "query_wait") total += ms;
+          row.cast_ms = total;
+          row.clock = row.stats.clock;
+          RgbImage img{fi.width, fi.height, std::vector<glm::vec3>(N)};
+          for (std::size_t i = 0; i < N; ++i)
+            img.pixels[i] = glm::vec3(fi.rgb[3 * i], fi.rgb[3 * i + 1], fi.rgb[3 * i + 2]) / 255.f;
+          if (truth) {
+            row.rmse = rmse(img, truth_direct);
+            row.psnr_db = psnr_db(*row.rmse);
+          }
+          if (write_images) {
+            fs::create_directories(result.out_dir / "images");
+            write_image(img, result.out_dir / "images" / fmt::format("{}-{}-frame-f{:04d}", scene.name, m.name, frame));
+          }
+          mrows.push_back(std::move(row));
+        }
+      }
       for (auto& r : mrows) {
-        Totals& t = totals[m.name][r.ray_type];
+        Totals& t = totals[m.name][r.ray_type + "/" + std::to_string(r.bounce)];
         t.rays += r.rays;
         t.cast_ms += r.cast_ms;
         t.frames += 1;
-        const auto& ag = r.ray_type == "primary" ? r.hit_agreement : r.shadow_agreement;
+        const auto& ag = r.ray_type == "shadow" ? r.shadow_agreement : r.hit_agreement;
         if (ag) {
           t.validated = true;
           t.min_agreement = std::min(t.min_agreement, *ag);
@@ -303,14 +320,15 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   meta.set_status(result.interrupted ? "interrupted" : "complete", result.frames_done, frames);
   for (const auto& [m, per_type] : totals)
     for (const auto& [rt, t] : per_type)
-      meta.add_summary(m, rt, t.rays, t.cast_ms, t.frames, t.validated ? std::optional<double>(t.min_agreement) : std::nullopt);
+      meta.add_summary(m, rt.substr(0, rt.find('/')), std::stoi(rt.substr(rt.find('/') + 1)), t.rays, t.cast_ms,
+                       t.frames, t.validated ? std::optional<double>(t.min_agreement) : std::nullopt);
   write_json_file(meta.document(), result.out_dir / "run.json");
 
   if (!options.quiet) {
-    fmt::print("\n{:<18} {:<8} {:>7} {:>12} {:>10} {:>10}\n", "method", "rays", "frames", "cast ms/frm", "MRays/s", "min agree");
+    fmt::print("\n{:<18} {:<14} {:>7} {:>12} {:>10} {:>10}\n", "method", "rays/bounce", "frames", "cast ms/frm", "MRays/s", "min agree");
     for (const auto& [m, per_type] : totals)
       for (const auto& [rt, t] : per_type)
-        fmt::print("{:<18} {:<8} {:>7} {:>12.2f} {:>10.2f} {:>10}\n", m, rt, t.frames,
+        fmt::print("{:<18} {:<14} {:>7} {:>12.2f} {:>10.2f} {:>10}\n", m, rt, t.frames,
                    t.frames ? t.cast_ms / t.frames : 0.0, t.cast_ms > 0 ? double(t.rays) / (t.cast_ms * 1e3) : 0.0,
                    t.validated ? fmt::format("{:.5f}", t.min_agreement) : std::string("-"));
     fmt::print("\nwrote {}\n", (result.out_dir / "frames.csv").string());

@@ -10,6 +10,7 @@ namespace oq {
 
 struct FrameRow {
   std::string scene, method, ray_type;
+  int bounce = 0;  // level of the hits the rays start from (0: camera rays and their shadow, reflection, refraction rays)
   int frame = 0, width = 0, height = 0;
   std::uint64_t rays = 0;   // active rays cast
   std::uint64_t hits = 0;   // closest-hit rays that hit / shadow rays occluded

@@ -23,6 +23,30 @@ double triangle_agreement(std::span<const Hit> a, std::span<const Hit> b) {
   return double(same) / double(a.size());
 }
 
+namespace {
+template <class Same>
+double agreement_over(std::span<const Hit> a, std::span<const Hit> b, const RayImage& rays, bool all_active,
+                      Same same) {
+  if (a.size() != b.size() || (!all_active && a.size() != rays.rays.size()))
+    throw std::logic_error("agreement: sizes differ");
+  std::size_t n = 0, agree = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!all_active && !rays.rays[i].active()) continue;
+    ++n;
+    agree += same(a[i], b[i]) ? 1 : 0;
+  }
+  return n ? double(agree) / double(n) : 1.0;
+}
+}  // namespace
+
+double hit_agreement(std::span<const Hit> a, std::span<const Hit> b, const RayImage& rays, bool all_active) {
+  return agreement_over(a, b, rays, all_active, [](const Hit& x, const Hit& y) { return same_hit(x, y); });
+}
+
+double triangle_agreement(std::span<const Hit> a, std::span<const Hit> b, const RayImage& rays, bool all_active) {
+  return agreement_over(a, b, rays, all_active, [](const Hit& x, const Hit& y) { return x.prim == y.prim; });
+}
+
 bool same_hit(const Hit& a, const Hit& b) {
   if (a.prim == b.prim) return true;
   if (!a.hit() || !b.hit()) return false;

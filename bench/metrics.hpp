@@ -18,6 +18,9 @@ bool same_hit(const Hit& a, const Hit& b);
 double hit_agreement(std::span<const Hit> a, std::span<const Hit> b);
 // Fraction of rays with exactly the same triangle id (or both missing): ties count as disagreement.
 double triangle_agreement(std::span<const Hit> a, std::span<const Hit> b);
+// The same over the active rays of `rays` only (every ray when `all_active`, e.g. camera rays).
+double hit_agreement(std::span<const Hit> a, std::span<const Hit> b, const RayImage& rays, bool all_active);
+double triangle_agreement(std::span<const Hit> a, std::span<const Hit> b, const RayImage& rays, bool all_active);
 // Fraction of active rays of `rays` whose occlusion agrees (1 when none is active).
 double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a,
                         std::span<const std::uint8_t> b);

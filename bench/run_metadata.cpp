@@ -34,8 +34,10 @@ toml::table resolved_config(const BenchConfig& c) {
   return toml::table{
       {"file", c.file},
       {"scene", scene},
-      {"render", toml::table{{"width", c.render.width}, {"height", c.render.height}}},
+      {"render", toml::table{{"width", c.render.width}, {"height", c.render.height}, {"max_depth", c.render.max_depth}}},
+      {"shading", c.shading},
       {"run", toml::table{{"methods", strings(c.run.methods)}, {"ray_types", strings(c.run.ray_types)},
+                          {"ray_types_explicit", c.run.ray_types_explicit},
                           {"validate", c.run.validate}, {"images", c.run.images}, {"image_frames", frames}}},
       {"reference", toml::table{{"embree_robust", c.reference.embree_robust},
                                 {"truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles}}},
@@ -89,9 +91,12 @@ void RunMetadata::add_method(const std::string& name, double build_ms,
   doc_["methods"].as_table()->insert_or_assign(name, m);
 }
 
-void RunMetadata::add_summary(const std::string& method, const std::string& ray_type, std::uint64_t rays,
-                              double cast_ms, int frames, std::optional<double> min_agreement) {
-  toml::table s{{"method", method}, {"ray_type", ray_type}, {"frames", frames},
+void RunMetadata::set_ray_plan(const toml::table& plan) { doc_.insert_or_assign("ray_plan", plan); }
+
+void RunMetadata::add_summary(const std::string& method, const std::string& ray_type, int bounce,
+                              std::uint64_t rays, double cast_ms, int frames,
+                              std::optional<double> min_agreement) {
+  toml::table s{{"method", method}, {"ray_type", ray_type}, {"bounce", bounce}, {"frames", frames},
                 {"rays", int64_t(rays)}, {"cast_ms", cast_ms},
                 {"mrays_s", cast_ms > 0 ? double(rays) / (cast_ms * 1e3) : 0.0}};
   if (min_agreement) s.insert("min_agreement", *min_agreement);

@@ -20,7 +20,8 @@ class RunMetadata {
   void set_status(const std::string& status, int frames_done, int frames_planned);
   void add_method(const std::string& name, double build_ms, const std::map<std::string, double>& build_info,
                   const std::map<std::string, std::string>& description);
-  void add_summary(const std::string& method, const std::string& ray_type, std::uint64_t rays,
+  void set_ray_plan(const toml::table& plan);
+  void add_summary(const std::string& method, const std::string& ray_type, int bounce, std::uint64_t rays,
                    double cast_ms, int frames, std::optional<double> min_agreement);
   const toml::table& document() const { return doc_; }
 

@@ -19,10 +19,12 @@ def read_csv(path):
 
 def test_default_run_writes_rows_and_metadata(run, tmp_path):
     out = tmp_path / "out"
-    p = run(*SMALL, "--out", out, "--set", 'run.methods=["embree-single","embree-packet16","truth"]')
+    p = run(*SMALL, "--out", out, "--set", 'run.methods=["embree-single","embree-packet16","truth"]',
+            "--set", 'run.ray_types=["primary","shadow"]')
     assert p.returncode == 0, p.stderr
     rows = read_csv(out / "frames.csv")
-    assert len(rows) == 3 * 3 * 2  # frames x methods x ray types
+    assert len(rows) == 3 * 3 * 2  # frames x methods x ray types (one bounce each: max_depth has no effect)
+    assert {r["bounce"] for r in rows} == {"0"}
     assert {r["method"] for r in rows} == {"embree-single", "embree-packet16", "truth"}
     assert {r["ray_type"] for r in rows} == {"primary", "shadow"}
     for r in rows:
@@ -54,7 +56,8 @@ def test_default_run_writes_rows_and_metadata(run, tmp_path):
 
 def test_images_are_written_on_request(run, tmp_path):
     out = tmp_path / "img"
-    p = run(*SMALL, "--out", out, "--set", "run.images=true", "--set", 'run.methods=["embree-packet8"]')
+    p = run(*SMALL, "--out", out, "--set", "run.images=true", "--set", 'run.methods=["embree-packet8"]',
+            "--set", 'run.ray_types=["primary","shadow"]')
     assert p.returncode == 0, p.stderr
     names = sorted(x.name for x in (out / "images").iterdir())
     assert "default-room-embree-packet8-f0000.png" in names
@@ -84,7 +87,7 @@ def test_interrupt_keeps_completed_frames(oqbench, tmp_path):
     out = tmp_path / "int"
     args = [str(oqbench), "--out", str(out), "--no-progress", "--set", "render.width=160", "--set",
             "render.height=120", "--set", "scene.object_triangles=2000", "--set", "camera.frames=100000",
-            "--set", 'run.methods=["truth"]']
+            "--set", 'run.methods=["truth"]', "--set", 'run.ray_types=["primary","shadow"]']
     proc = subprocess.Popen(args, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     csv_path = out / "frames.csv"
     deadline = time.time() + 120
@@ -100,3 +103,44 @@ def test_interrupt_keeps_completed_frames(oqbench, tmp_path):
     meta = json.loads((out / "run.json").read_text())
     assert meta["status"] == "interrupted"
     assert meta["frames_done"] == len(rows) // 2
+
+
+def test_whitted_rows_per_ray_type_and_bounce(run, tmp_path):
+    out = tmp_path / "whitted"
+    p = run(*SMALL, "--out", out, "--set", 'run.methods=["embree-packet16","truth"]', "--set", "render.max_depth=2")
+    assert p.returncode == 0, p.stderr
+    rows = read_csv(out / "frames.csv")
+    kinds = {(r["ray_type"], int(r["bounce"])) for r in rows}
+    # the default room has a mirror and a glass sphere: every type, bounces up to max_depth
+    assert kinds == {("primary", 0), ("shadow", 0), ("shadow", 1), ("shadow", 2), ("reflection", 0),
+                     ("reflection", 1), ("refraction", 0), ("refraction", 1)}
+    for r in rows:
+        assert float(r["psnr_db"]) >= 40
+        if r["ray_type"] == "shadow":
+            assert float(r["shadow_agreement"]) >= 0.99
+        else:
+            assert float(r["hit_agreement"]) >= 0.99
+    meta = json.loads((out / "run.json").read_text())
+    assert meta["ray_plan"]["ray_types"]["refraction"]["run"] is True
+    assert meta["config"]["render"]["max_depth"] == 2
+
+
+def test_scene_without_glass_casts_no_refraction_rays(run, tmp_path):
+    obj = tmp_path / "quads.obj"
+    obj.write_text("v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nv -1 0 -3\nv 1 0 -3\nv 1 2 -3\nv -1 2 -3\n"
+                   "f 1 2 3 4\nf 5 6 7 8\n")
+    cfg = tmp_path / "quads.toml"
+    cfg.write_text(f'[scene]\npath = "{obj}"\nlight = [0, 1.5, 0]\n[camera]\nposition = [0, 1, 3]\n'
+                   'look_at = [0, 0.5, -1]\nframes = 2\n[render]\nwidth = 32\nheight = 24\n'
+                   '[run]\nmethods = ["embree-packet4", "truth"]\nray_types = ["primary", "shadow", "refraction"]\n')
+    out = tmp_path / "noglass"
+    p = run("run", cfg, "--out", out, "--no-progress")
+    assert p.returncode == 0, p.stderr
+    assert "refraction" in p.stderr and "warning" in p.stderr
+    rows = read_csv(out / "frames.csv")
+    refr = [r for r in rows if r["ray_type"] == "refraction"]
+    assert len(refr) == 2 * 2 and all(int(r["rays"]) == 0 for r in refr)  # frames x methods, zero rays
+    assert not [r for r in rows if r["ray_type"] == "reflection"]  # not asked for, not produced
+    plan = json.loads((out / "run.json").read_text())["ray_plan"]["ray_types"]
+    assert plan["refraction"]["run"] is False and plan["refraction"]["reason"]
+    assert plan["reflection"]["run"] is False
