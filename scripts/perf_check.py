@@ -4,11 +4,14 @@
     perf_check.py RUN_DIR --baseline results/baseline-NAME.csv [--tolerance 0.15] [--skip-frames K]
     perf_check.py RUN_DIR --baseline results/baseline-NAME.csv --write-baseline
 
-Compares every scene x method x ray type of the baseline with the run: FAIL where MRays/s dropped
-by more than the tolerance (default 15%), where the agreement with the ground truth fell below the
-baseline's minimum, where the baseline's row is missing from the run, or where the run's
-resolution or rays per frame differ (another workload, not comparable). Exit status 0 when every
-row passes, 1 on a regression, 2 on bad input. Prints a table either way. Standard library only.
+Compares every scene x method x ray type x bounce of the baseline with the run (a baseline
+written before the bounce column counts as bounce 0): FAIL where MRays/s dropped by more than the
+tolerance (default 15%), where an agreement with the ground truth fell below the baseline's
+minimum, where the baseline's row is missing from the run, or where the run's resolution or rays
+per frame differ (another workload, not comparable; this includes a ray type cast in one and not
+in the other). Rows of a ray type the scene cannot produce (0 rays) pass when they have 0 rays in
+both. Exit status 0 when every row passes, 1 on a regression, 2 on bad input. Prints a table
+either way. Standard library only.
 """
 from __future__ import annotations
 
@@ -22,9 +25,11 @@ import sys
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import summarize  # noqa: E402 -- the sibling module, found through the line above
 
-BASELINE_FIELDS = ("scene", "method", "ray_type", "width", "height", "rays_per_frame", "frames", "clock",
-                   "mrays_s", "cast_ms_mean", "min_hit_agreement", "min_shadow_agreement", "min_psnr_db",
-                   "git_revision", "cpu_model", "gl_renderer", "created_utc")
+BASELINE_FIELDS = ("scene", "method", "ray_type", "bounce", "width", "height", "rays_per_frame", "frames",
+                   "clock", "mrays_s", "cast_ms_mean", "min_hit_agreement", "min_triangle_agreement",
+                   "min_shadow_agreement", "min_psnr_db", "git_revision", "cpu_model", "gl_renderer",
+                   "created_utc")
+AGREEMENTS = ("hit", "triangle", "shadow")  # min_<kind>_agreement, each checked where the baseline has it
 AGREEMENT_EPSILON = 1e-9  # agreements are ray fractions: equal runs give equal numbers
 
 
@@ -60,6 +65,15 @@ def _float(text: str, where: str, column: str) -> float | None:
         raise summarize.InputError(f"{where}: {column}: {text!r} is not a number") from None
 
 
+def _bounce(text: str | None, where: str) -> int:
+    if text in ("", None):
+        return 0  # a baseline from before the bounce column: primary and shadow rays, bounce 0
+    try:
+        return int(text)
+    except ValueError:
+        raise summarize.InputError(f"{where}: bounce: {text!r} is not an integer") from None
+
+
 def read_baseline(path: pathlib.Path) -> list[dict]:
     if not path.is_file():
         raise summarize.InputError(f"{path}: no such baseline (write one with --write-baseline)")
@@ -72,9 +86,11 @@ def read_baseline(path: pathlib.Path) -> list[dict]:
         for line_no, row in enumerate(reader, start=2):
             where = f"{path}:{line_no}"
             for column in ("width", "height", "rays_per_frame", "mrays_s", "min_hit_agreement",
-                           "min_shadow_agreement", "min_psnr_db", "cast_ms_mean"):
+                           "min_triangle_agreement", "min_shadow_agreement", "min_psnr_db", "cast_ms_mean"):
                 row[column] = _float(row.get(column), where, column)
-            if row["mrays_s"] is None:
+            row["bounce"] = _bounce(row.get("bounce"), where)
+            # Only a ray type that was not cast (0 rays per frame) has no rate.
+            if row["mrays_s"] is None and row["rays_per_frame"] != 0:
                 raise summarize.InputError(f"{where}: mrays_s is empty")
             rows.append(row)
     if not rows:
@@ -85,14 +101,14 @@ def read_baseline(path: pathlib.Path) -> list[dict]:
 def compare(baseline: list[dict], records: list[dict], tolerance: float) -> list[dict]:
     """One verdict per baseline row, then one per run row the baseline lacks. Each: the key,
     base/run MRays/s, change, base/run agreement, ok (bool) and why (text)."""
-    by_key = {(r["scene"], r["method"], r["ray_type"]): r for r in records}
+    by_key = {(r["scene"], r["method"], r["ray_type"], r["bounce"]): r for r in records}
     results = []
     for b in baseline:
-        key = (b["scene"], b["method"], b["ray_type"])
+        key = (b["scene"], b["method"], b["ray_type"], b["bounce"])
         r = by_key.pop(key, None)
-        res = {"scene": key[0], "method": key[1], "ray_type": key[2], "base_mrays_s": b["mrays_s"],
-               "run_mrays_s": None, "change": None, "base_agreement": None, "run_agreement": None,
-               "ok": False, "why": ""}
+        res = {"scene": key[0], "method": key[1], "ray_type": key[2], "bounce": key[3],
+               "base_mrays_s": b["mrays_s"], "run_mrays_s": None, "change": None, "base_agreement": None,
+               "run_agreement": None, "ok": False, "why": ""}
         if r is None:
             res["why"] = "missing from the run"
             results.append(res)
@@ -103,21 +119,30 @@ def compare(baseline: list[dict], records: list[dict], tolerance: float) -> list
         elif b["rays_per_frame"] is not None and abs(r["rays_per_frame"] - b["rays_per_frame"]) > 0.5:
             problems.append(f"{r['rays_per_frame']:.0f} rays/frame, baseline {b['rays_per_frame']:.0f}")
         res["run_mrays_s"] = r["mrays_s"]
+        if b["mrays_s"] is None or not r["rays_per_frame"]:
+            # No rays in the baseline or in the run (a ray type the scene cannot produce, or a
+            # bounce no ray reaches): passes only when both have none (else the rays per frame
+            # differ, reported above).
+            res["ok"] = not problems
+            res["why"] = "; ".join(problems) or "0 rays per frame in the run and the baseline"
+            results.append(res)
+            continue
         if r["mrays_s"] is not None and b["mrays_s"] > 0:
             res["change"] = r["mrays_s"] / b["mrays_s"] - 1.0
             if res["change"] < -tolerance:
                 problems.append(f"MRays/s {-res['change']:.1%} lower (tolerance {tolerance:.0%})")
         elif r["mrays_s"] is None:
             problems.append("no cast time")
-        for kind in ("hit", "shadow"):
+        for kind in AGREEMENTS:
             base, run = b[f"min_{kind}_agreement"], r[f"min_{kind}_agreement"]
             if base is None:
                 continue
-            res["base_agreement"], res["run_agreement"] = base, run
             if run is None:
                 problems.append(f"{kind} agreement not measured (run.validate off?)")
             elif run < base - AGREEMENT_EPSILON:
                 problems.append(f"{kind} agreement {run:.6f} below the baseline's {base:.6f}")
+        # The agreement that fits the ray type (hits, or occlusion for shadow rays) is shown.
+        res["base_agreement"], res["run_agreement"] = summarize.agreement(b), summarize.agreement(r)
         res["ok"] = not problems
         notes = []
         if b.get("clock") and r["clock"] != b["clock"]:
@@ -127,22 +152,22 @@ def compare(baseline: list[dict], records: list[dict], tolerance: float) -> list
         res["why"] = "; ".join(problems + notes)
         results.append(res)
     for key, r in by_key.items():
-        results.append({"scene": key[0], "method": key[1], "ray_type": key[2], "base_mrays_s": None,
-                        "run_mrays_s": r["mrays_s"], "change": None, "base_agreement": None,
-                        "run_agreement": r["min_hit_agreement"] if key[2] != "shadow" else r["min_shadow_agreement"],
-                        "ok": True, "why": "not in the baseline"})
+        results.append({"scene": key[0], "method": key[1], "ray_type": key[2], "bounce": key[3],
+                        "base_mrays_s": None, "run_mrays_s": r["mrays_s"], "change": None, "base_agreement": None,
+                        "run_agreement": summarize.agreement(r), "ok": True, "why": "not in the baseline"})
     return results
 
 
 def report(results: list[dict]) -> str:
-    headers = ["scene", "method", "rays", "base MRays/s", "run MRays/s", "change", "base agree",
+    headers = ["scene", "method", "rays", "bounce", "base MRays/s", "run MRays/s", "change", "base agree",
                "run agree", "verdict", "note"]
-    aligns = ["<", "<", "<", ">", ">", ">", ">", ">", "<", "<"]
+    aligns = ["<", "<", "<", ">", ">", ">", ">", ">", ">", "<", "<"]
     rows = []
     for r in results:
         change = "-" if r["change"] is None else f"{r['change']:+.1%}"
-        rows.append([r["scene"], r["method"], r["ray_type"], summarize.fmt_value(r["base_mrays_s"], "rate"),
-                     summarize.fmt_value(r["run_mrays_s"], "rate"), change,
+        rows.append([r["scene"], r["method"], r["ray_type"], str(r["bounce"]),
+                     summarize.fmt_value(r["base_mrays_s"], "rate"), summarize.fmt_value(r["run_mrays_s"], "rate"),
+                     change,
                      summarize.fmt_value(r["base_agreement"], "agree"), summarize.fmt_value(r["run_agreement"], "agree"),
                      "ok" if r["ok"] else "FAIL", r["why"]])
     return summarize.text_table(headers, aligns, rows)

@@ -2,13 +2,17 @@
 """Draws oqbench results (pandas + matplotlib: pip install -r scripts/requirements.txt).
 
     plot.py sweep SWEEP_DIR|sweep.csv [--out DIR] [--method oq] [--stat mean|median|min] [--where KEY=VALUE]
-    plot.py run RUN_DIR [--out DIR]
+                  [--bounce N|all]
+    plot.py run RUN_DIR [--out DIR] [--bounce N|all]
 
 `sweep` draws the thesis's Figures 6.2 (primary rays) and 6.4 (shadow rays): frame time against
 the maximum triangles per BVH leaf, one curve per SPH depth, one panel per split criterion, one
 file per ray type (sweep-primary.png, sweep-shadow.png). --x, --curve and --panel pick other grid
 keys. `run` draws per-frame cast time (and occlusion queries, where a method counts them) of every
-method of one run, one panel per ray type (frames.png).
+method of one run, one panel per ray type (frames.png). Both plot bounce 0 (the rays from the
+camera's hits, the thesis's figures) unless --bounce picks another bounce or all of them; files
+and CSVs from before the bounce column count as bounce 0. Ray types that were not cast (0 rays,
+clock "none") are left out.
 """
 from __future__ import annotations
 
@@ -29,6 +33,7 @@ STATS = {"mean": "cast_ms_mean", "median": "cast_ms_median", "min": "cast_ms_min
 LABELS = {"oq.max_leaf_triangles": "maximum triangles per BVH leaf", "oq.sph_depth": "SPH depth",
           "oq.split": "split criterion"}
 THESIS_FIGURE = {"primary": "Figure 6.2", "shadow": "Figure 6.4"}
+NOT_CAST_CLOCK = "none"  # rows of a ray type the scene cannot produce (0 rays)
 
 
 class PlotError(Exception):
@@ -48,7 +53,36 @@ def read_sweep(path: pathlib.Path) -> tuple[pd.DataFrame, list[str]]:
     df = pd.read_csv(csv_path, dtype={c: str for c in ["point"] + grid})
     if df.empty:
         raise PlotError(f"{csv_path}: no rows (no point of the sweep is complete yet)")
-    return df, grid
+    return cast_rows(df), grid
+
+
+def cast_rows(df: pd.DataFrame) -> pd.DataFrame:
+    """Without the rows of ray types that were not cast; with a bounce column (0 where the file
+    predates it)."""
+    if "bounce" not in df.columns:
+        df = df.assign(bounce=0)
+    if "clock" in df.columns:
+        df = df[df["clock"] != NOT_CAST_CLOCK]
+    return df
+
+
+def parse_bounce(text: str) -> int | None:
+    """--bounce: a number, or "all" (None)."""
+    if text == "all":
+        return None
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is neither a bounce number nor 'all'") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{text}: bounces count from 0")
+    return value
+
+
+def bounces_of(df: pd.DataFrame, wanted: int | None) -> list[int]:
+    """The bounces to plot: the one asked for, or every one in df (--bounce all)."""
+    present = sorted(int(b) for b in df["bounce"].dropna().unique())
+    return present if wanted is None else [wanted]
 
 
 def grid_key(name: str | None, grid: list[str], option: str) -> str | None:
@@ -111,11 +145,16 @@ def plot_sweep(args) -> list[pathlib.Path]:
     out_dir = pathlib.Path(args.out) if args.out else (src if src.is_dir() else src.parent)
     out_dir.mkdir(parents=True, exist_ok=True)
     written = []
+    figures = []  # (ray type, bounce, its rows): one file each
     for ray_type in args.ray_types:
-        sub = df[df["ray_type"] == ray_type]
-        if sub.empty:
-            print(f"plot.py: no {ray_type} rays in the sweep; skipped", file=sys.stderr)
-            continue
+        of_type = df[df["ray_type"] == ray_type]
+        subs = [(b, of_type[of_type["bounce"] == b]) for b in bounces_of(of_type, args.bounce)]
+        subs = [(b, sub) for b, sub in subs if not sub.empty]
+        if not subs:
+            at = "" if args.bounce is None else f" of bounce {args.bounce}"
+            print(f"plot.py: no {ray_type} rays{at} in the sweep; skipped", file=sys.stderr)
+        figures += [(ray_type, b, sub) for b, sub in subs]
+    for ray_type, bounce, sub in figures:
         panels = sorted(sub[panel].unique(), key=sort_key) if panel else [None]
         fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2), sharey=True, squeeze=False)
         for ax, pv in zip(axes[0], panels):
@@ -128,7 +167,7 @@ def plot_sweep(args) -> list[pathlib.Path]:
                 label = method if cv is None else f"{LABELS.get(curve, curve)} {cv}"
                 ax.plot(line["_x"], line[y], marker="o", label=label)
             if reference is not None and not reference.empty:
-                ref = reference[reference["ray_type"] == ray_type][y]
+                ref = reference[(reference["ray_type"] == ray_type) & (reference["bounce"] == bounce)][y]
                 if not ref.empty:
                     ax.axhline(ref.mean(), color="gray", linestyle="--", label=f"{args.reference}")
             xs = sorted(pd.to_numeric(part[x], errors="coerce").dropna().unique())
@@ -147,15 +186,19 @@ def plot_sweep(args) -> list[pathlib.Path]:
         clock = ",".join(sorted(map(str, sub["clock"].dropna().unique())))
         res = f"{int(sub['width'].iloc[0])}x{int(sub['height'].iloc[0])}"
         where = "; " + ", ".join(args.where) if args.where else ""
-        fig.suptitle(f"{scene}, {method}, {ray_type} rays, {res}\n"
-                     f"({THESIS_FIGURE.get(ray_type, 'thesis')} layout; clock {clock}{where})", fontsize="medium")
+        # The thesis's figures are of bounce 0; other bounces say so in the title and file name.
+        rays = f"{ray_type} rays" + (f", bounce {bounce}" if bounce else "")
+        figure = THESIS_FIGURE.get(ray_type, "thesis") if bounce == 0 else "thesis"
+        fig.suptitle(f"{scene}, {method}, {rays}, {res}\n"
+                     f"({figure} layout; clock {clock}{where})", fontsize="medium")
         fig.tight_layout()
-        path = out_dir / f"sweep-{ray_type}.{args.format}"
+        path = out_dir / (f"sweep-{ray_type}" + (f"-bounce{bounce}" if bounce else "") + f".{args.format}")
         fig.savefig(path, dpi=args.dpi)
         plt.close(fig)
         written.append(path)
     if not written:
-        raise PlotError(f"no rows for the ray types {', '.join(args.ray_types)}")
+        bounce = "any bounce" if args.bounce is None else f"bounce {args.bounce}"
+        raise PlotError(f"no rows for the ray types {', '.join(args.ray_types)} at {bounce}")
     return written
 
 
@@ -167,13 +210,25 @@ def plot_run(args) -> list[pathlib.Path]:
     df = pd.read_csv(csv_path)
     if df.empty:
         raise PlotError(f"{csv_path}: no frames")
-    ray_types = list(dict.fromkeys(df["ray_type"]))
+    if "clock" in df.columns:
+        not_cast = df.groupby("ray_type", sort=False)["clock"].apply(lambda c: (c == NOT_CAST_CLOCK).all())
+        for ray_type in not_cast[not_cast].index:
+            print(f"plot.py: {ray_type} rays were not cast (0 rays; see summarize.py); no panel", file=sys.stderr)
+    df = cast_rows(df)
+    if args.bounce is not None:
+        df = df[df["bounce"] == args.bounce]
+    if df.empty:
+        at = "" if args.bounce is None else f" at bounce {args.bounce}"
+        raise PlotError(f"{csv_path}: no rays cast{at}")
+    # One panel per ray type (and bounce, with --bounce all), ray types in the order of frames.csv.
+    type_order = list(dict.fromkeys(df["ray_type"]))
+    panels = sorted(set(zip(df["ray_type"], df["bounce"])), key=lambda p: (type_order.index(p[0]), p[1]))
     with_queries = "queries" in df.columns and df["queries"].notna().any()
     rows = 2 if with_queries else 1
-    fig, axes = plt.subplots(rows, len(ray_types), figsize=(5.5 * len(ray_types), 3.6 * rows), squeeze=False,
+    fig, axes = plt.subplots(rows, len(panels), figsize=(5.5 * len(panels), 3.6 * rows), squeeze=False,
                              sharex=True)
-    for col, ray_type in enumerate(ray_types):
-        sub = df[df["ray_type"] == ray_type]
+    for col, (ray_type, bounce) in enumerate(panels):
+        sub = df[(df["ray_type"] == ray_type) & (df["bounce"] == bounce)]
         ax = axes[0][col]
         for (scene, method), line in sub.groupby(["scene", "method"], sort=False):
             label = method if sub["scene"].nunique() == 1 else f"{scene} {method}"
@@ -183,7 +238,9 @@ def plot_run(args) -> list[pathlib.Path]:
             ax.set_yscale("log")  # methods 10-40x apart would flatten each other on a linear axis
         else:
             ax.set_ylim(bottom=0)
-        ax.set_title(f"{ray_type} rays")
+        # "frame" is the OQ method's whole thesis frame (its cast_ms: the sum of its passes).
+        name = "whole frame (sum of passes)" if ray_type == "frame" else f"{ray_type} rays"
+        ax.set_title(name + (f", bounce {bounce}" if args.bounce is None or bounce else ""))
         ax.set_ylabel("cast ms per frame")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize="small")
@@ -231,6 +288,8 @@ def main(argv: list[str] | None = None) -> int:
     r = sub.add_parser("run", help="per-frame cast time and queries of one run")
     r.add_argument("run", metavar="RUN_DIR")
     for p in (s, r):
+        p.add_argument("--bounce", type=parse_bounce, default=0, metavar="N|all",
+                       help="bounce to plot (default 0: the thesis's figures), or all (one figure or panel each)")
         p.add_argument("--out", metavar="DIR", help="output folder (default: the input folder)")
         p.add_argument("--format", choices=("png", "pdf", "svg"), default="png")
         p.add_argument("--dpi", type=int, default=150)

@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""Summarizes oqbench runs: one line per scene x method x ray type.
+"""Summarizes oqbench runs: one line per scene x method x ray type x bounce.
 
     summarize.py RUN_DIR [RUN_DIR...] [--format text|markdown|csv] [--skip-frames K]
 
-Reads RUN_DIR/frames.csv (one row per frame x method x ray type) and RUN_DIR/run.json (machine, GL
-renderer, git revision). Throughput is MRays/s = sum(rays) / sum(cast time) over the frames, the
-way Aila & Laine report it (not the mean of per-frame rates, which overweights fast frames).
+Reads RUN_DIR/frames.csv (one row per frame x method x ray type x bounce; files written before the
+bounce column count every row as bounce 0) and RUN_DIR/run.json (machine, GL renderer, git
+revision, the ray plan). Throughput is MRays/s = sum(rays) / sum(cast time) over the frames, the
+way Aila & Laine report it (not the mean of per-frame rates, which overweights fast frames). Rows
+of a ray type the scene cannot produce (0 rays, clock "none") take no part in any rate; they are
+listed as "0 rays" with the ray plan's reason.
 Python standard library only, so that it runs wherever oqbench does. Also a module: sweep.py and
 perf_check.py use load_run() and summarize_run().
 """
@@ -24,19 +27,22 @@ REFERENCE_METHOD = "embree-packet16"  # the ratio column compares every method w
 
 # frames.csv columns that are not pass times or counters (bench/csv_schema.cpp).
 TEXT_COLUMNS = ("scene", "method", "ray_type", "clock")
-INT_COLUMNS = ("frame", "width", "height", "rays", "hits")
-FLOAT_COLUMNS = ("cast_ms", "wall_ms", "mrays_s", "build_ms", "hit_agreement", "shadow_agreement",
-                 "rmse", "psnr_db")
+INT_COLUMNS = ("bounce", "frame", "width", "height", "rays", "hits")
+FLOAT_COLUMNS = ("cast_ms", "wall_ms", "mrays_s", "build_ms", "hit_agreement", "triangle_agreement",
+                 "shadow_agreement", "rmse", "psnr_db")
 BASE_COLUMNS = TEXT_COLUMNS + INT_COLUMNS + FLOAT_COLUMNS
 REQUIRED_COLUMNS = ("scene", "method", "ray_type", "frame", "rays", "cast_ms")
+RAY_TYPE_ORDER = ("primary", "shadow", "reflection", "refraction", "frame")
+NOT_CAST_CLOCK = "none"  # the clock of rows whose ray type the scene cannot produce (0 rays)
 
 # Order of the per-frame summary fields; pass_*_ms means and counter means follow, in CSV order,
-# then the temporal-coherence fields.
-LEADING_FIELDS = ("scene", "method", "ray_type", "clock", "width", "height", "frames", "rays_per_frame",
+# then the temporal-coherence fields and the note.
+LEADING_FIELDS = ("scene", "method", "ray_type", "bounce", "clock", "width", "height", "frames", "rays_per_frame",
                   "cast_ms_mean", "cast_ms_stdev", "cast_ms_median", "cast_ms_min", "cast_ms_max",
                   "mrays_s", "vs_" + REFERENCE_METHOD, "build_ms",
-                  "min_hit_agreement", "min_shadow_agreement", "min_psnr_db")
+                  "min_hit_agreement", "min_triangle_agreement", "min_shadow_agreement", "min_psnr_db")
 TEMPORAL_FIELDS = ("first_frame_queries", "later_queries_mean", "first_frame_cast_ms", "later_cast_ms_mean")
+TRAILING_FIELDS = ("note",)  # "0 rays: <the ray plan's reason>" for a ray type that was not cast
 
 
 class InputError(Exception):
@@ -92,6 +98,7 @@ def load_run(path: str | pathlib.Path) -> Run:
         if missing:
             raise InputError(f"{csv_path}:1: missing column(s) {', '.join(missing)}")
         run = Run(path, meta, header)
+        has_bounce = "bounce" in header
         for line_no, cells in enumerate(reader, start=2):
             if not cells:
                 continue
@@ -103,6 +110,10 @@ def load_run(path: str | pathlib.Path) -> Run:
                 row[column] = text if column in TEXT_COLUMNS else _number(text, column, where)
             if row["frame"] is None or row["rays"] is None or row["cast_ms"] is None:
                 raise InputError(f"{where}: frame, rays and cast_ms must not be empty")
+            if not has_bounce:
+                row["bounce"] = 0  # written before the Whitted ray tree: primary and shadow rays only
+            elif row["bounce"] is None:
+                raise InputError(f"{where}: bounce must not be empty")
             run.rows.append(row)
     if not run.rows:
         raise InputError(f"{csv_path}: no frames (status in run.json: {meta.get('status', 'unknown')})")
@@ -121,28 +132,62 @@ def _min_or_none(values: list[float]) -> float | None:
     return min(values) if values else None
 
 
+def ray_plan_entry(meta: dict, ray_type: str) -> dict:
+    """run.json's ray_plan.ray_types[ray_type] ({} for runs without a ray plan or other types)."""
+    entry = ((meta.get("ray_plan") or {}).get("ray_types") or {}).get(ray_type)
+    return entry if isinstance(entry, dict) else {}
+
+
+def not_cast_note(meta: dict, ray_type: str) -> str:
+    reason = ray_plan_entry(meta, ray_type).get("reason") or "the scene cannot produce them"
+    return f"0 rays: {reason}"
+
+
+def _group_order(rows: list[dict]):
+    """Sort key of a (scene, method, ray_type, bounce) group: scenes, methods and ray types in order
+    of first appearance, bounces by number (frames.csv interleaves them frame by frame)."""
+    first: dict[tuple, int] = {}
+    for r in rows:
+        for part in (("scene", r["scene"]), ("method", r["method"]), ("ray_type", r["ray_type"])):
+            first.setdefault(part, len(first))
+    return lambda key: (first[("scene", key[0])], first[("method", key[1])], first[("ray_type", key[2])], key[3])
+
+
 def summarize_run(run: Run, skip_frames: int = 0) -> list[dict]:
-    """One record per scene x method x ray type (fields: LEADING_FIELDS, the run's pass_*_ms and
-    counter columns as per-frame means, TEMPORAL_FIELDS), in order of first appearance.
+    """One record per scene x method x ray type x bounce (fields: summary_fields(run): the
+    LEADING_FIELDS, the run's pass_*_ms and counter columns as per-frame means, TEMPORAL_FIELDS,
+    TRAILING_FIELDS), scenes, methods and ray types in order of first appearance, then by bounce.
     skip_frames drops each group's first K frames (warm-up) from every figure but the temporal
-    coherence ones, which compare the very first frame with the others."""
+    coherence ones, which compare the very first frame with the others. A group whose rows all
+    have clock "none" (a ray type the scene cannot produce) gets 0 rays per frame, no times or
+    rates, and a note with the ray plan's reason; rows with clock "none" in other groups are left
+    out of the figures."""
     groups: dict[tuple, list[dict]] = {}
     for row in run.rows:
-        groups.setdefault((row["scene"], row["method"], row["ray_type"]), []).append(row)
+        groups.setdefault((row["scene"], row["method"], row["ray_type"], row["bounce"]), []).append(row)
     records = []
-    for (scene, method, ray_type), all_rows in groups.items():
-        all_rows = sorted(all_rows, key=lambda r: r["frame"])
+    for key in sorted(groups, key=_group_order(run.rows)):
+        scene, method, ray_type, bounce = key
+        all_rows = sorted(groups[key], key=lambda r: r["frame"])
         rows = all_rows[skip_frames:]
         if not rows:
             raise InputError(f"{run.path}: --skip-frames {skip_frames} leaves no frames of "
-                             f"{scene}/{method}/{ray_type} ({len(all_rows)} frames)")
+                             f"{scene}/{method}/{ray_type} bounce {bounce} ({len(all_rows)} frames)")
+        rec = {name: None for name in summary_fields(run)}
+        rec.update({"scene": scene, "method": method, "ray_type": ray_type, "bounce": bounce,
+                    "width": rows[0].get("width"), "height": rows[0].get("height")})
+        cast_rows = [r for r in rows if r.get("clock") != NOT_CAST_CLOCK]
+        if not cast_rows:
+            rec.update({"clock": NOT_CAST_CLOCK, "frames": len(rows), "rays_per_frame": 0,
+                        "build_ms": _mean(_present(rows, "build_ms")), "note": not_cast_note(run.meta, ray_type)})
+            records.append(rec)
+            continue
+        rows = cast_rows
         casts = [r["cast_ms"] for r in rows]
         total_rays = sum(r["rays"] for r in rows)
         total_ms = sum(casts)
-        rec = {
-            "scene": scene, "method": method, "ray_type": ray_type,
+        rec.update({
             "clock": "+".join(sorted({r.get("clock") or "?" for r in rows})),
-            "width": rows[0].get("width"), "height": rows[0].get("height"),
             "frames": len(rows),
             "rays_per_frame": total_rays / len(rows),
             "cast_ms_mean": total_ms / len(rows),
@@ -151,16 +196,14 @@ def summarize_run(run: Run, skip_frames: int = 0) -> list[dict]:
             "cast_ms_min": min(casts), "cast_ms_max": max(casts),
             # Aila & Laine: total rays over total time (ms -> s and rays -> Mrays cancel to 1e3).
             "mrays_s": total_rays / (total_ms * 1e3) if total_ms > 0 else None,
-            "vs_" + REFERENCE_METHOD: None,
             "build_ms": _mean(_present(rows, "build_ms")),
             "min_hit_agreement": _min_or_none(_present(rows, "hit_agreement")),
+            "min_triangle_agreement": _min_or_none(_present(rows, "triangle_agreement")),
             "min_shadow_agreement": _min_or_none(_present(rows, "shadow_agreement")),
             "min_psnr_db": _min_or_none(_present(rows, "psnr_db")),
-        }
+        })
         for column in run.pass_columns + run.counter_columns:
             rec[column] = _mean(_present(rows, column))
-        for name in TEMPORAL_FIELDS:
-            rec[name] = None
         # Temporal coherence of the OQ method: the first frame pairs from the roots, later frames
         # start from the previous frame's cut, so they should need far fewer queries.
         queries = [r.get("queries") for r in all_rows]
@@ -170,16 +213,19 @@ def summarize_run(run: Run, skip_frames: int = 0) -> list[dict]:
             rec["first_frame_cast_ms"] = all_rows[0]["cast_ms"]
             rec["later_cast_ms_mean"] = _mean([r["cast_ms"] for r in all_rows[1:]])
         records.append(rec)
-    reference = {(r["scene"], r["ray_type"]): r["mrays_s"] for r in records if r["method"] == REFERENCE_METHOD}
+    # The same rays (scene, ray type, bounce) of the reference method in the same run.
+    reference = {(r["scene"], r["ray_type"], r["bounce"]): r["mrays_s"]
+                 for r in records if r["method"] == REFERENCE_METHOD}
     for rec in records:
-        ref = reference.get((rec["scene"], rec["ray_type"]))
+        ref = reference.get((rec["scene"], rec["ray_type"], rec["bounce"]))
         if ref and rec["mrays_s"] is not None:
             rec["vs_" + REFERENCE_METHOD] = rec["mrays_s"] / ref
     return records
 
 
 def summary_fields(run: Run) -> list[str]:
-    return list(LEADING_FIELDS) + run.pass_columns + run.counter_columns + list(TEMPORAL_FIELDS)
+    return (list(LEADING_FIELDS) + run.pass_columns + run.counter_columns + list(TEMPORAL_FIELDS)
+            + list(TRAILING_FIELDS))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -237,9 +283,38 @@ def header_lines(run: Run) -> list[tuple[str, str]]:
         render = (meta.get("config") or {}).get("render") or {}
         res = f"; {render['width']}x{render['height']}" if "width" in render and "height" in render else ""
         lines.append(("scene", f"{sc.get('name', '?')}: {tris_text} ({sc.get('source', '?')}){res}"))
+    lines += ray_plan_lines(meta)
     oq_config = (meta.get("config") or {}).get("oq") or {}
     if oq_config:
         lines.append(("[oq]", ", ".join(f"{k}={v}" for k, v in sorted(oq_config.items()))))
+    return lines
+
+
+def _bounces(entry: dict) -> str:
+    b = entry.get("bounces")
+    if isinstance(b, list) and len(b) == 2:
+        return f"bounce {b[0]}" if b[0] == b[1] else f"bounces {b[0]}-{b[1]}"
+    return "bounces ?"
+
+
+def ray_plan_lines(meta: dict) -> list[tuple[str, str]]:
+    """The ray plan of run.json: the ray types cast (with their bounces), then every type not
+    cast with the plan's reason, then the plan's warnings. Nothing for runs without a plan."""
+    plan = meta.get("ray_plan")
+    if not isinstance(plan, dict):
+        return []
+    types = plan.get("ray_types") or {}
+    # run.json's tables come sorted by name; the Whitted order reads better.
+    types = dict(sorted(types.items(), key=lambda kv: (RAY_TYPE_ORDER.index(kv[0]) if kv[0] in RAY_TYPE_ORDER
+                                                       else len(RAY_TYPE_ORDER), kv[0])))
+    cast = [f"{name} ({_bounces(e)})" for name, e in types.items() if isinstance(e, dict) and e.get("run")]
+    depth = plan.get("max_depth")
+    lines = [("ray plan", (f"max depth {depth}; " if depth is not None else "")
+              + "cast: " + (", ".join(cast) or "none"))]
+    for name, e in types.items():
+        if isinstance(e, dict) and not e.get("run"):
+            lines.append(("not cast", f"{name}: {e.get('reason') or 'no reason given'}"))
+    lines += [("warning", str(w)) for w in plan.get("warnings") or []]
     return lines
 
 
@@ -275,9 +350,11 @@ def fmt_value(value, kind: str) -> str:
     return str(value)
 
 
-def _agreement(rec: dict) -> float | None:
-    if rec["ray_type"] == "shadow" or rec["min_hit_agreement"] is None:
-        return rec["min_shadow_agreement"]
+def agreement(rec: dict) -> float | None:
+    """The minimum agreement with the ground truth that fits the ray type: occlusion for shadow
+    rays, hits for the others."""
+    if rec["ray_type"] == "shadow" or rec.get("min_hit_agreement") is None:
+        return rec.get("min_shadow_agreement")
     return rec["min_hit_agreement"]
 
 
@@ -298,13 +375,14 @@ def _ratio(numerator: str, denominator: str):
 
 # (header, format kind, alignment, getter) of the leading columns of every table.
 KEY_COLUMNS = [("scene", "text", "<", _get("scene")), ("method", "text", "<", _get("method")),
-               ("rays", "text", "<", _get("ray_type"))]
+               ("rays", "text", "<", _get("ray_type")), ("bounce", "int", ">", _get("bounce"))]
 MAIN_COLUMNS = KEY_COLUMNS + [
     ("frames", "int", ">", _get("frames")), ("rays/frame", "count", ">", _get("rays_per_frame")),
     ("mean ms", "ms", ">", _get("cast_ms_mean")), ("± σ", "ms", ">", _get("cast_ms_stdev")),
     ("median ms", "ms", ">", _get("cast_ms_median")), ("min ms", "ms", ">", _get("cast_ms_min")),
     ("max ms", "ms", ">", _get("cast_ms_max")), ("MRays/s", "rate", ">", _get("mrays_s")),
-    ("vs p16", "ratio", ">", _get("vs_" + REFERENCE_METHOD)), ("min agree", "agree", ">", _agreement),
+    ("vs p16", "ratio", ">", _get("vs_" + REFERENCE_METHOD)), ("min agree", "agree", ">", agreement),
+    ("tri agree", "agree", ">", _get("min_triangle_agreement")),
     ("min PSNR", "db", ">", _get("min_psnr_db")), ("clock", "text", "<", _get("clock"))]
 COUNTER_COLUMNS = [("queries", "queries", "count"), ("visible", "queries_visible", "count"),
                    ("QPH pairs", "qph_pairs", "count"), ("QPH leaves", "qph_leaves", "count"),
@@ -327,8 +405,11 @@ def tables(records: list[dict], run: Run) -> list[tuple[str, list[str], list[str
         rows = [[fmt_value(get(r), kind) for _, kind, _, get in columns] for r in recs]
         out.append((title, [c[0] for c in columns], [c[2] for c in columns], rows))
 
+    # Columns of figures that no record has (runs from before triangle agreement) are left out.
+    main = [c for c in MAIN_COLUMNS if c[0] != "tri agree" or _has(records, "min_triangle_agreement")]
+    main += [("note", "text", "<", lambda rec: rec.get("note") or "")] if _has(records, "note") else []
     table("Ray casting (cast time per frame; MRays/s = sum of rays / sum of cast time; "
-          f"vs p16 = MRays/s relative to {REFERENCE_METHOD})", MAIN_COLUMNS, records)
+          f"vs p16 = MRays/s relative to {REFERENCE_METHOD} on the same rays: ray type and bounce)", main, records)
     passes = [c for c in run.pass_columns if _has(records, c)]
     if passes:
         cols = KEY_COLUMNS + [(c[len("pass_"):-len("_ms")], "ms", ">", _get(c)) for c in passes]
@@ -402,7 +483,7 @@ def write_csv(runs: list[tuple[Run, list[dict]]], out) -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description="Summarize oqbench runs (RUN_DIR/frames.csv + run.json): per scene x method x ray type "
-                    "cast time, MRays/s = sum(rays)/sum(cast time), agreement with the ground truth, "
+                    "x bounce cast time, MRays/s = sum(rays)/sum(cast time), agreement with the ground truth, "
                     "pass times, counters and the OQ method's temporal coherence.")
     parser.add_argument("runs", nargs="+", metavar="RUN_DIR", help="an oqbench --out folder")
     parser.add_argument("--format", choices=("text", "markdown", "csv"), default="text")

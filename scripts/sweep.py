@@ -7,7 +7,8 @@
 
 Writes DIR/<point>/ (oqbench's frames.csv and run.json, plus oqbench.log), DIR/sweep.json (the
 index: settings and every point's status) and, at the end, DIR/sweep.csv: one row per point x
-method x ray type with the grid values and the summarize.py figures as columns. Rerunning the
+method x ray type x bounce with the grid values and the summarize.py figures (bounce among them;
+a point run before the bounce column gives bounce 0) as columns. Rerunning the
 same command skips points whose run.json says "complete" and runs the rest (interrupted, failed,
 new). Python standard library only.
 """

@@ -25,9 +25,12 @@ PASSES = ["gbuffer", "shading", "ray_init", "upload", "merge", "render_visible",
           "composite", "query_wait", "readback"]
 COUNTERS = ["queries", "queries_visible", "qph_pairs", "qph_leaves", "pairs_rendered", "box_tests", "tri_tests",
             "nodes_visited"]
-COLUMNS = (["scene", "method", "ray_type", "frame", "width", "height", "rays", "hits", "cast_ms", "wall_ms",
-            "mrays_s", "clock", "build_ms", "hit_agreement", "shadow_agreement", "rmse", "psnr_db"]
+COLUMNS = (["scene", "method", "ray_type", "bounce", "frame", "width", "height", "rays", "hits", "cast_ms",
+            "wall_ms", "mrays_s", "clock", "build_ms", "hit_agreement", "triangle_agreement", "shadow_agreement",
+            "rmse", "psnr_db"]
            + [f"pass_{p}_ms" for p in PASSES] + COUNTERS + ["box_tests_per_ray", "tri_tests_per_ray"])
+# frames.csv before the Whitted ray tree: no bounce, no triangle agreement.
+OLD_COLUMNS = [c for c in COLUMNS if c not in ("bounce", "triangle_agreement")]
 
 META = {
     "status": "complete", "frames_done": 4, "frames_planned": 4, "started_utc": "2026-01-01T00:00:00Z",
@@ -43,14 +46,19 @@ META = {
 }
 
 
-def row(method, ray_type, frame, rays, cast_ms, **extra):
+def row(method, ray_type, frame, rays, cast_ms, bounce=0, **extra):
     r = {c: "" for c in COLUMNS}
-    r.update(scene="room", method=method, ray_type=ray_type, frame=frame, width=8, height=4, rays=rays,
-             hits=rays, cast_ms=cast_ms, wall_ms=cast_ms, mrays_s=rays / (cast_ms * 1e3), clock="cpu_wall",
-             build_ms=1.5, psnr_db=40.0)
-    r["hit_agreement" if ray_type == "primary" else "shadow_agreement"] = 1.0
+    r.update(scene="room", method=method, ray_type=ray_type, bounce=bounce, frame=frame, width=8, height=4,
+             rays=rays, hits=rays, cast_ms=cast_ms, wall_ms=cast_ms, mrays_s=rays / (cast_ms * 1e3) if cast_ms else 0.0,
+             clock="cpu_wall", build_ms=1.5, psnr_db=40.0)
+    r["hit_agreement" if ray_type != "shadow" else "shadow_agreement"] = 1.0
     r.update(extra)
     return r
+
+
+def not_cast_row(method, ray_type, frame):
+    """A ray type the scene cannot produce, as oqbench writes it: 0 rays, clock "none"."""
+    return row(method, ray_type, frame, 0, 0.0, mrays_s=0.0, clock="none", hit_agreement="", psnr_db=40.0)
 
 
 def write_run(path, rows, meta=META, columns=COLUMNS):
@@ -199,6 +207,109 @@ def test_summarize_warns_about_incomplete_runs(tmp_path):
     assert p.returncode == 0 and "run is interrupted" in p.stdout
 
 
+# A Whitted run as oqbench writes it: shadow rays at bounces 0 and 1, reflection rays at bounce 0,
+# refraction asked for but not producible (0 rays, clock "none"), the ray plan in run.json.
+NO_GLASS = "no transparent material (MTL illum 4/6/7/9 or d < 1, or a [shading.materials] transmission)"
+WHITTED_META = dict(META, frames_done=3, frames_planned=3, ray_plan={
+    "max_depth": 1, "warnings": ["run.ray_types asks for 'refraction' rays, but scene 'room' cannot produce any"],
+    "ray_types": {  # sorted by name, as oqbench writes them
+        "primary": {"run": True, "requested": True, "producible": True, "bounces": [0, 0], "reason": ""},
+        "reflection": {"run": True, "requested": True, "producible": True, "bounces": [0, 0], "reason": ""},
+        "refraction": {"run": False, "requested": True, "producible": False, "bounces": [0, 0],
+                       "reason": NO_GLASS},
+        "shadow": {"run": True, "requested": True, "producible": True, "bounces": [0, 1], "reason": ""}}})
+P16_SHADOW1_MS = [0.5, 0.25, 0.25]
+OQ_SHADOW1_MS = [4.0, 2.0, 2.0]
+
+
+def whitted_rows(shadow1_factor=1.0, refraction_rays=0, oq_triangle=0.5):
+    rows = []
+    for f in range(3):
+        for method, scale in (("embree-packet16", 1.0), ("oq", 4.0)):
+            shadow1 = (P16_SHADOW1_MS if method == "embree-packet16" else OQ_SHADOW1_MS)[f]
+            tri = oq_triangle if (method == "oq" and f == 1) else 1.0
+            rows.append(row(method, "primary", f, 32, 1.0 * scale, triangle_agreement=tri))
+            rows.append(row(method, "shadow", f, 30, 0.5 * scale))
+            rows.append(row(method, "reflection", f, 8, 0.1 * scale, triangle_agreement=1.0))
+            rows.append(row(method, "shadow", f, 10 + f, shadow1 / shadow1_factor, bounce=1))
+            rows.append(row(method, "refraction", f, refraction_rays, 0.1, hit_agreement=1.0)
+                        if refraction_rays else not_cast_row(method, "refraction", f))
+    return rows
+
+
+def test_summarize_groups_by_ray_type_and_bounce(tmp_path):
+    run = summarize.load_run(write_run(tmp_path / "r", whitted_rows(), meta=WHITTED_META))
+    records = summarize.summarize_run(run)
+    keys = [(r["method"], r["ray_type"], r["bounce"]) for r in records]
+    # Ray types in order of first appearance, bounces by number (frames.csv interleaves them).
+    assert keys == [(m, t, b) for m in ("embree-packet16", "oq")
+                    for t, b in (("primary", 0), ("shadow", 0), ("shadow", 1), ("reflection", 0), ("refraction", 0))]
+    recs = {k: r for k, r in zip(keys, records)}
+    s1 = recs[("embree-packet16", "shadow", 1)]
+    assert s1["frames"] == 3 and s1["rays_per_frame"] == pytest.approx(11)
+    assert s1["mrays_s"] == pytest.approx(33 / (sum(P16_SHADOW1_MS) * 1e3))
+    assert recs[("embree-packet16", "shadow", 0)]["mrays_s"] == pytest.approx(90 / (1.5 * 1e3))
+    # vs p16 compares the same rays: shadow bounce 1 with embree-packet16's shadow bounce 1.
+    assert recs[("oq", "shadow", 1)]["vs_embree-packet16"] == pytest.approx(sum(P16_SHADOW1_MS) / sum(OQ_SHADOW1_MS))
+    assert recs[("oq", "shadow", 0)]["vs_embree-packet16"] == pytest.approx(0.25)
+    oq = recs[("oq", "primary", 0)]
+    assert oq["min_hit_agreement"] == 1.0 and oq["min_triangle_agreement"] == 0.5
+    assert recs[("oq", "reflection", 0)]["min_hit_agreement"] == 1.0
+    assert summarize.agreement(recs[("oq", "shadow", 1)]) == 1.0
+    # Not cast: 0 rays with the plan's reason, and no figure that would need a time.
+    nc = recs[("oq", "refraction", 0)]
+    assert nc["frames"] == 3 and nc["rays_per_frame"] == 0 and nc["clock"] == "none"
+    assert nc["note"] == "0 rays: " + NO_GLASS
+    for field in ("cast_ms_mean", "cast_ms_median", "cast_ms_min", "mrays_s", "vs_embree-packet16",
+                  "min_hit_agreement", "min_psnr_db", "first_frame_queries"):
+        assert nc[field] is None, field
+    assert all(r["note"] is None for r in records if r["ray_type"] != "refraction")
+
+
+def test_summarize_prints_the_ray_plan_and_not_cast_rows(tmp_path):
+    run_dir = write_run(tmp_path / "r", whitted_rows(), meta=WHITTED_META)
+    p = run_script("summarize.py", run_dir)
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.splitlines()
+    assert any(x.startswith("ray plan") and x.endswith(
+        "max depth 1; cast: primary (bounce 0), shadow (bounces 0-1), reflection (bounce 0)") for x in lines)
+    assert any(x.startswith("not cast") and x.endswith("refraction: " + NO_GLASS) for x in lines)
+    assert any(x.startswith("warning") and "cannot produce any" in x for x in lines)
+    table = [x.split() for x in lines if x.startswith("room ")]
+    assert ["room", "oq", "shadow", "1", "3"] == table[7][:5]
+    not_cast = [x for x in lines if x.startswith("room ") and " refraction " in x]
+    assert len(not_cast) == 2 and all(x.split()[3:6] == ["0", "3", "0"] and x.endswith("0 rays: " + NO_GLASS)
+                                      for x in not_cast)
+    assert "tri agree" in p.stdout
+    p = run_script("summarize.py", run_dir, "--format", "csv")
+    assert p.returncode == 0, p.stderr
+    rows = list(csv.DictReader(p.stdout.splitlines()))
+    assert list(rows[0])[:6] == ["run", "scene", "method", "ray_type", "bounce", "clock"]
+    assert len(rows) == 10
+    nc = next(r for r in rows if r["method"] == "oq" and r["ray_type"] == "refraction")
+    assert (nc["bounce"], nc["rays_per_frame"], nc["mrays_s"], nc["clock"]) == ("0", "0", "", "none")
+    assert nc["note"] == "0 rays: " + NO_GLASS
+    oq1 = next(r for r in rows if (r["method"], r["ray_type"], r["bounce"]) == ("oq", "shadow", "1"))
+    assert float(oq1["vs_embree-packet16"]) == pytest.approx(0.125)
+
+
+def test_summarize_reads_frames_csv_without_bounce_as_bounce_0(tmp_path):
+    new = summarize.summarize_run(summarize.load_run(write_run(tmp_path / "new", standard_rows())))
+    old_run = summarize.load_run(write_run(tmp_path / "old", standard_rows(), columns=OLD_COLUMNS))
+    old = summarize.summarize_run(old_run)
+    assert [r["bounce"] for r in old] == [0] * 4
+    assert old == new  # the same figures, bounce 0 throughout
+    p = run_script("summarize.py", tmp_path / "old")
+    assert p.returncode == 0, p.stderr
+    assert "tri agree" not in p.stdout and "ray plan" not in p.stdout  # no such figures in old runs
+
+
+def test_summarize_rejects_an_empty_bounce(tmp_path):
+    run_dir = write_run(tmp_path / "r", [row("truth", "primary", 0, 10, 1.0, bounce="")])
+    p = run_script("summarize.py", run_dir)
+    assert p.returncode == 2 and "frames.csv:2: bounce must not be empty" in p.stderr
+
+
 # ------------------------------------------------------------------------------------------ sweep
 
 
@@ -269,8 +380,9 @@ def test_sweep_preset_and_conflicts(tmp_path):
 
 FAKE_OQBENCH = textwrap.dedent("""\
     #!{python}
-    # Stands in for oqbench: writes frames.csv and run.json like it, logs its --out folder,
-    # fails with exit 2 for oq.sph_depth=99.
+    # Stands in for oqbench: writes frames.csv and run.json like it (shadow rays at bounces 0 and
+    # 1, refraction not producible: 0 rays), logs its --out folder, fails with exit 2 for
+    # oq.sph_depth=99.
     import csv, json, pathlib, sys
     args = sys.argv[1:]
     out = pathlib.Path(args[args.index("--out") + 1])
@@ -284,13 +396,18 @@ FAKE_OQBENCH = textwrap.dedent("""\
     leaf = int(sets.get("oq.max_leaf_triangles", "8"))
     with open(out / "frames.csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["scene", "method", "ray_type", "frame", "rays", "cast_ms", "hit_agreement", "queries"])
+        w.writerow(["scene", "method", "ray_type", "bounce", "frame", "rays", "cast_ms", "clock", "hit_agreement",
+                    "queries"])
         for frame in range(3):
             for method in ("embree-packet16", "oq"):
-                for ray_type in ("primary", "shadow"):
-                    ms = leaf * (10.0 if method == "oq" else 1.0)
-                    w.writerow(["room", method, ray_type, frame, 1000, ms, 1, 7 if method == "oq" else ""])
-    (out / "run.json").write_text(json.dumps({{"status": "complete", "frames_done": 3, "frames_planned": 3}}))
+                for ray_type, bounce in (("primary", 0), ("shadow", 0), ("shadow", 1)):
+                    ms = leaf * (10.0 if method == "oq" else 1.0) / (bounce + 1)
+                    w.writerow(["room", method, ray_type, bounce, frame, 1000, ms, "cpu_wall", 1,
+                                7 if method == "oq" else ""])
+                w.writerow(["room", method, "refraction", 0, frame, 0, 0, "none", "", ""])
+    plan = {{"refraction": {{"run": False, "reason": "no glass"}}}}
+    (out / "run.json").write_text(json.dumps({{"status": "complete", "frames_done": 3, "frames_planned": 3,
+                                              "ray_plan": {{"max_depth": 1, "ray_types": plan}}}}))
 """)
 
 
@@ -322,14 +439,19 @@ def test_sweep_runs_resumes_and_collects(tmp_path, fake_oqbench):
     assert [pt["status"] for pt in index["points"]] == ["complete"] * 4
     assert index["grid"][0] == {"key": "oq.max_leaf_triangles", "values": ["4", "8"]}
     rows = list(csv.DictReader(open(out / "sweep.csv")))
-    assert len(rows) == 4 * 2 * 2  # points x methods x ray types
-    assert list(rows[0])[:4] == ["point", "oq.max_leaf_triangles", "oq.split", "scene"]
-    oq8 = next(r for r in rows if r["point"] == "max_leaf_triangles-8__split-first_sph" and r["method"] == "oq"
-               and r["ray_type"] == "shadow")
+    assert len(rows) == 4 * 2 * 4  # points x methods x (ray type, bounce)
+    assert list(rows[0])[:7] == ["point", "oq.max_leaf_triangles", "oq.split", "scene", "method", "ray_type",
+                                 "bounce"]
+    point8 = [r for r in rows if r["point"] == "max_leaf_triangles-8__split-first_sph" and r["method"] == "oq"]
+    assert [(r["ray_type"], r["bounce"]) for r in point8] == [("primary", "0"), ("shadow", "0"), ("shadow", "1"),
+                                                              ("refraction", "0")]
+    oq8 = point8[1]
     assert oq8["oq.max_leaf_triangles"] == "8" and oq8["oq.split"] == "first_sph"
-    assert float(oq8["cast_ms_mean"]) == 80.0
+    assert float(oq8["cast_ms_mean"]) == 80.0 and float(point8[2]["cast_ms_mean"]) == 40.0
     assert float(oq8["mrays_s"]) == pytest.approx(3000 / (240.0 * 1e3))
     assert float(oq8["vs_embree-packet16"]) == pytest.approx(0.1)
+    assert float(point8[2]["vs_embree-packet16"]) == pytest.approx(0.1)
+    assert (point8[3]["rays_per_frame"], point8[3]["mrays_s"], point8[3]["note"]) == ("0", "", "0 rays: no glass")
     assert p.stdout.count("running ...") == 4
 
     # Resume: complete points are skipped; interrupted, half-written or missing ones run again.
@@ -351,7 +473,7 @@ def test_sweep_runs_resumes_and_collects(tmp_path, fake_oqbench):
     assert p.returncode == 0, p.stderr
     assert sorted(invocations()) == ["max_leaf_triangles-16__split-first_sph",
                                      "max_leaf_triangles-16__split-relative_area"]
-    assert len(list(csv.DictReader(open(out / "sweep.csv")))) == 6 * 4
+    assert len(list(csv.DictReader(open(out / "sweep.csv")))) == 6 * 8
 
     # Other fixed settings in the same folder are refused.
     p = run_script("sweep.py", *args, "--set", "camera.frames=9")
@@ -470,3 +592,59 @@ def test_perf_check_bad_input(tmp_path):
     interrupted = write_run(tmp_path / "i", scaled_rows(), meta=dict(META, status="interrupted"))
     p = run_script("perf_check.py", interrupted, "--baseline", tmp_path / "x.csv", "--write-baseline")
     assert p.returncode == 2 and "complete run" in p.stderr
+
+
+def test_perf_check_keys_by_ray_type_and_bounce(tmp_path):
+    base_dir = write_run(tmp_path / "base", whitted_rows(), meta=WHITTED_META)
+    baseline = tmp_path / "baseline.csv"
+    p = run_script("perf_check.py", base_dir, "--baseline", baseline, "--write-baseline")
+    assert p.returncode == 0, p.stderr
+    rows = list(csv.DictReader(open(baseline)))
+    assert len(rows) == 10 and list(rows[0])[:4] == ["scene", "method", "ray_type", "bounce"]
+    nc = next(r for r in rows if r["method"] == "oq" and r["ray_type"] == "refraction")
+    assert (nc["rays_per_frame"], nc["mrays_s"], nc["clock"]) == ("0", "", "none")
+    base = perf_check.read_baseline(baseline)
+
+    def check(rows_, name):
+        return perf_check.compare(base, summarize.summarize_run(
+            summarize.load_run(write_run(tmp_path / name, rows_, meta=WHITTED_META))), 0.15)
+
+    same = check(whitted_rows(), "same")
+    assert all(r["ok"] for r in same)
+    assert [r["why"] for r in same if r["ray_type"] == "refraction"] == \
+        ["0 rays per frame in the run and the baseline"] * 2
+    # Only shadow rays of bounce 1 got slower: that row fails and no other.
+    slower = check(whitted_rows(shadow1_factor=0.7), "slower")
+    failed = [(r["method"], r["ray_type"], r["bounce"]) for r in slower if not r["ok"]]
+    assert failed == [("embree-packet16", "shadow", 1), ("oq", "shadow", 1)]
+    assert "30.0% lower" in next(r for r in slower if not r["ok"])["why"]
+    # A ray type cast now but not in the baseline is another workload.
+    cast_now = check(whitted_rows(refraction_rays=5), "cast")
+    assert [r["ok"] for r in cast_now if r["ray_type"] == "refraction"] == [False, False]
+    assert "5 rays/frame, baseline 0" in next(r for r in cast_now if r["ray_type"] == "refraction")["why"]
+    # Triangle agreement is checked like the others.
+    worse = check(whitted_rows(oq_triangle=0.25), "worse")
+    bad = [r for r in worse if not r["ok"]]
+    assert len(bad) == 1 and "triangle agreement 0.250000 below the baseline's 0.500000" in bad[0]["why"]
+
+
+def test_perf_check_reads_a_baseline_without_bounce_as_bounce_0(tmp_path):
+    run_dir = write_run(tmp_path / "r", scaled_rows())
+    records = summarize.summarize_run(summarize.load_run(run_dir))
+    old = tmp_path / "old.csv"
+    fields = [f for f in perf_check.BASELINE_FIELDS if f not in ("bounce", "min_triangle_agreement")]
+    with open(old, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(fields)
+        for rec in records:
+            w.writerow([summarize.csv_cell(rec.get(k)) for k in fields])
+    base = perf_check.read_baseline(old)
+    assert [b["bounce"] for b in base] == [0] * 4
+    assert all(r["ok"] and r["why"] == "" for r in perf_check.compare(base, records, 0.15))
+    p = run_script("perf_check.py", run_dir, "--baseline", old)
+    assert p.returncode == 0 and "ok: 4 rows" in p.stdout, p.stdout + p.stderr
+    bad = tmp_path / "bad.csv"
+    perf_check.write_baseline(bad, summarize.load_run(run_dir), records)
+    bad.write_text(bad.read_text().replace(",primary,0,", ",primary,x,", 1))
+    p = run_script("perf_check.py", run_dir, "--baseline", bad)
+    assert p.returncode == 2 and "bad.csv:2: bounce: 'x' is not an integer" in p.stderr
