@@ -217,6 +217,7 @@ void OqMethod::add_counters(CastSet& s, FrameStats& stats, bool test_counters) {
   stats.add("queries", k.queries);
   stats.add("queries_visible", k.queries_visible);
   stats.add("pairs_rendered", k.pairs_rendered);
+  stats.add("pairs_skipped", k.pairs_skipped);
   stats.add("qph_pairs", s.pairing->qph().pair_count());
   stats.add("qph_leaves", s.pairing->qph().leaf_count());
   if (!test_counters) return;

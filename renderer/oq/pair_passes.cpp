@@ -31,10 +31,6 @@ GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPa
   gpu_counters_ = gpu_counters;
   if (gpu_counters_) counters_.allocate(4 * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_READ);
   reset_counters();
-  for (const GlShaderProgram* p : {&programs_.query, &programs_.render}) {
-    p->set("u_size", glm::ivec2(width_, height_));
-    p->set("u_depth_scale", 1.f);
-  }
 }
 
 GlPairPasses::~GlPairPasses() {
@@ -45,12 +41,7 @@ void GlPairPasses::set_camera(const PinholeCamera& camera) {
   if (source_ != RaySource::Camera) throw std::logic_error("GlPairPasses: camera rays on a texture pass");
   if (camera.width() != width_ || camera.height() != height_)
     throw std::logic_error("GlPairPasses: camera resolution differs from the target");
-  for (const GlShaderProgram* p : {&programs_.query, &programs_.render}) {
-    p->set("u_cam_org", camera.origin());
-    p->set("u_cam_w", camera.forward());
-    p->set("u_cam_du", camera.du());
-    p->set("u_cam_dv", camera.dv());
-  }
+  camera_ = CameraUniforms{camera.origin(), camera.forward(), camera.du(), camera.dv()};
   active_.set_all_active(width_, height_);
 }
 
@@ -68,7 +59,7 @@ void GlPairPasses::use_ray_textures(const GlTexture2D& origin, const GlTexture2D
 }
 
 void GlPairPasses::set_depth_scale(float scale) {
-  for (const GlShaderProgram* p : {&programs_.query, &programs_.render}) p->set("u_depth_scale", scale);
+  depth_scale_ = scale;
 }
 
 void GlPairPasses::clear_target() {
@@ -83,6 +74,16 @@ PairItem GlPairPasses::item(const PairRef& p) const {
 
 void GlPairPasses::bind_common(const GlShaderProgram& program) {
   program.use();
+  // The programs are shared by every set of their variant (other sizes, scales, cameras): this
+  // set's uniforms go in before each of its passes.
+  program.set("u_size", glm::ivec2(width_, height_));
+  program.set("u_depth_scale", depth_scale_);
+  if (source_ == RaySource::Camera) {
+    program.set("u_cam_org", camera_.org);
+    program.set("u_cam_w", camera_.w);
+    program.set("u_cam_du", camera_.du);
+    program.set("u_cam_dv", camera_.dv);
+  }
   gpu_.bind();
   if (gpu_counters_) counters_.bind_base(GL_SHADER_STORAGE_BUFFER, 3);
   if (source_ == RaySource::Textures) {

@@ -115,6 +115,12 @@ class GlPairPasses : public PairingBackend {
   bool gpu_counters_;
   GlBuffer counters_;
   std::uint64_t box_tests_ = 0, tri_tests_ = 0;
+  // Uniforms of this set, set on the (shared) programs before each pass.
+  struct CameraUniforms {
+    glm::vec3 org{0.f}, w{0.f, 0.f, -1.f}, du{0.f}, dv{0.f};
+  };
+  CameraUniforms camera_;
+  float depth_scale_ = 1.f;
 };
 
 }  // namespace oq

@@ -196,8 +196,17 @@ TEST(OqRaySets, PingPongTexturesPerTypeAndBounceParity) {
     EXPECT_EQ(i.height, grown ? 48 : 24);
     EXPECT_EQ(i.frames, grown ? 1 : 2);
   }
-  // Bounce 3 shares bounce 1's pair, now larger than its image: it reads only the texels it needs.
-  run_sets(oq, *truth, {{"reflection", 3, &rays.reflection2, false}}, 1);
+  // Sets of different sizes, interleaved over frames (the pair programs are shared by all sets:
+  // each set's size and depth scale must be its own in every pass). Bounce 3 shares bounce 1's
+  // pair, now larger than its image: it reads only the texels it needs.
+  run_sets(oq, *truth,
+           {{"reflection", 0, &rays.reflection0, false},
+            {"reflection", 1, &layered, false},
+            {"reflection", 3, &rays.reflection2, false},
+            {"refraction", 0, &rays.refraction0, false},
+            {"shadow", 0, &rays.shadow0, true},
+            {"shadow", 1, &layered, true}},
+           2);
 }
 
 TEST(OqRaySets, OnlyLiveRaysTakePart) {
