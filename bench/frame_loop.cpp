@@ -262,6 +262,9 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
         if (write_images) {
           fs::create_directories(result.out_dir / "images");
           write_image(img, result.out_dir / "images" / fmt::format("{}-{}-f{:04d}", scene.name, m.name, frame));
+          if (truth)
+            write_image(side_by_side(img, truth_image),
+                        result.out_dir / "images" / fmt::format("{}-{}-vs-groundtruth-f{:04d}", scene.name, m.name, frame));
         }
       }
       if (want_frame) {
