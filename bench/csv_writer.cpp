@@ -67,6 +67,8 @@ void CsvWriter::write(const FrameRow& r) {
     line += ",";
     if (it != r.stats.counters.end() && r.rays > 0) line += num(double(it->second) / double(r.rays));
   }
+  line += ',';
+  line += csv_escape(r.note);
   out_ << line << '\n';
 }
 

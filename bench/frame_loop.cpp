@@ -247,6 +247,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
         if (plan.zero_rows(t)) {
           FrameRow row = new_row(std::string(ray_type_name(t)), 0);
           row.clock = "none";
+          row.note = plan.at(t).reason;
           mrows.push_back(std::move(row));
         }
       // The method's Whitted image, from its own answers on the shared rays.

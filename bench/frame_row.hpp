@@ -18,6 +18,7 @@ struct FrameRow {
   double wall_ms = 0.0;     // CPU wall time around the whole call
   double build_ms = 0.0;    // the method's acceleration-structure build (once per run)
   std::string clock;
+  std::string note;  // why a row has no rays (a ray type the scene cannot produce)
   std::optional<double> hit_agreement, triangle_agreement, shadow_agreement, rmse, psnr_db;
   FrameStats stats;
 

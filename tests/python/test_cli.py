@@ -144,3 +144,16 @@ def test_scene_without_glass_casts_no_refraction_rays(run, tmp_path):
     plan = json.loads((out / "run.json").read_text())["ray_plan"]["ray_types"]
     assert plan["refraction"]["run"] is False and plan["refraction"]["reason"]
     assert plan["reflection"]["run"] is False
+
+
+def test_zero_rows_say_why(run, tmp_path):
+    obj = tmp_path / "tri.obj"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    out = tmp_path / "why"
+    p = run("--out", out, "--no-progress", "--set", f'scene.path="{obj}"', "--set", "render.width=8",
+            "--set", "render.height=6", "--set", "camera.frames=1", "--set", 'run.methods=["truth"]',
+            "--set", 'run.ray_types=["primary","reflection"]')
+    assert p.returncode == 0, p.stderr
+    refl = [r for r in read_csv(out / "frames.csv") if r["ray_type"] == "reflection"]
+    assert len(refl) == 1 and refl[0]["rays"] == "0" and refl[0]["clock"] == "none"
+    assert "mirror" in refl[0]["note"]
