@@ -187,11 +187,22 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
     if (truth && !(truth_valid && same_pose(pose, truth_pose))) {
       truth_res = trace_tree(*truth, camera, tree);
       truth_image = tracer.composite(tree, truth_res);
-      // Direct light only (what the OQ method's frame path renders).
-      truth_direct = shade_direct(scene, camera, light, truth_res.hits[*primary_set],
-                                  shadow0 ? &tree.sets[*shadow0].rays : nullptr,
-                                  shadow0 ? std::span<const std::uint8_t>(truth_res.occluded[*shadow0])
-                                          : std::span<const std::uint8_t>());
+      // Direct light with shadows only (what the OQ method's frame path renders); when the plan
+      // casts no shadow rays the ground truth casts its own, by the same rule.
+      if (want_frame) {
+        RayImage own_shadows;
+        std::vector<std::uint8_t> own_occluded;
+        if (!shadow0) {
+          own_shadows = make_shadow_rays(scene, truth_res.hits[*primary_set], W, H, camera.origin(), light);
+          own_occluded.assign(N, 0);
+          FrameStats ignored;
+          truth->trace_occluded(own_shadows, own_occluded, ignored);
+        }
+        truth_direct = shade_direct(scene, camera, light, truth_res.hits[*primary_set],
+                                    shadow0 ? &tree.sets[*shadow0].rays : &own_shadows,
+                                    shadow0 ? std::span<const std::uint8_t>(truth_res.occluded[*shadow0])
+                                            : std::span<const std::uint8_t>(own_occluded));
+      }
       truth_valid = true;
       truth_pose = pose;
     }

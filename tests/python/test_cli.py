@@ -157,3 +157,17 @@ def test_zero_rows_say_why(run, tmp_path):
     refl = [r for r in read_csv(out / "frames.csv") if r["ray_type"] == "reflection"]
     assert len(refl) == 1 and refl[0]["rays"] == "0" and refl[0]["clock"] == "none"
     assert "mirror" in refl[0]["note"]
+
+
+def test_oq_frame_rows_have_every_pass_and_match_truth(run, tmp_path):
+    out = tmp_path / "frame"
+    p = run(*SMALL, "--out", out, "--set", 'run.methods=["oq"]', "--set", 'run.ray_types=["frame"]')
+    assert p.returncode == 0, p.stderr
+    rows = read_csv(out / "frames.csv")
+    assert len(rows) == 3 and all(r["ray_type"] == "frame" for r in rows)
+    for r in rows:
+        assert r["clock"] == "cpu_finish"  # llvmpipe: CPU clock after glFinish
+        for p_ in ("gbuffer", "shading", "ray_init", "render_visible", "query", "composite"):
+            assert r[f"pass_{p_}_ms"] != "", p_
+        assert float(r["psnr_db"]) > 30  # the rasterized frame against truth's direct light with shadows
+    assert int(rows[-1]["queries"]) < int(rows[0]["queries"])  # the QPH is kept across frames
