@@ -122,20 +122,7 @@ int WhittedTracer::add_shadow_set(RayTree& tree, int level, const RayTreeResults
         const std::uint32_t mid = scene_->material_ids[h.prim];
         if (!takes_direct_light(scene_->materials[mid], optics_[mid])) continue;
         // make_shadow_rays' rule, with the ray's origin as the eye.
-        const glm::vec3 ng = scene_->geometric_normal(h.prim);
-        const float len = glm::length(ng);
-        if (!(len > 0.f)) continue;
-        const glm::vec3 p = hit_position(*scene_, h);
-        glm::vec3 nrm = ng / len;
-        if (glm::dot(nrm, ray.org - p) < 0.f) nrm = -nrm;
-        if (!(glm::dot(nrm, light_ - p) > 0.f)) continue;
-        const glm::vec3 o = offset_origin(p, nrm, diagonal_);
-        Ray sr;
-        sr.org = o;
-        sr.dir = light_ - o;
-        sr.tnear = 0.f;
-        sr.tfar = 1.f - 1e-4f;
-        out.rays.rays[offset + i] = sr;
+        out.rays.rays[offset + i] = shadow_ray(*scene_, h, ray.org, light_, diagonal_);
       }
     });
     offset += n;

@@ -21,28 +21,30 @@ glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& unit_normal, float 
   return p + offset_epsilon(p, scene_diagonal) * unit_normal;
 }
 
+Ray shadow_ray(const Scene& scene, const Hit& h, const glm::vec3& eye, const glm::vec3& light,
+               float scene_diagonal) {
+  if (!h.hit()) return Ray::inactive();
+  const glm::vec3 ng = scene.geometric_normal(h.prim);
+  const float len = glm::length(ng);
+  if (!(len > 0.f)) return Ray::inactive();
+  const glm::vec3 p = hit_position(scene, h);
+  glm::vec3 n = ng / len;
+  if (glm::dot(n, eye - p) < 0.f) n = -n;                           // the viewer's side of the surface
+  if (!(glm::dot(n, light - p) > 0.f)) return Ray::inactive();  // faces away from the light: unlit
+  const glm::vec3 o = offset_origin(p, n, scene_diagonal);
+  Ray r;
+  r.org = o;
+  r.dir = light - o;
+  r.tnear = 0.f;
+  r.tfar = 1.f - 1e-4f;
+  return r;
+}
+
 RayImage make_shadow_rays(const Scene& scene, std::span<const Hit> primary, int width, int height,
                           const glm::vec3& eye, const glm::vec3& light) {
   RayImage out(width, height);
   const float diag = scene.bounds().diagonal();
-  for (std::size_t i = 0; i < out.rays.size(); ++i) {
-    const Hit& h = primary[i];
-    if (!h.hit()) continue;
-    const glm::vec3 ng = scene.geometric_normal(h.prim);
-    const float len = glm::length(ng);
-    if (!(len > 0.f)) continue;
-    const glm::vec3 p = hit_position(scene, h);
-    glm::vec3 n = ng / len;
-    if (glm::dot(n, eye - p) < 0.f) n = -n;  // the viewer's side of the surface
-    if (!(glm::dot(n, light - p) > 0.f)) continue;  // faces away from the light: unlit
-    const glm::vec3 o = offset_origin(p, n, diag);
-    Ray r;
-    r.org = o;
-    r.dir = light - o;
-    r.tnear = 0.f;
-    r.tfar = 1.f - 1e-4f;
-    out.rays[i] = r;
-  }
+  for (std::size_t i = 0; i < out.rays.size(); ++i) out.rays[i] = shadow_ray(scene, primary[i], eye, light, diag);
   return out;
 }
 

@@ -20,6 +20,11 @@ glm::vec3 hit_position(const Scene& scene, const Hit& hit);
 float offset_epsilon(const glm::vec3& p, float scene_diagonal);
 glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& unit_normal, float scene_diagonal);
 
+// The shadow ray of one hit seen from `eye` (the rule below), or Ray::inactive() when the hit is a
+// miss, on a degenerate triangle, or on a surface facing away from the light as seen from `eye`.
+Ray shadow_ray(const Scene& scene, const Hit& hit, const glm::vec3& eye, const glm::vec3& light,
+               float scene_diagonal);
+
 // Shadow rays from the primary hits (seen from `eye`) towards the point light: origin offset to the
 // viewer's side of the surface, direction = light - origin (not normalised), tnear = 0,
 // tfar = 1 - 1e-4 (stops just short of the light). Inactive rays for: pixels whose primary ray
