@@ -13,15 +13,8 @@
 namespace oq {
 namespace {
 
+using test::grid_camera;
 using test::compare_hits;
-
-PinholeCamera grid_camera(int w, int h) {
-  CameraPose pose;
-  pose.position = {0.3f, 1.2f, 2.2f};
-  pose.forward = glm::vec3(0.f) - pose.position;
-  pose.fov_y_deg = 55.f;
-  return PinholeCamera(pose, w, h);
-}
 
 struct Frames {
   std::vector<FrameStats> stats;

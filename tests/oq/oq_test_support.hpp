@@ -57,6 +57,15 @@ inline Agreement compare_occlusion(const RayImage& rays, std::span<const std::ui
 }
 
 // Small leaves and patches, and a debug context: a GL error aborts in the call that caused it.
+// The view of make_grid_scene that the OQ tests use: from above one corner towards the centre.
+inline PinholeCamera grid_camera(int w, int h) {
+  CameraPose pose;
+  pose.position = {0.3f, 1.2f, 2.2f};
+  pose.forward = glm::vec3(0.f) - pose.position;
+  pose.fov_y_deg = 55.f;
+  return PinholeCamera(pose, w, h);
+}
+
 inline OqParams test_params() {
   OqParams p;
   p.gl_debug = true;

@@ -2,6 +2,7 @@
 // the pairing are exactly those of brute force, for every parameter combination, and temporal
 // coherence saves queries.
 #include "cpu_pairing_backend.hpp"
+#include "oq_test_support.hpp"
 #include "renderer/oq/live_patches.hpp"
 #include "renderer/oq/pairing.hpp"
 #include "renderer/scene/test_scenes.hpp"
@@ -11,15 +12,8 @@
 namespace oq {
 namespace {
 
+using test::grid_camera;
 using test::CpuPairingBackend;
-
-PinholeCamera grid_camera(int w, int h) {
-  CameraPose pose;
-  pose.position = {0.3f, 1.2f, 2.2f};
-  pose.forward = glm::vec3(0.f) - pose.position;
-  pose.fov_y_deg = 55.f;
-  return PinholeCamera(pose, w, h);
-}
 
 struct Case {
   int leaf = 4;
