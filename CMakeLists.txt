@@ -64,7 +64,7 @@ oq_library(oq_gl renderer/gl
   PRIVATE PkgConfig::OSMESA ${CMAKE_DL_LIBS})
 # renderer/oq: the OQ method (Bvh, ScreenPatchHierarchy, QueryPair hierarchy, GL passes)
 oq_library(oq_method renderer/oq
-  PUBLIC oq_core oq_bvh oq_gl oq_shaders)
+  PUBLIC oq_core oq_bvh oq_shading oq_gl oq_shaders)
 # reference: Embree tracers and the ground truth
 oq_library(oq_reference reference
   PUBLIC oq_core oq_bvh

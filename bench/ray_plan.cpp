@@ -10,8 +10,6 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kNames = {"primary", "shadow", "reflection", "refraction"};
 
-bool any_positive(const glm::vec3& v) { return v.x > 0.f || v.y > 0.f || v.z > 0.f; }
-
 std::string join(const std::vector<std::string>& v) { return fmt::format("{}", fmt::join(v, ", ")); }
 
 }  // namespace
@@ -46,7 +44,7 @@ RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> opt
     if (!used[i]) continue;
     const Material& m = scene.materials[i];
     const OpticalProperties& o = optics[i];
-    if (o.direct > 0.f && (any_positive(m.kd) || (any_positive(m.ks) && m.ns > 0.f))) lit.push_back(m.name);
+    if (takes_direct_light(m, o)) lit.push_back(m.name);
     if (o.reflective) mirrors.push_back(m.name);
     if (o.refractive) transparent.push_back(m.name);
     if (o.refractive && o.ior != 1.f && !o.reflective) internal.push_back(m.name);

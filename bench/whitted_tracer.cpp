@@ -18,10 +18,6 @@ bool any_positive(const glm::vec3& v) { return v.x > 0.f || v.y > 0.f || v.z > 0
 
 float max_component(const glm::vec3& v) { return std::max({v.x, v.y, v.z}); }
 
-bool takes_direct_light(const Material& m, const OpticalProperties& o) {
-  return o.direct > 0.f && (any_positive(m.kd) || (any_positive(m.ks) && m.ns > 0.f));
-}
-
 // The closest-hit sets whose hits are at `level`, in order.
 std::vector<std::size_t> closest_sets(const RayTree& tree, int level) {
   std::vector<std::size_t> out;

@@ -1,12 +1,12 @@
 #pragma once
-// What the frame path's reflection passes need of a material, by the MTL mapping of
-// renderer/shading/optical_properties.hpp (restated here because oq_method does not link
-// oq_shading; tests/oq checks that both agree on every illum model): the mirror weight (zero when
+// What the frame path's reflection passes need of a material, derived from the MTL mapping of
+// renderer/shading/optical_properties.hpp: the mirror weight (zero when
 // the material casts no reflection rays), the index of refraction when the reflection is
 // Fresnel-weighted (0 when not), the weight of the surface's own Phong term, and whether the
 // surface takes direct light (a shadow ray at its hits). Config overrides ([shading.materials])
 // are not applied to the frame path.
 #include "renderer/core/scene.hpp"
+#include "renderer/shading/optical_properties.hpp"
 
 #include <glm/glm.hpp>
 

@@ -20,6 +20,10 @@ void finish(OpticalProperties& o) {
   o.reflective = any_positive(o.mirror) && !(o.fresnel && o.ior == 1.f);
 }
 
+bool takes_direct_light(const Material& m, const OpticalProperties& o) {
+  return o.direct > 0.f && (any_positive(m.kd) || (any_positive(m.ks) && m.ns > 0.f));
+}
+
 OpticalProperties optical_properties(const Material& m) {
   OpticalProperties o;
   const glm::vec3 tf = glm::clamp(m.tf, glm::vec3(0.f), glm::vec3(1.f));

@@ -50,6 +50,10 @@ void finish(OpticalProperties& optics);
 
 // The MTL mapping above.
 OpticalProperties optical_properties(const Material& material);
+
+// Whether a surface of this material takes direct light from the point light (so its hits need
+// shadow rays): its own Phong term has weight, and it has a diffuse or a specular part.
+bool takes_direct_light(const Material& material, const OpticalProperties& optics);
 OpticalProperties apply_override(OpticalProperties optics, const MaterialOverride& override_);
 
 // One entry per scene material (same index as Scene::materials), by the MTL mapping.
