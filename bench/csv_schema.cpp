@@ -21,7 +21,8 @@ const std::vector<std::string>& csv_columns() {
     std::vector<std::string> c = {
         "scene", "method", "ray_type", "bounce", "frame", "width", "height", "rays", "hits",
         "cast_ms", "wall_ms", "mrays_s", "clock", "build_ms",
-        "hit_agreement", "triangle_agreement", "shadow_agreement", "rmse", "psnr_db"};
+        "hit_agreement", "triangle_agreement", "shadow_agreement", "rmse", "psnr_db",
+        "frame_shadow_agreement", "frame_shadow_agreement_exact"};
     for (const auto& p : pass_names()) c.push_back("pass_" + p + "_ms");
     for (const auto& n : counter_names()) c.push_back(n);
     c.push_back("box_tests_per_ray");

@@ -18,6 +18,7 @@
 #include "reference/reference_casters.hpp"
 #include "renderer/core/errors.hpp"
 #include "renderer/core/secondary_rays.hpp"
+#include "renderer/oq/frame_path.hpp"
 #include "renderer/oq/oq_method.hpp"
 
 #include <fmt/format.h>
@@ -162,6 +163,8 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   const std::size_t N = std::size_t(W) * std::size_t(H);
   RayTreeResults truth_res;
   RgbImage truth_image, truth_direct;
+  // Truth's direct-light decisions per pixel (frame rows): lit, and whether its primary ray hit.
+  std::vector<std::uint8_t> truth_lit, truth_surface;
   bool truth_valid = false;
   CameraPose truth_pose;
   std::vector<long long> image_frames;
@@ -198,10 +201,13 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
           FrameStats ignored;
           truth->trace_occluded(own_shadows, own_occluded, ignored);
         }
-        truth_direct = shade_direct(scene, camera, light, truth_res.hits[*primary_set],
-                                    shadow0 ? &tree.sets[*shadow0].rays : &own_shadows,
-                                    shadow0 ? std::span<const std::uint8_t>(truth_res.occluded[*shadow0])
-                                            : std::span<const std::uint8_t>(own_occluded));
+        const RayImage& shadow_rays = shadow0 ? tree.sets[*shadow0].rays : own_shadows;
+        const std::span<const std::uint8_t> occluded =
+            shadow0 ? std::span<const std::uint8_t>(truth_res.occluded[*shadow0]) : std::span<const std::uint8_t>(own_occluded);
+        truth_direct = shade_direct(scene, camera, light, truth_res.hits[*primary_set], &shadow_rays, occluded);
+        truth_lit = lit_pixels(shadow_rays, occluded);
+        truth_surface.assign(N, 0);
+        for (std::size_t i = 0; i < N; ++i) truth_surface[i] = truth_res.hits[*primary_set][i].hit() ? 1 : 0;
       }
       truth_valid = true;
       truth_pose = pose;
@@ -294,16 +300,29 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
             if (pass != "readback" && pass != "query_wait") total += ms;
           row.cast_ms = total;
           row.clock = row.stats.clock;
-          RgbImage img{fi.width, fi.height, std::vector<glm::vec3>(N)};
-          for (std::size_t i = 0; i < N; ++i)
-            img.pixels[i] = glm::vec3(fi.rgb[3 * i], fi.rgb[3 * i + 1], fi.rgb[3 * i + 2]) / 255.f;
+          const RgbImage img = rgb_image(fi);
           if (truth) {
             row.rmse = rmse(img, truth_direct);
             row.psnr_db = psnr_db(*row.rmse);
+            // The frame's own shadow rays (bounce 0), built on the GPU: truth casts them too.
+            const OqFramePath& fp = *oqm->frame_path();
+            const RayImage frame_rays = fp.read_shadow_rays(0);
+            const std::vector<std::uint8_t> frame_occluded = fp.read_shadow_occluded(0);
+            std::vector<std::uint8_t> truth_occluded(N, 0), frame_surface(N, 0);
+            FrameStats ignored;
+            truth->trace_occluded(frame_rays, truth_occluded, ignored);
+            row.frame_shadow_agreement = shadow_agreement(frame_rays, frame_occluded, truth_occluded);
+            for (std::size_t i = 0; i < N; ++i) frame_surface[i] = frame_rays.rays[i].active() ? 1 : 0;
+            row.frame_shadow_agreement_exact =
+                lit_agreement(lit_pixels(frame_rays, frame_occluded), truth_lit, frame_surface, truth_surface);
           }
           if (write_images) {
             fs::create_directories(result.out_dir / "images");
             write_image(img, result.out_dir / "images" / fmt::format("{}-{}-frame-f{:04d}", scene.name, m.name, frame));
+            if (truth)
+              write_image(side_by_side(img, truth_direct),
+                          result.out_dir / "images" /
+                              fmt::format("{}-{}-frame-vs-groundtruth-direct-f{:04d}", scene.name, m.name, frame));
           }
           mrows.push_back(std::move(row));
         }
@@ -324,6 +343,8 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
     if (write_images && truth) {
       fs::create_directories(result.out_dir / "images");
       write_image(truth_image, result.out_dir / "images" / fmt::format("{}-groundtruth-f{:04d}", scene.name, frame));
+      if (want_frame)
+        write_image(truth_direct, result.out_dir / "images" / fmt::format("{}-groundtruth-direct-f{:04d}", scene.name, frame));
     }
     for (const auto& r : rows) csv.write(r);
     csv.flush();

@@ -20,6 +20,10 @@ struct FrameRow {
   std::string clock;
   std::string note;  // why a row has no rays (a ray type the scene cannot produce)
   std::optional<double> hit_agreement, triangle_agreement, shadow_agreement, rmse, psnr_db;
+  // Frame rows (the OQ method's frame path): its lit/shadowed decisions against truth cast from
+  // the frame's own GPU-built shadow rays (does the pairing cast right?), and against truth's lit
+  // decisions from its exact primary hits (what building the rays on the GPU costs).
+  std::optional<double> frame_shadow_agreement, frame_shadow_agreement_exact;
   FrameStats stats;
 
   double mrays_s() const { return cast_ms > 0.0 ? double(rays) / (cast_ms * 1e3) : 0.0; }

@@ -66,6 +66,27 @@ double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a,
   return active ? double(same) / double(active) : 1.0;
 }
 
+std::vector<std::uint8_t> lit_pixels(const RayImage& shadow_rays, std::span<const std::uint8_t> occluded) {
+  if (occluded.size() != shadow_rays.rays.size()) throw std::logic_error("lit_pixels: sizes differ");
+  std::vector<std::uint8_t> lit(occluded.size());
+  for (std::size_t i = 0; i < lit.size(); ++i) lit[i] = shadow_rays.rays[i].active() && occluded[i] == 0 ? 1 : 0;
+  return lit;
+}
+
+double lit_agreement(std::span<const std::uint8_t> lit_a, std::span<const std::uint8_t> lit_b,
+                     std::span<const std::uint8_t> surface_a, std::span<const std::uint8_t> surface_b) {
+  const std::size_t n = lit_a.size();
+  if (lit_b.size() != n || surface_a.size() != n || surface_b.size() != n)
+    throw std::logic_error("lit_agreement: sizes differ");
+  std::size_t counted = 0, same = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (surface_a[i] == 0 && surface_b[i] == 0) continue;
+    ++counted;
+    same += (lit_a[i] != 0) == (lit_b[i] != 0) ? 1 : 0;
+  }
+  return counted ? double(same) / double(counted) : 1.0;
+}
+
 double rmse(const RgbImage& a, const RgbImage& b) {
   if (a.pixels.size() != b.pixels.size()) throw std::logic_error("rmse: sizes differ");
   if (a.pixels.empty()) return 0.0;

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
@@ -49,34 +50,51 @@ std::string assemble(std::initializer_list<const char*> parts, const char* body)
   return s;
 }
 
-GlShaderProgram fullscreen_program(const char* name, const std::string& fragment) {
+// A full-screen pass of the frame path: the scene's buffers and the G-buffer (frame_hits.glsl,
+// frame_common.glsl) before its own body.
+GlShaderProgram fullscreen_program(const char* name, const ShaderDefines& defines) {
   return GlShaderProgram::graphics(name, {GL_VERTEX_SHADER, "fullscreen.vert.glsl", shader_source("fullscreen.vert.glsl")},
-                                   {GL_FRAGMENT_SHADER, name, fragment});
+                                   {GL_FRAGMENT_SHADER, name, assemble({"frame_hits.glsl", "frame_common.glsl"}, name)},
+                                   defines);
 }
 
-// The G-buffer's view-projection: the camera's, flipped in y (framebuffer row = image row).
-glm::mat4 view_projection(const PinholeCamera& camera) {
+// The G-buffer's view-projection, flipped in y (framebuffer row = image row). The thesis's
+// G-buffer: the camera's near/far projection into a 24-bit depth buffer. The exact surface:
+// reversed Z with an infinite far plane into a 32-bit float depth buffer (depth = near / view
+// distance with glClipControl's [0, 1] depth range), whose relative precision is about 2^-24 at
+// every distance, so that the depth test keeps the nearest of two surfaces a hair apart, as the
+// ray tracers do, and nothing far away is clipped.
+glm::mat4 view_projection(const PinholeCamera& camera, bool reversed_z) {
   const glm::mat4 flip = glm::scale(glm::mat4(1.f), glm::vec3(1.f, -1.f, 1.f));
-  return flip * camera.projection() * camera.view();
+  if (!reversed_z) return flip * camera.projection() * camera.view();
+  const float f = 1.f / std::tan(glm::radians(camera.pose().fov_y_deg) * 0.5f);
+  glm::mat4 p(0.f);
+  p[0][0] = f * float(camera.height()) / float(camera.width());
+  p[1][1] = f;
+  p[2][3] = -1.f;
+  p[3][2] = camera.pose().near;
+  return flip * p * camera.view();
 }
 }  // namespace
 
 OqFramePath::OqFramePath(OqMethod& method, int width, int height)
     : m_(method), width_(width), height_(height),
       sph_(width, height, method.params_.sph_depth, method.params_.min_patch_pixels), live_(sph_),
-      depth_(width_, height_, TextureFormat::Depth24), normal_(width_, height_, TextureFormat::RG16F),
+      depth_(width_, height_,
+             method.params_.frame_surface == FrameSurface::Exact ? TextureFormat::Depth32F : TextureFormat::Depth24), normal_(width_, height_, TextureFormat::RG16F),
       diffuse_(width_, height_, TextureFormat::RGBA8), specular_(width_, height_, TextureFormat::RGBA8),
       optical_(width_, height_, TextureFormat::RGB16F), direct_(width_, height_, TextureFormat::RGBA16F),
       color_(width_, height_, TextureFormat::RGBA8) {
   const Scene& scene = *m_.scene_;
   reflections_ = scene_has_mirrors(scene) ? m_.params_.frame_reflections : 0;
+  const bool exact = m_.params_.frame_surface == FrameSurface::Exact;
 
   gbuffer_fbo_.attach_depth(depth_);
   gbuffer_fbo_.attach_color(0, normal_);
   gbuffer_fbo_.attach_color(1, diffuse_);
   gbuffer_fbo_.attach_color(2, specular_);
   gbuffer_fbo_.attach_color(3, optical_);
-  if (reflections_ > 0) {
+  if (exact || reflections_ > 0) {
     triangle_ = GlTexture2D(width_, height_, TextureFormat::R32UI);
     gbuffer_fbo_.attach_color(4, triangle_);
   }
@@ -118,20 +136,19 @@ OqFramePath::OqFramePath(OqMethod& method, int width, int height)
   }
 
   ShaderDefines gbuffer_defines;
-  gbuffer_defines.set("TRIANGLE_ID", reflections_ > 0 ? 1LL : 0LL);
+  gbuffer_defines.set("TRIANGLE_ID", triangle_ ? 1LL : 0LL);
   gbuffer_ = GlShaderProgram::graphics("oq-gbuffer", {GL_VERTEX_SHADER, "gbuffer.vert.glsl", shader_source("gbuffer.vert.glsl")},
                                        {GL_FRAGMENT_SHADER, "gbuffer.frag.glsl", shader_source("gbuffer.frag.glsl")},
                                        gbuffer_defines);
-  shading_ = fullscreen_program("shading.frag.glsl", assemble({"frame_common.glsl"}, "shading.frag.glsl"));
-  ray_init_ = fullscreen_program("ray_init.frag.glsl", assemble({"frame_common.glsl"}, "ray_init.frag.glsl"));
-  composite_ = fullscreen_program("composite.frag.glsl", assemble({"frame_common.glsl"}, "composite.frag.glsl"));
+  ShaderDefines surface_defines;
+  surface_defines.set("EXACT_SURFACE", exact ? 1LL : 0LL);
+  shading_ = fullscreen_program("shading.frag.glsl", surface_defines);
+  ray_init_ = fullscreen_program("ray_init.frag.glsl", surface_defines);
+  composite_ = fullscreen_program("composite.frag.glsl", surface_defines);
   if (reflections_ > 0) {
-    reflect_init_ = fullscreen_program("reflect_init.frag.glsl",
-                                       assemble({"frame_common.glsl", "frame_hits.glsl"}, "reflect_init.frag.glsl"));
-    reflect_shadow_ = fullscreen_program("reflect_shadow_init.frag.glsl",
-                                         assemble({"frame_common.glsl", "frame_hits.glsl"}, "reflect_shadow_init.frag.glsl"));
-    reflect_shade_ = fullscreen_program("reflect_shade.frag.glsl",
-                                        assemble({"frame_common.glsl", "frame_hits.glsl"}, "reflect_shade.frag.glsl"));
+    reflect_init_ = fullscreen_program("reflect_init.frag.glsl", surface_defines);
+    reflect_shadow_ = fullscreen_program("reflect_shadow_init.frag.glsl", surface_defines);
+    reflect_shade_ = fullscreen_program("reflect_shade.frag.glsl", surface_defines);
   }
 
   std::vector<GpuVertex> vertices(scene.positions.size());
@@ -201,7 +218,8 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
   PassClock& clock = m_.clock_;
   const Scene& scene = *m_.scene_;
   const float diagonal = scene.bounds().diagonal();
-  const glm::mat4 vp = view_projection(camera);
+  const bool reversed_z = depth_.format() == TextureFormat::Depth32F;
+  const glm::mat4 vp = view_projection(camera, reversed_z);
   const glm::mat4 inv_vp = glm::inverse(vp);
   const glm::vec3 eye = camera.origin();
   glDisable(GL_BLEND);
@@ -210,11 +228,12 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
   {
     auto s = clock.scope("gbuffer");
     gbuffer_fbo_.bind();
-    gbuffer_fbo_.clear_depth(1.f);
+    if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    gbuffer_fbo_.clear_depth(reversed_z ? 0.f : 1.f);
     for (int i = 0; i < 4; ++i) gbuffer_fbo_.clear_color(i, 0.f, 0.f, 0.f, 0.f);
-    if (reflections_ > 0) gbuffer_fbo_.clear_color_uint(4, kNoHit);
+    if (triangle_) gbuffer_fbo_.clear_color_uint(4, kNoHit);
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(reversed_z ? GL_GREATER : GL_LESS);
     glDepthMask(GL_TRUE);
     gbuffer_.use();
     gbuffer_.set("u_view_projection", vp);
@@ -222,6 +241,7 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     materials_.bind_base(GL_SHADER_STORAGE_BUFFER, 2);
     glBindVertexArray(scene_vao_);
     if (vertex_count_ > 0) glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
+    if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the pair passes' convention
   }
   glDisable(GL_DEPTH_TEST);
   // Full-screen passes: the G-buffer at units 0..3 (frame_common.glsl), the scene's buffers.
@@ -232,6 +252,7 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     normal_.bind_unit(1);
     diffuse_.bind_unit(2);
     specular_.bind_unit(3);
+    if (triangle_) triangle_.bind_unit(6);
     materials_.bind_base(GL_SHADER_STORAGE_BUFFER, 2);
     vertices_.bind_base(GL_SHADER_STORAGE_BUFFER, 7);
   };
@@ -240,9 +261,12 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     if (!*p) continue;
     p->set("u_inverse_view_projection", inv_vp);
     p->set("u_size", glm::ivec2(width_, height_));
-    if (p->has_uniform("u_eye")) p->set("u_eye", eye);
-    if (p->has_uniform("u_light")) p->set("u_light", light);
-    if (p->has_uniform("u_scene_diagonal")) p->set("u_scene_diagonal", diagonal);
+    p->set("u_cam_org", camera.origin());
+    p->set("u_cam_w", camera.forward());
+    p->set("u_cam_du", camera.du());
+    p->set("u_cam_dv", camera.dv());
+    p->set("u_light", light);
+    p->set("u_scene_diagonal", diagonal);
   }
   {
     auto s = clock.scope("shading");
@@ -281,12 +305,7 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
       reflect_fbo_[p].bind();
       reflect_init_.use();
       reflect_init_.set("u_bounce", k);
-      reflect_init_.set("u_cam_org", camera.origin());
-      reflect_init_.set("u_cam_w", camera.forward());
-      reflect_init_.set("u_cam_du", camera.du());
-      reflect_init_.set("u_cam_dv", camera.dv());
       reflect_init_.set("u_min_throughput", kMinThroughput);
-      triangle_.bind_unit(6);
       if (previous) {
         const RayTextures& prev = rays_.get("frame:reflection", k - 1);
         prev.origin().bind_unit(7);
@@ -352,7 +371,9 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     composite_.set("u_reflections", bounces_cast_ > 0);
     direct_.bind_unit(4);
     shadows.passes->hit_texture().bind_unit(5);
-    if (bounces_cast_ > 0) reflected_.bind_unit(6);
+    primary_shadow_rays.origin().bind_unit(7);
+    primary_shadow_rays.direction().bind_unit(8);
+    if (bounces_cast_ > 0) reflected_.bind_unit(9);
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
   FrameImage image;
@@ -407,6 +428,15 @@ std::vector<Hit> OqFramePath::read_reflection_hits(int bounce) const {
 
 RayImage OqFramePath::read_shadow_rays(int bounce) const {
   return read_rays("frame:shadow", bounce, shadow_written_);
+}
+
+std::vector<std::uint8_t> OqFramePath::read_shadow_occluded(int bounce) const {
+  if (bounce < 0 || bounce > bounces_cast_)
+    throw std::out_of_range("OqFramePath: shadow bounce " + std::to_string(bounce) + " was not cast");
+  const auto it = m_.sets_.find(RaySetKey{"frame:shadow", bounce, true, RaySource::Textures});
+  std::vector<std::uint8_t> occluded(std::size_t(width_) * std::size_t(height_));
+  it->second.passes->read_occluded(occluded);
+  return occluded;
 }
 
 }  // namespace oq

@@ -55,6 +55,8 @@ class OqFramePath {
   RayImage read_reflection_rays(int bounce) const;
   std::vector<Hit> read_reflection_hits(int bounce) const;
   RayImage read_shadow_rays(int bounce) const;
+  // The pairing's answers for those shadow rays (1: occluded; 0 also for inactive rays).
+  std::vector<std::uint8_t> read_shadow_occluded(int bounce) const;
   // The live mask the pairing used for the shadow rays of bounce 0 (GpuLivePatches).
   const std::vector<std::uint8_t>& shadow_live_mask() const { return shadow_live_; }
 

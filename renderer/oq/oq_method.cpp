@@ -97,7 +97,8 @@ std::map<std::string, std::string> OqMethod::description() const {
           {"gl_debug", i.debug ? "true" : "false"},
           {"oq_clock", clock_.clock_name()},
           {"oq_split", std::string(split_criterion_name(params_.split))},
-          {"oq_temporal_coherence", params_.temporal_coherence ? "true" : "false"}};
+          {"oq_temporal_coherence", params_.temporal_coherence ? "true" : "false"},
+          {"oq_frame_surface", params_.frame_surface == FrameSurface::Exact ? "exact" : "gbuffer"}};
 }
 
 void OqMethod::reset_pairing() {

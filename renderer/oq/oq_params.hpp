@@ -8,6 +8,13 @@
 
 namespace oq {
 
+// Where the frame path (render_frame) takes the surface at each pixel from (frame_common.glsl):
+//   Exact    the camera ray intersected with the triangle the G-buffer rasterized there (its id):
+//            the CPU's surface point, so the GPU-built shadow rays are make_shadow_rays' (default);
+//   GBuffer  the thesis: the position reconstructed from the 24-bit depth, normal and colours
+//            from the G-buffer's channels (approximate: see docs, "frame path").
+enum class FrameSurface { Exact, GBuffer };
+
 struct OqParams {
   // BVH (thesis sweep: 4..64 triangles per leaf).
   int max_leaf_triangles = 16;
@@ -28,6 +35,7 @@ struct OqParams {
   // own QPH and shadow rays (0 = none: the thesis's frame of primary visibility and shadows).
   // Only scenes with a mirror material get them.
   int frame_reflections = 0;
+  FrameSurface frame_surface = FrameSurface::Exact;
   // GL context: backend "auto" | "egl" | "egl-device" | "osmesa", the EGL device index, and
   // whether to create a debug context (KHR_debug callback aborting on GL errors; default: in
   // debug builds).

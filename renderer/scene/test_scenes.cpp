@@ -136,6 +136,47 @@ Scene make_uv_sphere(int segments, int rings, glm::vec3 centre, float radius) {
   return s;
 }
 
+Scene make_arcade_hall() {
+  Scene s;
+  const std::uint32_t stone = add_material(s, diffuse("stone", {0.75f, 0.74f, 0.7f}));
+  const std::uint32_t pillar = add_material(s, diffuse("pillar", {0.85f, 0.83f, 0.78f}));
+  Material carpet = diffuse("carpet", {0.65f, 0.15f, 0.12f});
+  carpet.ks = glm::vec3(0.3f);
+  carpet.ns = 20.f;
+  const std::uint32_t red = add_material(s, carpet);
+  const float len = 100.f;
+  // Floors of the nave and the aisles (one quad each), outer aisle walls, aisle roofs.
+  add_quad(s, {0, 0, -12}, {len, 0, -12}, {len, 0, 12}, {0, 0, 12}, {0, 1, 0}, stone);
+  for (float side : {-1.f, 1.f}) {
+    add_quad(s, {0, 0, 12 * side}, {len, 0, 12 * side}, {len, 10, 12 * side}, {0, 10, 12 * side},
+             {0, 0, -side}, stone);
+    add_quad(s, {0, 8, 6.5f * side}, {len, 8, 6.5f * side}, {len, 8, 12 * side}, {0, 8, 12 * side},
+             {0, -1, 0}, stone);
+    // The arcade: pillars 1 x 1 every 8 units, a wall band above the openings.
+    for (float x = 4.f; x < len; x += 8.f)
+      add_box(s, {x - 0.5f, 0.f, 6.f * side - 0.5f}, {x + 0.5f, 6.f, 6.f * side + 0.5f}, pillar, Facing::outward,
+              false);
+    add_box(s, {0.f, 6.f, 6.f * side - 0.5f}, {len, 9.f, 6.f * side + 0.5f}, stone);
+  }
+  // End wall and the carpet (a thin box lying on the floor, bottom face left out).
+  add_quad(s, {len, 0, -12}, {len, 10, -12}, {len, 10, 12}, {len, 0, 12}, {-1, 0, 0}, stone);
+  add_box(s, {2.f, 0.f, -1.5f}, {98.f, 0.005f, 1.5f}, red, Facing::outward, false);
+  finish(s, "arcade-hall", false);
+  return s;
+}
+
+glm::vec3 hall_light() { return {40.f, 11.f, 0.5f}; }
+
+CameraPose hall_camera_pose() {
+  CameraPose pose;
+  pose.position = {1.f, 3.f, 0.7f};
+  pose.forward = glm::vec3(60.f, 1.5f, -0.3f) - pose.position;
+  pose.fov_y_deg = 65.f;
+  pose.near = 0.01f;
+  pose.far = 150.f;
+  return pose;
+}
+
 Scene transformed(Scene s, float scale, glm::vec3 offset) {
   if (!(scale > 0.f) || !std::isfinite(scale))
     throw std::invalid_argument("transformed: scale must be positive and finite");

@@ -1,6 +1,7 @@
 #pragma once
 // Small deterministic procedural scenes for tests (the same triangles on every platform: no
 // <random> distributions, whose output the standard leaves to the implementation).
+#include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/scene.hpp"
 
 #include <glm/glm.hpp>
@@ -27,6 +28,16 @@ Scene make_box_room(float size);
 
 // A UV sphere with smooth normals (see add_uv_sphere): 2 * segments * (rings - 1) triangles.
 Scene make_uv_sphere(int segments, int rings, glm::vec3 centre, float radius);
+
+// A hall with what a real interior has (Sibenik's nave): a floor 100 units long (x in [0, 100]),
+// two arcades of pillars along it (z = +-6) carrying a wall band, aisles behind them (outer walls
+// at z = +-12, a low roof at y = 8) seen through the openings, pillars between the light and the
+// floors, and a carpet 5 mm thick along the nave (two surfaces a hair apart, far from the camera).
+// The view hall_camera() looks down it from x = 1, with the light hall_light() high in the nave.
+Scene make_arcade_hall();
+glm::vec3 hall_light();
+// Pose of the hall's view (near 0.01, far 150: the thesis's G-buffer needs a far plane).
+CameraPose hall_camera_pose();
 
 // The scene with every position p replaced by scale * p + offset (normals unchanged), for huge
 // and tiny scene tests. scale > 0; name and source are kept.

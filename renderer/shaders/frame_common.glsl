@@ -1,13 +1,35 @@
-// Shared by the full-screen passes of the frame path (assembled after "#version 450 core"):
-// reading the G-buffer back and reconstructing the world position from the depth.
+// Shared by the full-screen passes of the frame path (assembled after "#version 450 core" and
+// frame_hits.glsl): the G-buffer, and the surface seen at a pixel.
+//
+// The surface at a pixel comes from one of two sources (OqParams::frame_surface, the define
+// EXACT_SURFACE):
+//   exact   (EXACT_SURFACE 1, the default): the camera ray of the pixel is intersected with the
+//           triangle the G-buffer rasterized there (its id, R32UI), and the point, the geometric
+//           and shading normals and the material are those of the CPU's surface_point (renderer/
+//           shading/phong.cpp): the same surface, to float rounding, that every other method
+//           shades and starts its shadow rays from.
+//   gbuffer (EXACT_SURFACE 0, the thesis): the position is reconstructed from the depth buffer
+//           through the inverse view-projection, the normal, diffuse and specular colours come from
+//           the G-buffer's channels, and the geometric normal is not known (the shading normal
+//           stands in for it). Its position error grows with the square of the distance (24-bit
+//           depth, near 0.01: about 6.5 mm per depth step at 33 units), see docs.
 layout(binding = 0) uniform sampler2D u_depth;
 layout(binding = 1) uniform sampler2D u_normal;
 layout(binding = 2) uniform sampler2D u_diffuse;
 layout(binding = 3) uniform sampler2D u_specular;
+layout(binding = 6) uniform usampler2D u_triangle;  // Scene triangle id (EXACT_SURFACE or reflections)
 uniform mat4 u_inverse_view_projection;  // of the flipped projection the G-buffer used
 uniform ivec2 u_size;
+uniform vec3 u_cam_org;  // PinholeCamera: origin, forward, pixel steps
+uniform vec3 u_cam_w;
+uniform vec3 u_cam_du;
+uniform vec3 u_cam_dv;
 
+#if EXACT_SURFACE
+bool background(ivec2 px) { return texelFetch(u_triangle, px, 0).r == 0xFFFFFFFFu; }
+#else
 bool background(ivec2 px) { return texelFetch(u_depth, px, 0).r >= 1.0; }
+#endif
 
 vec3 world_position(ivec2 px) {
   const float d = texelFetch(u_depth, px, 0).r;
@@ -18,4 +40,83 @@ vec3 world_position(ivec2 px) {
 
 vec3 decode_normal(vec2 e) {
   return vec3(sin(e.x) * cos(e.y), sin(e.x) * sin(e.y), cos(e.x));
+}
+
+// PinholeCamera's direction through the pixel centre (the order of pair_common.glsl's).
+vec3 camera_direction(ivec2 px) {
+  precise float sx = float(px.x) + 0.5 - 0.5 * float(u_size.x);
+  precise float sy = 0.5 * float(u_size.y) - float(px.y) - 0.5;
+  precise vec3 d = u_cam_w + sx * u_cam_du + sy * u_cam_dv;
+  precise float len2 = d.x * d.x + d.y * d.y + d.z * d.z;
+  return d * (1.0 / sqrt(len2));
+}
+
+// The camera ray of the pixel on the triangle the G-buffer holds there: its id and barycentrics
+// (Moller-Trumbore). False for the background and for a ray parallel to the triangle.
+bool camera_hit(ivec2 px, out uint tri, out float u, out float v) {
+  tri = 0u;
+  u = v = 0.0;
+  tri = texelFetch(u_triangle, px, 0).r;
+  if (tri == 0xFFFFFFFFu || background(px)) return false;
+  const vec3 dir = camera_direction(px);
+  const vec3 a = corner_position(tri, 0u);
+  const vec3 e1 = corner_position(tri, 1u) - a;
+  const vec3 e2 = corner_position(tri, 2u) - a;
+  const vec3 pv = cross(dir, e2);
+  const float det = dot(e1, pv);
+  if (det == 0.0) return false;
+  const float inv = 1.0 / det;
+  const vec3 s = u_cam_org - a;
+  u = dot(s, pv) * inv;
+  v = dot(dir, cross(s, e1)) * inv;
+  return true;
+}
+
+// The surface a pixel shows, from the source above.
+struct FrameSurface {
+  vec3 p;          // the point
+  vec3 n;          // unit shading normal (on ng's side)
+  vec3 ng;         // unit geometric normal on the viewer's side (gbuffer: the shading normal)
+  vec3 kd, ks;     // diffuse and specular colours
+  float ns;        // Phong exponent
+  bool degenerate; // zero-area triangle (no shadow ray, as make_shadow_rays)
+};
+
+bool frame_surface(ivec2 px, out FrameSurface f) {
+#if EXACT_SURFACE
+  uint tri;
+  float u, v;
+  if (!camera_hit(px, tri, u, v)) return false;
+  const Surface s = surface_at(tri, u, v, u_cam_org);
+  const GpuMaterial m = materials[triangle_material(tri)];
+  f.p = s.p;
+  f.n = s.n;
+  f.ng = s.ng;
+  f.kd = m.kd_d.rgb;
+  f.ks = m.ks_ns.rgb;
+  f.ns = m.ks_ns.a;
+  f.degenerate = s.degenerate;
+#else
+  if (background(px)) return false;
+  f.p = world_position(px);
+  f.n = normalize(decode_normal(texelFetch(u_normal, px, 0).rg));
+  f.ng = f.n;
+  f.kd = texelFetch(u_diffuse, px, 0).rgb;
+  const vec4 ks = texelFetch(u_specular, px, 0);
+  f.ks = ks.rgb;
+  f.ns = ks.a * 1000.0;
+  f.degenerate = false;
+#endif
+  return true;
+}
+
+// The direct (diffuse + specular) Phong term of renderer/shading/phong.cpp at a lit surface.
+vec3 direct_light(FrameSurface f, vec3 light) {
+  const vec3 l = normalize(light - f.p);
+  vec3 c = f.kd * max(0.0, dot(f.n, l));
+  if (f.ns > 0.0 && (f.ks.r > 0.0 || f.ks.g > 0.0 || f.ks.b > 0.0)) {
+    const vec3 r = reflect(-l, f.n);
+    c += f.ks * pow(max(0.0, dot(r, normalize(u_cam_org - f.p))), f.ns);
+  }
+  return c;
 }

@@ -1,4 +1,4 @@
-// Secondary-ray hits in the frame path's reflection passes (assembled after frame_common.glsl):
+// Secondary-ray hits in the frame path (assembled before frame_common.glsl):
 // the scene's corners, normals and materials, the surface at a hit (as renderer/shading/phong.cpp's
 // surface_point), the shared offset rule (renderer/core/secondary_rays.hpp), the Phong term and
 // the Fresnel reflectance (renderer/shading/fresnel.cpp), so the GPU shades reflected hits as the

@@ -6,12 +6,7 @@
 // above u_min_throughput; origin offset to the incident side by the shared rule, tnear 0,
 // tfar +inf, unit direction. Everything else gets an inactive ray (tfar < tnear).
 uniform int u_bounce;
-uniform vec3 u_cam_org;
-uniform vec3 u_cam_w;
-uniform vec3 u_cam_du;
-uniform vec3 u_cam_dv;
 uniform float u_min_throughput;
-layout(binding = 6) uniform usampler2D u_triangle;        // G-buffer: Scene triangle id
 layout(binding = 7) uniform sampler2D u_prev_org;         // bounce k - 1: (org, tnear)
 layout(binding = 8) uniform sampler2D u_prev_dir;         //               (dir, tfar)
 layout(binding = 9) uniform usampler2D u_prev_hits;       //               (id, u, v, t bits)
@@ -20,38 +15,16 @@ layout(location = 0) out vec4 o_origin;
 layout(location = 1) out vec4 o_direction;
 layout(location = 2) out vec4 o_throughput;
 
-// PinholeCamera's direction through the pixel centre (the order of pair_common.glsl's).
-vec3 camera_direction(ivec2 px) {
-  precise float sx = float(px.x) + 0.5 - 0.5 * float(u_size.x);
-  precise float sy = 0.5 * float(u_size.y) - float(px.y) - 0.5;
-  precise vec3 d = u_cam_w + sx * u_cam_du + sy * u_cam_dv;
-  precise float len2 = d.x * d.x + d.y * d.y + d.z * d.z;
-  return d * (1.0 / sqrt(len2));
-}
-
 bool incoming_hit(ivec2 px, out uint tri, out float u, out float v, out vec3 from, out vec3 dir,
                   out vec3 throughput) {
   tri = 0u;
   u = v = 0.0;
   from = dir = throughput = vec3(0.0);
   if (u_bounce == 0) {
-    if (background(px)) return false;
-    tri = texelFetch(u_triangle, px, 0).r;
     from = u_cam_org;
     dir = camera_direction(px);
     throughput = vec3(1.0);
-    // Barycentrics of the camera ray on the rasterized triangle (Moller-Trumbore).
-    const vec3 a = corner_position(tri, 0u);
-    const vec3 e1 = corner_position(tri, 1u) - a;
-    const vec3 e2 = corner_position(tri, 2u) - a;
-    const vec3 pv = cross(dir, e2);
-    const float det = dot(e1, pv);
-    if (det == 0.0) return false;
-    const float inv = 1.0 / det;
-    const vec3 s = from - a;
-    u = dot(s, pv) * inv;
-    v = dot(dir, cross(s, e1)) * inv;
-    return true;
+    return camera_hit(px, tri, u, v);
   }
   const uvec4 h = texelFetch(u_prev_hits, px, 0);
   if (h.r == 0xFFFFFFFFu) return false;
