@@ -132,17 +132,17 @@ TEST(WhittedAccuracy, DefaultRoom) {
   k.scene = make_default_room(p);
   k.light = default_room_light();
   k.pose = default_room_camera();
-  expect_all_agree(k, 128, 96, 40.0);
+  expect_all_agree(k, 128, 96, 130.0);  // measured 137.9 dB (float rounding)
 }
 
 TEST(WhittedAccuracy, CornellBoxSphere) {
   OQ_REQUIRE_FILE(cornell("CornellBox-Sphere.obj"));
-  expect_all_agree(from_config("cornellbox-sphere.toml", 160, 120), 160, 120, 40.0);
+  expect_all_agree(from_config("cornellbox-sphere.toml", 160, 120), 160, 120, 125.0);  // measured 132.0
 }
 
 TEST(WhittedAccuracy, CornellBoxWater) {
   OQ_REQUIRE_FILE(cornell("CornellBox-Water.obj"));
-  expect_all_agree(from_config("cornellbox-water.toml", 160, 120), 160, 120, 40.0);
+  expect_all_agree(from_config("cornellbox-water.toml", 160, 120), 160, 120, 125.0);  // measured 130.7
 }
 
 TEST(WhittedAccuracy, CornellBoxMirror) {
@@ -151,7 +151,8 @@ TEST(WhittedAccuracy, CornellBoxMirror) {
   // image diagonal: with an even width and height, the diagonal pixels' rays meet that edge exactly,
   // a tie between a white and a green triangle that the tracers break differently. An odd width
   // moves the pixel centres off it.
-  expect_all_agree(from_config("cornellbox-mirror.toml", 161, 120), 161, 120, 40.0);
+  // Measured 55.4 dB: a few ties on other edges remain.
+  expect_all_agree(from_config("cornellbox-mirror.toml", 161, 120), 161, 120, 52.0);
 }
 
 // The OQ method on the same Whitted rays, frame after frame.
@@ -162,12 +163,12 @@ TEST(WhittedAccuracy, OqMethodDefaultRoom) {
   k.scene = make_default_room(p);
   k.light = default_room_light();
   k.pose = default_room_camera();
-  expect_all_agree(k, 128, 96, 40.0, {"oq"}, 2);
+  expect_all_agree(k, 128, 96, 130.0, {"oq"}, 2);  // measured 139.1
 }
 
 TEST(WhittedAccuracy, OqMethodCornellBoxSphere) {
   OQ_REQUIRE_FILE(cornell("CornellBox-Sphere.obj"));
-  expect_all_agree(from_config("cornellbox-sphere.toml", 160, 120), 160, 120, 40.0, {"oq"}, 2);
+  expect_all_agree(from_config("cornellbox-sphere.toml", 160, 120), 160, 120, 125.0, {"oq"}, 2);  // measured 133.2
 }
 
 }  // namespace

@@ -94,7 +94,7 @@ TEST(OqFrameReflections, GpuReflectionRaysMatchTheCpusAndTheirHitsTruth) {
     SCOPED_TRACE(testing::Message() << "bounce " << b);
     const RayImage rays = fp.read_reflection_rays(b);
     EXPECT_GT(rays.active_count(), 300u);
-    EXPECT_GE(test::active_hit_agreement(rays, fp.read_reflection_hits(b), closest(*truth, rays)), 0.999);
+    EXPECT_GE(test::active_hit_agreement(rays, fp.read_reflection_hits(b), closest(*truth, rays)), 0.9995);  // measured: 1.0
   }
   // Kept across frames: each set queries less in the second frame.
   FrameStats s1;
@@ -180,7 +180,7 @@ TEST(OqFrameReflections, ShadowRaysOfBackgroundAndUnlitPixelsAreNeverQueried) {
   std::vector<std::uint8_t> got(rays.rays.size());
   FrameStats t;
   oq.trace_occluded(rays, got, t);
-  EXPECT_GE(shadow_agreement(rays, got, test::occluded(*truth, rays)), 0.995);
+  EXPECT_GE(shadow_agreement(rays, got, test::occluded(*truth, rays)), 0.9995);  // measured: 1.0
 }
 
 TEST(OqFrameReflections, NoMirrorsNoReflectionRays) {

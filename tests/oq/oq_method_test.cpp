@@ -20,9 +20,11 @@ struct Frames {
   std::vector<FrameStats> stats;
 };
 
-// Traces `frames` primary frames with oq and checks each against truth.
+// Traces `frames` primary frames with oq and checks each against truth. Measured: 1.0 in every
+// test but ExtremeLeafSizesAndSphDepths (0.99956: one ray of 61x37 on a grid edge, a tie), so the
+// default bound allows one ray in 2,000.
 Frames expect_primary_agreement(const Scene& scene, const PinholeCamera& cam, const OqParams& params,
-                                int frames = 2, double required = 0.999, bool ties = false) {
+                                int frames = 2, double required = 0.9995, bool ties = false) {
   auto truth = test::truth_for(scene);
   const std::size_t n = std::size_t(cam.width()) * std::size_t(cam.height());
   std::vector<Hit> expected(n), got(n);
@@ -117,7 +119,7 @@ TEST(OqMethod, AxisParallelRaysInABoxRoom) {
     pose.up = std::abs(fwd.y) > 0.5f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
     pose.fov_y_deg = 90.f;
     // The room's wall diagonals are hit exactly: either triangle of the shared edge is right.
-    expect_primary_agreement(scene, PinholeCamera(pose, 63, 47), test::small_params(), 2, 0.999, true);
+    expect_primary_agreement(scene, PinholeCamera(pose, 63, 47), test::small_params(), 2, 0.9995, true);
   }
 }
 
@@ -222,7 +224,7 @@ TEST(OqMethod, ShadowRaysAgreeWithTruth) {
           FrameStats s;
           oq.trace_occluded(rays, got, s);
           const auto g = test::compare_occlusion(rays, got, expected);
-          EXPECT_GE(g.fraction(), 0.995) << g.agree << " of " << g.rays;
+          EXPECT_GE(g.fraction(), 0.9995) << g.agree << " of " << g.rays;  // measured: 1.0
           EXPECT_LE(s.counters["box_tests"] / std::max<std::uint64_t>(1, s.counters["queries"]),
                     std::uint64_t(w * h));
         }
@@ -271,7 +273,7 @@ TEST(OqMethod, ClosestHitsOfArbitraryRaysAgreeWithTruth) {
       ++active;
       agree += got[i].prim == expected[i].prim;
     }
-    EXPECT_GE(double(agree), 0.999 * double(active));
+    EXPECT_GE(agree + 1, active) << agree << " of " << active;  // measured: all 853
   }
 }
 

@@ -66,11 +66,11 @@ std::map<std::pair<std::string, int>, std::vector<std::uint64_t>> run_sets(OqMet
       if (s.occlusion) {
         std::vector<std::uint8_t> got(s.rays->rays.size());
         oq.trace_occluded(*s.rays, got, st);
-        EXPECT_GE(shadow_agreement(*s.rays, got, occluded(truth, *s.rays)), 0.995);
+        EXPECT_GE(shadow_agreement(*s.rays, got, occluded(truth, *s.rays)), 0.9995);  // measured: 1.0
       } else {
         std::vector<Hit> got(s.rays->rays.size());
         oq.trace_closest(*s.rays, got, st);
-        EXPECT_GE(test::active_hit_agreement(*s.rays, got, closest(truth, *s.rays)), 0.999);
+        EXPECT_GE(test::active_hit_agreement(*s.rays, got, closest(truth, *s.rays)), 0.9995);  // measured: 1.0
       }
       queries[{s.type, s.bounce}].push_back(st.counters.at("queries"));
     }
@@ -190,7 +190,7 @@ TEST(OqRaySets, PingPongTexturesPerTypeAndBounceParity) {
   std::vector<Hit> got(layered.rays.size());
   FrameStats s;
   oq.trace_closest(layered, got, s);
-  EXPECT_GE(test::active_hit_agreement(layered, got, closest(*truth, layered)), 0.999);
+  EXPECT_GE(test::active_hit_agreement(layered, got, closest(*truth, layered)), 0.9995);  // measured: 1.0
   for (const RaySetInfo& i : oq.ray_sets()) {
     const bool grown = i.key.type == "reflection" && i.key.bounce == 1;
     EXPECT_EQ(i.height, grown ? 48 : 24);
@@ -236,7 +236,7 @@ TEST(OqRaySets, OnlyLiveRaysTakePart) {
     std::vector<std::uint8_t> got(rays.rays.size());
     FrameStats s;
     oq.trace_occluded(rays, got, s);
-    EXPECT_GE(shadow_agreement(rays, got, occluded(*truth, rays)), 0.995);
+    EXPECT_GE(shadow_agreement(rays, got, occluded(*truth, rays)), 0.9995);  // measured: 1.0
     return std::make_pair(s, oq.ray_sets().at(0));
   };
   const auto [sf, info_full] = first_frame(full);

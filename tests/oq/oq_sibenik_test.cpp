@@ -53,13 +53,13 @@ TEST(OqSibenik, PrimaryAndShadowRaysAgreeWithTruth) {
         const auto g = test::compare_hits(got, expected);
         // Sibenik has 217 duplicate and many coplanar overlapping triangles: where two are hit at
         // the same distance either is right (truth picks by its traversal order).
-        EXPECT_GE(g.fraction_with_ties(), 0.999) << g.agree << " + " << g.ties << " ties of " << g.rays;
-        EXPECT_GE(g.fraction(), 0.99) << g.agree << " of " << g.rays;
+        EXPECT_GE(g.fraction_with_ties(), 0.9998) << g.agree << " + " << g.ties << " ties of " << g.rays;
+        EXPECT_GE(g.fraction(), 0.994) << g.agree << " of " << g.rays;  // measured 0.99528 (ties)
         EXPECT_LE(g.t_off, g.rays / 1000);
         FrameStats ss;
         oq.trace_occluded(rays, occ_got, ss);
         const auto o = test::compare_occlusion(rays, occ_got, occ_expected);
-        EXPECT_GE(o.fraction(), 0.995) << o.agree << " of " << o.rays;
+        EXPECT_GE(o.fraction(), 0.9998) << o.agree << " of " << o.rays;  // measured 1.0
       }
       if (coherence) {
         EXPECT_LT(2 * queries[1], queries[0]);

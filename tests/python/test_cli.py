@@ -34,11 +34,11 @@ def test_default_run_writes_rows_and_metadata(run, tmp_path):
         assert r["clock"] == "cpu_wall"
         if r["ray_type"] == "primary":
             assert int(r["rays"]) == 64 * 48
-            assert float(r["hit_agreement"]) >= 0.99
+            assert float(r["hit_agreement"]) >= 0.9996  # measured 1.0: one ray of 3,072 allowed
         else:
             assert 0 < int(r["rays"]) <= 64 * 48
-            assert float(r["shadow_agreement"]) >= 0.99
-        assert float(r["psnr_db"]) > 30
+            assert float(r["shadow_agreement"]) >= 0.9996
+        assert float(r["psnr_db"]) >= 130  # measured 143 dB (float rounding)
     truth = [r for r in rows if r["method"] == "truth"]
     assert all(int(r["box_tests"]) > 0 and int(r["tri_tests"]) > 0 for r in truth)
     meta = json.loads((out / "run.json").read_text())
@@ -115,11 +115,11 @@ def test_whitted_rows_per_ray_type_and_bounce(run, tmp_path):
     assert kinds == {("primary", 0), ("shadow", 0), ("shadow", 1), ("shadow", 2), ("reflection", 0),
                      ("reflection", 1), ("refraction", 0), ("refraction", 1)}
     for r in rows:
-        assert float(r["psnr_db"]) >= 40
+        assert float(r["psnr_db"]) >= 130  # measured 143 dB
         if r["ray_type"] == "shadow":
-            assert float(r["shadow_agreement"]) >= 0.99
+            assert float(r["shadow_agreement"]) >= 0.9996  # measured 1.0
         else:
-            assert float(r["hit_agreement"]) >= 0.99
+            assert float(r["hit_agreement"]) >= 0.9996
     meta = json.loads((out / "run.json").read_text())
     assert meta["ray_plan"]["ray_types"]["refraction"]["run"] is True
     assert meta["config"]["render"]["max_depth"] == 2
@@ -169,5 +169,9 @@ def test_oq_frame_rows_have_every_pass_and_match_truth(run, tmp_path):
         assert r["clock"] == "cpu_finish"  # llvmpipe: CPU clock after glFinish
         for p_ in ("gbuffer", "shading", "ray_init", "render_visible", "query", "composite"):
             assert r[f"pass_{p_}_ms"] != "", p_
-        assert float(r["psnr_db"]) > 30  # the rasterized frame against truth's direct light with shadows
+        # The rasterized frame against truth's direct light with shadows. Measured: 57.9 dB (8-bit
+        # frame), 1.0 of its own shadow rays confirmed, 0.99967 of the lit decisions (1 edge pixel).
+        assert float(r["psnr_db"]) >= 55
+        assert float(r["frame_shadow_agreement"]) >= 0.9996
+        assert float(r["frame_shadow_agreement_exact"]) >= 0.999
     assert int(rows[-1]["queries"]) < int(rows[0]["queries"])  # the QPH is kept across frames
