@@ -82,6 +82,8 @@ std::map<std::string, double> OqMethod::build_info() const {
   info["oq_query_batch"] = params_.query_batch;
   info["oq_temporal_coherence"] = params_.temporal_coherence ? 1.0 : 0.0;
   info["oq_frame_reflections"] = params_.frame_reflections;
+  info["oq_seed"] = double(params_.seed);
+  info["oq_gpu_counters"] = params_.gpu_counters ? 1.0 : 0.0;
   return info;
 }
 

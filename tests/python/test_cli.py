@@ -175,3 +175,38 @@ def test_oq_frame_rows_have_every_pass_and_match_truth(run, tmp_path):
         assert float(r["frame_shadow_agreement"]) >= 0.9996
         assert float(r["frame_shadow_agreement_exact"]) >= 0.999
     assert int(rows[-1]["queries"]) < int(rows[0]["queries"])  # the QPH is kept across frames
+
+
+def test_oq_and_reference_keys_reach_the_methods(run, tmp_path):
+    """Every [oq] / [reference] key that changes the work must reach the method: run.json records
+    it, and the work counters move. A dropped key would make every sweep point identical."""
+    base = [*SMALL, "--set", 'run.methods=["oq","embree-packet16","truth"]', "--set", 'run.ray_types=["primary"]']
+    p = run(*base, "--out", tmp_path / "default")
+    assert p.returncode == 0, p.stderr
+    changed = {"oq.max_leaf_triangles": "3", "oq.bvh_bins": "8", "oq.sph_depth": "2", "oq.min_patch_pixels": "9",
+               "oq.split": '"first_sph"', "oq.temporal_coherence": "false", "oq.requery_probability": "0.5",
+               "oq.query_batch": "7", "oq.seed": "42", "oq.frame_surface": '"gbuffer"',
+               "reference.embree_robust": "false", "reference.truth_max_leaf_triangles": "2"}
+    sets = [a for k, v in changed.items() for a in ("--set", f"{k}={v}")]
+    p = run(*base, *sets, "--out", tmp_path / "changed")
+    assert p.returncode == 0, p.stderr
+    meta = json.loads((tmp_path / "changed" / "run.json").read_text())
+    oq = meta["methods"]["oq"]
+    info, desc = oq["build_info"], oq["description"]
+    assert info["bvh_max_leaf_triangles"] == 3 and info["bvh_bins"] == 8
+    assert info["oq_sph_depth"] == 2 and info["oq_min_patch_pixels"] == 9
+    assert info["oq_requery_probability"] == 0.5 and info["oq_query_batch"] == 7 and info["oq_seed"] == 42
+    assert desc["oq_split"] == "first_sph" and desc["oq_temporal_coherence"] == "false"
+    assert desc["oq_frame_surface"] == "gbuffer"
+    assert meta["methods"]["embree-packet16"]["build_info"]["embree_robust"] == 0
+    assert meta["methods"]["truth"]["build_info"]["bvh_max_leaf_triangles"] == 2
+    for k, v in changed.items():  # and the resolved config says so
+        section, key = k.split(".")
+        assert str(meta["config"][section][key]).lower().strip('"') == v.strip('"'), k
+
+    def work(folder, method, col):
+        return [int(r[col]) for r in read_csv(tmp_path / folder / "frames.csv") if r["method"] == method]
+    # The work moved: smaller leaves, a shallower SPH, no coherence.
+    assert work("changed", "oq", "queries") != work("default", "oq", "queries")
+    assert work("changed", "oq", "tri_tests") != work("default", "oq", "tri_tests")
+    assert work("changed", "truth", "tri_tests") != work("default", "truth", "tri_tests")
