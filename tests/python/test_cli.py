@@ -6,6 +6,8 @@ import signal
 import subprocess
 import time
 
+import pytest
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 SMALL = ["--set", "render.width=64", "--set", "render.height=48", "--set", "scene.object_triangles=2000",
@@ -210,3 +212,34 @@ def test_oq_and_reference_keys_reach_the_methods(run, tmp_path):
     assert work("changed", "oq", "queries") != work("default", "oq", "queries")
     assert work("changed", "oq", "tri_tests") != work("default", "oq", "tri_tests")
     assert work("changed", "truth", "tri_tests") != work("default", "truth", "tri_tests")
+
+
+CAMERA_PATHS = {
+    "keyframes": '[camera]\ntype = "keyframes"\nframes = 4\n'
+                 '[[camera.keyframes]]\nposition = [0, 1.7, 4.2]\nlook_at = [0, 1.3, -1.5]\n'
+                 '[[camera.keyframes]]\nposition = [1.0, 1.5, 3.0]\n'
+                 '[[camera.keyframes]]\nposition = [-1.0, 1.9, 2.5]\nlook_at = [0.5, 1.0, -1.5]\n',
+    "orbit": '[camera]\ntype = "orbit"\nframes = 4\ncenter = [0, 1.3, 0]\nradius = 2.5\nheight = 0.3\n'
+             'start_angle = 10\nend_angle = 100\n',
+}
+
+
+@pytest.mark.parametrize("kind", sorted(CAMERA_PATHS))
+def test_moving_camera_paths_run_end_to_end(run, tmp_path, kind):
+    """Each moving camera path runs through oqbench: every frame sees something else (the primary
+    hits' work differs frame to frame), and every method still agrees with truth on every frame."""
+    cfg = tmp_path / f"{kind}.toml"
+    cfg.write_text('[scene]\npath = "builtin:default-room"\nobject_triangles = 2000\n'
+                   '[render]\nwidth = 64\nheight = 48\n' + CAMERA_PATHS[kind])
+    out = tmp_path / kind
+    p = run("run", cfg, "--out", out, "--no-progress", "--set", 'run.methods=["oq","embree-packet16","truth"]',
+            "--set", 'run.ray_types=["primary","shadow"]')
+    assert p.returncode == 0, p.stderr
+    rows = read_csv(out / "frames.csv")
+    assert sorted({int(r["frame"]) for r in rows}) == [0, 1, 2, 3]
+    truth = [r for r in rows if r["method"] == "truth" and r["ray_type"] == "primary"]
+    assert len({int(r["box_tests"]) for r in truth}) == 4  # four different views
+    for r in rows:
+        ag = r["hit_agreement"] if r["ray_type"] == "primary" else r["shadow_agreement"]
+        assert float(ag) >= 0.9996, r  # measured 1.0
+    assert json.loads((out / "run.json").read_text())["config"]["camera"]["type"] == kind
