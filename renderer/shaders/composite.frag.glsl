@@ -12,15 +12,15 @@ uniform vec3 u_background;
 layout(location = 0) out vec4 o_color;
 void main() {
   const ivec2 px = ivec2(gl_FragCoord.xy);
-  FrameSurface f;
-  if (!frame_surface(px, f)) {
+  vec3 kd;
+  if (!frame_diffuse(px, kd)) {
     o_color = vec4(u_background, 1.0);
     return;
   }
   const bool has_ray = texelFetch(u_shadow_dir, px, 0).w >= texelFetch(u_shadow_org, px, 0).w;
   const bool lit = has_ray && texelFetch(u_shadow_hits, px, 0).r == 0xFFFFFFFFu;
   const vec3 direct = lit ? texelFetch(u_direct, px, 0).rgb : vec3(0.0);
-  vec3 c = clamp(u_ambient * f.kd + direct, 0.0, 1.0);
+  vec3 c = clamp(u_ambient * kd + direct, 0.0, 1.0);
   if (u_reflections) c += texelFetch(u_reflected, px, 0).rgb;
   o_color = vec4(clamp(c, 0.0, 1.0), 1.0);
 }

@@ -52,12 +52,11 @@ vec3 camera_direction(ivec2 px) {
 }
 
 // The camera ray of the pixel on the triangle the G-buffer holds there: its id and barycentrics
-// (Moller-Trumbore). False for the background and for a ray parallel to the triangle.
+// (Moller-Trumbore). False for the background (no id) and for a ray parallel to the triangle.
 bool camera_hit(ivec2 px, out uint tri, out float u, out float v) {
-  tri = 0u;
   u = v = 0.0;
   tri = texelFetch(u_triangle, px, 0).r;
-  if (tri == 0xFFFFFFFFu || background(px)) return false;
+  if (tri == 0xFFFFFFFFu) return false;
   const vec3 dir = camera_direction(px);
   const vec3 a = corner_position(tri, 0u);
   const vec3 e1 = corner_position(tri, 1u) - a;
@@ -106,6 +105,19 @@ bool frame_surface(ivec2 px, out FrameSurface f) {
   f.ks = ks.rgb;
   f.ns = ks.a * 1000.0;
   f.degenerate = false;
+#endif
+  return true;
+}
+
+// Only the diffuse colour of the pixel's surface (the composite's ambient term), without
+// intersecting the camera ray again; false for the background.
+bool frame_diffuse(ivec2 px, out vec3 kd) {
+  kd = vec3(0.0);
+  if (background(px)) return false;
+#if EXACT_SURFACE
+  kd = materials[triangle_material(texelFetch(u_triangle, px, 0).r)].kd_d.rgb;
+#else
+  kd = texelFetch(u_diffuse, px, 0).rgb;
 #endif
   return true;
 }
