@@ -3,6 +3,7 @@
 #include "bench/camera_config.hpp"
 #include "bench/config_table.hpp"
 #include "bench/csv_writer.hpp"
+#include "bench/frame_accuracy.hpp"
 #include "bench/image_output.hpp"
 #include "bench/json_file.hpp"
 #include "bench/method_registry.hpp"
@@ -18,7 +19,6 @@
 #include "reference/reference_casters.hpp"
 #include "renderer/core/errors.hpp"
 #include "renderer/core/secondary_rays.hpp"
-#include "renderer/oq/frame_path.hpp"
 #include "renderer/oq/oq_method.hpp"
 
 #include <fmt/format.h>
@@ -163,8 +163,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   const std::size_t N = std::size_t(W) * std::size_t(H);
   RayTreeResults truth_res;
   RgbImage truth_image, truth_direct;
-  // Truth's direct-light decisions per pixel (frame rows): lit, and whether its primary ray hit.
-  std::vector<std::uint8_t> truth_lit, truth_surface;
+  std::vector<std::uint8_t> truth_lit;  // truth's direct-light decisions per pixel (frame rows)
   bool truth_valid = false;
   CameraPose truth_pose;
   std::vector<long long> image_frames;
@@ -206,8 +205,6 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
             shadow0 ? std::span<const std::uint8_t>(truth_res.occluded[*shadow0]) : std::span<const std::uint8_t>(own_occluded);
         truth_direct = shade_direct(scene, camera, light, truth_res.hits[*primary_set], &shadow_rays, occluded);
         truth_lit = lit_pixels(shadow_rays, occluded);
-        truth_surface.assign(N, 0);
-        for (std::size_t i = 0; i < N; ++i) truth_surface[i] = truth_res.hits[*primary_set][i].hit() ? 1 : 0;
       }
       truth_valid = true;
       truth_pose = pose;
@@ -304,17 +301,10 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
           if (truth) {
             row.rmse = rmse(img, truth_direct);
             row.psnr_db = psnr_db(*row.rmse);
-            // The frame's own shadow rays (bounce 0), built on the GPU: truth casts them too.
-            const OqFramePath& fp = *oqm->frame_path();
-            const RayImage frame_rays = fp.read_shadow_rays(0);
-            const std::vector<std::uint8_t> frame_occluded = fp.read_shadow_occluded(0);
-            std::vector<std::uint8_t> truth_occluded(N, 0), frame_surface(N, 0);
-            FrameStats ignored;
-            truth->trace_occluded(frame_rays, truth_occluded, ignored);
-            row.frame_shadow_agreement = shadow_agreement(frame_rays, frame_occluded, truth_occluded);
-            for (std::size_t i = 0; i < N; ++i) frame_surface[i] = frame_rays.rays[i].active() ? 1 : 0;
-            row.frame_shadow_agreement_exact =
-                lit_agreement(lit_pixels(frame_rays, frame_occluded), truth_lit, frame_surface, truth_surface);
+            const FrameShadowAgreement a =
+                frame_shadow_agreement(*oqm->frame_path(), *truth, truth_lit, truth_res.hits[*primary_set]);
+            row.frame_shadow_agreement = a.own_rays;
+            row.frame_shadow_agreement_exact = a.exact;
           }
           if (write_images) {
             fs::create_directories(result.out_dir / "images");

@@ -73,16 +73,17 @@ std::vector<std::uint8_t> lit_pixels(const RayImage& shadow_rays, std::span<cons
   return lit;
 }
 
-double lit_agreement(std::span<const std::uint8_t> lit_a, std::span<const std::uint8_t> lit_b,
-                     std::span<const std::uint8_t> surface_a, std::span<const std::uint8_t> surface_b) {
-  const std::size_t n = lit_a.size();
-  if (lit_b.size() != n || surface_a.size() != n || surface_b.size() != n)
+double lit_agreement(const RayImage& rays, std::span<const std::uint8_t> occluded,
+                     std::span<const std::uint8_t> reference_lit, std::span<const Hit> reference_primary) {
+  const std::size_t n = rays.rays.size();
+  if (occluded.size() != n || reference_lit.size() != n || reference_primary.size() != n)
     throw std::logic_error("lit_agreement: sizes differ");
   std::size_t counted = 0, same = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (surface_a[i] == 0 && surface_b[i] == 0) continue;
+    const bool active = rays.rays[i].active();
+    if (!active && !reference_primary[i].hit()) continue;
     ++counted;
-    same += (lit_a[i] != 0) == (lit_b[i] != 0) ? 1 : 0;
+    same += (active && occluded[i] == 0) == (reference_lit[i] != 0) ? 1 : 0;
   }
   return counted ? double(same) / double(counted) : 1.0;
 }

@@ -28,11 +28,12 @@ double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a,
 // Per pixel: 1 where the light reaches the surface (an active shadow ray that is not occluded),
 // else 0 (occluded, no surface, or a surface facing away from the light: make_shadow_rays' rule).
 std::vector<std::uint8_t> lit_pixels(const RayImage& shadow_rays, std::span<const std::uint8_t> occluded);
-// Fraction of the pixels with a surface in either (`surface_a` / `surface_b` nonzero) whose lit
-// decisions agree (1 when no pixel has a surface). Compares two methods' direct-light decisions
-// where their shadow rays differ (e.g. the frame path's GPU-built rays against truth's exact ones).
-double lit_agreement(std::span<const std::uint8_t> lit_a, std::span<const std::uint8_t> lit_b,
-                     std::span<const std::uint8_t> surface_a, std::span<const std::uint8_t> surface_b);
+// Fraction of the pixels with a surface for either side (an active ray of `rays`, or a hit of
+// `reference_primary`) whose lit decisions agree: lit_pixels(rays, occluded) against
+// `reference_lit` (1 when no pixel has a surface). Compares direct-light decisions where the
+// shadow rays differ (e.g. the frame path's GPU-built rays against truth's from its exact hits).
+double lit_agreement(const RayImage& rays, std::span<const std::uint8_t> occluded,
+                     std::span<const std::uint8_t> reference_lit, std::span<const Hit> reference_primary);
 // Root mean square error over all pixels and channels (values in [0, 1]).
 double rmse(const RgbImage& a, const RgbImage& b);
 // Peak signal-to-noise ratio for peak 1: 20 log10(1 / rmse); +inf for identical images.

@@ -24,9 +24,9 @@ OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl) {
     p.seed = std::uint64_t(oq->get_int("seed", 1, 0, (1LL << 62)));
     p.gpu_counters = oq->get_bool("gpu_counters", p.gpu_counters);
     p.frame_reflections = int(oq->get_int("frame_reflections", p.frame_reflections, 0, 16));
-    p.frame_surface = oq->get_choice("frame_surface", std::string("exact"), {"exact", "gbuffer"}) == "exact"
-                          ? FrameSurface::Exact
-                          : FrameSurface::GBuffer;
+    const std::string surface = oq->get_choice("frame_surface", frame_surface_name(p.frame_surface),
+                                               {frame_surface_name(FrameSurface::Exact), frame_surface_name(FrameSurface::GBuffer)});
+    p.frame_surface = surface == frame_surface_name(FrameSurface::Exact) ? FrameSurface::Exact : FrameSurface::GBuffer;
     oq->finish();
   }
   if (gl) {

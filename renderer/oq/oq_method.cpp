@@ -100,7 +100,7 @@ std::map<std::string, std::string> OqMethod::description() const {
           {"oq_clock", clock_.clock_name()},
           {"oq_split", std::string(split_criterion_name(params_.split))},
           {"oq_temporal_coherence", params_.temporal_coherence ? "true" : "false"},
-          {"oq_frame_surface", params_.frame_surface == FrameSurface::Exact ? "exact" : "gbuffer"}};
+          {"oq_frame_surface", frame_surface_name(params_.frame_surface)}};
 }
 
 void OqMethod::reset_pairing() {

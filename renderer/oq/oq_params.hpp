@@ -14,6 +14,8 @@ namespace oq {
 //   GBuffer  the thesis: the position reconstructed from the 24-bit depth, normal and colours
 //            from the G-buffer's channels (approximate: see docs, "frame path").
 enum class FrameSurface { Exact, GBuffer };
+// Its config and run.json spelling: "exact" | "gbuffer".
+inline const char* frame_surface_name(FrameSurface f) { return f == FrameSurface::Exact ? "exact" : "gbuffer"; }
 
 struct OqParams {
   // BVH (thesis sweep: 4..64 triangles per leaf).

@@ -4,6 +4,7 @@
 // primary hits (the ray set-up on the GPU). On scenes with what Sibenik has: occluders between
 // the light and the floors, surfaces seen through openings, distances up to 100 with near 0.01,
 // two surfaces 5 mm apart far away.
+#include "bench/frame_accuracy.hpp"
 #include "bench/image_output.hpp"
 #include "bench/metrics.hpp"
 #include "bench/shading.hpp"
@@ -45,24 +46,16 @@ FrameAccuracy measure_frame(const Scene& scene, const CameraPose& pose, const gl
   oq.build(scene);
   FrameStats s;
   const RgbImage got = rgb_image(oq.render_frame(cam, light, s));
-  const RayImage rays = oq.frame_path()->read_shadow_rays(0);
-  const std::vector<std::uint8_t> occ = oq.frame_path()->read_shadow_occluded(0);
-  std::vector<std::uint8_t> truth_occ(rays.rays.size());
-  truth->trace_occluded(rays, truth_occ, ts);
+  const std::vector<std::uint8_t> truth_lit = lit_pixels(exact, exact_occ);
+  const FrameShadowAgreement shadows = frame_shadow_agreement(*oq.frame_path(), *truth, truth_lit, primary);
 
   if (const char* dir = std::getenv("OQ_TEST_IMAGE_DIR"))  // to look at: frame | truth
     write_image(side_by_side(got, expected),
                 std::filesystem::path(dir) / (scene.name + "-frame-" + std::to_string(int(params.frame_surface))));
   FrameAccuracy a;
   a.psnr_db = psnr_db(rmse(got, expected));
-  a.shadow_agreement = shadow_agreement(rays, occ, truth_occ);
-  std::vector<std::uint8_t> frame_surface(rays.rays.size()), truth_surface(rays.rays.size());
-  for (std::size_t i = 0; i < rays.rays.size(); ++i) {
-    frame_surface[i] = rays.rays[i].active() ? 1 : 0;
-    truth_surface[i] = primary[i].hit() ? 1 : 0;
-  }
-  const std::vector<std::uint8_t> truth_lit = lit_pixels(exact, exact_occ);
-  a.shadow_agreement_exact = lit_agreement(lit_pixels(rays, occ), truth_lit, frame_surface, truth_surface);
+  a.shadow_agreement = shadows.own_rays;
+  a.shadow_agreement_exact = shadows.exact;
   for (std::size_t i = 0; i < truth_lit.size(); ++i) {
     a.lit_pixels += truth_lit[i];
     a.shadowed_pixels += exact.rays[i].active() && exact_occ[i] ? 1 : 0;

@@ -1,0 +1,23 @@
+#include "bench/frame_accuracy.hpp"
+
+#include "bench/metrics.hpp"
+
+#include <vector>
+
+namespace oq {
+
+FrameShadowAgreement frame_shadow_agreement(const OqFramePath& frame, RayCaster& truth,
+                                            std::span<const std::uint8_t> truth_lit,
+                                            std::span<const Hit> truth_primary) {
+  const RayImage rays = frame.read_shadow_rays(0);
+  const std::vector<std::uint8_t> occluded = frame.read_shadow_occluded(0);
+  std::vector<std::uint8_t> truth_occluded(rays.rays.size(), 0);
+  FrameStats ignored;
+  truth.trace_occluded(rays, truth_occluded, ignored);
+  FrameShadowAgreement a;
+  a.own_rays = shadow_agreement(rays, occluded, truth_occluded);
+  a.exact = lit_agreement(rays, occluded, truth_lit, truth_primary);
+  return a;
+}
+
+}  // namespace oq
