@@ -283,3 +283,57 @@ TEST(Pairing, RejectsBadOptions) {
 
 }  // namespace
 }  // namespace oq
+
+namespace oq {
+namespace {
+
+// The visible QPH leaves after a frame (what step 3 of the next frame may re-query).
+std::size_t visible_leaves(const Pairing& p) {
+  std::size_t n = 0;
+  for (std::int32_t id : p.qph().leaves()) n += p.qph().pair(id).visible ? 1 : 0;
+  return n;
+}
+
+// The `requeries` counter on a static view: none in the first frame (nothing is visible yet),
+// none with probability 0, every visible leaf with probability 1, and about p of them otherwise.
+TEST(Pairing, RequeriesCountTheVisibleLeavesQueriedAgain) {
+  const int w = 64, h = 48;
+  const Scene scene = make_grid_scene(8);
+  const Bvh bvh = Bvh::build(scene, BvhBuildParams{4});
+  ScreenPatchHierarchy sph(w, h, 4);
+  const auto rays = CpuPairingBackend::camera_rays(grid_camera(w, h));
+  for (double p : {0.0, 1.0, 0.3}) {
+    SCOPED_TRACE(testing::Message() << "requery probability " << p);
+    PairingOptions o;
+    o.requery_probability = p;
+    Pairing pairing(bvh.nodes(), sph, o);
+    CpuPairingBackend backend(scene, bvh, sph, false);
+    backend.set_rays(rays);
+    pairing.run_frame(backend, true);
+    EXPECT_EQ(pairing.counters().requeries, 0u);
+    std::uint64_t requeried = 0, candidates = 0;
+    for (int f = 1; f < 6; ++f) {
+      const std::size_t visible = visible_leaves(pairing);
+      ASSERT_GT(visible, 20u);
+      backend.set_rays(rays);
+      pairing.run_frame(backend, true);
+      const std::uint64_t r = pairing.counters().requeries;
+      EXPECT_LE(r, pairing.counters().queries);  // part of `queries`
+      if (p == 0.0) {
+        EXPECT_EQ(r, 0u) << "frame " << f;
+      }
+      if (p == 1.0) {
+        EXPECT_EQ(r, visible) << "frame " << f;
+      }
+      requeried += r;
+      candidates += visible;
+    }
+    if (p > 0.0 && p < 1.0) {  // binomial: within 4 standard deviations
+      const double n = double(candidates), sd = std::sqrt(n * p * (1.0 - p));
+      EXPECT_NEAR(double(requeried), n * p, 4.0 * sd) << requeried << " of " << candidates;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace oq
