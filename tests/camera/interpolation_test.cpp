@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace oq {
@@ -82,6 +83,31 @@ TEST(CentripetalSpline, RepeatedPointsAreHarmless) {
   }
   const CentripetalSpline single({{3, 4, 5}});
   EXPECT_EQ(single(0.0), glm::dvec3(3, 4, 5));
+}
+
+// Knot intervals are |P[i+1] - P[i]|^0.5 (centripetal), not 1 (uniform) nor the distance (chordal).
+TEST(CentripetalSpline, KnotIntervalsAreSquareRootsOfTheChords) {
+  const std::vector<glm::dvec3> p{{0, 0, 0}, {4, 0, 0}, {4, 9, 0}, {4, 9, 0.25}, {0, 9, 3}};
+  const CentripetalSpline s(p);
+  for (std::size_t i = 0; i + 1 < p.size(); ++i)
+    EXPECT_NEAR(s.knot(i + 1) - s.knot(i), std::sqrt(glm::length(p[i + 1] - p[i])), 1e-12) << i;
+}
+
+// What centripetal spacing buys: between two keyframes 0.5 apart after and before steps of 10, the
+// uniform Catmull-Rom curve of these points swings 1.25 beyond them (tangents (P2 - P0) / 2: y(t)
+// = 10 + 5 t (1 - t), 2.5 times their distance; a camera would leave the corridor); the
+// centripetal one stays within a fraction of that distance (measured: 0.102).
+TEST(CentripetalSpline, NoLoopBetweenCloseKeyframes) {
+  const std::vector<glm::dvec3> p{{0, 0, 0}, {0, 10, 0}, {0.5, 10, 0}, {0.5, 0, 0}};
+  const CentripetalSpline s(p);
+  double worst = 0.0;
+  for (int k = 0; k <= 200; ++k) {
+    const glm::dvec3 q = s(s.knot(1) + (s.knot(2) - s.knot(1)) * k / 200.0);
+    worst = std::max(worst, q.y - 10.0);  // how far beyond the line through the two close points
+    EXPECT_GE(q.x, -1e-9);
+    EXPECT_LE(q.x, 0.5 + 1e-9);
+  }
+  EXPECT_LE(worst, 0.15);
 }
 
 }  // namespace
