@@ -7,7 +7,8 @@
 Compares every scene x method x ray type x bounce of the baseline with the run (a baseline
 written before the bounce column counts as bounce 0): FAIL where MRays/s dropped by more than the
 tolerance (default 15%), where an agreement with the ground truth fell below the baseline's
-minimum, where the baseline's row is missing from the run, or where the run's resolution or rays
+minimum, where the image's minimum PSNR against the ground truth fell more than --psnr-tolerance
+dB (default 0.5) below the baseline's (inf, identical images, counts as above any finite value), where the baseline's row is missing from the run, or where the run's resolution or rays
 per frame differ (another workload, not comparable; this includes a ray type cast in one and not
 in the other). Rows of a ray type the scene cannot produce (0 rays) pass when they have 0 rays in
 both. Exit status 0 when every row passes, 1 on a regression, 2 on bad input. Prints a table
@@ -30,6 +31,7 @@ BASELINE_FIELDS = ("scene", "method", "ray_type", "bounce", "width", "height", "
                    "min_shadow_agreement", "min_psnr_db", "git_revision", "cpu_model", "gl_renderer",
                    "created_utc")
 AGREEMENTS = ("hit", "triangle", "shadow")  # min_<kind>_agreement, each checked where the baseline has it
+DEFAULT_PSNR_TOLERANCE = 0.5  # dB: the exact methods repeat their images bit for bit
 AGREEMENT_EPSILON = 1e-9  # agreements are ray fractions: equal runs give equal numbers
 
 
@@ -98,7 +100,8 @@ def read_baseline(path: pathlib.Path) -> list[dict]:
     return rows
 
 
-def compare(baseline: list[dict], records: list[dict], tolerance: float) -> list[dict]:
+def compare(baseline: list[dict], records: list[dict], tolerance: float,
+            psnr_tolerance: float = DEFAULT_PSNR_TOLERANCE) -> list[dict]:
     """One verdict per baseline row, then one per run row the baseline lacks. Each: the key,
     base/run MRays/s, change, base/run agreement, ok (bool) and why (text)."""
     by_key = {(r["scene"], r["method"], r["ray_type"], r["bounce"]): r for r in records}
@@ -141,6 +144,13 @@ def compare(baseline: list[dict], records: list[dict], tolerance: float) -> list
                 problems.append(f"{kind} agreement not measured (run.validate off?)")
             elif run < base - AGREEMENT_EPSILON:
                 problems.append(f"{kind} agreement {run:.6f} below the baseline's {base:.6f}")
+        base_psnr, run_psnr = b["min_psnr_db"], r["min_psnr_db"]
+        if base_psnr is not None:
+            if run_psnr is None:
+                problems.append("PSNR not measured (run.validate off?)")
+            elif run_psnr < base_psnr - psnr_tolerance:
+                problems.append(f"PSNR {run_psnr:.2f} dB below the baseline's {base_psnr:.2f} dB "
+                                f"(tolerance {psnr_tolerance:g} dB)")
         # The agreement that fits the ray type (hits, or occlusion for shadow rays) is shown.
         res["base_agreement"], res["run_agreement"] = summarize.agreement(b), summarize.agreement(r)
         res["ok"] = not problems
@@ -181,10 +191,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--write-baseline", action="store_true", help="write the run's summary as the baseline and exit")
     parser.add_argument("--tolerance", type=float, default=0.15,
                         help="allowed relative MRays/s drop (default 0.15 = 15%%)")
+    parser.add_argument("--psnr-tolerance", type=float, default=DEFAULT_PSNR_TOLERANCE, metavar="DB",
+                        help="allowed drop of the minimum PSNR against the ground truth (default 0.5 dB)")
     parser.add_argument("--skip-frames", type=int, default=0, metavar="K", help="warm-up frames to leave out")
     args = parser.parse_args(argv)
     if not 0 <= args.tolerance < 1:
         parser.error("--tolerance must be in [0, 1)")
+    if not args.psnr_tolerance >= 0:
+        parser.error("--psnr-tolerance must be >= 0")
     if args.skip_frames < 0:
         parser.error("--skip-frames must be >= 0")
     baseline_path = pathlib.Path(args.baseline)
@@ -199,7 +213,7 @@ def main(argv: list[str] | None = None) -> int:
     except summarize.InputError as e:
         print(f"perf_check.py: error: {e}", file=sys.stderr)
         return 2
-    results = compare(baseline, records, args.tolerance)
+    results = compare(baseline, records, args.tolerance, args.psnr_tolerance)
     now, then = provenance(run), {k: baseline[0].get(k, "") for k in ("git_revision", "cpu_model", "gl_renderer")}
     print(f"baseline {baseline_path} (revision {then['git_revision'][:12] or '?'}, {baseline[0].get('created_utc') or '?'})")
     print(f"run      {run.path} (revision {now['git_revision'][:12] or '?'})")

@@ -581,6 +581,28 @@ def test_perf_check_compare_details(tmp_path):
     assert not any(r["ok"] for r in results) and "resolution 16x4, baseline 8x4" in results[0]["why"]
 
 
+def test_perf_check_compares_psnr(tmp_path):
+    flat = [dict(r, psnr_db=40.0) for r in scaled_rows()]
+    base = summarize.summarize_run(summarize.load_run(write_run(tmp_path / "b", flat)))
+    baseline = tmp_path / "b.csv"
+    perf_check.write_baseline(baseline, summarize.load_run(tmp_path / "b"), base)
+    rows = perf_check.read_baseline(baseline)
+
+    def verdicts(psnr, tolerance=perf_check.DEFAULT_PSNR_TOLERANCE):
+        run = [dict(r, psnr_db=psnr) for r in scaled_rows()]
+        name = f"p{psnr}-{tolerance}".replace(".", "_")
+        return perf_check.compare(rows, summarize.summarize_run(summarize.load_run(write_run(tmp_path / name, run))),
+                                  0.15, tolerance)
+    assert all(r["ok"] for r in verdicts(39.6))  # within 0.5 dB
+    assert all(r["ok"] for r in verdicts("inf"))  # identical images are no regression
+    worse = verdicts(39.4)
+    assert not any(r["ok"] for r in worse)
+    assert "PSNR 39.40 dB below the baseline's 40.00 dB (tolerance 0.5 dB)" in worse[0]["why"]
+    assert all(r["ok"] for r in verdicts(39.4, tolerance=1.0))
+    missing = verdicts("")
+    assert not any(r["ok"] for r in missing) and "PSNR not measured" in missing[0]["why"]
+
+
 def test_perf_check_bad_input(tmp_path):
     run_dir = write_run(tmp_path / "r", scaled_rows())
     p = run_script("perf_check.py", run_dir, "--baseline", tmp_path / "none.csv")
