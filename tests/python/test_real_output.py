@@ -1,0 +1,196 @@
+"""What oqbench really writes, read back as a user does: run.json's fields, the images (which frames,
+and what is in them), and the scripts (summarize.py, perf_check.py, plot.py) on that output rather
+than on synthetic files. One small run of the default room (every method kind, every ray type and
+the OQ method's frame) serves every test."""
+import csv
+import datetime
+import json
+import math
+import pathlib
+import struct
+import subprocess
+import sys
+import zlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCRIPTS = ROOT / "scripts"
+W, H, FRAMES = 48, 36, 3
+METHODS = ["oq", "embree-packet16", "truth"]
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def read_png(path):
+    """An 8-bit RGB, non-interlaced PNG (what OpenImageIO writes here) as rows of (r, g, b)."""
+    data = pathlib.Path(path).read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", path
+    pos, idat, width = 8, b"", 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, colour, _, _, interlace = struct.unpack(">IIBBBBB", body)
+            assert (depth, colour, interlace) == (8, 2, 0), (path, depth, colour, interlace)
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    raw, stride, rows, prev = zlib.decompress(idat), 3 * width, [], bytearray(3 * width)
+    for y in range(height):
+        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - 3] if i >= 3 else 0
+            b, c = prev[i], prev[i - 3] if i >= 3 else 0
+            if kind == 1:
+                line[i] = (line[i] + a) & 255
+            elif kind == 2:
+                line[i] = (line[i] + b) & 255
+            elif kind == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append([tuple(line[3 * x:3 * x + 3]) for x in range(width)])
+        prev = line
+    return rows
+
+
+@pytest.fixture(scope="module")
+def real_run(oqbench, tmp_path_factory):
+    out = tmp_path_factory.mktemp("real") / "run"
+    p = subprocess.run([str(oqbench), "--out", str(out), "--no-progress",
+                        "--set", f"render.width={W}", "--set", f"render.height={H}",
+                        "--set", "scene.object_triangles=2000", "--set", f"camera.frames={FRAMES}",
+                        "--set", "run.methods=" + json.dumps(METHODS),
+                        "--set", 'run.ray_types=["primary","shadow","reflection","refraction","frame"]',
+                        "--set", "run.images=true", "--set", "run.image_frames=[0, -1]"],
+                       capture_output=True, text=True, timeout=600, stdin=subprocess.DEVNULL)
+    assert p.returncode == 0, p.stderr
+    return out
+
+
+def script(name, *args):
+    return subprocess.run([sys.executable, str(SCRIPTS / name), *map(str, args)], capture_output=True, text=True,
+                          timeout=600)
+
+
+def test_run_json_has_every_documented_field(real_run):
+    meta = json.loads((real_run / "run.json").read_text())
+    assert meta["status"] == "complete" and meta["frames_done"] == meta["frames_planned"] == FRAMES
+    started = datetime.datetime.fromisoformat(meta["started_utc"].replace("Z", "+00:00"))
+    updated = datetime.datetime.fromisoformat(meta["updated_utc"].replace("Z", "+00:00"))
+    assert started <= updated and started.tzinfo is not None
+    o = meta["oqbench"]
+    assert len(o["git_revision"]) == 40 and isinstance(o["git_dirty"], bool)
+    assert o["build_type"] == "Release" and o["compiler"] and "--out" in o["command_line"]
+    m = meta["machine"]
+    assert m["cpu_model"] and m["hardware_threads"] >= 1 and m["memory_gib"] > 0 and m["os"] and m["hostname"]
+    assert meta["libraries"]["embree"].startswith("3.")
+    s = meta["scene"]
+    assert s["name"] == "default-room" and s["source"].startswith("builtin:")
+    assert s["triangles"] > 2000 and s["materials"] >= 2 and s["degenerate_triangles"] == 0
+    assert all(lo < hi for lo, hi in zip(s["bounds_min"], s["bounds_max"])) and len(s["light"]) == 3
+    assert meta["config"]["render"]["width"] == W and meta["config"]["run"]["methods"] == METHODS
+    plan = meta["ray_plan"]
+    assert set(plan["ray_types"]) == {"primary", "shadow", "reflection", "refraction"}
+    assert all(v["run"] for v in plan["ray_types"].values())  # the room has a mirror and glass
+    assert "depth" in plan["gbuffer_channels"] and plan["max_depth"] == 3
+    assert set(meta["methods"]) == set(METHODS)
+    for name, method in meta["methods"].items():
+        assert method["build_ms"] > 0 and method["build_info"], name
+    oq = meta["methods"]["oq"]["description"]
+    assert oq["gl_renderer"] and oq["gl_version"].startswith("4.") and oq["oq_frame_surface"] == "exact"
+    rows = read_csv(real_run / "frames.csv")
+    assert meta["csv_columns"] == list(rows[0])
+    # The summary adds up the rows: per method x ray type x bounce, frames and rays.
+    for entry in meta["summary"]:
+        mine = [r for r in rows if (r["method"], r["ray_type"], int(r["bounce"])) ==
+                (entry["method"], entry["ray_type"], entry["bounce"])]
+        assert entry["frames"] == len(mine) == FRAMES, entry
+        assert entry["rays"] == sum(int(r["rays"]) for r in mine), entry
+        assert entry["cast_ms"] == pytest.approx(sum(float(r["cast_ms"]) for r in mine), rel=1e-4)
+
+
+def test_images_only_for_image_frames_and_their_content(real_run):
+    images = real_run / "images"
+    names = {p.name for p in images.iterdir()}
+    for f in (0, FRAMES - 1):
+        for m in METHODS:
+            assert f"default-room-{m}-f{f:04d}.png" in names and f"default-room-{m}-f{f:04d}.exr" in names
+        assert f"default-room-groundtruth-f{f:04d}.png" in names
+        assert f"default-room-groundtruth-direct-f{f:04d}.png" in names
+        assert f"default-room-oq-frame-f{f:04d}.png" in names
+    assert not any("-f0001." in n for n in names), sorted(n for n in names if "-f0001." in n)  # not an image frame
+
+    truth = read_png(images / "default-room-groundtruth-f0000.png")
+    assert len(truth) == H and len(truth[0]) == W
+    colours = {px for line in truth for px in line}
+    assert len(colours) > 50  # a shaded room, not a flat fill
+    # Every method's image is truth's to within one 8-bit step (measured: identical; float rounding
+    # may flip a value at a rounding boundary).
+    for m in ("embree-packet16", "oq"):
+        img = read_png(images / f"default-room-{m}-f0000.png")
+        worst = max(abs(a - b) for la, lb in zip(img, truth) for pa, pb in zip(la, lb) for a, b in zip(pa, pb))
+        assert worst <= 1, m
+    # The OQ frame against truth's direct light: the same picture but for a few edge pixels.
+    frame = read_png(images / "default-room-oq-frame-f0000.png")
+    direct = read_png(images / "default-room-groundtruth-direct-f0000.png")
+    off = sum(max(abs(a - b) for a, b in zip(pa, pb)) > 8 for la, lb in zip(frame, direct) for pa, pb in zip(la, lb))
+    assert off <= 2, off  # measured: 0 of 1,728 (at larger sizes 1 in 36,000: rasterization at an edge)
+    assert direct != truth  # direct light only: the mirror and the glass look different
+    pair = read_png(images / "default-room-oq-vs-groundtruth-f0000.png")
+    assert len(pair) == H and len(pair[0]) == 2 * W + 8
+    assert [line[W + 8:] for line in pair] == truth
+
+
+def test_summarize_reads_the_run(real_run):
+    p = script("summarize.py", real_run, "--format", "csv")
+    assert p.returncode == 0, p.stderr
+    rows = list(csv.DictReader(p.stdout.splitlines()))
+    frames = read_csv(real_run / "frames.csv")
+    keys = {(r["method"], r["ray_type"], r["bounce"]) for r in frames}
+    assert {(r["method"], r["ray_type"], r["bounce"]) for r in rows} == keys
+    for r in rows:
+        mine = [f for f in frames if (f["method"], f["ray_type"], f["bounce"]) == (r["method"], r["ray_type"],
+                                                                                  r["bounce"])]
+        rays, ms = sum(int(f["rays"]) for f in mine), sum(float(f["cast_ms"]) for f in mine)
+        if rays:
+            assert float(r["mrays_s"]) == pytest.approx(rays / (ms * 1e3), rel=1e-3), r
+    frame = [r for r in rows if r["ray_type"] == "frame"]
+    assert len(frame) == 1 and frame[0]["method"] == "oq"
+    p = script("summarize.py", real_run)
+    assert p.returncode == 0 and "embree-packet16" in p.stdout
+
+
+def test_perf_check_on_the_run_against_its_own_baseline(real_run, tmp_path):
+    baseline = tmp_path / "baseline.csv"
+    p = script("perf_check.py", real_run, "--baseline", baseline, "--write-baseline")
+    assert p.returncode == 0, p.stderr
+    # Against itself every row passes, the PSNR included (a real run has inf and finite values).
+    p = script("perf_check.py", real_run, "--baseline", baseline)
+    assert p.returncode == 0, p.stdout + p.stderr
+    # A baseline that promised a better image fails the row.
+    rows = read_csv(baseline)
+    i = next(k for k, r in enumerate(rows) if r["method"] == "oq" and r["ray_type"] == "frame")
+    assert math.isfinite(float(rows[i]["min_psnr_db"]))
+    rows[i]["min_psnr_db"] = str(float(rows[i]["min_psnr_db"]) + 1.0)
+    with open(baseline, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    p = script("perf_check.py", real_run, "--baseline", baseline)
+    assert p.returncode == 1 and "PSNR" in p.stdout and "below the baseline's" in p.stdout
+
+
+def test_plot_run_draws_the_real_run(real_run, tmp_path):
+    pytest.importorskip("matplotlib")
+    pytest.importorskip("pandas")
+    p = script("plot.py", "run", real_run, "--out", tmp_path)
+    assert p.returncode == 0, p.stderr
+    png = tmp_path / "frames.png"
+    assert png.exists() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
