@@ -1,15 +1,18 @@
 """What oqbench really writes, read back as a user does: run.json's fields, the images (which frames,
 and what is in them), and the scripts (summarize.py, perf_check.py, plot.py) on that output rather
-than on synthetic files. One small run of the default room (every method kind, every ray type and
-the OQ method's frame) serves every test."""
+than on synthetic files; one small run of the default room (every method kind, every ray type and
+the OQ method's frame) serves those tests. Then runs and sweeps stopped from outside: SIGTERM of
+oqbench and of sweep.py, and sweep.py's --timeout, with the real binary."""
 import csv
 import datetime
 import json
 import math
 import pathlib
+import signal
 import struct
 import subprocess
 import sys
+import time
 import zlib
 
 import pytest
@@ -194,3 +197,84 @@ def test_plot_run_draws_the_real_run(real_run, tmp_path):
     assert p.returncode == 0, p.stderr
     png = tmp_path / "frames.png"
     assert png.exists() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+
+
+# ---- runs stopped from outside --------------------------------------------------------------
+
+LONG = ["--set", "render.width=160", "--set", "render.height=120", "--set", "scene.object_triangles=2000",
+        "--set", 'run.methods=["truth"]', "--set", 'run.ray_types=["primary","shadow"]']
+
+
+def wait_for_rows(csv_path, rows, proc, seconds=120):
+    deadline = time.time() + seconds
+    while time.time() < deadline and proc.poll() is None:
+        if csv_path.exists() and len(csv_path.read_text().splitlines()) > rows:
+            return
+        time.sleep(0.05)
+    raise AssertionError(f"{csv_path}: fewer than {rows} rows in {seconds} s")
+
+
+def test_sigterm_stops_a_run_after_its_frame(oqbench, tmp_path):
+    out = tmp_path / "term"
+    proc = subprocess.Popen([str(oqbench), "--out", str(out), "--no-progress", *LONG, "--set", "camera.frames=100000"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for_rows(out / "frames.csv", 4, proc)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err  # as Ctrl-C: documented
+    assert "interrupted after" in err
+    rows = read_csv(out / "frames.csv")
+    assert len(rows) >= 4 and len(rows) % 2 == 0  # whole frames: primary + shadow each
+    meta = json.loads((out / "run.json").read_text())
+    assert meta["status"] == "interrupted" and meta["frames_done"] == len(rows) // 2
+
+
+def sweep(*args, **kw):
+    return subprocess.Popen([sys.executable, str(SCRIPTS / "sweep.py"), *map(str, args)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, **kw)
+
+
+def test_sweep_timeout_stops_a_point_and_goes_on(oqbench, tmp_path):
+    cfg = ROOT / "configs" / "default.toml"
+    out = tmp_path / "sw"
+    # The point with 100000 frames runs into the timeout; the 1-frame point completes.
+    p = sweep(cfg, "--grid", "camera.frames=100000,1", "--out", out, "--oqbench", oqbench, "--timeout", "3",
+              *[a for i in range(0, len(LONG), 2) for a in (LONG[i], LONG[i + 1])])
+    stdout, stderr = p.communicate(timeout=300)
+    assert p.returncode == 1, stdout + stderr
+    index = json.loads((out / "sweep.json").read_text())
+    status = {pt["name"]: pt["status"] for pt in index["points"]}
+    assert status == {"frames-100000": "timeout", "frames-1": "complete"}, status
+    assert "frames-100000: timeout" in stderr
+    slow = index["points"][0]
+    assert 3.0 <= slow["seconds"] < 60 and slow["exit_code"] == 130  # stopped with SIGINT after a frame
+    kept = read_csv(out / "frames-100000" / "frames.csv")
+    assert len(kept) >= 2 and len(kept) % 2 == 0  # its completed frames are kept
+    assert json.loads((out / "frames-100000" / "run.json").read_text())["status"] == "interrupted"
+    assert {r["point"] for r in read_csv(out / "sweep.csv")} == {"frames-1"}
+
+
+def test_sweep_sigterm_records_the_point_and_resumes(oqbench, tmp_path):
+    cfg = ROOT / "configs" / "default.toml"
+    out = tmp_path / "sw"
+    # 300 frames take about 2 s here: SIGTERM arrives after the second.
+    args = [cfg, "--grid", "camera.frames=300,2", "--out", out, "--oqbench", oqbench, *LONG]
+    p = sweep(*args)
+    wait_for_rows(out / "frames-300" / "frames.csv", 4, p)
+    p.send_signal(signal.SIGTERM)
+    stdout, stderr = p.communicate(timeout=120)
+    assert p.returncode == 130, stdout + stderr
+    assert "interrupted; rerun the same command to resume" in stderr
+    first, second = json.loads((out / "sweep.json").read_text())["points"]
+    assert first["status"] == "interrupted" and first["exit_code"] == 130, first
+    assert second["status"] == "pending", second
+    assert not (out / "frames-2").exists()  # the sweep stopped: the next point never started
+    rows = read_csv(out / "frames-300" / "frames.csv")
+    assert 4 <= len(rows) < 600 and len(rows) % 2 == 0
+    # The same command again: the interrupted point runs anew, then the one never started.
+    p = sweep(*args)
+    stdout, stderr = p.communicate(timeout=300)
+    assert p.returncode == 0, stdout + stderr
+    assert [pt["status"] for pt in json.loads((out / "sweep.json").read_text())["points"]] == ["complete"] * 2
+    assert len(read_csv(out / "frames-300" / "frames.csv")) == 600
+    assert {r["point"] for r in read_csv(out / "sweep.csv")} == {"frames-300", "frames-2"}
