@@ -214,6 +214,8 @@ def test_oq_and_reference_keys_reach_the_methods(run, tmp_path):
     assert work("changed", "truth", "tri_tests") != work("default", "truth", "tri_tests")
 
 
+# Every moving path type, on the default room. The signatures are three views inside the room,
+# written by encode_aila_laine_signature (renderer/camera/aila_laine_signature.hpp).
 CAMERA_PATHS = {
     "keyframes": '[camera]\ntype = "keyframes"\nframes = 4\n'
                  '[[camera.keyframes]]\nposition = [0, 1.7, 4.2]\nlook_at = [0, 1.3, -1.5]\n'
@@ -221,6 +223,10 @@ CAMERA_PATHS = {
                  '[[camera.keyframes]]\nposition = [-1.0, 1.9, 2.5]\nlook_at = [0.5, 1.0, -1.5]\n',
     "orbit": '[camera]\ntype = "orbit"\nframes = 4\ncenter = [0, 1.3, 0]\nradius = 2.5\nheight = 0.3\n'
              'start_angle = 10\nend_angle = 100\n',
+    "signature": '[camera]\ntype = "signature"\nframes = 3\nsignatures = [\n'
+                 '  "//////OaNqz/aNaV/05//////bUvXx18/////////Q10BnAHx////G10/",\n'
+                 '  "///kz////kz////E/05tsssy1tsssx18/////////Q10BnAHx////G10/",\n'
+                 '  "OaNaz1/////0///7/05ZYY3z/tfsfy18/////////Q10BnAHx////G10/",\n]\n',
 }
 
 
@@ -231,14 +237,16 @@ def test_moving_camera_paths_run_end_to_end(run, tmp_path, kind):
     cfg = tmp_path / f"{kind}.toml"
     cfg.write_text('[scene]\npath = "builtin:default-room"\nobject_triangles = 2000\n'
                    '[render]\nwidth = 64\nheight = 48\n' + CAMERA_PATHS[kind])
+    frames = 3 if kind == "signature" else 4
     out = tmp_path / kind
     p = run("run", cfg, "--out", out, "--no-progress", "--set", 'run.methods=["oq","embree-packet16","truth"]',
             "--set", 'run.ray_types=["primary","shadow"]')
     assert p.returncode == 0, p.stderr
     rows = read_csv(out / "frames.csv")
-    assert sorted({int(r["frame"]) for r in rows}) == [0, 1, 2, 3]
+    assert sorted({int(r["frame"]) for r in rows}) == list(range(frames))
     truth = [r for r in rows if r["method"] == "truth" and r["ray_type"] == "primary"]
-    assert len({int(r["box_tests"]) for r in truth}) == 4  # four different views
+    assert len({int(r["box_tests"]) for r in truth}) == frames  # a different view every frame
+    assert all(int(r["hits"]) == 64 * 48 for r in truth)  # inside the closed room: every ray hits
     for r in rows:
         ag = r["hit_agreement"] if r["ray_type"] == "primary" else r["shadow_agreement"]
         assert float(ag) >= 0.9996, r  # measured 1.0
