@@ -117,7 +117,7 @@ void expect_all_agree(const Case& k, int width, int height, double min_psnr,
       EXPECT_GE(shared, min_psnr) << name << " on the shared rays, frame " << f;
       for (std::size_t i = 0; i < tree.sets.size(); ++i) {
         const RaySet& s = tree.sets[i];
-        EXPECT_GE(surface_agreement(k.scene, tree, i, r, truth_shared), 0.999)
+        EXPECT_GE(surface_agreement(k.scene, tree, i, r, truth_shared), 0.9998)  // measured >= 0.999896
             << name << " " << ray_type_name(s.type) << " bounce " << s.bounce << ", frame " << f;
       }
       std::printf("  %-16s own %6.1f dB  shared %6.1f dB (frame %d)\n", name.c_str(), own, shared, f);

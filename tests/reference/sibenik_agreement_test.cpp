@@ -34,8 +34,10 @@ TEST(SibenikAgreement, TruthMatchesEmbreeOnPrimaryAndShadowRays) {
     const test::Agreement a = test::compare(th, test::trace_primary(*embree, cam));
     // Sibenik has 217 duplicated and many coplanar overlapping triangles: where two of them lie
     // at the same point, either is a correct closest hit (a tie, see same_point()).
-    EXPECT_GE(a.with_ties(), 0.999) << a.same << " same, " << a.ties << " ties of " << a.rays;
-    EXPECT_GE(a.strict(), 0.995) << a.same << " same, " << a.ties << " ties of " << a.rays;
+    // measured 1.0
+    EXPECT_GE(a.with_ties(), 0.9998) << a.same << " same, " << a.ties << " ties of " << a.rays;
+    // measured 0.99819-0.99868 (ties)
+    EXPECT_GE(a.strict(), 0.9975) << a.same << " same, " << a.ties << " ties of " << a.rays;
     RecordProperty(std::string(name) + "_strict_agreement", std::to_string(a.strict()));
 
     const auto es = test::trace_occluded(*embree, shadow);
@@ -46,7 +48,8 @@ TEST(SibenikAgreement, TruthMatchesEmbreeOnPrimaryAndShadowRays) {
       agree += ts[i] == es[i] ? 1 : 0;
     }
     ASSERT_GT(active, th.size() / 4);
-    EXPECT_GE(double(agree) / double(active), 0.999) << agree << " of " << active;
+    // measured 1.0
+    EXPECT_GE(double(agree) / double(active), 0.9998) << agree << " of " << active;
   }
 }
 

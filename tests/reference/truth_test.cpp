@@ -43,12 +43,14 @@ TEST(Truth, AgreesWithEmbreeOnProceduralScenes) {
     const auto th = test::trace_primary(*truth, cam);
     const auto eh = test::trace_primary(*embree, cam);
     const test::Agreement a = test::compare(th, eh);
-    EXPECT_GE(a.with_ties(), 0.999) << a.same << " same, " << a.ties << " ties of " << a.rays;
-    EXPECT_GE(a.strict(), 0.99) << a.same << " same of " << a.rays;
+    // measured 1.0 (both)
+    EXPECT_GE(a.with_ties(), 0.9995) << a.same << " same, " << a.ties << " ties of " << a.rays;
+    EXPECT_GE(a.strict(), 0.9995) << a.same << " same of " << a.rays;
     ReferenceOptions default_mode;
     default_mode.embree_robust = false;
     const test::Agreement d = test::compare(th, test::trace_primary(*test::built("embree-packet16", c.scene, default_mode), cam));
-    EXPECT_GE(d.with_ties(), 0.999) << "Embree's default mode: " << d.same << " same, " << d.ties << " ties of " << d.rays;
+    // measured 1.0
+    EXPECT_GE(d.with_ties(), 0.9995) << "Embree's default mode: " << d.same << " same, " << d.ties << " ties of " << d.rays;
     for (std::size_t i = 0; i < th.size(); ++i)
       if (th[i].prim == eh[i].prim && th[i].hit()) {
         ASSERT_NEAR(th[i].t, eh[i].t, 1e-5f * th[i].t) << "ray " << i;
@@ -65,7 +67,8 @@ TEST(Truth, AgreesWithEmbreeOnProceduralScenes) {
       agree += ts[i] == es[i] ? 1 : 0;
     }
     ASSERT_GT(active, 100u);
-    EXPECT_GE(double(agree) / double(active), 0.999) << agree << " of " << active;
+    // measured 1.0
+    EXPECT_GE(double(agree) / double(active), 0.9995) << agree << " of " << active;
   }
 }
 
