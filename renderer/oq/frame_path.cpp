@@ -106,6 +106,11 @@ OqFramePath::OqFramePath(OqMethod& method, int width, int height)
     gbuffer_fbo_.attach_color(3, optical_);
     gbuffer_fbo_.check_complete();
   }
+  if (exact) {
+    visible_ = GlTexture2D(width_, height_, TextureFormat::R32UI);
+    visibility_fbo_.attach_color(0, visible_);
+    visibility_fbo_.check_complete();
+  }
   shading_fbo_.attach_color(0, direct_);
   shading_fbo_.check_complete();
   composite_fbo_.attach_color(0, color_);
@@ -142,6 +147,7 @@ OqFramePath::OqFramePath(OqMethod& method, int width, int height)
                                        gbuffer_defines);
   ShaderDefines surface_defines;
   surface_defines.set("EXACT_SURFACE", exact ? 1LL : 0LL);
+  if (exact) visibility_ = fullscreen_program("visibility.frag.glsl", surface_defines);
   shading_ = fullscreen_program("shading.frag.glsl", surface_defines);
   ray_init_ = fullscreen_program("ray_init.frag.glsl", surface_defines);
   composite_ = fullscreen_program("composite.frag.glsl", surface_defines);
@@ -244,7 +250,8 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the pair passes' convention
   }
   glDisable(GL_DEPTH_TEST);
-  // Full-screen passes: the G-buffer at units 0..3 (frame_common.glsl), the scene's buffers.
+  // Full-screen passes: the G-buffer at units 0..3 (frame_common.glsl), the triangle ids at 6 (the
+  // visibility pass's where it ran), the scene's buffers.
   auto bind_frame_inputs = [&] {
     glDisable(GL_DEPTH_TEST);
     glBindVertexArray(empty_vao_);
@@ -252,12 +259,15 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     normal_.bind_unit(1);
     diffuse_.bind_unit(2);
     specular_.bind_unit(3);
-    if (triangle_) triangle_.bind_unit(6);
+    if (visible_) {
+      visible_.bind_unit(6);
+    } else if (triangle_) {
+      triangle_.bind_unit(6);
+    }
     materials_.bind_base(GL_SHADER_STORAGE_BUFFER, 2);
     vertices_.bind_base(GL_SHADER_STORAGE_BUFFER, 7);
   };
-  bind_frame_inputs();
-  for (const GlShaderProgram* p : {&shading_, &ray_init_, &composite_, &reflect_init_, &reflect_shadow_, &reflect_shade_}) {
+  for (const GlShaderProgram* p : {&visibility_, &shading_, &ray_init_, &composite_, &reflect_init_, &reflect_shadow_, &reflect_shade_}) {
     if (!*p) continue;
     p->set("u_inverse_view_projection", inv_vp);
     p->set("u_size", glm::ivec2(width_, height_));
@@ -267,6 +277,15 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     p->set("u_cam_dv", camera.dv());
     p->set("u_light", light);
     p->set("u_scene_diagonal", diagonal);
+  }
+  bind_frame_inputs();
+  if (visible_) {
+    auto s = clock.scope("gbuffer");
+    triangle_.bind_unit(6);  // the rasterized ids in, the resolved ones out
+    visibility_fbo_.bind();
+    visibility_.use();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    visible_.bind_unit(6);
   }
   {
     auto s = clock.scope("shading");

@@ -1,8 +1,9 @@
 #pragma once
-// The full frame of the thesis on top of the pairing: G-buffer (depth 24, normal RG16F spherical,
-// diffuse RGBA8, specular RGBA8, optical properties RGB16F; plus the triangle id R32UI when the
-// frame has reflection rays), Phong shading with the world position reconstructed from depth,
-// shadow-ray initialisation into RGBA32F origin/direction textures (RGB32F is not a colour-
+// The full frame of the thesis on top of the pairing: G-buffer (depth, normal RG16F spherical,
+// diffuse RGBA8, specular RGBA8, optical properties RGB16F; plus the triangle id R32UI with the
+// exact surface or reflection rays), with the exact surface (OqParams::frame_surface, the default)
+// a visibility pass correcting the triangle ids where rasterization and the pixel's ray disagree,
+// Phong shading of the surface each pixel shows (frame_common.glsl), shadow-ray initialisation into RGBA32F origin/direction textures (RGB32F is not a colour-
 // renderable format GL requires; the 4th channel carries tnear / tfar), the shadow rays cast
 // through the pairing straight from those textures, and the composite.
 //
@@ -76,12 +77,14 @@ class OqFramePath {
   GpuLivePatches live_;
   RayTexturePool rays_;       // "frame:shadow" / "frame:reflection" x bounce parity, screen-sized
   GlTexture2D depth_, normal_, diffuse_, specular_, optical_, triangle_;
+  GlTexture2D visible_;  // exact surface: the triangle each pixel's ray hits first (visibility pass)
   GlTexture2D direct_, color_, reflected_;
   std::array<GlTexture2D, 2> throughput_;  // reflection weights, per bounce parity
-  GlFramebuffer gbuffer_fbo_{"oq-gbuffer"}, shading_fbo_{"oq-shading"}, composite_fbo_{"oq-composite"},
+  GlFramebuffer gbuffer_fbo_{"oq-gbuffer"}, visibility_fbo_{"oq-visibility"}, shading_fbo_{"oq-shading"},
+      composite_fbo_{"oq-composite"},
       reflected_fbo_{"oq-reflected"};
   std::array<GlFramebuffer, 2> shadow_fbo_, reflect_fbo_;  // per bounce parity
-  GlShaderProgram gbuffer_, shading_, ray_init_, reflect_init_, reflect_shadow_, reflect_shade_, composite_;
+  GlShaderProgram gbuffer_, visibility_, shading_, ray_init_, reflect_init_, reflect_shadow_, reflect_shade_, composite_;
   GlBuffer vertices_, materials_;
   GLuint scene_vao_ = 0, empty_vao_ = 0;
   GLsizei vertex_count_ = 0;

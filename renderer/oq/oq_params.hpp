@@ -9,7 +9,8 @@
 namespace oq {
 
 // Where the frame path (render_frame) takes the surface at each pixel from (frame_common.glsl):
-//   Exact    the camera ray intersected with the triangle the G-buffer rasterized there (its id):
+//   Exact    the camera ray intersected with the triangle it hits first among those the G-buffer
+//            rasterized at and around the pixel (ids, resolved by a visibility pass):
 //            the CPU's surface point, so the GPU-built shadow rays are make_shadow_rays' (default);
 //   GBuffer  the thesis: the position reconstructed from the 24-bit depth, normal and colours
 //            from the G-buffer's channels (approximate: see docs, "frame path").

@@ -4,7 +4,8 @@
 // The surface at a pixel comes from one of two sources (OqParams::frame_surface, the define
 // EXACT_SURFACE):
 //   exact   (EXACT_SURFACE 1, the default): the camera ray of the pixel is intersected with the
-//           triangle the G-buffer rasterized there (its id, R32UI), and the point, the geometric
+//           triangle it hits first among those the G-buffer rasterized there and around it (ids
+//           R32UI, resolved by the visibility pass: visible_triangle), and the point, the geometric
 //           and shading normals and the material are those of the CPU's surface_point (renderer/
 //           shading/phong.cpp): the same surface, to float rounding, that every other method
 //           shades and starts its shadow rays from.
@@ -51,24 +52,67 @@ vec3 camera_direction(ivec2 px) {
   return d * (1.0 / sqrt(len2));
 }
 
-// The camera ray of the pixel on the triangle the G-buffer holds there: its id and barycentrics
-// (Moller-Trumbore). False for the background (no id) and for a ray parallel to the triangle.
-bool camera_hit(ivec2 px, out uint tri, out float u, out float v) {
-  u = v = 0.0;
-  tri = texelFetch(u_triangle, px, 0).r;
-  if (tri == 0xFFFFFFFFu) return false;
-  const vec3 dir = camera_direction(px);
+// Moller-Trumbore of a camera ray with Scene triangle `tri`: false when the ray is parallel to it.
+bool ray_triangle(uint tri, vec3 dir, out float u, out float v, out float t) {
   const vec3 a = corner_position(tri, 0u);
   const vec3 e1 = corner_position(tri, 1u) - a;
   const vec3 e2 = corner_position(tri, 2u) - a;
   const vec3 pv = cross(dir, e2);
   const float det = dot(e1, pv);
+  u = v = t = 0.0;
   if (det == 0.0) return false;
   const float inv = 1.0 / det;
   const vec3 s = u_cam_org - a;
+  const vec3 q = cross(s, e1);
   u = dot(s, pv) * inv;
-  v = dot(dir, cross(s, e1)) * inv;
+  v = dot(dir, q) * inv;
+  t = dot(e2, q) * inv;
   return true;
+}
+
+bool inside(float u, float v, float t) { return u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t > 0.0; }
+
+// The camera ray of the pixel on the triangle u_triangle holds there: its id and barycentrics.
+// False for the background (no id) and for a ray parallel to the triangle.
+bool camera_hit(ivec2 px, out uint tri, out float u, out float v) {
+  tri = texelFetch(u_triangle, px, 0).r;
+  float t;
+  return tri != 0xFFFFFFFFu && ray_triangle(tri, camera_direction(px), u, v, t);
+}
+
+// The triangle the pixel's camera ray hits first, from the rasterized ids in u_triangle (the
+// visibility pass of the exact surface writes it; the later passes read it as their u_triangle).
+// Rasterization decides coverage on its snapped subpixel grid and by its fill rule, a ray by the
+// triangle itself: near edges the two can differ (the ray misses the rasterized triangle, or a
+// nearer triangle covers the neighbouring pixel centres but not this one; on Conference's thin
+// chair tubes ~1,000 pixels of 786,432). The triangle the ray does hit first is then nearly always
+// rasterized at a neighbour, so this is the nearest of the 3x3 neighbourhood's triangles that the
+// ray hits (the rasterized one when the ray hits none; no id for the background).
+#ifndef MISS_SLACK
+#define MISS_SLACK 1e-3
+#endif
+uint visible_triangle(ivec2 px) {
+  const uint centre = texelFetch(u_triangle, px, 0).r;
+  if (centre == 0xFFFFFFFFu) return centre;
+  const vec3 dir = camera_direction(px);
+  float u, v, t;
+  uint tri = centre;
+  // A neighbour's triangle replaces the centre's when the ray hits it nearer than the centre's
+  // triangle, or, where the ray misses the centre's triangle, nearer than (or about as near as) the
+  // centre's plane: a missed centre stands for a triangle next to it that covers no pixel centre
+  // (small or thin), so a hit far behind it is not taken.
+  float best = uintBitsToFloat(0x7F800000u);
+  if (ray_triangle(centre, dir, u, v, t) && t > 0.0) best = inside(u, v, t) ? t : t * (1.0 + MISS_SLACK);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const uint id = texelFetch(u_triangle, clamp(px + ivec2(dx, dy), ivec2(0), u_size - 1), 0).r;
+      if (id == 0xFFFFFFFFu || id == centre) continue;
+      if (ray_triangle(id, dir, u, v, t) && inside(u, v, t) && t < best) {
+        best = t;
+        tri = id;
+      }
+    }
+  return tri;
 }
 
 // The surface a pixel shows, from the source above.

@@ -79,11 +79,11 @@ TEST(OqFramePath, HallMatchesTruthPixelByPixel) {
   // The view has both lit and shadowed surfaces in quantity.
   EXPECT_GT(a.lit_pixels, 256u * 192u / 4);
   EXPECT_GT(a.shadowed_pixels, 256u * 192u / 10);
-  // Measured: 1.000000 / 0.999976 (1 pixel: rasterization and ray differ at an edge) / 51.8 dB
-  // (8-bit frame: 59 dB at best).
+  // Measured: 1.000000 / 1.000000 / 59.7 dB (the 8-bit frame's quantisation: 59 dB at best).
+  // Without the visibility pass: 0.999976 and 51.8 dB (rasterization and ray differ at edges).
   EXPECT_GE(a.shadow_agreement, 0.9999);
   EXPECT_GE(a.shadow_agreement_exact, 0.9999);
-  EXPECT_GE(a.psnr_db, 50.0);
+  EXPECT_GE(a.psnr_db, 57.0);
 }
 
 // The thesis's G-buffer surface (position from 24-bit depth): what it costs, measured, on the
@@ -92,7 +92,7 @@ TEST(OqFramePath, GBufferSurfaceLossIsMeasured) {
   const Scene hall = make_arcade_hall();
   const FrameAccuracy exact = measure_frame(hall, hall_camera_pose(), hall_light(), 256, 192, surface(FrameSurface::Exact));
   const FrameAccuracy thesis = measure_frame(hall, hall_camera_pose(), hall_light(), 256, 192, surface(FrameSurface::GBuffer));
-  // Measured: exact 0.99998 / 51.8 dB, thesis 0.99954 / 42.2 dB.
+  // Measured: exact 1.0 / 59.7 dB, thesis 0.99954 / 42.2 dB.
   EXPECT_LT(thesis.shadow_agreement_exact, 0.9998);
   EXPECT_LT(thesis.psnr_db, exact.psnr_db - 5.0);
   // Its own rays are still cast right: the pairing is not what loses.
@@ -103,10 +103,10 @@ TEST(OqFramePath, DefaultRoomMatchesTruth) {
   const Scene room = make_default_room();
   const FrameAccuracy a =
       measure_frame(room, default_room_camera(), default_room_light(), 256, 192, surface(FrameSurface::Exact));
-  // Measured: 1.000000 / 0.999959 / 53.3 dB.
+  // Measured: 1.000000 / 1.000000 / 58.8 dB (without the visibility pass 0.999959 / 53.3 dB).
   EXPECT_GE(a.shadow_agreement, 0.9999);
   EXPECT_GE(a.shadow_agreement_exact, 0.9999);
-  EXPECT_GE(a.psnr_db, 51.0);
+  EXPECT_GE(a.psnr_db, 56.0);
 }
 
 TEST(OqFramePath, SibenikMatchesTruth) {
@@ -119,8 +119,9 @@ TEST(OqFramePath, SibenikMatchesTruth) {
   pose.near = 0.01f;
   pose.far = 100.f;
   const FrameAccuracy a = measure_frame(scene, pose, {-6.f, -4.f, 0.f}, 256, 192, surface(FrameSurface::Exact));
-  // Measured: 1.000000 / 0.999939 / 45.6 dB (a dozen pixels where rasterization and the ray
-  // differ at an edge dominate the error: 8-bit quantisation alone would allow 59 dB).
+  // Measured: 1.000000 / 0.999939 / 45.6 dB (a few pixels where rasterization and the ray differ
+  // at an edge dominate the error: 8-bit quantisation alone would allow 59 dB; 54.8 dB at
+  // 1024x768).
   EXPECT_GE(a.shadow_agreement, 0.9999);
   EXPECT_GE(a.shadow_agreement_exact, 0.9999);
   EXPECT_GE(a.psnr_db, 45.0);
