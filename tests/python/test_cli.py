@@ -85,7 +85,10 @@ def test_unknown_method_and_missing_scene(run, tmp_path):
     assert len(p.stderr.strip().splitlines()) == 1
 
 
-def test_interrupt_keeps_completed_frames(oqbench, tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_interrupt_keeps_completed_frames(oqbench, tmp_path, sig):
+    """Ctrl-C and SIGTERM alike: the run stops after its frame, exits 130 (documented), keeps every
+    completed frame whole and says so in run.json."""
     out = tmp_path / "int"
     args = [str(oqbench), "--out", str(out), "--no-progress", "--set", "render.width=160", "--set",
             "render.height=120", "--set", "scene.object_triangles=2000", "--set", "camera.frames=100000",
@@ -97,9 +100,10 @@ def test_interrupt_keeps_completed_frames(oqbench, tmp_path):
         if csv_path.exists() and len(csv_path.read_text().splitlines()) >= 5:
             break
         time.sleep(0.1)
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err
+    assert "interrupted after" in err
     rows = read_csv(csv_path)
     assert len(rows) >= 4 and len(rows) % 2 == 0  # whole frames only
     meta = json.loads((out / "run.json").read_text())

@@ -1,8 +1,8 @@
 """What oqbench really writes, read back as a user does: run.json's fields, the images (which frames,
 and what is in them), and the scripts (summarize.py, perf_check.py, plot.py) on that output rather
 than on synthetic files; one small run of the default room (every method kind, every ray type and
-the OQ method's frame) serves those tests. Then runs and sweeps stopped from outside: SIGTERM of
-oqbench and of sweep.py, and sweep.py's --timeout, with the real binary."""
+the OQ method's frame) serves those tests. Then sweeps stopped from outside, with the real binary:
+SIGTERM of sweep.py and its --timeout (SIGINT and SIGTERM of oqbench itself: test_cli.py)."""
 import csv
 import datetime
 import json
@@ -212,21 +212,6 @@ def wait_for_rows(csv_path, rows, proc, seconds=120):
             return
         time.sleep(0.05)
     raise AssertionError(f"{csv_path}: fewer than {rows} rows in {seconds} s")
-
-
-def test_sigterm_stops_a_run_after_its_frame(oqbench, tmp_path):
-    out = tmp_path / "term"
-    proc = subprocess.Popen([str(oqbench), "--out", str(out), "--no-progress", *LONG, "--set", "camera.frames=100000"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    wait_for_rows(out / "frames.csv", 4, proc)
-    proc.send_signal(signal.SIGTERM)
-    _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err  # as Ctrl-C: documented
-    assert "interrupted after" in err
-    rows = read_csv(out / "frames.csv")
-    assert len(rows) >= 4 and len(rows) % 2 == 0  # whole frames: primary + shadow each
-    meta = json.loads((out / "run.json").read_text())
-    assert meta["status"] == "interrupted" and meta["frames_done"] == len(rows) // 2
 
 
 def sweep(*args, **kw):
