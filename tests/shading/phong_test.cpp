@@ -11,7 +11,10 @@
 namespace oq {
 namespace {
 
-TEST(Phong, SameAsShadeDirect) {
+// The wiring of shade_direct (which pixels are lit, clamping, ambient) against phong() called per
+// pixel. It checks that the two agree, not that either is right: the independent check of the
+// formulas is ShadingByHand (tests/bench/test_shading_by_hand.cpp, pixels computed by hand).
+TEST(Phong, ShadeDirectWiresPhongPerPixel) {
   DefaultRoomParams p;
   p.object_triangles = 500;
   const Scene scene = make_default_room(p);
