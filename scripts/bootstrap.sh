@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages oqbench needs (only those missing), then configures and builds
 # the release preset. Idempotent, and fast when nothing is missing. Run as root (or with sudo).
-#   scripts/bootstrap.sh [--preset release|debug|asan] [--no-build]
+#   scripts/bootstrap.sh [--preset release|debug|asan] [--no-build] [--test-deps]
+# --test-deps also installs what the whole test suite needs beyond the build: headless Chromium
+# (the dashboard test) and .venv, a virtual environment with the pinned Python packages of
+# scripts/requirements-test.txt (pytest, and pandas/matplotlib for plot.py and the dashboard).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 preset=release
 build=1
+test_deps=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --preset) preset="$2"; shift 2 ;;
     --no-build) build=0; shift ;;
+    --test-deps) test_deps=1; shift ;;
     -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
     *) echo "bootstrap: unknown option $1" >&2; exit 2 ;;
   esac
@@ -23,6 +28,7 @@ packages=(
   libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev python3-glad
   libgtest-dev python3 python3-pytest
 )
+[ "$test_deps" -eq 1 ] && packages+=(chromium python3-venv)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed' || missing+=("$p")
@@ -37,6 +43,18 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   $sudo apt-get update -qq
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+if [ "$test_deps" -eq 1 ]; then
+  # The virtual environment is made again when scripts/requirements*.txt change.
+  stamp=$(cat scripts/requirements.txt scripts/requirements-test.txt | sha256sum | cut -c1-16)
+  if [ "$(cat .venv/.requirements 2>/dev/null)" != "$stamp" ]; then
+    echo "bootstrap: creating .venv (scripts/requirements-test.txt)"
+    rm -rf .venv
+    python3 -m venv .venv
+    .venv/bin/pip install -q --disable-pip-version-check -r scripts/requirements-test.txt
+    echo "$stamp" > .venv/.requirements
+  fi
 fi
 
 if [ "$build" -eq 1 ]; then
