@@ -178,7 +178,7 @@ def diff_rows(old: list[dict], new: list[dict], skipped: list[str] = ()) -> list
             if (a.get(c) or "") != (b.get(c) or ""):
                 ratio = ""
                 if c in EXACT_INT and a.get(c) and b.get(c) and int(a[c]) != 0:
-                    ratio = f"{int(b[c]) / int(a[c]):.4f}"
+                    ratio = f"{int(b[c]) / int(a[c]):.6g}"
                 moved.append({"key": k, "column": c, "old": a.get(c) or "-", "new": b.get(c) or "-",
                               "ratio": ratio})
     return moved
@@ -221,8 +221,8 @@ def cmd_gate(args) -> int:
         for k, label in (("gl_renderer", "GL renderer"), ("embree", "Embree"), ("cpu_model", "CPU")):
             if then.get(k) and then[k] != origin.get(k):
                 print(f"note: {label} differs from the baseline's ({then[k]!r} there, {origin.get(k)!r} here): "
-                      "the counters are exact for one GL implementation and CPU kind (llvmpipe compiles "
-                      "for the host); see docs/performance-tracking.md", file=sys.stderr)
+                      "the counters are exact for one GL implementation; see docs/performance-tracking.md",
+                      file=sys.stderr)
     cases = ", ".join(c for c in GATE_CASES if c not in skipped)
     if moved:
         print(f"FAIL: the work moved in {len(moved)} place(s) against {baseline} (cases: {cases}):\n")
@@ -426,7 +426,7 @@ def cmd_time(args) -> int:
           f"{result['size'][0]}x{result['size'][1]}, {result['machine']}, {result['gl_renderer'] or 'no GL'}")
     if baseline:
         print(f"baseline {args.baseline}: revision {baseline.get('git_revision', '')[:12]}, {baseline.get('date_utc', '')}, "
-              f"{baseline.get('machine', '')}; threshold {args.threshold:.0%}")
+              f"{baseline.get('machine', '')}; threshold {args.threshold:.1%}")
         if baseline.get("machine") != result["machine"]:
             print("warning: another CPU than the baseline's: absolute times do not compare")
     print(table)
@@ -631,7 +631,8 @@ def svg_plot(title: str, revisions: list[str], series: dict, ylabel: str) -> str
     ax.set_title(title, fontsize=10)
     ax.set_ylabel(ylabel, fontsize=8)
     ax.grid(alpha=0.3)
-    ax.set_ylim(bottom=0)
+    top = max((v for vals in series.values() for v in vals if v is not None), default=1.0)
+    ax.set_ylim(0, 1.08 * top if top > 0 else 1.0)  # from zero, the highest point inside the frame
     if series:
         ax.legend(fontsize=6)
     fig.tight_layout()

@@ -41,7 +41,7 @@ def test_diff_rows_reports_what_moved():
     moved = perf_track.diff_rows(old, new)
     by = {(m["key"], m["column"]): m for m in moved}
     q = by[(("c", "oq", "primary", "0", "0"), "queries")]
-    assert (q["old"], q["new"], q["ratio"]) == ("50", "75", "1.5000")
+    assert (q["old"], q["new"], q["ratio"]) == ("50", "75", "1.5")
     assert by[(("c", "oq", "primary", "0", "1"), "hit_agreement")]["new"] == "0.999"
     assert by[(("gone", "oq", "primary", "0", "0"), "(row)")]["new"] == "absent"
     assert by[(("c", "oq", "primary", "0", "2"), "(row)")]["old"] == "absent"
@@ -50,7 +50,7 @@ def test_diff_rows_reports_what_moved():
     assert perf_track.diff_rows(old, old) == []
     assert perf_track.diff_rows(old, old[:3], skipped=["gone"]) == []
     table = perf_track.moved_table(moved)
-    assert "queries" in table and "1.5000" in table and "new/old" in table.splitlines()[0]
+    assert "queries" in table and "1.5" in table and "new/old" in table.splitlines()[0]
 
 
 def test_gate_passes_on_the_committed_baseline_and_fails_on_a_changed_counter(tmp_path, oqbench):
