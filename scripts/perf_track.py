@@ -34,6 +34,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import summarize  # noqa: E402 -- the sibling module: run folders, summaries, text tables
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DEFAULT_BASELINE = ROOT / "results" / "ci" / "counters.csv"
 
@@ -187,13 +190,8 @@ def diff_rows(old: list[dict], new: list[dict], skipped: list[str] = ()) -> list
 def moved_table(moved: list[dict], limit: int = 60) -> str:
     headers = ["case", "method", "ray_type", "bounce", "frame", "column", "old", "new", "new/old"]
     rows = [[*map(str, m["key"]), m["column"], m["old"], m["new"], m["ratio"]] for m in moved[:limit]]
-    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(headers)]
-    out = ["  ".join(h.ljust(w) for h, w in zip(headers, widths)).rstrip(),
-           "  ".join("-" * w for w in widths)]
-    out += ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
-    if len(moved) > limit:
-        out.append(f"... and {len(moved) - limit} more")
-    return "\n".join(out)
+    table = summarize.text_table(headers, ["<"] * 6 + [">"] * 3, rows)
+    return table + (f"\n... and {len(moved) - limit} more" if len(moved) > limit else "")
 
 
 def cmd_gate(args) -> int:
@@ -389,10 +387,7 @@ def timing_table(result: dict, baseline: dict | None, threshold: float) -> tuple
             b = baseline["ratios"].get(key)
             row += [f"{statistics.median(b):.3f}" if b else "-", "", "", ""]
         rows.append(row)
-    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(headers)]
-    lines = ["  ".join(h.ljust(w) for h, w in zip(headers, widths)).rstrip(), "  ".join("-" * w for w in widths)]
-    lines += ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
-    return "\n".join(lines), verdicts
+    return summarize.text_table(headers, ["<"] + [">"] * (len(headers) - 2) + ["<"], rows), verdicts
 
 
 def cmd_time(args) -> int:
@@ -438,9 +433,6 @@ def cmd_time(args) -> int:
 
 
 # ---- history, exports, dashboard --------------------------------------------------------------
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import summarize  # noqa: E402 -- the sibling module
 
 HISTORY_COUNTERS = ("queries", "queries_visible", "qph_pairs", "qph_leaves", "pairs_rendered", "pairs_skipped",
                     "box_tests", "tri_tests", "nodes_visited")
