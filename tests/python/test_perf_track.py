@@ -71,9 +71,13 @@ def test_gate_passes_on_the_committed_baseline_and_fails_on_a_changed_counter(tm
     assert p.returncode == 1, p.stdout
     assert "FAIL: the work moved in 1 place(s)" in p.stdout and "queries" in p.stdout
     assert f"{rows[i]['queries']}" in p.stdout and "--update" in p.stdout
-    # --update rewrites it equal to the committed one.
+    # --update rewrites it equal to the committed one; without the real scenes it refuses, since
+    # the baseline would lose their cases.
     p = script("gate", "--oqbench", oqbench, "--baseline", doctored, "--update")
-    assert p.returncode == 0 and doctored.read_text() == base.read_text()
+    if (perf_track.scenes_dir(None) / "sibenik" / "sibenik.obj").is_file():
+        assert p.returncode == 0 and doctored.read_text() == base.read_text()
+    else:
+        assert p.returncode == 2 and "refusing to write a baseline without" in p.stderr
 
 
 def test_gate_bad_input(tmp_path, oqbench):
