@@ -1,6 +1,6 @@
 #pragma once
 // The [camera] section of a config: which camera path a run uses. The keys, their defaults and
-// meaning are listed in the README (section "Camera paths"); in short
+// meaning are listed in docs/configuration.md ("Camera paths"); in short
 //   type = "static" | "keyframes" | "orbit" | "signature"   (default "static"),  frames = 50
 //   static:    position, look_at | forward, up, fov, near, far
 //   keyframes: [[camera.keyframes]] with time, position, look_at | forward, up, fov, near, far

@@ -1,6 +1,6 @@
 #pragma once
 // The resolved configuration of a run: [scene], [render], [camera], [run], [oq], [gl].
-// Every key has a default (README, "Configuration"); unknown keys and wrong types are errors.
+// Every key has a default (docs/configuration.md); unknown keys and wrong types are errors.
 #include "reference/reference_casters.hpp"
 #include "renderer/camera/camera_path.hpp"
 

@@ -154,7 +154,7 @@ std::vector<ConfigTable> ConfigTable::tables(std::string_view key) {
 
 void ConfigTable::finish() const {
   for (const auto& [k, v] : *table_) {
-    if (!used_.contains(k.str())) fail(k.str(), "unknown key (see the README for the keys of [" + path_ + "])");
+    if (!used_.contains(k.str())) fail(k.str(), "unknown key (see docs/configuration.md for the keys of [" + path_ + "])");
   }
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The columns of frames.csv, in order. Names are stable: scripts rely on them (README, "Output").
+// The columns of frames.csv, in order. Names are stable: scripts rely on them (docs/output.md).
 #include <string>
 #include <vector>
 

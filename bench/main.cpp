@@ -1,4 +1,4 @@
-// oqbench: the command line. See README.md ("Usage") and `oqbench --help`.
+// oqbench: the command line. See README.md ("Usage", exit codes) and `oqbench --help`.
 #include "bench/config.hpp"
 #include "bench/frame_loop.hpp"
 #include "bench/method_registry.hpp"
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   add_common(&app);
   CLI::App* run = app.add_subcommand("run", "run the benchmark described by a TOML config");
   std::string config_file;
-  run->add_option("config", config_file, "config file (see configs/ and the README)")->required();
+  run->add_option("config", config_file, "config file (see configs/ and docs/configuration.md)")->required();
   add_common(run);
   CLI::App* list = app.add_subcommand("methods", "list the method names");
 
