@@ -78,6 +78,11 @@ void RunMetadata::set_status(const std::string& status, int frames_done, int fra
   doc_.insert_or_assign("updated_utc", utc_now());
 }
 
+void RunMetadata::set_failed(const std::string& error, int frames_done, int frames_planned) {
+  set_status("failed", frames_done, frames_planned);
+  doc_.insert_or_assign("error", error);
+}
+
 void RunMetadata::add_method(const std::string& name, double build_ms,
                              const std::map<std::string, double>& build_info,
                              const std::map<std::string, std::string>& description) {

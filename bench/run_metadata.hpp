@@ -18,6 +18,8 @@ class RunMetadata {
   RunMetadata(const BenchConfig& config, const Scene& scene, const SceneStats& stats,
               const glm::vec3& light, const std::vector<std::string>& command_line);
   void set_status(const std::string& status, int frames_done, int frames_planned);
+  // Status "failed" and the error message ("error"), for a run that threw.
+  void set_failed(const std::string& error, int frames_done, int frames_planned);
   void add_method(const std::string& name, double build_ms, const std::map<std::string, double>& build_info,
                   const std::map<std::string, std::string>& description);
   void set_ray_plan(const toml::table& plan);

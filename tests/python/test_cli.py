@@ -255,3 +255,16 @@ def test_moving_camera_paths_run_end_to_end(run, tmp_path, kind):
         ag = r["hit_agreement"] if r["ray_type"] == "primary" else r["shadow_agreement"]
         assert float(ag) >= 0.9996, r  # measured 1.0
     assert json.loads((out / "run.json").read_text())["config"]["camera"]["type"] == kind
+
+
+def test_a_failed_run_says_failed_with_its_error(run, tmp_path):
+    """A run that throws after it started (here: a GL device that does not exist) leaves run.json
+    saying "failed" with the error, not "running"; the exit status is 1 and the message one line."""
+    out = tmp_path / "fail"
+    p = run(*SMALL, "--out", out, "--set", 'gl.backend="egl-device"', "--set", "gl.device=99")
+    assert p.returncode == 1, p.stderr
+    assert p.stderr.strip().splitlines()[-1].startswith("oqbench: error: ")
+    meta = json.loads((out / "run.json").read_text())
+    assert meta["status"] == "failed" and meta["frames_done"] == 0
+    assert "device index 99" in meta["error"] and meta["error"] in p.stderr
+    assert (out / "frames.csv").read_text().startswith("scene,method,")  # the header, no torn row
