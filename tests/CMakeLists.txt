@@ -3,13 +3,24 @@ include(GoogleTest)
 # One test executable per area (tests/<area>/*.cpp -> test_<area>), so that a broken area
 # does not hide the others.
 set(OQ_TEST_AREAS core scene camera shading bvh reference gl oq bench)
+# Each area links its own library and what that needs (a BVH test needs no GL, Embree or OIIO);
+# the OQ method's tests compare with truth through bench/metrics, so they link the bench.
+set(OQ_TEST_LIBS_core oq_core)
+set(OQ_TEST_LIBS_scene oq_scene)
+set(OQ_TEST_LIBS_camera oq_camera)
+set(OQ_TEST_LIBS_shading oq_shading oq_scene)
+set(OQ_TEST_LIBS_bvh oq_bvh oq_scene)
+set(OQ_TEST_LIBS_reference oq_reference oq_scene)
+set(OQ_TEST_LIBS_gl oq_gl)
+set(OQ_TEST_LIBS_oq oq_bench)
+set(OQ_TEST_LIBS_bench oq_bench)
 foreach(area IN LISTS OQ_TEST_AREAS)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(NOT srcs)
     continue()
   endif()
   add_executable(test_${area} ${srcs})
-  target_link_libraries(test_${area} PRIVATE oq_bench GTest::gtest_main)
+  target_link_libraries(test_${area} PRIVATE ${OQ_TEST_LIBS_${area}} GTest::gtest_main)
   target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(test_${area} PRIVATE ${OQ_WARNINGS})
   target_compile_definitions(test_${area} PRIVATE
