@@ -49,7 +49,8 @@ glm::vec3 nonzero_vec3(ConfigTable& t, std::string_view key, const glm::vec3& de
 
 float fov_of(ConfigTable& t, float def) {
   const double fov = t.get_double("fov", def);
-  if (!(fov > 0.0 && fov < 180.0)) t.fail("fov", fmt::format("{} is not a vertical field of view in (0, 180) degrees", fov));
+  if (!(fov > 0.0 && fov < 180.0))
+    t.fail("fov", fmt::format("{} is not a vertical field of view in (0, 180) degrees", fov));
   return float(fov);
 }
 
@@ -116,7 +117,8 @@ std::unique_ptr<CameraPath> parse_keyframes(ConfigTable& t, int frames, const Ca
       if (!k.has("time")) k.fail("time", "is given for some keyframes but not this one: give it for all or none");
       key.time = k.get_double("time", 0.0);
       if (i > 0 && !(key.time > keys.back().time))
-        k.fail("time", fmt::format("{} must be greater than the previous keyframe's time {}", key.time, keys.back().time));
+        k.fail("time",
+               fmt::format("{} must be greater than the previous keyframe's time {}", key.time, keys.back().time));
     }
     k.finish();
     keys.push_back(key);
@@ -173,7 +175,8 @@ std::unique_ptr<CameraPath> parse_orbit(ConfigTable& t, int frames, const Camera
 
 FrameMapping parse_mapping(ConfigTable& t) {
   const std::vector<std::string> axes = t.get_strings("axes", {"x", "y", "z"});
-  if (axes.size() != 3) t.fail("axes", fmt::format("expected 3 axis names like [\"x\", \"z\", \"-y\"], got {}", axes.size()));
+  if (axes.size() != 3)
+    t.fail("axes", fmt::format("expected 3 axis names like [\"x\", \"z\", \"-y\"], got {}", axes.size()));
   const double scale = t.get_double("scale", 1.0);
   if (!(scale > 0.0)) t.fail("scale", fmt::format("must be > 0 (got {})", scale));
   const glm::vec3 translate = t.get_vec3("translate", glm::vec3(0.f));
@@ -188,7 +191,8 @@ std::unique_ptr<CameraPath> parse_signature(ConfigTable& t, int frames) {
   if (t.has("signature") && t.has("signatures")) t.fail("signatures", "give either signature or signatures, not both");
   const bool many = !t.has("signature");
   const std::string key = many ? "signatures" : "signature";
-  const std::vector<std::string> sigs = many ? t.get_strings("signatures", {}) : std::vector<std::string>{t.get_string("signature", "")};
+  const std::vector<std::string> sigs =
+      many ? t.get_strings("signatures", {}) : std::vector<std::string>{t.get_string("signature", "")};
   if (sigs.empty()) t.fail(key, "type = \"signature\" needs signature = \"...\" or signatures = [\"...\", ...]");
   const FrameMapping mapping = parse_mapping(t);
   std::vector<CameraPose> views;

@@ -90,8 +90,7 @@ fs::path scenes_root(const fs::path& scenes_dir) {
 
 namespace {
 
-BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& base_dir,
-                    const fs::path& scenes_dir) {
+BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& base_dir, const fs::path& scenes_dir) {
   BenchConfig c;
   c.file = file;
   c.name = file == "<builtin>" ? "default" : file_stem_name(file);
@@ -116,7 +115,8 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
   const std::string& p = c.scene.path;
   if (p.starts_with("builtin:")) {
     if (p != "builtin:default-room")
-      throw InputError(fmt::format("{}: scene.path: unknown builtin scene '{}' (known: builtin:default-room)", file, p));
+      throw InputError(
+          fmt::format("{}: scene.path: unknown builtin scene '{}' (known: builtin:default-room)", file, p));
     if (c.scene.name.empty()) c.scene.name = "default-room";
   } else {
     fs::path resolved = p.starts_with("scenes:") ? scenes_root(scenes_dir) / p.substr(7) : fs::path(p);
@@ -164,8 +164,7 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
 
 }  // namespace
 
-BenchConfig load_config(const fs::path& file, const std::vector<std::string>& overrides,
-                        const fs::path& scenes_dir) {
+BenchConfig load_config(const fs::path& file, const std::vector<std::string>& overrides, const fs::path& scenes_dir) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open the config file", file.string()));
   std::stringstream ss;

@@ -45,11 +45,11 @@ struct BenchConfig {
   RenderConfig render;
   RunConfig run;
   ReferenceOptions reference;  // [reference] embree_robust, truth_max_leaf_triangles
-  toml::table camera;  // the [camera] table as given (parsed by the camera code)
-  toml::table shading;  // the [shading] table as given (parsed once the scene is loaded)
-  toml::table oq;      // the [oq] table as given
-  toml::table gl;      // the [gl] table as given
-  toml::table input;   // the whole document after --set overrides, for run.json
+  toml::table camera;          // the [camera] table as given (parsed by the camera code)
+  toml::table shading;         // the [shading] table as given (parsed once the scene is loaded)
+  toml::table oq;              // the [oq] table as given
+  toml::table gl;              // the [gl] table as given
+  toml::table input;           // the whole document after --set overrides, for run.json
 };
 
 // Where "scenes:<relative>" paths are looked up: `scenes_dir` if non-empty, else $OQBENCH_SCENES,
@@ -61,8 +61,7 @@ std::filesystem::path scenes_root(const std::filesystem::path& scenes_dir);
 BenchConfig load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides,
                         const std::filesystem::path& scenes_dir = {});
 // The embedded default run (builtin:default-room) with the overrides applied.
-BenchConfig default_config(const std::vector<std::string>& overrides,
-                           const std::filesystem::path& scenes_dir = {});
+BenchConfig default_config(const std::vector<std::string>& overrides, const std::filesystem::path& scenes_dir = {});
 
 // Applies one "section.key=value" override to a document (exposed for tests).
 void apply_override(toml::table& doc, const std::string& assignment);

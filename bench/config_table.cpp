@@ -93,16 +93,18 @@ glm::vec3 ConfigTable::get_vec3(std::string_view key, const glm::vec3& def) {
   glm::vec3 v;
   for (int i = 0; i < 3; ++i) {
     const toml::node& e = *a->get(std::size_t(i));
-    if (auto f = e.value_exact<double>()) v[i] = float(*f);
-    else if (auto k = e.value_exact<int64_t>()) v[i] = float(*k);
-    else fail(key, "expected an array of 3 numbers, element " + std::to_string(i) + " is " + type_name(e));
+    if (auto f = e.value_exact<double>())
+      v[i] = float(*f);
+    else if (auto k = e.value_exact<int64_t>())
+      v[i] = float(*k);
+    else
+      fail(key, "expected an array of 3 numbers, element " + std::to_string(i) + " is " + type_name(e));
     if (!std::isfinite(v[i])) fail(key, "expected finite numbers");
   }
   return v;
 }
 
-std::vector<std::string> ConfigTable::get_strings(std::string_view key,
-                                                  const std::vector<std::string>& def) {
+std::vector<std::string> ConfigTable::get_strings(std::string_view key, const std::vector<std::string>& def) {
   const toml::node* n = node(key);
   if (!n) return def;
   const toml::array* a = n->as_array();
@@ -154,7 +156,8 @@ std::vector<ConfigTable> ConfigTable::tables(std::string_view key) {
 
 void ConfigTable::finish() const {
   for (const auto& [k, v] : *table_) {
-    if (!used_.contains(k.str())) fail(k.str(), "unknown key (see docs/configuration.md for the keys of [" + path_ + "])");
+    if (!used_.contains(k.str()))
+      fail(k.str(), "unknown key (see docs/configuration.md for the keys of [" + path_ + "])");
   }
 }
 

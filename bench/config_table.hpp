@@ -29,8 +29,7 @@ class ConfigTable {
   double get_double(std::string_view key, double def);
   std::string get_string(std::string_view key, const std::string& def);
   // A string that must be one of `choices`.
-  std::string get_choice(std::string_view key, const std::string& def,
-                         const std::vector<std::string>& choices);
+  std::string get_choice(std::string_view key, const std::string& def, const std::vector<std::string>& choices);
   glm::vec3 get_vec3(std::string_view key, const glm::vec3& def);
   std::vector<std::string> get_strings(std::string_view key, const std::vector<std::string>& def);
   std::vector<long long> get_ints(std::string_view key, const std::vector<long long>& def);

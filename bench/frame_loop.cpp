@@ -36,9 +36,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 struct MethodState {
   std::string name;
@@ -47,8 +45,7 @@ struct MethodState {
 };
 
 bool same_pose(const CameraPose& a, const CameraPose& b) {
-  return a.position == b.position && a.forward == b.forward && a.up == b.up &&
-         a.fov_y_deg == b.fov_y_deg;
+  return a.position == b.position && a.forward == b.forward && a.up == b.up && a.fov_y_deg == b.fov_y_deg;
 }
 
 bool contains(const std::vector<std::string>& v, const std::string& s) {
@@ -94,10 +91,11 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   const SceneStats stats = scene.stats();
   const glm::vec3 light = scene_light(config.scene, scene);
   if (!options.quiet) {
-    fmt::print("scene {}: {} triangles ({} degenerate), {} materials, bounds ({:.4g}, {:.4g}, {:.4g}) - ({:.4g}, {:.4g}, {:.4g}), loaded in {:.0f} ms\n",
-               scene.name, stats.triangles, stats.degenerate_triangles, stats.materials,
-               stats.bounds.lo.x, stats.bounds.lo.y, stats.bounds.lo.z, stats.bounds.hi.x,
-               stats.bounds.hi.y, stats.bounds.hi.z, load_ms);
+    fmt::print(
+        "scene {}: {} triangles ({} degenerate), {} materials, bounds ({:.4g}, {:.4g}, {:.4g}) - ({:.4g}, {:.4g}, "
+        "{:.4g}), loaded in {:.0f} ms\n",
+        scene.name, stats.triangles, stats.degenerate_triangles, stats.materials, stats.bounds.lo.x, stats.bounds.lo.y,
+        stats.bounds.lo.z, stats.bounds.hi.x, stats.bounds.hi.y, stats.bounds.hi.z, load_ms);
     for (const auto& w : scene.warnings) fmt::print(stderr, "warning: {}\n", w);
   }
 
@@ -115,8 +113,8 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   ConfigTable shading_reader(shading_table, "shading", config.file);
   const ShadingConfig shading = parse_shading_config(shading_reader, scene);
   const std::vector<OpticalProperties> optics = scene_optics(scene, shading);
-  const RayPlan plan = make_ray_plan(scene, optics, light, config.run.ray_types,
-                                     config.run.ray_types_explicit, config.render.max_depth);
+  const RayPlan plan =
+      make_ray_plan(scene, optics, light, config.run.ray_types, config.run.ray_types_explicit, config.render.max_depth);
   for (const auto& w : plan.warnings) fmt::print(stderr, "warning: {}\n", w);
   const WhittedTracer tracer(scene, optics, light, whitted_params(plan, shading));
 
@@ -131,7 +129,6 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   // From here on a failure is recorded in run.json ("failed", with the error) before it propagates:
   // the frames already written stay, and a reader can tell a failed run from a running one.
   try {
-
     // ---- methods, each built once (timed) ---------------------------------------------------------
     std::vector<MethodState> methods;
     for (const auto& name : config.run.methods) {
@@ -180,8 +177,8 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
       }
       const CameraPose pose = path->at(frame);
       const PinholeCamera camera(pose, W, H);
-      const bool write_images = config.run.images &&
-                                std::find(image_frames.begin(), image_frames.end(), frame) != image_frames.end();
+      const bool write_images =
+          config.run.images && std::find(image_frames.begin(), image_frames.end(), frame) != image_frames.end();
 
       // The shared rays of this frame: every (ray type, bounce) set the plan casts.
       RayTreeResults setup_res;
@@ -205,7 +202,8 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
           }
           const RayImage& shadow_rays = shadow0 ? tree.sets[*shadow0].rays : own_shadows;
           const std::span<const std::uint8_t> occluded =
-              shadow0 ? std::span<const std::uint8_t>(truth_res.occluded[*shadow0]) : std::span<const std::uint8_t>(own_occluded);
+              shadow0 ? std::span<const std::uint8_t>(truth_res.occluded[*shadow0])
+                      : std::span<const std::uint8_t>(own_occluded);
           truth_direct = shade_direct(scene, camera, light, truth_res.hits[*primary_set], &shadow_rays, occluded);
           truth_lit = lit_pixels(shadow_rays, occluded);
         }
@@ -281,8 +279,9 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
             fs::create_directories(result.out_dir / "images");
             write_image(img, result.out_dir / "images" / fmt::format("{}-{}-f{:04d}", scene.name, m.name, frame));
             if (truth)
-              write_image(side_by_side(img, truth_image),
-                          result.out_dir / "images" / fmt::format("{}-{}-vs-groundtruth-f{:04d}", scene.name, m.name, frame));
+              write_image(
+                  side_by_side(img, truth_image),
+                  result.out_dir / "images" / fmt::format("{}-{}-vs-groundtruth-f{:04d}", scene.name, m.name, frame));
           }
         }
         if (want_frame) {
@@ -311,7 +310,8 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
             }
             if (write_images) {
               fs::create_directories(result.out_dir / "images");
-              write_image(img, result.out_dir / "images" / fmt::format("{}-{}-frame-f{:04d}", scene.name, m.name, frame));
+              write_image(img,
+                          result.out_dir / "images" / fmt::format("{}-{}-frame-f{:04d}", scene.name, m.name, frame));
               if (truth)
                 write_image(side_by_side(img, truth_direct),
                             result.out_dir / "images" /
@@ -337,7 +337,8 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
         fs::create_directories(result.out_dir / "images");
         write_image(truth_image, result.out_dir / "images" / fmt::format("{}-groundtruth-f{:04d}", scene.name, frame));
         if (want_frame)
-          write_image(truth_direct, result.out_dir / "images" / fmt::format("{}-groundtruth-direct-f{:04d}", scene.name, frame));
+          write_image(truth_direct,
+                      result.out_dir / "images" / fmt::format("{}-groundtruth-direct-f{:04d}", scene.name, frame));
       }
       for (const auto& r : rows) csv.write(r);
       csv.flush();
@@ -354,7 +355,8 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
     write_json_file(meta.document(), result.out_dir / "run.json");
 
     if (!options.quiet) {
-      fmt::print("\n{:<18} {:<14} {:>7} {:>12} {:>10} {:>10}\n", "method", "rays/bounce", "frames", "cast ms/frm", "MRays/s", "min agree");
+      fmt::print("\n{:<18} {:<14} {:>7} {:>12} {:>10} {:>10}\n", "method", "rays/bounce", "frames", "cast ms/frm",
+                 "MRays/s", "min agree");
       for (const auto& [m, per_type] : totals)
         for (const auto& [rt, t] : per_type)
           fmt::print("{:<18} {:<14} {:>7} {:>12.2f} {:>10.2f} {:>10}\n", m, rt, t.frames,

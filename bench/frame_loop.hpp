@@ -13,10 +13,10 @@
 namespace oq {
 
 struct RunOptions {
-  std::filesystem::path out_dir;          // empty: results/runs/<UTC time>-<config name>
-  std::vector<std::string> command_line;  // for run.json
-  bool progress = true;                   // progress line (only if stderr is a terminal)
-  bool quiet = false;                     // no scene statistics / summary on stdout
+  std::filesystem::path out_dir;            // empty: results/runs/<UTC time>-<config name>
+  std::vector<std::string> command_line;    // for run.json
+  bool progress = true;                     // progress line (only if stderr is a terminal)
+  bool quiet = false;                       // no scene statistics / summary on stdout
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after the current frame
 };
 

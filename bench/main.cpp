@@ -29,10 +29,12 @@ int main(int argc, char** argv) {
   bool quiet = false, no_progress = false;
   auto add_common = [&](CLI::App* a) {
     a->add_option("--out", out_dir, "output folder (default: results/runs/<UTC time>-<config name>)");
-    a->add_option("--set", overrides, "override a config key, e.g. --set render.width=640 "
-                                      "--set 'run.methods=[\"embree-packet16\",\"truth\"]' (repeatable)");
-    a->add_option("--scenes", scenes_dir, "folder that \"scenes:...\" paths refer to "
-                                          "(default: $OQBENCH_SCENES, else ../shared/scenes)");
+    a->add_option("--set", overrides,
+                  "override a config key, e.g. --set render.width=640 "
+                  "--set 'run.methods=[\"embree-packet16\",\"truth\"]' (repeatable)");
+    a->add_option("--scenes", scenes_dir,
+                  "folder that \"scenes:...\" paths refer to "
+                  "(default: $OQBENCH_SCENES, else ../shared/scenes)");
     a->add_flag("--quiet", quiet, "print nothing but errors");
     a->add_flag("--no-progress", no_progress, "no progress line on stderr");
   };
@@ -54,8 +56,8 @@ int main(int argc, char** argv) {
       for (const auto& n : oq::method_names()) fmt::print("{}\n", n);
       return 0;
     }
-    const oq::BenchConfig config = *run ? oq::load_config(config_file, overrides, scenes_dir)
-                                        : oq::default_config(overrides, scenes_dir);
+    const oq::BenchConfig config =
+        *run ? oq::load_config(config_file, overrides, scenes_dir) : oq::default_config(overrides, scenes_dir);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     oq::RunOptions options;
@@ -66,8 +68,8 @@ int main(int argc, char** argv) {
     options.stop = &g_stop;
     const oq::RunResult r = oq::run_benchmark(config, options);
     if (r.interrupted) {
-      fmt::print(stderr, "interrupted after {} of {} frames; {} keeps them\n", r.frames_done,
-                 r.frames_planned, (r.out_dir / "frames.csv").string());
+      fmt::print(stderr, "interrupted after {} of {} frames; {} keeps them\n", r.frames_done, r.frames_planned,
+                 (r.out_dir / "frames.csv").string());
       return 130;
     }
     return 0;

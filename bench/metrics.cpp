@@ -53,8 +53,7 @@ bool same_hit(const Hit& a, const Hit& b) {
   return std::abs(a.t - b.t) <= kTieTolerance * std::max(a.t, b.t);
 }
 
-double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a,
-                        std::span<const std::uint8_t> b) {
+double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a, std::span<const std::uint8_t> b) {
   if (a.size() != rays.rays.size() || b.size() != rays.rays.size())
     throw std::logic_error("shadow_agreement: sizes differ");
   std::size_t active = 0, same = 0;
@@ -100,8 +99,6 @@ double rmse(const RgbImage& a, const RgbImage& b) {
   return std::sqrt(sum / (3.0 * double(a.pixels.size())));
 }
 
-double psnr_db(double e) {
-  return e > 0.0 ? 20.0 * std::log10(1.0 / e) : std::numeric_limits<double>::infinity();
-}
+double psnr_db(double e) { return e > 0.0 ? 20.0 * std::log10(1.0 / e) : std::numeric_limits<double>::infinity(); }
 
 }  // namespace oq

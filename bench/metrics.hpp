@@ -23,8 +23,7 @@ double triangle_agreement(std::span<const Hit> a, std::span<const Hit> b);
 double hit_agreement(std::span<const Hit> a, std::span<const Hit> b, const RayImage& rays, bool all_active);
 double triangle_agreement(std::span<const Hit> a, std::span<const Hit> b, const RayImage& rays, bool all_active);
 // Fraction of active rays of `rays` whose occlusion agrees (1 when none is active).
-double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a,
-                        std::span<const std::uint8_t> b);
+double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a, std::span<const std::uint8_t> b);
 // Per pixel: 1 where the light reaches the surface (an active shadow ray that is not occluded),
 // else 0 (occluded, no surface, or a surface facing away from the light: make_shadow_rays' rule).
 std::vector<std::uint8_t> lit_pixels(const RayImage& shadow_rays, std::span<const std::uint8_t> occluded);

@@ -13,8 +13,8 @@ OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl) {
     p.bvh_bins = int(oq->get_int("bvh_bins", p.bvh_bins, 2, 1024));
     p.sph_depth = int(oq->get_int("sph_depth", p.sph_depth, 0, ScreenPatchHierarchy::kMaxDepth));
     p.min_patch_pixels = int(oq->get_int("min_patch_pixels", p.min_patch_pixels, 0, 1 << 24));
-    const std::string split = oq->get_choice("split", std::string(split_criterion_name(p.split)),
-                                             {"relative_area", "first_sph"});
+    const std::string split =
+        oq->get_choice("split", std::string(split_criterion_name(p.split)), {"relative_area", "first_sph"});
     p.split = *parse_split_criterion(split);
     p.temporal_coherence = oq->get_bool("temporal_coherence", p.temporal_coherence);
     p.requery_probability = oq->get_double("requery_probability", p.requery_probability);
@@ -24,8 +24,9 @@ OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl) {
     p.seed = std::uint64_t(oq->get_int("seed", 1, 0, (1LL << 62)));
     p.gpu_counters = oq->get_bool("gpu_counters", p.gpu_counters);
     p.frame_reflections = int(oq->get_int("frame_reflections", p.frame_reflections, 0, 16));
-    const std::string surface = oq->get_choice("frame_surface", frame_surface_name(p.frame_surface),
-                                               {frame_surface_name(FrameSurface::Exact), frame_surface_name(FrameSurface::GBuffer)});
+    const std::string surface =
+        oq->get_choice("frame_surface", frame_surface_name(p.frame_surface),
+                       {frame_surface_name(FrameSurface::Exact), frame_surface_name(FrameSurface::GBuffer)});
     p.frame_surface = surface == frame_surface_name(FrameSurface::Exact) ? FrameSurface::Exact : FrameSurface::GBuffer;
     oq->finish();
   }

@@ -56,8 +56,10 @@ RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> opt
 
   RayTypePlan& shadow = plan.types[std::size_t(RayType::shadow)];
   shadow.last_bounce = plan.max_depth;
-  if (!light) shadow.reason = "the scene has no point light";
-  else if (lit.empty()) shadow.reason = "no material takes direct light (Kd = 0 and no Ks highlight)";
+  if (!light)
+    shadow.reason = "the scene has no point light";
+  else if (lit.empty())
+    shadow.reason = "no material takes direct light (Kd = 0 and no Ks highlight)";
   else {
     shadow.producible = true;
     shadow.sources = {"light"};
@@ -67,7 +69,8 @@ RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> opt
   refraction.last_bounce = plan.max_depth - 1;
   if (transparent.empty())
     refraction.reason = "no transparent material (MTL illum 4/6/7/9 or d < 1, or a [shading.materials] transmission)";
-  else if (plan.max_depth == 0) refraction.reason = "render.max_depth = 0";
+  else if (plan.max_depth == 0)
+    refraction.reason = "render.max_depth = 0";
   else {
     refraction.producible = true;
     refraction.sources = transparent;
@@ -81,9 +84,11 @@ RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> opt
   if (refraction.run)
     for (const auto& n : internal) reflecting.push_back(n + " (total internal reflection)");
   if (reflecting.empty())
-    reflection.reason = "no material with mirror weight (MTL illum 3-7 with Ks > 0, a Fresnel-weighted "
-                        "transparent material with Ni != 1, or a [shading.materials] mirror)";
-  else if (plan.max_depth == 0) reflection.reason = "render.max_depth = 0";
+    reflection.reason =
+        "no material with mirror weight (MTL illum 3-7 with Ks > 0, a Fresnel-weighted "
+        "transparent material with Ni != 1, or a [shading.materials] mirror)";
+  else if (plan.max_depth == 0)
+    reflection.reason = "render.max_depth = 0";
   else {
     reflection.producible = true;
     reflection.sources = reflecting;
@@ -95,9 +100,9 @@ RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> opt
     if (t.producible) {
       t.reason = fmt::format("not in run.ray_types (the scene could produce it: {})", join(t.sources));
     } else if (t.requested && explicit_request) {
-      plan.warnings.push_back(fmt::format(
-          "run.ray_types asks for '{}' rays, but scene '{}' cannot produce any: {}; its rows show 0 rays",
-          ray_type_name(t.type), scene.name, t.reason));
+      plan.warnings.push_back(
+          fmt::format("run.ray_types asks for '{}' rays, but scene '{}' cannot produce any: {}; its rows show 0 rays",
+                      ray_type_name(t.type), scene.name, t.reason));
     }
   }
 

@@ -18,8 +18,8 @@
 namespace oq {
 
 enum class RayType { primary, shadow, reflection, refraction };
-inline constexpr std::array<RayType, 4> kAllRayTypes = {RayType::primary, RayType::shadow,
-                                                        RayType::reflection, RayType::refraction};
+inline constexpr std::array<RayType, 4> kAllRayTypes = {RayType::primary, RayType::shadow, RayType::reflection,
+                                                        RayType::refraction};
 std::string_view ray_type_name(RayType type);
 std::optional<RayType> ray_type_from_name(std::string_view name);
 // "primary", "shadow", "reflection", "refraction".

@@ -26,7 +26,9 @@ std::string utc_now() {
 }  // namespace
 
 toml::table resolved_config(const BenchConfig& c) {
-  toml::table scene{{"path", c.scene.path}, {"resolved", c.scene.resolved.string()}, {"name", c.scene.name},
+  toml::table scene{{"path", c.scene.path},
+                    {"resolved", c.scene.resolved.string()},
+                    {"name", c.scene.name},
                     {"object_triangles", c.scene.object_triangles}};
   if (c.scene.light) scene.insert("light", vec3(*c.scene.light));
   toml::array frames;
@@ -34,11 +36,15 @@ toml::table resolved_config(const BenchConfig& c) {
   return toml::table{
       {"file", c.file},
       {"scene", scene},
-      {"render", toml::table{{"width", c.render.width}, {"height", c.render.height}, {"max_depth", c.render.max_depth}}},
+      {"render",
+       toml::table{{"width", c.render.width}, {"height", c.render.height}, {"max_depth", c.render.max_depth}}},
       {"shading", c.shading},
-      {"run", toml::table{{"methods", strings(c.run.methods)}, {"ray_types", strings(c.run.ray_types)},
+      {"run", toml::table{{"methods", strings(c.run.methods)},
+                          {"ray_types", strings(c.run.ray_types)},
                           {"ray_types_explicit", c.run.ray_types_explicit},
-                          {"validate", c.run.validate}, {"images", c.run.images}, {"image_frames", frames}}},
+                          {"validate", c.run.validate},
+                          {"images", c.run.images},
+                          {"image_frames", frames}}},
       {"reference", toml::table{{"embree_robust", c.reference.embree_robust},
                                 {"truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles}}},
       {"camera", c.camera},
@@ -47,24 +53,32 @@ toml::table resolved_config(const BenchConfig& c) {
       {"input", c.input}};
 }
 
-RunMetadata::RunMetadata(const BenchConfig& config, const Scene& scene, const SceneStats& stats,
-                         const glm::vec3& light, const std::vector<std::string>& command_line) {
+RunMetadata::RunMetadata(const BenchConfig& config, const Scene& scene, const SceneStats& stats, const glm::vec3& light,
+                         const std::vector<std::string>& command_line) {
   const SystemInfo sys = system_info();
-  doc_.insert("oqbench", toml::table{{"git_revision", sys.git_revision}, {"git_dirty", sys.git_dirty},
-                                     {"compiler", sys.compiler}, {"build_type", sys.build_type},
+  doc_.insert("oqbench", toml::table{{"git_revision", sys.git_revision},
+                                     {"git_dirty", sys.git_dirty},
+                                     {"compiler", sys.compiler},
+                                     {"build_type", sys.build_type},
                                      {"command_line", strings(command_line)}});
-  doc_.insert("machine", toml::table{{"cpu_model", sys.cpu_model}, {"hardware_threads", int64_t(sys.hardware_threads)},
-                                     {"memory_gib", sys.memory_gib}, {"os", sys.os}, {"hostname", sys.hostname}});
+  doc_.insert("machine", toml::table{{"cpu_model", sys.cpu_model},
+                                     {"hardware_threads", int64_t(sys.hardware_threads)},
+                                     {"memory_gib", sys.memory_gib},
+                                     {"os", sys.os},
+                                     {"hostname", sys.hostname}});
   doc_.insert("libraries", toml::table{{"embree", embree_version()}});
   doc_.insert("config", resolved_config(config));
-  doc_.insert("scene", toml::table{{"name", scene.name}, {"source", scene.source},
+  doc_.insert("scene", toml::table{{"name", scene.name},
+                                   {"source", scene.source},
                                    {"triangles", int64_t(stats.triangles)},
                                    {"degenerate_triangles", int64_t(stats.degenerate_triangles)},
                                    {"source_vertices", int64_t(stats.vertices)},
                                    {"materials", int64_t(stats.materials)},
                                    {"has_vertex_normals", stats.has_vertex_normals},
-                                   {"bounds_min", vec3(stats.bounds.lo)}, {"bounds_max", vec3(stats.bounds.hi)},
-                                   {"light", vec3(light)}, {"warnings", strings(scene.warnings)}});
+                                   {"bounds_min", vec3(stats.bounds.lo)},
+                                   {"bounds_max", vec3(stats.bounds.hi)},
+                                   {"light", vec3(light)},
+                                   {"warnings", strings(scene.warnings)}});
   doc_.insert("csv_columns", strings(csv_columns()));
   doc_.insert("methods", toml::table{});
   doc_.insert("summary", toml::array{});
@@ -83,8 +97,7 @@ void RunMetadata::set_failed(const std::string& error, int frames_done, int fram
   doc_.insert_or_assign("error", error);
 }
 
-void RunMetadata::add_method(const std::string& name, double build_ms,
-                             const std::map<std::string, double>& build_info,
+void RunMetadata::add_method(const std::string& name, double build_ms, const std::map<std::string, double>& build_info,
                              const std::map<std::string, std::string>& description) {
   toml::table m{{"build_ms", build_ms}};
   toml::table info;
@@ -98,11 +111,14 @@ void RunMetadata::add_method(const std::string& name, double build_ms,
 
 void RunMetadata::set_ray_plan(const toml::table& plan) { doc_.insert_or_assign("ray_plan", plan); }
 
-void RunMetadata::add_summary(const std::string& method, const std::string& ray_type, int bounce,
-                              std::uint64_t rays, double cast_ms, int frames,
-                              std::optional<double> min_agreement) {
-  toml::table s{{"method", method}, {"ray_type", ray_type}, {"bounce", bounce}, {"frames", frames},
-                {"rays", int64_t(rays)}, {"cast_ms", cast_ms},
+void RunMetadata::add_summary(const std::string& method, const std::string& ray_type, int bounce, std::uint64_t rays,
+                              double cast_ms, int frames, std::optional<double> min_agreement) {
+  toml::table s{{"method", method},
+                {"ray_type", ray_type},
+                {"bounce", bounce},
+                {"frames", frames},
+                {"rays", int64_t(rays)},
+                {"cast_ms", cast_ms},
                 {"mrays_s", cast_ms > 0 ? double(rays) / (cast_ms * 1e3) : 0.0}};
   if (min_agreement) s.insert("min_agreement", *min_agreement);
   doc_["summary"].as_array()->push_back(s);

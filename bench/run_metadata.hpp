@@ -15,8 +15,8 @@ namespace oq {
 
 class RunMetadata {
  public:
-  RunMetadata(const BenchConfig& config, const Scene& scene, const SceneStats& stats,
-              const glm::vec3& light, const std::vector<std::string>& command_line);
+  RunMetadata(const BenchConfig& config, const Scene& scene, const SceneStats& stats, const glm::vec3& light,
+              const std::vector<std::string>& command_line);
   void set_status(const std::string& status, int frames_done, int frames_planned);
   // Status "failed" and the error message ("error"), for a run that threw.
   void set_failed(const std::string& error, int frames_done, int frames_planned);

@@ -4,7 +4,6 @@
 
 #include <tbb/parallel_for.h>
 
-
 namespace oq {
 
 RgbImage shade_direct(const Scene& scene, const PinholeCamera& camera, const glm::vec3& light,

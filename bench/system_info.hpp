@@ -8,7 +8,7 @@ struct SystemInfo {
   std::string cpu_model;
   unsigned hardware_threads = 0;
   double memory_gib = 0.0;
-  std::string os;           // uname: sysname release machine
+  std::string os;  // uname: sysname release machine
   std::string hostname;
   std::string git_revision;  // of the source tree at build time
   bool git_dirty = false;

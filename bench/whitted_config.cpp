@@ -66,8 +66,8 @@ ShadingConfig parse_shading_config(ConfigTable& t, const Scene& scene) {
       // finish() says "<where>: <key>: unknown key (...)"; say what the key should have been.
       std::string msg = e.what();
       if (const auto pos = msg.find(": unknown key"); pos != std::string::npos) msg.resize(pos);
-      throw InputError(fmt::format("{}: not a material of scene '{}' (its materials: {})", msg, scene.name,
-                                   fmt::join(names, ", ")));
+      throw InputError(
+          fmt::format("{}: not a material of scene '{}' (its materials: {})", msg, scene.name, fmt::join(names, ", ")));
     }
   }
   t.finish();

@@ -52,15 +52,16 @@ std::uint64_t set_hits(const RayTree& tree, std::size_t index, const RayTreeResu
   return n;
 }
 
-double set_agreement(const RayTree& tree, std::size_t index, const RayTreeResults& a,
-                     const RayTreeResults& b) {
+double set_agreement(const RayTree& tree, std::size_t index, const RayTreeResults& a, const RayTreeResults& b) {
   const RaySet& s = tree.sets.at(index);
   std::size_t active = 0, agree = 0;
   for (std::size_t i = 0; i < s.rays.rays.size(); ++i) {
     if (!s.rays.rays[i].active()) continue;
     ++active;
-    if (s.occlusion()) agree += (a.occluded.at(index).at(i) != 0) == (b.occluded.at(index).at(i) != 0);
-    else agree += a.hits.at(index).at(i).prim == b.hits.at(index).at(i).prim;
+    if (s.occlusion())
+      agree += (a.occluded.at(index).at(i) != 0) == (b.occluded.at(index).at(i) != 0);
+    else
+      agree += a.hits.at(index).at(i).prim == b.hits.at(index).at(i).prim;
   }
   return active == 0 ? 1.0 : double(agree) / double(active);
 }

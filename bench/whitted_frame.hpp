@@ -32,13 +32,13 @@ namespace oq {
 struct RaySet {
   RayType type = RayType::primary;
   int bounce = 0;
-  bool camera = false;             // the primary set of a camera: cast with trace_primary
-  int layers = 1;                  // rays.height == height * layers
-  RayImage rays;                   // primary: the camera's rays (methods generate their own)
-  std::vector<glm::vec3> weight;   // closest-hit sets: each ray's throughput (0 when inactive)
-  int shadow_set = -1;             // closest-hit sets: the set holding the shadow rays of their
-  std::size_t shadow_offset = 0;   //   hits, and where in it their ray 0 is (-1: no shadow rays)
-  std::size_t active = 0;          // active rays
+  bool camera = false;            // the primary set of a camera: cast with trace_primary
+  int layers = 1;                 // rays.height == height * layers
+  RayImage rays;                  // primary: the camera's rays (methods generate their own)
+  std::vector<glm::vec3> weight;  // closest-hit sets: each ray's throughput (0 when inactive)
+  int shadow_set = -1;            // closest-hit sets: the set holding the shadow rays of their
+  std::size_t shadow_offset = 0;  //   hits, and where in it their ray 0 is (-1: no shadow rays)
+  std::size_t active = 0;         // active rays
 
   bool occlusion() const { return type == RayType::shadow; }  // cast with trace_occluded
   // Level of the hits these rays find (closest-hit sets): 0 for primary rays, bounce + 1 for
@@ -75,7 +75,6 @@ void trace_set(RayCaster& caster, const PinholeCamera& camera, const RayTree& tr
 std::uint64_t set_hits(const RayTree& tree, std::size_t index, const RayTreeResults& r);
 // Fraction of the set's active rays on which `a` and `b` agree (same triangle or both missing; same
 // occlusion); 1 when no ray is active.
-double set_agreement(const RayTree& tree, std::size_t index, const RayTreeResults& a,
-                     const RayTreeResults& b);
+double set_agreement(const RayTree& tree, std::size_t index, const RayTreeResults& a, const RayTreeResults& b);
 
 }  // namespace oq

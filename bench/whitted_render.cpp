@@ -11,7 +11,7 @@ void grow(RayCaster& setup, const WhittedTracer& tracer, const PinholeCamera& ca
   RayTreeResults own;
   RayTreeResults& feed = setup_results ? *setup_results : own;
   feed = RayTreeResults{};
-  std::size_t done = 0;  // sets answered so far
+  std::size_t done = 0;            // sets answered so far
   for (int level = 0;; ++level) {  // hit levels: answer the rays that find them, then grow
     FrameStats ignored;
     for (; done < tree.sets.size(); ++done)

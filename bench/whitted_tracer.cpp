@@ -55,10 +55,9 @@ WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading) 
   return p;
 }
 
-WhittedTracer::WhittedTracer(const Scene& scene, std::vector<OpticalProperties> optics,
-                             const glm::vec3& light, const WhittedParams& params)
-    : scene_(&scene), optics_(std::move(optics)), light_(light), params_(params),
-      diagonal_(scene.bounds().diagonal()) {
+WhittedTracer::WhittedTracer(const Scene& scene, std::vector<OpticalProperties> optics, const glm::vec3& light,
+                             const WhittedParams& params)
+    : scene_(&scene), optics_(std::move(optics)), light_(light), params_(params), diagonal_(scene.bounds().diagonal()) {
   if (optics_.size() != scene.materials.size())
     throw std::invalid_argument("WhittedTracer: one OpticalProperties per material expected");
   if (params_.max_depth < 0) throw std::invalid_argument("WhittedTracer: max_depth < 0");
@@ -191,8 +190,8 @@ int WhittedTracer::add_next_bounce(RayTree& tree, int level, const RayTreeResult
         for_pixel_nodes(p, [&](std::size_t node) { count[p] += kid_ray[k][node].active() ? 1u : 0u; });
     });
     const std::uint32_t layers = std::max<std::uint32_t>(1, *std::max_element(count.begin(), count.end()));
-    RaySet out = make_set(k == 0 ? RayType::reflection : RayType::refraction, level, tree.width,
-                          tree.height, int(layers));
+    RaySet out =
+        make_set(k == 0 ? RayType::reflection : RayType::refraction, level, tree.width, tree.height, int(layers));
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t p = r.begin(); p != r.end(); ++p) {
         std::size_t rank = 0;

@@ -196,7 +196,8 @@ void for_each_tile(int width, int height, const F& body) {
 }
 
 template <typename Source>
-void intersect_image(int packet_width, RTCScene scene, RTCIntersectContextFlags flags, int width, int height, const Source& src, std::span<Hit> hits) {
+void intersect_image(int packet_width, RTCScene scene, RTCIntersectContextFlags flags, int width, int height,
+                     const Source& src, std::span<Hit> hits) {
   for_each_tile(width, height, [&](const ScreenTile& t) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -244,8 +245,8 @@ void EmbreeCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hit
   require_size(hits.size(), camera.width(), camera.height(), "hits");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
   const auto start = Clock::now();
-  intersect_image(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_COHERENT, camera.width(),
-                  camera.height(), PrimarySource{camera, camera.origin()}, hits);
+  intersect_image(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_COHERENT, camera.width(), camera.height(),
+                  PrimarySource{camera, camera.origin()}, hits);
   stats.cast_ms = ms_since(start);
 }
 
@@ -254,8 +255,8 @@ void EmbreeCaster::trace_closest(const RayImage& rays, std::span<Hit> hits, Fram
   require_size(hits.size(), rays.width, rays.height, "hits");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
   const auto start = Clock::now();
-  intersect_image(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, rays.width,
-                  rays.height, ImageSource{rays}, hits);
+  intersect_image(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, rays.width, rays.height,
+                  ImageSource{rays}, hits);
   stats.cast_ms = ms_since(start);
 }
 

@@ -29,7 +29,9 @@ const char* error_name(RTCError e) {
 RTCDevice embree_device() {
   static const RTCDevice device = [] {
     RTCDevice d = rtcNewDevice(nullptr);
-    if (!d) throw std::runtime_error(std::string("Embree: cannot create a device: ") + error_name(rtcGetDeviceError(nullptr)));
+    if (!d)
+      throw std::runtime_error(std::string("Embree: cannot create a device: ") +
+                               error_name(rtcGetDeviceError(nullptr)));
     rtcSetDeviceErrorFunction(d, on_error, nullptr);
     return d;
   }();

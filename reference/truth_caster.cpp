@@ -66,8 +66,8 @@ std::map<std::string, double> TruthCaster::build_info() const {
 }
 
 template <bool AnyHit>
-bool TruthCaster::traverse(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Hit& hit,
-                           Work& work, StackEntry* stack) const {
+bool TruthCaster::traverse(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Hit& hit, Work& work,
+                           StackEntry* stack) const {
   if (bvh_.empty() || !(tmax >= tmin)) return false;
   const truth::PreparedRay ray(org, dir);
   if (!ray.valid) return false;
@@ -141,17 +141,16 @@ void TruthCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits
   const auto start = Clock::now();
   const glm::dvec3 eye(camera.origin());
   const auto width = std::size_t(camera.width());
-  for_each_tile(camera.width(), camera.height(), stats,
-                [&](const ScreenTile& t, Work& work) {
-                  std::vector<StackEntry> stack(stack_size());
-                  for (int y = t.y0; y < t.y1; ++y)
-                    for (int x = t.x0; x < t.x1; ++x) {
-                      Hit hit;
-                      traverse<false>(eye, camera.direction_d(x, y), 0.0, std::numeric_limits<double>::infinity(), hit,
-                                      work, stack.data());
-                      hits[std::size_t(y) * width + std::size_t(x)] = hit;
-                    }
-                });
+  for_each_tile(camera.width(), camera.height(), stats, [&](const ScreenTile& t, Work& work) {
+    std::vector<StackEntry> stack(stack_size());
+    for (int y = t.y0; y < t.y1; ++y)
+      for (int x = t.x0; x < t.x1; ++x) {
+        Hit hit;
+        traverse<false>(eye, camera.direction_d(x, y), 0.0, std::numeric_limits<double>::infinity(), hit, work,
+                        stack.data());
+        hits[std::size_t(y) * width + std::size_t(x)] = hit;
+      }
+  });
   stats.cast_ms = ms_since(start);
 }
 
@@ -167,8 +166,7 @@ void TruthCaster::trace_closest(const RayImage& rays, std::span<Hit> hits, Frame
       for (int x = t.x0; x < t.x1; ++x) {
         const Ray& r = rays.at(x, y);
         Hit hit;
-        if (r.active())
-          traverse<false>(glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar, hit, work, stack.data());
+        if (r.active()) traverse<false>(glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar, hit, work, stack.data());
         hits[std::size_t(y) * width + std::size_t(x)] = hit;
       }
   });
@@ -187,8 +185,8 @@ void TruthCaster::trace_occluded(const RayImage& rays, std::span<std::uint8_t> o
       for (int x = t.x0; x < t.x1; ++x) {
         const Ray& r = rays.at(x, y);
         Hit hit;
-        const bool blocked =
-            r.active() && traverse<true>(glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar, hit, work, stack.data());
+        const bool blocked = r.active() && traverse<true>(glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar, hit,
+                                                          work, stack.data());
         occluded[std::size_t(y) * width + std::size_t(x)] = blocked ? 1 : 0;
       }
   });

@@ -21,7 +21,7 @@ namespace oq::truth {
 // A ray prepared for both kernels.
 struct PreparedRay {
   glm::dvec3 org, dir, inv;
-  int kx = 0, ky = 1, kz = 2;      // ray-space axes (kz dominant)
+  int kx = 0, ky = 1, kz = 2;     // ray-space axes (kz dominant)
   double sx = 0, sy = 0, sz = 0;  // shear constants
   bool valid = false;             // false for a zero direction: hits nothing
 

@@ -19,7 +19,7 @@ inline std::filesystem::path test_data_dir() { return OQ_TEST_DATA_DIR; }
 }  // namespace oq::test
 
 // Skips the test when a real scene file is not there (tests must pass without ../shared).
-#define OQ_REQUIRE_FILE(p)                                                   \
-  do {                                                                       \
+#define OQ_REQUIRE_FILE(p)                                                 \
+  do {                                                                     \
     if (!std::filesystem::exists(p)) GTEST_SKIP() << "not found: " << (p); \
   } while (0)

@@ -93,8 +93,10 @@ class BinnedSahBuilder {
         BvhNode& child = nodes[std::size_t(left + side)];
         child.parent = t.node;
         child.depth = parent.depth + 1;
-        if (side == 0) set_range(child, lbox, t.begin, mid);
-        else set_range(child, rbox, mid, t.end);
+        if (side == 0)
+          set_range(child, lbox, t.begin, mid);
+        else
+          set_range(child, rbox, mid, t.end);
       }
       stack.push_back({left + 1, mid, t.end, rcent});  // the left child is processed first
       stack.push_back({left, t.begin, mid, lcent});
@@ -220,7 +222,8 @@ class BinnedSahBuilder {
 
 Bvh Bvh::build(const Scene& scene, const BvhBuildParams& params) {
   if (params.max_leaf_triangles < 1)
-    throw std::invalid_argument("Bvh: max_leaf_triangles must be >= 1, got " + std::to_string(params.max_leaf_triangles));
+    throw std::invalid_argument("Bvh: max_leaf_triangles must be >= 1, got " +
+                                std::to_string(params.max_leaf_triangles));
   if (params.bins < 2) throw std::invalid_argument("Bvh: bins must be >= 2, got " + std::to_string(params.bins));
   return BinnedSahBuilder(scene, params).run();
 }

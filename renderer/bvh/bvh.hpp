@@ -22,22 +22,22 @@
 namespace oq {
 
 struct BvhBuildParams {
-  int max_leaf_triangles = 8;    // nodes with at most this many triangles become leaves (>= 1)
-  int bins = 32;                 // SAH bins per axis (>= 2)
-  float traversal_cost = 1.f;    // Ct
-  float intersection_cost = 1.f; // Ci
+  int max_leaf_triangles = 8;     // nodes with at most this many triangles become leaves (>= 1)
+  int bins = 32;                  // SAH bins per axis (>= 2)
+  float traversal_cost = 1.f;     // Ct
+  float intersection_cost = 1.f;  // Ci
 };
 
 struct BvhNode {
   glm::vec3 lo{0.f};        // box of the node's triangles
   std::uint32_t first = 0;  // first slot in triangle_indices()
   glm::vec3 hi{0.f};
-  std::uint32_t last = 0;   // last slot in triangle_indices() (inclusive)
-  std::int32_t left = -1;   // children (-1 for a leaf); right == left + 1
+  std::uint32_t last = 0;  // last slot in triangle_indices() (inclusive)
+  std::int32_t left = -1;  // children (-1 for a leaf); right == left + 1
   std::int32_t right = -1;
-  std::int32_t parent = -1; // -1 for the root
-  std::int32_t depth = 0;   // root = 0
-  std::int32_t axis = -1;   // split axis 0/1/2 of an inner node, -1 for a leaf
+  std::int32_t parent = -1;          // -1 for the root
+  std::int32_t depth = 0;            // root = 0
+  std::int32_t axis = -1;            // split axis 0/1/2 of an inner node, -1 for a leaf
   std::uint32_t pad[3] = {0, 0, 0};  // keeps the record 64 bytes (std430 row)
 
   bool leaf() const { return left < 0; }

@@ -24,15 +24,21 @@ class Reader {
 
   int digit(std::string_view field) {
     if (pos_ >= end_)
-      fail(fmt::format("ends after {} characters, inside {} (a signature has 10 fields: position.x/y/z, "
-                       "forward, up, speed, fov, near, far, keepAligned)",
-                       pos_, field));
+      fail(
+          fmt::format("ends after {} characters, inside {} (a signature has 10 fields: position.x/y/z, "
+                      "forward, up, speed, fov, near, far, keepAligned)",
+                      pos_, field));
     const char c = text_[pos_];
     int v = -1;
-    if (c >= '/' && c <= ':') v = c - '/';
-    else if (c >= 'A' && c <= 'Z') v = c - 'A' + 12;
-    else if (c >= 'a' && c <= 'z') v = c - 'a' + 38;
-    if (v < 0) fail(fmt::format("invalid character {} at position {} (in {}); digits are / 0-9 : A-Z a-z", shown(c), pos_ + 1, field));
+    if (c >= '/' && c <= ':')
+      v = c - '/';
+    else if (c >= 'A' && c <= 'Z')
+      v = c - 'A' + 12;
+    else if (c >= 'a' && c <= 'z')
+      v = c - 'a' + 38;
+    if (v < 0)
+      fail(fmt::format("invalid character {} at position {} (in {}); digits are / 0-9 : A-Z a-z", shown(c), pos_ + 1,
+                       field));
     ++pos_;
     return v;
   }
@@ -42,9 +48,10 @@ class Reader {
     for (int i = 0; i < 6; ++i) {
       const int d = digit(field);
       if (i == 5 && d > 3)
-        fail(fmt::format("character '{}' at position {} (in {}) is out of range: the last digit of a float holds 2 bits "
-                         "('/', '0', '1' or '2')",
-                         text_[pos_ - 1], pos_, field));
+        fail(
+            fmt::format("character '{}' at position {} (in {}) is out of range: the last digit of a float holds 2 bits "
+                        "('/', '0', '1' or '2')",
+                        text_[pos_ - 1], pos_, field));
       bits |= std::uint32_t(d) << (6 * i);
     }
     const float f = std::bit_cast<float>(bits);

@@ -30,7 +30,7 @@ struct AilaLaineView {
   float fov = 70.f;                   // vertical, degrees
   float near = 0.001f;
   float far = 3.f;
-  bool keep_aligned = false;          // viewer kept up fixed; unused here
+  bool keep_aligned = false;  // viewer kept up fixed; unused here
 };
 
 // Accepts the string with surrounding white space, quotes and a trailing comma, as the framework's

@@ -10,7 +10,8 @@ namespace oq {
 
 FrameMapping::FrameMapping(const std::array<std::string, 3>& axes, float scale, const glm::vec3& translate)
     : scale_(scale), translate_(translate) {
-  if (!(scale > 0.f) || !std::isfinite(scale)) throw InputError(fmt::format("frame mapping: scale must be > 0 (got {})", scale));
+  if (!(scale > 0.f) || !std::isfinite(scale))
+    throw InputError(fmt::format("frame mapping: scale must be > 0 (got {})", scale));
   bool seen[3] = {false, false, false};
   for (int i = 0; i < 3; ++i) {
     std::string_view a = axes[std::size_t(i)];
@@ -20,7 +21,8 @@ FrameMapping::FrameMapping(const std::array<std::string, 3>& axes, float scale, 
       a.remove_prefix(1);
     }
     if (a.size() != 1 || a[0] < 'x' || a[0] > 'z')
-      throw InputError(fmt::format("frame mapping: axis {} is '{}', expected x, y or z with an optional sign", i, axes[std::size_t(i)]));
+      throw InputError(fmt::format("frame mapping: axis {} is '{}', expected x, y or z with an optional sign", i,
+                                   axes[std::size_t(i)]));
     const int src = a[0] - 'x';
     if (seen[src])
       throw InputError(fmt::format("frame mapping: source axis {} is used twice (each of x, y, z once)", a[0]));
@@ -64,7 +66,8 @@ int FrameMapping::handedness() const {
 std::string FrameMapping::describe() const {
   std::string axes;
   for (int i = 0; i < 3; ++i)
-    axes += fmt::format("{}{}{}", i ? ", " : "", sign_[std::size_t(i)] < 0.f ? "-" : "", char('x' + source_axis_[std::size_t(i)]));
+    axes += fmt::format("{}{}{}", i ? ", " : "", sign_[std::size_t(i)] < 0.f ? "-" : "",
+                        char('x' + source_axis_[std::size_t(i)]));
   return fmt::format("ours = {} * ({}) + ({}, {}, {})", scale_, axes, translate_.x, translate_.y, translate_.z);
 }
 

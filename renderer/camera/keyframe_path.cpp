@@ -14,13 +14,13 @@ namespace {
 
 const std::vector<Keyframe>& validated(const std::vector<Keyframe>& keys) {
   if (keys.size() < 2)
-    throw InputError(fmt::format("a keyframed path needs at least 2 keyframes (got {}); use a static view for one",
-                                 keys.size()));
+    throw InputError(
+        fmt::format("a keyframed path needs at least 2 keyframes (got {}); use a static view for one", keys.size()));
   for (std::size_t i = 0; i < keys.size(); ++i) {
     if (!std::isfinite(keys[i].time)) throw InputError(fmt::format("keyframe {}: time must be finite", i));
     if (i > 0 && !(keys[i].time > keys[i - 1].time))
-      throw InputError(fmt::format("keyframe {}: time {} must be greater than keyframe {}'s time {}", i,
-                                   keys[i].time, i - 1, keys[i - 1].time));
+      throw InputError(fmt::format("keyframe {}: time {} must be greater than keyframe {}'s time {}", i, keys[i].time,
+                                   i - 1, keys[i - 1].time));
   }
   return keys;
 }
@@ -56,12 +56,18 @@ KeyframePath::KeyframePath(std::vector<Keyframe> keys, int frames)
       look_at_(spline_of(keys_, &Keyframe::look_at)),
       position_param_(parameter_of(keys_, position_)),
       look_at_param_(parameter_of(keys_, look_at_)),
-      up_{MonotoneCubic(field(keys_, [](const Keyframe& k) { return k.time; }), field(keys_, [](const Keyframe& k) { return k.up.x; })),
-          MonotoneCubic(field(keys_, [](const Keyframe& k) { return k.time; }), field(keys_, [](const Keyframe& k) { return k.up.y; })),
-          MonotoneCubic(field(keys_, [](const Keyframe& k) { return k.time; }), field(keys_, [](const Keyframe& k) { return k.up.z; }))},
-      fov_(field(keys_, [](const Keyframe& k) { return k.time; }), field(keys_, [](const Keyframe& k) { return k.fov_y_deg; })),
-      near_(field(keys_, [](const Keyframe& k) { return k.time; }), field(keys_, [](const Keyframe& k) { return k.near; })),
-      far_(field(keys_, [](const Keyframe& k) { return k.time; }), field(keys_, [](const Keyframe& k) { return k.far; })) {
+      up_{MonotoneCubic(field(keys_, [](const Keyframe& k) { return k.time; }),
+                        field(keys_, [](const Keyframe& k) { return k.up.x; })),
+          MonotoneCubic(field(keys_, [](const Keyframe& k) { return k.time; }),
+                        field(keys_, [](const Keyframe& k) { return k.up.y; })),
+          MonotoneCubic(field(keys_, [](const Keyframe& k) { return k.time; }),
+                        field(keys_, [](const Keyframe& k) { return k.up.z; }))},
+      fov_(field(keys_, [](const Keyframe& k) { return k.time; }),
+           field(keys_, [](const Keyframe& k) { return k.fov_y_deg; })),
+      near_(field(keys_, [](const Keyframe& k) { return k.time; }),
+            field(keys_, [](const Keyframe& k) { return k.near; })),
+      far_(field(keys_, [](const Keyframe& k) { return k.time; }),
+           field(keys_, [](const Keyframe& k) { return k.far; })) {
   check_frame_count(frames);
   for (std::size_t i = 0; i < keys_.size(); ++i) {
     CameraPose p = at_time(keys_[i].time);
@@ -87,7 +93,8 @@ CameraPose KeyframePath::at_time(double t) const {
   glm::dvec3 pos, target;
   glm::vec3 up;
   float fov, znear, zfar;
-  const auto key = std::find_if(keys_.begin(), keys_.end(), [&](const Keyframe& k) { return std::abs(k.time - t) <= tol; });
+  const auto key =
+      std::find_if(keys_.begin(), keys_.end(), [&](const Keyframe& k) { return std::abs(k.time - t) <= tol; });
   if (key != keys_.end()) {
     pos = key->position;
     target = key->look_at;

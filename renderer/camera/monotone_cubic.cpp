@@ -7,7 +7,8 @@ namespace oq {
 
 MonotoneCubic::MonotoneCubic(std::vector<double> knots, std::vector<double> values)
     : x_(std::move(knots)), y_(std::move(values)), m_(x_.size(), 0.0) {
-  if (x_.empty() || x_.size() != y_.size()) throw std::invalid_argument("MonotoneCubic: knots and values differ in size");
+  if (x_.empty() || x_.size() != y_.size())
+    throw std::invalid_argument("MonotoneCubic: knots and values differ in size");
   for (std::size_t i = 1; i < x_.size(); ++i)
     if (!(x_[i] > x_[i - 1])) throw std::invalid_argument("MonotoneCubic: knots must increase strictly");
   const std::size_t n = x_.size();

@@ -12,8 +12,8 @@ ViewSequencePath::ViewSequencePath(std::vector<CameraPose> views, int frames)
   check_frame_count(frames);
   if (views_.empty()) throw InputError("a view sequence needs at least one view");
   if (std::size_t(frames) < views_.size())
-    throw InputError(fmt::format("{} frames cannot show {} views (frames must be >= the number of views)",
-                                 frames, views_.size()));
+    throw InputError(
+        fmt::format("{} frames cannot show {} views (frames must be >= the number of views)", frames, views_.size()));
   for (std::size_t i = 0; i < views_.size(); ++i) check_pose(views_[i], fmt::format("view {}", i));
 }
 

@@ -12,8 +12,14 @@ struct Bounds {
   glm::vec3 hi{-std::numeric_limits<float>::infinity()};
 
   bool empty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
-  void grow(const glm::vec3& p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
-  void grow(const Bounds& b) { lo = glm::min(lo, b.lo); hi = glm::max(hi, b.hi); }
+  void grow(const glm::vec3& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  void grow(const Bounds& b) {
+    lo = glm::min(lo, b.lo);
+    hi = glm::max(hi, b.hi);
+  }
   glm::vec3 extent() const { return empty() ? glm::vec3(0.f) : hi - lo; }
   glm::vec3 center() const { return 0.5f * (lo + hi); }
   float diagonal() const { return glm::length(extent()); }

@@ -14,7 +14,7 @@ struct FrameStats {
   // Which clock measured the times: "cpu_wall" (CPU tracers), "timer_query" (GL timer queries on
   // a GPU) or "cpu_finish" (CPU clock after glFinish, on llvmpipe whose timer queries are wrong).
   std::string clock = "cpu_wall";
-  std::map<std::string, double> pass_ms;         // e.g. "gbuffer", "query", ...
+  std::map<std::string, double> pass_ms;          // e.g. "gbuffer", "query", ...
   std::map<std::string, std::uint64_t> counters;  // e.g. "box_tests", "tri_tests", "queries"
 
   void add(const std::string& counter, std::uint64_t n) { counters[counter] += n; }

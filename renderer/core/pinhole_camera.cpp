@@ -29,9 +29,7 @@ glm::dvec3 PinholeCamera::direction_d(int x, int y) const {
   return glm::normalize(wd_ + sx * dud_ + sy * dvd_);
 }
 
-glm::mat4 PinholeCamera::view() const {
-  return glm::lookAt(pose_.position, pose_.position + w_, glm::normalize(dv_));
-}
+glm::mat4 PinholeCamera::view() const { return glm::lookAt(pose_.position, pose_.position + w_, glm::normalize(dv_)); }
 
 glm::mat4 PinholeCamera::projection() const {
   const float aspect = float(width_) / float(height_);

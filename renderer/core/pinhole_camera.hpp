@@ -11,8 +11,8 @@ struct CameraPose {
   glm::vec3 position{0.f, 0.f, 0.f};
   glm::vec3 forward{0.f, 0.f, -1.f};  // need not be unit
   glm::vec3 up{0.f, 1.f, 0.f};
-  float fov_y_deg = 60.f;              // vertical field of view
-  float near = 0.01f;                  // clip planes for rasterization passes
+  float fov_y_deg = 60.f;  // vertical field of view
+  float near = 0.01f;      // clip planes for rasterization passes
   float far = 1000.f;
 };
 

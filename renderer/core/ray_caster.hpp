@@ -38,11 +38,13 @@ class RayCaster {
   // ("shadow", "reflection", "refraction") and its bounce level (0 = from the primary hits).
   // Methods that keep state per set of rays (the OQ method keeps one query-pair hierarchy per ray
   // type and bounce level, across frames) switch to it; others ignore it.
-  virtual void select_ray_set(const std::string& ray_type, int bounce) { (void)ray_type; (void)bounce; }
+  virtual void select_ray_set(const std::string& ray_type, int bounce) {
+    (void)ray_type;
+    (void)bounce;
+  }
 
   // Any-hit test of rays over (tnear, tfar): 1 = occluded, 0 = not (or inactive).
-  virtual void trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded,
-                              FrameStats& stats) = 0;
+  virtual void trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) = 0;
 };
 
 }  // namespace oq

@@ -21,15 +21,14 @@ glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& unit_normal, float 
   return p + offset_epsilon(p, scene_diagonal) * unit_normal;
 }
 
-Ray shadow_ray(const Scene& scene, const Hit& h, const glm::vec3& eye, const glm::vec3& light,
-               float scene_diagonal) {
+Ray shadow_ray(const Scene& scene, const Hit& h, const glm::vec3& eye, const glm::vec3& light, float scene_diagonal) {
   if (!h.hit()) return Ray::inactive();
   const glm::vec3 ng = scene.geometric_normal(h.prim);
   const float len = glm::length(ng);
   if (!(len > 0.f)) return Ray::inactive();
   const glm::vec3 p = hit_position(scene, h);
   glm::vec3 n = ng / len;
-  if (glm::dot(n, eye - p) < 0.f) n = -n;                           // the viewer's side of the surface
+  if (glm::dot(n, eye - p) < 0.f) n = -n;                       // the viewer's side of the surface
   if (!(glm::dot(n, light - p) > 0.f)) return Ray::inactive();  // faces away from the light: unlit
   const glm::vec3 o = offset_origin(p, n, scene_diagonal);
   Ray r;
@@ -40,8 +39,8 @@ Ray shadow_ray(const Scene& scene, const Hit& h, const glm::vec3& eye, const glm
   return r;
 }
 
-RayImage make_shadow_rays(const Scene& scene, std::span<const Hit> primary, int width, int height,
-                          const glm::vec3& eye, const glm::vec3& light) {
+RayImage make_shadow_rays(const Scene& scene, std::span<const Hit> primary, int width, int height, const glm::vec3& eye,
+                          const glm::vec3& light) {
   RayImage out(width, height);
   const float diag = scene.bounds().diagonal();
   for (std::size_t i = 0; i < out.rays.size(); ++i) out.rays[i] = shadow_ray(scene, primary[i], eye, light, diag);

@@ -22,15 +22,14 @@ glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& unit_normal, float 
 
 // The shadow ray of one hit seen from `eye` (the rule below), or Ray::inactive() when the hit is a
 // miss, on a degenerate triangle, or on a surface facing away from the light as seen from `eye`.
-Ray shadow_ray(const Scene& scene, const Hit& hit, const glm::vec3& eye, const glm::vec3& light,
-               float scene_diagonal);
+Ray shadow_ray(const Scene& scene, const Hit& hit, const glm::vec3& eye, const glm::vec3& light, float scene_diagonal);
 
 // Shadow rays from the primary hits (seen from `eye`) towards the point light: origin offset to the
 // viewer's side of the surface, direction = light - origin (not normalised), tnear = 0,
 // tfar = 1 - 1e-4 (stops just short of the light). Inactive rays for: pixels whose primary ray
 // missed, hits on degenerate triangles, and points whose surface faces away from the light as seen
 // from the eye (unlit without a test: the shading knows it from the normals).
-RayImage make_shadow_rays(const Scene& scene, std::span<const Hit> primary, int width, int height,
-                          const glm::vec3& eye, const glm::vec3& light);
+RayImage make_shadow_rays(const Scene& scene, std::span<const Hit> primary, int width, int height, const glm::vec3& eye,
+                          const glm::vec3& light);
 
 }  // namespace oq

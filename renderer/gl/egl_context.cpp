@@ -54,9 +54,7 @@ GLADapiproc load_egl_function(void*, const char* name) {
 }
 
 // GL functions through eglGetProcAddress (context-independent dispatch stubs under libglvnd).
-GLADapiproc load_gl_function(void*, const char* name) {
-  return egl_library().get_proc_address(name);
-}
+GLADapiproc load_gl_function(void*, const char* name) { return egl_library().get_proc_address(name); }
 
 std::string egl_error_name(EGLint error) {
   switch (error) {
@@ -138,8 +136,7 @@ class EglBackend final : public GlContext::Backend {
     }
   }
   ~EglBackend() override {
-    if (eglGetCurrentContext() == context_)
-      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
     release_display();
   }
@@ -147,12 +144,9 @@ class EglBackend final : public GlContext::Backend {
   std::string name() const override { return name_; }
   std::string device() const override { return device_; }
   void make_current() override {
-    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
-      fail_egl("eglMakeCurrent");
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) fail_egl("eglMakeCurrent");
   }
-  void release_current() override {
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  }
+  void release_current() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
   GLADuserptrloadfunc gl_loader() const override { return load_gl_function; }
 
  private:
@@ -174,9 +168,9 @@ class EglBackend final : public GlContext::Backend {
       if (!eglChooseConfig(display_, wanted, &config, 1, &count)) fail_egl("eglChooseConfig");
       if (count == 0) throw std::runtime_error("no EGLConfig with EGL_OPENGL_BIT");
     }
-    std::vector<EGLint> attributes = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
+    std::vector<EGLint> attributes = {EGL_CONTEXT_MAJOR_VERSION,       4,
+                                      EGL_CONTEXT_MINOR_VERSION,       5,
+                                      EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
     if (debug && GLAD_EGL_VERSION_1_5) {
       attributes.insert(attributes.end(), {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE});
     } else if (debug) {
@@ -188,8 +182,7 @@ class EglBackend final : public GlContext::Backend {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
       const EGLint error = eglGetError();
       eglDestroyContext(display_, context_);
-      throw std::runtime_error(
-          fmt::format("eglMakeCurrent (surfaceless) failed: {}", egl_error_name(error)));
+      throw std::runtime_error(fmt::format("eglMakeCurrent (surfaceless) failed: {}", egl_error_name(error)));
     }
   }
 
@@ -210,11 +203,9 @@ class EglBackend final : public GlContext::Backend {
 // The device's extensions, for the description (software device, DRM node, CUDA device).
 std::string describe_device(EGLDeviceEXT device, int index, int count) {
   std::string text = fmt::format("device {} of {}", index, count);
-  const char* extensions = eglQueryDeviceStringEXT ? eglQueryDeviceStringEXT(device, EGL_EXTENSIONS)
-                                                   : nullptr;
+  const char* extensions = eglQueryDeviceStringEXT ? eglQueryDeviceStringEXT(device, EGL_EXTENSIONS) : nullptr;
   if (has_extension(extensions, "EGL_EXT_device_drm") && eglQueryDeviceStringEXT) {
-    if (const char* file = eglQueryDeviceStringEXT(device, EGL_DRM_DEVICE_FILE_EXT))
-      text += fmt::format(" ({})", file);
+    if (const char* file = eglQueryDeviceStringEXT(device, EGL_DRM_DEVICE_FILE_EXT)) text += fmt::format(" ({})", file);
   }
   if (has_extension(extensions, "EGL_MESA_device_software")) text += " (Mesa software device)";
   return text;
@@ -232,10 +223,8 @@ std::unique_ptr<GlContext::Backend> create_egl_surfaceless_backend(bool debug) {
 
 std::unique_ptr<GlContext::Backend> create_egl_device_backend(int device_index, bool debug) {
   load_egl_client();
-  if (!GLAD_EGL_EXT_platform_device)
-    throw std::runtime_error("EGL client extension EGL_EXT_platform_device missing");
-  if (!eglQueryDevicesEXT)
-    throw std::runtime_error("EGL client extension EGL_EXT_device_enumeration missing");
+  if (!GLAD_EGL_EXT_platform_device) throw std::runtime_error("EGL client extension EGL_EXT_platform_device missing");
+  if (!eglQueryDevicesEXT) throw std::runtime_error("EGL client extension EGL_EXT_device_enumeration missing");
   EGLint count = 0;
   if (!eglQueryDevicesEXT(0, nullptr, &count)) fail_egl("eglQueryDevicesEXT");
   if (count <= 0) throw std::runtime_error("eglQueryDevicesEXT found no EGL devices");
@@ -244,9 +233,8 @@ std::unique_ptr<GlContext::Backend> create_egl_device_backend(int device_index, 
   if (device_index == kFirstHardwareDevice) {
     // libglvnd lists every vendor's devices: Mesa's software device may come before the GPU.
     for (EGLint i = 0; i < count; ++i) {
-      const char* extensions = eglQueryDeviceStringEXT
-                                   ? eglQueryDeviceStringEXT(devices[std::size_t(i)], EGL_EXTENSIONS)
-                                   : nullptr;
+      const char* extensions =
+          eglQueryDeviceStringEXT ? eglQueryDeviceStringEXT(devices[std::size_t(i)], EGL_EXTENSIONS) : nullptr;
       if (!has_extension(extensions, "EGL_MESA_device_software")) {
         device_index = i;
         break;
@@ -256,8 +244,8 @@ std::unique_ptr<GlContext::Backend> create_egl_device_backend(int device_index, 
       throw std::runtime_error(fmt::format("none of the {} EGL devices is hardware", count));
   }
   if (device_index < 0 || device_index >= count)
-    throw std::runtime_error(fmt::format("device index {} out of range (eglQueryDevicesEXT found {})",
-                                         device_index, count));
+    throw std::runtime_error(
+        fmt::format("device index {} out of range (eglQueryDevicesEXT found {})", device_index, count));
   EGLDeviceEXT device = devices[static_cast<std::size_t>(device_index)];
   std::string description = describe_device(device, device_index, count);
   EGLDisplay display = platform_display(EGL_PLATFORM_DEVICE_EXT, device);

@@ -8,9 +8,7 @@
 
 namespace oq {
 
-GlBuffer::GlBuffer(std::size_t bytes, const void* data, GLenum usage) {
-  allocate(bytes, data, usage);
-}
+GlBuffer::GlBuffer(std::size_t bytes, const void* data, GLenum usage) { allocate(bytes, data, usage); }
 
 GlBuffer::~GlBuffer() { release(); }
 
@@ -35,8 +33,7 @@ void GlBuffer::release() {
 void GlBuffer::allocate(std::size_t bytes, const void* data, GLenum usage) {
   if (!id_) glCreateBuffers(1, &id_);
   // A zero-sized store is legal but cannot be bound with glBindBufferRange; keep one byte.
-  glNamedBufferData(id_, static_cast<GLsizeiptr>(bytes == 0 ? 1 : bytes), bytes ? data : nullptr,
-                    usage);
+  glNamedBufferData(id_, static_cast<GLsizeiptr>(bytes == 0 ? 1 : bytes), bytes ? data : nullptr, usage);
   size_ = bytes;
 }
 
@@ -48,18 +45,14 @@ bool GlBuffer::reserve(std::size_t bytes, GLenum usage) {
 
 void GlBuffer::upload(const void* data, std::size_t bytes, std::size_t offset) {
   if (offset + bytes > size_)
-    throw GlError(fmt::format("GlBuffer::upload of {} bytes at {} exceeds its {} bytes", bytes,
-                              offset, size_));
-  if (bytes) glNamedBufferSubData(id_, static_cast<GLintptr>(offset),
-                                  static_cast<GLsizeiptr>(bytes), data);
+    throw GlError(fmt::format("GlBuffer::upload of {} bytes at {} exceeds its {} bytes", bytes, offset, size_));
+  if (bytes) glNamedBufferSubData(id_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
 }
 
 void GlBuffer::download(void* data, std::size_t bytes, std::size_t offset) const {
   if (offset + bytes > size_)
-    throw GlError(fmt::format("GlBuffer::download of {} bytes at {} exceeds its {} bytes", bytes,
-                              offset, size_));
-  if (bytes) glGetNamedBufferSubData(id_, static_cast<GLintptr>(offset),
-                                     static_cast<GLsizeiptr>(bytes), data);
+    throw GlError(fmt::format("GlBuffer::download of {} bytes at {} exceeds its {} bytes", bytes, offset, size_));
+  if (bytes) glGetNamedBufferSubData(id_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
 }
 
 void GlBuffer::clear_to_zero() {
@@ -73,10 +66,8 @@ void GlBuffer::bind_base(GLenum target, GLuint index) const { glBindBufferBase(t
 
 void GlBuffer::bind_range(GLenum target, GLuint index, std::size_t offset, std::size_t bytes) const {
   if (offset + bytes > size_)
-    throw GlError(fmt::format("GlBuffer::bind_range {}+{} exceeds its {} bytes", offset, bytes,
-                              size_));
-  glBindBufferRange(target, index, id_, static_cast<GLintptr>(offset),
-                    static_cast<GLsizeiptr>(bytes));
+    throw GlError(fmt::format("GlBuffer::bind_range {}+{} exceeds its {} bytes", offset, bytes, size_));
+  glBindBufferRange(target, index, id_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes));
 }
 
 }  // namespace oq

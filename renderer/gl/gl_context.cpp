@@ -73,8 +73,7 @@ GlContextInfo read_info(const GlContext::Backend& backend) {
 
 // Creates backend `name`, makes it current and reads its description. On failure nothing of it is
 // left current (the backend's destructor releases its context).
-std::unique_ptr<GlContext::Backend> open_backend(const std::string& name,
-                                                 const GlContextOptions& options,
+std::unique_ptr<GlContext::Backend> open_backend(const std::string& name, const GlContextOptions& options,
                                                  GlContextInfo& info, int device_index) {
   release_any_current();
   const bool debug = options.debug.value_or(gl_debug_build());
@@ -113,11 +112,11 @@ GlContext::GlContext(std::string_view backend) : GlContext(GlContextOptions{std:
 
 GlContext::GlContext(const GlContextOptions& options) {
   if (!is_gl_backend_name(options.backend))
-    throw InputError(fmt::format("unknown GL backend '{}' (expected auto, egl, egl-device or osmesa)",
-                                 options.backend));
-  const std::vector<std::string> order =
-      options.backend == "auto" ? std::vector<std::string>{"egl", "egl-device", "osmesa"}
-                                : std::vector<std::string>{options.backend};
+    throw InputError(
+        fmt::format("unknown GL backend '{}' (expected auto, egl, egl-device or osmesa)", options.backend));
+  const std::vector<std::string> order = options.backend == "auto"
+                                             ? std::vector<std::string>{"egl", "egl-device", "osmesa"}
+                                             : std::vector<std::string>{options.backend};
   std::vector<std::string> failures;
   for (const std::string& name : order) {
     try {
@@ -131,8 +130,7 @@ GlContext::GlContext(const GlContextOptions& options) {
     if (options.backend == "auto" && name == "egl" && info_.software) {
       try {
         GlContextInfo device_info;
-        std::unique_ptr<Backend> device =
-            open_backend("egl-device", options, device_info, kFirstHardwareDevice);
+        std::unique_ptr<Backend> device = open_backend("egl-device", options, device_info, kFirstHardwareDevice);
         if (!device_info.software) {
           backend_ = std::move(device);  // the software context goes
           info_ = std::move(device_info);

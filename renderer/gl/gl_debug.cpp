@@ -22,21 +22,20 @@ const char* source_name(GLenum source) {
 // Aborting (rather than throwing) because the callback runs inside the driver: unwinding through
 // driver frames is undefined and would leave its locks and state half-updated. The synchronous
 // mode keeps the failing GL call on the stack for the debugger / core dump.
-void GLAD_API_PTR on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity,
-                                   GLsizei length, const GLchar* message, const void*) {
+void GLAD_API_PTR on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
+                                   const GLchar* message, const void*) {
   const int n = length < 0 ? -1 : static_cast<int>(length);
   // Mesa also reports compile failures as errors of the shader compiler; those are not failed GL
   // calls and reach the caller as GlError from GlShaderProgram, with the shader's name.
   if (type == GL_DEBUG_TYPE_ERROR && source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;
   if (type == GL_DEBUG_TYPE_ERROR) {
-    std::fprintf(stderr, "GL error (KHR_debug, %s, id %u): %.*s\n", source_name(source), id,
-                 n < 0 ? 4096 : n, message);
+    std::fprintf(stderr, "GL error (KHR_debug, %s, id %u): %.*s\n", source_name(source), id, n < 0 ? 4096 : n, message);
     std::fflush(stderr);
     std::abort();
   }
   if (severity == GL_DEBUG_SEVERITY_HIGH) {
-    std::fprintf(stderr, "GL warning (KHR_debug, %s, id %u): %.*s\n", source_name(source), id,
-                 n < 0 ? 4096 : n, message);
+    std::fprintf(stderr, "GL warning (KHR_debug, %s, id %u): %.*s\n", source_name(source), id, n < 0 ? 4096 : n,
+                 message);
   }
 }
 
@@ -56,8 +55,7 @@ bool install_gl_debug_output() {
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
   glDebugMessageCallback(on_debug_message, nullptr);
   // Notifications (buffer placement hints and the like) are noise here.
-  glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DEBUG_SEVERITY_NOTIFICATION, 0, nullptr,
-                        GL_FALSE);
+  glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DEBUG_SEVERITY_NOTIFICATION, 0, nullptr, GL_FALSE);
   return true;
 }
 

@@ -10,9 +10,7 @@
 
 namespace oq {
 
-GlFramebuffer::GlFramebuffer(std::string name) : name_(std::move(name)) {
-  glCreateFramebuffers(1, &id_);
-}
+GlFramebuffer::GlFramebuffer(std::string name) : name_(std::move(name)) { glCreateFramebuffers(1, &id_); }
 
 GlFramebuffer::~GlFramebuffer() { release(); }
 
@@ -52,8 +50,8 @@ void GlFramebuffer::adopt_size(const GlTexture2D& texture, int level) {
   bool first = depth_ == nullptr;
   for (const GlTexture2D* c : colors_) first = first && c == nullptr;
   if (!first && (w != width_ || h != height_))
-    throw GlError(fmt::format("framebuffer '{}': attachment of {}x{} does not match its {}x{}",
-                              name_, w, h, width_, height_));
+    throw GlError(
+        fmt::format("framebuffer '{}': attachment of {}x{} does not match its {}x{}", name_, w, h, width_, height_));
   width_ = w;
   height_ = h;
 }
@@ -62,15 +60,13 @@ void GlFramebuffer::attach_color(int index, const GlTexture2D& texture, int leve
   GLint max_attachments = 0;
   glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &max_attachments);
   if (index < 0 || index >= max_attachments)
-    throw GlError(fmt::format("framebuffer '{}': colour attachment {} out of range (0..{})", name_,
-                              index, max_attachments - 1));
+    throw GlError(
+        fmt::format("framebuffer '{}': colour attachment {} out of range (0..{})", name_, index, max_attachments - 1));
   if (texture.format_info().depth)
-    throw GlError(fmt::format("framebuffer '{}': {} texture attached as colour", name_,
-                              texture.format_info().name));
+    throw GlError(fmt::format("framebuffer '{}': {} texture attached as colour", name_, texture.format_info().name));
   if (static_cast<std::size_t>(index) < colors_.size()) colors_[static_cast<std::size_t>(index)] = nullptr;
   adopt_size(texture, level);
-  glNamedFramebufferTexture(id_, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(index), texture.id(),
-                            level);
+  glNamedFramebufferTexture(id_, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(index), texture.id(), level);
   const auto slot = static_cast<std::size_t>(index);
   if (colors_.size() <= slot) {
     colors_.resize(slot + 1, nullptr);
@@ -82,12 +78,10 @@ void GlFramebuffer::attach_color(int index, const GlTexture2D& texture, int leve
 
 void GlFramebuffer::attach_depth(const GlTexture2D& texture, int level) {
   const TextureFormatInfo& f = texture.format_info();
-  if (!f.depth)
-    throw GlError(fmt::format("framebuffer '{}': {} texture attached as depth", name_, f.name));
+  if (!f.depth) throw GlError(fmt::format("framebuffer '{}': {} texture attached as depth", name_, f.name));
   depth_ = nullptr;
   adopt_size(texture, level);
-  const GLenum point =
-      f.pixel_format == GL_DEPTH_STENCIL ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
+  const GLenum point = f.pixel_format == GL_DEPTH_STENCIL ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
   glNamedFramebufferTexture(id_, point, texture.id(), level);
   depth_ = &texture;
   depth_level_ = level;
@@ -106,8 +100,8 @@ void GlFramebuffer::check_complete() const {
     for (std::size_t i = 0; i < colors_.size(); ++i)
       if (colors_[i]) formats += fmt::format(" colour{}={}", i, colors_[i]->format_info().name);
     if (depth_) formats += fmt::format(" depth={}", depth_->format_info().name);
-    throw GlError(fmt::format("framebuffer '{}' incomplete: {} (attachments:{})", name_,
-                              gl_enum_name(status), formats.empty() ? " none" : formats));
+    throw GlError(fmt::format("framebuffer '{}' incomplete: {} (attachments:{})", name_, gl_enum_name(status),
+                              formats.empty() ? " none" : formats));
   }
 }
 
@@ -143,16 +137,15 @@ void GlFramebuffer::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
 // itself (not a draw-buffer slot) and ignore the colour/depth masks and the scissor test.
 const GlTexture2D& GlFramebuffer::color_for_clear(int index) const {
   const GlTexture2D* texture = color_texture(index);
-  if (!texture)
-    throw GlError(fmt::format("framebuffer '{}': no colour attachment {} to clear", name_, index));
+  if (!texture) throw GlError(fmt::format("framebuffer '{}': no colour attachment {} to clear", name_, index));
   return *texture;
 }
 
 void GlFramebuffer::clear_color(int index, float r, float g, float b, float a) {
   const GlTexture2D& t = color_for_clear(index);
   if (t.format_info().integer)
-    throw GlError(fmt::format("framebuffer '{}': colour attachment {} is {}, clear it with integers",
-                              name_, index, t.format_info().name));
+    throw GlError(fmt::format("framebuffer '{}': colour attachment {} is {}, clear it with integers", name_, index,
+                              t.format_info().name));
   const GLfloat v[4] = {r, g, b, a};
   glClearTexImage(t.id(), levels_[static_cast<std::size_t>(index)], GL_RGBA, GL_FLOAT, v);
 }
@@ -160,18 +153,17 @@ void GlFramebuffer::clear_color(int index, float r, float g, float b, float a) {
 void GlFramebuffer::clear_color_uint(int index, unsigned r, unsigned g, unsigned b, unsigned a) {
   const GlTexture2D& t = color_for_clear(index);
   if (!t.format_info().integer)
-    throw GlError(fmt::format("framebuffer '{}': colour attachment {} is {}, clear it with floats",
-                              name_, index, t.format_info().name));
+    throw GlError(fmt::format("framebuffer '{}': colour attachment {} is {}, clear it with floats", name_, index,
+                              t.format_info().name));
   const GLuint v[4] = {r, g, b, a};
-  glClearTexImage(t.id(), levels_[static_cast<std::size_t>(index)], GL_RGBA_INTEGER,
-                  GL_UNSIGNED_INT, v);
+  glClearTexImage(t.id(), levels_[static_cast<std::size_t>(index)], GL_RGBA_INTEGER, GL_UNSIGNED_INT, v);
 }
 
 void GlFramebuffer::clear_color_int(int index, int r, int g, int b, int a) {
   const GlTexture2D& t = color_for_clear(index);
   if (!t.format_info().integer)
-    throw GlError(fmt::format("framebuffer '{}': colour attachment {} is {}, clear it with floats",
-                              name_, index, t.format_info().name));
+    throw GlError(fmt::format("framebuffer '{}': colour attachment {} is {}, clear it with floats", name_, index,
+                              t.format_info().name));
   const GLint v[4] = {r, g, b, a};
   glClearTexImage(t.id(), levels_[static_cast<std::size_t>(index)], GL_RGBA_INTEGER, GL_INT, v);
 }

@@ -15,14 +15,12 @@ namespace oq {
 enum class RowOrder { bottom_up, top_down };
 
 // Level 0 as tightly packed bytes in the format's CPU layout (texture_format_info: channels x type).
-std::vector<std::uint8_t> read_texture_bytes(const GlTexture2D& texture,
-                                             RowOrder order = RowOrder::bottom_up);
+std::vector<std::uint8_t> read_texture_bytes(const GlTexture2D& texture, RowOrder order = RowOrder::bottom_up);
 
 // Level 0 as width * height * channels values of T, which must match the format's CPU component
 // type (float for 16F/32F/depth, std::uint8_t for 8-bit, std::uint32_t for UI, std::int32_t for I);
 // throws GlError otherwise.
-void check_readback_type(const GlTexture2D& texture, std::size_t component_bytes, bool is_float,
-                         bool is_signed);
+void check_readback_type(const GlTexture2D& texture, std::size_t component_bytes, bool is_float, bool is_signed);
 template <class T>
 std::vector<T> read_texture(const GlTexture2D& texture, RowOrder order = RowOrder::bottom_up) {
   static_assert(std::is_arithmetic_v<T>);
@@ -44,8 +42,7 @@ std::vector<T> read_color_attachment(const GlFramebuffer& framebuffer, int index
   return read_texture<T>(attached_color_texture(framebuffer, index), order);
 }
 template <class T>
-std::vector<T> read_depth_attachment(const GlFramebuffer& framebuffer,
-                                     RowOrder order = RowOrder::bottom_up) {
+std::vector<T> read_depth_attachment(const GlFramebuffer& framebuffer, RowOrder order = RowOrder::bottom_up) {
   return read_texture<T>(attached_depth_texture(framebuffer), order);
 }
 

@@ -13,8 +13,7 @@ namespace {
 
 // Info logs are multi-line; errors are reported on one line.
 std::string one_line(std::string log) {
-  while (!log.empty() && (log.back() == '\n' || log.back() == ' ' || log.back() == '\0'))
-    log.pop_back();
+  while (!log.empty() && (log.back() == '\n' || log.back() == ' ' || log.back() == '\0')) log.pop_back();
   std::string out;
   for (char c : log) {
     if (c == '\n') {
@@ -72,8 +71,7 @@ ShaderDefines& ShaderDefines::set(std::string name, long long value) {
 }
 
 ShaderDefines& ShaderDefines::set(std::string name, double value) {
-  if (!std::isfinite(value))
-    throw GlError(fmt::format("shader define {} = {} is not a finite number", name, value));
+  if (!std::isfinite(value)) throw GlError(fmt::format("shader define {} = {} is not a finite number", name, value));
   std::string text = fmt::format("{:.9g}", value);
   // GLSL needs a float literal: "2" would be an int.
   if (text.find_first_of(".e") == std::string::npos) text += ".0";
@@ -86,8 +84,7 @@ std::string ShaderDefines::text() const {
   return out;
 }
 
-std::string inject_prelude(std::string_view name, std::string_view source,
-                           std::string_view prelude) {
+std::string inject_prelude(std::string_view name, std::string_view source, std::string_view prelude) {
   std::size_t line_start = 0;
   int line_number = 1;
   while (line_start < source.size()) {
@@ -112,8 +109,7 @@ std::string inject_prelude(std::string_view name, std::string_view source,
   throw GlError(fmt::format("shader '{}' has no #version line", name));
 }
 
-GlShaderProgram::GlShaderProgram(std::string name, const std::vector<ShaderStage>& stages,
-                                 const ShaderDefines& defines)
+GlShaderProgram::GlShaderProgram(std::string name, const std::vector<ShaderStage>& stages, const ShaderDefines& defines)
     : name_(std::move(name)) {
   if (stages.empty()) throw GlError(fmt::format("program '{}' has no shader stages", name_));
   const std::string prelude = defines.text();
@@ -136,8 +132,8 @@ GlShaderProgram::GlShaderProgram(std::string name, const std::vector<ShaderStage
     if (!ok) {
       const std::string log = one_line(shader_log(shader));
       delete_shaders();
-      throw GlError(fmt::format("{} shader '{}' of program '{}' failed to compile: {}",
-                                stage_name(stage.type), stage.name, name_, log));
+      throw GlError(fmt::format("{} shader '{}' of program '{}' failed to compile: {}", stage_name(stage.type),
+                                stage.name, name_, log));
     }
     stage_list += (stage_list.empty() ? "" : ", ") + stage.name;
     has_compute = has_compute || stage.type == GL_COMPUTE_SHADER;
@@ -157,13 +153,12 @@ GlShaderProgram::GlShaderProgram(std::string name, const std::vector<ShaderStage
   if (has_compute) {
     GLint size[3] = {1, 1, 1};
     glGetProgramiv(id_, GL_COMPUTE_WORK_GROUP_SIZE, size);
-    local_size_ = glm::uvec3(static_cast<unsigned>(size[0]), static_cast<unsigned>(size[1]),
-                             static_cast<unsigned>(size[2]));
+    local_size_ =
+        glm::uvec3(static_cast<unsigned>(size[0]), static_cast<unsigned>(size[1]), static_cast<unsigned>(size[2]));
   }
 }
 
-GlShaderProgram GlShaderProgram::graphics(std::string name, const ShaderStage& vertex,
-                                          const ShaderStage& fragment,
+GlShaderProgram GlShaderProgram::graphics(std::string name, const ShaderStage& vertex, const ShaderStage& fragment,
                                           const ShaderDefines& defines) {
   return GlShaderProgram(std::move(name), {vertex, fragment}, defines);
 }
@@ -214,18 +209,10 @@ GLint GlShaderProgram::uniform_location(std::string_view uniform) const {
   return location;
 }
 
-void GlShaderProgram::set(std::string_view u, int v) const {
-  glProgramUniform1i(id_, uniform_location(u), v);
-}
-void GlShaderProgram::set(std::string_view u, unsigned v) const {
-  glProgramUniform1ui(id_, uniform_location(u), v);
-}
-void GlShaderProgram::set(std::string_view u, bool v) const {
-  glProgramUniform1i(id_, uniform_location(u), v ? 1 : 0);
-}
-void GlShaderProgram::set(std::string_view u, float v) const {
-  glProgramUniform1f(id_, uniform_location(u), v);
-}
+void GlShaderProgram::set(std::string_view u, int v) const { glProgramUniform1i(id_, uniform_location(u), v); }
+void GlShaderProgram::set(std::string_view u, unsigned v) const { glProgramUniform1ui(id_, uniform_location(u), v); }
+void GlShaderProgram::set(std::string_view u, bool v) const { glProgramUniform1i(id_, uniform_location(u), v ? 1 : 0); }
+void GlShaderProgram::set(std::string_view u, float v) const { glProgramUniform1f(id_, uniform_location(u), v); }
 void GlShaderProgram::set(std::string_view u, const glm::vec2& v) const {
   glProgramUniform2fv(id_, uniform_location(u), 1, glm::value_ptr(v));
 }

@@ -22,7 +22,7 @@ class ShaderDefines {
   ShaderDefines& set(std::string name, std::string value = "1");
   ShaderDefines& set(std::string name, long long value);
   ShaderDefines& set(std::string name, double value);  // a float literal that round-trips a float
-  std::string text() const;                             // the #define lines, '\n'-terminated
+  std::string text() const;                            // the #define lines, '\n'-terminated
   bool empty() const { return defines_.empty(); }
 
  private:
@@ -42,13 +42,11 @@ std::string inject_prelude(std::string_view name, std::string_view source, std::
 class GlShaderProgram {
  public:
   GlShaderProgram() = default;  // no GL object
-  GlShaderProgram(std::string name, const std::vector<ShaderStage>& stages,
-                  const ShaderDefines& defines = {});
+  GlShaderProgram(std::string name, const std::vector<ShaderStage>& stages, const ShaderDefines& defines = {});
   // Shorthands for the two shapes the passes use.
-  static GlShaderProgram graphics(std::string name, const ShaderStage& vertex,
-                                  const ShaderStage& fragment, const ShaderDefines& defines = {});
-  static GlShaderProgram compute(std::string name, const ShaderStage& compute_stage,
-                                 const ShaderDefines& defines = {});
+  static GlShaderProgram graphics(std::string name, const ShaderStage& vertex, const ShaderStage& fragment,
+                                  const ShaderDefines& defines = {});
+  static GlShaderProgram compute(std::string name, const ShaderStage& compute_stage, const ShaderDefines& defines = {});
   ~GlShaderProgram();
   GlShaderProgram(GlShaderProgram&& other) noexcept;
   GlShaderProgram& operator=(GlShaderProgram&& other) noexcept;

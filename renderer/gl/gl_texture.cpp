@@ -27,8 +27,7 @@ const TextureFormatInfo& texture_format_info(TextureFormat format) {
       {"R32I", GL_R32I, GL_RED_INTEGER, GL_INT, 1, 4, false, true},
       {"Depth24", GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false},
       {"Depth32F", GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false},
-      {"Depth24Stencil8", GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, 1, 4, true,
-       false},
+      {"Depth24Stencil8", GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, 1, 4, true, false},
   };
   static_assert(std::size(table) == static_cast<std::size_t>(TextureFormat::Depth24Stencil8) + 1);
   return table[static_cast<std::size_t>(format)];
@@ -72,11 +71,10 @@ void GlTexture2D::release() {
 
 void GlTexture2D::upload(const void* data, std::size_t bytes) {
   const TextureFormatInfo& f = format_info();
-  const std::size_t expected =
-      static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * f.cpu_bytes;
+  const std::size_t expected = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * f.cpu_bytes;
   if (bytes != expected)
-    throw GlError(fmt::format("GlTexture2D::upload: {} bytes for a {}x{} {} texture ({} expected)",
-                              bytes, width_, height_, f.name, expected));
+    throw GlError(fmt::format("GlTexture2D::upload: {} bytes for a {}x{} {} texture ({} expected)", bytes, width_,
+                              height_, f.name, expected));
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTextureSubImage2D(id_, 0, 0, 0, width_, height_, f.pixel_format, f.pixel_type, data);
 }
@@ -96,8 +94,10 @@ void GlTexture2D::bind_unit(GLuint unit) const { glBindTextureUnit(unit, id_); }
 void GlTexture2D::bind_image(GLuint unit, GLenum access) const {
   const TextureFormatInfo& f = format_info();
   if (f.channels == 3 || f.depth)
-    throw GlError(fmt::format("a {} texture cannot be bound as an image (use a 1-, 2- or 4-channel "
-                              "colour format)", f.name));
+    throw GlError(
+        fmt::format("a {} texture cannot be bound as an image (use a 1-, 2- or 4-channel "
+                    "colour format)",
+                    f.name));
   glBindImageTexture(unit, id_, 0, GL_FALSE, 0, access, f.internal_format);
 }
 

@@ -9,23 +9,36 @@
 namespace oq {
 
 enum class TextureFormat {
-  R8, RG8, RGBA8,
-  R16F, RG16F, RGB16F, RGBA16F,
-  R32F, RG32F, RGB32F, RGBA32F,
-  R32UI, RG32UI, RGBA32UI, R32I,
-  Depth24, Depth32F, Depth24Stencil8,
+  R8,
+  RG8,
+  RGBA8,
+  R16F,
+  RG16F,
+  RGB16F,
+  RGBA16F,
+  R32F,
+  RG32F,
+  RGB32F,
+  RGBA32F,
+  R32UI,
+  RG32UI,
+  RGBA32UI,
+  R32I,
+  Depth24,
+  Depth32F,
+  Depth24Stencil8,
 };
 
 // How a format is stored and how it travels to and from the CPU (upload / read-back).
 struct TextureFormatInfo {
-  const char* name;         // "RGBA32F"
-  GLenum internal_format;   // GL_RGBA32F
-  GLenum pixel_format;      // GL_RGBA, GL_RGBA_INTEGER, GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL
-  GLenum pixel_type;        // GL_FLOAT, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_INT, ...
-  int channels;             // components per texel on the CPU side
-  std::size_t cpu_bytes;    // bytes per texel on the CPU side (pixel_format x pixel_type)
-  bool depth;               // a depth (or depth-stencil) format: attach as depth
-  bool integer;             // an integer format (read with usampler/isampler, clear with uint/int)
+  const char* name;        // "RGBA32F"
+  GLenum internal_format;  // GL_RGBA32F
+  GLenum pixel_format;     // GL_RGBA, GL_RGBA_INTEGER, GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL
+  GLenum pixel_type;       // GL_FLOAT, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_INT, ...
+  int channels;            // components per texel on the CPU side
+  std::size_t cpu_bytes;   // bytes per texel on the CPU side (pixel_format x pixel_type)
+  bool depth;              // a depth (or depth-stencil) format: attach as depth
+  bool integer;            // an integer format (read with usampler/isampler, clear with uint/int)
 };
 // CPU-side types: 8-bit formats -> std::uint8_t; 16F/32F and depth formats -> float (converted by
 // GL); 32UI -> std::uint32_t; 32I -> std::int32_t; Depth24Stencil8 -> packed std::uint32_t.

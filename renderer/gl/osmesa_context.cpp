@@ -19,17 +19,23 @@ class OsMesaBackend final : public GlContext::Backend {
  public:
   explicit OsMesaBackend(bool /*debug: OSMesa has no debug-context attribute; the KHR_debug
                                  callback is installed on the context all the same*/) {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS, 0,
-                              OSMESA_STENCIL_BITS, 0,
-                              OSMESA_ACCUM_BITS, 0,
-                              OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                              OSMESA_CONTEXT_MINOR_VERSION, 5,
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              0,
+                              OSMESA_STENCIL_BITS,
+                              0,
+                              OSMESA_ACCUM_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              4,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              5,
                               0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
-    if (!context_)
-      throw std::runtime_error("OSMesaCreateContextAttribs(OpenGL 4.5 core) returned no context");
+    if (!context_) throw std::runtime_error("OSMesaCreateContextAttribs(OpenGL 4.5 core) returned no context");
     try {
       make_current();
     } catch (...) {
@@ -57,8 +63,6 @@ class OsMesaBackend final : public GlContext::Backend {
 
 }  // namespace
 
-std::unique_ptr<GlContext::Backend> create_osmesa_backend(bool debug) {
-  return std::make_unique<OsMesaBackend>(debug);
-}
+std::unique_ptr<GlContext::Backend> create_osmesa_backend(bool debug) { return std::make_unique<OsMesaBackend>(debug); }
 
 }  // namespace oq

@@ -18,8 +18,7 @@ PassClock::PassClock(PassClockKind kind) : kind_(kind) {}
 
 void PassClock::begin(std::string_view pass) {
   if (open_)
-    throw GlError(fmt::format("PassClock: pass '{}' begun while '{}' is open (passes do not nest)",
-                              pass, open_pass_));
+    throw GlError(fmt::format("PassClock: pass '{}' begun while '{}' is open (passes do not nest)", pass, open_pass_));
   open_ = true;
   open_pass_ = std::string(pass);
   if (kind_ == PassClockKind::timer_query) {

@@ -40,9 +40,12 @@ class PassClock {
   class Scope {
    public:
     Scope(PassClock& clock, std::string_view pass) : clock_(&clock) { clock.begin(pass); }
-    ~Scope() { if (clock_) clock_->end(); }
+    ~Scope() {
+      if (clock_) clock_->end();
+    }
     Scope(const Scope&) = delete;
     Scope& operator=(const Scope&) = delete;
+
    private:
     PassClock* clock_;
   };

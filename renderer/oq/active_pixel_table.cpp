@@ -2,9 +2,7 @@
 
 namespace oq {
 
-bool ray_is_castable(const Ray& r) {
-  return r.tfar >= r.tnear && (r.dir.x != 0.f || r.dir.y != 0.f || r.dir.z != 0.f);
-}
+bool ray_is_castable(const Ray& r) { return r.tfar >= r.tnear && (r.dir.x != 0.f || r.dir.y != 0.f || r.dir.z != 0.f); }
 
 void ActivePixelTable::set_all_active(int width, int height) {
   width_ = width;
@@ -23,7 +21,8 @@ void ActivePixelTable::set_from_rays(const RayImage& rays) {
     std::uint32_t row = 0;
     for (int x = 0; x < width_; ++x) {
       row += ray_is_castable(rays.at(x, y)) ? 1u : 0u;
-      sat_[(std::size_t(y) + 1) * stride + std::size_t(x) + 1] = sat_[std::size_t(y) * stride + std::size_t(x) + 1] + row;
+      sat_[(std::size_t(y) + 1) * stride + std::size_t(x) + 1] =
+          sat_[std::size_t(y) * stride + std::size_t(x) + 1] + row;
     }
   }
 }

@@ -53,9 +53,9 @@ std::string assemble(std::initializer_list<const char*> parts, const char* body)
 // A full-screen pass of the frame path: the scene's buffers and the G-buffer (frame_hits.glsl,
 // frame_common.glsl) before its own body.
 GlShaderProgram fullscreen_program(const char* name, const ShaderDefines& defines) {
-  return GlShaderProgram::graphics(name, {GL_VERTEX_SHADER, "fullscreen.vert.glsl", shader_source("fullscreen.vert.glsl")},
-                                   {GL_FRAGMENT_SHADER, name, assemble({"frame_hits.glsl", "frame_common.glsl"}, name)},
-                                   defines);
+  return GlShaderProgram::graphics(
+      name, {GL_VERTEX_SHADER, "fullscreen.vert.glsl", shader_source("fullscreen.vert.glsl")},
+      {GL_FRAGMENT_SHADER, name, assemble({"frame_hits.glsl", "frame_common.glsl"}, name)}, defines);
 }
 
 // The G-buffer's view-projection, flipped in y (framebuffer row = image row). The thesis's
@@ -78,12 +78,18 @@ glm::mat4 view_projection(const PinholeCamera& camera, bool reversed_z) {
 }  // namespace
 
 OqFramePath::OqFramePath(OqMethod& method, int width, int height)
-    : m_(method), width_(width), height_(height),
-      sph_(width, height, method.params_.sph_depth, method.params_.min_patch_pixels), live_(sph_),
+    : m_(method),
+      width_(width),
+      height_(height),
+      sph_(width, height, method.params_.sph_depth, method.params_.min_patch_pixels),
+      live_(sph_),
       depth_(width_, height_,
-             method.params_.frame_surface == FrameSurface::Exact ? TextureFormat::Depth32F : TextureFormat::Depth24), normal_(width_, height_, TextureFormat::RG16F),
-      diffuse_(width_, height_, TextureFormat::RGBA8), specular_(width_, height_, TextureFormat::RGBA8),
-      optical_(width_, height_, TextureFormat::RGB16F), direct_(width_, height_, TextureFormat::RGBA16F),
+             method.params_.frame_surface == FrameSurface::Exact ? TextureFormat::Depth32F : TextureFormat::Depth24),
+      normal_(width_, height_, TextureFormat::RG16F),
+      diffuse_(width_, height_, TextureFormat::RGBA8),
+      specular_(width_, height_, TextureFormat::RGBA8),
+      optical_(width_, height_, TextureFormat::RGB16F),
+      direct_(width_, height_, TextureFormat::RGBA16F),
       color_(width_, height_, TextureFormat::RGBA8) {
   const Scene& scene = *m_.scene_;
   reflections_ = scene_has_mirrors(scene) ? m_.params_.frame_reflections : 0;
@@ -142,9 +148,9 @@ OqFramePath::OqFramePath(OqMethod& method, int width, int height)
 
   ShaderDefines gbuffer_defines;
   gbuffer_defines.set("TRIANGLE_ID", triangle_ ? 1LL : 0LL);
-  gbuffer_ = GlShaderProgram::graphics("oq-gbuffer", {GL_VERTEX_SHADER, "gbuffer.vert.glsl", shader_source("gbuffer.vert.glsl")},
-                                       {GL_FRAGMENT_SHADER, "gbuffer.frag.glsl", shader_source("gbuffer.frag.glsl")},
-                                       gbuffer_defines);
+  gbuffer_ = GlShaderProgram::graphics(
+      "oq-gbuffer", {GL_VERTEX_SHADER, "gbuffer.vert.glsl", shader_source("gbuffer.vert.glsl")},
+      {GL_FRAGMENT_SHADER, "gbuffer.frag.glsl", shader_source("gbuffer.frag.glsl")}, gbuffer_defines);
   ShaderDefines surface_defines;
   surface_defines.set("EXACT_SURFACE", exact ? 1LL : 0LL);
   if (exact) visibility_ = fullscreen_program("visibility.frag.glsl", surface_defines);
@@ -267,7 +273,8 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     materials_.bind_base(GL_SHADER_STORAGE_BUFFER, 2);
     vertices_.bind_base(GL_SHADER_STORAGE_BUFFER, 7);
   };
-  for (const GlShaderProgram* p : {&visibility_, &shading_, &ray_init_, &composite_, &reflect_init_, &reflect_shadow_, &reflect_shade_}) {
+  for (const GlShaderProgram* p :
+       {&visibility_, &shading_, &ray_init_, &composite_, &reflect_init_, &reflect_shadow_, &reflect_shade_}) {
     if (!*p) continue;
     p->set("u_inverse_view_projection", inv_vp);
     p->set("u_size", glm::ivec2(width_, height_));
@@ -355,8 +362,8 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
       glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     shadow_written_[shadow_parity] = k + 1;
-    OqMethod::CastSet& shadow = cast_gpu_rays(RaySetKey{"frame:shadow", k + 1, true, RaySource::Textures},
-                                              shadow_rays, 1.f, live_mask(shadow_rays));
+    OqMethod::CastSet& shadow = cast_gpu_rays(RaySetKey{"frame:shadow", k + 1, true, RaySource::Textures}, shadow_rays,
+                                              1.f, live_mask(shadow_rays));
     cast_sets.push_back(&shadow);
     {
       auto s = clock.scope("shading");
@@ -418,8 +425,10 @@ RayImage OqFramePath::read_rays(const char* type, int bounce, const std::array<i
   const std::size_t n = std::size_t(width_) * std::size_t(height_);
   std::vector<float> org(4 * n), dir(4 * n);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glGetTextureSubImage(t->origin().id(), 0, 0, 0, 0, width_, height_, 1, GL_RGBA, GL_FLOAT, GLsizei(org.size() * 4), org.data());
-  glGetTextureSubImage(t->direction().id(), 0, 0, 0, 0, width_, height_, 1, GL_RGBA, GL_FLOAT, GLsizei(dir.size() * 4), dir.data());
+  glGetTextureSubImage(t->origin().id(), 0, 0, 0, 0, width_, height_, 1, GL_RGBA, GL_FLOAT, GLsizei(org.size() * 4),
+                       org.data());
+  glGetTextureSubImage(t->direction().id(), 0, 0, 0, 0, width_, height_, 1, GL_RGBA, GL_FLOAT, GLsizei(dir.size() * 4),
+                       dir.data());
   gl_check("reading rays back");
   RayImage out(width_, height_);
   for (std::size_t i = 0; i < n; ++i) {
@@ -445,9 +454,7 @@ std::vector<Hit> OqFramePath::read_reflection_hits(int bounce) const {
   return hits;
 }
 
-RayImage OqFramePath::read_shadow_rays(int bounce) const {
-  return read_rays("frame:shadow", bounce, shadow_written_);
-}
+RayImage OqFramePath::read_shadow_rays(int bounce) const { return read_rays("frame:shadow", bounce, shadow_written_); }
 
 std::vector<std::uint8_t> OqFramePath::read_shadow_occluded(int bounce) const {
   if (bounce < 0 || bounce > bounces_cast_)

@@ -75,16 +75,16 @@ class OqFramePath {
   int bounces_cast_ = 0;
   ScreenPatchHierarchy sph_;  // the same as every frame set's (same resolution and parameters)
   GpuLivePatches live_;
-  RayTexturePool rays_;       // "frame:shadow" / "frame:reflection" x bounce parity, screen-sized
+  RayTexturePool rays_;  // "frame:shadow" / "frame:reflection" x bounce parity, screen-sized
   GlTexture2D depth_, normal_, diffuse_, specular_, optical_, triangle_;
   GlTexture2D visible_;  // exact surface: the triangle each pixel's ray hits first (visibility pass)
   GlTexture2D direct_, color_, reflected_;
   std::array<GlTexture2D, 2> throughput_;  // reflection weights, per bounce parity
   GlFramebuffer gbuffer_fbo_{"oq-gbuffer"}, visibility_fbo_{"oq-visibility"}, shading_fbo_{"oq-shading"},
-      composite_fbo_{"oq-composite"},
-      reflected_fbo_{"oq-reflected"};
+      composite_fbo_{"oq-composite"}, reflected_fbo_{"oq-reflected"};
   std::array<GlFramebuffer, 2> shadow_fbo_, reflect_fbo_;  // per bounce parity
-  GlShaderProgram gbuffer_, visibility_, shading_, ray_init_, reflect_init_, reflect_shadow_, reflect_shade_, composite_;
+  GlShaderProgram gbuffer_, visibility_, shading_, ray_init_, reflect_init_, reflect_shadow_, reflect_shade_,
+      composite_;
   GlBuffer vertices_, materials_;
   GLuint scene_vao_ = 0, empty_vao_ = 0;
   GLsizei vertex_count_ = 0;

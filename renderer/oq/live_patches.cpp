@@ -31,8 +31,7 @@ void propagate_live_leaves(const ScreenPatchHierarchy& sph, std::vector<std::uin
 
 std::size_t live_patch_count(const ScreenPatchHierarchy& sph, const std::vector<std::uint8_t>& live) {
   std::size_t n = 0;
-  for (std::size_t i = 0; i < sph.size(); ++i)
-    n += !sph.patch(i).empty() && (live.empty() || live[i] != 0);
+  for (std::size_t i = 0; i < sph.size(); ++i) n += !sph.patch(i).empty() && (live.empty() || live[i] != 0);
   return n;
 }
 

@@ -42,9 +42,7 @@ float depth_scale_for(double max_distance) {
 }
 
 OqMethod::OqMethod(const OqParams& params)
-    : params_(params),
-      context_(std::make_unique<GlContext>(context_options(params))),
-      clock_(context_->info()) {
+    : params_(params), context_(std::make_unique<GlContext>(context_options(params))), clock_(context_->info()) {
   programs_ = std::make_unique<PairPrograms>();
 }
 
@@ -160,9 +158,9 @@ OqMethod::CastSet& OqMethod::ensure_set(const RaySetKey& key, int width, int hei
   s.passes.reset();
   s.pairing.reset();
   s.sph = std::make_unique<ScreenPatchHierarchy>(width, height, params_.sph_depth, params_.min_patch_pixels);
-  s.passes = std::make_unique<GlPairPasses>(*gpu_, bvh_, *s.sph,
-                                            programs_->get(key.source, key.any_hit, params_.gpu_counters),
-                                            key.source, key.any_hit, params_.gpu_counters);
+  s.passes =
+      std::make_unique<GlPairPasses>(*gpu_, bvh_, *s.sph, programs_->get(key.source, key.any_hit, params_.gpu_counters),
+                                     key.source, key.any_hit, params_.gpu_counters);
   PairingOptions o;
   o.split = params_.split;
   o.requery_probability = params_.requery_probability;
@@ -210,8 +208,8 @@ void OqMethod::report_times(FrameStats& stats) {
   clock_.report(stats);
   stats.pass_ms["merge"] += merge_ms_;
   merge_ms_ = 0.0;
-  stats.cast_ms = stats.pass_ms["merge"] + stats.pass_ms["render_visible"] + stats.pass_ms["query"] +
-                  stats.pass_ms["render_new"];
+  stats.cast_ms =
+      stats.pass_ms["merge"] + stats.pass_ms["render_visible"] + stats.pass_ms["query"] + stats.pass_ms["render_new"];
 }
 
 void OqMethod::add_counters(CastSet& s, FrameStats& stats, bool test_counters) {

@@ -8,10 +8,15 @@
 namespace oq {
 
 GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPatchHierarchy& sph,
-                           const PairProgramPair& programs, RaySource source, bool any_hit,
-                           bool gpu_counters)
-    : gpu_(gpu), bvh_(bvh), sph_(sph), programs_(programs), source_(source), any_hit_(any_hit),
-      width_(sph.width()), height_(sph.height()),
+                           const PairProgramPair& programs, RaySource source, bool any_hit, bool gpu_counters)
+    : gpu_(gpu),
+      bvh_(bvh),
+      sph_(sph),
+      programs_(programs),
+      source_(source),
+      any_hit_(any_hit),
+      width_(sph.width()),
+      height_(sph.height()),
       hit_(sph.width(), sph.height(), TextureFormat::RGBA32UI),
       depth_(sph.width(), sph.height(), TextureFormat::Depth32F) {
   fbo_.attach_color(0, hit_);
@@ -54,13 +59,13 @@ void GlPairPasses::use_ray_textures(const GlTexture2D& origin, const GlTexture2D
     throw std::invalid_argument("GlPairPasses: ray image size differs from the target");
   rays_org_ = &origin;
   rays_dir_ = &direction;
-  if (rays) active_.set_from_rays(*rays);
-  else active_.set_all_active(width_, height_);  // unknown on the CPU: counters are upper bounds
+  if (rays)
+    active_.set_from_rays(*rays);
+  else
+    active_.set_all_active(width_, height_);  // unknown on the CPU: counters are upper bounds
 }
 
-void GlPairPasses::set_depth_scale(float scale) {
-  depth_scale_ = scale;
-}
+void GlPairPasses::set_depth_scale(float scale) { depth_scale_ = scale; }
 
 void GlPairPasses::clear_target() {
   fbo_.clear_color_uint(0, kNoHit, 0u, 0u, 0u);
@@ -148,9 +153,7 @@ void GlPairPasses::flush_queries() {
   pending_items_.clear();
 }
 
-bool GlPairPasses::query_ready(std::int32_t slot) {
-  return GlQueryPool::available(slot_queries_[std::size_t(slot)]);
-}
+bool GlPairPasses::query_ready(std::int32_t slot) { return GlQueryPool::available(slot_queries_[std::size_t(slot)]); }
 
 std::uint64_t GlPairPasses::query_samples(std::int32_t slot) {
   return GlQueryPool::result(slot_queries_[std::size_t(slot)]);

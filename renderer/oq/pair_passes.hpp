@@ -40,8 +40,8 @@ static_assert(sizeof(PairItem) == 32);
 class GlPairPasses : public PairingBackend {
  public:
   // gpu_counters: the programs count tests with atomics (they must have been built so).
-  GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPatchHierarchy& sph,
-               const PairProgramPair& programs, RaySource source, bool any_hit, bool gpu_counters);
+  GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPatchHierarchy& sph, const PairProgramPair& programs,
+               RaySource source, bool any_hit, bool gpu_counters);
   ~GlPairPasses() override;
   GlPairPasses(const GlPairPasses&) = delete;
   GlPairPasses& operator=(const GlPairPasses&) = delete;

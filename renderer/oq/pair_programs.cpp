@@ -24,8 +24,8 @@ const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit, bool gp
   defines.set("RAY_SOURCE_CAMERA", source == RaySource::Camera ? 1LL : 0LL);
   defines.set("ANY_HIT", any_hit ? 1LL : 0LL);
   defines.set("GPU_COUNTERS", gpu_counters ? 1LL : 0LL);
-  const std::string variant = std::string(source == RaySource::Camera ? "camera" : "textures") +
-                              (any_hit ? "-any" : "-closest");
+  const std::string variant =
+      std::string(source == RaySource::Camera ? "camera" : "textures") + (any_hit ? "-any" : "-closest");
   const std::string query_src = assemble_fragment("pair_query.frag.glsl");
   const std::string render_src = assemble_fragment("pair_render.frag.glsl");
   const ShaderStage vertex{GL_VERTEX_SHADER, "pair.vert.glsl", shader_source("pair.vert.glsl")};

@@ -6,8 +6,7 @@
 
 namespace oq {
 
-Pairing::Pairing(std::span<const BvhNode> nodes, const ScreenPatchHierarchy& sph,
-                 const PairingOptions& options)
+Pairing::Pairing(std::span<const BvhNode> nodes, const ScreenPatchHierarchy& sph, const PairingOptions& options)
     : nodes_(nodes), sph_(&sph), options_(options), rng_(options.seed) {
   if (options.query_batch < 1) throw std::invalid_argument("pairing: query_batch < 1");
   if (!(options.requery_probability >= 0.0 && options.requery_probability <= 1.0))
@@ -157,8 +156,8 @@ void Pairing::handle_result(std::int32_t id, bool visible) {
   q.visible = visible;
   if (!visible) return;  // an invisible pair stays a leaf
   ++counters_.queries_visible;
-  const SplitChoice choice = choose_split(options_.split, nodes_[std::size_t(q.node)], root_area_, *sph_,
-                                          std::size_t(q.patch));
+  const SplitChoice choice =
+      choose_split(options_.split, nodes_[std::size_t(q.node)], root_area_, *sph_, std::size_t(q.patch));
   if (choice == SplitChoice::None) {
     if (!was_visible) newly_visible_.push_back(id);
     return;

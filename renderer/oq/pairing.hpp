@@ -64,15 +64,15 @@ struct PairingOptions {
 
 // Per-frame counters of the pairing (zeroed by begin_frame()).
 struct PairingCounters {
-  std::uint64_t queries = 0;          // occlusion queries issued
-  std::uint64_t queries_visible = 0;  // of those, with samples passed > 0
-  std::uint64_t requeries = 0;        // queries of visible leaves (part of `queries`)
-  std::uint64_t pairs_rendered = 0;   // pairs rendered in steps 2 and 4
+  std::uint64_t queries = 0;             // occlusion queries issued
+  std::uint64_t queries_visible = 0;     // of those, with samples passed > 0
+  std::uint64_t requeries = 0;           // queries of visible leaves (part of `queries`)
+  std::uint64_t pairs_rendered = 0;      // pairs rendered in steps 2 and 4
   std::uint64_t pairs_rendered_new = 0;  // of those, in step 4
-  std::uint64_t splits = 0;           // pairs split in step 3
-  std::uint64_t merges = 0;           // pairs that lost their children in step 1
-  std::uint64_t pairs_skipped = 0;    // leaves left unqueried and unrendered: no live ray in the patch
-  double query_wait_ms = 0.0;         // CPU time blocked in query_samples() on unready results
+  std::uint64_t splits = 0;              // pairs split in step 3
+  std::uint64_t merges = 0;              // pairs that lost their children in step 1
+  std::uint64_t pairs_skipped = 0;       // leaves left unqueried and unrendered: no live ray in the patch
+  double query_wait_ms = 0.0;            // CPU time blocked in query_samples() on unready results
 };
 
 // The two queues of step 3 (thesis names): QPH leaves still to process, and pairs whose query was

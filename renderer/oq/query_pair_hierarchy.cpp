@@ -4,9 +4,7 @@
 
 namespace oq {
 
-QueryPairHierarchy::QueryPairHierarchy(std::int32_t bvh_root, std::int32_t sph_root) {
-  reset(bvh_root, sph_root);
-}
+QueryPairHierarchy::QueryPairHierarchy(std::int32_t bvh_root, std::int32_t sph_root) { reset(bvh_root, sph_root); }
 
 void QueryPairHierarchy::reset(std::int32_t bvh_root, std::int32_t sph_root) {
   pool_.clear();

@@ -24,9 +24,9 @@ struct RaySetKey {
 // What OqMethod::ray_sets() reports about one set (diagnostics and tests).
 struct RaySetInfo {
   RaySetKey key;
-  int width = 0, height = 0;        // its SPH and hit target
-  int frames = 0;                   // casts since it was created (or its resolution changed)
-  PairingCounters last;             // of its last cast
+  int width = 0, height = 0;  // its SPH and hit target
+  int frames = 0;             // casts since it was created (or its resolution changed)
+  PairingCounters last;       // of its last cast
   std::size_t qph_pairs = 0, qph_leaves = 0;
   std::size_t live_patches = 0;     // patches with a live ray in its last cast
   unsigned ray_origin_texture = 0;  // GL name of the origin texture its last cast read (0: camera)

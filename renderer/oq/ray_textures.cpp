@@ -19,8 +19,8 @@ void RayTextures::reserve(int width, int height) {
 
 void RayTextures::upload(const RayImage& rays) {
   if (rays.rays.size() != std::size_t(rays.width) * std::size_t(rays.height) || rays.width < 1)
-    throw std::invalid_argument("RayTextures: the ray image holds " + std::to_string(rays.rays.size()) +
-                                " rays for " + std::to_string(rays.width) + "x" + std::to_string(rays.height));
+    throw std::invalid_argument("RayTextures: the ray image holds " + std::to_string(rays.rays.size()) + " rays for " +
+                                std::to_string(rays.width) + "x" + std::to_string(rays.height));
   reserve(rays.width, rays.height);
   org_.resize(rays.rays.size() * 4);
   dir_.resize(rays.rays.size() * 4);

@@ -32,10 +32,9 @@ ScreenPatchHierarchy::ScreenPatchHierarchy(int width, int height, int max_depth,
     throw std::invalid_argument("screen patch hierarchy: resolution " + std::to_string(width) + "x" +
                                 std::to_string(height) + " is empty");
   if (max_depth < 0 || max_depth > kMaxDepth)
-    throw std::invalid_argument("screen patch hierarchy: depth " + std::to_string(max_depth) +
-                                " is outside [0, " + std::to_string(kMaxDepth) + "]");
-  if (min_patch_pixels < 0)
-    throw std::invalid_argument("screen patch hierarchy: min_patch_pixels < 0");
+    throw std::invalid_argument("screen patch hierarchy: depth " + std::to_string(max_depth) + " is outside [0, " +
+                                std::to_string(kMaxDepth) + "]");
+  if (min_patch_pixels < 0) throw std::invalid_argument("screen patch hierarchy: min_patch_pixels < 0");
 
   // Level by level until no patch splits; the array is complete up to the last level built.
   patches_.push_back(ScreenPatch{0, 0, width, height});

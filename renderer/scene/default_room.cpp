@@ -25,9 +25,8 @@ Material diffuse(const char* name, glm::vec3 kd) {
 Scene make_default_room(const DefaultRoomParams& params) {
   if (params.object_triangles < DefaultRoomParams::kMinObjectTriangles ||
       params.object_triangles > DefaultRoomParams::kMaxObjectTriangles)
-    throw InputError(fmt::format("object_triangles: {} is out of range [{}, {}]",
-                                 params.object_triangles, DefaultRoomParams::kMinObjectTriangles,
-                                 DefaultRoomParams::kMaxObjectTriangles));
+    throw InputError(fmt::format("object_triangles: {} is out of range [{}, {}]", params.object_triangles,
+                                 DefaultRoomParams::kMinObjectTriangles, DefaultRoomParams::kMaxObjectTriangles));
   Scene s;
   s.name = "default-room";
   s.source = "builtin:default-room";
@@ -55,8 +54,7 @@ Scene make_default_room(const DefaultRoomParams& params) {
   mirror.ks = glm::vec3(0.9f);
   mirror.ns = 1000.f;
   mirror.illum = 3;
-  add_box(s, {-3.6f, 0.f, -3.3f}, {-2.0f, 2.5f, -3.0f}, add_material(s, mirror), Facing::outward,
-          false);
+  add_box(s, {-3.6f, 0.f, -3.3f}, {-2.0f, 2.5f, -3.0f}, add_material(s, mirror), Facing::outward, false);
 
   // Glass sphere floating 5 cm above the floor, in front of the middle.
   Material glass = diffuse("glass", {0.05f, 0.05f, 0.05f});
@@ -72,8 +70,8 @@ Scene make_default_room(const DefaultRoomParams& params) {
   Material gold = diffuse("knot", {0.80f, 0.55f, 0.20f});
   gold.ks = glm::vec3(0.2f);
   gold.ns = 40.f;
-  add_torus_knot(s, TorusKnot{}, torus_knot_segments(params.object_triangles),
-                 {2.2f, 1.6f, -2.0f}, 0.75f, add_material(s, gold));
+  add_torus_knot(s, TorusKnot{}, torus_knot_segments(params.object_triangles), {2.2f, 1.6f, -2.0f}, 0.75f,
+                 add_material(s, gold));
 
   s.has_vertex_normals = true;  // the sphere and the knot carry smooth normals
   s.source_vertices = count_distinct_positions(s.positions);

@@ -10,8 +10,7 @@
 
 namespace oq {
 
-glm::vec3 face_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-                      const glm::vec3& fallback) {
+glm::vec3 face_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& fallback) {
   const glm::dvec3 n = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
   const double len = glm::length(n);
   if (!(len > 0.0) || !std::isfinite(len)) return fallback;
@@ -23,12 +22,10 @@ std::uint32_t add_material(Scene& scene, const Material& material) {
   return static_cast<std::uint32_t>(scene.materials.size() - 1);
 }
 
-void add_triangle(Scene& scene, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-                  const glm::vec3& na, const glm::vec3& nb, const glm::vec3& nc,
-                  std::uint32_t material) {
+void add_triangle(Scene& scene, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& na,
+                  const glm::vec3& nb, const glm::vec3& nc, std::uint32_t material) {
   scene.positions.insert(scene.positions.end(), {a, b, c});
-  scene.normals.insert(scene.normals.end(),
-                       {glm::normalize(na), glm::normalize(nb), glm::normalize(nc)});
+  scene.normals.insert(scene.normals.end(), {glm::normalize(na), glm::normalize(nb), glm::normalize(nc)});
   scene.material_ids.push_back(material);
 }
 
@@ -38,8 +35,8 @@ void add_flat_triangle(Scene& scene, const glm::vec3& a, const glm::vec3& b, con
   add_triangle(scene, a, b, c, n, n, n, material);
 }
 
-void add_quad(Scene& scene, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-              const glm::vec3& d, const glm::vec3& facing, std::uint32_t material) {
+void add_quad(Scene& scene, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
+              const glm::vec3& facing, std::uint32_t material) {
   if (glm::dot(glm::cross(b - a, c - a), facing) >= 0.f) {
     add_flat_triangle(scene, a, b, c, material);
     add_flat_triangle(scene, a, c, d, material);
@@ -49,13 +46,11 @@ void add_quad(Scene& scene, const glm::vec3& a, const glm::vec3& b, const glm::v
   }
 }
 
-void add_box(Scene& scene, const glm::vec3& lo, const glm::vec3& hi, std::uint32_t material,
-             Facing facing, bool with_bottom) {
+void add_box(Scene& scene, const glm::vec3& lo, const glm::vec3& hi, std::uint32_t material, Facing facing,
+             bool with_bottom) {
   const float s = facing == Facing::outward ? 1.f : -1.f;
   // Corner k has x from bit 0, y from bit 1, z from bit 2.
-  auto p = [&](int k) {
-    return glm::vec3((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
-  };
+  auto p = [&](int k) { return glm::vec3((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z); };
   struct Face {
     std::array<int, 4> corners;  // around the face
     glm::vec3 normal;            // outward
@@ -70,8 +65,7 @@ void add_box(Scene& scene, const glm::vec3& lo, const glm::vec3& hi, std::uint32
   }};
   for (const Face& f : faces) {
     if (!with_bottom && f.normal.y < 0.f) continue;
-    add_quad(scene, p(f.corners[0]), p(f.corners[1]), p(f.corners[2]), p(f.corners[3]),
-             s * f.normal, material);
+    add_quad(scene, p(f.corners[0]), p(f.corners[1]), p(f.corners[2]), p(f.corners[3]), s * f.normal, material);
   }
 }
 
@@ -91,8 +85,8 @@ void add_uv_sphere(Scene& scene, int segments, int rings, const glm::vec3& centr
   auto tri = [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
     // Wind outwards: the radial direction at the centroid is the outside.
     if (glm::dot(glm::cross(b - a, c - a), a + b + c) < 0.0) std::swap(b, c);
-    add_triangle(scene, centre + radius * glm::vec3(a), centre + radius * glm::vec3(b),
-                 centre + radius * glm::vec3(c), glm::vec3(a), glm::vec3(b), glm::vec3(c), material);
+    add_triangle(scene, centre + radius * glm::vec3(a), centre + radius * glm::vec3(b), centre + radius * glm::vec3(c),
+                 glm::vec3(a), glm::vec3(b), glm::vec3(c), material);
   };
   for (int seg = 0; seg < segments; ++seg) {
     tri(dir(0, 0), dir(1, seg), dir(1, seg + 1));
@@ -106,9 +100,7 @@ void add_uv_sphere(Scene& scene, int segments, int rings, const glm::vec3& centr
 
 std::size_t count_distinct_positions(const std::vector<glm::vec3>& positions) {
   std::vector<glm::vec3> p = positions;
-  auto less = [](const glm::vec3& a, const glm::vec3& b) {
-    return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
-  };
+  auto less = [](const glm::vec3& a, const glm::vec3& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
   std::sort(p.begin(), p.end(), less);
   return static_cast<std::size_t>(std::unique(p.begin(), p.end()) - p.begin());
 }

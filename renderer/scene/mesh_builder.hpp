@@ -21,16 +21,15 @@ glm::vec3 face_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c
 std::uint32_t add_material(Scene& scene, const Material& material);
 
 // Triangle with per-corner normals (normalised here).
-void add_triangle(Scene& scene, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-                  const glm::vec3& na, const glm::vec3& nb, const glm::vec3& nc,
-                  std::uint32_t material);
+void add_triangle(Scene& scene, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& na,
+                  const glm::vec3& nb, const glm::vec3& nc, std::uint32_t material);
 // Triangle with its face normal at every corner.
 void add_flat_triangle(Scene& scene, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
                        std::uint32_t material);
 // Planar quad a-b-c-d (a convex outline, either winding) as triangles (a,b,c), (a,c,d), wound so
 // that the normal points along `facing`.
-void add_quad(Scene& scene, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-              const glm::vec3& d, const glm::vec3& facing, std::uint32_t material);
+void add_quad(Scene& scene, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
+              const glm::vec3& facing, std::uint32_t material);
 
 enum class Facing { outward, inward };
 // Axis-aligned box [lo, hi] as 12 triangles with normals facing out of (or into) the box.

@@ -15,7 +15,7 @@ namespace {
 
 // Checks one MTL file's text and records the keys of each material.
 std::vector<MtlMaterialFacts> check_mtl_text(std::string_view text, const std::filesystem::path& file,
-                                            std::vector<std::string>& names) {
+                                             std::vector<std::string>& names) {
   const std::string f = file.string();
   auto fail = [&](std::size_t line, const std::string& what) {
     throw InputError(fmt::format("{}:{}: {}", f, line, what));
@@ -35,8 +35,7 @@ std::vector<MtlMaterialFacts> check_mtl_text(std::string_view text, const std::f
       for (std::size_t i = 1; i < tok.size() && i <= max_count; ++i) {
         float v;
         const char* why = "";
-        if (!parse_float_token(tok[i], v, why))
-          fail(n, fmt::format("'{}' value '{}' is {}", key, tok[i], why));
+        if (!parse_float_token(tok[i], v, why)) fail(n, fmt::format("'{}' value '{}' is {}", key, tok[i], why));
       }
       return tok.size() - 1;
     };
@@ -105,8 +104,7 @@ std::filesystem::path MtlReader::resolve(const std::string& mtl_name) const {
 }
 
 bool MtlReader::operator()(const std::string& mtl_name, std::vector<tinyobj::material_t>* materials,
-                           std::map<std::string, int>* material_map, std::string* warn,
-                           std::string* err) {
+                           std::map<std::string, int>* material_map, std::string* warn, std::string* err) {
   const std::filesystem::path file = resolve(mtl_name);
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) {
@@ -123,8 +121,8 @@ bool MtlReader::operator()(const std::string& mtl_name, std::vector<tinyobj::mat
         line = lib.line;
         break;
       }
-    throw InputError(fmt::format("{}:{}: material library '{}' cannot be read: {}", obj_file_, line,
-                                 mtl_name, e.what()));
+    throw InputError(
+        fmt::format("{}:{}: material library '{}' cannot be read: {}", obj_file_, line, mtl_name, e.what()));
   }
   std::vector<std::string> names;
   std::vector<MtlMaterialFacts> facts = check_mtl_text(text, file, names);
@@ -139,8 +137,7 @@ const MtlMaterialFacts* MtlReader::facts(const std::string& material_name) const
   return it == facts_.end() ? nullptr : &it->second;
 }
 
-Material to_material(const tinyobj::material_t& m, const MtlMaterialFacts* facts,
-                     std::vector<std::string>& warnings) {
+Material to_material(const tinyobj::material_t& m, const MtlMaterialFacts* facts, std::vector<std::string>& warnings) {
   Material out;
   out.name = m.name.empty() ? "unnamed" : m.name;
   if (!facts) return out;
@@ -158,15 +155,14 @@ Material to_material(const tinyobj::material_t& m, const MtlMaterialFacts* facts
     std::string name = m.diffuse_texname;
     std::replace(name.begin(), name.end(), '\\', '/');
     std::error_code ec;
-    const std::filesystem::path texture =
-        std::filesystem::absolute(f.file.parent_path() / name, ec).lexically_normal();
+    const std::filesystem::path texture = std::filesystem::absolute(f.file.parent_path() / name, ec).lexically_normal();
     if (std::filesystem::exists(texture, ec))
       out.diffuse_texture = texture.string();
     else
-      warnings.push_back(fmt::format("{}:{}: map_Kd '{}' not found ({}); material '{}' is drawn "
-                                     "without it",
-                                     f.file.string(), f.map_kd_line, m.diffuse_texname,
-                                     texture.string(), out.name));
+      warnings.push_back(
+          fmt::format("{}:{}: map_Kd '{}' not found ({}); material '{}' is drawn "
+                      "without it",
+                      f.file.string(), f.map_kd_line, m.diffuse_texname, texture.string(), out.name));
   }
   return out;
 }

@@ -31,15 +31,13 @@ class MtlReader : public tinyobj::MaterialReader {
  public:
   // `obj_file` and `mtllib_lines` (the mtllib lines of the OBJ, from check_obj_text) name the
   // line that asked for an unreadable MTL file in the error.
-  MtlReader(std::filesystem::path obj_folder, std::string obj_file,
-            std::vector<ObjTextFacts::NamedLine> mtllib_lines)
+  MtlReader(std::filesystem::path obj_folder, std::string obj_file, std::vector<ObjTextFacts::NamedLine> mtllib_lines)
       : folder_(std::move(obj_folder)), obj_file_(std::move(obj_file)), mtllibs_(std::move(mtllib_lines)) {}
 
   // Called by tinyobj::LoadObj for each mtllib name. A missing file returns false (the caller
   // warns); an unreadable or malformed one throws oq::InputError.
   bool operator()(const std::string& mtl_name, std::vector<tinyobj::material_t>* materials,
-                  std::map<std::string, int>* material_map, std::string* warn,
-                  std::string* err) override;
+                  std::map<std::string, int>* material_map, std::string* warn, std::string* err) override;
 
   // mtllib names that named no existing file, and where they were looked for.
   const std::vector<std::string>& missing() const { return missing_; }
@@ -59,7 +57,6 @@ class MtlReader : public tinyobj::MaterialReader {
 // The oq::Material for a tinyobjloader material: keys the MTL does not set keep oq::Material's
 // defaults; d wins over Tr (d = 1 - Tr otherwise); map_Kd becomes an absolute path, or is dropped
 // with a warning when the file does not exist.
-Material to_material(const tinyobj::material_t& m, const MtlMaterialFacts* facts,
-                     std::vector<std::string>& warnings);
+Material to_material(const tinyobj::material_t& m, const MtlMaterialFacts* facts, std::vector<std::string>& warnings);
 
 }  // namespace oq

@@ -36,30 +36,31 @@ glm::vec3 at3(const std::vector<tinyobj::real_t>& v, int i) {
 }
 
 // Warnings for mtllib files that were not found and usemtl names no MTL defines.
-void add_material_warnings(Scene& s, const std::string& file, const ObjTextFacts& facts,
-                           const MtlReader& mtl, const std::vector<tinyobj::material_t>& materials) {
+void add_material_warnings(Scene& s, const std::string& file, const ObjTextFacts& facts, const MtlReader& mtl,
+                           const std::vector<tinyobj::material_t>& materials) {
   std::set<std::string> reported;
   for (const std::string& name : mtl.missing())
     for (const ObjTextFacts::NamedLine& lib : facts.mtllibs)
       if (lib.name == name && reported.insert(name).second)
-        s.warnings.push_back(fmt::format("{}:{}: material library '{}' not found ({}); its "
-                                         "materials are replaced by the default material",
-                                         file, lib.line, name, mtl.resolve(name).string()));
+        s.warnings.push_back(
+            fmt::format("{}:{}: material library '{}' not found ({}); its "
+                        "materials are replaced by the default material",
+                        file, lib.line, name, mtl.resolve(name).string()));
   std::set<std::string> defined;
   for (const tinyobj::material_t& m : materials) defined.insert(m.name);
   for (const ObjTextFacts::NamedLine& use : facts.usemtls)
     if (!defined.count(use.name))
-      s.warnings.push_back(fmt::format("{}:{}: usemtl '{}' names no material of the material "
-                                       "libraries; the default material is used",
-                                       file, use.line, use.name));
+      s.warnings.push_back(
+          fmt::format("{}:{}: usemtl '{}' names no material of the material "
+                      "libraries; the default material is used",
+                      file, use.line, use.name));
 }
 
 // Fills s.materials with the materials faces use, in MTL order, then the default one if any face
 // has none; returns the Scene material id of every tinyobjloader material id, and of -1 (the
 // default) at the end.
 std::vector<std::uint32_t> add_used_materials(Scene& s, const std::vector<tinyobj::shape_t>& shapes,
-                                              const std::vector<tinyobj::material_t>& materials,
-                                              const MtlReader& mtl) {
+                                              const std::vector<tinyobj::material_t>& materials, const MtlReader& mtl) {
   std::vector<bool> used(materials.size(), false);
   bool uses_default = false;
   for (const tinyobj::shape_t& shape : shapes)
@@ -83,8 +84,8 @@ std::vector<std::uint32_t> add_used_materials(Scene& s, const std::vector<tinyob
 // Appends every face, fan-triangulated, with per-corner normals (the file's, else the face
 // normal) and texcoords (when the file has any).
 void add_triangles(Scene& s, const std::string& file, const tinyobj::attrib_t& attrib,
-                   const std::vector<tinyobj::shape_t>& shapes,
-                   const std::vector<std::uint32_t>& scene_material, std::size_t expected) {
+                   const std::vector<tinyobj::shape_t>& shapes, const std::vector<std::uint32_t>& scene_material,
+                   std::size_t expected) {
   const bool keep_texcoords = !attrib.texcoords.empty();
   s.positions.reserve(3 * expected);
   s.normals.reserve(3 * expected);
@@ -100,20 +101,17 @@ void add_triangles(Scene& s, const std::string& file, const tinyobj::attrib_t& a
     for (std::size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
       const std::size_t nv = mesh.num_face_vertices[f];
       const int mid = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
-      const std::uint32_t material =
-          (mid >= 0 && std::size_t(mid) + 1 < scene_material.size()) ? scene_material[std::size_t(mid)]
-                                                                     : default_material;
+      const std::uint32_t material = (mid >= 0 && std::size_t(mid) + 1 < scene_material.size())
+                                         ? scene_material[std::size_t(mid)]
+                                         : default_material;
       for (std::size_t k = 1; k + 1 < nv; ++k) {
-        const tinyobj::index_t idx[3] = {mesh.indices[base], mesh.indices[base + k],
-                                         mesh.indices[base + k + 1]};
+        const tinyobj::index_t idx[3] = {mesh.indices[base], mesh.indices[base + k], mesh.indices[base + k + 1]};
         // check_obj_text has validated every index; this guards against tinyobjloader reading
         // a line differently, so that a disagreement is an error and never a wild read.
         for (const tinyobj::index_t& i : idx)
           if (i.vertex_index < 0 || std::size_t(i.vertex_index) >= n_positions ||
-              std::size_t(i.normal_index + 1) > n_normals ||
-              std::size_t(i.texcoord_index + 1) > n_texcoords)
-            throw InputError(fmt::format("{}: triangle {} has a corner index out of range", file,
-                                         s.triangle_count()));
+              std::size_t(i.normal_index + 1) > n_normals || std::size_t(i.texcoord_index + 1) > n_texcoords)
+            throw InputError(fmt::format("{}: triangle {} has a corner index out of range", file, s.triangle_count()));
         glm::vec3 p[3];
         for (int c = 0; c < 3; ++c) p[c] = at3(attrib.vertices, idx[c].vertex_index);
         const glm::vec3 fn = face_normal(p[0], p[1], p[2]);
@@ -146,9 +144,10 @@ void add_triangles(Scene& s, const std::string& file, const tinyobj::attrib_t& a
   s.has_vertex_normals = corners_with_normals > 0;
   const std::size_t corners = s.positions.size();
   if (s.has_vertex_normals && corners_with_normals < corners)
-    s.warnings.push_back(fmt::format("{}: {} of {} triangle corners have no usable vertex normal "
-                                     "({} of zero or non-finite length); they get their face normal",
-                                     file, corners - corners_with_normals, corners, bad_normals));
+    s.warnings.push_back(
+        fmt::format("{}: {} of {} triangle corners have no usable vertex normal "
+                    "({} of zero or non-finite length); they get their face normal",
+                    file, corners - corners_with_normals, corners, bad_normals));
 }
 
 }  // namespace
@@ -186,9 +185,10 @@ Scene load_obj(const std::filesystem::path& path) {
   const std::vector<std::uint32_t> scene_material = add_used_materials(s, shapes, materials, mtl);
   add_triangles(s, file, attrib, shapes, scene_material, facts.triangles);
   if (s.triangle_count() != facts.triangles)
-    s.warnings.push_back(fmt::format("{}: read {} triangles, but the text has {} (after fan "
-                                     "triangulation)",
-                                     file, s.triangle_count(), facts.triangles));
+    s.warnings.push_back(
+        fmt::format("{}: read {} triangles, but the text has {} (after fan "
+                    "triangulation)",
+                    file, s.triangle_count(), facts.triangles));
   return s;
 }
 

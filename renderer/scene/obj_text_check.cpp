@@ -105,14 +105,13 @@ class Checker {
     const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), idx);
     if (t.empty() || end != t.data() + t.size() || (ec != std::errc() && ec != std::errc::result_out_of_range) ||
         (text.front() == '+' && t.front() == '-'))
-      fail(line, fmt::format("face corner '{}': {} index '{}' is not an integer", corner,
-                             kKindName[kind], text));
+      fail(line, fmt::format("face corner '{}': {} index '{}' is not an integer", corner, kKindName[kind], text));
     const std::int64_t limit = std::numeric_limits<std::int32_t>::max();
     if (ec == std::errc::result_out_of_range || idx > limit || idx < -limit)
       fail(line, fmt::format("face corner '{}': {} index {} is out of range", corner, kKindName[kind], text));
     if (idx == 0)
-      fail(line, fmt::format("face corner '{}': {} index 0 is invalid (OBJ indices start at 1)",
-                             corner, kKindName[kind]));
+      fail(line,
+           fmt::format("face corner '{}': {} index 0 is invalid (OBJ indices start at 1)", corner, kKindName[kind]));
     if (idx < 0) {
       if (std::int64_t(count[kind]) + idx < 0)
         fail(line, fmt::format("face corner '{}': relative {} index {} reaches before the first "

@@ -32,9 +32,8 @@ std::string scene_summary(const Scene& scene, const SceneStats& st) {
     textured += !m.diffuse_texture.empty();
   }
   std::string out = fmt::format("scene {} ({})\n", scene.name, scene.source);
-  out += fmt::format("  triangles {} ({} degenerate), vertices {}, normals {}\n",
-                     group_thousands(st.triangles), group_thousands(st.degenerate_triangles),
-                     group_thousands(st.vertices),
+  out += fmt::format("  triangles {} ({} degenerate), vertices {}, normals {}\n", group_thousands(st.triangles),
+                     group_thousands(st.degenerate_triangles), group_thousands(st.vertices),
                      st.has_vertex_normals ? "per vertex" : "per face");
   if (st.bounds.empty()) {
     out += "  bounds: empty\n";
@@ -43,8 +42,8 @@ std::string scene_summary(const Scene& scene, const SceneStats& st) {
                        st.bounds.lo.y, st.bounds.lo.z, st.bounds.hi.x, st.bounds.hi.y, st.bounds.hi.z,
                        st.bounds.diagonal());
   }
-  out += fmt::format("  materials {}: {} transparent, {} mirror, {} emissive, {} textured\n", st.materials,
-                     transparent, mirror, emissive, textured);
+  out += fmt::format("  materials {}: {} transparent, {} mirror, {} emissive, {} textured\n", st.materials, transparent,
+                     mirror, emissive, textured);
   for (const std::string& w : scene.warnings) out += fmt::format("  warning: {}\n", w);
   return out;
 }

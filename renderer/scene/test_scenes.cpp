@@ -54,8 +54,8 @@ Scene make_grid_scene(int n) {
   const glm::vec3 up(0.f, 1.f, 0.f);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
-      add_quad(s, {at(i), 0.f, at(j)}, {at(i + 1), 0.f, at(j)}, {at(i + 1), 0.f, at(j + 1)},
-               {at(i), 0.f, at(j + 1)}, up, (i + j) % 2 ? dark : light);
+      add_quad(s, {at(i), 0.f, at(j)}, {at(i + 1), 0.f, at(j)}, {at(i + 1), 0.f, at(j + 1)}, {at(i), 0.f, at(j + 1)},
+               up, (i + j) % 2 ? dark : light);
   add_box(s, {-0.6f, 0.f, -0.4f}, {-0.3f, 0.5f, -0.1f}, red, Facing::outward, false);
   add_box(s, {0.3f, 0.f, 0.1f}, {0.5f, 0.25f, 0.5f}, blue, Facing::outward, false);
   add_box(s, {0.05f, 0.f, -0.7f}, {0.2f, 0.15f, -0.55f}, red, Facing::outward, false);
@@ -113,9 +113,7 @@ Scene make_box_room(float size) {
   for (int k = 0; k < 6; ++k) ids[k] = add_material(s, diffuse(names[k], colours[k]));
   const glm::vec3 lo(-h), hi(h);
   // One quad per wall, normals into the room; each wall gets its own material.
-  auto p = [&](int k) {
-    return glm::vec3((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
-  };
+  auto p = [&](int k) { return glm::vec3((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z); };
   add_quad(s, p(0), p(2), p(6), p(4), {1, 0, 0}, ids[0]);
   add_quad(s, p(1), p(3), p(7), p(5), {-1, 0, 0}, ids[1]);
   add_quad(s, p(0), p(1), p(5), p(4), {0, 1, 0}, ids[2]);
@@ -148,10 +146,8 @@ Scene make_arcade_hall() {
   // Floors of the nave and the aisles (one quad each), outer aisle walls, aisle roofs.
   add_quad(s, {0, 0, -12}, {len, 0, -12}, {len, 0, 12}, {0, 0, 12}, {0, 1, 0}, stone);
   for (float side : {-1.f, 1.f}) {
-    add_quad(s, {0, 0, 12 * side}, {len, 0, 12 * side}, {len, 10, 12 * side}, {0, 10, 12 * side},
-             {0, 0, -side}, stone);
-    add_quad(s, {0, 8, 6.5f * side}, {len, 8, 6.5f * side}, {len, 8, 12 * side}, {0, 8, 12 * side},
-             {0, -1, 0}, stone);
+    add_quad(s, {0, 0, 12 * side}, {len, 0, 12 * side}, {len, 10, 12 * side}, {0, 10, 12 * side}, {0, 0, -side}, stone);
+    add_quad(s, {0, 8, 6.5f * side}, {len, 8, 6.5f * side}, {len, 8, 12 * side}, {0, 8, 12 * side}, {0, -1, 0}, stone);
     // The arcade: pillars 1 x 1 every 8 units, a wall band above the openings.
     for (float x = 4.f; x < len; x += 8.f)
       add_box(s, {x - 0.5f, 0.f, 6.f * side - 0.5f}, {x + 0.5f, 6.f, 6.f * side + 0.5f}, pillar, Facing::outward,

@@ -69,10 +69,8 @@ std::string read_text_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status))
-    throw InputError(fmt::format("{}: file not found", name));
-  if (std::filesystem::is_directory(status))
-    throw InputError(fmt::format("{}: is a directory, not a file", name));
+  if (!std::filesystem::exists(status)) throw InputError(fmt::format("{}: file not found", name));
+  if (std::filesystem::is_directory(status)) throw InputError(fmt::format("{}: is a directory, not a file", name));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open: {}", name, std::strerror(errno)));
   std::string bytes;

@@ -27,9 +27,8 @@ Frame knot_frame(const TorusKnot& k, double t) {
   const double p = k.p, q = k.q, R = k.radius, r = k.winding_radius;
   const double cq = std::cos(q * t), sq = std::sin(q * t), cp = std::cos(p * t), sp = std::sin(p * t);
   const glm::dvec3 point((R + r * cq) * cp, (R + r * cq) * sp, r * sq);
-  const glm::dvec3 tangent = glm::normalize(glm::dvec3(-r * q * sq * cp - (R + r * cq) * p * sp,
-                                                       -r * q * sq * sp + (R + r * cq) * p * cp,
-                                                       r * q * cq));
+  const glm::dvec3 tangent = glm::normalize(
+      glm::dvec3(-r * q * sq * cp - (R + r * cq) * p * sp, -r * q * sq * sp + (R + r * cq) * p * cp, r * q * cq));
   const glm::dvec3 offset = point - glm::dvec3(R * cp, R * sp, 0.0);
   const glm::dvec3 normal = glm::normalize(offset - glm::dot(offset, tangent) * tangent);
   return {point, normal, glm::cross(tangent, normal)};
@@ -47,8 +46,8 @@ TubeSegments torus_knot_segments(std::size_t triangles) {
   return s;
 }
 
-void add_torus_knot(Scene& scene, const TorusKnot& knot, TubeSegments segments,
-                    const glm::vec3& centre, float scale, std::uint32_t material) {
+void add_torus_knot(Scene& scene, const TorusKnot& knot, TubeSegments segments, const glm::vec3& centre, float scale,
+                    std::uint32_t material) {
   if (segments.along < 3 || segments.around < 3 || !(scale > 0.f))
     throw std::invalid_argument("add_torus_knot: needs >= 3 x 3 segments and scale > 0");
   const int nu = segments.along, nv = segments.around;
@@ -66,8 +65,7 @@ void add_torus_knot(Scene& scene, const TorusKnot& knot, TubeSegments segments,
   auto idx = [&](int u, int v) { return std::size_t(u % nu) * nv + std::size_t(v % nv); };
   auto tri = [&](std::size_t a, std::size_t b, std::size_t c) {
     // Wind so that e1 x e2 agrees with the (outward) corner normals.
-    if (glm::dot(glm::cross(pos[b] - pos[a], pos[c] - pos[a]), nor[a] + nor[b] + nor[c]) < 0.f)
-      std::swap(b, c);
+    if (glm::dot(glm::cross(pos[b] - pos[a], pos[c] - pos[a]), nor[a] + nor[b] + nor[c]) < 0.f) std::swap(b, c);
     add_triangle(scene, pos[a], pos[b], pos[c], nor[a], nor[b], nor[c], material);
   };
   for (int u = 0; u < nu; ++u)

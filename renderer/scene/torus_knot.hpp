@@ -11,11 +11,11 @@
 namespace oq {
 
 struct TorusKnot {
-  int p = 2;                     // turns around the symmetry axis (local z)
-  int q = 3;                     // turns through the hole
-  double radius = 1.0;           // of the torus the knot winds on
-  double winding_radius = 0.5;   // of the torus' cross-section (the knot's distance from the core)
-  double tube_radius = 0.3;      // of the swept tube (small enough that the tube never meets itself)
+  int p = 2;                    // turns around the symmetry axis (local z)
+  int q = 3;                    // turns through the hole
+  double radius = 1.0;          // of the torus the knot winds on
+  double winding_radius = 0.5;  // of the torus' cross-section (the knot's distance from the core)
+  double tube_radius = 0.3;     // of the swept tube (small enough that the tube never meets itself)
 };
 
 struct TubeSegments {
@@ -33,7 +33,7 @@ TubeSegments torus_knot_segments(std::size_t triangles);
 
 // Appends the knot, local frame scaled by `scale` and centred at `centre` (knot in the local
 // xy plane, so it faces +z). The tube is watertight: the seams reuse the same lattice corners.
-void add_torus_knot(Scene& scene, const TorusKnot& knot, TubeSegments segments,
-                    const glm::vec3& centre, float scale, std::uint32_t material);
+void add_torus_knot(Scene& scene, const TorusKnot& knot, TubeSegments segments, const glm::vec3& centre, float scale,
+                    std::uint32_t material);
 
 }  // namespace oq

@@ -18,8 +18,8 @@ SurfacePoint surface_point(const Scene& scene, const Hit& h, const glm::vec3& ey
   s.ng = s.degenerate ? -s.v : s.outward;
   if (glm::dot(s.ng, s.v) < 0.f) s.ng = -s.ng;
   const float w = 1.f - h.u - h.v;
-  glm::vec3 n = w * scene.normals[3 * h.prim] + h.u * scene.normals[3 * h.prim + 1] +
-                h.v * scene.normals[3 * h.prim + 2];
+  glm::vec3 n =
+      w * scene.normals[3 * h.prim] + h.u * scene.normals[3 * h.prim + 1] + h.v * scene.normals[3 * h.prim + 2];
   const float nl = glm::length(n);
   n = nl > 0.f ? n / nl : s.ng;
   if (glm::dot(n, s.ng) < 0.f) n = -n;

@@ -12,12 +12,12 @@ namespace oq {
 
 // A hit seen from a viewer: the point and its normals, oriented towards the viewer.
 struct SurfacePoint {
-  glm::vec3 p{0.f};        // hit position from the triangle's corners and barycentrics
-  glm::vec3 v{0.f};        // unit, from p towards the viewer (the ray's origin)
-  glm::vec3 ng{0.f};       // unit geometric normal on the viewer's side (v for a degenerate triangle)
-  glm::vec3 n{0.f};        // unit interpolated shading normal, turned to ng's side (ng if none)
-  glm::vec3 outward{0.f};  // unit winding normal e1 x e2 (the triangle's front), zero if degenerate
-  bool degenerate = false; // zero-area triangle: no normal of its own
+  glm::vec3 p{0.f};         // hit position from the triangle's corners and barycentrics
+  glm::vec3 v{0.f};         // unit, from p towards the viewer (the ray's origin)
+  glm::vec3 ng{0.f};        // unit geometric normal on the viewer's side (v for a degenerate triangle)
+  glm::vec3 n{0.f};         // unit interpolated shading normal, turned to ng's side (ng if none)
+  glm::vec3 outward{0.f};   // unit winding normal e1 x e2 (the triangle's front), zero if degenerate
+  bool degenerate = false;  // zero-area triangle: no normal of its own
 };
 
 // `hit` must be a hit; `eye` is where the ray came from (camera position, or a secondary ray's origin).

@@ -36,8 +36,10 @@ Scatter scatter(const glm::vec3& incident, const SurfacePoint& s, const OpticalP
   } else {
     out.reflect_weight = o.mirror;
     if (o.refractive) {
-      if (t) out.refract_weight = o.transmission;
-      else out.reflect_weight = glm::min(o.mirror + o.transmission, glm::vec3(1.f));
+      if (t)
+        out.refract_weight = o.transmission;
+      else
+        out.reflect_weight = glm::min(o.mirror + o.transmission, glm::vec3(1.f));
     }
   }
   if (t) out.refract_dir = *t;

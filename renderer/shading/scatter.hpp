@@ -20,15 +20,15 @@
 namespace oq {
 
 struct Scatter {
-  bool entering = false;                  // travelling against the outward normal
-  float n1 = 1.f, n2 = 1.f;               // indices on the incident and on the far side
+  bool entering = false;     // travelling against the outward normal
+  float n1 = 1.f, n2 = 1.f;  // indices on the incident and on the far side
   bool total_internal_reflection = false;
-  float fresnel = 0.f;                    // R (0 when the material is not Fresnel-weighted)
-  glm::vec3 incident_side{0.f};           // unit geometric normal on the side the ray came from
-  glm::vec3 reflect_dir{0.f};             // unit
-  glm::vec3 refract_dir{0.f};             // unit; meaningful when refract_weight > 0
-  glm::vec3 reflect_weight{0.f};          // zero: no reflected ray
-  glm::vec3 refract_weight{0.f};          // zero: no refracted ray
+  float fresnel = 0.f;            // R (0 when the material is not Fresnel-weighted)
+  glm::vec3 incident_side{0.f};   // unit geometric normal on the side the ray came from
+  glm::vec3 reflect_dir{0.f};     // unit
+  glm::vec3 refract_dir{0.f};     // unit; meaningful when refract_weight > 0
+  glm::vec3 reflect_weight{0.f};  // zero: no reflected ray
+  glm::vec3 refract_weight{0.f};  // zero: no refracted ray
 };
 
 // `incident`: unit direction of the ray that hit `s` (not degenerate).

@@ -123,7 +123,7 @@ fov = 70
   ASSERT_NE(kp, nullptr);
   ASSERT_EQ(kp->keyframes().size(), 3u);
   EXPECT_EQ(kp->keyframes()[1].look_at, glm::dvec3(0, 1, -10));  // inherited from keyframe 0
-  EXPECT_EQ(kp->keyframes()[1].fov_y_deg, 50.f);                  // from [camera]
+  EXPECT_EQ(kp->keyframes()[1].fov_y_deg, 50.f);                 // from [camera]
   EXPECT_EQ(path->at(0).position, glm::vec3(0, 1, 0));
   EXPECT_EQ(path->at(4).position, glm::vec3(2, 1, -2));  // keyframe 1 at the middle frame
   EXPECT_EQ(path->at(8).position, glm::vec3(4, 1, -2));
@@ -157,14 +157,16 @@ TEST(CameraConfig, KeyframeErrorsNameTheKeyframe) {
   EXPECT_CONTAINS(error_of(head), "camera.keyframes: type = \"keyframes\" needs at least 2");
   EXPECT_CONTAINS(error_of(head + "[[camera.keyframes]]\ntime = 0\n[[camera.keyframes]]\nposition = [1, 0, 0]\n"),
                   "camera.keyframes[1].time: is given for some keyframes");
-  EXPECT_CONTAINS(error_of(head + "[[camera.keyframes]]\ntime = 1\n[[camera.keyframes]]\ntime = 1\nposition = [1, 0, 0]\n"),
-                  "camera.keyframes[1].time: 1 must be greater");
+  EXPECT_CONTAINS(
+      error_of(head + "[[camera.keyframes]]\ntime = 1\n[[camera.keyframes]]\ntime = 1\nposition = [1, 0, 0]\n"),
+      "camera.keyframes[1].time: 1 must be greater");
   EXPECT_CONTAINS(error_of(head + "[[camera.keyframes]]\nspeed = 1\n[[camera.keyframes]]\nposition = [1, 0, 0]\n"),
                   "camera.keyframes[0].speed: unknown key");
   EXPECT_CONTAINS(error_of(head + "[[camera.keyframes]]\n[[camera.keyframes]]\nfov = -1\n"), "camera.keyframes[1].fov");
   EXPECT_CONTAINS(error_of(head + "keyframes = 3\n"), "camera.keyframes: expected an array of tables");
-  EXPECT_CONTAINS(error_of(head + "[[camera.keyframes]]\nlook_at = [0, 0, 5]\n[[camera.keyframes]]\nposition = [0, 0, 5]\n"),
-                  "camera.keyframes[1].look_at: equals position");
+  EXPECT_CONTAINS(
+      error_of(head + "[[camera.keyframes]]\nlook_at = [0, 0, 5]\n[[camera.keyframes]]\nposition = [0, 0, 5]\n"),
+      "camera.keyframes[1].look_at: equals position");
 }
 
 TEST(CameraConfig, Orbit) {
@@ -198,7 +200,8 @@ TEST(CameraConfig, SignaturesWithAFrameMapping) {
 [camera]
 type = "signature"
 frames = 4
-signatures = [")") + kSibenik0 + "\", \"" + kSibenik1 + R"("]
+signatures = [")") + kSibenik0 +
+                          "\", \"" + kSibenik1 + R"("]
 axes = ["x", "z", "-y"]
 scale = 2
 translate = [0, -10, 0]
@@ -225,15 +228,19 @@ TEST(CameraConfig, SignatureErrorsNameTheKeyAndCharacter) {
   EXPECT_CONTAINS(e, "camera.signatures: element 1: Aila-Laine signature: invalid character '!' at position 4");
   EXPECT_CONTAINS(error_of(head), "camera.signatures: type = \"signature\" needs");
   EXPECT_CONTAINS(error_of(head + "signatures = [1]\n"), "camera.signatures: expected an array of strings");
-  EXPECT_CONTAINS(error_of(head + "signature = \"" + std::string(kSibenik0) + "\"\naxes = [\"x\", \"y\"]\n"), "camera.axes: expected 3");
+  EXPECT_CONTAINS(error_of(head + "signature = \"" + std::string(kSibenik0) + "\"\naxes = [\"x\", \"y\"]\n"),
+                  "camera.axes: expected 3");
   EXPECT_CONTAINS(error_of(head + "signature = \"" + std::string(kSibenik0) + "\"\naxes = [\"x\", \"y\", \"y\"]\n"),
                   "camera.axes: frame mapping: source axis y is used twice");
-  EXPECT_CONTAINS(error_of(head + "signature = \"" + std::string(kSibenik0) + "\"\nscale = 0\n"), "camera.scale: must be > 0");
+  EXPECT_CONTAINS(error_of(head + "signature = \"" + std::string(kSibenik0) + "\"\nscale = 0\n"),
+                  "camera.scale: must be > 0");
   EXPECT_CONTAINS(error_of(head + "signature = \"" + std::string(kSibenik0) + "\"\nframes = 1\nsignatures = []\n"),
                   "camera.signatures: give either");
-  EXPECT_CONTAINS(error_of(head + "frames = 1\nsignatures = [\"" + std::string(kSibenik0) + "\", \"" + kSibenik1 + "\"]\n"),
-                  "camera.frames:");
-  EXPECT_CONTAINS(error_of(head + "signature = \"" + std::string(kSibenik0) + "\"\nfov = 30\n"), "camera.fov: unknown key");
+  EXPECT_CONTAINS(
+      error_of(head + "frames = 1\nsignatures = [\"" + std::string(kSibenik0) + "\", \"" + kSibenik1 + "\"]\n"),
+      "camera.frames:");
+  EXPECT_CONTAINS(error_of(head + "signature = \"" + std::string(kSibenik0) + "\"\nfov = 30\n"),
+                  "camera.fov: unknown key");
 }
 
 TEST(CameraConfig, OmittedViewKeysComeFromTheGivenDefaults) {

@@ -77,8 +77,8 @@ TEST(Config, SyntaxErrorHasLine) {
 
 TEST(Config, OverridesParseAsTomlOrString) {
   const auto p = write_config("over.toml", "[render]\nwidth = 64\n");
-  const BenchConfig c = load_config(p, {"render.width=32", "run.methods=[\"truth\"]", "scene.path=foo/bar.obj",
-                                        "run.validate=false"});
+  const BenchConfig c =
+      load_config(p, {"render.width=32", "run.methods=[\"truth\"]", "scene.path=foo/bar.obj", "run.validate=false"});
   EXPECT_EQ(c.render.width, 32);
   EXPECT_EQ(c.run.methods, std::vector<std::string>{"truth"});
   EXPECT_FALSE(c.run.validate);
@@ -116,7 +116,8 @@ TEST(Config, ReferenceSection) {
   const BenchConfig c = load_config(p, {});
   EXPECT_FALSE(c.reference.embree_robust);
   EXPECT_EQ(c.reference.truth_bvh.max_leaf_triangles, 4);
-  EXPECT_NE(error_of(write_config("ref2.toml", "[reference]\nrobust = false\n")).find("reference.robust"), std::string::npos);
+  EXPECT_NE(error_of(write_config("ref2.toml", "[reference]\nrobust = false\n")).find("reference.robust"),
+            std::string::npos);
 }
 TEST(Config, OqKeysAreCheckedEvenWithoutTheOqMethod) {
   const std::string e = error_of(write_config("oqk.toml", "[run]\nmethods = [\"truth\"]\n[oq]\nsph_dpth = 3\n"));

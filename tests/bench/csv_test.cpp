@@ -23,9 +23,26 @@ TEST(Csv, ColumnsAreUniqueAndIncludeTheDocumentedOnes) {
   const auto& cols = csv_columns();
   std::set<std::string> s(cols.begin(), cols.end());
   EXPECT_EQ(s.size(), cols.size());
-  for (const char* c : {"scene", "method", "ray_type", "frame", "width", "height", "rays", "cast_ms",
-                        "mrays_s", "hits", "clock", "hit_agreement", "triangle_agreement", "shadow_agreement", "rmse",
-                        "psnr_db", "pass_query_ms", "queries", "box_tests", "tri_tests"})
+  for (const char* c : {"scene",
+                        "method",
+                        "ray_type",
+                        "frame",
+                        "width",
+                        "height",
+                        "rays",
+                        "cast_ms",
+                        "mrays_s",
+                        "hits",
+                        "clock",
+                        "hit_agreement",
+                        "triangle_agreement",
+                        "shadow_agreement",
+                        "rmse",
+                        "psnr_db",
+                        "pass_query_ms",
+                        "queries",
+                        "box_tests",
+                        "tri_tests"})
     EXPECT_TRUE(s.contains(c)) << c;
 }
 

@@ -9,9 +9,11 @@ namespace {
 
 TEST(Metrics, HitAgreementCountsTriangleAndMiss) {
   std::vector<Hit> a(4), b(4);
-  a[0].prim = 1; b[0].prim = 1;   // same triangle
-  a[1].prim = 2; b[1].prim = 3;   // different triangle
-  a[2].prim = 5;                  // hit vs miss
+  a[0].prim = 1;
+  b[0].prim = 1;  // same triangle
+  a[1].prim = 2;
+  b[1].prim = 3;                               // different triangle
+  a[2].prim = 5;                               // hit vs miss
   EXPECT_DOUBLE_EQ(hit_agreement(a, b), 0.5);  // pixel 3: both miss
 }
 
@@ -43,8 +45,8 @@ TEST(Metrics, TiesAtTheSameDistanceAgreeButNotAsTriangles) {
   a[0] = Hit{2.0f, 7, 0.1f, 0.1f};
   b[0] = Hit{2.0f + 1e-6f, 9, 0.2f, 0.2f};  // coplanar duplicate: a tie
   a[1] = Hit{2.0f, 7, 0.f, 0.f};
-  b[1] = Hit{2.1f, 9, 0.f, 0.f};             // a different surface
-  a[2] = Hit{3.0f, 4, 0.f, 0.f};             // hit vs miss
+  b[1] = Hit{2.1f, 9, 0.f, 0.f};  // a different surface
+  a[2] = Hit{3.0f, 4, 0.f, 0.f};  // hit vs miss
   EXPECT_NEAR(hit_agreement(a, b), 1.0 / 3.0, 1e-12);
   EXPECT_NEAR(triangle_agreement(a, b), 0.0, 1e-12);
 }

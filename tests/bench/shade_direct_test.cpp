@@ -29,8 +29,9 @@ TEST(ShadeDirect, WiresPhongPerPixel) {
   std::vector<std::uint8_t> occ(hits.size());
   caster->trace_occluded(shadow, occ, st);
   for (bool with_shadows : {false, true}) {
-    const RgbImage ref = shade_direct(scene, camera, light, hits, with_shadows ? &shadow : nullptr,
-                                      with_shadows ? std::span<const std::uint8_t>(occ) : std::span<const std::uint8_t>());
+    const RgbImage ref =
+        shade_direct(scene, camera, light, hits, with_shadows ? &shadow : nullptr,
+                     with_shadows ? std::span<const std::uint8_t>(occ) : std::span<const std::uint8_t>());
     std::size_t lit = 0;
     for (std::size_t i = 0; i < hits.size(); ++i) {
       if (!hits[i].hit()) continue;

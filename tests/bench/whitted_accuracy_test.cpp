@@ -47,9 +47,7 @@ Case from_config(const std::string& name, int width, int height) {
   return k;
 }
 
-std::filesystem::path cornell(const std::string& file) {
-  return test::shared_scenes_dir() / "cornell_box" / file;
-}
+std::filesystem::path cornell(const std::string& file) { return test::shared_scenes_dir() / "cornell_box" / file; }
 
 // Clear glass and water (their MTL Tf of 0.1 would hide refraction errors in the PSNR).
 std::vector<OpticalProperties> clear_glass(const Scene& s) {
@@ -75,9 +73,8 @@ double surface_agreement(const Scene& scene, const RayTree& tree, std::size_t se
     ++active;
     const Hit& x = a.hits[set][i];
     const Hit& y = b.hits[set][i];
-    agree += x.prim == y.prim ||
-             (x.hit() && y.hit() && scene.material_ids[x.prim] == scene.material_ids[y.prim] &&
-              std::abs(x.t - y.t) <= 1e-5f * std::max(1.f, y.t));
+    agree += x.prim == y.prim || (x.hit() && y.hit() && scene.material_ids[x.prim] == scene.material_ids[y.prim] &&
+                                  std::abs(x.t - y.t) <= 1e-5f * std::max(1.f, y.t));
   }
   return active ? double(agree) / double(active) : 1.0;
 }

@@ -51,7 +51,8 @@ ior = 1.33
 mirror = [0.2, 0.3, 0.4]
 fresnel = false
 direct = 0.5
-)", s);
+)",
+                                s);
   EXPECT_EQ(c.environment, glm::vec3(0.8f, 0.85f, 1.f));
   EXPECT_FLOAT_EQ(c.min_throughput, 0.01f);
   ASSERT_EQ(c.materials.size(), 2u);
@@ -82,7 +83,8 @@ TEST(WhittedConfig, ErrorsNameTheKey) {
   EXPECT_NE(range.find("test.toml:2:"), std::string::npos) << range;
   EXPECT_NE(range.find("shading.materials.glass.transmission"), std::string::npos) << range;
   const std::string type = error_of("[shading.materials.glass]\nmirror = \"shiny\"\n", s);
-  EXPECT_NE(type.find("shading.materials.glass.mirror: expected a number or an array of 3 numbers"), std::string::npos) << type;
+  EXPECT_NE(type.find("shading.materials.glass.mirror: expected a number or an array of 3 numbers"), std::string::npos)
+      << type;
   const std::string ior = error_of("[shading.materials.glass]\nior = 0\n", s);
   EXPECT_NE(ior.find("shading.materials.glass.ior"), std::string::npos) << ior;
   const std::string key = error_of("[shading.materials.glass]\nopacity = 1\n", s);

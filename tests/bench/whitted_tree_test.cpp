@@ -109,7 +109,8 @@ TEST(WhittedTree, BounceZeroIsTheHarnessDirectShading) {
     EXPECT_EQ(a.dir, b.dir);
     EXPECT_EQ(a.tfar, b.tfar);
   }
-  const RgbImage direct = shade_direct(room.scene, room.camera, default_room_light(), res.hits[0], &shadow, res.occluded[1]);
+  const RgbImage direct =
+      shade_direct(room.scene, room.camera, default_room_light(), res.hits[0], &shadow, res.occluded[1]);
   const RgbImage whitted = tracer.composite(tree, res);
   for (std::size_t i = 0; i < direct.pixels.size(); ++i)
     for (int k = 0; k < 3; ++k) ASSERT_NEAR(whitted.pixels[i][k], direct.pixels[i][k], 1e-6f) << i;
@@ -171,8 +172,8 @@ TEST(WhittedTree, SharedRaysGiveEveryMethodTheSameWork) {
   }
   // The mirror and the glass show up in the image: it differs from direct shading.
   const RgbImage whitted = tracer.composite(tree, r);
-  const RgbImage direct = shade_direct(room.scene, room.camera, default_room_light(), r.hits[0],
-                                       &tree.sets[1].rays, r.occluded[1]);
+  const RgbImage direct =
+      shade_direct(room.scene, room.camera, default_room_light(), r.hits[0], &tree.sets[1].rays, r.occluded[1]);
   std::size_t differ = 0;
   for (std::size_t i = 0; i < direct.pixels.size(); ++i)
     differ += glm::length(whitted.pixels[i] - direct.pixels[i]) > 0.02f;

@@ -128,7 +128,9 @@ Scene repeated_triangle(int copies) {
 }
 
 TEST(Bvh, ValidOnProceduralScenesAndLeafSizes) {
-  const std::vector<Scene> scenes = {make_random_soup(3000, 1, 0.05f), make_grid_scene(20), make_box_room(4.f),
+  const std::vector<Scene> scenes = {make_random_soup(3000, 1, 0.05f),
+                                     make_grid_scene(20),
+                                     make_box_room(4.f),
                                      make_uv_sphere(32, 16, glm::vec3(0.f), 1.f),
                                      transformed(make_random_soup(500, 2), 1e6f, glm::vec3(3e6f)),
                                      transformed(make_random_soup(500, 3), 1e-4f, glm::vec3(1e-4f))};

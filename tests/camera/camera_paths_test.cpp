@@ -85,7 +85,7 @@ TEST(KeyframePath, PassesThroughEveryKeyframeExactly) {
 
 TEST(KeyframePath, HonoursGivenTimes) {
   std::vector<Keyframe> keys = walk();
-  keys[1].time = 0.2;  // the second keyframe early
+  keys[1].time = 0.2;                 // the second keyframe early
   const KeyframePath path(keys, 16);  // frame f at time f / 5
   EXPECT_EQ(path.at(1).position, glm::vec3(keys[1].position));
   EXPECT_DOUBLE_EQ(path.time_of(1), 0.2);

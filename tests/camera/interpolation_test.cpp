@@ -30,7 +30,10 @@ TEST(MonotoneCubic, NeverLeavesTheRangeOfNeighbouringValues) {
       const double v = f(x[i] + (x[i + 1] - x[i]) * k / 100.0);
       EXPECT_GE(v, lo - 1e-12);
       EXPECT_LE(v, hi + 1e-12);
-      if (y[i + 1] >= y[i]) EXPECT_GE(v, prev - 1e-12); else EXPECT_LE(v, prev + 1e-12);
+      if (y[i + 1] >= y[i])
+        EXPECT_GE(v, prev - 1e-12);
+      else
+        EXPECT_LE(v, prev + 1e-12);
       prev = v;
     }
   }

@@ -41,7 +41,7 @@ TEST(Bounds, GrowAreaContainsAxis) {
   EXPECT_FLOAT_EQ(b.area(), 2.f * (2.f * 2.f + 2.f * 0.5f + 0.5f * 2.f));
   EXPECT_FLOAT_EQ(b.diagonal(), std::sqrt(4.f + 4.f + 0.25f));
   EXPECT_EQ(b.center(), glm::vec3(0.f, 1.f, 3.25f));
-  EXPECT_TRUE(b.contains(glm::vec3(1.f, 2.f, 3.5f)));   // closed
+  EXPECT_TRUE(b.contains(glm::vec3(1.f, 2.f, 3.5f)));  // closed
   EXPECT_FALSE(b.contains(glm::vec3(1.f, 2.f, 3.51f)));
   EXPECT_EQ(b.largest_axis(), 0);  // x and y tie at 2: x
   Bounds c;

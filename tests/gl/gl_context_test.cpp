@@ -30,9 +30,8 @@ void expect_usable(const GlContext& context, const std::string& backend) {
   glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
   EXPECT_GE(major * 10 + minor, 45);
   EXPECT_TRUE(profile & GL_CONTEXT_CORE_PROFILE_BIT);
-  std::printf("[gl] %-10s %s | %s | %s | GLSL %s%s%s\n", backend.c_str(), info.vendor.c_str(),
-              info.renderer.c_str(), info.version.c_str(), info.glsl_version.c_str(),
-              info.device.empty() ? "" : " | ", info.device.c_str());
+  std::printf("[gl] %-10s %s | %s | %s | GLSL %s%s%s\n", backend.c_str(), info.vendor.c_str(), info.renderer.c_str(),
+              info.version.c_str(), info.glsl_version.c_str(), info.device.empty() ? "" : " | ", info.device.c_str());
 }
 
 // A failure names the tried backend and says why, on one line.
@@ -117,8 +116,7 @@ TEST(GlContext, UnknownBackendIsAnInputError) {
     GlContext context("vulkan");
     FAIL() << "expected an error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "unknown GL backend 'vulkan' (expected auto, egl, egl-device or osmesa)");
+    EXPECT_STREQ(e.what(), "unknown GL backend 'vulkan' (expected auto, egl, egl-device or osmesa)");
   }
   EXPECT_TRUE(is_gl_backend_name("egl-device"));
   EXPECT_FALSE(is_gl_backend_name("EGL"));

@@ -110,13 +110,12 @@ SceneImages render_sphere_scene(GlContext& context) {
   framebuffer.clear_color_uint(1, 0);
   framebuffer.clear_depth(1.0f);
 
-  GlShaderProgram program = GlShaderProgram::graphics(
-      "sphere_scene", {GL_VERTEX_SHADER, "sphere_scene.vert", kSceneVertex},
-      {GL_FRAGMENT_SHADER, "sphere_scene.frag", kSceneFragment});
+  GlShaderProgram program =
+      GlShaderProgram::graphics("sphere_scene", {GL_VERTEX_SHADER, "sphere_scene.vert", kSceneVertex},
+                                {GL_FRAGMENT_SHADER, "sphere_scene.frag", kSceneFragment});
   const glm::vec3 eye(0.3f, 0.5f, 6.0f);
-  const glm::mat4 view_projection =
-      glm::perspective(glm::radians(55.0f), float(kWidth) / float(kHeight), 0.5f, 20.0f) *
-      glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+  const glm::mat4 view_projection = glm::perspective(glm::radians(55.0f), float(kWidth) / float(kHeight), 0.5f, 20.0f) *
+                                    glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
   program.set("view_projection", view_projection);
   program.set("inverse_view_projection", glm::inverse(view_projection));
   program.set("eye", eye);
@@ -132,8 +131,7 @@ SceneImages render_sphere_scene(GlContext& context) {
   glDrawArrays(GL_TRIANGLES, 0, 3 * kTriangles);
   gl_check("sphere scene draw");
 
-  SceneImages images{read_texture<float>(colour), read_texture<std::uint32_t>(ids),
-                     read_texture<float>(depth)};
+  SceneImages images{read_texture<float>(colour), read_texture<std::uint32_t>(ids), read_texture<float>(depth)};
   glBindVertexArray(0);
   glDeleteVertexArrays(1, &vao);
   GlFramebuffer::unbind();
@@ -144,8 +142,7 @@ SceneImages render_sphere_scene(GlContext& context) {
 std::size_t count_differences(const void* a, const void* b, std::size_t count, std::size_t size) {
   std::size_t differences = 0;
   for (std::size_t i = 0; i < count; ++i)
-    if (std::memcmp(static_cast<const char*>(a) + i * size, static_cast<const char*>(b) + i * size,
-                    size) != 0)
+    if (std::memcmp(static_cast<const char*>(a) + i * size, static_cast<const char*>(b) + i * size, size) != 0)
       ++differences;
   return differences;
 }
@@ -172,14 +169,15 @@ TEST(GlIdenticalImages, EglAndOsMesaRenderTheSameBits) {
   ASSERT_EQ(from_egl.colour.size(), from_osmesa.colour.size());
   ASSERT_EQ(from_egl.ids.size(), from_osmesa.ids.size());
   ASSERT_EQ(from_egl.depth.size(), from_osmesa.depth.size());
-  EXPECT_EQ(count_differences(from_egl.colour.data(), from_osmesa.colour.data(),
-                              from_egl.colour.size() / 4, 4 * sizeof(float)), 0u)
+  EXPECT_EQ(count_differences(from_egl.colour.data(), from_osmesa.colour.data(), from_egl.colour.size() / 4,
+                              4 * sizeof(float)),
+            0u)
       << "colour pixels differ between " << egl_backend << " and osmesa";
-  EXPECT_EQ(count_differences(from_egl.ids.data(), from_osmesa.ids.data(), from_egl.ids.size(),
-                              sizeof(std::uint32_t)), 0u)
+  EXPECT_EQ(count_differences(from_egl.ids.data(), from_osmesa.ids.data(), from_egl.ids.size(), sizeof(std::uint32_t)),
+            0u)
       << "triangle ids differ between " << egl_backend << " and osmesa";
-  EXPECT_EQ(count_differences(from_egl.depth.data(), from_osmesa.depth.data(), from_egl.depth.size(),
-                              sizeof(float)), 0u)
+  EXPECT_EQ(count_differences(from_egl.depth.data(), from_osmesa.depth.data(), from_egl.depth.size(), sizeof(float)),
+            0u)
       << "depths differ between " << egl_backend << " and osmesa";
 }
 
@@ -199,9 +197,8 @@ TEST(GlIdenticalImages, HitDistancesMatchTheCpu) {
     spheres.emplace_back(glm::dvec3((a + b + c) / 3.0f), double(radius(rng)));
   }
   const glm::dvec3 eye(0.3, 0.5, 6.0);
-  const glm::dmat4 inverse_vp = glm::inverse(
-      glm::perspective(glm::radians(55.0), double(kWidth) / kHeight, 0.5, 20.0) *
-      glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0)));
+  const glm::dmat4 inverse_vp = glm::inverse(glm::perspective(glm::radians(55.0), double(kWidth) / kHeight, 0.5, 20.0) *
+                                             glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0)));
   int checked = 0;
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) {

@@ -57,14 +57,10 @@ TEST_F(GlObjects, TextureFormatsRoundTrip) {
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = float(i) * scale - 4.0f;
     return v;
   };
-  for (TextureFormat f : {TextureFormat::R16F, TextureFormat::R32F})
-    expect_round_trip(f, ramp(1, 0.5f), w, h);
-  for (TextureFormat f : {TextureFormat::RG16F, TextureFormat::RG32F})
-    expect_round_trip(f, ramp(2, 0.25f), w, h);
-  for (TextureFormat f : {TextureFormat::RGB16F, TextureFormat::RGB32F})
-    expect_round_trip(f, ramp(3, 0.125f), w, h);
-  for (TextureFormat f : {TextureFormat::RGBA16F, TextureFormat::RGBA32F})
-    expect_round_trip(f, ramp(4, 0.5f), w, h);
+  for (TextureFormat f : {TextureFormat::R16F, TextureFormat::R32F}) expect_round_trip(f, ramp(1, 0.5f), w, h);
+  for (TextureFormat f : {TextureFormat::RG16F, TextureFormat::RG32F}) expect_round_trip(f, ramp(2, 0.25f), w, h);
+  for (TextureFormat f : {TextureFormat::RGB16F, TextureFormat::RGB32F}) expect_round_trip(f, ramp(3, 0.125f), w, h);
+  for (TextureFormat f : {TextureFormat::RGBA16F, TextureFormat::RGBA32F}) expect_round_trip(f, ramp(4, 0.5f), w, h);
   std::vector<std::uint8_t> bytes(std::size_t(w * h * 4));
   for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = std::uint8_t(i * 7);
   expect_round_trip(TextureFormat::RGBA8, bytes, w, h);
@@ -96,8 +92,7 @@ TEST_F(GlObjects, ReadBackRowOrder) {
   const std::vector<float> rows = {0, 1, 10, 11, 20, 21};  // row 0 (bottom) first
   texture.upload(rows.data(), rows.size() * sizeof(float));
   EXPECT_EQ(read_texture<float>(texture, RowOrder::bottom_up), rows);
-  EXPECT_EQ(read_texture<float>(texture, RowOrder::top_down),
-            (std::vector<float>{20, 21, 10, 11, 0, 1}));
+  EXPECT_EQ(read_texture<float>(texture, RowOrder::top_down), (std::vector<float>{20, 21, 10, 11, 0, 1}));
 }
 
 TEST_F(GlObjects, FramebufferWithSeveralOutputs) {
@@ -113,8 +108,8 @@ void main() {
 }
 )";
   const int w = 7, h = 4;
-  GlTexture2D colour(w, h, TextureFormat::RGBA32F), id(w, h, TextureFormat::R32UI),
-      normal(w, h, TextureFormat::RG16F), depth(w, h, TextureFormat::Depth24);
+  GlTexture2D colour(w, h, TextureFormat::RGBA32F), id(w, h, TextureFormat::R32UI), normal(w, h, TextureFormat::RG16F),
+      depth(w, h, TextureFormat::Depth24);
   GlFramebuffer framebuffer("gbuffer");
   framebuffer.attach_color(0, colour);
   framebuffer.attach_color(1, id);
@@ -127,9 +122,9 @@ void main() {
   framebuffer.bind();
   glEnable(GL_DEPTH_TEST);
   test::EmptyVertexArray vao;
-  GlShaderProgram program = GlShaderProgram::graphics(
-      "gbuffer", {GL_VERTEX_SHADER, "fullscreen.vert", test::kFullscreenVertex},
-      {GL_FRAGMENT_SHADER, "gbuffer.frag", fragment});
+  GlShaderProgram program =
+      GlShaderProgram::graphics("gbuffer", {GL_VERTEX_SHADER, "fullscreen.vert", test::kFullscreenVertex},
+                                {GL_FRAGMENT_SHADER, "gbuffer.frag", fragment});
   program.use();
   glDrawArrays(GL_TRIANGLES, 0, 3);
   const auto colours = read_color_attachment<float>(framebuffer, 0);
@@ -151,8 +146,7 @@ void main() {
   framebuffer.bind({1});
   framebuffer.clear_color_uint(1, 42);
   framebuffer.clear_color(2, 1.0f, 2.0f, 0.0f, 0.0f);
-  EXPECT_EQ(read_color_attachment<std::uint32_t>(framebuffer, 1),
-            std::vector<std::uint32_t>(std::size_t(w * h), 42u));
+  EXPECT_EQ(read_color_attachment<std::uint32_t>(framebuffer, 1), std::vector<std::uint32_t>(std::size_t(w * h), 42u));
   EXPECT_EQ(read_color_attachment<float>(framebuffer, 2)[1], 2.0f);
   EXPECT_THROW(framebuffer.clear_color(1, 0, 0, 0, 0), GlError);  // integer attachment
   EXPECT_THROW(read_color_attachment<float>(framebuffer, 5), GlError);
@@ -165,11 +159,11 @@ TEST_F(GlObjects, FramebufferErrorsNameTheFramebuffer) {
     empty.check_complete();
     FAIL() << "an attachment-less framebuffer is incomplete";
   } catch (const GlError& e) {
-    EXPECT_STREQ(e.what(), "framebuffer 'shadow_rays' incomplete: "
-                           "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT (attachments: none)");
+    EXPECT_STREQ(e.what(),
+                 "framebuffer 'shadow_rays' incomplete: "
+                 "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT (attachments: none)");
   }
-  GlTexture2D a(8, 8, TextureFormat::RGBA8), b(4, 4, TextureFormat::RGBA8),
-      d(8, 8, TextureFormat::Depth32F);
+  GlTexture2D a(8, 8, TextureFormat::RGBA8), b(4, 4, TextureFormat::RGBA8), d(8, 8, TextureFormat::Depth32F);
   empty.attach_color(0, a);
   EXPECT_THROW(empty.attach_color(1, b), GlError);  // size mismatch
   EXPECT_THROW(empty.attach_color(1, d), GlError);  // depth as colour

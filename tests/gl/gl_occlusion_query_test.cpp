@@ -51,9 +51,9 @@ class OcclusionQueries : public ::testing::Test {
   test::EmptyVertexArray vao_;
   GlTexture2D depth_{kWidth, kHeight, TextureFormat::Depth32F};
   GlFramebuffer framebuffer_{"occlusion"};
-  GlShaderProgram program_ = GlShaderProgram::graphics(
-      "discard", {GL_VERTEX_SHADER, "fullscreen.vert", test::kFullscreenVertex},
-      {GL_FRAGMENT_SHADER, "discard.frag", kDiscardFragment});
+  GlShaderProgram program_ =
+      GlShaderProgram::graphics("discard", {GL_VERTEX_SHADER, "fullscreen.vert", test::kFullscreenVertex},
+                                {GL_FRAGMENT_SHADER, "discard.frag", kDiscardFragment});
 };
 
 TEST_F(OcclusionQueries, SamplesPassedCountsTheKeptHalf) {

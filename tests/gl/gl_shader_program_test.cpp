@@ -18,10 +18,8 @@ namespace {
 
 TEST(InjectPrelude, GoesRightAfterTheVersionLineAndKeepsLineNumbers) {
   const std::string out =
-      inject_prelude("a.glsl", "// header comment\n#version 450 core\nvoid main() {}\n",
-                     "#define A 1\n#define B 2\n");
-  EXPECT_EQ(out,
-            "// header comment\n#version 450 core\n#define A 1\n#define B 2\n#line 3\nvoid main() {}\n");
+      inject_prelude("a.glsl", "// header comment\n#version 450 core\nvoid main() {}\n", "#define A 1\n#define B 2\n");
+  EXPECT_EQ(out, "// header comment\n#version 450 core\n#define A 1\n#define B 2\n#line 3\nvoid main() {}\n");
   EXPECT_EQ(inject_prelude("b.glsl", "#version 450", ""), "#version 450\n#line 2\n");
   try {
     inject_prelude("noversion.frag.glsl", "void main() {}\n", "");
@@ -69,10 +67,12 @@ TEST_F(ShaderProgramTest, CompileErrorNamesTheShaderAndTheLine) {
 
 TEST_F(ShaderProgramTest, LinkErrorNamesTheProgram) {
   // The fragment shader reads a varying no vertex shader writes.
-  const char* fragment = "#version 450 core\nin vec3 never_written;\nout vec4 c;\n"
-                         "void main() { c = vec4(never_written, 1.0); }\n";
-  const char* vertex = "#version 450 core\nout vec2 something_else;\n"
-                       "void main() { something_else = vec2(0.0); gl_Position = vec4(0.0); }\n";
+  const char* fragment =
+      "#version 450 core\nin vec3 never_written;\nout vec4 c;\n"
+      "void main() { c = vec4(never_written, 1.0); }\n";
+  const char* vertex =
+      "#version 450 core\nout vec2 something_else;\n"
+      "void main() { something_else = vec2(0.0); gl_Position = vec4(0.0); }\n";
   try {
     GlShaderProgram::graphics("mismatch", {GL_VERTEX_SHADER, "m.vert", vertex},
                               {GL_FRAGMENT_SHADER, "m.frag", fragment});
@@ -97,8 +97,7 @@ void main() {
 )";
   ShaderDefines defines;
   defines.set("GROUP", 64LL).set("SCALE", "3u");
-  GlShaderProgram program =
-      GlShaderProgram::compute("scale", {GL_COMPUTE_SHADER, "scale.comp.glsl", source}, defines);
+  GlShaderProgram program = GlShaderProgram::compute("scale", {GL_COMPUTE_SHADER, "scale.comp.glsl", source}, defines);
   std::vector<std::uint32_t> values(1000);
   std::iota(values.begin(), values.end(), 0u);
   GlBuffer buffer = GlBuffer::from(values, GL_DYNAMIC_COPY);

@@ -33,11 +33,15 @@ void main() {
 // An empty vertex array object (core profiles need one bound to draw).
 class EmptyVertexArray {
  public:
-  EmptyVertexArray() { glCreateVertexArrays(1, &id_); glBindVertexArray(id_); }
+  EmptyVertexArray() {
+    glCreateVertexArrays(1, &id_);
+    glBindVertexArray(id_);
+  }
   ~EmptyVertexArray() { glDeleteVertexArrays(1, &id_); }
   EmptyVertexArray(const EmptyVertexArray&) = delete;
   EmptyVertexArray& operator=(const EmptyVertexArray&) = delete;
   GLuint id() const { return id_; }
+
  private:
   GLuint id_ = 0;
 };

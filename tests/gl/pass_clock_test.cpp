@@ -55,9 +55,9 @@ TEST_P(PassClockTiming, TimesNamedPassesIntoFrameStats) {
   framebuffer.attach_color(0, target);
   framebuffer.check_complete();
   framebuffer.bind();
-  GlShaderProgram busy = GlShaderProgram::graphics(
-      "busy", {GL_VERTEX_SHADER, "fullscreen.vert", test::kFullscreenVertex},
-      {GL_FRAGMENT_SHADER, "busy.frag", kBusyFragment});
+  GlShaderProgram busy =
+      GlShaderProgram::graphics("busy", {GL_VERTEX_SHADER, "fullscreen.vert", test::kFullscreenVertex},
+                                {GL_FRAGMENT_SHADER, "busy.frag", kBusyFragment});
   busy.use();
 
   PassClock clock(GetParam());
@@ -95,8 +95,7 @@ TEST_P(PassClockTiming, TimesNamedPassesIntoFrameStats) {
     // passes of one iteration, and no pass takes seconds. (llvmpipe's GL_TIME_ELAPSED results
     // are not checked: they are the garbage that makes cpu_finish necessary, ~2e6 ms here.)
     EXPECT_GT(stats.pass_ms.at("gbuffer"), stats.pass_ms.at("query"));
-    for (const char* pass : {"gbuffer", "query", "shading"})
-      EXPECT_LT(stats.pass_ms.at(pass), 10000.0) << pass;
+    for (const char* pass : {"gbuffer", "query", "shading"}) EXPECT_LT(stats.pass_ms.at(pass), 10000.0) << pass;
   }
   std::printf("[gl] %s: gbuffer %.3f ms, query %.3f ms, shading %.3f ms\n", stats.clock.c_str(),
               stats.pass_ms.at("gbuffer"), stats.pass_ms.at("query"), stats.pass_ms.at("shading"));

@@ -21,8 +21,8 @@
 namespace oq::test {
 
 // Möller-Trumbore in double; t strictly inside (tnear, tfar); degenerate triangles never hit.
-inline bool cpu_triangle_hit(const Scene& scene, std::uint32_t tri, const Ray& r, double tfar, double& t,
-                             double& u, double& v) {
+inline bool cpu_triangle_hit(const Scene& scene, std::uint32_t tri, const Ray& r, double tfar, double& t, double& u,
+                             double& v) {
   const glm::dvec3 a(scene.corner(tri, 0)), b(scene.corner(tri, 1)), c(scene.corner(tri, 2));
   const glm::dvec3 o(r.org), d(r.dir);
   const glm::dvec3 e1 = b - a, e2 = c - a;
@@ -165,8 +165,8 @@ class CpuPairingBackend : public PairingBackend {
 };
 
 // Brute force over all triangles (the same test), for comparison.
-inline void brute_force(const Scene& scene, std::span<const Ray> rays, bool any_hit,
-                        std::vector<std::uint32_t>& prims, std::vector<double>& ts) {
+inline void brute_force(const Scene& scene, std::span<const Ray> rays, bool any_hit, std::vector<std::uint32_t>& prims,
+                        std::vector<double>& ts) {
   prims.assign(rays.size(), kNoHit);
   ts.assign(rays.size(), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < rays.size(); ++i) {

@@ -26,8 +26,8 @@ namespace {
 
 struct FrameAccuracy {
   double psnr_db = 0.0;
-  double shadow_agreement = 0.0;        // frame rays: pairing vs truth on the same rays
-  double shadow_agreement_exact = 0.0;  // frame decisions vs truth's from exact hits
+  double shadow_agreement = 0.0;                    // frame rays: pairing vs truth on the same rays
+  double shadow_agreement_exact = 0.0;              // frame decisions vs truth's from exact hits
   std::size_t lit_pixels = 0, shadowed_pixels = 0;  // truth's, to show the view has both
 };
 
@@ -90,8 +90,10 @@ TEST(OqFramePath, HallMatchesTruthPixelByPixel) {
 // same view; the metrics must see it.
 TEST(OqFramePath, GBufferSurfaceLossIsMeasured) {
   const Scene hall = make_arcade_hall();
-  const FrameAccuracy exact = measure_frame(hall, hall_camera_pose(), hall_light(), 256, 192, surface(FrameSurface::Exact));
-  const FrameAccuracy thesis = measure_frame(hall, hall_camera_pose(), hall_light(), 256, 192, surface(FrameSurface::GBuffer));
+  const FrameAccuracy exact =
+      measure_frame(hall, hall_camera_pose(), hall_light(), 256, 192, surface(FrameSurface::Exact));
+  const FrameAccuracy thesis =
+      measure_frame(hall, hall_camera_pose(), hall_light(), 256, 192, surface(FrameSurface::GBuffer));
   // Measured: exact 1.0 / 59.7 dB, thesis 0.99954 / 42.2 dB.
   EXPECT_LT(thesis.shadow_agreement_exact, 0.9998);
   EXPECT_LT(thesis.psnr_db, exact.psnr_db - 5.0);

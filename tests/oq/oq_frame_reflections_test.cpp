@@ -57,7 +57,8 @@ TEST(OqFrameReflections, GpuReflectionRaysMatchTheCpusAndTheirHitsTruth) {
   ASSERT_EQ(fp.reflection_bounces(), 2);
   ASSERT_EQ(fp.reflection_bounces_cast(), 2);
   const auto first = queries_by_set(oq);
-  for (const char* k : {"frame:shadow/0", "frame:reflection/0", "frame:shadow/1", "frame:reflection/1", "frame:shadow/2"})
+  for (const char* k :
+       {"frame:shadow/0", "frame:reflection/0", "frame:shadow/1", "frame:reflection/1", "frame:shadow/2"})
     ASSERT_TRUE(first.contains(k)) << k;
 
   // Bounce 0 against rays built on the CPU from truth's primary hits by the CPU Whitted rule.
@@ -94,7 +95,8 @@ TEST(OqFrameReflections, GpuReflectionRaysMatchTheCpusAndTheirHitsTruth) {
     SCOPED_TRACE(testing::Message() << "bounce " << b);
     const RayImage rays = fp.read_reflection_rays(b);
     EXPECT_GT(rays.active_count(), 300u);
-    EXPECT_GE(test::active_hit_agreement(rays, fp.read_reflection_hits(b), closest(*truth, rays)), 0.9995);  // measured: 1.0
+    EXPECT_GE(test::active_hit_agreement(rays, fp.read_reflection_hits(b), closest(*truth, rays)),
+              0.9995);  // measured: 1.0
   }
   // Kept across frames: each set queries less in the second frame.
   FrameStats s1;
@@ -116,7 +118,8 @@ TEST(OqFrameReflections, MirrorsChangeOnlyMirrorPixels) {
     oq.build(scene);
     FrameStats s;
     FrameImage img = oq.render_frame(cam, kLight, s);
-    for (const char* k : {"gbuffer", "shading", "ray_init", "query", "composite"}) EXPECT_TRUE(s.pass_ms.contains(k)) << k;
+    for (const char* k : {"gbuffer", "shading", "ray_init", "query", "composite"})
+      EXPECT_TRUE(s.pass_ms.contains(k)) << k;
     // The live masks the pairing got from the GPU are the CPU's masks of the same rays.
     const OqFramePath& fp = *oq.frame_path();
     ActivePixelTable active;

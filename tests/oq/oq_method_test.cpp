@@ -13,8 +13,8 @@
 namespace oq {
 namespace {
 
-using test::grid_camera;
 using test::compare_hits;
+using test::grid_camera;
 
 struct Frames {
   std::vector<FrameStats> stats;
@@ -23,8 +23,8 @@ struct Frames {
 // Traces `frames` primary frames with oq and checks each against truth. Measured: 1.0 in every
 // test but ExtremeLeafSizesAndSphDepths (0.99956: one ray of 61x37 on a grid edge, a tie), so the
 // default bound allows one ray in 2,000.
-Frames expect_primary_agreement(const Scene& scene, const PinholeCamera& cam, const OqParams& params,
-                                int frames = 2, double required = 0.9995, bool ties = false) {
+Frames expect_primary_agreement(const Scene& scene, const PinholeCamera& cam, const OqParams& params, int frames = 2,
+                                double required = 0.9995, bool ties = false) {
   auto truth = test::truth_for(scene);
   const std::size_t n = std::size_t(cam.width()) * std::size_t(cam.height());
   std::vector<Hit> expected(n), got(n);
@@ -185,10 +185,12 @@ TEST(OqMethod, StatsNameTheFixedColumns) {
   oq.trace_primary(grid_camera(32, 24), hits, s);
   for (const char* k : {"merge", "render_visible", "query", "render_new", "query_wait", "upload", "readback"})
     EXPECT_TRUE(s.pass_ms.contains(k)) << k;
-  for (const char* k : {"queries", "queries_visible", "qph_pairs", "qph_leaves", "pairs_rendered", "box_tests", "tri_tests"})
+  for (const char* k :
+       {"queries", "queries_visible", "qph_pairs", "qph_leaves", "pairs_rendered", "box_tests", "tri_tests"})
     EXPECT_TRUE(s.counters.contains(k)) << k;
   EXPECT_EQ(s.clock, oq.gl_info().timer_queries_trustworthy ? "timer_query" : "cpu_finish");
-  EXPECT_NEAR(s.cast_ms, s.pass_ms["merge"] + s.pass_ms["render_visible"] + s.pass_ms["query"] + s.pass_ms["render_new"], 1e-9);
+  EXPECT_NEAR(s.cast_ms,
+              s.pass_ms["merge"] + s.pass_ms["render_visible"] + s.pass_ms["query"] + s.pass_ms["render_new"], 1e-9);
   EXPECT_LE(s.counters["queries_visible"], s.counters["queries"]);
   EXPECT_FALSE(oq.description().at("gl_renderer").empty());
   EXPECT_TRUE(oq.gl_info().debug);  // the tests run on debug contexts: GL errors abort
@@ -213,7 +215,8 @@ TEST(OqMethod, ShadowRaysAgreeWithTruth) {
   for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
     for (bool coherence : {true, false})
       for (double requery : {0.0, 1.0}) {
-        SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence << " requery " << requery);
+        SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence << " requery "
+                                        << requery);
         OqParams p = test::small_params();
         p.split = split;
         p.temporal_coherence = coherence;
@@ -225,8 +228,7 @@ TEST(OqMethod, ShadowRaysAgreeWithTruth) {
           oq.trace_occluded(rays, got, s);
           const auto g = test::compare_occlusion(rays, got, expected);
           EXPECT_GE(g.fraction(), 0.9995) << g.agree << " of " << g.rays;  // measured: 1.0
-          EXPECT_LE(s.counters["box_tests"] / std::max<std::uint64_t>(1, s.counters["queries"]),
-                    std::uint64_t(w * h));
+          EXPECT_LE(s.counters["box_tests"] / std::max<std::uint64_t>(1, s.counters["queries"]), std::uint64_t(w * h));
         }
       }
 }
@@ -319,7 +321,8 @@ TEST(OqMethod, RenderFrameShadesAndTimesEveryPass) {
   FrameStats s;
   const FrameImage img = oq.render_frame(grid_camera(64, 48), glm::vec3(1.5f, 0.45f, 1.2f), s);
   ASSERT_EQ(img.rgb.size(), 64u * 48u * 3u);
-  for (const char* k : {"gbuffer", "shading", "ray_init", "merge", "render_visible", "query", "render_new", "composite"})
+  for (const char* k :
+       {"gbuffer", "shading", "ray_init", "merge", "render_visible", "query", "render_new", "composite"})
     EXPECT_TRUE(s.pass_ms.contains(k)) << k;
   // Lit floor, shadowed floor and background differ.
   std::set<int> levels;
@@ -327,7 +330,6 @@ TEST(OqMethod, RenderFrameShadesAndTimesEveryPass) {
   EXPECT_GE(levels.size(), 4u);
   EXPECT_GT(s.counters["queries"], 0u);
 }
-
 
 TEST(OqMethod, GpuCountersMatchTheCpuCount) {
   const Scene scene = make_grid_scene(8);
@@ -353,7 +355,6 @@ TEST(OqMethod, GpuCountersMatchTheCpuCount) {
     EXPECT_GT(sg.counters["tri_tests"], 0u);
   }
 }
-
 
 TEST(OqMethod, EglAndOsMesaGiveIdenticalHits) {
   const Scene scene = make_grid_scene(8);

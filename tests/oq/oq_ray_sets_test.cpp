@@ -55,8 +55,8 @@ struct SetRun {
 // Casts every set once per frame with `oq` (in the given order), checks each against truth and
 // returns the queries per set and frame.
 std::map<std::pair<std::string, int>, std::vector<std::uint64_t>> run_sets(OqMethod& oq, RayCaster& truth,
-                                                                          const std::vector<SetRun>& sets,
-                                                                          int frames) {
+                                                                           const std::vector<SetRun>& sets,
+                                                                           int frames) {
   std::map<std::pair<std::string, int>, std::vector<std::uint64_t>> queries;
   for (int f = 0; f < frames; ++f)
     for (const SetRun& s : sets) {

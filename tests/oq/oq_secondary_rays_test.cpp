@@ -34,8 +34,8 @@ PinholeCamera camera_towards(const glm::vec3& at, int w, int h, float fov = 60.f
 
 // Casts `rays` as set (type, bounce) with `oq` over two frames, checks both against truth
 // (>= 99.9% of the active rays, same-distance ties counted) and returns the last hits.
-std::vector<Hit> expect_agreement(OqMethod& oq, RayCaster& truth, const RayImage& rays, const char* type,
-                                  int bounce, double required = 0.9995) {  // measured: 1.0
+std::vector<Hit> expect_agreement(OqMethod& oq, RayCaster& truth, const RayImage& rays, const char* type, int bounce,
+                                  double required = 0.9995) {  // measured: 1.0
   const std::vector<Hit> expected = closest(truth, rays);
   std::vector<Hit> got(rays.rays.size());
   for (int f = 0; f < 2; ++f) {
@@ -83,19 +83,22 @@ TEST(OqSecondaryRays, GrazingAndAxisParallelRaysFromSurfaces) {
   const float diag = scene.bounds().diagonal();
   const float eps = offset_epsilon(glm::vec3(2.f), diag);
   // Directions with exact zeros (and negative zeros), diagonals in a plane, and grazing ones.
-  const std::vector<glm::vec3> dirs = {
-      {1, 0, 0},        {-1, 0, 0},        {0, 0, 1},           {0, 0, -1},      {-0.f, 0, 1},
-      {1, 0, 1},        {1, -0.f, -1},     {0, 1, 0},           {1, 1e-4f, 0},   {1, -1e-5f, 0.3f},
-      {0, 1e-6f, -1},   {-1, 2e-3f, -1},   {0.3f, -1e-3f, 1},   {1e-7f, 1, 0},   {0.5f, 1e-4f, -1}};
+  const std::vector<glm::vec3> dirs = {{1, 0, 0},         {-1, 0, 0},        {0, 0, 1},        {0, 0, -1},
+                                       {-0.f, 0, 1},      {1, 0, 1},         {1, -0.f, -1},    {0, 1, 0},
+                                       {1, 1e-4f, 0},     {1, -1e-5f, 0.3f}, {0, 1e-6f, -1},   {-1, 2e-3f, -1},
+                                       {0.3f, -1e-3f, 1}, {1e-7f, 1, 0},     {0.5f, 1e-4f, -1}};
   const int w = int(dirs.size()), h = 36;
   RayImage rays(w, h);
   for (int y = 0; y < h; ++y) {
     // Origins just above the floor, just off a wall, on the room's centre lines and on the box top.
     const float s = -1.9f + 3.8f * float(y % 12) / 11.f;
     glm::vec3 org;
-    if (y < 12) org = {s, -2.f + eps, 0.37f * s};
-    else if (y < 24) org = {-2.f + eps, 0.29f * s, s};
-    else org = {glm::mix(kBoxLo.x, kBoxHi.x, float(y - 24) / 11.f), kBoxHi.y + eps, 0.5f * (kBoxLo.z + kBoxHi.z)};
+    if (y < 12)
+      org = {s, -2.f + eps, 0.37f * s};
+    else if (y < 24)
+      org = {-2.f + eps, 0.29f * s, s};
+    else
+      org = {glm::mix(kBoxLo.x, kBoxHi.x, float(y - 24) / 11.f), kBoxHi.y + eps, 0.5f * (kBoxLo.z + kBoxHi.z)};
     for (int x = 0; x < w; ++x) {
       Ray r;
       r.org = org;

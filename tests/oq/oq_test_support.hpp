@@ -17,11 +17,11 @@
 namespace oq::test {
 
 struct Agreement {
-  std::size_t rays = 0;    // compared rays (active ones for secondary rays)
-  std::size_t agree = 0;   // same triangle (or same occlusion)
-  std::size_t ties = 0;    // different triangles hit at the same distance (coplanar overlapping or
-                           // duplicate triangles, or a shared edge): either answer is right
-  std::size_t t_off = 0;   // same triangle but t off by more than 1e-4 relative
+  std::size_t rays = 0;   // compared rays (active ones for secondary rays)
+  std::size_t agree = 0;  // same triangle (or same occlusion)
+  std::size_t ties = 0;   // different triangles hit at the same distance (coplanar overlapping or
+                          // duplicate triangles, or a shared edge): either answer is right
+  std::size_t t_off = 0;  // same triangle but t off by more than 1e-4 relative
   double fraction() const { return rays ? double(agree) / double(rays) : 1.0; }
   double fraction_with_ties() const { return rays ? double(agree + ties) / double(rays) : 1.0; }
 };

@@ -12,8 +12,8 @@
 namespace oq {
 namespace {
 
-using test::grid_camera;
 using test::CpuPairingBackend;
+using test::grid_camera;
 
 struct Case {
   int leaf = 4;
@@ -70,8 +70,8 @@ TEST(Pairing, ExactClosestHitsForEveryParameterCombination) {
   for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
     for (bool coherence : {true, false})
       for (double requery : {0.0, 1.0, 0.3}) {
-        SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence
-                                        << " requery " << requery);
+        SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence << " requery "
+                                        << requery);
         expect_exact(scene, rays, w, h, Case{4, 3, split, coherence, requery, 8}, false);
       }
 }

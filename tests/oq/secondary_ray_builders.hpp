@@ -29,8 +29,7 @@ inline RayImage camera_rays(const PinholeCamera& cam) {
 }
 
 // The unit geometric normal of the hit triangle on the side `from` lies (false when degenerate).
-inline bool incident_normal(const Scene& scene, const Hit& h, const glm::vec3& p, const glm::vec3& from,
-                            glm::vec3& n) {
+inline bool incident_normal(const Scene& scene, const Hit& h, const glm::vec3& p, const glm::vec3& from, glm::vec3& n) {
   const glm::vec3 g = scene.geometric_normal(h.prim);
   const float l = glm::length(g);
   if (!(l > 0.f)) return false;

@@ -35,9 +35,13 @@ Case scaled(const char* label, const Case& c, float scale, glm::vec3 offset) {
 std::vector<Case> cases() {
   std::vector<Case> v;
   v.push_back({"grid", make_grid_scene(12), look({0.3f, 1.2f, 1.8f}, {0.f, 0.f, 0.f}), {0.5f, 2.f, 0.5f}});
-  v.push_back({"soup", make_random_soup(2000, 3, 0.05f), look({0.5f, 0.6f, 2.2f}, {0.5f, 0.5f, 0.5f}, 45.f),
+  v.push_back({"soup",
+               make_random_soup(2000, 3, 0.05f),
+               look({0.5f, 0.6f, 2.2f}, {0.5f, 0.5f, 0.5f}, 45.f),
                {1.5f, 2.f, 1.5f}});
-  v.push_back({"sphere", make_uv_sphere(48, 24, glm::vec3(0.f), 1.f), look({0.3f, 0.5f, 1.6f}, {0.f, 0.f, 0.f}),
+  v.push_back({"sphere",
+               make_uv_sphere(48, 24, glm::vec3(0.f), 1.f),
+               look({0.3f, 0.5f, 1.6f}, {0.f, 0.f, 0.f}),
                {3.f, 3.f, 3.f}});
   v.push_back({"room", make_box_room(4.f), look({1.1f, 0.6f, 1.7f}, {-0.3f, -0.4f, 0.f}, 90.f), {0.3f, 1.5f, -0.4f}});
   v.push_back(scaled("grid-huge", v[0], 1e6f, {3e6f, -2e6f, 5e5f}));

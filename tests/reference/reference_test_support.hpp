@@ -65,8 +65,10 @@ inline Agreement compare(const std::vector<Hit>& a, const std::vector<Hit>& b) {
   Agreement r;
   r.rays = a.size();
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].prim == b[i].prim) ++r.same;
-    else if (same_point(a[i], b[i])) ++r.ties;
+    if (a[i].prim == b[i].prim)
+      ++r.same;
+    else if (same_point(a[i], b[i]))
+      ++r.ties;
   }
   return r;
 }

@@ -29,7 +29,10 @@ TEST(Truth, AgreesWithEmbreeOnProceduralScenes) {
   const Case cases[] = {
       {"grid", make_grid_scene(16), look({0.3f, 1.2f, 1.8f}, {0.f, 0.f, 0.f}), {0.5f, 2.f, 0.5f}},
       {"soup", make_random_soup(3000, 5, 0.02f), look({0.5f, 0.6f, 2.2f}, {0.5f, 0.5f, 0.5f}, 45.f), {2.f, 2.f, 2.f}},
-      {"sphere", make_uv_sphere(64, 32, glm::vec3(0.f), 1.f), look({0.4f, 0.7f, 2.5f}, {0.f, 0.f, 0.f}), {3.f, 3.f, 3.f}},
+      {"sphere",
+       make_uv_sphere(64, 32, glm::vec3(0.f), 1.f),
+       look({0.4f, 0.7f, 2.5f}, {0.f, 0.f, 0.f}),
+       {3.f, 3.f, 3.f}},
       {"soup-huge", transformed(make_random_soup(3000, 6), 1e6f, glm::vec3(-3e6f)),
        look(glm::vec3(0.5e6f, 0.6e6f, 2.2e6f) - 3e6f, glm::vec3(0.5e6f) - 3e6f, 45.f), glm::vec3(2e6f) - 3e6f},
       {"soup-tiny", transformed(make_random_soup(3000, 7), 1e-4f, glm::vec3(1e-4f)),
@@ -48,9 +51,11 @@ TEST(Truth, AgreesWithEmbreeOnProceduralScenes) {
     EXPECT_GE(a.strict(), 0.9995) << a.same << " same of " << a.rays;
     ReferenceOptions default_mode;
     default_mode.embree_robust = false;
-    const test::Agreement d = test::compare(th, test::trace_primary(*test::built("embree-packet16", c.scene, default_mode), cam));
+    const test::Agreement d =
+        test::compare(th, test::trace_primary(*test::built("embree-packet16", c.scene, default_mode), cam));
     // measured 1.0
-    EXPECT_GE(d.with_ties(), 0.9995) << "Embree's default mode: " << d.same << " same, " << d.ties << " ties of " << d.rays;
+    EXPECT_GE(d.with_ties(), 0.9995) << "Embree's default mode: " << d.same << " same, " << d.ties << " ties of "
+                                     << d.rays;
     for (std::size_t i = 0; i < th.size(); ++i)
       if (th[i].prim == eh[i].prim && th[i].hit()) {
         ASSERT_NEAR(th[i].t, eh[i].t, 1e-5f * th[i].t) << "ray " << i;
@@ -82,9 +87,10 @@ TEST(Truth, WatertightFromInsideClosedSpheres) {
     float radius;
     glm::vec3 eye;
   };
-  for (const Sphere& s : {Sphere{{0.f, 0.f, 0.f}, 1.f, {0.f, 0.f, 0.f}}, Sphere{{0.3f, -0.2f, 0.1f}, 0.7f, {0.4f, 0.f, 0.f}},
-                          Sphere{{1e6f, 2e6f, -1e6f}, 3e5f, {1e6f, 2e6f, -1e6f}},
-                          Sphere{{1e-4f, 0.f, 0.f}, 3e-5f, {1.1e-4f, 0.f, 0.f}}}) {
+  for (const Sphere& s :
+       {Sphere{{0.f, 0.f, 0.f}, 1.f, {0.f, 0.f, 0.f}}, Sphere{{0.3f, -0.2f, 0.1f}, 0.7f, {0.4f, 0.f, 0.f}},
+        Sphere{{1e6f, 2e6f, -1e6f}, 3e5f, {1e6f, 2e6f, -1e6f}},
+        Sphere{{1e-4f, 0.f, 0.f}, 3e-5f, {1.1e-4f, 0.f, 0.f}}}) {
     const Scene scene = make_uv_sphere(37, 19, s.centre, s.radius);
     for (const std::string& name : reference_caster_names()) {
       SCOPED_TRACE(name);
@@ -111,9 +117,9 @@ TEST(Truth, DegenerateTrianglesAreNeverHit) {
   add_flat_triangle(scene, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1}, 0);
   add_flat_triangle(scene, {-1, -1, -1}, {1, -1, -1}, {0, 1, -1}, 0);
   RayImage rays(3, 1);
-  rays.rays[0] = Ray{{0, 0, 2}, 0.f, {0, 0, -1}, kInfinity};     // through both degenerate ones
-  rays.rays[1] = Ray{{0, 0, 2}, 0.f, {0, 0, -1}, 2.5f};          // stops before the real triangle
-  rays.rays[2] = Ray{{-2, 0, 1}, 0.f, {1, 0, 0}, kInfinity};     // along the collinear one
+  rays.rays[0] = Ray{{0, 0, 2}, 0.f, {0, 0, -1}, kInfinity};  // through both degenerate ones
+  rays.rays[1] = Ray{{0, 0, 2}, 0.f, {0, 0, -1}, 2.5f};       // stops before the real triangle
+  rays.rays[2] = Ray{{-2, 0, 1}, 0.f, {1, 0, 0}, kInfinity};  // along the collinear one
   for (const std::string& name : reference_caster_names()) {
     SCOPED_TRACE(name);
     const auto caster = test::built(name, scene);
@@ -141,16 +147,16 @@ TEST(Truth, DegenerateTrianglesAreNeverHit) {
 TEST(Truth, RayIntervalsBarycentricsAndBothWindings) {
   Scene scene;
   scene.materials.emplace_back();
-  add_flat_triangle(scene, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0);  // facing +z
+  add_flat_triangle(scene, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0);     // facing +z
   add_flat_triangle(scene, {0, 0, -1}, {0, 1, -1}, {1, 0, -1}, 0);  // facing -z
-  const glm::vec3 dir(0.f, 0.f, -0.5f);  // not unit: t is along it
+  const glm::vec3 dir(0.f, 0.f, -0.5f);                             // not unit: t is along it
   RayImage rays(6, 1);
-  rays.rays[0] = Ray{{0.2f, 0.3f, 1}, 0.f, dir, kInfinity};  // hits the first at t = 2
-  rays.rays[1] = Ray{{0.2f, 0.3f, 1}, 0.f, dir, 1.99f};      // stops short
+  rays.rays[0] = Ray{{0.2f, 0.3f, 1}, 0.f, dir, kInfinity};    // hits the first at t = 2
+  rays.rays[1] = Ray{{0.2f, 0.3f, 1}, 0.f, dir, 1.99f};        // stops short
   rays.rays[2] = Ray{{0.2f, 0.3f, 1}, 2.01f, dir, kInfinity};  // starts past it: the second at t = 4
   rays.rays[3] = Ray{{0.2f, 0.3f, -2}, 0.f, -dir, kInfinity};  // from behind: the second, back side first
-  rays.rays[4] = Ray{{0.7f, 0.7f, 1}, 0.f, dir, kInfinity};  // outside both
-  rays.rays[5] = Ray{{0.2f, 0.3f, 1}, 0.f, dir, 2.01f};      // the first, just
+  rays.rays[4] = Ray{{0.7f, 0.7f, 1}, 0.f, dir, kInfinity};    // outside both
+  rays.rays[5] = Ray{{0.2f, 0.3f, 1}, 0.f, dir, 2.01f};        // the first, just
   const std::uint32_t prim[6] = {0, kNoHit, 1, 1, kNoHit, 0};
   const float t[6] = {2.f, 0.f, 4.f, 2.f, 0.f, 2.f};
   for (const std::string& name : reference_caster_names()) {

@@ -33,7 +33,8 @@ TEST(Watertight, BoxSlabsWithZeroDirectionComponents) {
   EXPECT_TRUE(intersect_box(PreparedRay({0.5, 0.5, 0.5}, {0, 0, -1}), lo, hi, 0, kInf, t));  // from inside
   EXPECT_EQ(t, 0.0);
   // A flat box (zero extent in z) hit face-on.
-  EXPECT_TRUE(intersect_box(PreparedRay({0.5, 0.5, 2}, {0, 0, -1}), glm::vec3(0, 0, 1), glm::vec3(1, 1, 1), 0, kInf, t));
+  EXPECT_TRUE(
+      intersect_box(PreparedRay({0.5, 0.5, 2}, {0, 0, -1}), glm::vec3(0, 0, 1), glm::vec3(1, 1, 1), 0, kInf, t));
   EXPECT_DOUBLE_EQ(t, 1.0);
 }
 

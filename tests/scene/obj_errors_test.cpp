@@ -72,7 +72,8 @@ TEST_F(ObjErrors, MalformedObjLinesNameFileAndLine) {
        "face corner '3//5': normal index 5 is out of range (the file has 1 'vn' lines)"},
       {"zero normal index", t + "vn 0 0 1\nf 1//1 2//0 3//1\n", 5,
        "face corner '2//0': normal index 0 is invalid (OBJ indices start at 1)"},
-      {"huge index", t + "f 1 2 99999999999\n", 4, "face corner '99999999999': vertex index 99999999999 is out of range"},
+      {"huge index", t + "f 1 2 99999999999\n", 4,
+       "face corner '99999999999': vertex index 99999999999 is out of range"},
       {"index not a number", t + "f 1 2 x\n", 4, "face corner 'x': vertex index 'x' is not an integer"},
       {"index with junk", t + "f 1 2 3a\n", 4, "face corner '3a': vertex index '3a' is not an integer"},
       {"corner without vertex", t + "f 1 2 /1\n", 4, "face corner '/1' has no vertex index"},
@@ -123,7 +124,8 @@ TEST_F(ObjErrors, LinesInsideXzFilesAreCountedInTheDecompressedText) {
                                     text.size(), xz.data(), &size, xz.size()),
             LZMA_OK);
   const std::filesystem::path file = write("packed.obj.xz", std::string(xz.begin(), xz.begin() + std::ptrdiff_t(size)));
-  EXPECT_EQ(error_of(file), file.string() + ":4: face corner '7': vertex index 7 is out of range (the file has 3 'v' lines)");
+  EXPECT_EQ(error_of(file),
+            file.string() + ":4: face corner '7': vertex index 7 is out of range (the file has 3 'v' lines)");
   // A truncated stream is an error too, not a short scene.
   const std::filesystem::path cut = write("cut.obj.xz", std::string(xz.begin(), xz.begin() + std::ptrdiff_t(size / 2)));
   EXPECT_EQ(error_of(cut), cut.string() + ": truncated xz data");

@@ -102,10 +102,10 @@ struct CornellCase {
 
 TEST(RealScenes, CornellBoxes) {
   const CornellCase cases[] = {
-      {"CornellBox-Original.obj", 36, 8, 1.99f},     {"CornellBox-Mirror.obj", 36, 8, 1.99f},
-      {"CornellBox-Sphere.obj", 2188, 8, 1.59f},     {"CornellBox-Water.obj", 7088, 9, 1.59f},
-      {"CornellBox-Glossy.obj", 1112, 8, 1.59f},     {"CornellBox-Empty-CO.obj", 12, 6, 1.99f},
-      {"CornellBox-Empty-RG.obj", 12, 6, 1.99f},     {"CornellBox-Empty-White.obj", 12, 6, 1.99f},
+      {"CornellBox-Original.obj", 36, 8, 1.99f},       {"CornellBox-Mirror.obj", 36, 8, 1.99f},
+      {"CornellBox-Sphere.obj", 2188, 8, 1.59f},       {"CornellBox-Water.obj", 7088, 9, 1.59f},
+      {"CornellBox-Glossy.obj", 1112, 8, 1.59f},       {"CornellBox-Empty-CO.obj", 12, 6, 1.99f},
+      {"CornellBox-Empty-RG.obj", 12, 6, 1.99f},       {"CornellBox-Empty-White.obj", 12, 6, 1.99f},
       {"CornellBox-Empty-Squashed.obj", 12, 6, 1.59f},
   };
   for (const CornellCase& c : cases) {

@@ -56,8 +56,8 @@ TEST(Fresnel, ReciprocalAndGrazing) {
   for (int k = 1; k < 89; ++k) {
     const double ti = k * (kPi / 180.0);
     const double tt = std::asin(std::sin(ti) / 1.5);
-    EXPECT_NEAR(fresnel_dielectric(float(std::cos(ti)), 1.f, 1.5f),
-                fresnel_dielectric(float(std::cos(tt)), 1.5f, 1.f), 2e-5);
+    EXPECT_NEAR(fresnel_dielectric(float(std::cos(ti)), 1.f, 1.5f), fresnel_dielectric(float(std::cos(tt)), 1.5f, 1.f),
+                2e-5);
   }
   EXPECT_NEAR(fresnel_dielectric(0.f, 1.f, 1.5f), 1.f, 1e-6);  // grazing: all reflected
   EXPECT_EQ(fresnel_dielectric(1.f, 1.5f, 1.5f), 0.f);         // index-matched: nothing
@@ -86,8 +86,7 @@ TEST(Fresnel, TotalInternalReflectionExactlyBeyondTheCriticalAngle) {
     }
   }
   EXPECT_FALSE(critical_angle(1.0, 1.5).has_value());  // entering a denser medium: never
-  for (int k = 0; k < 90; ++k)
-    EXPECT_TRUE(refract(incident_at(k * kPi / 180.0), n, 1.f, 1.5f).has_value());
+  for (int k = 0; k < 90; ++k) EXPECT_TRUE(refract(incident_at(k * kPi / 180.0), n, 1.f, 1.5f).has_value());
 }
 
 TEST(Refract, SnellsLaw) {
@@ -102,8 +101,8 @@ TEST(Refract, SnellsLaw) {
           continue;
         }
         EXPECT_NEAR(glm::length(*t), 1.f, 1e-6f);
-        EXPECT_LT(t->z, 0.f);          // crosses to the far side
-        EXPECT_GE(t->x, 0.f);          // in the plane of incidence, same tangential direction
+        EXPECT_LT(t->z, 0.f);  // crosses to the far side
+        EXPECT_GE(t->x, 0.f);  // in the plane of incidence, same tangential direction
         EXPECT_NEAR(t->y, 0.f, 1e-7f);
         EXPECT_NEAR(n1 * std::sin(theta), n2 * std::sqrt(double(t->x) * t->x), 1e-5);
         // The normal may be given on either side.

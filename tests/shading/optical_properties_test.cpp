@@ -75,7 +75,8 @@ TEST(OpticalProperties, GlassWithoutFresnelAndIndexMatchedGlass) {
 
 TEST(OpticalProperties, DissolveIsStraightTransparency) {
   // Sibenik's staklo_crveno: illum 2, d 0.8, Tf 0.8, Ni 1.
-  const OpticalProperties o = optical_properties(mtl(2, glm::vec3(0.88f, 0.2f, 0.1f), 256.f, glm::vec3(0.8f), 0.8f, 1.3f));
+  const OpticalProperties o =
+      optical_properties(mtl(2, glm::vec3(0.88f, 0.2f, 0.1f), 256.f, glm::vec3(0.8f), 0.8f, 1.3f));
   EXPECT_TRUE(o.refractive);
   EXPECT_NEAR(o.transmission.x, 0.2f * 0.8f, 1e-6f);
   EXPECT_EQ(o.ior, 1.f);  // a dissolve does not bend light, whatever Ni says

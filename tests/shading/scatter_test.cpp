@@ -75,8 +75,8 @@ TEST(Scatter, LeavingAgainstTheOutwardSide) {
   EXPECT_EQ(sc.n1, 1.5f);
   EXPECT_EQ(sc.n2, 1.f);
   EXPECT_EQ(sc.incident_side, glm::vec3(0.f, 0.f, -1.f));
-  EXPECT_LT(sc.reflect_dir.z, 0.f);  // stays inside
-  EXPECT_GT(sc.refract_dir.z, 0.f);  // leaves
+  EXPECT_LT(sc.reflect_dir.z, 0.f);                  // stays inside
+  EXPECT_GT(sc.refract_dir.z, 0.f);                  // leaves
   EXPECT_NEAR(sc.refract_dir.x, 1.5f * d.x, 1e-6f);  // bent away from the normal
   EXPECT_FALSE(sc.total_internal_reflection);
 }
