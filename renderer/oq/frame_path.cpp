@@ -2,11 +2,13 @@
 
 #include "oq_shaders.hpp"
 #include "renderer/gl/gl_error.hpp"
+#include "renderer/oq/frame_layout.hpp"
 #include "renderer/oq/frame_materials.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <initializer_list>
 #include <stdexcept>
@@ -16,19 +18,18 @@
 namespace oq {
 
 namespace {
+using frame_layout::GpuMaterial;
+
+// One corner of the G-buffer's vertex buffer, read by the shaders as VERTEX_FLOATS floats (also a
+// vertex array: position, normal, material id).
 struct GpuVertex {
   glm::vec3 position;
   glm::vec3 normal;
   std::uint32_t material;
   std::uint32_t pad;
 };
-static_assert(sizeof(GpuVertex) == 32);
-
-// As frame_hits.glsl / gbuffer.frag.glsl (std430: six 16-byte rows).
-struct GpuMaterial {
-  glm::vec4 kd_d, ks_ns, ka_ni, ke_illum, mirror_fresnel, optics;
-};
-static_assert(sizeof(GpuMaterial) == 96);
+static_assert(sizeof(GpuVertex) == frame_layout::VERTEX_FLOATS * sizeof(float));
+static_assert(offsetof(GpuVertex, normal) == 3 * sizeof(float) && offsetof(GpuVertex, material) == 6 * sizeof(float));
 
 // The ambient intensity and the colour of rays that leave the scene: kAmbient and kBackground of
 // the CPU shading (bench/shading.hpp; the Whitted tracer's default environment is the background).
@@ -55,7 +56,8 @@ std::string assemble(std::initializer_list<const char*> parts, const char* body)
 GlShaderProgram fullscreen_program(const char* name, const ShaderDefines& defines) {
   return GlShaderProgram::graphics(
       name, {GL_VERTEX_SHADER, "fullscreen.vert.glsl", shader_source("fullscreen.vert.glsl")},
-      {GL_FRAGMENT_SHADER, name, assemble({"frame_hits.glsl", "frame_common.glsl"}, name)}, defines);
+      {GL_FRAGMENT_SHADER, name, assemble({"frame_layout.glsl", "frame_hits.glsl", "frame_common.glsl"}, name)},
+      defines);
 }
 
 // The G-buffer's view-projection, flipped in y (framebuffer row = image row). The thesis's
@@ -150,7 +152,7 @@ OqFramePath::OqFramePath(OqMethod& method, int width, int height)
   gbuffer_defines.set("TRIANGLE_ID", triangle_ ? 1LL : 0LL);
   gbuffer_ = GlShaderProgram::graphics(
       "oq-gbuffer", {GL_VERTEX_SHADER, "gbuffer.vert.glsl", shader_source("gbuffer.vert.glsl")},
-      {GL_FRAGMENT_SHADER, "gbuffer.frag.glsl", shader_source("gbuffer.frag.glsl")}, gbuffer_defines);
+      {GL_FRAGMENT_SHADER, "gbuffer.frag.glsl", assemble({"frame_layout.glsl"}, "gbuffer.frag.glsl")}, gbuffer_defines);
   ShaderDefines surface_defines;
   surface_defines.set("EXACT_SURFACE", exact ? 1LL : 0LL);
   if (exact) visibility_ = fullscreen_program("visibility.frag.glsl", surface_defines);
@@ -250,7 +252,7 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     gbuffer_.use();
     gbuffer_.set("u_view_projection", vp);
     gbuffer_.set("u_eye", eye);
-    materials_.bind_base(GL_SHADER_STORAGE_BUFFER, 2);
+    materials_.bind_base(GL_SHADER_STORAGE_BUFFER, frame_layout::MATERIAL_BINDING);
     glBindVertexArray(scene_vao_);
     if (vertex_count_ > 0) glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
     if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the pair passes' convention
@@ -261,17 +263,17 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
   auto bind_frame_inputs = [&] {
     glDisable(GL_DEPTH_TEST);
     glBindVertexArray(empty_vao_);
-    depth_.bind_unit(0);
-    normal_.bind_unit(1);
-    diffuse_.bind_unit(2);
-    specular_.bind_unit(3);
+    depth_.bind_unit(frame_layout::DEPTH_UNIT);
+    normal_.bind_unit(frame_layout::NORMAL_UNIT);
+    diffuse_.bind_unit(frame_layout::DIFFUSE_UNIT);
+    specular_.bind_unit(frame_layout::SPECULAR_UNIT);
     if (visible_) {
-      visible_.bind_unit(6);
+      visible_.bind_unit(frame_layout::TRIANGLE_UNIT);
     } else if (triangle_) {
-      triangle_.bind_unit(6);
+      triangle_.bind_unit(frame_layout::TRIANGLE_UNIT);
     }
-    materials_.bind_base(GL_SHADER_STORAGE_BUFFER, 2);
-    vertices_.bind_base(GL_SHADER_STORAGE_BUFFER, 7);
+    materials_.bind_base(GL_SHADER_STORAGE_BUFFER, frame_layout::MATERIAL_BINDING);
+    vertices_.bind_base(GL_SHADER_STORAGE_BUFFER, frame_layout::VERTEX_BINDING);
   };
   for (const GlShaderProgram* p :
        {&visibility_, &shading_, &ray_init_, &composite_, &reflect_init_, &reflect_shadow_, &reflect_shade_}) {
@@ -288,11 +290,11 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
   bind_frame_inputs();
   if (visible_) {
     auto s = clock.scope("gbuffer");
-    triangle_.bind_unit(6);  // the rasterized ids in, the resolved ones out
+    triangle_.bind_unit(frame_layout::TRIANGLE_UNIT);  // the rasterized ids in, the resolved ones out
     visibility_fbo_.bind();
     visibility_.use();
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    visible_.bind_unit(6);
+    visible_.bind_unit(frame_layout::TRIANGLE_UNIT);
   }
   {
     auto s = clock.scope("shading");
@@ -334,10 +336,10 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
       reflect_init_.set("u_min_throughput", kMinThroughput);
       if (previous) {
         const RayTextures& prev = rays_.get("frame:reflection", k - 1);
-        prev.origin().bind_unit(7);
-        prev.direction().bind_unit(8);
-        previous->passes->hit_texture().bind_unit(9);
-        throughput_[q].bind_unit(10);
+        prev.origin().bind_unit(frame_layout::RAYS_ORG_UNIT);
+        prev.direction().bind_unit(frame_layout::RAYS_DIR_UNIT);
+        previous->passes->hit_texture().bind_unit(frame_layout::HITS_UNIT);
+        throughput_[q].bind_unit(frame_layout::THROUGHPUT_UNIT);
       }
       glDrawArrays(GL_TRIANGLES, 0, 3);
     }
@@ -356,9 +358,9 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
       bind_frame_inputs();
       shadow_fbo_[shadow_parity].bind();
       reflect_shadow_.use();
-      rays.origin().bind_unit(7);
-      rays.direction().bind_unit(8);
-      refl.passes->hit_texture().bind_unit(9);
+      rays.origin().bind_unit(frame_layout::RAYS_ORG_UNIT);
+      rays.direction().bind_unit(frame_layout::RAYS_DIR_UNIT);
+      refl.passes->hit_texture().bind_unit(frame_layout::HITS_UNIT);
       glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     shadow_written_[shadow_parity] = k + 1;
@@ -372,13 +374,13 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
       reflect_shade_.use();
       reflect_shade_.set("u_ambient", kAmbient);
       reflect_shade_.set("u_environment", kBackground);
-      rays.origin().bind_unit(7);
-      rays.direction().bind_unit(8);
-      refl.passes->hit_texture().bind_unit(9);
-      throughput_[p].bind_unit(10);
-      shadow_rays.origin().bind_unit(11);
-      shadow_rays.direction().bind_unit(12);
-      shadow.passes->hit_texture().bind_unit(13);
+      rays.origin().bind_unit(frame_layout::RAYS_ORG_UNIT);
+      rays.direction().bind_unit(frame_layout::RAYS_DIR_UNIT);
+      refl.passes->hit_texture().bind_unit(frame_layout::HITS_UNIT);
+      throughput_[p].bind_unit(frame_layout::THROUGHPUT_UNIT);
+      shadow_rays.origin().bind_unit(frame_layout::SHADOW_ORG_UNIT);
+      shadow_rays.direction().bind_unit(frame_layout::SHADOW_DIR_UNIT);
+      shadow.passes->hit_texture().bind_unit(frame_layout::SHADOW_HITS_UNIT);
       glEnable(GL_BLEND);
       glBlendFunc(GL_ONE, GL_ONE);
       glBlendEquation(GL_FUNC_ADD);
@@ -395,11 +397,11 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     composite_.set("u_ambient", glm::vec3(kAmbient));
     composite_.set("u_background", kBackground);
     composite_.set("u_reflections", bounces_cast_ > 0);
-    direct_.bind_unit(4);
-    shadows.passes->hit_texture().bind_unit(5);
-    primary_shadow_rays.origin().bind_unit(7);
-    primary_shadow_rays.direction().bind_unit(8);
-    if (bounces_cast_ > 0) reflected_.bind_unit(9);
+    direct_.bind_unit(frame_layout::DIRECT_UNIT);
+    shadows.passes->hit_texture().bind_unit(frame_layout::PRIMARY_SHADOW_HITS_UNIT);
+    primary_shadow_rays.origin().bind_unit(frame_layout::RAYS_ORG_UNIT);
+    primary_shadow_rays.direction().bind_unit(frame_layout::RAYS_DIR_UNIT);
+    if (bounces_cast_ > 0) reflected_.bind_unit(frame_layout::REFLECTED_UNIT);
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
   FrameImage image;

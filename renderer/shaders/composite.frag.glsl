@@ -1,11 +1,11 @@
 // Final blend: ambient + the direct light where the pixel's shadow ray is active and reached the
 // light (make_shadow_rays' rule: no active ray, no light), plus the light of the reflection
 // bounces (when the frame has any), clamped like the CPU Whitted composite.
-layout(binding = 4) uniform sampler2D u_direct;
-layout(binding = 5) uniform usampler2D u_shadow_hits;  // the shadow pairing's hit target
-layout(binding = 7) uniform sampler2D u_shadow_org;    // the shadow rays of bounce 0
-layout(binding = 8) uniform sampler2D u_shadow_dir;
-layout(binding = 9) uniform sampler2D u_reflected;     // sum of the reflection bounces
+layout(binding = DIRECT_UNIT) uniform sampler2D u_direct;
+layout(binding = PRIMARY_SHADOW_HITS_UNIT) uniform usampler2D u_shadow_hits;  // the shadow pairing's hit target
+layout(binding = RAYS_ORG_UNIT) uniform sampler2D u_shadow_org;    // the shadow rays of bounce 0
+layout(binding = RAYS_DIR_UNIT) uniform sampler2D u_shadow_dir;
+layout(binding = REFLECTED_UNIT) uniform sampler2D u_reflected;     // sum of the reflection bounces
 uniform bool u_reflections;
 uniform vec3 u_ambient;
 uniform vec3 u_background;

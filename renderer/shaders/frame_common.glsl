@@ -1,5 +1,5 @@
-// Shared by the full-screen passes of the frame path (assembled after "#version 450 core" and
-// frame_hits.glsl): the G-buffer, and the surface seen at a pixel.
+// Shared by the full-screen passes of the frame path (assembled after "#version 450 core",
+// frame_layout.glsl and frame_hits.glsl): the G-buffer, and the surface seen at a pixel.
 //
 // The surface at a pixel comes from one of two sources (OqParams::frame_surface, the define
 // EXACT_SURFACE):
@@ -14,11 +14,11 @@
 //           the G-buffer's channels, and the geometric normal is not known (the shading normal
 //           stands in for it). Its position error grows with the square of the distance (24-bit
 //           depth, near 0.01: about 6.5 mm per depth step at 33 units), see docs.
-layout(binding = 0) uniform sampler2D u_depth;
-layout(binding = 1) uniform sampler2D u_normal;
-layout(binding = 2) uniform sampler2D u_diffuse;
-layout(binding = 3) uniform sampler2D u_specular;
-layout(binding = 6) uniform usampler2D u_triangle;  // Scene triangle id (EXACT_SURFACE or reflections)
+layout(binding = DEPTH_UNIT) uniform sampler2D u_depth;
+layout(binding = NORMAL_UNIT) uniform sampler2D u_normal;
+layout(binding = DIFFUSE_UNIT) uniform sampler2D u_diffuse;
+layout(binding = SPECULAR_UNIT) uniform sampler2D u_specular;
+layout(binding = TRIANGLE_UNIT) uniform usampler2D u_triangle;  // Scene triangle id (EXACT_SURFACE or reflections)
 uniform mat4 u_inverse_view_projection;  // of the flipped projection the G-buffer used
 uniform ivec2 u_size;
 uniform vec3 u_cam_org;  // PinholeCamera: origin, forward, pixel steps

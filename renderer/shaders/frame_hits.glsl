@@ -1,32 +1,24 @@
-// Secondary-ray hits in the frame path (assembled before frame_common.glsl):
+// Secondary-ray hits in the frame path (assembled after frame_layout.glsl, before frame_common.glsl):
 // the scene's corners, normals and materials, the surface at a hit (as renderer/shading/phong.cpp's
 // surface_point), the shared offset rule (renderer/core/secondary_rays.hpp), the Phong term and
 // the Fresnel reflectance (renderer/shading/fresnel.cpp), so the GPU shades reflected hits as the
 // CPU Whitted tracer does.
-struct GpuMaterial {
-  vec4 kd_d;            // diffuse, opacity
-  vec4 ks_ns;           // specular, exponent
-  vec4 ka_ni;           // ambient, index of refraction
-  vec4 ke_illum;        // emission, illumination model
-  vec4 mirror_fresnel;  // mirror weight (0: no reflection rays), ior when Fresnel-weighted else 0
-  vec4 optics;          // x: weight of the surface's own Phong term, y: 1 = takes direct light
-};
-layout(std430, binding = 2) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
+layout(std430, binding = MATERIAL_BINDING) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
 // The G-buffer's vertex buffer: 8 floats per corner (position, normal, material id bits, pad),
 // corners 3t .. 3t+2 of Scene triangle t.
-layout(std430, binding = 7) readonly buffer VertexBuffer { float vertex_data[]; };
+layout(std430, binding = VERTEX_BINDING) readonly buffer VertexBuffer { float vertex_data[]; };
 
 uniform float u_scene_diagonal;
 
 vec3 corner_position(uint tri, uint k) {
-  const uint b = 8u * (3u * tri + k);
+  const uint b = uint(VERTEX_FLOATS) * (3u * tri + k);
   return vec3(vertex_data[b], vertex_data[b + 1u], vertex_data[b + 2u]);
 }
 vec3 corner_normal(uint tri, uint k) {
-  const uint b = 8u * (3u * tri + k) + 3u;
+  const uint b = uint(VERTEX_FLOATS) * (3u * tri + k) + 3u;
   return vec3(vertex_data[b], vertex_data[b + 1u], vertex_data[b + 2u]);
 }
-uint triangle_material(uint tri) { return floatBitsToUint(vertex_data[8u * 3u * tri + 6u]); }
+uint triangle_material(uint tri) { return floatBitsToUint(vertex_data[uint(VERTEX_FLOATS) * 3u * tri + 6u]); }
 
 struct Surface {
   vec3 p;        // from the corners and barycentrics

@@ -1,18 +1,9 @@
-#version 450 core
 // The thesis's G-buffer: depth (the depth attachment), the normal in spherical coordinates (RG16F),
 // diffuse rgb + opacity (RGBA8), specular rgb + shininess / 1000 (RGBA8), optical properties
 // (RGB16F: transparency, index of refraction, illumination model); with TRIANGLE_ID (frames with
-// reflection rays) also the Scene triangle id (R32UI), from which the reflection passes rebuild
-// the exact hit point and the material.
-struct GpuMaterial {
-  vec4 kd_d;            // diffuse, opacity
-  vec4 ks_ns;           // specular, exponent
-  vec4 ka_ni;           // ambient, index of refraction
-  vec4 ke_illum;        // emission, illumination model
-  vec4 mirror_fresnel;  // (frame_hits.glsl)
-  vec4 optics;
-};
-layout(std430, binding = 2) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
+// reflection rays, or the exact surface) also the Scene triangle id (R32UI). Assembled after
+// frame_layout.glsl.
+layout(std430, binding = MATERIAL_BINDING) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
 uniform vec3 u_eye;
 in vec3 v_position;
 in vec3 v_normal;

@@ -7,10 +7,10 @@
 // tfar +inf, unit direction. Everything else gets an inactive ray (tfar < tnear).
 uniform int u_bounce;
 uniform float u_min_throughput;
-layout(binding = 7) uniform sampler2D u_prev_org;         // bounce k - 1: (org, tnear)
-layout(binding = 8) uniform sampler2D u_prev_dir;         //               (dir, tfar)
-layout(binding = 9) uniform usampler2D u_prev_hits;       //               (id, u, v, t bits)
-layout(binding = 10) uniform sampler2D u_prev_throughput; //               rgb
+layout(binding = RAYS_ORG_UNIT) uniform sampler2D u_prev_org;         // bounce k - 1: (org, tnear)
+layout(binding = RAYS_DIR_UNIT) uniform sampler2D u_prev_dir;         //               (dir, tfar)
+layout(binding = HITS_UNIT) uniform usampler2D u_prev_hits;       //               (id, u, v, t bits)
+layout(binding = THROUGHPUT_UNIT) uniform sampler2D u_prev_throughput; //               rgb
 layout(location = 0) out vec4 o_origin;
 layout(location = 1) out vec4 o_direction;
 layout(location = 2) out vec4 o_throughput;

@@ -5,13 +5,13 @@
 uniform vec3 u_light;
 uniform float u_ambient;
 uniform vec3 u_environment;
-layout(binding = 7) uniform sampler2D u_rays_org;
-layout(binding = 8) uniform sampler2D u_rays_dir;
-layout(binding = 9) uniform usampler2D u_hits;
-layout(binding = 10) uniform sampler2D u_throughput;
-layout(binding = 11) uniform sampler2D u_shadow_org;   // the shadow rays at these hits
-layout(binding = 12) uniform sampler2D u_shadow_dir;
-layout(binding = 13) uniform usampler2D u_shadow_hits;
+layout(binding = RAYS_ORG_UNIT) uniform sampler2D u_rays_org;
+layout(binding = RAYS_DIR_UNIT) uniform sampler2D u_rays_dir;
+layout(binding = HITS_UNIT) uniform usampler2D u_hits;
+layout(binding = THROUGHPUT_UNIT) uniform sampler2D u_throughput;
+layout(binding = SHADOW_ORG_UNIT) uniform sampler2D u_shadow_org;   // the shadow rays at these hits
+layout(binding = SHADOW_DIR_UNIT) uniform sampler2D u_shadow_dir;
+layout(binding = SHADOW_HITS_UNIT) uniform usampler2D u_shadow_hits;
 layout(location = 0) out vec4 o_color;
 void main() {
   const ivec2 px = ivec2(gl_FragCoord.xy);

@@ -3,9 +3,9 @@
 // takes direct light and its surface faces the light, origin offset along the geometric normal
 // on the incoming side, direction = light - origin, tnear 0, tfar 1 - 1e-4. Else inactive.
 uniform vec3 u_light;
-layout(binding = 7) uniform sampler2D u_rays_org;   // the bounce's reflection rays
-layout(binding = 8) uniform sampler2D u_rays_dir;
-layout(binding = 9) uniform usampler2D u_hits;      // and their hits
+layout(binding = RAYS_ORG_UNIT) uniform sampler2D u_rays_org;   // the bounce's reflection rays
+layout(binding = RAYS_DIR_UNIT) uniform sampler2D u_rays_dir;
+layout(binding = HITS_UNIT) uniform usampler2D u_hits;      // and their hits
 layout(location = 0) out vec4 o_origin;
 layout(location = 1) out vec4 o_direction;
 void main() {
