@@ -204,7 +204,8 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
           const std::span<const std::uint8_t> occluded =
               shadow0 ? std::span<const std::uint8_t>(truth_res.occluded[*shadow0])
                       : std::span<const std::uint8_t>(own_occluded);
-          truth_direct = shade_direct(scene, camera, light, truth_res.hits[*primary_set], &shadow_rays, occluded);
+          truth_direct =
+              shade_direct(scene, camera, light, truth_res.hits[*primary_set], &shadow_rays, occluded, tracer.params());
           truth_lit = lit_pixels(shadow_rays, occluded);
         }
         truth_valid = true;
@@ -291,7 +292,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
             progress.update(frame, fmt::format("frame {} {} frame", frame, m.name));
             FrameRow row = new_row("frame", 0);
             const auto t0 = Clock::now();
-            const FrameImage fi = oqm->render_frame(camera, light, row.stats);
+            const FrameImage fi = oqm->render_frame(camera, light, row.stats, tracer.params());
             row.wall_ms = ms_since(t0);
             row.rays = N;
             double total = 0.0;

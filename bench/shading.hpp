@@ -6,6 +6,7 @@
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_image.hpp"
 #include "renderer/core/scene.hpp"
+#include "renderer/shading/shading_params.hpp"
 
 #include <glm/glm.hpp>
 
@@ -20,12 +21,9 @@ struct RgbImage {
   std::vector<glm::vec3> pixels;  // linear RGB, row-major, y = 0 the top row
 };
 
-inline constexpr float kAmbient = 0.1f;                   // ambient intensity Ia (scene constant)
-inline const glm::vec3 kBackground{0.05f, 0.05f, 0.08f};  // colour of rays that miss
-
 // `shadow_rays` / `occluded` may be empty: then every point whose surface faces the light is lit.
 RgbImage shade_direct(const Scene& scene, const PinholeCamera& camera, const glm::vec3& light,
-                      std::span<const Hit> primary, const RayImage* shadow_rays,
-                      std::span<const std::uint8_t> occluded);
+                      std::span<const Hit> primary, const RayImage* shadow_rays, std::span<const std::uint8_t> occluded,
+                      const ShadingParams& shading = {});
 
 }  // namespace oq

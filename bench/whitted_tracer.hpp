@@ -27,16 +27,13 @@
 
 namespace oq {
 
-struct WhittedParams {
+// The ray tree's own settings, on top of the shading parameters the GPU frame path shares.
+struct WhittedParams : ShadingParams {
   int max_depth = 3;       // [render] max_depth: hit levels after the primary one, i.e.
                            // reflection/refraction rays of bounces 0 .. max_depth - 1
   bool shadows = true;     // cast shadow rays (else a surface facing the light is lit)
   bool reflection = true;  // cast reflection rays
   bool refraction = true;  // cast refraction rays
-  float min_throughput = 1e-3f;
-  float ambient = kAmbient;
-  glm::vec3 background = kBackground;   // missed primary rays
-  glm::vec3 environment = kBackground;  // missed secondary rays
 };
 
 // The ray types the plan runs, its depth, and the [shading] settings.

@@ -31,14 +31,6 @@ struct GpuVertex {
 static_assert(sizeof(GpuVertex) == frame_layout::VERTEX_FLOATS * sizeof(float));
 static_assert(offsetof(GpuVertex, normal) == 3 * sizeof(float) && offsetof(GpuVertex, material) == 6 * sizeof(float));
 
-// The ambient intensity and the colour of rays that leave the scene: kAmbient and kBackground of
-// the CPU shading (bench/shading.hpp; the Whitted tracer's default environment is the background).
-constexpr float kAmbient = 0.1f;
-const glm::vec3 kBackground(0.05f, 0.05f, 0.08f);
-// A reflection ray whose weight falls below this in every channel is not cast (WhittedParams'
-// default min_throughput).
-constexpr float kMinThroughput = 1e-3f;
-
 // "#version" + the named shared files + the body (GLSL has no #include).
 std::string assemble(std::initializer_list<const char*> parts, const char* body) {
   std::string s = "#version 450 core\n";
@@ -226,7 +218,8 @@ OqMethod::CastSet& OqFramePath::cast_gpu_rays(const RaySetKey& key, const RayTex
   return s;
 }
 
-FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats) {
+FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
+                               const ShadingParams& shading) {
   if (camera.width() != width_ || camera.height() != height_)
     throw std::logic_error("OqFramePath: camera resolution differs from the frame path's");
   PassClock& clock = m_.clock_;
@@ -333,7 +326,7 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
       reflect_fbo_[p].bind();
       reflect_init_.use();
       reflect_init_.set("u_bounce", k);
-      reflect_init_.set("u_min_throughput", kMinThroughput);
+      reflect_init_.set("u_min_throughput", shading.min_throughput);
       if (previous) {
         const RayTextures& prev = rays_.get("frame:reflection", k - 1);
         prev.origin().bind_unit(frame_layout::RAYS_ORG_UNIT);
@@ -372,8 +365,8 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
       bind_frame_inputs();
       reflected_fbo_.bind();
       reflect_shade_.use();
-      reflect_shade_.set("u_ambient", kAmbient);
-      reflect_shade_.set("u_environment", kBackground);
+      reflect_shade_.set("u_ambient", shading.ambient);
+      reflect_shade_.set("u_environment", shading.environment);
       rays.origin().bind_unit(frame_layout::RAYS_ORG_UNIT);
       rays.direction().bind_unit(frame_layout::RAYS_DIR_UNIT);
       refl.passes->hit_texture().bind_unit(frame_layout::HITS_UNIT);
@@ -394,8 +387,8 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     bind_frame_inputs();
     composite_fbo_.bind();
     composite_.use();
-    composite_.set("u_ambient", glm::vec3(kAmbient));
-    composite_.set("u_background", kBackground);
+    composite_.set("u_ambient", glm::vec3(shading.ambient));
+    composite_.set("u_background", shading.background);
     composite_.set("u_reflections", bounces_cast_ > 0);
     direct_.bind_unit(frame_layout::DIRECT_UNIT);
     shadows.passes->hit_texture().bind_unit(frame_layout::PRIMARY_SHADOW_HITS_UNIT);

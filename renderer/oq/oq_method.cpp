@@ -301,13 +301,14 @@ void OqMethod::trace_occluded(const RayImage& rays, std::span<std::uint8_t> occl
   report(s, stats);
 }
 
-FrameImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats) {
+FrameImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
+                                  const ShadingParams& shading) {
   require_built();
   context_->make_current();
   if (frame_path_ && (frame_path_->width() != camera.width() || frame_path_->height() != camera.height()))
     frame_path_.reset();
   if (!frame_path_) frame_path_ = std::make_unique<OqFramePath>(*this, camera.width(), camera.height());
-  return frame_path_->render(camera, light, stats);
+  return frame_path_->render(camera, light, stats, shading);
 }
 
 }  // namespace oq

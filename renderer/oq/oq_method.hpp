@@ -41,6 +41,7 @@
 #include "renderer/oq/ray_set.hpp"
 #include "renderer/oq/ray_textures.hpp"
 #include "renderer/oq/screen_patch_hierarchy.hpp"
+#include "renderer/shading/shading_params.hpp"
 
 #include <map>
 #include <memory>
@@ -86,7 +87,10 @@ class OqMethod : public RayCaster {
   // shadow rays through the pairing, mirror reflections (OqParams::frame_reflections bounces, each
   // with its own QPH and shadow rays), composite (pass_ms "gbuffer", "shading", "ray_init", the
   // four steps, "composite", "readback").
-  FrameImage render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats);
+  // `shading`: ambient, background and environment colours, the reflection rays' min_throughput
+  // (the same ShadingParams the CPU Whitted tracer shades with).
+  FrameImage render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
+                          const ShadingParams& shading = {});
   // The frame path of the last render_frame (nullptr before one), for tests and diagnostics.
   const OqFramePath* frame_path() const { return frame_path_.get(); }
 

@@ -1,6 +1,11 @@
 // The frame path's mirror reflections (OqParams::frame_reflections): reflection rays built on the
 // GPU from the G-buffer and from the previous bounce's hits, cast through the pairing with their
 // own QPHs, shadow rays at their hits; checked against rays built on the CPU and against truth.
+#include "bench/image_output.hpp"
+#include "bench/metrics.hpp"
+#include "bench/shading.hpp"
+#include "bench/whitted_render.hpp"
+#include "bench/whitted_tracer.hpp"
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame_materials.hpp"
 #include "renderer/oq/frame_path.hpp"
@@ -221,6 +226,56 @@ TEST(OqFrameReflections, MaterialMappingMatchesTheShadingLibrary) {
               EXPECT_EQ(f.fresnel_ior, o.fresnel ? o.ior : 0.f);
               EXPECT_EQ(f.direct, o.direct);
             }
+}
+
+// The frame path and the CPU Whitted tracer shade with one ShadingParams (what frame_loop passes
+// both): a min_throughput above the mirrors' weight (0.8) removes the reflection rays from both,
+// and the ambient intensity reaches the frame's composite as it reaches truth's direct light.
+TEST(OqFrameReflections, TheFramePathHonoursTheShadingParameters) {
+  const Scene scene = mirror_room();
+  const int w = 96, h = 72;
+  const PinholeCamera cam = mirror_camera(w, h);
+  auto truth = test::truth_for(scene);
+  OqParams p = test::small_params();
+  p.frame_reflections = 1;
+  for (float min_throughput : {1e-3f, 0.85f}) {
+    SCOPED_TRACE(testing::Message() << "min_throughput " << min_throughput);
+    WhittedParams wp;
+    wp.max_depth = 1;
+    wp.min_throughput = min_throughput;
+    const WhittedTracer tracer(scene, optical_properties(scene), kLight, wp);
+    const RayTree tree = trace_ray_tree(*truth, tracer, cam);
+    const auto set = tree.find(RayType::reflection, 0);
+    const std::size_t cpu = set ? tree.sets[*set].active : 0;
+    OqMethod oq(p);
+    oq.build(scene);
+    FrameStats s;
+    oq.render_frame(cam, kLight, s, tracer.params());
+    const std::size_t gpu = oq.frame_path()->read_reflection_rays(0).active_count();
+    if (min_throughput < 0.8f) {
+      EXPECT_GT(cpu, 500u);
+      EXPECT_EQ(gpu, cpu);  // measured: 3,936 both
+    } else {
+      EXPECT_EQ(cpu, 0u);
+      EXPECT_EQ(gpu, 0u);
+      EXPECT_EQ(oq.frame_path()->reflection_bounces_cast(), 0);
+    }
+  }
+  // Ambient 0.3 instead of 0.1, in the frame and in truth's direct light (no reflections).
+  ShadingParams bright;
+  bright.ambient = 0.3f;
+  OqMethod oq(test::small_params());
+  oq.build(scene);
+  FrameStats s;
+  const RgbImage frame = rgb_image(oq.render_frame(cam, kLight, s, bright));
+  const std::vector<Hit> primary = test::primary_hits(*truth, cam);
+  const RayImage shadows = make_shadow_rays(scene, primary, w, h, cam.origin(), kLight);
+  std::vector<std::uint8_t> occ(shadows.rays.size());
+  truth->trace_occluded(shadows, occ, s);
+  const double same = psnr_db(rmse(frame, shade_direct(scene, cam, kLight, primary, &shadows, occ, bright)));
+  const double other = psnr_db(rmse(frame, shade_direct(scene, cam, kLight, primary, &shadows, occ)));
+  EXPECT_GT(same, 56.0);          // measured 59.2 dB (the 8-bit frame)
+  EXPECT_LT(other, same - 10.0);  // measured 23.5 dB against ambient 0.1
 }
 
 }  // namespace

@@ -1,0 +1,19 @@
+#pragma once
+// The shading parameters every image is shaded with, the CPU Whitted tracer's and the OQ method's
+// GPU frame path's alike ([shading], bench/whitted_config.hpp): one type, so the two cannot drift.
+#include <glm/glm.hpp>
+
+namespace oq {
+
+inline constexpr float kAmbient = 0.1f;                   // ambient intensity Ia (scene constant)
+inline const glm::vec3 kBackground{0.05f, 0.05f, 0.08f};  // colour of rays that miss
+
+struct ShadingParams {
+  float ambient = kAmbient;             // ambient intensity
+  glm::vec3 background = kBackground;   // colour of primary rays that miss
+  glm::vec3 environment = kBackground;  // colour of secondary rays that leave the scene ([shading] environment)
+  float min_throughput = 1e-3f;         // reflection/refraction rays whose weight falls below this in every
+                                        // channel are not cast ([shading] min_throughput)
+};
+
+}  // namespace oq
