@@ -58,6 +58,11 @@ oq_library(oq_shading renderer/shading
 # renderer/bvh: the SAH BVH shared by the ground truth and the OQ method
 oq_library(oq_bvh renderer/bvh
   PUBLIC oq_core)
+# renderer/whitted: the CPU Whitted ray tree (reflection, refraction, shadow rays) and its shading,
+# on top of any RayCaster
+oq_library(oq_whitted renderer/whitted
+  PUBLIC oq_core oq_shading
+  PRIVATE TBB::tbb)
 # renderer/gl: headless contexts (EGL surfaceless / EGL device / OSMesa), loader, shader programs
 oq_library(oq_gl renderer/gl
   PUBLIC oq_core oq_glad
@@ -72,7 +77,7 @@ oq_library(oq_reference reference
 # bench: configuration, run plan, frame loop, CSV/JSON output (everything but main())
 oq_library(oq_bench bench
   EXCLUDE bench/main.cpp
-  PUBLIC oq_core oq_scene oq_camera oq_shading oq_reference oq_method tomlplusplus::tomlplusplus
+  PUBLIC oq_core oq_scene oq_camera oq_shading oq_whitted oq_reference oq_method tomlplusplus::tomlplusplus
   PRIVATE PkgConfig::OIIO TBB::tbb embree)
 
 # git revision and build facts, for run.json

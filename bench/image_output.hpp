@@ -1,6 +1,6 @@
 #pragma once
 // Writes shaded frames through OpenImageIO: PNG (8-bit sRGB) and EXR (linear float).
-#include "bench/shading.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 #include "renderer/oq/oq_method.hpp"
 
 #include <filesystem>

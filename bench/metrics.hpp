@@ -1,6 +1,6 @@
 #pragma once
 // Accuracy against the ground truth, frame by frame.
-#include "bench/shading.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_image.hpp"
 

@@ -8,21 +8,9 @@ namespace oq {
 
 namespace {
 
-constexpr std::array<std::string_view, 4> kNames = {"primary", "shadow", "reflection", "refraction"};
-
 std::string join(const std::vector<std::string>& v) { return fmt::format("{}", fmt::join(v, ", ")); }
 
 }  // namespace
-
-std::string_view ray_type_name(RayType type) { return kNames[std::size_t(type)]; }
-
-std::optional<RayType> ray_type_from_name(std::string_view name) {
-  for (RayType t : kAllRayTypes)
-    if (ray_type_name(t) == name) return t;
-  return std::nullopt;
-}
-
-std::vector<std::string> ray_type_names() { return {kNames.begin(), kNames.end()}; }
 
 RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> optics,
                       const std::optional<glm::vec3>& light, const std::vector<std::string>& requested,

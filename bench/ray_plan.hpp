@@ -2,6 +2,7 @@
 // "Model only what the scene needs": from the scene's materials (those some triangle uses), its
 // point light, the requested ray types and the recursion depth, which ray types a run casts, which
 // G-buffer channels and passes they need, and why each other ray type does not run.
+#include "renderer/core/ray_type.hpp"
 #include "renderer/core/scene.hpp"
 #include "renderer/shading/optical_properties.hpp"
 
@@ -16,14 +17,6 @@
 #include <vector>
 
 namespace oq {
-
-enum class RayType { primary, shadow, reflection, refraction };
-inline constexpr std::array<RayType, 4> kAllRayTypes = {RayType::primary, RayType::shadow, RayType::reflection,
-                                                        RayType::refraction};
-std::string_view ray_type_name(RayType type);
-std::optional<RayType> ray_type_from_name(std::string_view name);
-// "primary", "shadow", "reflection", "refraction".
-std::vector<std::string> ray_type_names();
 
 struct RayTypePlan {
   RayType type = RayType::primary;

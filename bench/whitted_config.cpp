@@ -82,4 +82,15 @@ std::vector<OpticalProperties> scene_optics(const Scene& scene, const ShadingCon
   return out;
 }
 
+WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading) {
+  WhittedParams p;
+  p.max_depth = plan.max_depth;
+  p.shadows = plan.runs(RayType::shadow);
+  p.reflection = plan.runs(RayType::reflection);
+  p.refraction = plan.runs(RayType::refraction);
+  p.min_throughput = shading.min_throughput;
+  p.environment = shading.environment;
+  return p;
+}
+
 }  // namespace oq

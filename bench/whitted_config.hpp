@@ -13,7 +13,9 @@
 //   fresnel = true                    # weight reflection/refraction by the Fresnel equations
 //   direct = 1.0                      # weight of the surface's own Phong term, in [0, 1]
 #include "bench/config_table.hpp"
-#include "bench/shading.hpp"
+#include "bench/ray_plan.hpp"
+#include "renderer/shading/shading_params.hpp"
+#include "renderer/whitted/whitted_tracer.hpp"
 #include "renderer/core/scene.hpp"
 #include "renderer/shading/optical_properties.hpp"
 
@@ -37,5 +39,9 @@ ShadingConfig parse_shading_config(ConfigTable& shading, const Scene& scene);
 
 // The optical properties of every scene material: the MTL mapping, then the config's overrides.
 std::vector<OpticalProperties> scene_optics(const Scene& scene, const ShadingConfig& config);
+
+// The Whitted tracer's parameters for a run: the ray types the plan runs, its depth, and the
+// [shading] settings.
+WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading);
 
 }  // namespace oq

@@ -1,7 +1,7 @@
 // Adds one bounce's reflected light (blended: ONE, ONE): throughput x (the hit's own term, clamped
 // Phong lit where its shadow ray reached the light, times the material's direct weight), or
 // throughput x the environment where the reflection ray left the scene (the CPU Whitted
-// tracer's composite, bench/whitted_tracer.cpp).
+// tracer's composite, renderer/whitted/whitted_tracer.cpp).
 uniform vec3 u_light;
 uniform float u_ambient;
 uniform vec3 u_environment;

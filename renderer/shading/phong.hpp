@@ -1,7 +1,7 @@
 #pragma once
 // Direct Phong lighting from a point light, the same for every method and every bounce:
 //   c = Ia Kd + [lit] (Kd max(0, N.L) + Ks max(0, R.V)^Ns),  R = reflect(-L, N)
-// (bench/shading.cpp's formulas, moved here so that the Whitted tracer shades secondary hits the
+// (the formulas of the direct shading, renderer/whitted/direct_shading.cpp, kept here so that the Whitted tracer shades secondary hits the
 // same way as primary ones).
 #include "renderer/core/ray.hpp"
 #include "renderer/core/scene.hpp"

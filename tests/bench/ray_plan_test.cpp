@@ -1,7 +1,8 @@
 // "Model only what the scene needs": the ray types a run casts and why the others are not cast.
 #include "bench/ray_plan.hpp"
+#include "bench/whitted_config.hpp"
 
-#include "bench/whitted_render.hpp"
+#include "renderer/whitted/whitted_render.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/scene/default_room.hpp"
 #include "renderer/scene/test_scenes.hpp"

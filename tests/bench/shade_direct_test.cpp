@@ -1,6 +1,6 @@
-// bench/shading.cpp's direct shading calls renderer/shading's Phong per pixel with the right
+// renderer/whitted/direct_shading.cpp's direct shading calls renderer/shading's Phong per pixel with the right
 // lit rule.
-#include "bench/shading.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/scene/default_room.hpp"

@@ -1,7 +1,7 @@
 // The ray tree of a frame: which sets it holds, in which order and layout, and that its bounce 0
 // reproduces the harness's direct shading exactly.
-#include "bench/shading.hpp"
-#include "bench/whitted_render.hpp"
+#include "renderer/whitted/direct_shading.hpp"
+#include "renderer/whitted/whitted_render.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/scene/default_room.hpp"

@@ -7,7 +7,7 @@
 #include "bench/frame_accuracy.hpp"
 #include "bench/image_output.hpp"
 #include "bench/metrics.hpp"
-#include "bench/shading.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame_path.hpp"
 #include "renderer/scene/default_room.hpp"

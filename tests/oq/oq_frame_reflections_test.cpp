@@ -3,9 +3,9 @@
 // own QPHs, shadow rays at their hits; checked against rays built on the CPU and against truth.
 #include "bench/image_output.hpp"
 #include "bench/metrics.hpp"
-#include "bench/shading.hpp"
-#include "bench/whitted_render.hpp"
-#include "bench/whitted_tracer.hpp"
+#include "renderer/whitted/direct_shading.hpp"
+#include "renderer/whitted/whitted_render.hpp"
+#include "renderer/whitted/whitted_tracer.hpp"
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame_materials.hpp"
 #include "renderer/oq/frame_path.hpp"

@@ -2,8 +2,8 @@
 // Driving the Whitted tracer with RayCasters: the shared rays of a frame (from a setup caster's
 // hits, untimed, as the harness does it), every method answering those same rays, or one method
 // rendering alone on its own rays.
-#include "bench/whitted_frame.hpp"
-#include "bench/whitted_tracer.hpp"
+#include "renderer/whitted/ray_tree.hpp"
+#include "renderer/whitted/whitted_tracer.hpp"
 
 #include <vector>
 

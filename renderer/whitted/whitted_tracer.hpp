@@ -1,7 +1,7 @@
 #pragma once
 // A recursive Whitted ray tracer built only on the RayCaster interface: it makes the rays of each
 // bounce from the hits of the previous one, and composites the image from any method's answers on
-// those rays. Whose hits feed the next bounce is the caller's choice (bench/whitted_render.hpp:
+// those rays. Whose hits feed the next bounce is the caller's choice (renderer/whitted/whitted_render.hpp:
 // one shared set of rays per frame from a setup caster, or a method's own rays).
 //
 // Per hit (renderer/shading/scatter.hpp): reflection ray with origin pushed to the incident side,
@@ -13,10 +13,8 @@
 // Colour: sum over the tree of throughput x clamp(Phong, 0, 1) x direct weight; a ray that misses
 // adds throughput x background (primary rays) or x environment (secondary rays); the sum is
 // clamped to [0, 1].
-#include "bench/ray_plan.hpp"
-#include "bench/shading.hpp"
-#include "bench/whitted_config.hpp"
-#include "bench/whitted_frame.hpp"
+#include "renderer/whitted/direct_shading.hpp"
+#include "renderer/whitted/ray_tree.hpp"
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/scene.hpp"
 #include "renderer/shading/optical_properties.hpp"
@@ -35,9 +33,6 @@ struct WhittedParams : ShadingParams {
   bool reflection = true;  // cast reflection rays
   bool refraction = true;  // cast refraction rays
 };
-
-// The ray types the plan runs, its depth, and the [shading] settings.
-WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading);
 
 class WhittedTracer {
  public:

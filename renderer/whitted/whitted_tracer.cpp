@@ -1,4 +1,4 @@
-#include "bench/whitted_tracer.hpp"
+#include "renderer/whitted/whitted_tracer.hpp"
 
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/shading/phong.hpp"
@@ -43,17 +43,6 @@ RaySet make_set(RayType type, int bounce, int width, int height, int layers) {
 }
 
 }  // namespace
-
-WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading) {
-  WhittedParams p;
-  p.max_depth = plan.max_depth;
-  p.shadows = plan.runs(RayType::shadow);
-  p.reflection = plan.runs(RayType::reflection);
-  p.refraction = plan.runs(RayType::refraction);
-  p.min_throughput = shading.min_throughput;
-  p.environment = shading.environment;
-  return p;
-}
 
 WhittedTracer::WhittedTracer(const Scene& scene, std::vector<OpticalProperties> optics, const glm::vec3& light,
                              const WhittedParams& params)

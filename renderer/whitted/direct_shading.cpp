@@ -1,4 +1,4 @@
-#include "bench/shading.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 
 #include "renderer/shading/phong.hpp"
 

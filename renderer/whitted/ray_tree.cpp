@@ -1,4 +1,4 @@
-#include "bench/whitted_frame.hpp"
+#include "renderer/whitted/ray_tree.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "bench/whitted_render.hpp"
+#include "renderer/whitted/whitted_render.hpp"
 
 #include <algorithm>
 

@@ -1,0 +1,19 @@
+#include "renderer/core/ray_type.hpp"
+
+namespace oq {
+
+namespace {
+constexpr std::array<std::string_view, 4> kNames = {"primary", "shadow", "reflection", "refraction"};
+}  // namespace
+
+std::string_view ray_type_name(RayType type) { return kNames[std::size_t(type)]; }
+
+std::optional<RayType> ray_type_from_name(std::string_view name) {
+  for (RayType t : kAllRayTypes)
+    if (ray_type_name(t) == name) return t;
+  return std::nullopt;
+}
+
+std::vector<std::string> ray_type_names() { return {kNames.begin(), kNames.end()}; }
+
+}  // namespace oq
