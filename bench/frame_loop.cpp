@@ -18,13 +18,13 @@
 #include "renderer/whitted/whitted_tracer.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/errors.hpp"
+#include "renderer/core/stopwatch.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/oq/oq_method.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <ctime>
 #include <map>
 #include <memory>
@@ -32,11 +32,7 @@
 namespace oq {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
 namespace {
-
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 struct MethodState {
   std::string name;
@@ -85,9 +81,9 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
                                    fmt::join(method_names(), ", ")));
   }
 
-  const auto t_load = Clock::now();
+  const Stopwatch t_load;
   Scene scene = load_scene(config.scene);
-  const double load_ms = ms_since(t_load);
+  const double load_ms = t_load.ms();
   const SceneStats stats = scene.stats();
   const glm::vec3 light = scene_light(config.scene, scene);
   if (!options.quiet) {
@@ -133,9 +129,9 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
     std::vector<MethodState> methods;
     for (const auto& name : config.run.methods) {
       MethodState m{name, make_method(name, config), 0.0};
-      const auto t0 = Clock::now();
+      const Stopwatch t0;
       m.caster->build(scene);
-      m.build_ms = ms_since(t0);
+      m.build_ms = t0.ms();
       meta.add_method(name, m.build_ms, m.caster->build_info(), m.caster->description());
       methods.push_back(std::move(m));
     }
@@ -241,9 +237,9 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
           const std::string type(ray_type_name(set.type));
           progress.update(frame, fmt::format("frame {} {} {} {}", frame, m.name, type, set.bounce));
           FrameRow row = new_row(type, set.bounce);
-          const auto t0 = Clock::now();
+          const Stopwatch t0;
           trace_set(*m.caster, camera, tree, i, res, row.stats);
-          row.wall_ms = ms_since(t0);
+          row.wall_ms = t0.ms();
           row.rays = set.camera ? N : set.active;
           row.hits = set_hits(tree, i, res);
           if (truth) {
@@ -291,9 +287,9 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
           if (auto* oqm = dynamic_cast<OqMethod*>(m.caster.get())) {
             progress.update(frame, fmt::format("frame {} {} frame", frame, m.name));
             FrameRow row = new_row("frame", 0);
-            const auto t0 = Clock::now();
+            const Stopwatch t0;
             const FrameImage fi = oqm->render_frame(camera, light, row.stats, tracer.params());
-            row.wall_ms = ms_since(t0);
+            row.wall_ms = t0.ms();
             row.rays = N;
             double total = 0.0;
             for (const auto& [pass, ms] : row.stats.pass_ms)

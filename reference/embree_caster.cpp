@@ -1,23 +1,17 @@
 #include "reference/embree_caster.hpp"
 
+#include "renderer/core/stopwatch.hpp"
 #include "reference/embree_device.hpp"
 #include "reference/ftz_daz.hpp"
 #include "reference/screen_tiles.hpp"
 
 #include <tbb/blocked_range.h>
 
-#include <chrono>
 #include <stdexcept>
 
 namespace oq {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Packet types and entry points of one width, and the pixel block it covers (lane = dy * kW + dx).
 template <int N>
@@ -228,9 +222,9 @@ std::string EmbreeCaster::name() const {
 }
 
 void EmbreeCaster::build(const Scene& scene) {
-  const auto start = Clock::now();
+  const Stopwatch start;
   scene_ = EmbreeScene(scene, robust_);
-  build_ms_ = ms_since(start);
+  build_ms_ = start.ms();
 }
 
 std::map<std::string, double> EmbreeCaster::build_info() const {
@@ -244,27 +238,27 @@ std::map<std::string, double> EmbreeCaster::build_info() const {
 void EmbreeCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
   require_size(hits.size(), camera.width(), camera.height(), "hits");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
-  const auto start = Clock::now();
+  const Stopwatch start;
   intersect_image(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_COHERENT, camera.width(), camera.height(),
                   PrimarySource{camera, camera.origin()}, hits);
-  stats.cast_ms = ms_since(start);
+  stats.cast_ms = start.ms();
 }
 
 void EmbreeCaster::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
   require_size(hits.size(), rays.width, rays.height, "hits");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
-  const auto start = Clock::now();
+  const Stopwatch start;
   intersect_image(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, rays.width, rays.height,
                   ImageSource{rays}, hits);
-  stats.cast_ms = ms_since(start);
+  stats.cast_ms = start.ms();
 }
 
 void EmbreeCaster::trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
   require_size(occluded.size(), rays.width, rays.height, "occluded");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
-  const auto start = Clock::now();
+  const Stopwatch start;
   RTCScene scene = scene_.handle();
   const int pw = packet_width_;
   for_each_tile(rays.width, rays.height, [&](const ScreenTile& t) {
@@ -277,7 +271,7 @@ void EmbreeCaster::trace_occluded(const RayImage& rays, std::span<std::uint8_t> 
       default: occluded_tile<16>(scene, &ctx, t, rays, occluded); break;
     }
   });
-  stats.cast_ms = ms_since(start);
+  stats.cast_ms = start.ms();
 }
 
 }  // namespace oq

@@ -1,5 +1,6 @@
 #include "reference/truth_caster.hpp"
 
+#include "renderer/core/stopwatch.hpp"
 #include "reference/screen_tiles.hpp"
 #include "reference/watertight.hpp"
 
@@ -7,19 +8,12 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
-#include <chrono>
 #include <stdexcept>
 #include <vector>
 
 namespace oq {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 void require_size(std::size_t got, int width, int height, const char* what) {
   if (width < 0 || height < 0 || got != std::size_t(width) * std::size_t(height))
@@ -46,7 +40,7 @@ void for_each_tile(int width, int height, FrameStats& stats, const F& body) {
 TruthCaster::TruthCaster(const BvhBuildParams& params) : params_(params) {}
 
 void TruthCaster::build(const Scene& scene) {
-  const auto start = Clock::now();
+  const Stopwatch start;
   bvh_ = Bvh::build(scene, params_);
   const auto& order = bvh_.triangle_indices();
   triangles_.resize(order.size());
@@ -55,7 +49,7 @@ void TruthCaster::build(const Scene& scene) {
     const glm::vec3 a = scene.corner(t, 0), b = scene.corner(t, 1), c = scene.corner(t, 2);
     triangles_[k] = {glm::dvec3(a), glm::dvec3(b), glm::dvec3(c), t, is_degenerate(a, b, c)};
   }
-  build_ms_ = ms_since(start);
+  build_ms_ = start.ms();
   built_ = true;
 }
 
@@ -138,7 +132,7 @@ bool TruthCaster::occluded(const glm::dvec3& org, const glm::dvec3& dir, double 
 void TruthCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
   require_size(hits.size(), camera.width(), camera.height(), "hits");
   if (!built_) throw std::logic_error("TruthCaster: trace before build");
-  const auto start = Clock::now();
+  const Stopwatch start;
   const glm::dvec3 eye(camera.origin());
   const auto width = std::size_t(camera.width());
   for_each_tile(camera.width(), camera.height(), stats, [&](const ScreenTile& t, Work& work) {
@@ -151,14 +145,14 @@ void TruthCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits
         hits[std::size_t(y) * width + std::size_t(x)] = hit;
       }
   });
-  stats.cast_ms = ms_since(start);
+  stats.cast_ms = start.ms();
 }
 
 void TruthCaster::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
   require_size(hits.size(), rays.width, rays.height, "hits");
   if (!built_) throw std::logic_error("TruthCaster: trace before build");
-  const auto start = Clock::now();
+  const Stopwatch start;
   const auto width = std::size_t(rays.width);
   for_each_tile(rays.width, rays.height, stats, [&](const ScreenTile& t, Work& work) {
     std::vector<StackEntry> stack(stack_size());
@@ -170,14 +164,14 @@ void TruthCaster::trace_closest(const RayImage& rays, std::span<Hit> hits, Frame
         hits[std::size_t(y) * width + std::size_t(x)] = hit;
       }
   });
-  stats.cast_ms = ms_since(start);
+  stats.cast_ms = start.ms();
 }
 
 void TruthCaster::trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
   require_size(occluded.size(), rays.width, rays.height, "occluded");
   if (!built_) throw std::logic_error("TruthCaster: trace before build");
-  const auto start = Clock::now();
+  const Stopwatch start;
   const auto width = std::size_t(rays.width);
   for_each_tile(rays.width, rays.height, stats, [&](const ScreenTile& t, Work& work) {
     std::vector<StackEntry> stack(stack_size());
@@ -190,7 +184,7 @@ void TruthCaster::trace_occluded(const RayImage& rays, std::span<std::uint8_t> o
         occluded[std::size_t(y) * width + std::size_t(x)] = blocked ? 1 : 0;
       }
   });
-  stats.cast_ms = ms_since(start);
+  stats.cast_ms = start.ms();
 }
 
 }  // namespace oq

@@ -6,9 +6,9 @@
 // (so leaf sizes never exceed the limit), by the median when binning cannot separate the
 // centroids (all equal, or too close for float bins).
 #include "renderer/bvh/bvh.hpp"
+#include "renderer/core/stopwatch.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -46,7 +46,7 @@ class BinnedSahBuilder {
   BinnedSahBuilder(const Scene& scene, const BvhBuildParams& params) : scene_(scene), params_(params) {}
 
   Bvh run() {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch start;
     Bvh bvh;
     bvh.params_ = params_;
     const std::size_t n = scene_.triangle_count();
@@ -109,7 +109,7 @@ class BinnedSahBuilder {
       bvh.max_leaf_size_ = std::max(bvh.max_leaf_size_, node.count());
     }
     bvh.sah_cost_ = sah_cost(nodes, params_.traversal_cost, params_.intersection_cost);
-    bvh.build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    bvh.build_ms_ = start.ms();
     return bvh;
   }
 

@@ -9,14 +9,22 @@
 namespace oq {
 
 std::vector<std::uint8_t> read_texture_bytes(const GlTexture2D& texture, RowOrder order) {
+  return read_texture_bytes(texture, texture.width(), texture.height(), order);
+}
+
+std::vector<std::uint8_t> read_texture_bytes(const GlTexture2D& texture, int width, int height, RowOrder order) {
+  if (width < 0 || height < 0 || width > texture.width() || height > texture.height())
+    throw GlError(fmt::format("read_texture: region {}x{} outside the {}x{} texture", width, height, texture.width(),
+                              texture.height()));
   const TextureFormatInfo& f = texture.format_info();
-  const std::size_t row = static_cast<std::size_t>(texture.width()) * f.cpu_bytes;
-  const std::size_t rows = static_cast<std::size_t>(texture.height());
+  const std::size_t row = static_cast<std::size_t>(width) * f.cpu_bytes;
+  const std::size_t rows = static_cast<std::size_t>(height);
   std::vector<std::uint8_t> bytes(row * rows);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // Reading into client memory: no pixel pack buffer may be bound.
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-  glGetTextureImage(texture.id(), 0, f.pixel_format, f.pixel_type, static_cast<GLsizei>(bytes.size()), bytes.data());
+  glGetTextureSubImage(texture.id(), 0, 0, 0, 0, width, height, 1, f.pixel_format, f.pixel_type,
+                       static_cast<GLsizei>(bytes.size()), bytes.data());
   if (order == RowOrder::top_down) {
     for (std::size_t y = 0; y < rows / 2; ++y)
       std::swap_ranges(bytes.begin() + static_cast<std::ptrdiff_t>(y * row),

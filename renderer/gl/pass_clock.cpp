@@ -25,7 +25,7 @@ void PassClock::begin(std::string_view pass) {
     open_query_ = timers_.begin_new();
   } else {
     glFinish();  // earlier work must not be charged to this pass
-    open_since_ = std::chrono::steady_clock::now();
+    open_since_.restart();
   }
 }
 
@@ -36,8 +36,7 @@ void PassClock::end() {
     pending_.emplace_back(open_pass_, open_query_);
   } else {
     glFinish();
-    const auto elapsed = std::chrono::steady_clock::now() - open_since_;
-    ms_[open_pass_] += std::chrono::duration<double, std::milli>(elapsed).count();
+    ms_[open_pass_] += open_since_.ms();
   }
   open_ = false;
 }

@@ -7,10 +7,10 @@
 // Passes do not nest (GL_TIME_ELAPSED cannot), a pass may run several times per frame: its times
 // add up. Pass names should be FrameStats pass_ms keys ("gbuffer", "query", ...).
 #include "renderer/core/frame_stats.hpp"
+#include "renderer/core/stopwatch.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/gl_query_pool.hpp"
 
-#include <chrono>
 #include <map>
 #include <string>
 #include <string_view>
@@ -63,7 +63,7 @@ class PassClock {
   std::string open_pass_;
   bool open_ = false;
   GLuint open_query_ = 0;
-  std::chrono::steady_clock::time_point open_since_{};
+  Stopwatch open_since_;                                 // the open pass, with the CPU clock
   std::vector<std::pair<std::string, GLuint>> pending_;  // timer queries not read yet
   std::map<std::string, double> ms_;
 };

@@ -2,6 +2,7 @@
 
 #include "oq_shaders.hpp"
 #include "renderer/gl/gl_error.hpp"
+#include "renderer/gl/gl_readback.hpp"
 #include "renderer/oq/frame_layout.hpp"
 #include "renderer/oq/frame_materials.hpp"
 
@@ -180,23 +181,18 @@ OqFramePath::OqFramePath(OqMethod& method, int width, int height)
   if (vertices.empty()) vertices.push_back(GpuVertex{});
   vertices_.allocate(vertices.size() * sizeof(GpuVertex), vertices.data(), GL_STATIC_DRAW);
   materials_.allocate(materials.size() * sizeof(GpuMaterial), materials.data(), GL_STATIC_DRAW);
-  glCreateVertexArrays(1, &scene_vao_);
-  glVertexArrayVertexBuffer(scene_vao_, 0, vertices_.id(), 0, sizeof(GpuVertex));
-  glVertexArrayAttribFormat(scene_vao_, 0, 3, GL_FLOAT, GL_FALSE, 0);
-  glVertexArrayAttribFormat(scene_vao_, 1, 3, GL_FLOAT, GL_FALSE, 12);
-  glVertexArrayAttribIFormat(scene_vao_, 2, 1, GL_UNSIGNED_INT, 24);
+  glVertexArrayVertexBuffer(scene_vao_.id(), 0, vertices_.id(), 0, sizeof(GpuVertex));
+  glVertexArrayAttribFormat(scene_vao_.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribFormat(scene_vao_.id(), 1, 3, GL_FLOAT, GL_FALSE, 12);
+  glVertexArrayAttribIFormat(scene_vao_.id(), 2, 1, GL_UNSIGNED_INT, 24);
   for (GLuint a = 0; a < 3; ++a) {
-    glVertexArrayAttribBinding(scene_vao_, a, 0);
-    glEnableVertexArrayAttrib(scene_vao_, a);
+    glVertexArrayAttribBinding(scene_vao_.id(), a, 0);
+    glEnableVertexArrayAttrib(scene_vao_.id(), a);
   }
-  glCreateVertexArrays(1, &empty_vao_);
   gl_check("creating the frame path");
 }
 
-OqFramePath::~OqFramePath() {
-  if (scene_vao_) glDeleteVertexArrays(1, &scene_vao_);
-  if (empty_vao_) glDeleteVertexArrays(1, &empty_vao_);
-}
+OqFramePath::~OqFramePath() = default;
 
 std::vector<std::uint8_t> OqFramePath::live_mask(const RayTextures& rays) {
   auto sc = m_.clock_.scope("upload");
@@ -246,7 +242,7 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     gbuffer_.set("u_view_projection", vp);
     gbuffer_.set("u_eye", eye);
     materials_.bind_base(GL_SHADER_STORAGE_BUFFER, frame_layout::MATERIAL_BINDING);
-    glBindVertexArray(scene_vao_);
+    scene_vao_.bind();
     if (vertex_count_ > 0) glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
     if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the pair passes' convention
   }
@@ -255,7 +251,7 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
   // visibility pass's where it ran), the scene's buffers.
   auto bind_frame_inputs = [&] {
     glDisable(GL_DEPTH_TEST);
-    glBindVertexArray(empty_vao_);
+    empty_vao_.bind();
     depth_.bind_unit(frame_layout::DEPTH_UNIT);
     normal_.bind_unit(frame_layout::NORMAL_UNIT);
     diffuse_.bind_unit(frame_layout::DIFFUSE_UNIT);
@@ -402,9 +398,10 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     auto s = clock.scope("readback");
     image.width = width_;
     image.height = height_;
-    image.rgb.resize(std::size_t(width_) * std::size_t(height_) * 3);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(color_.id(), 0, GL_RGB, GL_UNSIGNED_BYTE, GLsizei(image.rgb.size()), image.rgb.data());
+    const std::vector<std::uint8_t> rgba = read_texture<std::uint8_t>(color_);
+    image.rgb.resize(rgba.size() / 4 * 3);
+    for (std::size_t i = 0; i < rgba.size() / 4; ++i)
+      for (std::size_t c = 0; c < 3; ++c) image.rgb[3 * i + c] = rgba[4 * i + c];
   }
   m_.report_times(stats);
   for (OqMethod::CastSet* s : cast_sets) m_.add_counters(*s, stats, m_.params_.gpu_counters);
@@ -418,12 +415,8 @@ RayImage OqFramePath::read_rays(const char* type, int bounce, const std::array<i
     throw std::out_of_range(std::string("OqFramePath: the ") + type + " rays of bounce " + std::to_string(bounce) +
                             " are not held (each ping-pong pair holds the last bounce written into it)");
   const std::size_t n = std::size_t(width_) * std::size_t(height_);
-  std::vector<float> org(4 * n), dir(4 * n);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glGetTextureSubImage(t->origin().id(), 0, 0, 0, 0, width_, height_, 1, GL_RGBA, GL_FLOAT, GLsizei(org.size() * 4),
-                       org.data());
-  glGetTextureSubImage(t->direction().id(), 0, 0, 0, 0, width_, height_, 1, GL_RGBA, GL_FLOAT, GLsizei(dir.size() * 4),
-                       dir.data());
+  const std::vector<float> org = read_texture<float>(t->origin(), width_, height_);
+  const std::vector<float> dir = read_texture<float>(t->direction(), width_, height_);
   gl_check("reading rays back");
   RayImage out(width_, height_);
   for (std::size_t i = 0; i < n; ++i) {

@@ -19,6 +19,7 @@
 #include "renderer/gl/gl_framebuffer.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
 #include "renderer/gl/gl_texture.hpp"
+#include "renderer/gl/gl_vertex_array.hpp"
 #include "renderer/oq/live_patches.hpp"
 #include "renderer/oq/oq_method.hpp"
 #include "renderer/oq/ray_textures.hpp"
@@ -87,7 +88,7 @@ class OqFramePath {
   GlShaderProgram gbuffer_, visibility_, shading_, ray_init_, reflect_init_, reflect_shadow_, reflect_shade_,
       composite_;
   GlBuffer vertices_, materials_;
-  GLuint scene_vao_ = 0, empty_vao_ = 0;
+  GlVertexArray scene_vao_, empty_vao_;
   GLsizei vertex_count_ = 0;
   std::vector<std::uint8_t> shadow_live_;
   // The bounce whose rays each ping-pong pair holds (-1: none yet).

@@ -1,5 +1,6 @@
 #include "renderer/oq/oq_method.hpp"
 
+#include "renderer/core/stopwatch.hpp"
 #include "renderer/gl/gl_error.hpp"
 #include "renderer/oq/frame_path.hpp"
 #include "renderer/oq/live_patches.hpp"
@@ -7,7 +8,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -185,10 +185,10 @@ void OqMethod::cast(CastSet& s) {
   s.passes->reset_counters();
   {
     // CPU work only: timed on the CPU (a GPU timer would see nothing of it).
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch t0;
     p.begin_frame(params_.temporal_coherence);
     p.merge_previously_invisible_pairs();
-    merge_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    merge_ms_ += t0.ms();
   }
   {
     auto sc = clock_.scope("render_visible");

@@ -1,6 +1,7 @@
 #include "renderer/oq/pair_passes.hpp"
 
 #include "renderer/gl/gl_error.hpp"
+#include "renderer/gl/gl_readback.hpp"
 
 #include <bit>
 #include <stdexcept>
@@ -22,25 +23,22 @@ GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPa
   fbo_.attach_color(0, hit_);
   fbo_.attach_depth(depth_);
   fbo_.check_complete();
-  glCreateVertexArrays(1, &vao_);
-  glVertexArrayAttribIFormat(vao_, 0, 4, GL_INT, 0);
-  glVertexArrayAttribIFormat(vao_, 1, 1, GL_UNSIGNED_INT, 16);
-  glVertexArrayAttribBinding(vao_, 0, 0);
-  glVertexArrayAttribBinding(vao_, 1, 0);
-  glEnableVertexArrayAttrib(vao_, 0);
-  glEnableVertexArrayAttrib(vao_, 1);
-  glVertexArrayBindingDivisor(vao_, 0, 1);
+  glVertexArrayAttribIFormat(vao_.id(), 0, 4, GL_INT, 0);
+  glVertexArrayAttribIFormat(vao_.id(), 1, 1, GL_UNSIGNED_INT, 16);
+  glVertexArrayAttribBinding(vao_.id(), 0, 0);
+  glVertexArrayAttribBinding(vao_.id(), 1, 0);
+  glEnableVertexArrayAttrib(vao_.id(), 0);
+  glEnableVertexArrayAttrib(vao_.id(), 1);
+  glVertexArrayBindingDivisor(vao_.id(), 0, 1);
   items_.allocate(sizeof(PairItem) * 256, nullptr, GL_STREAM_DRAW);
-  glVertexArrayVertexBuffer(vao_, 0, items_.id(), 0, sizeof(PairItem));
+  glVertexArrayVertexBuffer(vao_.id(), 0, items_.id(), 0, sizeof(PairItem));
   active_.set_all_active(width_, height_);
   gpu_counters_ = gpu_counters;
   if (gpu_counters_) counters_.allocate(4 * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_READ);
   reset_counters();
 }
 
-GlPairPasses::~GlPairPasses() {
-  if (vao_) glDeleteVertexArrays(1, &vao_);
-}
+GlPairPasses::~GlPairPasses() = default;
 
 void GlPairPasses::set_camera(const PinholeCamera& camera) {
   if (source_ != RaySource::Camera) throw std::logic_error("GlPairPasses: camera rays on a texture pass");
@@ -96,7 +94,7 @@ void GlPairPasses::bind_common(const GlShaderProgram& program) {
     rays_org_->bind_unit(0);
     rays_dir_->bind_unit(1);
   }
-  glBindVertexArray(vao_);
+  vao_.bind();
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
   glDisable(GL_SCISSOR_TEST);
@@ -175,9 +173,7 @@ void GlPairPasses::read_counters() {
 void GlPairPasses::read_hits(std::span<Hit> hits) {
   const std::size_t n = std::size_t(width_) * std::size_t(height_);
   if (hits.size() != n) throw std::invalid_argument("GlPairPasses::read_hits: wrong size");
-  std::vector<std::uint32_t> raw(4 * n);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glGetTextureImage(hit_.id(), 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, GLsizei(raw.size() * 4), raw.data());
+  const std::vector<std::uint32_t> raw = read_texture<std::uint32_t>(hit_);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t* r = &raw[4 * i];
     if (r[0] == kNoHit) {
@@ -197,7 +193,7 @@ void GlPairPasses::read_hits(std::span<Hit> hits) {
 void GlPairPasses::read_occluded(std::span<std::uint8_t> occluded) {
   const std::size_t n = std::size_t(width_) * std::size_t(height_);
   if (occluded.size() != n) throw std::invalid_argument("GlPairPasses::read_occluded: wrong size");
-  std::vector<std::uint32_t> ids(n);  // only the id channel travels
+  std::vector<std::uint32_t> ids(n);  // only the id channel travels (gl_readback reads every channel)
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glGetTextureImage(hit_.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, GLsizei(ids.size() * 4), ids.data());
   for (std::size_t i = 0; i < n; ++i) occluded[i] = ids[i] != kNoHit ? 1 : 0;

@@ -13,6 +13,7 @@
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_image.hpp"
+#include "renderer/gl/gl_vertex_array.hpp"
 #include "renderer/gl/gl_buffer.hpp"
 #include "renderer/gl/gl_framebuffer.hpp"
 #include "renderer/gl/gl_query_pool.hpp"
@@ -104,7 +105,7 @@ class GlPairPasses : public PairingBackend {
   const GlTexture2D* rays_org_ = nullptr;  // the textures in use (not owned)
   const GlTexture2D* rays_dir_ = nullptr;
   GlFramebuffer fbo_{"oq-pair-target"};
-  GLuint vao_ = 0;
+  GlVertexArray vao_;
   GlBuffer items_;
   GlQueryPool query_pool_{GL_SAMPLES_PASSED};
   std::vector<GLuint> slot_queries_;

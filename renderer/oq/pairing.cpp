@@ -1,5 +1,7 @@
 #include "renderer/oq/pairing.hpp"
 
+#include "renderer/core/stopwatch.hpp"
+
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -105,7 +107,6 @@ void Pairing::recursive_pairing(PairingBackend& backend) {
   const std::size_t batch = std::size_t(options_.query_batch);
   // Queries in flight are bounded so that the pool of GL query objects stays small.
   const std::size_t max_in_flight = 4 * batch;
-  using clock = std::chrono::steady_clock;
   while (!traversal_queue_.empty() || !query_queue_.empty()) {
     std::size_t issued = 0;
     while (!traversal_queue_.empty() && issued < batch && query_queue_.size() < max_in_flight) {
@@ -138,9 +139,9 @@ void Pairing::recursive_pairing(PairingBackend& backend) {
       if (ready) {
         samples = backend.query_samples(slot);
       } else {
-        const auto t0 = clock::now();
+        const Stopwatch t0;
         samples = backend.query_samples(slot);
-        counters_.query_wait_ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+        counters_.query_wait_ms += t0.ms();
       }
       query_queue_.pop_front();
       qph_.pair(id).query = -1;
