@@ -5,6 +5,7 @@
 #include "renderer/gl/gl_readback.hpp"
 #include "renderer/oq/frame_layout.hpp"
 #include "renderer/oq/frame_materials.hpp"
+#include "renderer/oq/shader_assembly.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -32,24 +33,12 @@ struct GpuVertex {
 static_assert(sizeof(GpuVertex) == frame_layout::VERTEX_FLOATS * sizeof(float));
 static_assert(offsetof(GpuVertex, normal) == 3 * sizeof(float) && offsetof(GpuVertex, material) == 6 * sizeof(float));
 
-// "#version" + the named shared files + the body (GLSL has no #include).
-std::string assemble(std::initializer_list<const char*> parts, const char* body) {
-  std::string s = "#version 450 core\n";
-  for (const char* p : parts) {
-    s += shader_source(p);
-    s += "\n";
-  }
-  s += "#line 1\n";
-  s += shader_source(body);
-  return s;
-}
-
 // A full-screen pass of the frame path: the scene's buffers and the G-buffer (frame_hits.glsl,
 // frame_common.glsl) before its own body.
 GlShaderProgram fullscreen_program(const char* name, const ShaderDefines& defines) {
   return GlShaderProgram::graphics(
       name, {GL_VERTEX_SHADER, "fullscreen.vert.glsl", shader_source("fullscreen.vert.glsl")},
-      {GL_FRAGMENT_SHADER, name, assemble({"frame_layout.glsl", "frame_hits.glsl", "frame_common.glsl"}, name)},
+      {GL_FRAGMENT_SHADER, name, assemble_shader({"frame_layout.glsl", "frame_hits.glsl", "frame_common.glsl"}, name)},
       defines);
 }
 
@@ -145,7 +134,8 @@ OqFramePath::OqFramePath(OqMethod& method, int width, int height)
   gbuffer_defines.set("TRIANGLE_ID", triangle_ ? 1LL : 0LL);
   gbuffer_ = GlShaderProgram::graphics(
       "oq-gbuffer", {GL_VERTEX_SHADER, "gbuffer.vert.glsl", shader_source("gbuffer.vert.glsl")},
-      {GL_FRAGMENT_SHADER, "gbuffer.frag.glsl", assemble({"frame_layout.glsl"}, "gbuffer.frag.glsl")}, gbuffer_defines);
+      {GL_FRAGMENT_SHADER, "gbuffer.frag.glsl", assemble_shader({"frame_layout.glsl"}, "gbuffer.frag.glsl")},
+      gbuffer_defines);
   ShaderDefines surface_defines;
   surface_defines.set("EXACT_SURFACE", exact ? 1LL : 0LL);
   if (exact) visibility_ = fullscreen_program("visibility.frag.glsl", surface_defines);

@@ -1,7 +1,7 @@
 #include "renderer/oq/live_patches.hpp"
 
-#include "oq_shaders.hpp"
 #include "renderer/gl/gl_error.hpp"
+#include "renderer/oq/shader_assembly.hpp"
 
 #include <glm/glm.hpp>
 
@@ -36,9 +36,8 @@ std::size_t live_patch_count(const ScreenPatchHierarchy& sph, const std::vector<
 }
 
 GpuLivePatches::GpuLivePatches(const ScreenPatchHierarchy& sph) : sph_(sph) {
-  std::string source = "#version 450 core\n";
-  source += shader_source("live_patches.comp.glsl");
-  program_ = GlShaderProgram::compute("oq-live-patches", {GL_COMPUTE_SHADER, "live_patches.comp.glsl", source});
+  program_ = GlShaderProgram::compute(
+      "oq-live-patches", {GL_COMPUTE_SHADER, "live_patches.comp.glsl", assemble_shader({}, "live_patches.comp.glsl")});
   std::vector<glm::ivec4> rects(sph.size());
   std::vector<std::uint32_t> leaf(sph.size());
   for (std::size_t i = 0; i < sph.size(); ++i) {

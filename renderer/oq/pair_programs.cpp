@@ -1,21 +1,11 @@
 #include "renderer/oq/pair_programs.hpp"
 
 #include "oq_shaders.hpp"
+#include "renderer/oq/shader_assembly.hpp"
 
 #include <string>
 
 namespace oq {
-
-namespace {
-// "#version" + pair_common.glsl + the stage's body (GLSL has no #include).
-std::string assemble_fragment(const char* body) {
-  std::string s = "#version 450 core\n";
-  s += shader_source("pair_common.glsl");
-  s += "\n#line 1\n";
-  s += shader_source(body);
-  return s;
-}
-}  // namespace
 
 const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit, bool gpu_counters) {
   const int key = int(source) * 4 + int(any_hit) * 2 + int(gpu_counters);
@@ -26,8 +16,8 @@ const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit, bool gp
   defines.set("GPU_COUNTERS", gpu_counters ? 1LL : 0LL);
   const std::string variant =
       std::string(source == RaySource::Camera ? "camera" : "textures") + (any_hit ? "-any" : "-closest");
-  const std::string query_src = assemble_fragment("pair_query.frag.glsl");
-  const std::string render_src = assemble_fragment("pair_render.frag.glsl");
+  const std::string query_src = assemble_shader({"pair_common.glsl"}, "pair_query.frag.glsl");
+  const std::string render_src = assemble_shader({"pair_common.glsl"}, "pair_render.frag.glsl");
   const ShaderStage vertex{GL_VERTEX_SHADER, "pair.vert.glsl", shader_source("pair.vert.glsl")};
   PairProgramPair p;
   p.query = GlShaderProgram::graphics("pair-query-" + variant, vertex,
