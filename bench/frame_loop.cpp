@@ -288,7 +288,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
             progress.update(frame, fmt::format("frame {} {} frame", frame, m.name));
             FrameRow row = new_row("frame", 0);
             const Stopwatch t0;
-            const FrameImage fi = oqm->render_frame(camera, light, row.stats, tracer.params());
+            const RgbImage img = oqm->render_frame(camera, light, row.stats, tracer.params());
             row.wall_ms = t0.ms();
             row.rays = N;
             double total = 0.0;
@@ -296,7 +296,6 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
               if (pass != "readback" && pass != "query_wait") total += ms;
             row.cast_ms = total;
             row.clock = row.stats.clock;
-            const RgbImage img = rgb_image(fi);
             if (truth) {
               row.rmse = rmse(img, truth_direct);
               row.psnr_db = psnr_db(*row.rmse);

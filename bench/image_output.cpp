@@ -32,14 +32,6 @@ void write_image(const RgbImage& image, const std::filesystem::path& base) {
             OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT), image.pixels.data());
 }
 
-RgbImage rgb_image(const FrameImage& frame) {
-  const std::size_t n = std::size_t(frame.width) * std::size_t(frame.height);
-  RgbImage img{frame.width, frame.height, std::vector<glm::vec3>(n)};
-  for (std::size_t i = 0; i < n; ++i)
-    img.pixels[i] = glm::vec3(frame.rgb[3 * i], frame.rgb[3 * i + 1], frame.rgb[3 * i + 2]) / 255.f;
-  return img;
-}
-
 RgbImage side_by_side(const RgbImage& left, const RgbImage& right) {
   constexpr int gap = 8;
   RgbImage out;

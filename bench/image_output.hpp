@@ -1,7 +1,6 @@
 #pragma once
 // Writes shaded frames through OpenImageIO: PNG (8-bit sRGB) and EXR (linear float).
 #include "renderer/whitted/direct_shading.hpp"
-#include "renderer/oq/oq_method.hpp"
 
 #include <filesystem>
 
@@ -9,8 +8,6 @@ namespace oq {
 
 // Writes `base`.png and `base`.exr; throws std::runtime_error naming the file on failure.
 void write_image(const RgbImage& image, const std::filesystem::path& base);
-// An 8-bit frame (the OQ method's frame path) as linear values in [0, 1].
-RgbImage rgb_image(const FrameImage& frame);
 // `left` and `right` next to each other (same height), 8 white pixels apart: method | ground truth.
 RgbImage side_by_side(const RgbImage& left, const RgbImage& right);
 

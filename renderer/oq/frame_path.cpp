@@ -204,8 +204,8 @@ OqMethod::CastSet& OqFramePath::cast_gpu_rays(const RaySetKey& key, const RayTex
   return s;
 }
 
-FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
-                               const ShadingParams& shading) {
+RgbImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
+                             const ShadingParams& shading) {
   if (camera.width() != width_ || camera.height() != height_)
     throw std::logic_error("OqFramePath: camera resolution differs from the frame path's");
   PassClock& clock = m_.clock_;
@@ -383,15 +383,17 @@ FrameImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& lig
     if (bounces_cast_ > 0) reflected_.bind_unit(frame_layout::REFLECTED_UNIT);
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
-  FrameImage image;
+  RgbImage image;
   {
     auto s = clock.scope("readback");
     image.width = width_;
     image.height = height_;
+    // RGBA8, bottom-up rows as GL stores them: the G-buffer's flipped projection put image row y
+    // at framebuffer row y, so they are already in image order.
     const std::vector<std::uint8_t> rgba = read_texture<std::uint8_t>(color_);
-    image.rgb.resize(rgba.size() / 4 * 3);
-    for (std::size_t i = 0; i < rgba.size() / 4; ++i)
-      for (std::size_t c = 0; c < 3; ++c) image.rgb[3 * i + c] = rgba[4 * i + c];
+    image.pixels.resize(rgba.size() / 4);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+      image.pixels[i] = glm::vec3(rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]) / 255.f;
   }
   m_.report_times(stats);
   for (OqMethod::CastSet* s : cast_sets) m_.add_counters(*s, stats, m_.params_.gpu_counters);

@@ -38,8 +38,7 @@ class OqFramePath {
   OqFramePath(const OqFramePath&) = delete;
   OqFramePath& operator=(const OqFramePath&) = delete;
 
-  FrameImage render(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
-                    const ShadingParams& shading);
+  RgbImage render(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats, const ShadingParams& shading);
 
   int width() const { return width_; }
   int height() const { return height_; }

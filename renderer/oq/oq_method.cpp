@@ -301,8 +301,8 @@ void OqMethod::trace_occluded(const RayImage& rays, std::span<std::uint8_t> occl
   report(s, stats);
 }
 
-FrameImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
-                                  const ShadingParams& shading) {
+RgbImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
+                                const ShadingParams& shading) {
   require_built();
   context_->make_current();
   if (frame_path_ && (frame_path_->width() != camera.width() || frame_path_->height() != camera.height()))

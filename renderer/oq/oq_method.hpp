@@ -31,6 +31,7 @@
 //   is then still exact, tri_tests = active fragments x node triangles, an upper bound.
 #include "renderer/bvh/bvh.hpp"
 #include "renderer/core/ray_caster.hpp"
+#include "renderer/core/rgb_image.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/pass_clock.hpp"
 #include "renderer/oq/gpu_scene.hpp"
@@ -53,13 +54,6 @@
 namespace oq {
 
 class OqFramePath;
-
-// An RGB image, row-major, y = 0 the top row.
-struct FrameImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgb;  // 3 bytes per pixel
-};
 
 class OqMethod : public RayCaster {
  public:
@@ -89,8 +83,8 @@ class OqMethod : public RayCaster {
   // four steps, "composite", "readback").
   // `shading`: ambient, background and environment colours, the reflection rays' min_throughput
   // (the same ShadingParams the CPU Whitted tracer shades with).
-  FrameImage render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
-                          const ShadingParams& shading = {});
+  RgbImage render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
+                        const ShadingParams& shading = {});
   // The frame path of the last render_frame (nullptr before one), for tests and diagnostics.
   const OqFramePath* frame_path() const { return frame_path_.get(); }
 

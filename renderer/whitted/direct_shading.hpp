@@ -5,6 +5,7 @@
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_image.hpp"
+#include "renderer/core/rgb_image.hpp"
 #include "renderer/core/scene.hpp"
 #include "renderer/shading/shading_params.hpp"
 
@@ -15,11 +16,6 @@
 #include <vector>
 
 namespace oq {
-
-struct RgbImage {
-  int width = 0, height = 0;
-  std::vector<glm::vec3> pixels;  // linear RGB, row-major, y = 0 the top row
-};
 
 // `shadow_rays` / `occluded` may be empty: then every point whose surface faces the light is lit.
 RgbImage shade_direct(const Scene& scene, const PinholeCamera& camera, const glm::vec3& light,

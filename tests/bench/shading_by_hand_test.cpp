@@ -100,7 +100,7 @@ TEST(ShadingByHand, FramePathGivesTheHandComputedPixels) {
   oq.build(scene);
   for (const Expected& e : cases()) {
     FrameStats s;
-    const RgbImage img = rgb_image(oq.render_frame(e.camera, kLight, s));
+    const RgbImage img = oq.render_frame(e.camera, kLight, s);
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(img.pixels[0][c], e.colour[c], 0.5f / 255.f + 1e-6f) << e.what << " channel " << c;
   }

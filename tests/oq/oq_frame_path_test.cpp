@@ -45,7 +45,7 @@ FrameAccuracy measure_frame(const Scene& scene, const CameraPose& pose, const gl
   OqMethod oq(params);
   oq.build(scene);
   FrameStats s;
-  const RgbImage got = rgb_image(oq.render_frame(cam, light, s));
+  const RgbImage got = oq.render_frame(cam, light, s);
   const std::vector<std::uint8_t> truth_lit = lit_pixels(exact, exact_occ);
   const FrameShadowAgreement shadows = frame_shadow_agreement(*oq.frame_path(), *truth, truth_lit, primary);
 

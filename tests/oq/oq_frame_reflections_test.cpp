@@ -122,7 +122,7 @@ TEST(OqFrameReflections, MirrorsChangeOnlyMirrorPixels) {
     OqMethod oq(p);
     oq.build(scene);
     FrameStats s;
-    FrameImage img = oq.render_frame(cam, kLight, s);
+    RgbImage img = oq.render_frame(cam, kLight, s);
     for (const char* k : {"gbuffer", "shading", "ray_init", "query", "composite"})
       EXPECT_TRUE(s.pass_ms.contains(k)) << k;
     // The live masks the pairing got from the GPU are the CPU's masks of the same rays.
@@ -140,7 +140,7 @@ TEST(OqFrameReflections, MirrorsChangeOnlyMirrorPixels) {
     }
     return img;
   };
-  const FrameImage plain = render(0), mirrored = render(1);
+  const RgbImage plain = render(0), mirrored = render(1);
   auto truth = test::truth_for(scene);
   const std::vector<Hit> h0 = test::primary_hits(*truth, cam);
   std::size_t changed = 0, mirrors = 0;
@@ -148,7 +148,7 @@ TEST(OqFrameReflections, MirrorsChangeOnlyMirrorPixels) {
     const bool mirror = h0[i].hit() && scene.material_ids[h0[i].prim] < 2;
     mirrors += mirror;
     bool differs = false;
-    for (int c = 0; c < 3; ++c) differs = differs || plain.rgb[3 * i + c] != mirrored.rgb[3 * i + c];
+    for (int c = 0; c < 3; ++c) differs = differs || plain.pixels[i][c] != mirrored.pixels[i][c];
     if (mirror) changed += differs;
   }
   EXPECT_GT(changed, mirrors * 9 / 10);
@@ -157,7 +157,7 @@ TEST(OqFrameReflections, MirrorsChangeOnlyMirrorPixels) {
   std::size_t far_differs = 0;
   for (std::size_t i = 0; i < h0.size(); ++i) {
     if (h0[i].hit() && scene.material_ids[h0[i].prim] < 2) continue;
-    for (int c = 0; c < 3; ++c) far_differs += plain.rgb[3 * i + c] != mirrored.rgb[3 * i + c];
+    for (int c = 0; c < 3; ++c) far_differs += plain.pixels[i][c] != mirrored.pixels[i][c];
   }
   EXPECT_LE(far_differs, h0.size() / 50);
 }
@@ -267,7 +267,7 @@ TEST(OqFrameReflections, TheFramePathHonoursTheShadingParameters) {
   OqMethod oq(test::small_params());
   oq.build(scene);
   FrameStats s;
-  const RgbImage frame = rgb_image(oq.render_frame(cam, kLight, s, bright));
+  const RgbImage frame = oq.render_frame(cam, kLight, s, bright);
   const std::vector<Hit> primary = test::primary_hits(*truth, cam);
   const RayImage shadows = make_shadow_rays(scene, primary, w, h, cam.origin(), kLight);
   std::vector<std::uint8_t> occ(shadows.rays.size());

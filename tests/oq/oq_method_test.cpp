@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <bit>
 #include <memory>
 #include <set>
@@ -319,14 +321,14 @@ TEST(OqMethod, RenderFrameShadesAndTimesEveryPass) {
   OqMethod oq(test::small_params());
   oq.build(scene);
   FrameStats s;
-  const FrameImage img = oq.render_frame(grid_camera(64, 48), glm::vec3(1.5f, 0.45f, 1.2f), s);
-  ASSERT_EQ(img.rgb.size(), 64u * 48u * 3u);
+  const RgbImage img = oq.render_frame(grid_camera(64, 48), glm::vec3(1.5f, 0.45f, 1.2f), s);
+  ASSERT_EQ(img.pixels.size(), 64u * 48u);
   for (const char* k :
        {"gbuffer", "shading", "ray_init", "merge", "render_visible", "query", "render_new", "composite"})
     EXPECT_TRUE(s.pass_ms.contains(k)) << k;
   // Lit floor, shadowed floor and background differ.
   std::set<int> levels;
-  for (std::size_t i = 0; i < img.rgb.size(); i += 3) levels.insert(img.rgb[i] / 16);
+  for (const glm::vec3& c : img.pixels) levels.insert(int(std::lround(c.r * 255.f)) / 16);
   EXPECT_GE(levels.size(), 4u);
   EXPECT_GT(s.counters["queries"], 0u);
 }
