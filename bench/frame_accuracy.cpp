@@ -6,11 +6,11 @@
 
 namespace oq {
 
-FrameShadowAgreement frame_shadow_agreement(const OqFramePath& frame, RayCaster& truth,
+FrameShadowAgreement frame_shadow_agreement(const FrameRenderer& frame, RayCaster& truth,
                                             std::span<const std::uint8_t> truth_lit,
                                             std::span<const Hit> truth_primary) {
-  const RayImage rays = frame.read_shadow_rays(0);
-  const std::vector<std::uint8_t> occluded = frame.read_shadow_occluded(0);
+  const RayImage rays = frame.frame_shadow_rays();
+  const std::vector<std::uint8_t> occluded = frame.frame_shadow_occluded();
   std::vector<std::uint8_t> truth_occluded(rays.rays.size(), 0);
   FrameStats ignored;
   truth.trace_occluded(rays, truth_occluded, ignored);

@@ -4,7 +4,7 @@
 // frame_shadow_agreement_exact columns).
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_caster.hpp"
-#include "renderer/oq/frame_path.hpp"
+#include "renderer/core/frame_renderer.hpp"
 
 #include <cstdint>
 #include <span>
@@ -21,7 +21,7 @@ struct FrameShadowAgreement {
 };
 
 // `truth_lit`: truth's lit decisions (lit_pixels of make_shadow_rays' rays from `truth_primary`).
-FrameShadowAgreement frame_shadow_agreement(const OqFramePath& frame, RayCaster& truth,
+FrameShadowAgreement frame_shadow_agreement(const FrameRenderer& frame, RayCaster& truth,
                                             std::span<const std::uint8_t> truth_lit,
                                             std::span<const Hit> truth_primary);
 

@@ -20,7 +20,6 @@
 #include "renderer/core/errors.hpp"
 #include "renderer/core/stopwatch.hpp"
 #include "renderer/core/secondary_rays.hpp"
-#include "renderer/oq/oq_method.hpp"
 
 #include <fmt/format.h>
 
@@ -284,11 +283,11 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
         if (want_frame) {
           // The thesis's whole frame (only the OQ method has one): rasterized G-buffer, Phong,
           // shadow rays initialised on the GPU and cast through the pairing, composite.
-          if (auto* oqm = dynamic_cast<OqMethod*>(m.caster.get())) {
+          if (FrameRenderer* fr = m.caster->frame_renderer()) {
             progress.update(frame, fmt::format("frame {} {} frame", frame, m.name));
             FrameRow row = new_row("frame", 0);
             const Stopwatch t0;
-            const RgbImage img = oqm->render_frame(camera, light, row.stats, tracer.params());
+            const RgbImage img = fr->render_frame(camera, light, row.stats, tracer.params());
             row.wall_ms = t0.ms();
             row.rays = N;
             double total = 0.0;
@@ -300,7 +299,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
               row.rmse = rmse(img, truth_direct);
               row.psnr_db = psnr_db(*row.rmse);
               const FrameShadowAgreement a =
-                  frame_shadow_agreement(*oqm->frame_path(), *truth, truth_lit, truth_res.hits[*primary_set]);
+                  frame_shadow_agreement(*fr, *truth, truth_lit, truth_res.hits[*primary_set]);
               row.frame_shadow_agreement = a.own_rays;
               row.frame_shadow_agreement_exact = a.exact;
             }

@@ -14,6 +14,8 @@
 
 namespace oq {
 
+class FrameRenderer;
+
 class RayCaster {
  public:
   virtual ~RayCaster() = default;
@@ -45,6 +47,9 @@ class RayCaster {
 
   // Any-hit test of rays over (tnear, tfar): 1 = occluded, 0 = not (or inactive).
   virtual void trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) = 0;
+  // The method's own whole-frame renderer (renderer/core/frame_renderer.hpp), or nullptr for a
+  // method that only casts rays (every one but the OQ method).
+  virtual FrameRenderer* frame_renderer() { return nullptr; }
 };
 
 }  // namespace oq

@@ -311,4 +311,14 @@ RgbImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& li
   return frame_path_->render(camera, light, stats, shading);
 }
 
+RayImage OqMethod::frame_shadow_rays() const {
+  if (!frame_path_) throw std::logic_error("OqMethod::frame_shadow_rays: no frame rendered yet");
+  return frame_path_->read_shadow_rays(0);
+}
+
+std::vector<std::uint8_t> OqMethod::frame_shadow_occluded() const {
+  if (!frame_path_) throw std::logic_error("OqMethod::frame_shadow_occluded: no frame rendered yet");
+  return frame_path_->read_shadow_occluded(0);
+}
+
 }  // namespace oq

@@ -30,6 +30,7 @@
 //   rectangle rasterizes exactly its pixels) and a summed-area table of the active rays: box_tests
 //   is then still exact, tri_tests = active fragments x node triangles, an upper bound.
 #include "renderer/bvh/bvh.hpp"
+#include "renderer/core/frame_renderer.hpp"
 #include "renderer/core/ray_caster.hpp"
 #include "renderer/core/rgb_image.hpp"
 #include "renderer/gl/gl_context.hpp"
@@ -42,7 +43,7 @@
 #include "renderer/oq/ray_set.hpp"
 #include "renderer/oq/ray_textures.hpp"
 #include "renderer/oq/screen_patch_hierarchy.hpp"
-#include "renderer/shading/shading_params.hpp"
+#include "renderer/core/shading_params.hpp"
 
 #include <map>
 #include <memory>
@@ -55,7 +56,7 @@ namespace oq {
 
 class OqFramePath;
 
-class OqMethod : public RayCaster {
+class OqMethod : public RayCaster, public FrameRenderer {
  public:
   // Creates the GL context (throws std::runtime_error naming every backend tried when none works,
   // InputError for an unknown backend name).
@@ -84,7 +85,11 @@ class OqMethod : public RayCaster {
   // `shading`: ambient, background and environment colours, the reflection rays' min_throughput
   // (the same ShadingParams the CPU Whitted tracer shades with).
   RgbImage render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
-                        const ShadingParams& shading = {});
+                        const ShadingParams& shading = {}) override;
+  FrameRenderer* frame_renderer() override { return this; }
+  // The last render_frame's bounce-0 shadow rays and their occlusion (std::logic_error before one).
+  RayImage frame_shadow_rays() const override;
+  std::vector<std::uint8_t> frame_shadow_occluded() const override;
   // The frame path of the last render_frame (nullptr before one), for tests and diagnostics.
   const OqFramePath* frame_path() const { return frame_path_.get(); }
 

@@ -7,7 +7,7 @@
 #include "renderer/core/ray_image.hpp"
 #include "renderer/core/rgb_image.hpp"
 #include "renderer/core/scene.hpp"
-#include "renderer/shading/shading_params.hpp"
+#include "renderer/core/shading_params.hpp"
 
 #include <glm/glm.hpp>
 

@@ -47,7 +47,7 @@ FrameAccuracy measure_frame(const Scene& scene, const CameraPose& pose, const gl
   FrameStats s;
   const RgbImage got = oq.render_frame(cam, light, s);
   const std::vector<std::uint8_t> truth_lit = lit_pixels(exact, exact_occ);
-  const FrameShadowAgreement shadows = frame_shadow_agreement(*oq.frame_path(), *truth, truth_lit, primary);
+  const FrameShadowAgreement shadows = frame_shadow_agreement(oq, *truth, truth_lit, primary);
 
   if (const char* dir = std::getenv("OQ_TEST_IMAGE_DIR"))  // to look at: frame | truth
     write_image(side_by_side(got, expected),
