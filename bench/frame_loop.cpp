@@ -49,6 +49,10 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
   return false;
 }
 
+// A row's cast_ms: the method's own measurement of its casting (FrameStats::cast_ms: the pairing
+// steps of the OQ method, its whole frame for a frame row, a CPU tracer's cast), else the wall time.
+double cast_ms_of(const FrameRow& row) { return row.stats.cast_ms >= 0.0 ? row.stats.cast_ms : row.wall_ms; }
+
 // Sums for the summary printed at the end.
 struct Totals {
   std::uint64_t rays = 0;
@@ -249,7 +253,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
               row.triangle_agreement = triangle_agreement(res.hits[i], truth_res.hits[i], set.rays, set.camera);
             }
           }
-          row.cast_ms = row.stats.cast_ms >= 0.0 ? row.stats.cast_ms : row.wall_ms;
+          row.cast_ms = cast_ms_of(row);
           row.clock = row.stats.clock;
           mrows.push_back(std::move(row));
         }
@@ -290,10 +294,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
             const RgbImage img = fr->render_frame(camera, light, row.stats, tracer.params());
             row.wall_ms = t0.ms();
             row.rays = N;
-            double total = 0.0;
-            for (const auto& [pass, ms] : row.stats.pass_ms)
-              if (pass != "readback" && pass != "query_wait") total += ms;
-            row.cast_ms = total;
+            row.cast_ms = cast_ms_of(row);
             row.clock = row.stats.clock;
             if (truth) {
               row.rmse = rmse(img, truth_direct);

@@ -396,6 +396,11 @@ RgbImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& light
       image.pixels[i] = glm::vec3(rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]) / 255.f;
   }
   m_.report_times(stats);
+  // The frame's cast time is all of its GPU work: every pass but the read-back (query_wait is part
+  // of "query"), where a cast of rays counts only the four pairing steps.
+  stats.cast_ms = 0.0;
+  for (const auto& [pass, ms] : stats.pass_ms)
+    if (pass != "readback" && pass != "query_wait") stats.cast_ms += ms;
   for (OqMethod::CastSet* s : cast_sets) m_.add_counters(*s, stats, m_.params_.gpu_counters);
   gl_check("rendering a frame");
   return image;
