@@ -13,7 +13,7 @@ FrameShadowAgreement frame_shadow_agreement(const FrameRenderer& frame, RayCaste
   const std::vector<std::uint8_t> occluded = frame.frame_shadow_occluded();
   std::vector<std::uint8_t> truth_occluded(rays.rays.size(), 0);
   FrameStats ignored;
-  truth.trace_occluded(rays, truth_occluded, ignored);
+  truth.trace_occluded(RaySet{RayType::shadow, 0}, rays, truth_occluded, ignored);
   FrameShadowAgreement a;
   a.own_rays = shadow_agreement(rays, occluded, truth_occluded);
   a.exact = lit_agreement(rays, occluded, truth_lit, truth_primary);

@@ -197,7 +197,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
             own_shadows = make_shadow_rays(scene, truth_res.hits[*primary_set], W, H, camera.origin(), light);
             own_occluded.assign(N, 0);
             FrameStats ignored;
-            truth->trace_occluded(own_shadows, own_occluded, ignored);
+            truth->trace_occluded(RaySet{RayType::shadow, 0}, own_shadows, own_occluded, ignored);
           }
           const RayImage& shadow_rays = shadow0 ? tree.sets[*shadow0].rays : own_shadows;
           const std::span<const std::uint8_t> occluded =
@@ -229,7 +229,7 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
           return row;
         };
         for (std::size_t i = 0; i < tree.sets.size(); ++i) {
-          const RaySet& set = tree.sets[i];
+          const RayTreeSet& set = tree.sets[i];
           if (!requested(set.type)) {
             // Not benchmarked in this run (e.g. primary rays of a shadow-only run): the shared
             // answers stand in, so the image shows only what the method did cast.

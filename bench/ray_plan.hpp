@@ -23,7 +23,7 @@ struct RayTypePlan {
   bool requested = false;   // asked for (in run.ray_types, or by the default list)
   bool producible = false;  // the scene can produce rays of this type at this depth
   bool run = false;         // requested && producible
-  // Bounce levels cast when run (RayCaster::select_ray_set's numbering: the level of the hits a
+  // Bounce levels cast when run (RaySet's numbering: the level of the hits a
   // ray starts from): primary 0..0, shadow 0..max_depth, reflection/refraction 0..max_depth-1.
   int first_bounce = 0, last_bounce = 0;
   std::string reason;                // why it does not run; empty when it runs

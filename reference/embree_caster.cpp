@@ -244,7 +244,7 @@ void EmbreeCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hit
   stats.cast_ms = start.ms();
 }
 
-void EmbreeCaster::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
+void EmbreeCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
   require_size(hits.size(), rays.width, rays.height, "hits");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
@@ -254,7 +254,7 @@ void EmbreeCaster::trace_closest(const RayImage& rays, std::span<Hit> hits, Fram
   stats.cast_ms = start.ms();
 }
 
-void EmbreeCaster::trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
+void EmbreeCaster::trace_occluded(RaySet /*set: no state per set*/, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
   require_size(occluded.size(), rays.width, rays.height, "occluded");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");

@@ -28,8 +28,8 @@ class EmbreeCaster final : public RayCaster {
   std::map<std::string, double> build_info() const override;
 
   void trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) override;
-  void trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) override;
-  void trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) override;
+  void trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) override;
+  void trace_occluded(RaySet set, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) override;
 
  private:
   int packet_width_;

@@ -27,8 +27,8 @@ class TruthCaster final : public RayCaster {
   std::map<std::string, double> build_info() const override;
 
   void trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) override;
-  void trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) override;
-  void trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) override;
+  void trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) override;
+  void trace_occluded(RaySet set, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) override;
 
   const Bvh& bvh() const { return bvh_; }
 

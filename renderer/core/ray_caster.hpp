@@ -5,6 +5,7 @@
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_image.hpp"
+#include "renderer/core/ray_set.hpp"
 #include "renderer/core/scene.hpp"
 
 #include <cstdint>
@@ -33,20 +34,14 @@ class RayCaster {
   // (row-major output of width * height hits).
   virtual void trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) = 0;
 
-  // Closest hits of arbitrary rays (inactive ones get Hit{}), e.g. reflection rays.
-  virtual void trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) = 0;
+  // Closest hits of arbitrary rays (inactive ones get Hit{}), e.g. reflection rays, cast as the
+  // set `set` (renderer/core/ray_set.hpp: methods that keep state per set of rays, like the OQ
+  // method's query-pair hierarchies, keep it under that name; the others ignore it).
+  virtual void trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) = 0;
 
-  // Names the set of rays the next trace_closest / trace_occluded calls cast: a ray type
-  // ("shadow", "reflection", "refraction") and its bounce level (0 = from the primary hits).
-  // Methods that keep state per set of rays (the OQ method keeps one query-pair hierarchy per ray
-  // type and bounce level, across frames) switch to it; others ignore it.
-  virtual void select_ray_set(const std::string& ray_type, int bounce) {
-    (void)ray_type;
-    (void)bounce;
-  }
-
-  // Any-hit test of rays over (tnear, tfar): 1 = occluded, 0 = not (or inactive).
-  virtual void trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) = 0;
+  // Any-hit test of rays over (tnear, tfar): 1 = occluded, 0 = not (or inactive); cast as `set`.
+  virtual void trace_occluded(RaySet set, const RayImage& rays, std::span<std::uint8_t> occluded,
+                              FrameStats& stats) = 0;
   // The method's own whole-frame renderer (renderer/core/frame_renderer.hpp), or nullptr for a
   // method that only casts rays (every one but the OQ method).
   virtual FrameRenderer* frame_renderer() { return nullptr; }

@@ -1,11 +1,12 @@
 #pragma once
-// The full frame of the thesis on top of the pairing: G-buffer (depth, normal RG16F spherical,
-// diffuse RGBA8, specular RGBA8, optical properties RGB16F; plus the triangle id R32UI with the
-// exact surface or reflection rays), with the exact surface (OqParams::frame_surface, the default)
-// a visibility pass correcting the triangle ids where rasterization and the pixel's ray disagree,
-// Phong shading of the surface each pixel shows (frame_common.glsl), shadow-ray initialisation into RGBA32F origin/direction textures (RGB32F is not a colour-
-// renderable format GL requires; the 4th channel carries tnear / tfar), the shadow rays cast
-// through the pairing straight from those textures, and the composite.
+// The full frame of the thesis on top of the pairing, in three parts:
+//  1. the G-buffer (renderer/oq/frame_gbuffer.hpp: the surface each pixel shows, exact by default);
+//  2. its full-screen passes (renderer/oq/frame_pass.hpp): Phong shading of that surface
+//     (frame_common.glsl), shadow-ray initialisation into RGBA32F origin/direction textures
+//     (RGB32F is not a colour-renderable format GL requires; the 4th channel carries tnear /
+//     tfar), the shadow rays cast through the pairing straight from those textures
+//     (RaySetPairings, their own QPH "frame:shadow" 0), and the composite;
+//  3. the bounce loop of mirror reflections, below.
 //
 // Mirror reflections (OqParams::frame_reflections bounces, only when a material of the scene
 // reflects): per bounce k, reflection rays initialised on the GPU (k = 0 from the G-buffer, k > 0
@@ -15,25 +16,29 @@
 // into an accumulation texture. Rays without mirror weight are inactive, and patches without a
 // live ray are never queried (their live mask comes from the GPU: GpuLivePatches). Refraction is
 // not part of the frame path (the CPU Whitted tracer casts it through trace_closest).
-#include "renderer/gl/gl_buffer.hpp"
+#include "renderer/core/rgb_image.hpp"
+#include "renderer/core/shading_params.hpp"
 #include "renderer/gl/gl_framebuffer.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
 #include "renderer/gl/gl_texture.hpp"
-#include "renderer/gl/gl_vertex_array.hpp"
+#include "renderer/oq/frame_gbuffer.hpp"
+#include "renderer/oq/frame_pass.hpp"
 #include "renderer/oq/live_patches.hpp"
-#include "renderer/oq/oq_method.hpp"
+#include "renderer/oq/oq_params.hpp"
+#include "renderer/oq/ray_set_pairings.hpp"
 #include "renderer/oq/ray_textures.hpp"
 
 #include <array>
-#include <memory>
+#include <cstdint>
 #include <vector>
 
 namespace oq {
 
 class OqFramePath {
  public:
-  // Uses the method's context, scene and pairing; built for width x height.
-  OqFramePath(OqMethod& method, int width, int height);
+  // Casts through `pairings` (the OQ method's ray sets); built for width x height. Every
+  // reference outlives the frame path.
+  OqFramePath(const OqParams& params, const Scene& scene, RaySetPairings& pairings, int width, int height);
   ~OqFramePath();
   OqFramePath(const OqFramePath&) = delete;
   OqFramePath& operator=(const OqFramePath&) = delete;
@@ -44,7 +49,7 @@ class OqFramePath {
   int height() const { return height_; }
   // The optical-properties format actually used (RGB16F, or RGBA16F where RGB16F is not
   // renderable on the driver).
-  TextureFormat optical_format() const { return optical_.format(); }
+  TextureFormat optical_format() const { return gbuffer_.optical_format(); }
   // Reflection bounces this frame path casts (0 without mirrors or with frame_reflections = 0).
   int reflection_bounces() const { return reflections_; }
   // Bounces of the last frame that had a live reflection ray (later ones were not cast).
@@ -63,33 +68,50 @@ class OqFramePath {
   const std::vector<std::uint8_t>& shadow_live_mask() const { return shadow_live_; }
 
  private:
+  // Construction: the render targets of the passes, their programs.
+  void create_targets();
+  void create_programs();
+
+  // The passes of one frame, in order.
+  void shade_direct();
+  void init_primary_shadow_rays(const PinholeCamera& camera);
+  CastSet& cast_primary_shadow_rays();
+  void cast_reflections(const ShadingParams& shading);  // the bounce loop
+  void composite(const CastSet& shadows, const ShadingParams& shading);
+  RgbImage read_color();
+  void report(FrameStats& stats);
+
+  // One reflection bounce k: its rays (from the G-buffer, or bounce k - 1's hits), the shadow rays
+  // at its hits, and their light added into the accumulation texture.
+  void init_reflection_rays(int k, const CastSet* previous, const ShadingParams& shading);
+  void init_reflection_shadow_rays(int k, const CastSet& reflections);
+  void shade_reflection(int k, const CastSet& reflections, const CastSet& shadows, const ShadingParams& shading);
+
   // The live patches of GPU-built rays (timed as "upload").
   std::vector<std::uint8_t> live_mask(const RayTextures& rays);
   // Casts one GPU-built ray set through its own QPH.
-  OqMethod::CastSet& cast_gpu_rays(const RaySetKey& key, const RayTextures& rays, float depth_scale,
-                                   std::vector<std::uint8_t> live);
+  CastSet& cast_gpu_rays(const RaySetKey& key, const RayTextures& rays, float depth_scale,
+                         std::vector<std::uint8_t> live);
   RayImage read_rays(const char* type, int bounce, const std::array<int, 2>& written) const;
 
-  OqMethod& m_;
+  const OqParams& params_;
+  const Scene& scene_;
+  RaySetPairings& pairings_;
   int width_, height_;
   int reflections_ = 0;
   int bounces_cast_ = 0;
   ScreenPatchHierarchy sph_;  // the same as every frame set's (same resolution and parameters)
   GpuLivePatches live_;
+  FrameGBuffer gbuffer_;
+  FrameView view_;       // this frame's
   RayTexturePool rays_;  // "frame:shadow" / "frame:reflection" x bounce parity, screen-sized
-  GlTexture2D depth_, normal_, diffuse_, specular_, optical_, triangle_;
-  GlTexture2D visible_;  // exact surface: the triangle each pixel's ray hits first (visibility pass)
   GlTexture2D direct_, color_, reflected_;
   std::array<GlTexture2D, 2> throughput_;  // reflection weights, per bounce parity
-  GlFramebuffer gbuffer_fbo_{"oq-gbuffer"}, visibility_fbo_{"oq-visibility"}, shading_fbo_{"oq-shading"},
-      composite_fbo_{"oq-composite"}, reflected_fbo_{"oq-reflected"};
+  GlFramebuffer shading_fbo_{"oq-shading"}, composite_fbo_{"oq-composite"}, reflected_fbo_{"oq-reflected"};
   std::array<GlFramebuffer, 2> shadow_fbo_, reflect_fbo_;  // per bounce parity
-  GlShaderProgram gbuffer_, visibility_, shading_, ray_init_, reflect_init_, reflect_shadow_, reflect_shade_,
-      composite_;
-  GlBuffer vertices_, materials_;
-  GlVertexArray scene_vao_, empty_vao_;
-  GLsizei vertex_count_ = 0;
+  GlShaderProgram shading_, ray_init_, reflect_init_, reflect_shadow_, reflect_shade_, composite_;
   std::vector<std::uint8_t> shadow_live_;
+  std::vector<CastSet*> cast_sets_;  // this frame's, in cast order (their counters go into its row)
   // The bounce whose rays each ping-pong pair holds (-1: none yet).
   std::array<int, 2> reflection_written_{-1, -1}, shadow_written_{-1, -1};
 };

@@ -50,8 +50,7 @@ OqMethod::~OqMethod() {
   // GL objects go while their context is current.
   context_->make_current();
   frame_path_.reset();
-  last_ = nullptr;
-  sets_.clear();
+  sets_.reset();
   ray_textures_.clear();
   programs_.reset();
   gpu_.reset();
@@ -64,10 +63,10 @@ void OqMethod::build(const Scene& scene) {
   bp.max_leaf_triangles = params_.max_leaf_triangles;
   bp.bins = params_.bvh_bins;
   frame_path_.reset();
-  last_ = nullptr;
-  sets_.clear();
+  sets_.reset();
   bvh_ = Bvh::build(scene, bp);
   gpu_ = std::make_unique<OqGpuScene>(scene, bvh_);
+  sets_ = std::make_unique<RaySetPairings>(params_, bvh_, *gpu_, *programs_, clock_);
   gl_check("uploading the scene");
 }
 
@@ -102,134 +101,37 @@ std::map<std::string, std::string> OqMethod::description() const {
 }
 
 void OqMethod::reset_pairing() {
-  for (auto& [key, set] : sets_)
-    if (set.pairing) set.pairing->reset();
+  if (sets_) sets_->reset_pairing();
 }
 
-std::vector<RaySetInfo> OqMethod::ray_sets() const {
-  std::vector<RaySetInfo> out;
-  for (const auto& [key, s] : sets_) {
-    RaySetInfo i;
-    i.key = key;
-    i.width = s.sph->width();
-    i.height = s.sph->height();
-    i.frames = s.frames;
-    i.last = s.pairing->counters();
-    i.qph_pairs = s.pairing->qph().pair_count();
-    i.qph_leaves = s.pairing->qph().leaf_count();
-    i.live_patches = s.live_patches;
-    i.ray_origin_texture = s.passes->ray_origin_texture();
-    out.push_back(i);
-  }
-  return out;
-}
+std::vector<RaySetInfo> OqMethod::ray_sets() const { return sets_ ? sets_->infos() : std::vector<RaySetInfo>{}; }
 
 const PairingCounters& OqMethod::last_counters() const {
   static const PairingCounters none{};
-  return last_ ? last_->pairing->counters() : none;
+  return sets_ && sets_->last() ? sets_->last()->pairing->counters() : none;
 }
 
-void OqMethod::select_ray_set(const std::string& ray_type, int bounce) {
-  if (ray_type.empty()) throw std::invalid_argument("OqMethod::select_ray_set: empty ray type");
-  if (ray_type.starts_with("frame:"))
-    throw std::invalid_argument("OqMethod::select_ray_set: '" + ray_type + "' is a name of the frame path's own sets");
-  if (bounce < 0)
-    throw std::invalid_argument("OqMethod::select_ray_set: bounce " + std::to_string(bounce) + " of '" + ray_type +
-                                "' is negative");
-  selected_ = std::make_pair(ray_type, bounce);
-}
-
-RaySetKey OqMethod::selected_key(bool any_hit) const {
-  if (selected_) return RaySetKey{selected_->first, selected_->second, any_hit, RaySource::Textures};
-  return RaySetKey{any_hit ? "shadow" : "closest", 0, any_hit, RaySource::Textures};
+RaySetKey OqMethod::key_of(RaySet set, bool any_hit) {
+  if (set.bounce < 0)
+    throw std::invalid_argument(fmt::format("OqMethod: bounce {} of the {} rays is negative", set.bounce,
+                                            ray_type_name(set.type)));
+  return RaySetKey{std::string(ray_type_name(set.type)), set.bounce, any_hit, RaySource::Textures};
 }
 
 void OqMethod::require_built() const {
   if (!gpu_) throw std::logic_error("OqMethod: build() a scene before tracing");
 }
 
-OqMethod::CastSet& OqMethod::ensure_set(const RaySetKey& key, int width, int height) {
-  CastSet& s = sets_[key];
-  last_ = &s;
-  if (s.sph && s.sph->width() == width && s.sph->height() == height) return s;
-  // New, or its resolution changed (e.g. a bounce with more layers): a QPH over another SPH.
-  s.key = key;
-  s.frames = 0;
-  s.passes.reset();
-  s.pairing.reset();
-  s.sph = std::make_unique<ScreenPatchHierarchy>(width, height, params_.sph_depth, params_.min_patch_pixels);
-  s.passes =
-      std::make_unique<GlPairPasses>(*gpu_, bvh_, *s.sph, programs_->get(key.source, key.any_hit, params_.gpu_counters),
-                                     key.source, key.any_hit, params_.gpu_counters);
-  PairingOptions o;
-  o.split = params_.split;
-  o.requery_probability = params_.requery_probability;
-  o.query_batch = params_.query_batch;
-  o.seed = params_.seed;
-  s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, o);
-  return s;
-}
-
 void OqMethod::use_uploaded_rays(CastSet& s, const RayImage& rays) {
   RayTextures& tex = ray_textures_.get(s.key.type, s.key.bounce);
   tex.upload(rays);
   s.passes->use_ray_textures(tex.origin(), tex.direction(), &rays);
-  std::vector<std::uint8_t> live = live_patch_mask(*s.sph, s.passes->active());
-  s.live_patches = live_patch_count(*s.sph, live);
-  s.pairing->set_live_patches(std::move(live));
-}
-
-void OqMethod::cast(CastSet& s) {
-  Pairing& p = *s.pairing;
-  ++s.frames;
-  s.passes->reset_counters();
-  {
-    // CPU work only: timed on the CPU (a GPU timer would see nothing of it).
-    const Stopwatch t0;
-    p.begin_frame(params_.temporal_coherence);
-    p.merge_previously_invisible_pairs();
-    merge_ms_ += t0.ms();
-  }
-  {
-    auto sc = clock_.scope("render_visible");
-    p.render_previously_visible_pairs(*s.passes);
-  }
-  {
-    auto sc = clock_.scope("query");
-    p.recursive_pairing(*s.passes);
-  }
-  {
-    auto sc = clock_.scope("render_new");
-    p.render_newly_visible_pairs(*s.passes);
-  }
-}
-
-void OqMethod::report_times(FrameStats& stats) {
-  clock_.report(stats);
-  stats.pass_ms["merge"] += merge_ms_;
-  merge_ms_ = 0.0;
-  stats.cast_ms =
-      stats.pass_ms["merge"] + stats.pass_ms["render_visible"] + stats.pass_ms["query"] + stats.pass_ms["render_new"];
-}
-
-void OqMethod::add_counters(CastSet& s, FrameStats& stats, bool test_counters) {
-  const PairingCounters& k = s.pairing->counters();
-  stats.pass_ms["query_wait"] += k.query_wait_ms;
-  stats.add("queries", k.queries);
-  stats.add("queries_visible", k.queries_visible);
-  stats.add("pairs_rendered", k.pairs_rendered);
-  stats.add("pairs_skipped", k.pairs_skipped);
-  stats.add("qph_pairs", s.pairing->qph().pair_count());
-  stats.add("qph_leaves", s.pairing->qph().leaf_count());
-  if (!test_counters) return;
-  s.passes->read_counters();
-  stats.add("box_tests", s.passes->box_tests());
-  stats.add("tri_tests", s.passes->tri_tests());
+  sets_->set_live_patches(s, live_patch_mask(*s.sph, s.passes->active()));
 }
 
 void OqMethod::report(CastSet& s, FrameStats& stats) {
-  report_times(stats);
-  add_counters(s, stats, true);
+  sets_->report_times(stats);
+  sets_->add_counters(s, stats, true);
 }
 
 void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
@@ -237,16 +139,15 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
   context_->make_current();
   if (hits.size() != std::size_t(camera.width()) * std::size_t(camera.height()))
     throw std::invalid_argument("OqMethod::trace_primary: hits must hold width * height entries");
-  CastSet& s = ensure_set(RaySetKey{"primary", 0, false, RaySource::Camera}, camera.width(), camera.height());
+  CastSet& s = sets_->ensure(RaySetKey{"primary", 0, false, RaySource::Camera}, camera.width(), camera.height());
   {
     auto sc = clock_.scope("upload");
     s.passes->set_camera(camera);
     s.passes->set_depth_scale(depth_scale_for(farthest_corner(scene_->bounds(), camera.origin())));
     s.passes->clear_target();
-    s.pairing->set_live_patches({});  // every camera ray is live
-    s.live_patches = live_patch_count(*s.sph, {});
+    sets_->set_live_patches(s, {});  // every camera ray is live
   }
-  cast(s);
+  sets_->cast(s);
   {
     auto sc = clock_.scope("readback");
     s.passes->read_hits(hits);
@@ -254,12 +155,12 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
   report(s, stats);
 }
 
-void OqMethod::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
+void OqMethod::trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
   require_built();
   context_->make_current();
   if (hits.size() != rays.rays.size())
     throw std::invalid_argument("OqMethod::trace_closest: hits must hold one entry per ray");
-  CastSet& s = ensure_set(selected_key(false), rays.width, rays.height);
+  CastSet& s = sets_->ensure(key_of(set, false), rays.width, rays.height);
   // The largest distance a hit can have, in units of each ray's direction.
   const Bounds b = scene_->bounds();
   double max_t = 0.0;
@@ -274,7 +175,7 @@ void OqMethod::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameSta
     s.passes->set_depth_scale(depth_scale_for(max_t));
     s.passes->clear_target();
   }
-  cast(s);
+  sets_->cast(s);
   {
     auto sc = clock_.scope("readback");
     s.passes->read_hits(hits);
@@ -282,18 +183,18 @@ void OqMethod::trace_closest(const RayImage& rays, std::span<Hit> hits, FrameSta
   report(s, stats);
 }
 
-void OqMethod::trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
+void OqMethod::trace_occluded(RaySet set, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
   require_built();
   context_->make_current();
   if (occluded.size() != rays.rays.size())
     throw std::invalid_argument("OqMethod::trace_occluded: occluded must hold one entry per ray");
-  CastSet& s = ensure_set(selected_key(true), rays.width, rays.height);
+  CastSet& s = sets_->ensure(key_of(set, true), rays.width, rays.height);
   {
     auto sc = clock_.scope("upload");
     use_uploaded_rays(s, rays);
     s.passes->clear_target();
   }
-  cast(s);
+  sets_->cast(s);
   {
     auto sc = clock_.scope("readback");
     s.passes->read_occluded(occluded);
@@ -307,7 +208,7 @@ RgbImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& li
   context_->make_current();
   if (frame_path_ && (frame_path_->width() != camera.width() || frame_path_->height() != camera.height()))
     frame_path_.reset();
-  if (!frame_path_) frame_path_ = std::make_unique<OqFramePath>(*this, camera.width(), camera.height());
+  if (!frame_path_) frame_path_ = std::make_unique<OqFramePath>(params_, *scene_, *sets_, camera.width(), camera.height());
   return frame_path_->render(camera, light, stats, shading);
 }
 

@@ -5,9 +5,9 @@
 // any hit: renderer/oq/ray_set.hpp), created on first use and kept across frames while
 // temporal_coherence is on (off: each is rebuilt from the roots before every use).
 //
-// Ray sets: trace_primary casts "primary"; trace_closest / trace_occluded cast the set named by
-// the last select_ray_set(type, bounce) ("closest" / "shadow", bounce 0, before any selection).
-// The selection stays until the next one. A set's rays go through RayTexturePool's pair for
+// Ray sets: trace_primary casts "primary"; trace_closest / trace_occluded cast the RaySet each
+// call names (its type's name and bounce, closest or any hit: renderer/oq/ray_set_pairings.hpp
+// keeps the pairings). A set's rays go through RayTexturePool's pair for
 // (type, bounce parity): ping-pong between bounces. Only live rays take part: patches without a
 // castable ray are neither queried nor rendered (Pairing::set_live_patches; the mask comes from
 // the summed-area table of the uploaded rays, or from the GPU for rays built there).
@@ -37,19 +37,14 @@
 #include "renderer/gl/pass_clock.hpp"
 #include "renderer/oq/gpu_scene.hpp"
 #include "renderer/oq/oq_params.hpp"
-#include "renderer/oq/pair_passes.hpp"
 #include "renderer/oq/pair_programs.hpp"
-#include "renderer/oq/pairing.hpp"
-#include "renderer/oq/ray_set.hpp"
+#include "renderer/oq/ray_set_pairings.hpp"
 #include "renderer/oq/ray_textures.hpp"
-#include "renderer/oq/screen_patch_hierarchy.hpp"
 #include "renderer/core/shading_params.hpp"
 
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace oq {
@@ -71,12 +66,10 @@ class OqMethod : public RayCaster, public FrameRenderer {
   std::map<std::string, std::string> description() const override;
 
   void trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) override;
-  void trace_closest(const RayImage& rays, std::span<Hit> hits, FrameStats& stats) override;
-  void trace_occluded(const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) override;
-  // The set the next trace_closest / trace_occluded calls cast (its own QPH, created on first
-  // use). Throws std::invalid_argument for an empty type, one starting with "frame:" (the frame
-  // path's own sets) or a negative bounce.
-  void select_ray_set(const std::string& ray_type, int bounce) override;
+  // Each casts `set` with its own QPH (created on first use; closest and any hit are separate
+  // sets). Throws std::invalid_argument for a negative bounce.
+  void trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) override;
+  void trace_occluded(RaySet set, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) override;
 
   // The full frame of the thesis: G-buffer, Phong shading, shadow-ray initialisation on the GPU,
   // shadow rays through the pairing, mirror reflections (OqParams::frame_reflections bounces, each
@@ -98,7 +91,7 @@ class OqMethod : public RayCaster, public FrameRenderer {
   const char* clock_name() const { return clock_.clock_name(); }
   const Bvh& bvh() const { return bvh_; }
   // The SPH of the last cast (nullptr before the first trace).
-  const ScreenPatchHierarchy* sph() const { return last_ ? last_->sph.get() : nullptr; }
+  const ScreenPatchHierarchy* sph() const { return sets_ && sets_->last() ? sets_->last()->sph.get() : nullptr; }
   // Forgets every ray set's QPH (the next frame of each starts from the roots).
   void reset_pairing();
 
@@ -106,31 +99,14 @@ class OqMethod : public RayCaster, public FrameRenderer {
   // leaves not queried nor rendered for want of a live ray; not a FrameStats column).
   std::vector<RaySetInfo> ray_sets() const;
   const PairingCounters& last_counters() const;
-  std::string selected_ray_type() const { return selected_ ? selected_->first : std::string(); }
 
  private:
-  struct CastSet {
-    RaySetKey key;
-    std::unique_ptr<ScreenPatchHierarchy> sph;
-    std::unique_ptr<GlPairPasses> passes;
-    std::unique_ptr<Pairing> pairing;
-    int frames = 0;
-    std::size_t live_patches = 0;
-  };
-  friend class OqFramePath;
   void require_built() const;
-  // The set of `key` at width x height (created, or rebuilt when its resolution changed).
-  CastSet& ensure_set(const RaySetKey& key, int width, int height);
-  // The key trace_closest / trace_occluded cast next.
-  RaySetKey selected_key(bool any_hit) const;
+  // The set a RayImage of `set` is cast with.
+  static RaySetKey key_of(RaySet set, bool any_hit);
   // Rays of a texture set from the CPU: upload into the pool, live patches from the active table.
   void use_uploaded_rays(CastSet& s, const RayImage& rays);
-  void cast(CastSet& s);  // the four steps
-  // Into `stats`: the pass times since the last report (and cast_ms), then the counters of one
-  // set's last cast; test_counters: the ray-box / ray-triangle counts (exact with GPU counters or
-  // rays known on the CPU, else CPU upper bounds). report() = both for a single set.
-  void report_times(FrameStats& stats);
-  void add_counters(CastSet& s, FrameStats& stats, bool test_counters);
+  // Into `stats`: the pass times since the last report and the set's counters.
   void report(CastSet& s, FrameStats& stats);
 
   OqParams params_;
@@ -141,11 +117,8 @@ class OqMethod : public RayCaster, public FrameRenderer {
   std::unique_ptr<OqGpuScene> gpu_;
   std::unique_ptr<PairPrograms> programs_;
   RayTexturePool ray_textures_;
-  std::map<RaySetKey, CastSet> sets_;  // node-based: references stay valid as sets are added
-  CastSet* last_ = nullptr;
-  std::optional<std::pair<std::string, int>> selected_;
+  std::unique_ptr<RaySetPairings> sets_;  // created by build()
   std::unique_ptr<OqFramePath> frame_path_;
-  double merge_ms_ = 0.0;  // step 1 of the casts since the last report (CPU clock)
 };
 
 // 2^-k with 2^k >= 2 * max_distance (so every hit distance maps into [0, 0.5] exactly).

@@ -1,9 +1,9 @@
 #pragma once
 // A set of rays the OQ method casts with its own query-pair hierarchy, kept across frames: one per
-// ray type and bounce level (RayCaster::select_ray_set), closest or any hit, camera or texture
-// rays. Names in use: "primary" (trace_primary), "closest" and "shadow" (trace_closest /
-// trace_occluded without a selection), whatever select_ray_set names ("reflection", "refraction",
-// "shadow", ...), and the frame path's own "frame:shadow" and "frame:reflection".
+// ray type and bounce level (the RaySet a cast names), closest or any hit, camera or texture
+// rays. Names in use: "primary" (trace_primary), the ray type names of RaySet ("shadow",
+// "reflection", "refraction"; from trace_closest / trace_occluded), and the frame path's own
+// "frame:shadow" and "frame:reflection".
 #include "renderer/oq/pair_programs.hpp"
 #include "renderer/oq/pairing.hpp"
 

@@ -13,7 +13,7 @@ std::optional<std::size_t> RayTree::find(RayType type, int bounce) const {
 
 int RayTree::max_bounce() const {
   int b = 0;
-  for (const RaySet& s : sets) b = std::max(b, s.bounce);
+  for (const RayTreeSet& s : sets) b = std::max(b, s.bounce);
   return b;
 }
 
@@ -26,24 +26,22 @@ void trace_set(RayCaster& caster, const PinholeCamera& camera, const RayTree& tr
                RayTreeResults& results, FrameStats& stats) {
   if (index >= tree.sets.size()) throw std::out_of_range("trace_set: no such ray set");
   results.resize_for(tree);
-  const RaySet& s = tree.sets[index];
+  const RayTreeSet& s = tree.sets[index];
   const std::size_t n = s.rays.rays.size();
   if (s.camera) {
     results.hits[index].assign(n, Hit{});
     caster.trace_primary(camera, results.hits[index], stats);
   } else if (s.occlusion()) {
-    caster.select_ray_set(std::string(ray_type_name(s.type)), s.bounce);
     results.occluded[index].assign(n, 0);
-    caster.trace_occluded(s.rays, results.occluded[index], stats);
+    caster.trace_occluded(s.ray_set(), s.rays, results.occluded[index], stats);
   } else {
-    caster.select_ray_set(std::string(ray_type_name(s.type)), s.bounce);
     results.hits[index].assign(n, Hit{});
-    caster.trace_closest(s.rays, results.hits[index], stats);
+    caster.trace_closest(s.ray_set(), s.rays, results.hits[index], stats);
   }
 }
 
 std::uint64_t set_hits(const RayTree& tree, std::size_t index, const RayTreeResults& r) {
-  const RaySet& s = tree.sets.at(index);
+  const RayTreeSet& s = tree.sets.at(index);
   std::uint64_t n = 0;
   for (std::size_t i = 0; i < s.rays.rays.size(); ++i) {
     if (!s.rays.rays[i].active()) continue;
@@ -53,7 +51,7 @@ std::uint64_t set_hits(const RayTree& tree, std::size_t index, const RayTreeResu
 }
 
 double set_agreement(const RayTree& tree, std::size_t index, const RayTreeResults& a, const RayTreeResults& b) {
-  const RaySet& s = tree.sets.at(index);
+  const RayTreeSet& s = tree.sets.at(index);
   std::size_t active = 0, agree = 0;
   for (std::size_t i = 0; i < s.rays.rays.size(); ++i) {
     if (!s.rays.rays[i].active()) continue;

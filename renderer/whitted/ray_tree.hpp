@@ -1,8 +1,8 @@
 #pragma once
 // The rays of one Whitted frame, flattened by ray type and bounce level so that every method can
 // be handed (and timed on) exactly the same rays, one RayCaster call per (ray type, bounce).
-// Bounce levels follow RayCaster::select_ray_set: a ray's bounce is the level of the hits it
-// starts from (0 = the primary hits); the camera's rays are bounce 0 too.
+// Bounce levels follow RaySet (renderer/core/ray_set.hpp): a ray's bounce is the level of the
+// hits it starts from (0 = the primary hits); the camera's rays are bounce 0 too.
 //
 //   hit level 0: primary rays (bounce 0) -> shadow, reflection, refraction rays of bounce 0
 //   hit level k: reflection/refraction rays of bounce k-1 hit -> shadow, reflection, refraction
@@ -19,6 +19,7 @@
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray_caster.hpp"
 #include "renderer/core/ray_image.hpp"
+#include "renderer/core/ray_set.hpp"
 
 #include <glm/glm.hpp>
 
@@ -29,7 +30,7 @@
 
 namespace oq {
 
-struct RaySet {
+struct RayTreeSet {
   RayType type = RayType::primary;
   int bounce = 0;
   bool camera = false;            // the primary set of a camera: cast with trace_primary
@@ -41,6 +42,7 @@ struct RaySet {
   std::size_t active = 0;         // active rays
 
   bool occlusion() const { return type == RayType::shadow; }  // cast with trace_occluded
+  RaySet ray_set() const { return {type, bounce}; }            // what each cast names
   // Level of the hits these rays find (closest-hit sets): 0 for primary rays, bounce + 1 for
   // reflection and refraction rays.
   int hit_level() const { return type == RayType::primary ? 0 : bounce + 1; }
@@ -48,7 +50,7 @@ struct RaySet {
 
 struct RayTree {
   int width = 0, height = 0;
-  std::vector<RaySet> sets;  // in casting order (a set depends only on earlier ones)
+  std::vector<RayTreeSet> sets;  // in casting order (a set depends only on earlier ones)
 
   std::size_t pixels() const { return std::size_t(width) * std::size_t(height); }
   // Index of the set of (type, bounce), or nullopt.

@@ -32,8 +32,8 @@ const std::vector<Hit>& hits_of(const RayTreeResults& r, const RayTree& tree, st
   return r.hits[set];
 }
 
-RaySet make_set(RayType type, int bounce, int width, int height, int layers) {
-  RaySet s;
+RayTreeSet make_set(RayType type, int bounce, int width, int height, int layers) {
+  RayTreeSet s;
   s.type = type;
   s.bounce = bounce;
   s.layers = layers;
@@ -71,7 +71,7 @@ RayTree WhittedTracer::begin(const RayImage& rays) const {
   RayTree tree;
   tree.width = rays.width;
   tree.height = rays.height;
-  RaySet s;
+  RayTreeSet s;
   s.type = RayType::primary;
   s.bounce = 0;
   s.layers = 1;
@@ -89,11 +89,11 @@ int WhittedTracer::add_shadow_set(RayTree& tree, int level, const RayTreeResults
   if (sources.empty()) return -1;
   int layers = 0;
   for (std::size_t s : sources) layers += tree.sets[s].layers;
-  RaySet out = make_set(RayType::shadow, level, tree.width, tree.height, layers);
+  RayTreeSet out = make_set(RayType::shadow, level, tree.width, tree.height, layers);
   const int index = int(tree.sets.size());
   std::size_t offset = 0;
   for (std::size_t s : sources) {
-    RaySet& src = tree.sets[s];
+    RayTreeSet& src = tree.sets[s];
     const std::vector<Hit>& hits = hits_of(feed, tree, s);
     src.shadow_set = index;
     src.shadow_offset = offset;
@@ -130,7 +130,7 @@ int WhittedTracer::add_next_bounce(RayTree& tree, int level, const RayTreeResult
   std::vector<glm::vec3> kid_weight[2] = {std::vector<glm::vec3>(nodes), std::vector<glm::vec3>(nodes)};
   std::size_t base = 0;
   for (std::size_t s : sources) {
-    const RaySet& src = tree.sets[s];
+    const RayTreeSet& src = tree.sets[s];
     const std::vector<Hit>& hits = hits_of(feed, tree, s);
     const std::size_t n = src.rays.rays.size();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -169,7 +169,7 @@ int WhittedTracer::add_next_bounce(RayTree& tree, int level, const RayTreeResult
     auto for_pixel_nodes = [&](std::size_t p, auto&& f) {
       std::size_t off = 0;
       for (std::size_t s : sources) {
-        const RaySet& src = tree.sets[s];
+        const RayTreeSet& src = tree.sets[s];
         for (int l = 0; l < src.layers; ++l) f(off + std::size_t(l) * P + p);
         off += src.rays.rays.size();
       }
@@ -179,7 +179,7 @@ int WhittedTracer::add_next_bounce(RayTree& tree, int level, const RayTreeResult
         for_pixel_nodes(p, [&](std::size_t node) { count[p] += kid_ray[k][node].active() ? 1u : 0u; });
     });
     const std::uint32_t layers = std::max<std::uint32_t>(1, *std::max_element(count.begin(), count.end()));
-    RaySet out =
+    RayTreeSet out =
         make_set(k == 0 ? RayType::reflection : RayType::refraction, level, tree.width, tree.height, int(layers));
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t p = r.begin(); p != r.end(); ++p) {
@@ -219,7 +219,7 @@ RgbImage WhittedTracer::composite(const RayTree& tree, const RayTreeResults& res
     for (std::size_t p = r.begin(); p != r.end(); ++p) {
       glm::vec3 c(0.f);
       for (std::size_t s : sets) {
-        const RaySet& set = tree.sets[s];
+        const RayTreeSet& set = tree.sets[s];
         const std::vector<Hit>& hits = results.hits[s];
         for (int l = 0; l < set.layers; ++l) {
           const std::size_t i = std::size_t(l) * P + p;
@@ -234,7 +234,7 @@ RgbImage WhittedTracer::composite(const RayTree& tree, const RayTreeResults& res
           const SurfacePoint sp = surface_point(*scene_, h, ray.org);
           bool lit;
           if (set.shadow_set >= 0) {
-            const RaySet& shadow = tree.sets[std::size_t(set.shadow_set)];
+            const RayTreeSet& shadow = tree.sets[std::size_t(set.shadow_set)];
             const std::size_t j = set.shadow_offset + i;
             lit = shadow.rays.rays[j].active() && results.occluded[std::size_t(set.shadow_set)][j] == 0;
           } else {

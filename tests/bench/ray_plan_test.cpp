@@ -32,7 +32,7 @@ TEST(RayPlan, DefaultRoomNeedsEverything) {
     EXPECT_TRUE(plan.runs(t)) << ray_type_name(t);
     EXPECT_TRUE(plan.at(t).reason.empty()) << plan.at(t).reason;
   }
-  // Bounces as RayCaster::select_ray_set counts them: from the hits at level 0 (primary) on.
+  // Bounces as RaySet counts them: from the hits at level 0 (primary) on.
   EXPECT_EQ(plan.at(RayType::reflection).first_bounce, 0);
   EXPECT_EQ(plan.at(RayType::reflection).last_bounce, 2);
   EXPECT_EQ(plan.at(RayType::shadow).first_bounce, 0);
@@ -141,7 +141,7 @@ TEST(RayPlan, SceneWithoutGlassCastsNoRefractionRays) {
   auto caster = make_reference_caster("embree-packet8");
   caster->build(s);
   const RayTree tree = trace_ray_tree(*caster, tracer, PinholeCamera(default_room_camera(), 64, 48));
-  for (const RaySet& set : tree.sets) EXPECT_NE(set.type, RayType::refraction);
+  for (const RayTreeSet& set : tree.sets) EXPECT_NE(set.type, RayType::refraction);
   EXPECT_TRUE(tree.find(RayType::reflection, 2).has_value());
   EXPECT_FALSE(tree.find(RayType::reflection, 3).has_value());
 }

@@ -27,7 +27,7 @@ TEST(ShadeDirect, WiresPhongPerPixel) {
   caster->trace_primary(camera, hits, st);
   const RayImage shadow = make_shadow_rays(scene, hits, 64, 48, camera.origin(), light);
   std::vector<std::uint8_t> occ(hits.size());
-  caster->trace_occluded(shadow, occ, st);
+  caster->trace_occluded(RaySet{RayType::shadow, 0}, shadow, occ, st);
   for (bool with_shadows : {false, true}) {
     const RgbImage ref =
         shade_direct(scene, camera, light, hits, with_shadows ? &shadow : nullptr,

@@ -65,7 +65,7 @@ std::vector<OpticalProperties> clear_glass(const Scene& s) {
 // counts as agreeing: CornellBox-Mirror's blocks have every face twice (coincident duplicates).
 double surface_agreement(const Scene& scene, const RayTree& tree, std::size_t set, const RayTreeResults& a,
                          const RayTreeResults& b) {
-  const RaySet& s = tree.sets[set];
+  const RayTreeSet& s = tree.sets[set];
   if (s.occlusion()) return set_agreement(tree, set, a, b);
   std::size_t active = 0, agree = 0;
   for (std::size_t i = 0; i < s.rays.rays.size(); ++i) {
@@ -97,7 +97,7 @@ void expect_all_agree(const Case& k, int width, int height, double min_psnr,
   setup->build(k.scene);
   const RayTree tree = trace_ray_tree(*setup, tracer, camera);
   std::size_t secondary = 0;
-  for (const RaySet& s : tree.sets)
+  for (const RayTreeSet& s : tree.sets)
     if (s.type == RayType::reflection || s.type == RayType::refraction) secondary += s.active;
   EXPECT_GT(secondary, std::size_t(width) * std::size_t(height) / 20) << "the view sees mirrors and glass";
   const RayTreeResults truth_shared = trace_tree(*truth, camera, tree);
@@ -113,7 +113,7 @@ void expect_all_agree(const Case& k, int width, int height, double min_psnr,
       const double shared = psnr_db(rmse(tracer.composite(tree, r), truth_image));
       EXPECT_GE(shared, min_psnr) << name << " on the shared rays, frame " << f;
       for (std::size_t i = 0; i < tree.sets.size(); ++i) {
-        const RaySet& s = tree.sets[i];
+        const RayTreeSet& s = tree.sets[i];
         EXPECT_GE(surface_agreement(k.scene, tree, i, r, truth_shared), 0.9998)  // measured >= 0.999896
             << name << " " << ray_type_name(s.type) << " bounce " << s.bounce << ", frame " << f;
       }

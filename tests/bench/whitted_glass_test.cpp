@@ -37,7 +37,7 @@ WhittedParams refraction_only(int depth) {
 }
 
 // The closest-hit set of `type` at `bounce`.
-const RaySet& set_of(const RayTree& tree, RayType type, int bounce) {
+const RayTreeSet& set_of(const RayTree& tree, RayType type, int bounce) {
   const auto i = tree.find(type, bounce);
   if (!i) throw std::runtime_error("no such set");
   return tree.sets[*i];
@@ -63,9 +63,9 @@ TEST(WhittedGlass, SlabShiftsButDoesNotBendARay) {
   const RayTree tree = trace_ray_tree(*truth, tracer, rays, &res);
   // Bounce 0 starts at the front face (inside), bounce 1 at the back face (out), bounce 2 would
   // start wherever the outgoing ray hits (nothing).
-  const RaySet& inside = set_of(tree, RayType::refraction, 0);
-  const RaySet& out = set_of(tree, RayType::refraction, 1);
-  const RaySet& after = set_of(tree, RayType::refraction, 2);
+  const RayTreeSet& inside = set_of(tree, RayType::refraction, 0);
+  const RayTreeSet& out = set_of(tree, RayType::refraction, 1);
+  const RayTreeSet& after = set_of(tree, RayType::refraction, 2);
   for (std::size_t i = 0; i < angles.size(); ++i) {
     const double a = angles[i];
     const glm::vec3 d = rays.rays[i].dir;
@@ -113,7 +113,7 @@ TEST(WhittedGlass, RayThroughASphereExitsOnTheFarSide) {
   truth->build(scene);
   RayTreeResults res;
   const RayTree tree = trace_ray_tree(*truth, tracer, rays, &res);
-  const RaySet& out = set_of(tree, RayType::refraction, 1);
+  const RayTreeSet& out = set_of(tree, RayType::refraction, 1);
   for (std::size_t i = 0; i < offsets.size(); ++i) {
     const double b = offsets[i];
     const double ti = std::asin(b), tt = std::asin(b / 1.5);
@@ -149,7 +149,7 @@ TEST(WhittedGlass, IndexOneSphereLeavesRaysUnbent) {
   auto truth = make_reference_caster("truth");
   truth->build(scene);
   const RayTree tree = trace_ray_tree(*truth, tracer, rays);
-  const RaySet& out = set_of(tree, RayType::refraction, 1);
+  const RayTreeSet& out = set_of(tree, RayType::refraction, 1);
   EXPECT_TRUE(tree.find(RayType::reflection, 0) == std::nullopt);
   for (int i = 0; i < 3; ++i) {
     const Ray& r = out.rays.rays[std::size_t(i)];

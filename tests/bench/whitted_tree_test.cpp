@@ -63,7 +63,7 @@ TEST(WhittedTree, SetsInCastingOrder) {
   EXPECT_EQ(*tree.find(RayType::refraction, 1), 6u);
   EXPECT_FALSE(tree.find(RayType::reflection, 3).has_value());
   EXPECT_EQ(tree.max_bounce(), 3);
-  for (const RaySet& s : tree.sets) {
+  for (const RayTreeSet& s : tree.sets) {
     EXPECT_EQ(s.rays.width, 96);
     EXPECT_EQ(s.rays.height, 72 * s.layers);
     EXPECT_GE(s.layers, 1);
@@ -135,8 +135,8 @@ TEST(WhittedTree, DepthAndRayTypesAsAsked) {
   const RayTree full = trace_ray_tree(*room.caster, room.tracer(all), room.camera);
   const RayTree cut = trace_ray_tree(*room.caster, room.tracer(strict), room.camera);
   std::size_t n_full = 0, n_cut = 0;
-  for (const RaySet& s : full.sets) n_full += s.type == RayType::primary || s.occlusion() ? 0 : s.active;
-  for (const RaySet& s : cut.sets) n_cut += s.type == RayType::primary || s.occlusion() ? 0 : s.active;
+  for (const RayTreeSet& s : full.sets) n_full += s.type == RayType::primary || s.occlusion() ? 0 : s.active;
+  for (const RayTreeSet& s : cut.sets) n_cut += s.type == RayType::primary || s.occlusion() ? 0 : s.active;
   EXPECT_LT(n_cut, n_full);
   EXPECT_GT(n_cut, 0u);
 }

@@ -39,7 +39,7 @@ FrameAccuracy measure_frame(const Scene& scene, const CameraPose& pose, const gl
   const RayImage exact = make_shadow_rays(scene, primary, w, h, cam.origin(), light);
   std::vector<std::uint8_t> exact_occ(exact.rays.size());
   FrameStats ts;
-  truth->trace_occluded(exact, exact_occ, ts);
+  truth->trace_occluded(RaySet{RayType::shadow, 0}, exact, exact_occ, ts);
   const RgbImage expected = shade_direct(scene, cam, light, primary, &exact, exact_occ);
 
   OqMethod oq(params);

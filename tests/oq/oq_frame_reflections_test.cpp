@@ -187,7 +187,7 @@ TEST(OqFrameReflections, ShadowRaysOfBackgroundAndUnlitPixelsAreNeverQueried) {
   auto truth = test::truth_for(scene);
   std::vector<std::uint8_t> got(rays.rays.size());
   FrameStats t;
-  oq.trace_occluded(rays, got, t);
+  oq.trace_occluded(RaySet{RayType::shadow, 0}, rays, got, t);
   EXPECT_GE(shadow_agreement(rays, got, test::occluded(*truth, rays)), 0.9995);  // measured: 1.0
 }
 
@@ -271,7 +271,7 @@ TEST(OqFrameReflections, TheFramePathHonoursTheShadingParameters) {
   const std::vector<Hit> primary = test::primary_hits(*truth, cam);
   const RayImage shadows = make_shadow_rays(scene, primary, w, h, cam.origin(), kLight);
   std::vector<std::uint8_t> occ(shadows.rays.size());
-  truth->trace_occluded(shadows, occ, s);
+  truth->trace_occluded(RaySet{RayType::shadow, 0}, shadows, occ, s);
   const double same = psnr_db(rmse(frame, shade_direct(scene, cam, kLight, primary, &shadows, occ, bright)));
   const double other = psnr_db(rmse(frame, shade_direct(scene, cam, kLight, primary, &shadows, occ)));
   EXPECT_GT(same, 56.0);          // measured 59.2 dB (the 8-bit frame)

@@ -210,7 +210,7 @@ TEST(OqMethod, ShadowRaysAgreeWithTruth) {
   const glm::vec3 light(1.5f, 0.45f, 1.2f);
   const RayImage rays = make_shadow_rays(scene, primary, w, h, cam.origin(), light);
   std::vector<std::uint8_t> expected(rays.rays.size()), got(rays.rays.size());
-  truth->trace_occluded(rays, expected, ts);
+  truth->trace_occluded(RaySet{RayType::shadow, 0}, rays, expected, ts);
   std::size_t occluded = 0;
   for (auto o : expected) occluded += o;
   ASSERT_GT(occluded, rays.active_count() / 20) << "the light should cast shadows";
@@ -227,7 +227,7 @@ TEST(OqMethod, ShadowRaysAgreeWithTruth) {
         oq.build(scene);
         for (int f = 0; f < 2; ++f) {
           FrameStats s;
-          oq.trace_occluded(rays, got, s);
+          oq.trace_occluded(RaySet{RayType::shadow, 0}, rays, got, s);
           const auto g = test::compare_occlusion(rays, got, expected);
           EXPECT_GE(g.fraction(), 0.9995) << g.agree << " of " << g.rays;  // measured: 1.0
           EXPECT_LE(s.counters["box_tests"] / std::max<std::uint64_t>(1, s.counters["queries"]), std::uint64_t(w * h));
@@ -259,7 +259,7 @@ TEST(OqMethod, ClosestHitsOfArbitraryRaysAgreeWithTruth) {
     rays.rays[i] = r;
   }
   std::vector<Hit> expected(rays.rays.size()), got(rays.rays.size());
-  truth->trace_closest(rays, expected, ts);
+  truth->trace_closest(RaySet{RayType::reflection, 0}, rays, expected, ts);
   std::size_t hits = 0;
   for (const Hit& hh : expected) hits += hh.hit();
   ASSERT_GT(hits, 100u);
@@ -267,7 +267,7 @@ TEST(OqMethod, ClosestHitsOfArbitraryRaysAgreeWithTruth) {
   oq.build(scene);
   for (int f = 0; f < 2; ++f) {
     FrameStats s;
-    oq.trace_closest(rays, got, s);
+    oq.trace_closest(RaySet{RayType::reflection, 0}, rays, got, s);
     std::size_t agree = 0, active = 0;
     for (std::size_t i = 0; i < got.size(); ++i) {
       if (!rays.rays[i].active()) {
@@ -296,7 +296,7 @@ TEST(OqMethod, InactiveRaysAreNeverOccluded) {
   rays.rays[6] = zero;
   std::vector<std::uint8_t> occ(rays.rays.size(), 7);
   FrameStats s;
-  oq.trace_occluded(rays, occ, s);
+  oq.trace_occluded(RaySet{RayType::shadow, 0}, rays, occ, s);
   for (std::size_t i = 0; i < occ.size(); ++i) EXPECT_EQ(occ[i], i == 5 ? 1 : 0) << i;
   // One castable ray, and only patches holding it are queried or rendered: every query and every
   // rendered pair runs exactly one slab test.

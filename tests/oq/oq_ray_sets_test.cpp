@@ -1,4 +1,4 @@
-// Ray sets of the OQ method (RayCaster::select_ray_set): one QPH per ray type and bounce level,
+// Ray sets of the OQ method (the RaySet each cast names): one QPH per ray type and bounce level,
 // kept across frames and independent of each other, ping-pong ray textures between bounces, and
 // only live rays take part (patches without a castable ray are never queried nor rendered).
 #include "oq_test_support.hpp"
@@ -46,7 +46,7 @@ RoomRays room_rays(const Scene& scene, RayCaster& truth, const PinholeCamera& ca
 }
 
 struct SetRun {
-  std::string type;
+  RayType type;
   int bounce;
   const RayImage* rays;
   bool occlusion;
@@ -54,22 +54,20 @@ struct SetRun {
 
 // Casts every set once per frame with `oq` (in the given order), checks each against truth and
 // returns the queries per set and frame.
-std::map<std::pair<std::string, int>, std::vector<std::uint64_t>> run_sets(OqMethod& oq, RayCaster& truth,
-                                                                           const std::vector<SetRun>& sets,
-                                                                           int frames) {
-  std::map<std::pair<std::string, int>, std::vector<std::uint64_t>> queries;
+std::map<std::pair<RayType, int>, std::vector<std::uint64_t>> run_sets(OqMethod& oq, RayCaster& truth,
+                                                                       const std::vector<SetRun>& sets, int frames) {
+  std::map<std::pair<RayType, int>, std::vector<std::uint64_t>> queries;
   for (int f = 0; f < frames; ++f)
     for (const SetRun& s : sets) {
-      SCOPED_TRACE(testing::Message() << s.type << " " << s.bounce << " frame " << f);
+      SCOPED_TRACE(testing::Message() << ray_type_name(s.type) << " " << s.bounce << " frame " << f);
       FrameStats st;
-      oq.select_ray_set(s.type, s.bounce);
       if (s.occlusion) {
         std::vector<std::uint8_t> got(s.rays->rays.size());
-        oq.trace_occluded(*s.rays, got, st);
+        oq.trace_occluded(RaySet{s.type, s.bounce}, *s.rays, got, st);
         EXPECT_GE(shadow_agreement(*s.rays, got, occluded(truth, *s.rays)), 0.9995);  // measured: 1.0
       } else {
         std::vector<Hit> got(s.rays->rays.size());
-        oq.trace_closest(*s.rays, got, st);
+        oq.trace_closest(RaySet{s.type, s.bounce}, *s.rays, got, st);
         EXPECT_GE(test::active_hit_agreement(*s.rays, got, closest(truth, *s.rays)), 0.9995);  // measured: 1.0
       }
       queries[{s.type, s.bounce}].push_back(st.counters.at("queries"));
@@ -83,11 +81,11 @@ TEST(OqRaySets, OneQphPerTypeAndBounceKeptAcrossFramesAndIndependent) {
   const PinholeCamera cam = room_camera(64, 48);
   const RoomRays rays = room_rays(scene, *truth, cam);
   ASSERT_GT(rays.reflection1.active_count(), rays.reflection1.rays.size() / 2);
-  const std::vector<SetRun> sets = {{"reflection", 0, &rays.reflection0, false},
-                                    {"refraction", 0, &rays.refraction0, false},
-                                    {"reflection", 1, &rays.reflection1, false},
-                                    {"shadow", 0, &rays.shadow0, true},
-                                    {"shadow", 1, &rays.shadow1, true}};
+  const std::vector<SetRun> sets = {{RayType::reflection, 0, &rays.reflection0, false},
+                                    {RayType::refraction, 0, &rays.refraction0, false},
+                                    {RayType::reflection, 1, &rays.reflection1, false},
+                                    {RayType::shadow, 0, &rays.shadow0, true},
+                                    {RayType::shadow, 1, &rays.shadow1, true}};
   OqParams p = test::small_params();
   p.sph_depth = 4;
   OqMethod oq(p);
@@ -100,7 +98,8 @@ TEST(OqRaySets, OneQphPerTypeAndBounceKeptAcrossFramesAndIndependent) {
     EXPECT_EQ(info.key.any_hit, info.key.type == "shadow");
   }
   for (const auto& [key, q] : queries) {
-    SCOPED_TRACE(testing::Message() << key.first << " " << key.second << ": " << q[0] << " " << q[1] << " " << q[2]);
+    SCOPED_TRACE(testing::Message() << ray_type_name(key.first) << " " << key.second << ": " << q[0] << " " << q[1]
+                                    << " " << q[2]);
     ASSERT_GT(q[0], 20u);
     EXPECT_LT(double(q[1]), 0.6 * double(q[0]));
     EXPECT_LT(double(q[2]), 0.6 * double(q[0]));
@@ -110,24 +109,24 @@ TEST(OqRaySets, OneQphPerTypeAndBounceKeptAcrossFramesAndIndependent) {
   OqMethod alone(p);
   alone.build(scene);
   const auto q1 = run_sets(alone, *truth, {sets[2]}, 3);
-  EXPECT_EQ(q1.at({"reflection", 1}), queries.at({"reflection", 1}));
+  EXPECT_EQ(q1.at({RayType::reflection, 1}), queries.at({RayType::reflection, 1}));
 
   // reset_pairing() forgets every set: each issues its first frame's queries again.
   oq.reset_pairing();
   const auto again = run_sets(oq, *truth, sets, 1);
-  for (const auto& [key, q] : again) EXPECT_EQ(q[0], queries.at(key)[0]) << key.first << " " << key.second;
+  for (const auto& [key, q] : again) EXPECT_EQ(q[0], queries.at(key)[0]) << ray_type_name(key.first) << " " << key.second;
 
   // Coherence off: every set starts from the roots before each use.
   p.temporal_coherence = false;
   OqMethod off(p);
   off.build(scene);
   for (const auto& [key, q] : run_sets(off, *truth, sets, 2)) {
-    EXPECT_EQ(q[0], queries.at(key)[0]) << key.first << " " << key.second;
-    EXPECT_EQ(q[1], q[0]) << key.first << " " << key.second;
+    EXPECT_EQ(q[0], queries.at(key)[0]) << ray_type_name(key.first) << " " << key.second;
+    EXPECT_EQ(q[1], q[0]) << ray_type_name(key.first) << " " << key.second;
   }
 }
 
-TEST(OqRaySets, DefaultsWithoutSelectionAndBadSelections) {
+TEST(OqRaySets, EachCastNamesItsSetAndBadSetsThrow) {
   const Scene scene = make_grid_scene(4);
   OqMethod oq(test::small_params());
   oq.build(scene);
@@ -139,24 +138,27 @@ TEST(OqRaySets, DefaultsWithoutSelectionAndBadSelections) {
   std::vector<Hit> hits(rays.rays.size());
   std::vector<std::uint8_t> occ(rays.rays.size());
   FrameStats s;
-  oq.trace_closest(rays, hits, s);
-  oq.trace_occluded(rays, occ, s);
+  oq.trace_closest(RaySet{RayType::refraction, 0}, rays, hits, s);
+  oq.trace_occluded(RaySet{RayType::shadow, 0}, rays, occ, s);
   EXPECT_TRUE(hits[3].hit());
   EXPECT_EQ(occ[3], 1);
-  std::vector<std::string> names;
-  for (const RaySetInfo& i : oq.ray_sets()) names.push_back(i.key.type + "/" + std::to_string(i.key.bounce));
-  EXPECT_EQ(names, (std::vector<std::string>{"closest/0", "shadow/0"}));
-  // The selection stays until the next one; trace_closest and trace_occluded of one selection
-  // are separate sets (closest and any hit).
-  oq.select_ray_set("reflection", 2);
-  oq.trace_closest(rays, hits, s);
-  oq.trace_closest(rays, hits, s);
-  oq.trace_occluded(rays, occ, s);
-  EXPECT_EQ(oq.selected_ray_type(), "reflection");
-  EXPECT_EQ(oq.ray_sets().size(), 4u);
-  EXPECT_THROW(oq.select_ray_set("", 0), std::invalid_argument);
-  EXPECT_THROW(oq.select_ray_set("reflection", -1), std::invalid_argument);
-  EXPECT_THROW(oq.select_ray_set("frame:shadow", 0), std::invalid_argument);
+  auto names = [&] {
+    std::vector<std::string> out;
+    for (const RaySetInfo& i : oq.ray_sets())
+      out.push_back(i.key.type + "/" + std::to_string(i.key.bounce) + (i.key.any_hit ? "/any" : ""));
+    return out;
+  };
+  EXPECT_EQ(names(), (std::vector<std::string>{"refraction/0", "shadow/0/any"}));
+  // The same set cast twice is one set; trace_closest and trace_occluded of one RaySet are
+  // separate sets (closest and any hit).
+  oq.trace_closest(RaySet{RayType::reflection, 2}, rays, hits, s);
+  oq.trace_closest(RaySet{RayType::reflection, 2}, rays, hits, s);
+  oq.trace_occluded(RaySet{RayType::reflection, 2}, rays, occ, s);
+  EXPECT_EQ(names(),
+            (std::vector<std::string>{"reflection/2", "reflection/2/any", "refraction/0", "shadow/0/any"}));
+  EXPECT_EQ(oq.ray_sets()[0].frames, 2);
+  EXPECT_THROW(oq.trace_closest(RaySet{RayType::reflection, -1}, rays, hits, s), std::invalid_argument);
+  EXPECT_THROW(oq.trace_occluded(RaySet{RayType::shadow, -1}, rays, occ, s), std::invalid_argument);
 }
 
 TEST(OqRaySets, PingPongTexturesPerTypeAndBounceParity) {
@@ -167,10 +169,10 @@ TEST(OqRaySets, PingPongTexturesPerTypeAndBounceParity) {
   OqMethod oq(test::small_params());
   oq.build(scene);
   // Bounce 2 in between: it shares bounce 0's pair, so bounce 1's must survive both uploads.
-  const std::vector<SetRun> sets = {{"reflection", 0, &rays.reflection0, false},
-                                    {"reflection", 1, &rays.reflection1, false},
-                                    {"reflection", 2, &rays.reflection2, false},
-                                    {"refraction", 0, &rays.refraction0, false}};
+  const std::vector<SetRun> sets = {{RayType::reflection, 0, &rays.reflection0, false},
+                                    {RayType::reflection, 1, &rays.reflection1, false},
+                                    {RayType::reflection, 2, &rays.reflection2, false},
+                                    {RayType::refraction, 0, &rays.refraction0, false}};
   run_sets(oq, *truth, sets, 2);
   std::map<std::pair<std::string, int>, unsigned> tex;
   for (const RaySetInfo& i : oq.ray_sets()) tex[{i.key.type, i.key.bounce}] = i.ray_origin_texture;
@@ -186,10 +188,9 @@ TEST(OqRaySets, PingPongTexturesPerTypeAndBounceParity) {
     layered.rays[i] = rays.reflection1.rays[i];
     layered.rays[i + rays.reflection1.rays.size()] = rays.refraction0.rays[i];
   }
-  oq.select_ray_set("reflection", 1);
   std::vector<Hit> got(layered.rays.size());
   FrameStats s;
-  oq.trace_closest(layered, got, s);
+  oq.trace_closest(RaySet{RayType::reflection, 1}, layered, got, s);
   EXPECT_GE(test::active_hit_agreement(layered, got, closest(*truth, layered)), 0.9995);  // measured: 1.0
   for (const RaySetInfo& i : oq.ray_sets()) {
     const bool grown = i.key.type == "reflection" && i.key.bounce == 1;
@@ -200,12 +201,12 @@ TEST(OqRaySets, PingPongTexturesPerTypeAndBounceParity) {
   // each set's size and depth scale must be its own in every pass). Bounce 3 shares bounce 1's
   // pair, now larger than its image: it reads only the texels it needs.
   run_sets(oq, *truth,
-           {{"reflection", 0, &rays.reflection0, false},
-            {"reflection", 1, &layered, false},
-            {"reflection", 3, &rays.reflection2, false},
-            {"refraction", 0, &rays.refraction0, false},
-            {"shadow", 0, &rays.shadow0, true},
-            {"shadow", 1, &layered, true}},
+           {{RayType::reflection, 0, &rays.reflection0, false},
+            {RayType::reflection, 1, &layered, false},
+            {RayType::reflection, 3, &rays.reflection2, false},
+            {RayType::refraction, 0, &rays.refraction0, false},
+            {RayType::shadow, 0, &rays.shadow0, true},
+            {RayType::shadow, 1, &layered, true}},
            2);
 }
 
@@ -235,7 +236,7 @@ TEST(OqRaySets, OnlyLiveRaysTakePart) {
     oq.build(scene);
     std::vector<std::uint8_t> got(rays.rays.size());
     FrameStats s;
-    oq.trace_occluded(rays, got, s);
+    oq.trace_occluded(RaySet{RayType::shadow, 0}, rays, got, s);
     EXPECT_GE(shadow_agreement(rays, got, occluded(*truth, rays)), 0.9995);  // measured: 1.0
     return std::make_pair(s, oq.ray_sets().at(0));
   };

@@ -39,9 +39,8 @@ std::vector<Hit> expect_agreement(OqMethod& oq, RayCaster& truth, const RayImage
   const std::vector<Hit> expected = closest(truth, rays);
   std::vector<Hit> got(rays.rays.size());
   for (int f = 0; f < 2; ++f) {
-    oq.select_ray_set(type, bounce);
     FrameStats s;
-    oq.trace_closest(rays, got, s);
+    oq.trace_closest(RaySet{*ray_type_from_name(type), bounce}, rays, got, s);
     EXPECT_GE(test::active_hit_agreement(rays, got, expected), required) << type << " " << bounce << " frame " << f;
   }
   return got;

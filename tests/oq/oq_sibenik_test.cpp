@@ -34,7 +34,7 @@ TEST(OqSibenik, PrimaryAndShadowRaysAgreeWithTruth) {
   const glm::vec3 light(0.f, -5.f, 0.f);
   const RayImage rays = make_shadow_rays(scene, expected, w, h, cam.origin(), light);
   std::vector<std::uint8_t> occ_expected(rays.rays.size()), occ_got(rays.rays.size());
-  truth->trace_occluded(rays, occ_expected, ts);
+  truth->trace_occluded(RaySet{RayType::shadow, 0}, rays, occ_expected, ts);
   for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
     for (bool coherence : {true, false}) {
       SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence);
@@ -57,7 +57,7 @@ TEST(OqSibenik, PrimaryAndShadowRaysAgreeWithTruth) {
         EXPECT_GE(g.fraction(), 0.994) << g.agree << " of " << g.rays;  // measured 0.99528 (ties)
         EXPECT_LE(g.t_off, g.rays / 1000);
         FrameStats ss;
-        oq.trace_occluded(rays, occ_got, ss);
+        oq.trace_occluded(RaySet{RayType::shadow, 0}, rays, occ_got, ss);
         const auto o = test::compare_occlusion(rays, occ_got, occ_expected);
         EXPECT_GE(o.fraction(), 0.9998) << o.agree << " of " << o.rays;  // measured 1.0
       }

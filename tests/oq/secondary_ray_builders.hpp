@@ -97,13 +97,13 @@ inline RayImage shadow_rays_at(const Scene& scene, const RayImage& in, std::span
 inline std::vector<Hit> closest(RayCaster& caster, const RayImage& rays) {
   std::vector<Hit> hits(rays.rays.size());
   FrameStats s;
-  caster.trace_closest(rays, hits, s);
+  caster.trace_closest(RaySet{RayType::reflection, 0}, rays, hits, s);
   return hits;
 }
 inline std::vector<std::uint8_t> occluded(RayCaster& caster, const RayImage& rays) {
   std::vector<std::uint8_t> o(rays.rays.size());
   FrameStats s;
-  caster.trace_occluded(rays, o, s);
+  caster.trace_occluded(RaySet{RayType::shadow, 0}, rays, o, s);
   return o;
 }
 

@@ -79,8 +79,8 @@ TEST(ReferenceCasters, RejectMisuse) {
     EXPECT_THROW(c->trace_primary(cam, wrong, stats), std::invalid_argument);
     RayImage rays(8, 4);
     std::vector<std::uint8_t> occ(5);
-    EXPECT_THROW(c->trace_occluded(rays, occ, stats), std::invalid_argument);
-    EXPECT_THROW(c->trace_closest(rays, wrong, stats), std::invalid_argument);
+    EXPECT_THROW(c->trace_occluded(RaySet{RayType::shadow, 0}, rays, occ, stats), std::invalid_argument);
+    EXPECT_THROW(c->trace_closest(RaySet{RayType::reflection, 0}, rays, wrong, stats), std::invalid_argument);
   }
 }
 

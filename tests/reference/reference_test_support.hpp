@@ -35,14 +35,14 @@ inline std::vector<Hit> trace_primary(RayCaster& c, const PinholeCamera& cam, Fr
 inline std::vector<Hit> trace_closest(RayCaster& c, const RayImage& rays, FrameStats* stats = nullptr) {
   std::vector<Hit> hits(rays.rays.size(), Hit{0.f, 12345u, 0.f, 0.f});  // poisoned: every entry must be written
   FrameStats s;
-  c.trace_closest(rays, hits, stats ? *stats : s);
+  c.trace_closest(RaySet{RayType::reflection, 0}, rays, hits, stats ? *stats : s);
   return hits;
 }
 
 inline std::vector<std::uint8_t> trace_occluded(RayCaster& c, const RayImage& rays, FrameStats* stats = nullptr) {
   std::vector<std::uint8_t> occ(rays.rays.size(), 7);
   FrameStats s;
-  c.trace_occluded(rays, occ, stats ? *stats : s);
+  c.trace_occluded(RaySet{RayType::shadow, 0}, rays, occ, stats ? *stats : s);
   return occ;
 }
 

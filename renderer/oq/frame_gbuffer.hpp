@@ -1,0 +1,54 @@
+#pragma once
+// The frame path's G-buffer: the scene rasterized once from the camera into depth, normal (RG16F
+// spherical), diffuse (RGBA8), specular (RGBA8) and optical properties (RGB16F, or RGBA16F where
+// the driver cannot render RGB16F), plus the triangle id (R32UI) with the exact surface or where
+// reflection rays need it. With the exact surface (OqParams::frame_surface, the default) the depth
+// is reversed-Z 32-bit float (frame_view_projection) and a visibility pass then corrects each
+// pixel's triangle id where rasterization and the pixel's ray disagree: the nearest triangle of
+// the 3x3 neighbourhood's ids that the ray hits (visibility.frag.glsl). The full-screen passes
+// after it read it all through bind_inputs() (the units of frame_layout.glsl).
+#include "renderer/core/pinhole_camera.hpp"
+#include "renderer/core/ray.hpp"
+#include "renderer/core/scene.hpp"
+#include "renderer/gl/gl_buffer.hpp"
+#include "renderer/gl/gl_framebuffer.hpp"
+#include "renderer/gl/gl_shader_program.hpp"
+#include "renderer/gl/gl_texture.hpp"
+#include "renderer/gl/gl_vertex_array.hpp"
+#include "renderer/gl/pass_clock.hpp"
+#include "renderer/oq/frame_pass.hpp"
+
+namespace oq {
+
+class FrameGBuffer {
+ public:
+  // exact: the exact surface (above); triangle_ids: write the triangle ids without it too.
+  FrameGBuffer(const Scene& scene, int width, int height, bool exact, bool triangle_ids);
+
+  // Rasterizes the scene (and, exact, resolves each pixel's triangle), timed as "gbuffer".
+  void render(const PinholeCamera& camera, const FrameView& view, PassClock& clock);
+  // For a full-screen pass: depth test off, the empty vertex array, the G-buffer's textures, the
+  // (resolved) triangle ids and the scene's vertex and material buffers bound.
+  void bind_inputs() const;
+
+  bool reversed_z() const { return depth_.format() == TextureFormat::Depth32F; }
+  TextureFormat optical_format() const { return optical_.format(); }
+
+ private:
+  void create_targets(bool exact, bool triangle_ids);
+  void upload_scene(const Scene& scene);
+  void rasterize(const glm::mat4& view_projection, const glm::vec3& eye);
+  void resolve_visibility(const FrameView& view);
+
+  int width_, height_;
+  GlTexture2D depth_, normal_, diffuse_, specular_, optical_;
+  GlTexture2D triangle_;  // rasterized triangle ids (exact surface or reflections)
+  GlTexture2D visible_;   // exact surface: the triangle each pixel's ray hits first
+  GlFramebuffer gbuffer_fbo_{"oq-gbuffer"}, visibility_fbo_{"oq-visibility"};
+  GlShaderProgram gbuffer_, visibility_;
+  GlBuffer vertices_, materials_;  // frame_layout.glsl's VERTEX_BINDING / MATERIAL_BINDING
+  GlVertexArray scene_vao_, empty_vao_;
+  GLsizei vertex_count_ = 0;
+};
+
+}  // namespace oq

@@ -1,0 +1,118 @@
+#include "renderer/oq/ray_set_pairings.hpp"
+
+#include "renderer/core/stopwatch.hpp"
+#include "renderer/oq/live_patches.hpp"
+
+#include <span>
+#include <utility>
+
+namespace oq {
+
+RaySetPairings::RaySetPairings(const OqParams& params, const Bvh& bvh, const OqGpuScene& gpu, PairPrograms& programs,
+                               PassClock& clock)
+    : params_(params), bvh_(bvh), gpu_(gpu), programs_(programs), clock_(clock) {}
+
+CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
+  CastSet& s = sets_[key];
+  last_ = &s;
+  if (s.sph && s.sph->width() == width && s.sph->height() == height) return s;
+  // New, or its resolution changed (e.g. a bounce with more layers): a QPH over another SPH.
+  s.key = key;
+  s.frames = 0;
+  s.passes.reset();
+  s.pairing.reset();
+  s.sph = std::make_unique<ScreenPatchHierarchy>(width, height, params_.sph_depth, params_.min_patch_pixels);
+  s.passes =
+      std::make_unique<GlPairPasses>(gpu_, bvh_, *s.sph, programs_.get(key.source, key.any_hit, params_.gpu_counters),
+                                     key.source, key.any_hit, params_.gpu_counters);
+  PairingOptions o;
+  o.split = params_.split;
+  o.requery_probability = params_.requery_probability;
+  o.query_batch = params_.query_batch;
+  o.seed = params_.seed;
+  s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, o);
+  return s;
+}
+
+void RaySetPairings::set_live_patches(CastSet& s, std::vector<std::uint8_t> live) {
+  s.live_patches = live_patch_count(*s.sph, live);
+  s.pairing->set_live_patches(std::move(live));
+}
+
+void RaySetPairings::cast(CastSet& s) {
+  Pairing& p = *s.pairing;
+  ++s.frames;
+  s.passes->reset_counters();
+  {
+    // CPU work only: timed on the CPU (a GPU timer would see nothing of it).
+    const Stopwatch t0;
+    p.begin_frame(params_.temporal_coherence);
+    p.merge_previously_invisible_pairs();
+    merge_ms_ += t0.ms();
+  }
+  {
+    auto sc = clock_.scope("render_visible");
+    p.render_previously_visible_pairs(*s.passes);
+  }
+  {
+    auto sc = clock_.scope("query");
+    p.recursive_pairing(*s.passes);
+  }
+  {
+    auto sc = clock_.scope("render_new");
+    p.render_newly_visible_pairs(*s.passes);
+  }
+}
+
+void RaySetPairings::report_times(FrameStats& stats) {
+  clock_.report(stats);
+  stats.pass_ms["merge"] += merge_ms_;
+  merge_ms_ = 0.0;
+  stats.cast_ms =
+      stats.pass_ms["merge"] + stats.pass_ms["render_visible"] + stats.pass_ms["query"] + stats.pass_ms["render_new"];
+}
+
+void RaySetPairings::add_counters(CastSet& s, FrameStats& stats, bool test_counters) {
+  const PairingCounters& k = s.pairing->counters();
+  stats.pass_ms["query_wait"] += k.query_wait_ms;
+  stats.add("queries", k.queries);
+  stats.add("queries_visible", k.queries_visible);
+  stats.add("pairs_rendered", k.pairs_rendered);
+  stats.add("pairs_skipped", k.pairs_skipped);
+  stats.add("qph_pairs", s.pairing->qph().pair_count());
+  stats.add("qph_leaves", s.pairing->qph().leaf_count());
+  if (!test_counters) return;
+  s.passes->read_counters();
+  stats.add("box_tests", s.passes->box_tests());
+  stats.add("tri_tests", s.passes->tri_tests());
+}
+
+const CastSet* RaySetPairings::find(const RaySetKey& key) const {
+  const auto it = sets_.find(key);
+  return it == sets_.end() ? nullptr : &it->second;
+}
+
+std::vector<RaySetInfo> RaySetPairings::infos() const {
+  std::vector<RaySetInfo> out;
+  for (const auto& [key, s] : sets_) {
+    RaySetInfo i;
+    i.key = key;
+    i.width = s.sph->width();
+    i.height = s.sph->height();
+    i.frames = s.frames;
+    i.last = s.pairing->counters();
+    i.qph_pairs = s.pairing->qph().pair_count();
+    i.qph_leaves = s.pairing->qph().leaf_count();
+    i.live_patches = s.live_patches;
+    i.ray_origin_texture = s.passes->ray_origin_texture();
+    out.push_back(i);
+  }
+  return out;
+}
+
+void RaySetPairings::reset_pairing() {
+  for (auto& [key, set] : sets_)
+    if (set.pairing) set.pairing->reset();
+}
+
+}  // namespace oq
