@@ -62,6 +62,421 @@ struct Totals {
   int frames = 0;
 };
 
+// The ground truth of the current camera pose, reused while the camera does not move (same rays).
+struct FrameTruth {
+  RayTreeResults res;             // truth's answers on every set of the frame's rays
+  RgbImage image;                 // its Whitted image
+  RgbImage direct;                // direct light with shadows only (what the frame path renders)
+  std::vector<std::uint8_t> lit;  // its direct-light decisions per pixel (frame rows)
+  bool valid = false;
+  CameraPose pose;
+};
+
+// What every method's rows of one frame share.
+struct FrameInput {
+  int frame = 0;
+  const PinholeCamera& camera;
+  const RayTree& tree;              // the shared rays of the frame
+  const RayTreeResults& setup_res;  // the setup tracer's answers on them
+  bool write_images = false;
+};
+
+// One run, step by step (run()): check the methods, load the scene, plan the rays, open the output,
+// build the methods, then frame by frame cast and compare, and finish run.json.
+class BenchmarkRun {
+ public:
+  BenchmarkRun(const BenchConfig& config, const RunOptions& options) : config_(config), options_(options) {}
+  RunResult run();
+
+ private:
+  // Before anything is written.
+  void check_methods() const;
+  void load_scene();
+  void plan_rays();
+  void open_output();
+  // From here on a failure is recorded in run.json.
+  void build_methods();
+  void run_frames();
+  void finish();
+  void print_summary() const;
+
+  // One frame.
+  void run_frame(int frame);
+  void update_truth(const PinholeCamera& camera, const RayTree& tree);
+  std::vector<FrameRow> method_rows(MethodState& m, const FrameInput& in);
+  void cast_ray_sets(MethodState& m, const FrameInput& in, RayTreeResults& res, std::vector<FrameRow>& rows);
+  void add_zero_rows(const MethodState& m, int frame, std::vector<FrameRow>& rows) const;
+  void compare_whitted_image(const MethodState& m, const FrameInput& in, const RayTreeResults& res,
+                             std::vector<FrameRow>& rows);
+  std::optional<FrameRow> render_frame_row(MethodState& m, const FrameInput& in);
+  void write_truth_images(int frame) const;
+  void add_to_totals(const std::string& method, const FrameRow& row);
+
+  FrameRow new_row(const MethodState& m, const std::string& type, int bounce, int frame) const;
+  void write_image_file(const RgbImage& img, const std::string& stem) const;
+
+  const BenchConfig& config_;
+  const RunOptions& options_;
+  RunResult result_;
+  Scene scene_;
+  SceneStats stats_;
+  glm::vec3 light_{0.f};
+  std::unique_ptr<CameraPath> path_;
+  int frames_ = 0;
+  int width_ = 0, height_ = 0;
+  bool want_frame_ = false;  // "frame" rows (the OQ method's whole frame)
+  RayPlan plan_;
+  std::optional<WhittedTracer> tracer_;
+  std::optional<RunMetadata> meta_;
+  std::optional<CsvWriter> csv_;
+  std::vector<MethodState> methods_;
+  // The ground truth used for validation: the "truth" method if it runs, else a private one.
+  RayCaster* truth_ = nullptr;
+  std::unique_ptr<RayCaster> own_truth_;
+  // The frame's rays are derived from one set of hits (an Embree 16-wide packet tracer of its
+  // own, untimed), so that every method casts exactly the same secondary rays.
+  std::unique_ptr<RayCaster> setup_;
+  std::optional<Progress> progress_;
+  std::map<std::string, std::map<std::string, Totals>> totals_;  // method -> "type/bounce"
+  FrameTruth truth_frame_;
+  std::vector<long long> image_frames_;
+};
+
+RunResult BenchmarkRun::run() {
+  check_methods();
+  load_scene();
+  plan_rays();
+  open_output();
+  // From here on a failure is recorded in run.json ("failed", with the error) before it propagates:
+  // the frames already written stay, and a reader can tell a failed run from a running one.
+  try {
+    build_methods();
+    run_frames();
+    finish();
+    if (!options_.quiet) print_summary();
+  } catch (const std::exception& e) {
+    meta_->set_failed(e.what(), result_.frames_done, frames_);
+    write_json_file(meta_->document(), result_.out_dir / "run.json");
+    throw;
+  }
+  return result_;
+}
+
+void BenchmarkRun::check_methods() const {
+  for (const auto& m : config_.run.methods) {
+    bool known = false;
+    for (const auto& n : method_names()) known = known || n == m;
+    if (!known)
+      throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})", config_.file, m,
+                                   fmt::join(method_names(), ", ")));
+  }
+}
+
+void BenchmarkRun::load_scene() {
+  const Stopwatch t_load;
+  scene_ = oq::load_scene(config_.scene);
+  const double load_ms = t_load.ms();
+  stats_ = scene_.stats();
+  light_ = scene_light(config_.scene, scene_);
+  if (options_.quiet) return;
+  fmt::print(
+      "scene {}: {} triangles ({} degenerate), {} materials, bounds ({:.4g}, {:.4g}, {:.4g}) - ({:.4g}, {:.4g}, "
+      "{:.4g}), loaded in {:.0f} ms\n",
+      scene_.name, stats_.triangles, stats_.degenerate_triangles, stats_.materials, stats_.bounds.lo.x,
+      stats_.bounds.lo.y, stats_.bounds.lo.z, stats_.bounds.hi.x, stats_.bounds.hi.y, stats_.bounds.hi.z, load_ms);
+  for (const auto& w : scene_.warnings) fmt::print(stderr, "warning: {}\n", w);
+}
+
+// The camera path, and what the scene needs: materials for ray tracing, the ray plan, the Whitted
+// tracer.
+void BenchmarkRun::plan_rays() {
+  toml::table camera_table = config_.camera;
+  ConfigTable camera_reader(camera_table, "camera", config_.file);
+  path_ = parse_camera_config(camera_reader, default_pose(config_.scene, scene_));
+  frames_ = path_->frames();
+  result_.frames_planned = frames_;
+  width_ = config_.render.width;
+  height_ = config_.render.height;
+  want_frame_ = contains(config_.run.ray_types, "frame");
+
+  toml::table shading_table = config_.shading;
+  ConfigTable shading_reader(shading_table, "shading", config_.file);
+  const ShadingConfig shading = parse_shading_config(shading_reader, scene_);
+  const std::vector<OpticalProperties> optics = scene_optics(scene_, shading);
+  plan_ = make_ray_plan(scene_, optics, light_, config_.run.ray_types, config_.run.ray_types_explicit,
+                        config_.render.max_depth);
+  for (const auto& w : plan_.warnings) fmt::print(stderr, "warning: {}\n", w);
+  tracer_.emplace(scene_, optics, light_, whitted_params(plan_, shading));
+}
+
+// The output folder, run.json (status "running") and frames.csv.
+void BenchmarkRun::open_output() {
+  result_.out_dir = options_.out_dir.empty() ? default_out_dir(config_.name) : options_.out_dir;
+  fs::create_directories(result_.out_dir);
+  meta_.emplace(config_, scene_, stats_, light_, options_.command_line);
+  meta_->set_ray_plan(ray_plan_table(plan_));
+  meta_->set_status("running", 0, frames_);
+  write_json_file(meta_->document(), result_.out_dir / "run.json");
+  csv_.emplace(result_.out_dir / "frames.csv");
+}
+
+// Each method built once (timed), the validating truth and the setup tracer.
+void BenchmarkRun::build_methods() {
+  for (const auto& name : config_.run.methods) {
+    MethodState m{name, make_method(name, config_), 0.0};
+    const Stopwatch t0;
+    m.caster->build(scene_);
+    m.build_ms = t0.ms();
+    meta_->add_method(name, m.build_ms, m.caster->build_info(), m.caster->description());
+    methods_.push_back(std::move(m));
+  }
+  if (config_.run.validate) {
+    for (auto& m : methods_)
+      if (m.name == "truth") truth_ = m.caster.get();
+    if (!truth_) {
+      own_truth_ = make_reference_caster("truth", config_.reference);
+      own_truth_->build(scene_);
+      truth_ = own_truth_.get();
+    }
+  }
+  setup_ = make_reference_caster("embree-packet16", config_.reference);
+  setup_->build(scene_);
+  write_json_file(meta_->document(), result_.out_dir / "run.json");
+}
+
+void BenchmarkRun::run_frames() {
+  progress_.emplace(frames_, options_.progress && stderr_is_terminal());
+  for (long long f : config_.run.image_frames) image_frames_.push_back(f < 0 ? frames_ + f : f);
+  for (int frame = 0; frame < frames_; ++frame) {
+    if (options_.stop && options_.stop->load()) {
+      result_.interrupted = true;
+      break;
+    }
+    run_frame(frame);
+    result_.frames_done = frame + 1;
+    progress_->update(frame + 1, "");
+  }
+  progress_->finish();
+}
+
+void BenchmarkRun::run_frame(int frame) {
+  const CameraPose pose = path_->at(frame);
+  const PinholeCamera camera(pose, width_, height_);
+  const bool write_images =
+      config_.run.images && std::find(image_frames_.begin(), image_frames_.end(), frame) != image_frames_.end();
+  // The shared rays of this frame: every (ray type, bounce) set the plan casts.
+  RayTreeResults setup_res;
+  const RayTree tree = trace_ray_tree(*setup_, *tracer_, camera, &setup_res);
+  if (truth_ && !(truth_frame_.valid && same_pose(pose, truth_frame_.pose))) update_truth(camera, tree);
+
+  const FrameInput in{frame, camera, tree, setup_res, write_images};
+  std::vector<FrameRow> rows;
+  for (auto& m : methods_)
+    for (FrameRow& r : method_rows(m, in)) {
+      add_to_totals(m.name, r);
+      rows.push_back(std::move(r));
+    }
+  if (write_images && truth_) write_truth_images(frame);
+  for (const auto& r : rows) csv_->write(r);
+  csv_->flush();
+}
+
+void BenchmarkRun::update_truth(const PinholeCamera& camera, const RayTree& tree) {
+  FrameTruth& t = truth_frame_;
+  t.res = trace_tree(*truth_, camera, tree);
+  t.image = tracer_->composite(tree, t.res);
+  // Direct light with shadows only (what the OQ method's frame path renders); when the plan casts
+  // no shadow rays the ground truth casts its own, by the same rule.
+  if (want_frame_) {
+    const std::optional<std::size_t> primary_set = tree.find(RayType::primary, 0);
+    const std::optional<std::size_t> shadow0 = tree.find(RayType::shadow, 0);
+    RayImage own_shadows;
+    std::vector<std::uint8_t> own_occluded;
+    if (!shadow0) {
+      own_shadows = make_shadow_rays(scene_, t.res.hits[*primary_set], width_, height_, camera.origin(), light_);
+      own_occluded.assign(own_shadows.rays.size(), 0);
+      FrameStats ignored;
+      truth_->trace_occluded(RaySet{RayType::shadow, 0}, own_shadows, own_occluded, ignored);
+    }
+    const RayImage& shadow_rays = shadow0 ? tree.sets[*shadow0].rays : own_shadows;
+    const std::span<const std::uint8_t> occluded =
+        shadow0 ? std::span<const std::uint8_t>(t.res.occluded[*shadow0]) : std::span<const std::uint8_t>(own_occluded);
+    t.direct =
+        shade_direct(scene_, camera, light_, t.res.hits[*primary_set], &shadow_rays, occluded, tracer_->params());
+    t.lit = lit_pixels(shadow_rays, occluded);
+  }
+  t.valid = true;
+  t.pose = camera.pose();
+}
+
+// One method's rows of a frame: a row per ray set it casts, zero rows for ray types the scene
+// cannot produce, its Whitted image compared with truth's, and its own frame.
+std::vector<FrameRow> BenchmarkRun::method_rows(MethodState& m, const FrameInput& in) {
+  RayTreeResults res;
+  res.resize_for(in.tree);
+  std::vector<FrameRow> rows;
+  cast_ray_sets(m, in, res, rows);
+  add_zero_rows(m, in.frame, rows);
+  if (truth_ || in.write_images) compare_whitted_image(m, in, res, rows);
+  if (want_frame_)
+    if (std::optional<FrameRow> row = render_frame_row(m, in)) rows.push_back(std::move(*row));
+  return rows;
+}
+
+void BenchmarkRun::cast_ray_sets(MethodState& m, const FrameInput& in, RayTreeResults& res,
+                                 std::vector<FrameRow>& rows) {
+  const RayTree& tree = in.tree;
+  for (std::size_t i = 0; i < tree.sets.size(); ++i) {
+    const RayTreeSet& set = tree.sets[i];
+    if (!plan_.at(set.type).run) {
+      // Not benchmarked in this run (e.g. primary rays of a shadow-only run): the shared answers
+      // stand in, so the image shows only what the method did cast.
+      res.hits[i] = in.setup_res.hits[i];
+      res.occluded[i] = in.setup_res.occluded[i];
+      continue;
+    }
+    const std::string type(ray_type_name(set.type));
+    progress_->update(in.frame, fmt::format("frame {} {} {} {}", in.frame, m.name, type, set.bounce));
+    FrameRow row = new_row(m, type, set.bounce, in.frame);
+    const Stopwatch t0;
+    trace_set(*m.caster, in.camera, tree, i, res, row.stats);
+    row.wall_ms = t0.ms();
+    row.rays = set.camera ? tree.pixels() : set.active;
+    row.hits = set_hits(tree, i, res);
+    if (truth_) {
+      const RayTreeResults& truth = truth_frame_.res;
+      if (set.occlusion()) {
+        row.shadow_agreement = set_agreement(tree, i, res, truth);
+      } else {
+        row.hit_agreement = hit_agreement(res.hits[i], truth.hits[i], set.rays, set.camera);
+        row.triangle_agreement = triangle_agreement(res.hits[i], truth.hits[i], set.rays, set.camera);
+      }
+    }
+    row.cast_ms = cast_ms_of(row);
+    row.clock = row.stats.clock;
+    rows.push_back(std::move(row));
+  }
+}
+
+// Ray types asked for that the scene cannot produce: rows with zero rays.
+void BenchmarkRun::add_zero_rows(const MethodState& m, int frame, std::vector<FrameRow>& rows) const {
+  for (RayType t : kAllRayTypes)
+    if (plan_.zero_rows(t)) {
+      FrameRow row = new_row(m, std::string(ray_type_name(t)), 0, frame);
+      row.clock = "none";
+      row.note = plan_.at(t).reason;
+      rows.push_back(std::move(row));
+    }
+}
+
+// The method's Whitted image, from its own answers on the shared rays: its error against truth's
+// goes into every row of the method, and the image into images/ when asked.
+void BenchmarkRun::compare_whitted_image(const MethodState& m, const FrameInput& in, const RayTreeResults& res,
+                                         std::vector<FrameRow>& rows) {
+  const RgbImage img = tracer_->composite(in.tree, res);
+  if (truth_) {
+    const double e = rmse(img, truth_frame_.image);
+    for (auto& r : rows) {
+      r.rmse = e;
+      r.psnr_db = psnr_db(e);
+    }
+  }
+  if (!in.write_images) return;
+  write_image_file(img, fmt::format("{}-{}-f{:04d}", scene_.name, m.name, in.frame));
+  if (truth_)
+    write_image_file(side_by_side(img, truth_frame_.image),
+                     fmt::format("{}-{}-vs-groundtruth-f{:04d}", scene_.name, m.name, in.frame));
+}
+
+// The thesis's whole frame (only the OQ method has one: rasterized G-buffer, Phong, shadow rays
+// initialised on the GPU and cast through the pairing, composite), compared with truth's direct
+// light; nothing for a method without a frame renderer.
+std::optional<FrameRow> BenchmarkRun::render_frame_row(MethodState& m, const FrameInput& in) {
+  FrameRenderer* fr = m.caster->frame_renderer();
+  if (!fr) return std::nullopt;
+  progress_->update(in.frame, fmt::format("frame {} {} frame", in.frame, m.name));
+  FrameRow row = new_row(m, "frame", 0, in.frame);
+  const Stopwatch t0;
+  const RgbImage img = fr->render_frame(in.camera, light_, row.stats, tracer_->params());
+  row.wall_ms = t0.ms();
+  row.rays = in.tree.pixels();
+  row.cast_ms = cast_ms_of(row);
+  row.clock = row.stats.clock;
+  if (truth_) {
+    row.rmse = rmse(img, truth_frame_.direct);
+    row.psnr_db = psnr_db(*row.rmse);
+    const std::optional<std::size_t> primary_set = in.tree.find(RayType::primary, 0);
+    const FrameShadowAgreement a =
+        frame_shadow_agreement(*fr, *truth_, truth_frame_.lit, truth_frame_.res.hits[*primary_set]);
+    row.frame_shadow_agreement = a.own_rays;
+    row.frame_shadow_agreement_exact = a.exact;
+  }
+  if (in.write_images) {
+    write_image_file(img, fmt::format("{}-{}-frame-f{:04d}", scene_.name, m.name, in.frame));
+    if (truth_)
+      write_image_file(side_by_side(img, truth_frame_.direct),
+                       fmt::format("{}-{}-frame-vs-groundtruth-direct-f{:04d}", scene_.name, m.name, in.frame));
+  }
+  return row;
+}
+
+void BenchmarkRun::write_truth_images(int frame) const {
+  write_image_file(truth_frame_.image, fmt::format("{}-groundtruth-f{:04d}", scene_.name, frame));
+  if (want_frame_)
+    write_image_file(truth_frame_.direct, fmt::format("{}-groundtruth-direct-f{:04d}", scene_.name, frame));
+}
+
+void BenchmarkRun::add_to_totals(const std::string& method, const FrameRow& r) {
+  Totals& t = totals_[method][r.ray_type + "/" + std::to_string(r.bounce)];
+  t.rays += r.rays;
+  t.cast_ms += r.cast_ms;
+  t.frames += 1;
+  const auto& ag = r.ray_type == "shadow" ? r.shadow_agreement : r.hit_agreement;
+  if (ag) {
+    t.validated = true;
+    t.min_agreement = std::min(t.min_agreement, *ag);
+  }
+}
+
+// run.json's final status and summary.
+void BenchmarkRun::finish() {
+  meta_->set_status(result_.interrupted ? "interrupted" : "complete", result_.frames_done, frames_);
+  for (const auto& [m, per_type] : totals_)
+    for (const auto& [rt, t] : per_type)
+      meta_->add_summary(m, rt.substr(0, rt.find('/')), std::stoi(rt.substr(rt.find('/') + 1)), t.rays, t.cast_ms,
+                         t.frames, t.validated ? std::optional<double>(t.min_agreement) : std::nullopt);
+  write_json_file(meta_->document(), result_.out_dir / "run.json");
+}
+
+void BenchmarkRun::print_summary() const {
+  fmt::print("\n{:<18} {:<14} {:>7} {:>12} {:>10} {:>10}\n", "method", "rays/bounce", "frames", "cast ms/frm",
+             "MRays/s", "min agree");
+  for (const auto& [m, per_type] : totals_)
+    for (const auto& [rt, t] : per_type)
+      fmt::print("{:<18} {:<14} {:>7} {:>12.2f} {:>10.2f} {:>10}\n", m, rt, t.frames,
+                 t.frames ? t.cast_ms / t.frames : 0.0, t.cast_ms > 0 ? double(t.rays) / (t.cast_ms * 1e3) : 0.0,
+                 t.validated ? fmt::format("{:.5f}", t.min_agreement) : std::string("-"));
+  fmt::print("\nwrote {}\n", (result_.out_dir / "frames.csv").string());
+}
+
+FrameRow BenchmarkRun::new_row(const MethodState& m, const std::string& type, int bounce, int frame) const {
+  FrameRow row;
+  row.scene = scene_.name;
+  row.method = m.name;
+  row.ray_type = type;
+  row.bounce = bounce;
+  row.frame = frame;
+  row.width = width_;
+  row.height = height_;
+  row.build_ms = m.build_ms;
+  return row;
+}
+
+void BenchmarkRun::write_image_file(const RgbImage& img, const std::string& stem) const {
+  fs::create_directories(result_.out_dir / "images");
+  write_image(img, result_.out_dir / "images" / stem);
+}
+
 }  // namespace
 
 fs::path default_out_dir(const std::string& config_name) {
@@ -74,298 +489,7 @@ fs::path default_out_dir(const std::string& config_name) {
 }
 
 RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
-  RunResult result;
-  // ---- plan: camera path and methods are checked before anything is loaded ----------------
-  for (const auto& m : config.run.methods) {
-    bool known = false;
-    for (const auto& n : method_names()) known = known || n == m;
-    if (!known)
-      throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})", config.file, m,
-                                   fmt::join(method_names(), ", ")));
-  }
-
-  const Stopwatch t_load;
-  Scene scene = load_scene(config.scene);
-  const double load_ms = t_load.ms();
-  const SceneStats stats = scene.stats();
-  const glm::vec3 light = scene_light(config.scene, scene);
-  if (!options.quiet) {
-    fmt::print(
-        "scene {}: {} triangles ({} degenerate), {} materials, bounds ({:.4g}, {:.4g}, {:.4g}) - ({:.4g}, {:.4g}, "
-        "{:.4g}), loaded in {:.0f} ms\n",
-        scene.name, stats.triangles, stats.degenerate_triangles, stats.materials, stats.bounds.lo.x, stats.bounds.lo.y,
-        stats.bounds.lo.z, stats.bounds.hi.x, stats.bounds.hi.y, stats.bounds.hi.z, load_ms);
-    for (const auto& w : scene.warnings) fmt::print(stderr, "warning: {}\n", w);
-  }
-
-  toml::table camera_table = config.camera;
-  ConfigTable camera_reader(camera_table, "camera", config.file);
-  std::unique_ptr<CameraPath> path = parse_camera_config(camera_reader, default_pose(config.scene, scene));
-  const int frames = path->frames();
-  result.frames_planned = frames;
-
-  const int W = config.render.width, H = config.render.height;
-  const bool want_frame = contains(config.run.ray_types, "frame");
-
-  // ---- what the scene needs: materials for ray tracing, the ray plan, the Whitted tracer -------
-  toml::table shading_table = config.shading;
-  ConfigTable shading_reader(shading_table, "shading", config.file);
-  const ShadingConfig shading = parse_shading_config(shading_reader, scene);
-  const std::vector<OpticalProperties> optics = scene_optics(scene, shading);
-  const RayPlan plan =
-      make_ray_plan(scene, optics, light, config.run.ray_types, config.run.ray_types_explicit, config.render.max_depth);
-  for (const auto& w : plan.warnings) fmt::print(stderr, "warning: {}\n", w);
-  const WhittedTracer tracer(scene, optics, light, whitted_params(plan, shading));
-
-  // ---- output folder, run.json (status "running"), frames.csv ---------------------------------
-  result.out_dir = options.out_dir.empty() ? default_out_dir(config.name) : options.out_dir;
-  fs::create_directories(result.out_dir);
-  RunMetadata meta(config, scene, stats, light, options.command_line);
-  meta.set_ray_plan(ray_plan_table(plan));
-  meta.set_status("running", 0, frames);
-  write_json_file(meta.document(), result.out_dir / "run.json");
-  CsvWriter csv(result.out_dir / "frames.csv");
-  // From here on a failure is recorded in run.json ("failed", with the error) before it propagates:
-  // the frames already written stay, and a reader can tell a failed run from a running one.
-  try {
-    // ---- methods, each built once (timed) ---------------------------------------------------------
-    std::vector<MethodState> methods;
-    for (const auto& name : config.run.methods) {
-      MethodState m{name, make_method(name, config), 0.0};
-      const Stopwatch t0;
-      m.caster->build(scene);
-      m.build_ms = t0.ms();
-      meta.add_method(name, m.build_ms, m.caster->build_info(), m.caster->description());
-      methods.push_back(std::move(m));
-    }
-    // The ground truth used for validation: the "truth" method if it runs, else a private one.
-    RayCaster* truth = nullptr;
-    std::unique_ptr<RayCaster> own_truth;
-    if (config.run.validate) {
-      for (auto& m : methods)
-        if (m.name == "truth") truth = m.caster.get();
-      if (!truth) {
-        own_truth = make_reference_caster("truth", config.reference);
-        own_truth->build(scene);
-        truth = own_truth.get();
-      }
-    }
-    // The frame's rays are derived from one set of hits (an Embree 16-wide packet tracer of its own,
-    // untimed), so that every method casts exactly the same secondary rays.
-    std::unique_ptr<RayCaster> setup = make_reference_caster("embree-packet16", config.reference);
-    setup->build(scene);
-    write_json_file(meta.document(), result.out_dir / "run.json");
-
-    // ---- frames -----------------------------------------------------------------------------------
-    Progress progress(frames, options.progress && stderr_is_terminal());
-    std::map<std::string, std::map<std::string, Totals>> totals;  // method -> "type/bounce"
-    const std::size_t N = std::size_t(W) * std::size_t(H);
-    RayTreeResults truth_res;
-    RgbImage truth_image, truth_direct;
-    std::vector<std::uint8_t> truth_lit;  // truth's direct-light decisions per pixel (frame rows)
-    bool truth_valid = false;
-    CameraPose truth_pose;
-    std::vector<long long> image_frames;
-    for (long long f : config.run.image_frames) image_frames.push_back(f < 0 ? frames + f : f);
-    auto requested = [&](RayType t) { return plan.at(t).run; };
-
-    for (int frame = 0; frame < frames; ++frame) {
-      if (options.stop && options.stop->load()) {
-        result.interrupted = true;
-        break;
-      }
-      const CameraPose pose = path->at(frame);
-      const PinholeCamera camera(pose, W, H);
-      const bool write_images =
-          config.run.images && std::find(image_frames.begin(), image_frames.end(), frame) != image_frames.end();
-
-      // The shared rays of this frame: every (ray type, bounce) set the plan casts.
-      RayTreeResults setup_res;
-      const RayTree tree = trace_ray_tree(*setup, tracer, camera, &setup_res);
-      const std::optional<std::size_t> primary_set = tree.find(RayType::primary, 0);
-      const std::optional<std::size_t> shadow0 = tree.find(RayType::shadow, 0);
-      // Ground truth of this frame (reused while the camera does not move: same rays).
-      if (truth && !(truth_valid && same_pose(pose, truth_pose))) {
-        truth_res = trace_tree(*truth, camera, tree);
-        truth_image = tracer.composite(tree, truth_res);
-        // Direct light with shadows only (what the OQ method's frame path renders); when the plan
-        // casts no shadow rays the ground truth casts its own, by the same rule.
-        if (want_frame) {
-          RayImage own_shadows;
-          std::vector<std::uint8_t> own_occluded;
-          if (!shadow0) {
-            own_shadows = make_shadow_rays(scene, truth_res.hits[*primary_set], W, H, camera.origin(), light);
-            own_occluded.assign(N, 0);
-            FrameStats ignored;
-            truth->trace_occluded(RaySet{RayType::shadow, 0}, own_shadows, own_occluded, ignored);
-          }
-          const RayImage& shadow_rays = shadow0 ? tree.sets[*shadow0].rays : own_shadows;
-          const std::span<const std::uint8_t> occluded =
-              shadow0 ? std::span<const std::uint8_t>(truth_res.occluded[*shadow0])
-                      : std::span<const std::uint8_t>(own_occluded);
-          truth_direct =
-              shade_direct(scene, camera, light, truth_res.hits[*primary_set], &shadow_rays, occluded, tracer.params());
-          truth_lit = lit_pixels(shadow_rays, occluded);
-        }
-        truth_valid = true;
-        truth_pose = pose;
-      }
-
-      std::vector<FrameRow> rows;
-      for (auto& m : methods) {
-        RayTreeResults res;
-        res.resize_for(tree);
-        std::vector<FrameRow> mrows;
-        auto new_row = [&](const std::string& type, int bounce) {
-          FrameRow row;
-          row.scene = scene.name;
-          row.method = m.name;
-          row.ray_type = type;
-          row.bounce = bounce;
-          row.frame = frame;
-          row.width = W;
-          row.height = H;
-          row.build_ms = m.build_ms;
-          return row;
-        };
-        for (std::size_t i = 0; i < tree.sets.size(); ++i) {
-          const RayTreeSet& set = tree.sets[i];
-          if (!requested(set.type)) {
-            // Not benchmarked in this run (e.g. primary rays of a shadow-only run): the shared
-            // answers stand in, so the image shows only what the method did cast.
-            res.hits[i] = setup_res.hits[i];
-            res.occluded[i] = setup_res.occluded[i];
-            continue;
-          }
-          const std::string type(ray_type_name(set.type));
-          progress.update(frame, fmt::format("frame {} {} {} {}", frame, m.name, type, set.bounce));
-          FrameRow row = new_row(type, set.bounce);
-          const Stopwatch t0;
-          trace_set(*m.caster, camera, tree, i, res, row.stats);
-          row.wall_ms = t0.ms();
-          row.rays = set.camera ? N : set.active;
-          row.hits = set_hits(tree, i, res);
-          if (truth) {
-            if (set.occlusion()) {
-              row.shadow_agreement = set_agreement(tree, i, res, truth_res);
-            } else {
-              row.hit_agreement = hit_agreement(res.hits[i], truth_res.hits[i], set.rays, set.camera);
-              row.triangle_agreement = triangle_agreement(res.hits[i], truth_res.hits[i], set.rays, set.camera);
-            }
-          }
-          row.cast_ms = cast_ms_of(row);
-          row.clock = row.stats.clock;
-          mrows.push_back(std::move(row));
-        }
-        // Ray types asked for that the scene cannot produce: rows with zero rays.
-        for (RayType t : kAllRayTypes)
-          if (plan.zero_rows(t)) {
-            FrameRow row = new_row(std::string(ray_type_name(t)), 0);
-            row.clock = "none";
-            row.note = plan.at(t).reason;
-            mrows.push_back(std::move(row));
-          }
-        // The method's Whitted image, from its own answers on the shared rays.
-        if (truth || write_images) {
-          const RgbImage img = tracer.composite(tree, res);
-          if (truth) {
-            const double e = rmse(img, truth_image);
-            for (auto& r : mrows) {
-              r.rmse = e;
-              r.psnr_db = psnr_db(e);
-            }
-          }
-          if (write_images) {
-            fs::create_directories(result.out_dir / "images");
-            write_image(img, result.out_dir / "images" / fmt::format("{}-{}-f{:04d}", scene.name, m.name, frame));
-            if (truth)
-              write_image(
-                  side_by_side(img, truth_image),
-                  result.out_dir / "images" / fmt::format("{}-{}-vs-groundtruth-f{:04d}", scene.name, m.name, frame));
-          }
-        }
-        if (want_frame) {
-          // The thesis's whole frame (only the OQ method has one): rasterized G-buffer, Phong,
-          // shadow rays initialised on the GPU and cast through the pairing, composite.
-          if (FrameRenderer* fr = m.caster->frame_renderer()) {
-            progress.update(frame, fmt::format("frame {} {} frame", frame, m.name));
-            FrameRow row = new_row("frame", 0);
-            const Stopwatch t0;
-            const RgbImage img = fr->render_frame(camera, light, row.stats, tracer.params());
-            row.wall_ms = t0.ms();
-            row.rays = N;
-            row.cast_ms = cast_ms_of(row);
-            row.clock = row.stats.clock;
-            if (truth) {
-              row.rmse = rmse(img, truth_direct);
-              row.psnr_db = psnr_db(*row.rmse);
-              const FrameShadowAgreement a =
-                  frame_shadow_agreement(*fr, *truth, truth_lit, truth_res.hits[*primary_set]);
-              row.frame_shadow_agreement = a.own_rays;
-              row.frame_shadow_agreement_exact = a.exact;
-            }
-            if (write_images) {
-              fs::create_directories(result.out_dir / "images");
-              write_image(img,
-                          result.out_dir / "images" / fmt::format("{}-{}-frame-f{:04d}", scene.name, m.name, frame));
-              if (truth)
-                write_image(side_by_side(img, truth_direct),
-                            result.out_dir / "images" /
-                                fmt::format("{}-{}-frame-vs-groundtruth-direct-f{:04d}", scene.name, m.name, frame));
-            }
-            mrows.push_back(std::move(row));
-          }
-        }
-        for (auto& r : mrows) {
-          Totals& t = totals[m.name][r.ray_type + "/" + std::to_string(r.bounce)];
-          t.rays += r.rays;
-          t.cast_ms += r.cast_ms;
-          t.frames += 1;
-          const auto& ag = r.ray_type == "shadow" ? r.shadow_agreement : r.hit_agreement;
-          if (ag) {
-            t.validated = true;
-            t.min_agreement = std::min(t.min_agreement, *ag);
-          }
-          rows.push_back(std::move(r));
-        }
-      }
-      if (write_images && truth) {
-        fs::create_directories(result.out_dir / "images");
-        write_image(truth_image, result.out_dir / "images" / fmt::format("{}-groundtruth-f{:04d}", scene.name, frame));
-        if (want_frame)
-          write_image(truth_direct,
-                      result.out_dir / "images" / fmt::format("{}-groundtruth-direct-f{:04d}", scene.name, frame));
-      }
-      for (const auto& r : rows) csv.write(r);
-      csv.flush();
-      result.frames_done = frame + 1;
-      progress.update(frame + 1, "");
-    }
-    progress.finish();
-
-    meta.set_status(result.interrupted ? "interrupted" : "complete", result.frames_done, frames);
-    for (const auto& [m, per_type] : totals)
-      for (const auto& [rt, t] : per_type)
-        meta.add_summary(m, rt.substr(0, rt.find('/')), std::stoi(rt.substr(rt.find('/') + 1)), t.rays, t.cast_ms,
-                         t.frames, t.validated ? std::optional<double>(t.min_agreement) : std::nullopt);
-    write_json_file(meta.document(), result.out_dir / "run.json");
-
-    if (!options.quiet) {
-      fmt::print("\n{:<18} {:<14} {:>7} {:>12} {:>10} {:>10}\n", "method", "rays/bounce", "frames", "cast ms/frm",
-                 "MRays/s", "min agree");
-      for (const auto& [m, per_type] : totals)
-        for (const auto& [rt, t] : per_type)
-          fmt::print("{:<18} {:<14} {:>7} {:>12.2f} {:>10.2f} {:>10}\n", m, rt, t.frames,
-                     t.frames ? t.cast_ms / t.frames : 0.0, t.cast_ms > 0 ? double(t.rays) / (t.cast_ms * 1e3) : 0.0,
-                     t.validated ? fmt::format("{:.5f}", t.min_agreement) : std::string("-"));
-      fmt::print("\nwrote {}\n", (result.out_dir / "frames.csv").string());
-    }
-  } catch (const std::exception& e) {
-    meta.set_failed(e.what(), result.frames_done, frames);
-    write_json_file(meta.document(), result.out_dir / "run.json");
-    throw;
-  }
-  return result;
+  return BenchmarkRun(config, options).run();
 }
 
 }  // namespace oq
