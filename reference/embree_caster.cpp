@@ -14,8 +14,17 @@ namespace oq {
 namespace {
 
 // Packet types and entry points of one width, and the pixel block it covers (lane = dy * kW + dx).
+// Width 1 is the single-ray API (rtcIntersect1 / rtcOccluded1) as a packet of one lane.
 template <int N>
 struct Packet;
+template <>
+struct Packet<1> {
+  using Ray = RTCRay;
+  using RayHit = RTCRayHit;
+  static constexpr int kW = 1, kH = 1;
+  static void intersect(const int*, RTCScene s, RTCIntersectContext* c, RayHit* r) { rtcIntersect1(s, c, r); }
+  static void occluded(const int*, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded1(s, c, r); }
+};
 template <>
 struct Packet<4> {
   using Ray = RTCRay4;
@@ -41,31 +50,78 @@ struct Packet<16> {
   static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded16(v, s, c, r); }
 };
 
-// Lane i of a packet (SoA) from a Ray; rays of masked lanes are left as they are (Embree ignores them).
-template <typename PacketRay>
-void set_lane(PacketRay& p, int i, const Ray& r) {
-  p.org_x[i] = r.org.x;
-  p.org_y[i] = r.org.y;
-  p.org_z[i] = r.org.z;
-  p.tnear[i] = r.tnear;
-  p.dir_x[i] = r.dir.x;
-  p.dir_y[i] = r.dir.y;
-  p.dir_z[i] = r.dir.z;
-  p.time[i] = 0.f;
-  p.tfar[i] = r.tfar;
-  p.mask[i] = 0xFFFFFFFFu;
-  p.id[i] = 0;
-  p.flags[i] = 0;
-}
-
-void set_single(RTCRay& p, const Ray& r) {
-  p = RTCRay{r.org.x, r.org.y, r.org.z, r.tnear, r.dir.x, r.dir.y, r.dir.z, 0.f, r.tfar, 0xFFFFFFFFu, 0, 0};
+// Lane i of a packet (SoA; the single ray for N = 1) from a Ray; rays of masked lanes are left as
+// they are (Embree ignores them).
+template <int N>
+void set_lane(typename Packet<N>::Ray& p, int i, const Ray& r) {
+  if constexpr (N == 1) {
+    (void)i;
+    p = RTCRay{r.org.x, r.org.y, r.org.z, r.tnear, r.dir.x, r.dir.y, r.dir.z, 0.f, r.tfar, 0xFFFFFFFFu, 0, 0};
+  } else {
+    p.org_x[i] = r.org.x;
+    p.org_y[i] = r.org.y;
+    p.org_z[i] = r.org.z;
+    p.tnear[i] = r.tnear;
+    p.dir_x[i] = r.dir.x;
+    p.dir_y[i] = r.dir.y;
+    p.dir_z[i] = r.dir.z;
+    p.time[i] = 0.f;
+    p.tfar[i] = r.tfar;
+    p.mask[i] = 0xFFFFFFFFu;
+    p.id[i] = 0;
+    p.flags[i] = 0;
+  }
 }
 
 Hit to_hit(float t, unsigned geom, unsigned prim, float u, float v) {
   if (geom == RTC_INVALID_GEOMETRY_ID) return Hit{};
   return Hit{t, prim, u, v};
 }
+
+// The two kinds of casts: what a packet holds, how it is cast, a lane's answer, and the answer of
+// a pixel without an active ray.
+template <int N>
+struct ClosestHits {
+  using P = Packet<N>;
+  using Buffer = typename P::RayHit;
+  using Result = Hit;
+  static void set(Buffer& b, int i, const Ray& r) {
+    set_lane<N>(b.ray, i, r);
+    if constexpr (N == 1)
+      b.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    else
+      b.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  static void cast(const int* valid, RTCScene s, RTCIntersectContext* c, Buffer& b) { P::intersect(valid, s, c, &b); }
+  static Hit get(const Buffer& b, int i) {
+    if constexpr (N == 1) {
+      (void)i;
+      return to_hit(b.ray.tfar, b.hit.geomID, b.hit.primID, b.hit.u, b.hit.v);
+    } else {
+      return to_hit(b.ray.tfar[i], b.hit.geomID[i], b.hit.primID[i], b.hit.u[i], b.hit.v[i]);
+    }
+  }
+  static Hit none() { return Hit{}; }
+};
+
+// Any hit: Embree sets tfar = -inf for an occluded ray (tfar >= tnear >= 0 otherwise).
+template <int N>
+struct AnyHits {
+  using P = Packet<N>;
+  using Buffer = typename P::Ray;
+  using Result = std::uint8_t;
+  static void set(Buffer& b, int i, const Ray& r) { set_lane<N>(b, i, r); }
+  static void cast(const int* valid, RTCScene s, RTCIntersectContext* c, Buffer& b) { P::occluded(valid, s, c, &b); }
+  static std::uint8_t get(const Buffer& b, int i) {
+    if constexpr (N == 1) {
+      (void)i;
+      return b.tfar < 0.f ? 1 : 0;
+    } else {
+      return b.tfar[i] < 0.f ? 1 : 0;
+    }
+  }
+  static std::uint8_t none() { return 0; }
+};
 
 // A ray source gives the ray of pixel (x, y) and whether it is active.
 struct PrimarySource {
@@ -88,97 +144,37 @@ struct ImageSource {
   }
 };
 
-// Closest hits of one tile, N-wide packets (N = 1: single rays).
-template <int N, typename Source>
-void intersect_tile(RTCScene scene, RTCIntersectContext* ctx, const ScreenTile& t, int width, const Source& src,
-                    std::span<Hit> hits) {
+// The one packet loop: one tile in blocks of kW x kH pixels, a lane per pixel. Lanes outside the
+// tile or without an active ray are masked off (their pixels get Kind::none()); a block without an
+// active lane is not cast.
+template <typename Kind, typename Source>
+void cast_tile(RTCScene scene, RTCIntersectContext* ctx, const ScreenTile& t, int width, const Source& src,
+               std::span<typename Kind::Result> out) {
+  using P = typename Kind::P;
+  constexpr int N = P::kW * P::kH;
+  alignas(64) typename Kind::Buffer packet;
+  alignas(64) int valid[N];
   Ray r;
-  if constexpr (N == 1) {
-    for (int y = t.y0; y < t.y1; ++y)
-      for (int x = t.x0; x < t.x1; ++x) {
-        Hit& out = hits[std::size_t(y) * std::size_t(width) + std::size_t(x)];
-        if (!src(x, y, r)) {
-          out = Hit{};
-          continue;
-        }
-        RTCRayHit rh;
-        set_single(rh.ray, r);
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(scene, ctx, &rh);
-        out = to_hit(rh.ray.tfar, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v);
+  auto pixel = [width](int x, int y) { return std::size_t(y) * std::size_t(width) + std::size_t(x); };
+  for (int by = t.y0; by < t.y1; by += P::kH)
+    for (int bx = t.x0; bx < t.x1; bx += P::kW) {
+      bool any = false;
+      for (int i = 0; i < N; ++i) {
+        const int x = bx + i % P::kW, y = by + i / P::kW;
+        const bool inside = x < t.x1 && y < t.y1;
+        const bool on = inside && src(x, y, r);
+        valid[i] = on ? -1 : 0;
+        if (on)
+          Kind::set(packet, i, r);
+        else if (inside)
+          out[pixel(x, y)] = Kind::none();
+        any = any || on;
       }
-  } else {
-    using P = Packet<N>;
-    alignas(64) typename P::RayHit rh;
-    alignas(64) int valid[N];
-    for (int by = t.y0; by < t.y1; by += P::kH)
-      for (int bx = t.x0; bx < t.x1; bx += P::kW) {
-        bool any = false;
-        for (int i = 0; i < N; ++i) {
-          const int x = bx + i % P::kW, y = by + i / P::kW;
-          const bool on = x < t.x1 && y < t.y1 && src(x, y, r);
-          valid[i] = on ? -1 : 0;
-          rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-          if (on) set_lane(rh.ray, i, r);
-          if (x < t.x1 && y < t.y1 && !on) hits[std::size_t(y) * std::size_t(width) + std::size_t(x)] = Hit{};
-          any = any || on;
-        }
-        if (!any) continue;
-        P::intersect(valid, scene, ctx, &rh);
-        for (int i = 0; i < N; ++i) {
-          if (!valid[i]) continue;
-          const int x = bx + i % P::kW, y = by + i / P::kW;
-          hits[std::size_t(y) * std::size_t(width) + std::size_t(x)] =
-              to_hit(rh.ray.tfar[i], rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i]);
-        }
-      }
-  }
-}
-
-// Any-hit tests of one tile (Embree sets tfar = -inf for an occluded ray).
-template <int N>
-void occluded_tile(RTCScene scene, RTCIntersectContext* ctx, const ScreenTile& t, const RayImage& rays,
-                   std::span<std::uint8_t> occluded) {
-  const auto width = std::size_t(rays.width);
-  if constexpr (N == 1) {
-    for (int y = t.y0; y < t.y1; ++y)
-      for (int x = t.x0; x < t.x1; ++x) {
-        const Ray& r = rays.at(x, y);
-        std::uint8_t& out = occluded[std::size_t(y) * width + std::size_t(x)];
-        if (!r.active()) {
-          out = 0;
-          continue;
-        }
-        RTCRay ray;
-        set_single(ray, r);
-        rtcOccluded1(scene, ctx, &ray);
-        out = ray.tfar < 0.f ? 1 : 0;  // -inf when occluded; tfar >= tnear >= 0 otherwise
-      }
-  } else {
-    using P = Packet<N>;
-    alignas(64) typename P::Ray packet;
-    alignas(64) int valid[N];
-    for (int by = t.y0; by < t.y1; by += P::kH)
-      for (int bx = t.x0; bx < t.x1; bx += P::kW) {
-        bool any = false;
-        for (int i = 0; i < N; ++i) {
-          const int x = bx + i % P::kW, y = by + i / P::kW;
-          const bool inside = x < t.x1 && y < t.y1;
-          const bool on = inside && rays.at(x, y).active();
-          valid[i] = on ? -1 : 0;
-          if (on) set_lane(packet, i, rays.at(x, y));
-          if (inside && !on) occluded[std::size_t(y) * width + std::size_t(x)] = 0;
-          any = any || on;
-        }
-        if (!any) continue;
-        P::occluded(valid, scene, ctx, &packet);
-        for (int i = 0; i < N; ++i) {
-          if (!valid[i]) continue;
-          const int x = bx + i % P::kW, y = by + i / P::kW;
-          occluded[std::size_t(y) * width + std::size_t(x)] = packet.tfar[i] < 0.f ? 1 : 0;
-        }
-      }
-  }
+      if (!any) continue;
+      Kind::cast(valid, scene, ctx, packet);
+      for (int i = 0; i < N; ++i)
+        if (valid[i]) out[pixel(bx + i % P::kW, by + i / P::kW)] = Kind::get(packet, i);
+    }
 }
 
 template <typename F>
@@ -189,18 +185,19 @@ void for_each_tile(int width, int height, const F& body) {
   });
 }
 
-template <typename Source>
-void intersect_image(int packet_width, RTCScene scene, RTCIntersectContextFlags flags, int width, int height,
-                     const Source& src, std::span<Hit> hits) {
+// A whole image of one kind, tiles in parallel, with the packet width the caster was made with.
+template <template <int> class Kind, typename Source>
+void cast_image(int packet_width, RTCScene scene, RTCIntersectContextFlags flags, int width, int height,
+                const Source& src, std::span<typename Kind<1>::Result> out) {
   for_each_tile(width, height, [&](const ScreenTile& t) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     ctx.flags = flags;
     switch (packet_width) {
-      case 1: intersect_tile<1>(scene, &ctx, t, width, src, hits); break;
-      case 4: intersect_tile<4>(scene, &ctx, t, width, src, hits); break;
-      case 8: intersect_tile<8>(scene, &ctx, t, width, src, hits); break;
-      default: intersect_tile<16>(scene, &ctx, t, width, src, hits); break;
+      case 1: cast_tile<Kind<1>>(scene, &ctx, t, width, src, out); break;
+      case 4: cast_tile<Kind<4>>(scene, &ctx, t, width, src, out); break;
+      case 8: cast_tile<Kind<8>>(scene, &ctx, t, width, src, out); break;
+      default: cast_tile<Kind<16>>(scene, &ctx, t, width, src, out); break;
     }
   });
 }
@@ -239,38 +236,30 @@ void EmbreeCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hit
   require_size(hits.size(), camera.width(), camera.height(), "hits");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
   const Stopwatch start;
-  intersect_image(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_COHERENT, camera.width(), camera.height(),
-                  PrimarySource{camera, camera.origin()}, hits);
+  cast_image<ClosestHits>(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_COHERENT, camera.width(),
+                          camera.height(), PrimarySource{camera, camera.origin()}, hits);
   stats.cast_ms = start.ms();
 }
 
-void EmbreeCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
+void EmbreeCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits,
+                                 FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
   require_size(hits.size(), rays.width, rays.height, "hits");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
   const Stopwatch start;
-  intersect_image(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, rays.width, rays.height,
-                  ImageSource{rays}, hits);
+  cast_image<ClosestHits>(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, rays.width,
+                          rays.height, ImageSource{rays}, hits);
   stats.cast_ms = start.ms();
 }
 
-void EmbreeCaster::trace_occluded(RaySet /*set: no state per set*/, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
+void EmbreeCaster::trace_occluded(RaySet /*set: no state per set*/, const RayImage& rays,
+                                  std::span<std::uint8_t> occluded, FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
   require_size(occluded.size(), rays.width, rays.height, "occluded");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
   const Stopwatch start;
-  RTCScene scene = scene_.handle();
-  const int pw = packet_width_;
-  for_each_tile(rays.width, rays.height, [&](const ScreenTile& t) {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    switch (pw) {
-      case 1: occluded_tile<1>(scene, &ctx, t, rays, occluded); break;
-      case 4: occluded_tile<4>(scene, &ctx, t, rays, occluded); break;
-      case 8: occluded_tile<8>(scene, &ctx, t, rays, occluded); break;
-      default: occluded_tile<16>(scene, &ctx, t, rays, occluded); break;
-    }
-  });
+  cast_image<AnyHits>(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, rays.width, rays.height,
+                      ImageSource{rays}, occluded);
   stats.cast_ms = start.ms();
 }
 

@@ -148,7 +148,8 @@ void TruthCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits
   stats.cast_ms = start.ms();
 }
 
-void TruthCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
+void TruthCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits,
+                                FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
   require_size(hits.size(), rays.width, rays.height, "hits");
   if (!built_) throw std::logic_error("TruthCaster: trace before build");
@@ -167,7 +168,8 @@ void TruthCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage
   stats.cast_ms = start.ms();
 }
 
-void TruthCaster::trace_occluded(RaySet /*set: no state per set*/, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
+void TruthCaster::trace_occluded(RaySet /*set: no state per set*/, const RayImage& rays,
+                                 std::span<std::uint8_t> occluded, FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
   require_size(occluded.size(), rays.width, rays.height, "occluded");
   if (!built_) throw std::logic_error("TruthCaster: trace before build");
