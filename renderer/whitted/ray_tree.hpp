@@ -42,7 +42,7 @@ struct RayTreeSet {
   std::size_t active = 0;         // active rays
 
   bool occlusion() const { return type == RayType::shadow; }  // cast with trace_occluded
-  RaySet ray_set() const { return {type, bounce}; }            // what each cast names
+  RaySet ray_set() const { return {type, bounce}; }           // what each cast names
   // Level of the hits these rays find (closest-hit sets): 0 for primary rays, bounce + 1 for
   // reflection and refraction rays.
   int hit_level() const { return type == RayType::primary ? 0 : bounce + 1; }

@@ -4,41 +4,15 @@
 
 namespace oq {
 
-namespace {
-
-void grow(RayCaster& setup, const WhittedTracer& tracer, const PinholeCamera& camera, RayTree& tree,
-          RayTreeResults* setup_results) {
-  RayTreeResults own;
-  RayTreeResults& feed = setup_results ? *setup_results : own;
-  feed = RayTreeResults{};
-  std::size_t done = 0;            // sets answered so far
-  for (int level = 0;; ++level) {  // hit levels: answer the rays that find them, then grow
-    FrameStats ignored;
-    for (; done < tree.sets.size(); ++done)
-      if (!tree.sets[done].occlusion()) trace_set(setup, camera, tree, done, feed, ignored);
-    const int shadow = tracer.add_shadow_set(tree, level, feed);
-    if (shadow >= 0 && setup_results) trace_set(setup, camera, tree, std::size_t(shadow), feed, ignored);
-    done = tree.sets.size();
-    if (tracer.add_next_bounce(tree, level, feed) == 0) break;
-  }
-  feed.resize_for(tree);
-}
-
-}  // namespace
-
 RayTree trace_ray_tree(RayCaster& setup, const WhittedTracer& tracer, const PinholeCamera& camera,
                        RayTreeResults* setup_results) {
-  RayTree tree = tracer.begin(camera);
-  grow(setup, tracer, camera, tree, setup_results);
-  return tree;
+  return tracer.trace(setup, camera, tracer.begin(camera), setup_results);
 }
 
 RayTree trace_ray_tree(RayCaster& setup, const WhittedTracer& tracer, const RayImage& rays,
                        RayTreeResults* setup_results) {
-  RayTree tree = tracer.begin(rays);
   const PinholeCamera unused(CameraPose{}, std::max(rays.width, 1), std::max(rays.height, 1));  // no camera set
-  grow(setup, tracer, unused, tree, setup_results);
-  return tree;
+  return tracer.trace(setup, unused, tracer.begin(rays), setup_results);
 }
 
 RayTreeResults trace_tree(RayCaster& caster, const PinholeCamera& camera, const RayTree& tree,

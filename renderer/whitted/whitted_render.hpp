@@ -9,10 +9,11 @@
 
 namespace oq {
 
-// The frame's ray tree, hit level by hit level: `setup` answers the closest-hit sets that find
-// the hits of a level, and those hits give that level's shadow, reflection and refraction rays. When `setup_results` is
-// given it receives every answer of `setup`, shadow occlusion included (its own image is then
-// tracer.composite(tree, *setup_results)); otherwise shadow sets are not cast by `setup`.
+// The frame's ray tree from the camera (WhittedTracer::trace: one bounce at a time, `setup`
+// answers the closest-hit sets whose hits are at a level, and those hits give that level's
+// shadow, reflection and refraction rays). When `setup_results` is given it receives every answer
+// of `setup`, shadow occlusion included (its own image is then tracer.composite(tree,
+// *setup_results)); otherwise shadow sets are not cast by `setup`.
 RayTree trace_ray_tree(RayCaster& setup, const WhittedTracer& tracer, const PinholeCamera& camera,
                        RayTreeResults* setup_results = nullptr);
 // The same from arbitrary bounce-0 rays (cast with trace_closest), e.g. single test rays.

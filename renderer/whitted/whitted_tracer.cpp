@@ -116,18 +116,23 @@ int WhittedTracer::add_shadow_set(RayTree& tree, int level, const RayTreeResults
   return index;
 }
 
-int WhittedTracer::add_next_bounce(RayTree& tree, int level, const RayTreeResults& feed) const {
-  if (level >= params_.max_depth) return 0;
-  const bool want[2] = {params_.reflection, params_.refraction};
-  if (!want[0] && !want[1]) return 0;
-  const std::vector<std::size_t> sources = closest_sets(tree, level);
-  const std::size_t P = tree.pixels();
+// The children of one type (k = 0 reflection, 1 refraction) of every node, i.e. of every ray whose
+// hit is at the level: in node order (the sources, then their rays).
+struct WhittedTracer::Children {
+  std::vector<Ray> ray[2];
+  std::vector<glm::vec3> weight[2];
+};
 
-  // Children of every node (ray whose hit is at `level`), in node order: sources, then rays.
+WhittedTracer::Children WhittedTracer::scatter_children(const RayTree& tree, const std::vector<std::size_t>& sources,
+                                                        const RayTreeResults& feed) const {
+  const bool want[2] = {params_.reflection, params_.refraction};
   std::size_t nodes = 0;
   for (std::size_t s : sources) nodes += tree.sets[s].rays.rays.size();
-  std::vector<Ray> kid_ray[2] = {std::vector<Ray>(nodes, Ray::inactive()), std::vector<Ray>(nodes, Ray::inactive())};
-  std::vector<glm::vec3> kid_weight[2] = {std::vector<glm::vec3>(nodes), std::vector<glm::vec3>(nodes)};
+  Children kids;
+  for (int k = 0; k < 2; ++k) {
+    kids.ray[k].assign(nodes, Ray::inactive());
+    kids.weight[k].assign(nodes, glm::vec3(0.f));
+  }
   std::size_t base = 0;
   for (std::size_t s : sources) {
     const RayTreeSet& src = tree.sets[s];
@@ -153,50 +158,86 @@ int WhittedTracer::add_next_bounce(RayTree& tree, int level, const RayTreeResult
           c.dir = dir[k];
           c.tnear = 0.f;
           c.tfar = kInfinity;
-          kid_ray[k][base + i] = c;
-          kid_weight[k][base + i] = w[k];
+          kids.ray[k][base + i] = c;
+          kids.weight[k][base + i] = w[k];
         }
       }
     });
     base += n;
   }
+  return kids;
+}
 
-  // Layer of each child: its rank among the children of the same type of its pixel.
+RayTreeSet WhittedTracer::stack_by_layer(const RayTree& tree, const std::vector<std::size_t>& sources, RayType type,
+                                         int level, const std::vector<Ray>& kid_ray,
+                                         const std::vector<glm::vec3>& kid_weight) const {
+  const std::size_t P = tree.pixels();
+  // The nodes of pixel p: layer l of every source set, in order.
+  auto for_pixel_nodes = [&](std::size_t p, auto&& f) {
+    std::size_t off = 0;
+    for (std::size_t s : sources) {
+      const RayTreeSet& src = tree.sets[s];
+      for (int l = 0; l < src.layers; ++l) f(off + std::size_t(l) * P + p);
+      off += src.rays.rays.size();
+    }
+  };
+  std::vector<std::uint32_t> count(P, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t p = r.begin(); p != r.end(); ++p)
+      for_pixel_nodes(p, [&](std::size_t node) { count[p] += kid_ray[node].active() ? 1u : 0u; });
+  });
+  const std::uint32_t layers = std::max<std::uint32_t>(1, *std::max_element(count.begin(), count.end()));
+  RayTreeSet out = make_set(type, level, tree.width, tree.height, int(layers));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t p = r.begin(); p != r.end(); ++p) {
+      std::size_t rank = 0;
+      for_pixel_nodes(p, [&](std::size_t node) {
+        if (!kid_ray[node].active()) return;
+        out.rays.rays[rank * P + p] = kid_ray[node];
+        out.weight[rank * P + p] = kid_weight[node];
+        ++rank;
+      });
+    }
+  });
+  out.active = out.rays.active_count();
+  return out;
+}
+
+int WhittedTracer::add_next_bounce(RayTree& tree, int level, const RayTreeResults& feed) const {
+  if (level >= params_.max_depth) return 0;
+  const bool want[2] = {params_.reflection, params_.refraction};
+  if (!want[0] && !want[1]) return 0;
+  const std::vector<std::size_t> sources = closest_sets(tree, level);
+  const Children kids = scatter_children(tree, sources, feed);
   int added = 0;
   for (int k = 0; k < 2; ++k) {
     if (!want[k]) continue;
-    std::vector<std::uint32_t> count(P, 0);
-    auto for_pixel_nodes = [&](std::size_t p, auto&& f) {
-      std::size_t off = 0;
-      for (std::size_t s : sources) {
-        const RayTreeSet& src = tree.sets[s];
-        for (int l = 0; l < src.layers; ++l) f(off + std::size_t(l) * P + p);
-        off += src.rays.rays.size();
-      }
-    };
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t p = r.begin(); p != r.end(); ++p)
-        for_pixel_nodes(p, [&](std::size_t node) { count[p] += kid_ray[k][node].active() ? 1u : 0u; });
-    });
-    const std::uint32_t layers = std::max<std::uint32_t>(1, *std::max_element(count.begin(), count.end()));
-    RayTreeSet out =
-        make_set(k == 0 ? RayType::reflection : RayType::refraction, level, tree.width, tree.height, int(layers));
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t p = r.begin(); p != r.end(); ++p) {
-        std::size_t rank = 0;
-        for_pixel_nodes(p, [&](std::size_t node) {
-          if (!kid_ray[k][node].active()) return;
-          out.rays.rays[rank * P + p] = kid_ray[k][node];
-          out.weight[rank * P + p] = kid_weight[k][node];
-          ++rank;
-        });
-      }
-    });
-    out.active = out.rays.active_count();
-    tree.sets.push_back(std::move(out));
+    const RayType type = k == 0 ? RayType::reflection : RayType::refraction;
+    tree.sets.push_back(stack_by_layer(tree, sources, type, level, kids.ray[k], kids.weight[k]));
     ++added;
   }
   return added;
+}
+
+RayTree WhittedTracer::trace(RayCaster& setup, const PinholeCamera& camera, RayTree tree,
+                             RayTreeResults* setup_results) const {
+  RayTreeResults own;
+  RayTreeResults& feed = setup_results ? *setup_results : own;
+  feed = RayTreeResults{};
+  std::size_t done = 0;  // sets answered so far
+  for (int level = 0;; ++level) {
+    // One bounce: the hits at this level (the closest-hit sets not yet answered), the shadow rays
+    // at those hits, then the reflection and refraction rays that leave them.
+    FrameStats ignored;
+    for (; done < tree.sets.size(); ++done)
+      if (!tree.sets[done].occlusion()) trace_set(setup, camera, tree, done, feed, ignored);
+    const int shadow = add_shadow_set(tree, level, feed);
+    if (shadow >= 0 && setup_results) trace_set(setup, camera, tree, std::size_t(shadow), feed, ignored);
+    done = tree.sets.size();
+    if (add_next_bounce(tree, level, feed) == 0) break;
+  }
+  feed.resize_for(tree);
+  return tree;
 }
 
 RgbImage WhittedTracer::composite(const RayTree& tree, const RayTreeResults& results) const {

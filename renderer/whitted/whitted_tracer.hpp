@@ -21,6 +21,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <vector>
 
 namespace oq {
@@ -49,7 +50,14 @@ class WhittedTracer {
   RayTree begin(const PinholeCamera& camera) const;
   RayTree begin(const RayImage& rays) const;
 
-  // Adds the shadow set of bounce `level`: shadow rays from `feed`'s hits at hit level `level`
+  // The frame's ray tree grown from `tree` (begin()), one bounce at a time: the closest-hit sets
+  // whose hits are at hit level `level` are answered by `setup`, the shadow set of those hits is
+  // added (and cast by `setup` when `setup_results` is given, which then receives every answer),
+  // then the reflection and refraction sets of the next bounce, until none is added.
+  RayTree trace(RayCaster& setup, const PinholeCamera& camera, RayTree tree,
+                RayTreeResults* setup_results = nullptr) const;
+
+  // The steps of one bounce. Adds the shadow set of bounce `level`: shadow rays from `feed`'s hits at hit level `level`
   // (the closest-hit sets whose hit_level() is `level`), stacked in set order. No-op when shadows
   // are off. Returns its index, or -1.
   int add_shadow_set(RayTree& tree, int level, const RayTreeResults& feed) const;
@@ -61,6 +69,15 @@ class WhittedTracer {
   RgbImage composite(const RayTree& tree, const RayTreeResults& results) const;
 
  private:
+  struct Children;
+  // add_next_bounce's two halves: the reflected and refracted child of every ray whose hit is at
+  // the level (in node order), then one type's children stacked into a set by their rank among
+  // the pixel's children (its layer).
+  Children scatter_children(const RayTree& tree, const std::vector<std::size_t>& sources,
+                            const RayTreeResults& feed) const;
+  RayTreeSet stack_by_layer(const RayTree& tree, const std::vector<std::size_t>& sources, RayType type, int level,
+                            const std::vector<Ray>& kid_ray, const std::vector<glm::vec3>& kid_weight) const;
+
   const Scene* scene_;
   std::vector<OpticalProperties> optics_;
   glm::vec3 light_;
