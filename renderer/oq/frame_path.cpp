@@ -88,7 +88,8 @@ RgbImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& light
   view_.cam_dv = camera.dv();
   view_.light = light;
   view_.scene_diagonal = scene_.bounds().diagonal();
-  for (const GlShaderProgram* p : {&shading_, &ray_init_, &composite_, &reflect_init_, &reflect_shadow_, &reflect_shade_})
+  for (const GlShaderProgram* p :
+       {&shading_, &ray_init_, &composite_, &reflect_init_, &reflect_shadow_, &reflect_shade_})
     if (*p) set_frame_view(*p, view_);
   cast_sets_.clear();
   glDisable(GL_BLEND);

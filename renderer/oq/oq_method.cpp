@@ -113,8 +113,8 @@ const PairingCounters& OqMethod::last_counters() const {
 
 RaySetKey OqMethod::key_of(RaySet set, bool any_hit) {
   if (set.bounce < 0)
-    throw std::invalid_argument(fmt::format("OqMethod: bounce {} of the {} rays is negative", set.bounce,
-                                            ray_type_name(set.type)));
+    throw std::invalid_argument(
+        fmt::format("OqMethod: bounce {} of the {} rays is negative", set.bounce, ray_type_name(set.type)));
   return RaySetKey{std::string(ray_type_name(set.type)), set.bounce, any_hit, RaySource::Textures};
 }
 
@@ -208,7 +208,8 @@ RgbImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& li
   context_->make_current();
   if (frame_path_ && (frame_path_->width() != camera.width() || frame_path_->height() != camera.height()))
     frame_path_.reset();
-  if (!frame_path_) frame_path_ = std::make_unique<OqFramePath>(params_, *scene_, *sets_, camera.width(), camera.height());
+  if (!frame_path_)
+    frame_path_ = std::make_unique<OqFramePath>(params_, *scene_, *sets_, camera.width(), camera.height());
   return frame_path_->render(camera, light, stats, shading);
 }
 

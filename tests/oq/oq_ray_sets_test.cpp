@@ -114,7 +114,8 @@ TEST(OqRaySets, OneQphPerTypeAndBounceKeptAcrossFramesAndIndependent) {
   // reset_pairing() forgets every set: each issues its first frame's queries again.
   oq.reset_pairing();
   const auto again = run_sets(oq, *truth, sets, 1);
-  for (const auto& [key, q] : again) EXPECT_EQ(q[0], queries.at(key)[0]) << ray_type_name(key.first) << " " << key.second;
+  for (const auto& [key, q] : again)
+    EXPECT_EQ(q[0], queries.at(key)[0]) << ray_type_name(key.first) << " " << key.second;
 
   // Coherence off: every set starts from the roots before each use.
   p.temporal_coherence = false;
@@ -154,8 +155,7 @@ TEST(OqRaySets, EachCastNamesItsSetAndBadSetsThrow) {
   oq.trace_closest(RaySet{RayType::reflection, 2}, rays, hits, s);
   oq.trace_closest(RaySet{RayType::reflection, 2}, rays, hits, s);
   oq.trace_occluded(RaySet{RayType::reflection, 2}, rays, occ, s);
-  EXPECT_EQ(names(),
-            (std::vector<std::string>{"reflection/2", "reflection/2/any", "refraction/0", "shadow/0/any"}));
+  EXPECT_EQ(names(), (std::vector<std::string>{"reflection/2", "reflection/2/any", "refraction/0", "shadow/0/any"}));
   EXPECT_EQ(oq.ray_sets()[0].frames, 2);
   EXPECT_THROW(oq.trace_closest(RaySet{RayType::reflection, -1}, rays, hits, s), std::invalid_argument);
   EXPECT_THROW(oq.trace_occluded(RaySet{RayType::shadow, -1}, rays, occ, s), std::invalid_argument);
