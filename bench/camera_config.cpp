@@ -11,7 +11,7 @@
 
 #include <array>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -230,4 +230,4 @@ std::unique_ptr<CameraPath> default_camera_path(const CameraPose& pose, int fram
   return std::make_unique<StaticPath>(pose, frames);
 }
 
-}  // namespace oq
+}  // namespace oqbench

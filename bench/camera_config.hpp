@@ -13,7 +13,7 @@
 
 #include <memory>
 
-namespace oq {
+namespace oqbench {
 
 // `defaults` supplies the value of every view key the table leaves out (position, forward, up, fov,
 // near, far), e.g. the scene's own view; without it CameraPose's defaults apply.
@@ -23,4 +23,4 @@ std::unique_ptr<CameraPath> parse_camera_config(ConfigTable& camera_table);
 // For a scene whose config has no [camera] section: `pose` (e.g. a scene's built-in view) repeated.
 std::unique_ptr<CameraPath> default_camera_path(const CameraPose& pose, int frames);
 
-}  // namespace oq
+}  // namespace oqbench

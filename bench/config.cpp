@@ -15,7 +15,7 @@
 #define OQ_SOURCE_DIR "."
 #endif
 
-namespace oq {
+namespace oqbench {
 
 namespace fs = std::filesystem;
 
@@ -181,4 +181,4 @@ BenchConfig default_config(const std::vector<std::string>& overrides, const fs::
   return resolve(std::move(doc), "<builtin>", fs::current_path(), scenes_dir);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct SceneConfig {
   std::string path = "builtin:default-room";  // as written in the config
@@ -66,4 +66,4 @@ BenchConfig default_config(const std::vector<std::string>& overrides, const std:
 // Applies one "section.key=value" override to a document (exposed for tests).
 void apply_override(toml::table& doc, const std::string& assignment);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 std::string type_name(const toml::node& n) {
@@ -161,4 +161,4 @@ void ConfigTable::finish() const {
   }
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 class ConfigTable {
  public:
@@ -54,4 +54,4 @@ class ConfigTable {
   std::set<std::string, std::less<>> used_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -1,6 +1,6 @@
 #include "bench/csv_schema.hpp"
 
-namespace oq {
+namespace oqbench {
 
 const std::vector<std::string>& pass_names() {
   static const std::vector<std::string> names = {"gbuffer",   "shading",        "ray_init", "upload",
@@ -49,4 +49,4 @@ const std::vector<std::string>& csv_columns() {
   return cols;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // Names of FrameStats::pass_ms keys; column "pass_<name>_ms".
 const std::vector<std::string>& pass_names();
@@ -12,4 +12,4 @@ const std::vector<std::string>& counter_names();
 // Every column of frames.csv.
 const std::vector<std::string>& csv_columns();
 
-}  // namespace oq
+}  // namespace oqbench

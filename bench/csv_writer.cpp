@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 std::string num(double v) {
@@ -77,4 +77,4 @@ void CsvWriter::flush() {
   if (!out_) throw std::runtime_error("writing " + file_.string() + " failed");
 }
 
-}  // namespace oq
+}  // namespace oqbench

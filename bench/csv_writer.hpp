@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace oq {
+namespace oqbench {
 
 class CsvWriter {
  public:
@@ -22,4 +22,4 @@ class CsvWriter {
 // CSV field quoting (RFC 4180) of one value.
 std::string csv_escape(const std::string& s);
 
-}  // namespace oq
+}  // namespace oqbench

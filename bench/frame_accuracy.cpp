@@ -4,7 +4,7 @@
 
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 FrameShadowAgreement frame_shadow_agreement(const FrameRenderer& frame, RayCaster& truth,
                                             std::span<const std::uint8_t> truth_lit,
@@ -20,4 +20,4 @@ FrameShadowAgreement frame_shadow_agreement(const FrameRenderer& frame, RayCaste
   return a;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <span>
 
-namespace oq {
+namespace oqbench {
 
 struct FrameShadowAgreement {
   // The frame's active GPU-built shadow rays (bounce 0) whose occlusion `truth` confirms when it
@@ -25,4 +25,4 @@ FrameShadowAgreement frame_shadow_agreement(const FrameRenderer& frame, RayCaste
                                             std::span<const std::uint8_t> truth_lit,
                                             std::span<const Hit> truth_primary);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -28,7 +28,7 @@
 #include <map>
 #include <memory>
 
-namespace oq {
+namespace oqbench {
 
 namespace fs = std::filesystem;
 namespace {
@@ -174,7 +174,7 @@ void BenchmarkRun::check_methods() const {
 
 void BenchmarkRun::load_scene() {
   const Stopwatch t_load;
-  scene_ = oq::load_scene(config_.scene);
+  scene_ = oqbench::load_scene(config_.scene);
   const double load_ms = t_load.ms();
   stats_ = scene_.stats();
   light_ = scene_light(config_.scene, scene_);
@@ -492,4 +492,4 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options) {
   return BenchmarkRun(config, options).run();
 }
 
-}  // namespace oq
+}  // namespace oqbench

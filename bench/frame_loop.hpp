@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct RunOptions {
   std::filesystem::path out_dir;            // empty: results/runs/<UTC time>-<config name>
@@ -32,4 +32,4 @@ RunResult run_benchmark(const BenchConfig& config, const RunOptions& options);
 // results/runs/<UTC time>-<name> below the current directory.
 std::filesystem::path default_out_dir(const std::string& config_name);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 
 struct FrameRow {
   std::string scene, method, ray_type;
@@ -30,4 +30,4 @@ struct FrameRow {
   double mrays_s() const { return cast_ms > 0.0 ? double(rays) / (cast_ms * 1e3) : 0.0; }
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 void write_one(const std::filesystem::path& file, const OIIO::ImageSpec& spec, const void* data) {
@@ -47,4 +47,4 @@ RgbImage side_by_side(const RgbImage& left, const RgbImage& right) {
   return out;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 void write_json_file(const toml::table& doc, const std::filesystem::path& file) {
   const std::filesystem::path tmp = file.string() + ".tmp";
@@ -16,4 +16,4 @@ void write_json_file(const toml::table& doc, const std::filesystem::path& file) 
   std::filesystem::rename(tmp, file);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-namespace oq {
+namespace oqbench {
 
 void write_json_file(const toml::table& doc, const std::filesystem::path& file);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -53,27 +53,27 @@ int main(int argc, char** argv) {
 
   try {
     if (*list) {
-      for (const auto& n : oq::method_names()) fmt::print("{}\n", n);
+      for (const auto& n : oqbench::method_names()) fmt::print("{}\n", n);
       return 0;
     }
-    const oq::BenchConfig config =
-        *run ? oq::load_config(config_file, overrides, scenes_dir) : oq::default_config(overrides, scenes_dir);
+    const oqbench::BenchConfig config = *run ? oqbench::load_config(config_file, overrides, scenes_dir)
+                                             : oqbench::default_config(overrides, scenes_dir);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    oq::RunOptions options;
+    oqbench::RunOptions options;
     options.out_dir = out_dir;
     options.command_line.assign(argv, argv + argc);
     options.progress = !no_progress && !quiet;
     options.quiet = quiet;
     options.stop = &g_stop;
-    const oq::RunResult r = oq::run_benchmark(config, options);
+    const oqbench::RunResult r = oqbench::run_benchmark(config, options);
     if (r.interrupted) {
       fmt::print(stderr, "interrupted after {} of {} frames; {} keeps them\n", r.frames_done, r.frames_planned,
                  (r.out_dir / "frames.csv").string());
       return 130;
     }
     return 0;
-  } catch (const oq::InputError& e) {
+  } catch (const oqbench::InputError& e) {
     fmt::print(stderr, "oqbench: error: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {

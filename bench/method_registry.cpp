@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-namespace oq {
+namespace oqbench {
 
 std::vector<std::string> method_names() {
   std::vector<std::string> names = reference_caster_names();
@@ -22,4 +22,4 @@ std::unique_ptr<RayCaster> make_method(const std::string& name, const BenchConfi
                                fmt::join(method_names(), ", ")));
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 std::vector<std::string> method_names();
 // Throws InputError "run.methods: unknown method 'x' (known: ...)" for an unknown name.
 std::unique_ptr<RayCaster> make_method(const std::string& name, const BenchConfig& config);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 double hit_agreement(std::span<const Hit> a, std::span<const Hit> b) {
   if (a.size() != b.size()) throw std::logic_error("hit_agreement: sizes differ");
@@ -101,4 +101,4 @@ double rmse(const RgbImage& a, const RgbImage& b) {
 
 double psnr_db(double e) { return e > 0.0 ? 20.0 * std::log10(1.0 / e) : std::numeric_limits<double>::infinity(); }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // Two hits agree when both miss, both hit the same triangle, or both hit at the same distance
 // (|ta - tb| <= kTieTolerance * max(ta, tb)): a tie between coplanar duplicate or overlapping
@@ -38,4 +38,4 @@ double rmse(const RgbImage& a, const RgbImage& b);
 // Peak signal-to-noise ratio for peak 1: 20 log10(1 / rmse); +inf for identical images.
 double psnr_db(double rmse);
 
-}  // namespace oq
+}  // namespace oqbench

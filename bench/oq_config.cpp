@@ -4,31 +4,32 @@
 #include "renderer/oq/oq_method.hpp"
 #include "renderer/oq/screen_patch_hierarchy.hpp"
 
-namespace oq {
+namespace oqbench {
 
-OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl) {
-  OqParams p;
-  if (oq) {
-    p.max_leaf_triangles = int(oq->get_int("max_leaf_triangles", p.max_leaf_triangles, 1, 1 << 24));
-    p.bvh_bins = int(oq->get_int("bvh_bins", p.bvh_bins, 2, 1024));
-    p.sph_depth = int(oq->get_int("sph_depth", p.sph_depth, 0, ScreenPatchHierarchy::kMaxDepth));
-    p.min_patch_pixels = int(oq->get_int("min_patch_pixels", p.min_patch_pixels, 0, 1 << 24));
+oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
+  oq::OqParams p;
+  if (oq_table) {
+    p.max_leaf_triangles = int(oq_table->get_int("max_leaf_triangles", p.max_leaf_triangles, 1, 1 << 24));
+    p.bvh_bins = int(oq_table->get_int("bvh_bins", p.bvh_bins, 2, 1024));
+    p.sph_depth = int(oq_table->get_int("sph_depth", p.sph_depth, 0, oq::ScreenPatchHierarchy::kMaxDepth));
+    p.min_patch_pixels = int(oq_table->get_int("min_patch_pixels", p.min_patch_pixels, 0, 1 << 24));
     const std::string split =
-        oq->get_choice("split", std::string(split_criterion_name(p.split)), {"relative_area", "first_sph"});
-    p.split = *parse_split_criterion(split);
-    p.temporal_coherence = oq->get_bool("temporal_coherence", p.temporal_coherence);
-    p.requery_probability = oq->get_double("requery_probability", p.requery_probability);
+        oq_table->get_choice("split", std::string(oq::split_criterion_name(p.split)), {"relative_area", "first_sph"});
+    p.split = *oq::parse_split_criterion(split);
+    p.temporal_coherence = oq_table->get_bool("temporal_coherence", p.temporal_coherence);
+    p.requery_probability = oq_table->get_double("requery_probability", p.requery_probability);
     if (p.requery_probability < 0.0 || p.requery_probability > 1.0)
-      oq->fail("requery_probability", "must be within [0, 1]");
-    p.query_batch = int(oq->get_int("query_batch", p.query_batch, 1, 1 << 16));
-    p.seed = std::uint64_t(oq->get_int("seed", 1, 0, (1LL << 62)));
-    p.gpu_counters = oq->get_bool("gpu_counters", p.gpu_counters);
-    p.frame_reflections = int(oq->get_int("frame_reflections", p.frame_reflections, 0, 16));
-    const std::string surface =
-        oq->get_choice("frame_surface", frame_surface_name(p.frame_surface),
-                       {frame_surface_name(FrameSurface::Exact), frame_surface_name(FrameSurface::GBuffer)});
-    p.frame_surface = surface == frame_surface_name(FrameSurface::Exact) ? FrameSurface::Exact : FrameSurface::GBuffer;
-    oq->finish();
+      oq_table->fail("requery_probability", "must be within [0, 1]");
+    p.query_batch = int(oq_table->get_int("query_batch", p.query_batch, 1, 1 << 16));
+    p.seed = std::uint64_t(oq_table->get_int("seed", 1, 0, (1LL << 62)));
+    p.gpu_counters = oq_table->get_bool("gpu_counters", p.gpu_counters);
+    p.frame_reflections = int(oq_table->get_int("frame_reflections", p.frame_reflections, 0, 16));
+    const std::string surface = oq_table->get_choice(
+        "frame_surface", oq::frame_surface_name(p.frame_surface),
+        {oq::frame_surface_name(oq::FrameSurface::Exact), oq::frame_surface_name(oq::FrameSurface::GBuffer)});
+    p.frame_surface = surface == oq::frame_surface_name(oq::FrameSurface::Exact) ? oq::FrameSurface::Exact
+                                                                                 : oq::FrameSurface::GBuffer;
+    oq_table->finish();
   }
   if (gl) {
     p.gl_backend = gl->get_choice("backend", p.gl_backend, gl_backend_names());
@@ -39,14 +40,14 @@ OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl) {
   return p;
 }
 
-OqParams parse_oq_config(const BenchConfig& config) {
-  ConfigTable oq(config.oq, "oq", config.file);
+oq::OqParams parse_oq_config(const BenchConfig& config) {
+  ConfigTable oq_table(config.oq, "oq", config.file);
   ConfigTable gl(config.gl, "gl", config.file);
-  return parse_oq_config(&oq, &gl);
+  return parse_oq_config(&oq_table, &gl);
 }
 
 std::unique_ptr<RayCaster> make_oq_method(const BenchConfig& config) {
-  return std::make_unique<OqMethod>(parse_oq_config(config));
+  return std::make_unique<oq::OqMethod>(parse_oq_config(config));
 }
 
-}  // namespace oq
+}  // namespace oqbench

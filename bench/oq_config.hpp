@@ -13,15 +13,15 @@
 
 #include <memory>
 
-namespace oq {
+namespace oqbench {
 
 // Either table may be null (defaults). Calls finish() on both.
-OqParams parse_oq_config(ConfigTable* oq, ConfigTable* gl);
+oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl);
 // The [oq] and [gl] tables of a run's configuration.
-OqParams parse_oq_config(const BenchConfig& config);
+oq::OqParams parse_oq_config(const BenchConfig& config);
 
 // The method "oq" for a run (creates its GL context; throws std::runtime_error naming every
 // backend tried when there is none).
 std::unique_ptr<RayCaster> make_oq_method(const BenchConfig& config);
 
-}  // namespace oq
+}  // namespace oqbench

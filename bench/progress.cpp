@@ -5,7 +5,7 @@
 
 #include <cstdio>
 
-namespace oq {
+namespace oqbench {
 
 bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
 
@@ -30,4 +30,4 @@ void Progress::finish() {
   drawn_ = false;
 }
 
-}  // namespace oq
+}  // namespace oqbench

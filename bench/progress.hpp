@@ -3,7 +3,7 @@
 #include <chrono>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 
 class Progress {
  public:
@@ -20,4 +20,4 @@ class Progress {
 
 bool stderr_is_terminal();
 
-}  // namespace oq
+}  // namespace oqbench

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -133,4 +133,4 @@ toml::table ray_plan_table(const RayPlan& plan) {
   return out;
 }
 
-}  // namespace oq
+}  // namespace oqbench

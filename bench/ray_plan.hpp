@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct RayTypePlan {
   RayType type = RayType::primary;
@@ -63,4 +63,4 @@ RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> opt
 //   ray_types: {<type>: {run, requested, producible, bounces: [first, last], reason, sources}}}.
 toml::table ray_plan_table(const RayPlan& plan);
 
-}  // namespace oq
+}  // namespace oqbench

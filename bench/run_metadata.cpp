@@ -6,7 +6,7 @@
 
 #include <ctime>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 toml::array vec3(const glm::vec3& v) { return toml::array{double(v.x), double(v.y), double(v.z)}; }
@@ -124,4 +124,4 @@ void RunMetadata::add_summary(const std::string& method, const std::string& ray_
   doc_["summary"].as_array()->push_back(s);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 class RunMetadata {
  public:
@@ -34,4 +34,4 @@ class RunMetadata {
 // The config with every default filled in (the "resolved" config of run.json).
 toml::table resolved_config(const BenchConfig& config);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -3,7 +3,7 @@
 #include "renderer/scene/default_room.hpp"
 #include "renderer/scene/obj_loader.hpp"
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 bool builtin(const SceneConfig& c) { return c.resolved.empty(); }
@@ -45,4 +45,4 @@ CameraPose default_pose(const SceneConfig& config, const Scene& scene) {
   return pose;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -4,7 +4,7 @@
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/scene.hpp"
 
-namespace oq {
+namespace oqbench {
 
 Scene load_scene(const SceneConfig& config);
 // [scene] light if given; else the builtin scene's own; else a point below the top of the bounds
@@ -14,4 +14,4 @@ glm::vec3 scene_light(const SceneConfig& config, const Scene& scene);
 // view of the whole bounding box from its +z side.
 CameraPose default_pose(const SceneConfig& config, const Scene& scene);
 
-}  // namespace oq
+}  // namespace oqbench

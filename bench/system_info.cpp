@@ -8,7 +8,7 @@
 #include <fstream>
 #include <thread>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 std::string proc_field(const char* file, const std::string& key) {
@@ -44,4 +44,4 @@ SystemInfo system_info() {
   return s;
 }
 
-}  // namespace oq
+}  // namespace oqbench

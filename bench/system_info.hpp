@@ -2,7 +2,7 @@
 // Facts about the machine and the build for run.json.
 #include <string>
 
-namespace oq {
+namespace oqbench {
 
 struct SystemInfo {
   std::string cpu_model;
@@ -18,4 +18,4 @@ struct SystemInfo {
 
 SystemInfo system_info();
 
-}  // namespace oq
+}  // namespace oqbench

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -93,4 +93,4 @@ WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading) 
   return p;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct ShadingConfig {
   glm::vec3 environment = kBackground;
@@ -44,4 +44,4 @@ std::vector<OpticalProperties> scene_optics(const Scene& scene, const ShadingCon
 // [shading] settings.
 WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading);
 
-}  // namespace oq
+}  // namespace oqbench

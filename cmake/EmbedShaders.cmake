@@ -1,5 +1,5 @@
 # Embeds every renderer/shaders/*.glsl into a generated C++ source at build time.
-# Access: #include "oq_shaders.hpp"  ->  std::string_view oq::shader_source("name.glsl")
+# Access: #include "oq_shaders.hpp"  ->  std::string_view oqbench::shader_source("name.glsl")
 file(GLOB OQ_SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/renderer/shaders/*.glsl)
 set(OQ_SHADER_CPP ${CMAKE_BINARY_DIR}/generated/oq_shaders.cpp)
 add_custom_command(

@@ -9,7 +9,7 @@
 
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -263,4 +263,4 @@ void EmbreeCaster::trace_occluded(RaySet /*set: no state per set*/, const RayIma
   stats.cast_ms = start.ms();
 }
 
-}  // namespace oq
+}  // namespace oqbench

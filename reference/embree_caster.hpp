@@ -14,7 +14,7 @@
 #include "reference/embree_scene.hpp"
 #include "renderer/core/ray_caster.hpp"
 
-namespace oq {
+namespace oqbench {
 
 class EmbreeCaster final : public RayCaster {
  public:
@@ -38,4 +38,4 @@ class EmbreeCaster final : public RayCaster {
   double build_ms_ = 0.0;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -47,4 +47,4 @@ void check_embree(const char* what) {
   throw std::runtime_error(msg);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace oq {
+namespace oqbench {
 
 RTCDevice embree_device();
 
@@ -16,4 +16,4 @@ RTCDevice embree_device();
 // (reported by Embree's error callback since the last check).
 void check_embree(const char* what);
 
-}  // namespace oq
+}  // namespace oqbench

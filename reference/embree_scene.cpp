@@ -6,7 +6,7 @@
 
 #include <utility>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -77,4 +77,4 @@ EmbreeScene& EmbreeScene::operator=(EmbreeScene&& other) noexcept {
   return *this;
 }
 
-}  // namespace oq
+}  // namespace oqbench

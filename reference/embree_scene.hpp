@@ -9,7 +9,7 @@
 
 #include <cstddef>
 
-namespace oq {
+namespace oqbench {
 
 class EmbreeScene {
  public:
@@ -33,4 +33,4 @@ class EmbreeScene {
   std::size_t degenerate_ = 0;
 };
 
-}  // namespace oq
+}  // namespace oqbench

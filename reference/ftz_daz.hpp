@@ -13,7 +13,7 @@
 // keeps FTZ/DAZ for the plain tasks it runs next (tested in tests/reference/ftz_daz_test.cpp).
 #include <tbb/parallel_for.h>
 
-namespace oq {
+namespace oqbench {
 
 // The MXCSR FTZ and DAZ bits of the calling thread are both set.
 bool ftz_daz_enabled();
@@ -39,4 +39,4 @@ void parallel_for_ftz_daz(const Range& range, const Body& body) {
   });
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -5,7 +5,7 @@
 #include "reference/truth_caster.hpp"
 #include "renderer/core/errors.hpp"
 
-namespace oq {
+namespace oqbench {
 
 std::vector<std::string> reference_caster_names() {
   return {"embree-single", "embree-packet4", "embree-packet8", "embree-packet16", "truth"};
@@ -28,4 +28,4 @@ std::string embree_version() {
   return std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." + std::to_string(v % 100);
 }
 
-}  // namespace oq
+}  // namespace oqbench

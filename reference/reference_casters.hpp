@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 std::vector<std::string> reference_caster_names();
 
@@ -27,4 +27,4 @@ std::unique_ptr<RayCaster> make_reference_caster(std::string_view name, const Re
 // Version of the Embree library in use, e.g. "3.13.5" (from the device, so it is the runtime's).
 std::string embree_version();
 
-}  // namespace oq
+}  // namespace oqbench

@@ -4,7 +4,7 @@
 // (1024x768 in 16x16 tiles is 3072 tasks).
 #include <algorithm>
 
-namespace oq {
+namespace oqbench {
 
 struct ScreenTile {
   int x0, y0, x1, y1;  // pixels x0..x1-1, y0..y1-1
@@ -28,4 +28,4 @@ class ScreenTiles {
   int width_, height_, cols_, rows_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

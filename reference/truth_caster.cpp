@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -189,4 +189,4 @@ void TruthCaster::trace_occluded(RaySet /*set: no state per set*/, const RayImag
   stats.cast_ms = start.ms();
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -15,7 +15,7 @@
 
 #include <glm/glm.hpp>
 
-namespace oq {
+namespace oqbench {
 
 class TruthCaster final : public RayCaster {
  public:
@@ -65,4 +65,4 @@ class TruthCaster final : public RayCaster {
   bool built_ = false;
 };
 
-}  // namespace oq
+}  // namespace oqbench

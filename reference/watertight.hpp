@@ -16,7 +16,7 @@
 #include <cmath>
 #include <limits>
 
-namespace oq::truth {
+namespace oqbench::truth {
 
 // A ray prepared for both kernels.
 struct PreparedRay {
@@ -98,4 +98,4 @@ inline bool intersect_triangle(const PreparedRay& r, const glm::dvec3& a, const 
   return true;
 }
 
-}  // namespace oq::truth
+}  // namespace oqbench::truth

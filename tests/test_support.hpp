@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-namespace oq::test {
+namespace oqbench::test {
 
 // The folder of real third-party scenes: $OQBENCH_SCENES, else ../shared/scenes beside the checkout.
 inline std::filesystem::path shared_scenes_dir() {
@@ -16,7 +16,7 @@ inline std::filesystem::path shared_scenes_dir() {
 inline std::filesystem::path source_dir() { return OQ_SOURCE_DIR; }
 inline std::filesystem::path test_data_dir() { return OQ_TEST_DATA_DIR; }
 
-}  // namespace oq::test
+}  // namespace oqbench::test
 
 // Skips the test when a real scene file is not there (tests must pass without ../shared).
 #define OQ_REQUIRE_FILE(p)                                                 \

@@ -13,7 +13,7 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -228,4 +228,4 @@ Bvh Bvh::build(const Scene& scene, const BvhBuildParams& params) {
   return BinnedSahBuilder(scene, params).run();
 }
 
-}  // namespace oq
+}  // namespace oqbench

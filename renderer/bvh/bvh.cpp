@@ -1,6 +1,6 @@
 #include "renderer/bvh/bvh.hpp"
 
-namespace oq {
+namespace oqbench {
 
 double sah_cost(const std::vector<BvhNode>& nodes, float traversal_cost, float intersection_cost) {
   if (nodes.empty()) return 0.0;
@@ -26,4 +26,4 @@ std::map<std::string, double> Bvh::build_info() const {
   };
 }
 
-}  // namespace oq
+}  // namespace oqbench

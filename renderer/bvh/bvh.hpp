@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct BvhBuildParams {
   int max_leaf_triangles = 8;     // nodes with at most this many triangles become leaves (>= 1)
@@ -88,4 +88,4 @@ class Bvh {
 // line) every ratio is taken as 1. 0 for an empty tree.
 double sah_cost(const std::vector<BvhNode>& nodes, float traversal_cost, float intersection_cost);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -159,4 +159,4 @@ std::string encode_aila_laine_signature(const AilaLaineView& v) {
   return out;
 }
 
-}  // namespace oq
+}  // namespace oqbench

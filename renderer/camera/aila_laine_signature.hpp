@@ -20,7 +20,7 @@
 #include <string>
 #include <string_view>
 
-namespace oq {
+namespace oqbench {
 
 struct AilaLaineView {
   glm::vec3 position{0.f};
@@ -42,4 +42,4 @@ AilaLaineView decode_aila_laine_signature(std::string_view signature);
 // The inverse (what the framework would print, without quotes): for writing a view of ours.
 std::string encode_aila_laine_signature(const AilaLaineView& view);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -4,11 +4,11 @@
 
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 void CameraPath::check_frame(int frame) const {
   if (frame < 0 || frame >= frames())
     throw std::out_of_range(fmt::format("camera path: frame {} is outside [0, {})", frame, frames()));
 }
 
-}  // namespace oq
+}  // namespace oqbench

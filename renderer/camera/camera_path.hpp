@@ -3,7 +3,7 @@
 // exactly the same views.
 #include "renderer/core/pinhole_camera.hpp"
 
-namespace oq {
+namespace oqbench {
 
 class CameraPath {
  public:
@@ -18,4 +18,4 @@ class CameraPath {
   void check_frame(int frame) const;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 CentripetalSpline::CentripetalSpline(std::vector<glm::dvec3> points) {
   if (points.empty()) throw std::invalid_argument("CentripetalSpline: no points");
@@ -50,4 +50,4 @@ glm::dvec3 CentripetalSpline::operator()(double s) const {
   return ((t2 - s) * b1 + (s - t1) * b2) / (t2 - t1);
 }
 
-}  // namespace oq
+}  // namespace oqbench

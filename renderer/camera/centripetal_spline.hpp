@@ -8,7 +8,7 @@
 
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 class CentripetalSpline {
  public:
@@ -27,4 +27,4 @@ class CentripetalSpline {
   std::vector<double> s_;      // knots, same indexing as p_
 };
 
-}  // namespace oq
+}  // namespace oqbench

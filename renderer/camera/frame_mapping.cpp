@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 
 FrameMapping::FrameMapping(const std::array<std::string, 3>& axes, float scale, const glm::vec3& translate)
     : scale_(scale), translate_(translate) {
@@ -71,4 +71,4 @@ std::string FrameMapping::describe() const {
   return fmt::format("ours = {} * ({}) + ({}, {}, {})", scale_, axes, translate_.x, translate_.y, translate_.z);
 }
 
-}  // namespace oq
+}  // namespace oqbench

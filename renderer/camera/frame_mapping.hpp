@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-namespace oq {
+namespace oqbench {
 
 class FrameMapping {
  public:
@@ -43,4 +43,4 @@ class FrameMapping {
   glm::vec3 translate_{0.f};
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -121,4 +121,4 @@ CameraPose KeyframePath::at_time(double t) const {
   return p;
 }
 
-}  // namespace oq
+}  // namespace oqbench

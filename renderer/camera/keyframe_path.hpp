@@ -15,7 +15,7 @@
 #include <array>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct Keyframe {
   double time = 0.0;  // any unit; strictly increasing along the path
@@ -49,4 +49,4 @@ class KeyframePath final : public CameraPath {
   MonotoneCubic fov_, near_, far_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 MonotoneCubic::MonotoneCubic(std::vector<double> knots, std::vector<double> values)
     : x_(std::move(knots)), y_(std::move(values)), m_(x_.size(), 0.0) {
@@ -43,4 +43,4 @@ double MonotoneCubic::operator()(double x) const {
   return h00 * y_[i] + h10 * h * m_[i] + h01 * y_[i + 1] + h11 * h * m_[i + 1];
 }
 
-}  // namespace oq
+}  // namespace oqbench

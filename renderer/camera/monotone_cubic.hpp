@@ -5,7 +5,7 @@
 // overshoot, and an interpolated increasing parameter stays increasing.
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 class MonotoneCubic {
  public:
@@ -19,4 +19,4 @@ class MonotoneCubic {
   std::vector<double> x_, y_, m_;  // knots, values, tangents dy/dx
 };
 
-}  // namespace oq
+}  // namespace oqbench

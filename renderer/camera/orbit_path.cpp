@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 
 OrbitPath::OrbitPath(const Orbit& orbit, int frames) : orbit_(orbit), frames_(frames) {
   check_frame_count(frames);
@@ -41,4 +41,4 @@ CameraPose OrbitPath::at(int frame) const {
   return p;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-namespace oq {
+namespace oqbench {
 
 struct Orbit {
   glm::vec3 center{0.f};
@@ -39,4 +39,4 @@ class OrbitPath final : public CameraPath {
   glm::dvec3 up_, e1_, e2_;  // unit up, angle-0 axis, angle-90 axis
 };
 
-}  // namespace oq
+}  // namespace oqbench

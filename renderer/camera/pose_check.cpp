@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -28,4 +28,4 @@ void check_frame_count(int frames) {
   if (frames < 1) throw InputError(fmt::format("a camera path needs at least 1 frame (got {})", frames));
 }
 
-}  // namespace oq
+}  // namespace oqbench

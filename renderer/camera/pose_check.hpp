@@ -6,10 +6,10 @@
 
 #include <string_view>
 
-namespace oq {
+namespace oqbench {
 
 void check_pose(const CameraPose& pose, std::string_view what);
 // Throws InputError unless frames >= 1.
 void check_frame_count(int frames);
 
-}  // namespace oq
+}  // namespace oqbench

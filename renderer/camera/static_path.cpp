@@ -2,7 +2,7 @@
 
 #include "renderer/camera/pose_check.hpp"
 
-namespace oq {
+namespace oqbench {
 
 StaticPath::StaticPath(const CameraPose& pose, int frames) : pose_(pose), frames_(frames) {
   check_frame_count(frames);
@@ -14,4 +14,4 @@ CameraPose StaticPath::at(int frame) const {
   return pose_;
 }
 
-}  // namespace oq
+}  // namespace oqbench

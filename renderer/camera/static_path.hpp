@@ -2,7 +2,7 @@
 // One view repeated for N frames: the thesis's measurement protocol (50 frames of one view).
 #include "renderer/camera/camera_path.hpp"
 
-namespace oq {
+namespace oqbench {
 
 class StaticPath final : public CameraPath {
  public:
@@ -17,4 +17,4 @@ class StaticPath final : public CameraPath {
   int frames_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

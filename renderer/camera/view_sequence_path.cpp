@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-namespace oq {
+namespace oqbench {
 
 ViewSequencePath::ViewSequencePath(std::vector<CameraPose> views, int frames)
     : views_(std::move(views)), frames_(frames) {
@@ -25,4 +25,4 @@ int ViewSequencePath::view_of(int frame) const {
 
 CameraPose ViewSequencePath::at(int frame) const { return views_[std::size_t(view_of(frame))]; }
 
-}  // namespace oq
+}  // namespace oqbench

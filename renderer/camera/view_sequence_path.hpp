@@ -6,7 +6,7 @@
 
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 class ViewSequencePath final : public CameraPath {
  public:
@@ -24,4 +24,4 @@ class ViewSequencePath final : public CameraPath {
   int frames_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <limits>
 
-namespace oq {
+namespace oqbench {
 
 struct Bounds {
   glm::vec3 lo{std::numeric_limits<float>::infinity()};
@@ -38,4 +38,4 @@ struct Bounds {
   }
 };
 
-}  // namespace oq
+}  // namespace oqbench

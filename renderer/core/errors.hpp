@@ -4,11 +4,11 @@
 #include <stdexcept>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 
 class InputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace oq
+}  // namespace oqbench

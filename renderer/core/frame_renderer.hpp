@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 class FrameRenderer {
  public:
@@ -26,4 +26,4 @@ class FrameRenderer {
   virtual std::vector<std::uint8_t> frame_shadow_occluded() const = 0;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 
 struct FrameStats {
   // Ray-casting time in ms as measured by the method itself (< 0: let the harness use the wall
@@ -20,4 +20,4 @@ struct FrameStats {
   void add(const std::string& counter, std::uint64_t n) { counters[counter] += n; }
 };
 
-}  // namespace oq
+}  // namespace oqbench

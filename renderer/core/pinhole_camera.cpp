@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 
 PinholeCamera::PinholeCamera(const CameraPose& pose, int width, int height)
     : pose_(pose), width_(width), height_(height) {
@@ -36,4 +36,4 @@ glm::mat4 PinholeCamera::projection() const {
   return glm::perspective(glm::radians(pose_.fov_y_deg), aspect, pose_.near, pose_.far);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -5,7 +5,7 @@
 // Shaders compute the same expression from the same vectors (see uniforms()).
 #include <glm/glm.hpp>
 
-namespace oq {
+namespace oqbench {
 
 struct CameraPose {
   glm::vec3 position{0.f, 0.f, 0.f};
@@ -47,4 +47,4 @@ class PinholeCamera {
   glm::dvec3 wd_, dud_, dvd_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

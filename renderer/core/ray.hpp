@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <limits>
 
-namespace oq {
+namespace oqbench {
 
 inline constexpr std::uint32_t kNoHit = 0xFFFFFFFFu;
 inline constexpr float kInfinity = std::numeric_limits<float>::infinity();
@@ -33,4 +33,4 @@ struct Hit {
   bool hit() const { return prim != kNoHit; }
 };
 
-}  // namespace oq
+}  // namespace oqbench

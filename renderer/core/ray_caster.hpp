@@ -13,7 +13,7 @@
 #include <span>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 
 class FrameRenderer;
 
@@ -47,4 +47,4 @@ class RayCaster {
   virtual FrameRenderer* frame_renderer() { return nullptr; }
 };
 
-}  // namespace oq
+}  // namespace oqbench

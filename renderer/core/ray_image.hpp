@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct RayImage {
   int width = 0;
@@ -22,4 +22,4 @@ struct RayImage {
   }
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -6,7 +6,7 @@
 
 #include <compare>
 
-namespace oq {
+namespace oqbench {
 
 struct RaySet {
   RayType type = RayType::shadow;
@@ -16,4 +16,4 @@ struct RaySet {
   auto operator<=>(const RaySet&) const = default;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -1,6 +1,6 @@
 #include "renderer/core/ray_type.hpp"
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 constexpr std::array<std::string_view, 4> kNames = {"primary", "shadow", "reflection", "refraction"};
@@ -16,4 +16,4 @@ std::optional<RayType> ray_type_from_name(std::string_view name) {
 
 std::vector<std::string> ray_type_names() { return {kNames.begin(), kNames.end()}; }
 
-}  // namespace oq
+}  // namespace oqbench

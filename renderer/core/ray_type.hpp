@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 enum class RayType { primary, shadow, reflection, refraction };
 inline constexpr std::array<RayType, 4> kAllRayTypes = {RayType::primary, RayType::shadow, RayType::reflection,
@@ -16,4 +16,4 @@ std::optional<RayType> ray_type_from_name(std::string_view name);
 // "primary", "shadow", "reflection", "refraction".
 std::vector<std::string> ray_type_names();
 
-}  // namespace oq
+}  // namespace oqbench

@@ -5,11 +5,11 @@
 
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct RgbImage {
   int width = 0, height = 0;
   std::vector<glm::vec3> pixels;  // linear RGB, row-major, y = 0 the top row
 };
 
-}  // namespace oq
+}  // namespace oqbench

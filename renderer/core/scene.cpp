@@ -1,6 +1,6 @@
 #include "renderer/core/scene.hpp"
 
-namespace oq {
+namespace oqbench {
 
 bool is_degenerate(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   const glm::vec3 n = glm::cross(b - a, c - a);
@@ -30,4 +30,4 @@ SceneStats Scene::stats() const {
   return s;
 }
 
-}  // namespace oq
+}  // namespace oqbench

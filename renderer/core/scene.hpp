@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // What the shading needs of an MTL material (names as in the MTL format).
 struct Material {
@@ -59,4 +59,4 @@ struct Scene {
 // Zero area in single precision: repeated or collinear corners.
 bool is_degenerate(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
 
-}  // namespace oq
+}  // namespace oqbench

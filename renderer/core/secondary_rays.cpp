@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 
 glm::vec3 hit_position(const Scene& scene, const Hit& hit) {
   const glm::vec3 a = scene.corner(hit.prim, 0);
@@ -47,4 +47,4 @@ RayImage make_shadow_rays(const Scene& scene, std::span<const Hit> primary, int 
   return out;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 
 #include <span>
 
-namespace oq {
+namespace oqbench {
 
 // The hit point from the triangle's corners and barycentrics (more accurate than org + t dir).
 glm::vec3 hit_position(const Scene& scene, const Hit& hit);
@@ -32,4 +32,4 @@ Ray shadow_ray(const Scene& scene, const Hit& hit, const glm::vec3& eye, const g
 RayImage make_shadow_rays(const Scene& scene, std::span<const Hit> primary, int width, int height, const glm::vec3& eye,
                           const glm::vec3& light);
 
-}  // namespace oq
+}  // namespace oqbench

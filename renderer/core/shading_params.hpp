@@ -3,7 +3,7 @@
 // GPU frame path's alike ([shading], bench/whitted_config.hpp): one type, so the two cannot drift.
 #include <glm/glm.hpp>
 
-namespace oq {
+namespace oqbench {
 
 inline constexpr float kAmbient = 0.1f;                   // ambient intensity Ia (scene constant)
 inline const glm::vec3 kBackground{0.05f, 0.05f, 0.08f};  // colour of rays that miss
@@ -16,4 +16,4 @@ struct ShadingParams {
                                         // channel are not cast ([shading] min_throughput)
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -3,7 +3,7 @@
 // measurements (cast times of the CPU tracers, BVH builds, merge and query-wait times, wall_ms).
 #include <chrono>
 
-namespace oq {
+namespace oqbench {
 
 class Stopwatch {
  public:
@@ -16,4 +16,4 @@ class Stopwatch {
   Clock::time_point start_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 using GetProcAddressFn = GLADapiproc (*)(const char*);
@@ -252,4 +252,4 @@ std::unique_ptr<GlContext::Backend> create_egl_device_backend(int device_index, 
   return std::make_unique<EglBackend>("egl-device", std::move(description), display, debug);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -6,7 +6,7 @@
 
 #include <utility>
 
-namespace oq {
+namespace oqbench {
 
 GlBuffer::GlBuffer(std::size_t bytes, const void* data, GLenum usage) { allocate(bytes, data, usage); }
 
@@ -70,4 +70,4 @@ void GlBuffer::bind_range(GLenum target, GLuint index, std::size_t offset, std::
   glBindBufferRange(target, index, id_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes));
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 class GlBuffer {
  public:
@@ -69,4 +69,4 @@ class GlBuffer {
   std::size_t size_ = 0;
 };
 
-}  // namespace oq
+}  // namespace oqbench

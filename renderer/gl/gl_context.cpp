@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // The one context current on this (single) thread and the loader glad's GL pointers came from.
@@ -162,4 +162,4 @@ void GlContext::make_current() { activate(*backend_); }
 
 bool GlContext::is_current() const { return backend_ && g_current == backend_.get(); }
 
-}  // namespace oq
+}  // namespace oqbench

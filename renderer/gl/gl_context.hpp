@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // What run.json records about the context.
 struct GlContextInfo {
@@ -44,7 +44,7 @@ bool is_gl_backend_name(std::string_view name);
 
 class GlContext {
  public:
-  // Creates the context and makes it current. Throws oq::InputError for an unknown backend name and
+  // Creates the context and makes it current. Throws oqbench::InputError for an unknown backend name and
   // std::runtime_error "no usable OpenGL 4.5 core context: egl: ...; egl-device: ...; osmesa: ..."
   // (each tried backend and why it failed, EGL errors by name) when none works.
   explicit GlContext(const GlContextOptions& options = {});
@@ -67,4 +67,4 @@ class GlContext {
   GlContextInfo info_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

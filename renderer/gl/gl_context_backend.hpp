@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 
 class GlContext::Backend {
  public:
@@ -31,4 +31,4 @@ inline constexpr int kFirstHardwareDevice = -1;
 std::unique_ptr<GlContext::Backend> create_egl_device_backend(int device_index, bool debug);
 std::unique_ptr<GlContext::Backend> create_osmesa_backend(bool debug);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 const char* source_name(GLenum source) {
@@ -59,4 +59,4 @@ bool install_gl_debug_output() {
   return true;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -3,7 +3,7 @@
 // callback: a GL error (GL_DEBUG_TYPE_ERROR) prints the driver's message and aborts in the call that
 // caused it, so a debugger or the core dump shows the offending GL call. Other high-severity
 // messages are printed to stderr; notifications are switched off.
-namespace oq {
+namespace oqbench {
 
 // Whether oq_gl itself was built without NDEBUG (decided in the library, so that code built with
 // other flags gets the same default).
@@ -13,4 +13,4 @@ bool gl_debug_build();
 // Returns false when the context lacks KHR_debug (GL 4.3+ always has it).
 bool install_gl_debug_output();
 
-}  // namespace oq
+}  // namespace oqbench

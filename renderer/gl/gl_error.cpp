@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace oq {
+namespace oqbench {
 
 std::string gl_enum_name(GLenum value) {
   switch (value) {
@@ -40,4 +40,4 @@ void gl_check(const char* what) {
   if (!errors.empty()) throw GlError(fmt::format("GL error {} after {}", errors, what));
 }
 
-}  // namespace oq
+}  // namespace oqbench

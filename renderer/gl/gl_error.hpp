@@ -1,12 +1,12 @@
 #pragma once
 // GL failures: errors reported by the driver, incomplete framebuffers, shader compile/link failures.
-// These are programming or driver errors, not user input errors (those are oq::InputError).
+// These are programming or driver errors, not user input errors (those are oqbench::InputError).
 #include "renderer/gl/gl.hpp"
 
 #include <stdexcept>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 
 class GlError : public std::runtime_error {
  public:
@@ -21,4 +21,4 @@ std::string gl_enum_name(GLenum value);
 // "GL error GL_INVALID_VALUE after <what>" listing every pending error; no-op when there is none.
 void gl_check(const char* what);
 
-}  // namespace oq
+}  // namespace oqbench

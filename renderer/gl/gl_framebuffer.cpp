@@ -8,7 +8,7 @@
 #include <cmath>
 #include <utility>
 
-namespace oq {
+namespace oqbench {
 
 GlFramebuffer::GlFramebuffer(std::string name) : name_(std::move(name)) { glCreateFramebuffers(1, &id_); }
 
@@ -184,4 +184,4 @@ const GlTexture2D* GlFramebuffer::color_texture(int index) const {
   return colors_[static_cast<std::size_t>(index)];
 }
 
-}  // namespace oq
+}  // namespace oqbench

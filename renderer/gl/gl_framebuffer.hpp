@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 class GlFramebuffer {
  public:
@@ -69,4 +69,4 @@ class GlFramebuffer {
   int depth_level_ = 0;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-namespace oq {
+namespace oqbench {
 namespace {
 constexpr std::size_t kBlock = 256;  // query objects created per growth step
 }
@@ -71,4 +71,4 @@ std::optional<std::uint64_t> GlQueryPool::try_result(GLuint query) {
   return result(query);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 class GlQueryPool {
  public:
@@ -55,4 +55,4 @@ class GlQueryPool {
   std::vector<GLuint> free_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-namespace oq {
+namespace oqbench {
 
 std::vector<std::uint8_t> read_texture_bytes(const GlTexture2D& texture, RowOrder order) {
   return read_texture_bytes(texture, texture.width(), texture.height(), order);
@@ -56,4 +56,4 @@ const GlTexture2D& attached_depth_texture(const GlFramebuffer& framebuffer) {
   return *t;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // GL stores row 0 at the bottom; RayImage, PinholeCamera and image files put y = 0 at the top.
 enum class RowOrder { bottom_up, top_down };
@@ -54,4 +54,4 @@ std::vector<T> read_depth_attachment(const GlFramebuffer& framebuffer, RowOrder 
   return read_texture<T>(attached_depth_texture(framebuffer), order);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <utility>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // Info logs are multi-line; errors are reported on one line.
@@ -241,4 +241,4 @@ void GlShaderProgram::set(std::string_view u, const glm::mat4& v) const {
   glProgramUniformMatrix4fv(id_, uniform_location(u), 1, GL_FALSE, glm::value_ptr(v));
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -1,5 +1,5 @@
 #pragma once
-// Shader programs built from embedded GLSL sources (e.g. oq::shader_source("pair_query.frag.glsl")
+// Shader programs built from embedded GLSL sources (e.g. oqbench::shader_source("pair_query.frag.glsl")
 // or inline strings). A `#define` prelude is inserted right after each source's #version line, with
 // a #line directive so the compile log's line numbers still match the original source. Compile and
 // link failures throw GlError naming the program, the shader and the (one-lined) info log.
@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // "#define NAME VALUE" lines for the prelude.
 class ShaderDefines {
@@ -91,4 +91,4 @@ class GlShaderProgram {
   mutable std::unordered_map<std::string, GLint> locations_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

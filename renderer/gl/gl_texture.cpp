@@ -6,7 +6,7 @@
 
 #include <utility>
 
-namespace oq {
+namespace oqbench {
 
 const TextureFormatInfo& texture_format_info(TextureFormat format) {
   static const TextureFormatInfo table[] = {
@@ -101,4 +101,4 @@ void GlTexture2D::bind_image(GLuint unit, GLenum access) const {
   glBindImageTexture(unit, id_, 0, GL_FALSE, 0, access, f.internal_format);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace oq {
+namespace oqbench {
 
 enum class TextureFormat {
   R8,
@@ -82,4 +82,4 @@ class GlTexture2D {
   TextureFormat format_ = TextureFormat::RGBA8;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-namespace oq {
+namespace oqbench {
 
 GlVertexArray::GlVertexArray() { glCreateVertexArrays(1, &id_); }
 
@@ -20,4 +20,4 @@ GlVertexArray& GlVertexArray::operator=(GlVertexArray&& other) noexcept {
   return *this;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -2,7 +2,7 @@
 // A GL vertex array object that deletes itself (RAII, movable); created on construction.
 #include "renderer/gl/gl.hpp"
 
-namespace oq {
+namespace oqbench {
 
 class GlVertexArray {
  public:
@@ -20,4 +20,4 @@ class GlVertexArray {
   GLuint id_ = 0;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 GLADapiproc load_gl_function(void*, const char* name) {
@@ -65,4 +65,4 @@ class OsMesaBackend final : public GlContext::Backend {
 
 std::unique_ptr<GlContext::Backend> create_osmesa_backend(bool debug) { return std::make_unique<OsMesaBackend>(debug); }
 
-}  // namespace oq
+}  // namespace oqbench

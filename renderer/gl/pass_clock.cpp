@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-namespace oq {
+namespace oqbench {
 
 const char* pass_clock_name(PassClockKind kind) {
   return kind == PassClockKind::timer_query ? "timer_query" : "cpu_finish";
@@ -63,4 +63,4 @@ void PassClock::reset() {
   ms_.clear();
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 enum class PassClockKind { timer_query, cpu_finish };
 const char* pass_clock_name(PassClockKind kind);  // "timer_query" / "cpu_finish"
@@ -68,4 +68,4 @@ class PassClock {
   std::map<std::string, double> ms_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -1,6 +1,6 @@
 #include "renderer/oq/active_pixel_table.hpp"
 
-namespace oq {
+namespace oqbench::oq {
 
 bool ray_is_castable(const Ray& r) { return r.tfar >= r.tnear && (r.dir.x != 0.f || r.dir.y != 0.f || r.dir.z != 0.f); }
 
@@ -37,4 +37,4 @@ std::uint64_t ActivePixelTable::count(const ScreenPatch& p) const {
 
 std::uint64_t ActivePixelTable::total() const { return count(ScreenPatch{0, 0, width_, height_}); }
 
-}  // namespace oq
+}  // namespace oqbench::oq

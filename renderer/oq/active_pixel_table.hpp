@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 // Active as the pair shaders see it: tfar >= tnear (false for NaN) and a non-zero direction.
 bool ray_is_castable(const Ray& r);
@@ -30,4 +30,4 @@ class ActivePixelTable {
   std::vector<std::uint32_t> sat_;  // (width + 1) x (height + 1), exclusive prefix sums
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

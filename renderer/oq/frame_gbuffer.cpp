@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 namespace {
 using frame_layout::GpuMaterial;
@@ -160,4 +160,4 @@ void FrameGBuffer::bind_inputs() const {
   vertices_.bind_base(GL_SHADER_STORAGE_BUFFER, frame_layout::VERTEX_BINDING);
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

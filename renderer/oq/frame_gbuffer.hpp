@@ -18,7 +18,7 @@
 #include "renderer/gl/pass_clock.hpp"
 #include "renderer/oq/frame_pass.hpp"
 
-namespace oq {
+namespace oqbench::oq {
 
 class FrameGBuffer {
  public:
@@ -51,4 +51,4 @@ class FrameGBuffer {
   GLsizei vertex_count_ = 0;
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -5,9 +5,9 @@
 
 #include <cstddef>
 
-namespace oq::frame_layout {
+namespace oqbench::oq::frame_layout {
 static_assert(sizeof(GpuMaterial) == 96, "six 16-byte rows, as std430 lays out the GLSL struct");
 static_assert(offsetof(GpuMaterial, ks_ns) == 16 && offsetof(GpuMaterial, ka_ni) == 32 &&
               offsetof(GpuMaterial, ke_illum) == 48 && offsetof(GpuMaterial, mirror_fresnel) == 64 &&
               offsetof(GpuMaterial, optics) == 80);
-}  // namespace oq::frame_layout
+}  // namespace oqbench::oq::frame_layout

@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-namespace oq {
+namespace oqbench::oq {
 
 FrameMaterialOptics frame_material_optics(const Material& m) {
   const OpticalProperties o = optical_properties(m);
@@ -23,4 +23,4 @@ bool scene_has_mirrors(const Scene& scene) {
   return false;
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -12,7 +12,7 @@
 
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 struct FrameMaterialOptics {
   glm::vec3 mirror{0.f};
@@ -26,4 +26,4 @@ FrameMaterialOptics frame_material_optics(const Material& material);
 // Whether a material that some triangle of the scene uses casts reflection rays.
 bool scene_has_mirrors(const Scene& scene);
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench::oq {
 
 GlShaderProgram fullscreen_program(const char* fragment_name, const ShaderDefines& defines) {
   return GlShaderProgram::graphics(
@@ -42,4 +42,4 @@ glm::mat4 frame_view_projection(const PinholeCamera& camera, bool reversed_z) {
   return flip * p * camera.view();
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

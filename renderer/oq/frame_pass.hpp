@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-namespace oq {
+namespace oqbench::oq {
 
 GlShaderProgram fullscreen_program(const char* fragment_name, const ShaderDefines& defines);
 
@@ -33,4 +33,4 @@ void draw_fullscreen();
 // the ray tracers do, and nothing far away is clipped.
 glm::mat4 frame_view_projection(const PinholeCamera& camera, bool reversed_z);
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 OqFramePath::OqFramePath(const OqParams& params, const Scene& scene, RaySetPairings& pairings, int width, int height)
     : params_(params),
@@ -319,4 +319,4 @@ std::vector<std::uint8_t> OqFramePath::read_shadow_occluded(int bounce) const {
   return occluded;
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

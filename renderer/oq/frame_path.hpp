@@ -32,7 +32,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 class OqFramePath {
  public:
@@ -116,4 +116,4 @@ class OqFramePath {
   std::array<int, 2> reflection_written_{-1, -1}, shadow_written_{-1, -1};
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

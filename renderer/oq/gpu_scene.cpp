@@ -2,7 +2,7 @@
 
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 OqGpuScene::OqGpuScene(const Scene& scene, const Bvh& bvh)
     : node_count_(bvh.node_count()), triangle_count_(bvh.triangle_indices().size()) {
@@ -27,4 +27,4 @@ void OqGpuScene::bind() const {
   triangles_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

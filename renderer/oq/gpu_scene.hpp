@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-namespace oq {
+namespace oqbench::oq {
 
 // One triangle slot as in pair_common.glsl (std430: three 16-byte rows).
 struct GpuTriangle {
@@ -35,4 +35,4 @@ class OqGpuScene {
   std::size_t triangle_count_ = 0;
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace oq {
+namespace oqbench::oq {
 
 std::vector<std::uint8_t> live_patch_mask(const ScreenPatchHierarchy& sph, const ActivePixelTable& active) {
   if (active.all_active()) return {};
@@ -71,4 +71,4 @@ std::vector<std::uint8_t> GpuLivePatches::mask(const GlTexture2D& origin, const 
   return live;
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 // Empty when every pixel is active (the table says so), else one entry per SPH index.
 std::vector<std::uint8_t> live_patch_mask(const ScreenPatchHierarchy& sph, const ActivePixelTable& active);
@@ -39,4 +39,4 @@ class GpuLivePatches {
   std::vector<std::uint32_t> readback_;
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace oq {
+namespace oqbench::oq {
 
 namespace {
 GlContextOptions context_options(const OqParams& p) {
@@ -223,4 +223,4 @@ std::vector<std::uint8_t> OqMethod::frame_shadow_occluded() const {
   return frame_path_->read_shadow_occluded(0);
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

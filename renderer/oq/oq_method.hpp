@@ -47,7 +47,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 class OqFramePath;
 
@@ -124,4 +124,4 @@ class OqMethod : public RayCaster, public FrameRenderer {
 // 2^-k with 2^k >= 2 * max_distance (so every hit distance maps into [0, 0.5] exactly).
 float depth_scale_for(double max_distance);
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-namespace oq {
+namespace oqbench::oq {
 
 // Where the frame path (render_frame) takes the surface at each pixel from (frame_common.glsl):
 //   Exact    the camera ray intersected with the triangle it hits first among those the G-buffer
@@ -47,4 +47,4 @@ struct OqParams {
   bool gl_debug = gl_debug_build();
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -6,7 +6,7 @@
 #include <bit>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench::oq {
 
 GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPatchHierarchy& sph,
                            const PairProgramPair& programs, RaySource source, bool any_hit, bool gpu_counters)
@@ -200,4 +200,4 @@ void GlPairPasses::read_occluded(std::span<std::uint8_t> occluded) {
   gl_check("reading the hit target");
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

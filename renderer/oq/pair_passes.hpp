@@ -28,7 +28,7 @@
 #include <span>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 // One pair as the pair vertex shader reads it (instanced attributes).
 struct PairItem {
@@ -124,4 +124,4 @@ class GlPairPasses : public PairingBackend {
   float depth_scale_ = 1.f;
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace oq {
+namespace oqbench::oq {
 
 const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit, bool gpu_counters) {
   const int key = int(source) * 4 + int(any_hit) * 2 + int(gpu_counters);
@@ -27,4 +27,4 @@ const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit, bool gp
   return programs_.emplace(key, std::move(p)).first->second;
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

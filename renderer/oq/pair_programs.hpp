@@ -6,7 +6,7 @@
 
 #include <map>
 
-namespace oq {
+namespace oqbench::oq {
 
 enum class RaySource { Camera, Textures };
 
@@ -23,4 +23,4 @@ class PairPrograms {
   std::map<int, PairProgramPair> programs_;
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

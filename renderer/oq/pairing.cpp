@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace oq {
+namespace oqbench::oq {
 
 Pairing::Pairing(std::span<const BvhNode> nodes, const ScreenPatchHierarchy& sph, const PairingOptions& options)
     : nodes_(nodes), sph_(&sph), options_(options), rng_(options.seed) {
@@ -204,4 +204,4 @@ void Pairing::run_frame(PairingBackend& backend, bool temporal_coherence) {
   render_newly_visible_pairs(backend);
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

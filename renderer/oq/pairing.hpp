@@ -30,7 +30,7 @@
 #include <span>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 struct PairRef {
   std::int32_t node = 0;   // BVH node
@@ -134,4 +134,4 @@ class Pairing {
   std::vector<std::uint8_t> live_;  // by SPH index; empty: all live
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

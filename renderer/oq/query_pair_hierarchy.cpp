@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench::oq {
 
 QueryPairHierarchy::QueryPairHierarchy(std::int32_t bvh_root, std::int32_t sph_root) { reset(bvh_root, sph_root); }
 
@@ -76,4 +76,4 @@ std::vector<std::int32_t> QueryPairHierarchy::leaves() const {
   return out;
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

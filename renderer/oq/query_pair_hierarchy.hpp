@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 struct QueryPair {
   std::int32_t node = -1;            // BVH node index
@@ -57,4 +57,4 @@ class QueryPairHierarchy {
   std::size_t live_ = 0;
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

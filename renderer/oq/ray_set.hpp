@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <string>
 
-namespace oq {
+namespace oqbench::oq {
 
 struct RaySetKey {
   std::string type;
@@ -32,4 +32,4 @@ struct RaySetInfo {
   unsigned ray_origin_texture = 0;  // GL name of the origin texture its last cast read (0: camera)
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

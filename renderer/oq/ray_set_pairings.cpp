@@ -6,7 +6,7 @@
 #include <span>
 #include <utility>
 
-namespace oq {
+namespace oqbench::oq {
 
 RaySetPairings::RaySetPairings(const OqParams& params, const Bvh& bvh, const OqGpuScene& gpu, PairPrograms& programs,
                                PassClock& clock)
@@ -115,4 +115,4 @@ void RaySetPairings::reset_pairing() {
     if (set.pairing) set.pairing->reset();
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

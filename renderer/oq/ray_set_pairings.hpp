@@ -21,7 +21,7 @@
 #include <memory>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 // One ray set's state across frames.
 struct CastSet {
@@ -73,4 +73,4 @@ class RaySetPairings {
   double merge_ms_ = 0.0;  // step 1 of the casts since the last report (CPU clock)
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

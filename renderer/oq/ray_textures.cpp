@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench::oq {
 
 void RayTextures::reserve(int width, int height) {
   if (width < 1 || height < 1) throw std::invalid_argument("RayTextures: empty ray image");
@@ -48,9 +48,9 @@ RayTextures& RayTexturePool::get(const std::string& ray_type, int bounce) {
   return pairs_[{ray_type, bounce & 1}];
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq
 
-namespace oq {
+namespace oqbench::oq {
 
 const RayTextures* RayTexturePool::find(const std::string& ray_type, int bounce) const {
   if (bounce < 0) return nullptr;
@@ -58,4 +58,4 @@ const RayTextures* RayTexturePool::find(const std::string& ray_type, int bounce)
   return it == pairs_.end() ? nullptr : &it->second;
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

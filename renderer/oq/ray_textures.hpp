@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 class RayTextures {
  public:
@@ -47,4 +47,4 @@ class RayTexturePool {
   std::map<std::pair<std::string, int>, RayTextures> pairs_;
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace oq {
+namespace oqbench::oq {
 
 namespace {
 // Whether a non-empty patch at `level` is split further.
@@ -89,4 +89,4 @@ std::vector<std::uint32_t> ScreenPatchHierarchy::leaves() const {
   return out;
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

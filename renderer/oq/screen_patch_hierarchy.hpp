@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 
 // Half-open pixel rectangle [x0, x1) x [y0, y1).
 struct ScreenPatch {
@@ -69,4 +69,4 @@ class ScreenPatchHierarchy {
   std::vector<std::uint8_t> leaf_;
 };
 
-}  // namespace oq
+}  // namespace oqbench::oq

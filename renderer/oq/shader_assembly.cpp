@@ -2,7 +2,7 @@
 
 #include "oq_shaders.hpp"
 
-namespace oq {
+namespace oqbench::oq {
 
 std::string assemble_shader(std::initializer_list<const char*> parts, const char* body) {
   std::string s = "#version 450 core\n";
@@ -15,4 +15,4 @@ std::string assemble_shader(std::initializer_list<const char*> parts, const char
   return s;
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -5,8 +5,8 @@
 #include <initializer_list>
 #include <string>
 
-namespace oq {
+namespace oqbench::oq {
 
 std::string assemble_shader(std::initializer_list<const char*> parts, const char* body);
 
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -1,6 +1,6 @@
 #include "renderer/oq/split_criterion.hpp"
 
-namespace oq {
+namespace oqbench::oq {
 
 std::string_view split_criterion_name(SplitCriterion c) {
   return c == SplitCriterion::RelativeArea ? "relative_area" : "first_sph";
@@ -25,4 +25,4 @@ SplitChoice choose_split(SplitCriterion criterion, const BvhNode& node, float ro
   return box >= screen ? SplitChoice::Bvh : SplitChoice::Sph;
 }
 
-}  // namespace oq
+}  // namespace oqbench::oq

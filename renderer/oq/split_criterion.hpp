@@ -15,7 +15,7 @@
 #include <string>
 #include <string_view>
 
-namespace oq {
+namespace oqbench::oq {
 
 enum class SplitCriterion { RelativeArea, FirstSph };
 enum class SplitChoice { None, Bvh, Sph };  // None: the pair is terminal
@@ -27,4 +27,4 @@ std::optional<SplitCriterion> parse_split_criterion(std::string_view name);
 SplitChoice choose_split(SplitCriterion criterion, const BvhNode& node, float root_area,
                          const ScreenPatchHierarchy& sph, std::size_t patch);
 
-}  // namespace oq
+}  // namespace oqbench::oq

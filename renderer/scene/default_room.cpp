@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // Room extent (metres, +y up): x and z in [-5, 5], y in [0, 5].
@@ -91,4 +91,4 @@ CameraPose default_room_camera() {
   return c;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -11,7 +11,7 @@
 
 #include <cstddef>
 
-namespace oq {
+namespace oqbench {
 
 struct DefaultRoomParams {
   // Triangles of the torus knot (the rest of the room adds about 9,000); honoured within 1% for
@@ -21,11 +21,11 @@ struct DefaultRoomParams {
   static constexpr std::size_t kMaxObjectTriangles = 20'000'000;
 };
 
-// Throws oq::InputError naming `object_triangles` when it is out of range.
+// Throws oqbench::InputError naming `object_triangles` when it is out of range.
 Scene make_default_room(const DefaultRoomParams& params = {});
 // The point light: below the ceiling, above the middle of the room.
 glm::vec3 default_room_light();
 // A view from near the front wall that sees the mirror, the sphere and the knot.
 CameraPose default_room_camera();
 
-}  // namespace oq
+}  // namespace oqbench

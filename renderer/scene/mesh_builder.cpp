@@ -8,7 +8,7 @@
 #include <tuple>
 #include <utility>
 
-namespace oq {
+namespace oqbench {
 
 glm::vec3 face_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& fallback) {
   const glm::dvec3 n = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
@@ -105,4 +105,4 @@ std::size_t count_distinct_positions(const std::vector<glm::vec3>& positions) {
   return static_cast<std::size_t>(std::unique(p.begin(), p.end()) - p.begin());
 }
 
-}  // namespace oq
+}  // namespace oqbench

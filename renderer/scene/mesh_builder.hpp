@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // The unit normal of triangle (a, b, c) from e1 x e2 computed in double precision (so tiny
 // triangles keep their normal); `fallback` when the triangle has no area.
@@ -46,4 +46,4 @@ void add_uv_sphere(Scene& scene, int segments, int rings, const glm::vec3& centr
 // Number of distinct corner positions (for Scene::source_vertices of procedural scenes).
 std::size_t count_distinct_positions(const std::vector<glm::vec3>& positions);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -10,7 +10,7 @@
 #include <charconv>
 #include <sstream>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // Checks one MTL file's text and records the keys of each material.
@@ -167,4 +167,4 @@ Material to_material(const tinyobj::material_t& m, const MtlMaterialFacts* facts
   return out;
 }
 
-}  // namespace oq
+}  // namespace oqbench

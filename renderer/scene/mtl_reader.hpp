@@ -2,7 +2,7 @@
 // MTL files for tinyobjloader: a MaterialReader that resolves `mtllib` names against the OBJ's
 // folder, checks each MTL's text first (one-line errors "<mtl>:<line>: ..."), notes which keys
 // every material sets (tinyobjloader cannot tell "Tf 0 0 0" from no Tf, and reads "Kd 0.5" as
-// (0.5, 0, 0)), and maps the result onto oq::Material. Internal to the OBJ loader.
+// (0.5, 0, 0)), and maps the result onto oqbench::Material. Internal to the OBJ loader.
 #include "renderer/core/scene.hpp"
 #include "renderer/scene/obj_text_check.hpp"
 
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // What an MTL file says about one material beyond tinyobjloader's values.
 struct MtlMaterialFacts {
@@ -35,7 +35,7 @@ class MtlReader : public tinyobj::MaterialReader {
       : folder_(std::move(obj_folder)), obj_file_(std::move(obj_file)), mtllibs_(std::move(mtllib_lines)) {}
 
   // Called by tinyobj::LoadObj for each mtllib name. A missing file returns false (the caller
-  // warns); an unreadable or malformed one throws oq::InputError.
+  // warns); an unreadable or malformed one throws oqbench::InputError.
   bool operator()(const std::string& mtl_name, std::vector<tinyobj::material_t>* materials,
                   std::map<std::string, int>* material_map, std::string* warn, std::string* err) override;
 
@@ -54,9 +54,9 @@ class MtlReader : public tinyobj::MaterialReader {
   std::map<std::string, MtlMaterialFacts> facts_;
 };
 
-// The oq::Material for a tinyobjloader material: keys the MTL does not set keep oq::Material's
+// The oqbench::Material for a tinyobjloader material: keys the MTL does not set keep oqbench::Material's
 // defaults; d wins over Tr (d = 1 - Tr otherwise); map_Kd becomes an absolute path, or is dropped
 // with a warning when the file does not exist.
 Material to_material(const tinyobj::material_t& m, const MtlMaterialFacts* facts, std::vector<std::string>& warnings);
 
-}  // namespace oq
+}  // namespace oqbench

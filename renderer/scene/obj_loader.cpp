@@ -15,7 +15,7 @@
 #include <set>
 #include <sstream>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 bool ends_with_nocase(const std::string& s, std::string_view suffix) {
@@ -192,4 +192,4 @@ Scene load_obj(const std::filesystem::path& path) {
   return s;
 }
 
-}  // namespace oq
+}  // namespace oqbench

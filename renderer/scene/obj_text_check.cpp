@@ -10,7 +10,7 @@
 #include <limits>
 #include <set>
 
-namespace oq {
+namespace oqbench {
 
 bool LineReader::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;
@@ -216,4 +216,4 @@ ObjTextFacts check_obj_text(std::string_view text, const std::string& file) {
   return facts;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -2,14 +2,14 @@
 // One pass over an OBJ file's text that finds what tinyobjloader would accept silently or report
 // without a line number: index out of range or zero (absolute and relative), an unparsable,
 // NaN/inf or out-of-float-range number, a face with fewer than 3 vertices. Throws
-// oq::InputError "<file>:<line>: <what>". It also records what the loader needs to know about
+// oqbench::InputError "<file>:<line>: <what>". It also records what the loader needs to know about
 // the text (counts, mtllib and usemtl lines) for its warnings.
 #include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct ObjTextFacts {
   std::size_t positions = 0;  // "v" lines
@@ -51,4 +51,4 @@ std::vector<std::string_view> split_tokens(std::string_view line);
 // is not one. `why` says what is wrong ("not a number", "not finite", "out of float range").
 bool parse_float_token(std::string_view token, float& value, const char*& why);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace oq {
+namespace oqbench {
 
 std::string group_thousands(std::size_t n) {
   std::string digits = std::to_string(n), out;
@@ -48,4 +48,4 @@ std::string scene_summary(const Scene& scene, const SceneStats& st) {
   return out;
 }
 
-}  // namespace oq
+}  // namespace oqbench

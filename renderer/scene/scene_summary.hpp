@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 
 // "1234567" -> "1,234,567".
 std::string group_thousands(std::size_t n);
@@ -20,4 +20,4 @@ bool is_emissive(const Material& m);
 // Several lines, each ending in '\n'; `stats` as returned by scene.stats().
 std::string scene_summary(const Scene& scene, const SceneStats& stats);
 
-}  // namespace oq
+}  // namespace oqbench

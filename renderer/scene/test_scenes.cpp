@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 Material diffuse(const char* name, glm::vec3 kd) {
@@ -180,4 +180,4 @@ Scene transformed(Scene s, float scale, glm::vec3 offset) {
   return s;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace oq {
+namespace oqbench {
 
 // An n x n grid of quads (2 triangles each, checkered with 2 materials) on the plane y = 0 over
 // [-1,1]^2 (x and z), normals +y, with 3 boxes (open at the bottom, 10 triangles each) standing
@@ -43,4 +43,4 @@ CameraPose hall_camera_pose();
 // and tiny scene tests. scale > 0; name and source are kept.
 Scene transformed(Scene s, float scale, glm::vec3 offset);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -14,7 +14,7 @@
 #include <iterator>
 #include <system_error>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 bool ends_with_xz(const std::filesystem::path& path) {
@@ -89,4 +89,4 @@ std::string read_text_file(const std::filesystem::path& path) {
   return ends_with_xz(path) ? decompress_xz(bytes, name) : bytes;
 }
 
-}  // namespace oq
+}  // namespace oqbench

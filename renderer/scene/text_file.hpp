@@ -5,13 +5,13 @@
 #include <string>
 #include <string_view>
 
-namespace oq {
+namespace oqbench {
 
 // The file's bytes; for a name ending in ".xz" (any case) the decompressed bytes.
-// Throws oq::InputError "<path>: ..." when the file is missing, unreadable or corrupt.
+// Throws oqbench::InputError "<path>: ..." when the file is missing, unreadable or corrupt.
 std::string read_text_file(const std::filesystem::path& path);
 
 // Decompresses an xz stream (concatenated streams allowed); `what` names the data in errors.
 std::string decompress_xz(std::string_view compressed, const std::string& what);
 
-}  // namespace oq
+}  // namespace oqbench

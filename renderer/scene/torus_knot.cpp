@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // Length of the default knot's centre line over its tube's circumference: the along/around
@@ -75,4 +75,4 @@ void add_torus_knot(Scene& scene, const TorusKnot& knot, TubeSegments segments, 
     }
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace oq {
+namespace oqbench {
 
 struct TorusKnot {
   int p = 2;                    // turns around the symmetry axis (local z)
@@ -36,4 +36,4 @@ TubeSegments torus_knot_segments(std::size_t triangles);
 void add_torus_knot(Scene& scene, const TorusKnot& knot, TubeSegments segments, const glm::vec3& centre, float scale,
                     std::uint32_t material);
 
-}  // namespace oq
+}  // namespace oqbench

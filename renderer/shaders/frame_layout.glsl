@@ -4,7 +4,7 @@
 // the texture units of the full-screen passes are defined here once; C++ checks sizes and offsets.
 #ifdef __cplusplus
 #include <glm/glm.hpp>
-namespace oq::frame_layout {
+namespace oqbench::oq::frame_layout {
 using vec4 = glm::vec4;
 #define FRAME_LAYOUT_CONST(name, value) inline constexpr int name = value;
 #else
@@ -46,5 +46,5 @@ FRAME_LAYOUT_CONST(SHADOW_HITS_UNIT, 13)
 
 #undef FRAME_LAYOUT_CONST
 #ifdef __cplusplus
-}  // namespace oq::frame_layout
+}  // namespace oqbench::oq::frame_layout
 #endif

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 
 float fresnel_dielectric(float cos_i, float n1, float n2) {
   // Double precision: the critical angle is a sharp edge and the formulas cancel near it.
@@ -47,4 +47,4 @@ std::optional<double> critical_angle(double n1, double n2) {
   return std::asin(n2 / n1);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 
 #include <optional>
 
-namespace oq {
+namespace oqbench {
 
 // Reflectance for the cosine of the incidence angle `cos_i` (clamped to [0, 1]). Exactly 1 when
 // sin t = (n1 / n2) sin i >= 1 (at and beyond the critical angle asin(n2 / n1)).
@@ -26,4 +26,4 @@ std::optional<glm::vec3> refract(const glm::vec3& incident, const glm::vec3& nor
 // The critical angle asin(n2 / n1) in radians; nullopt when n1 <= n2 (no total internal reflection).
 std::optional<double> critical_angle(double n1, double n2);
 
-}  // namespace oq
+}  // namespace oqbench

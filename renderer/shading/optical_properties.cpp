@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -62,4 +62,4 @@ std::vector<OpticalProperties> optical_properties(const Scene& scene) {
   return out;
 }
 
-}  // namespace oq
+}  // namespace oqbench

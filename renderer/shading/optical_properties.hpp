@@ -25,7 +25,7 @@
 #include <optional>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct OpticalProperties {
   glm::vec3 mirror{0.f};        // reflection weight (times R when `fresnel`)
@@ -59,4 +59,4 @@ OpticalProperties apply_override(OpticalProperties optics, const MaterialOverrid
 // One entry per scene material (same index as Scene::materials), by the MTL mapping.
 std::vector<OpticalProperties> optical_properties(const Scene& scene);
 
-}  // namespace oq
+}  // namespace oqbench

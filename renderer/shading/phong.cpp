@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 
 SurfacePoint surface_point(const Scene& scene, const Hit& h, const glm::vec3& eye) {
   SurfacePoint s;
@@ -43,4 +43,4 @@ glm::vec3 phong(const Material& m, const SurfacePoint& s, const glm::vec3& light
   return c;
 }
 
-}  // namespace oq
+}  // namespace oqbench

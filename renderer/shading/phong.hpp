@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-namespace oq {
+namespace oqbench {
 
 // A hit seen from a viewer: the point and its normals, oriented towards the viewer.
 struct SurfacePoint {
@@ -29,4 +29,4 @@ bool faces_light(const SurfacePoint& s, const glm::vec3& light);
 // The Phong colour above, unclamped; `lit` says whether the light reaches the point.
 glm::vec3 phong(const Material& m, const SurfacePoint& s, const glm::vec3& light, float ambient, bool lit);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -2,7 +2,7 @@
 
 #include "renderer/shading/fresnel.hpp"
 
-namespace oq {
+namespace oqbench {
 
 Scatter scatter(const glm::vec3& incident, const SurfacePoint& s, const OpticalProperties& o) {
   Scatter out;
@@ -46,4 +46,4 @@ Scatter scatter(const glm::vec3& incident, const SurfacePoint& s, const OpticalP
   return out;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -17,7 +17,7 @@
 
 #include <glm/glm.hpp>
 
-namespace oq {
+namespace oqbench {
 
 struct Scatter {
   bool entering = false;     // travelling against the outward normal
@@ -34,4 +34,4 @@ struct Scatter {
 // `incident`: unit direction of the ray that hit `s` (not degenerate).
 Scatter scatter(const glm::vec3& incident, const SurfacePoint& s, const OpticalProperties& optics);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -4,7 +4,7 @@
 
 #include <tbb/parallel_for.h>
 
-namespace oq {
+namespace oqbench {
 
 RgbImage shade_direct(const Scene& scene, const PinholeCamera& camera, const glm::vec3& light,
                       std::span<const Hit> primary, const RayImage* shadow_rays, std::span<const std::uint8_t> occluded,
@@ -29,4 +29,4 @@ RgbImage shade_direct(const Scene& scene, const PinholeCamera& camera, const glm
   return img;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -15,11 +15,11 @@
 #include <span>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // `shadow_rays` / `occluded` may be empty: then every point whose surface faces the light is lit.
 RgbImage shade_direct(const Scene& scene, const PinholeCamera& camera, const glm::vec3& light,
                       std::span<const Hit> primary, const RayImage* shadow_rays, std::span<const std::uint8_t> occluded,
                       const ShadingParams& shading = {});
 
-}  // namespace oq
+}  // namespace oqbench

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 std::optional<std::size_t> RayTree::find(RayType type, int bounce) const {
   for (std::size_t i = 0; i < sets.size(); ++i)
@@ -64,4 +64,4 @@ double set_agreement(const RayTree& tree, std::size_t index, const RayTreeResult
   return active == 0 ? 1.0 : double(agree) / double(active);
 }
 
-}  // namespace oq
+}  // namespace oqbench

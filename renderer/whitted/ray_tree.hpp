@@ -28,7 +28,7 @@
 #include <optional>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 struct RayTreeSet {
   RayType type = RayType::primary;
@@ -79,4 +79,4 @@ std::uint64_t set_hits(const RayTree& tree, std::size_t index, const RayTreeResu
 // occlusion); 1 when no ray is active.
 double set_agreement(const RayTree& tree, std::size_t index, const RayTreeResults& a, const RayTreeResults& b);
 
-}  // namespace oq
+}  // namespace oqbench

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace oq {
+namespace oqbench {
 
 RayTree trace_ray_tree(RayCaster& setup, const WhittedTracer& tracer, const PinholeCamera& camera,
                        RayTreeResults* setup_results) {
@@ -33,4 +33,4 @@ RgbImage render_whitted(RayCaster& caster, const WhittedTracer& tracer, const Pi
   return tracer.composite(tree, own);
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // The frame's ray tree from the camera (WhittedTracer::trace: one bounce at a time, `setup`
 // answers the closest-hit sets whose hits are at a level, and those hits give that level's
@@ -28,4 +28,4 @@ RayTreeResults trace_tree(RayCaster& caster, const PinholeCamera& camera, const 
 // `caster`'s own Whitted image: its own hits feed its own next bounces.
 RgbImage render_whitted(RayCaster& caster, const WhittedTracer& tracer, const PinholeCamera& camera);
 
-}  // namespace oq
+}  // namespace oqbench

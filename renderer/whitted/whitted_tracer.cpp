@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 
 namespace {
 
@@ -292,4 +292,4 @@ RgbImage WhittedTracer::composite(const RayTree& tree, const RayTreeResults& res
   return img;
 }
 
-}  // namespace oq
+}  // namespace oqbench

@@ -24,7 +24,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 
 // The ray tree's own settings, on top of the shading parameters the GPU frame path shares.
 struct WhittedParams : ShadingParams {
@@ -85,4 +85,4 @@ class WhittedTracer {
   float diagonal_;
 };
 
-}  // namespace oq
+}  // namespace oqbench

@@ -14,7 +14,7 @@
 #include <memory>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // Keeps the parsed document alive while the ConfigTable points into it.
@@ -289,4 +289,4 @@ TEST(CameraConfig, ShippedConfigsParse) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

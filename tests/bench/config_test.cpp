@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 namespace fs = std::filesystem;
@@ -107,9 +107,9 @@ TEST(Config, XzSceneName) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench
 
-namespace oq {
+namespace oqbench {
 namespace {
 TEST(Config, ReferenceSection) {
   const auto p = write_config("ref.toml", "[reference]\nembree_robust = false\ntruth_max_leaf_triangles = 4\n");
@@ -124,4 +124,4 @@ TEST(Config, OqKeysAreCheckedEvenWithoutTheOqMethod) {
   EXPECT_NE(e.find("oq.sph_dpth"), std::string::npos) << e;
 }
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

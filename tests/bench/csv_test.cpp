@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 std::vector<std::string> split(const std::string& line) {
@@ -93,4 +93,4 @@ TEST(Csv, UnknownStatIsAProgrammingError) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(MethodRegistry, OnlyTheOqMethodRendersFrames) {
@@ -21,4 +21,4 @@ TEST(MethodRegistry, OnlyTheOqMethodRendersFrames) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

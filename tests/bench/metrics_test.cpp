@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(Metrics, HitAgreementCountsTriangleAndMiss) {
@@ -36,9 +36,9 @@ TEST(Metrics, RmseAndPsnr) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench
 
-namespace oq {
+namespace oqbench {
 namespace {
 TEST(Metrics, TiesAtTheSameDistanceAgreeButNotAsTriangles) {
   std::vector<Hit> a(3), b(3);
@@ -51,4 +51,4 @@ TEST(Metrics, TiesAtTheSameDistanceAgreeButNotAsTriangles) {
   EXPECT_NEAR(triangle_agreement(a, b), 0.0, 1e-12);
 }
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 const std::vector<std::string> kAll = {"primary", "shadow", "reflection", "refraction"};
@@ -147,4 +147,4 @@ TEST(RayPlan, SceneWithoutGlassCastsNoRefractionRays) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

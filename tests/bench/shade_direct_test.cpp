@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // The wiring of shade_direct (which pixels are lit, clamping, ambient) against phong() called per
@@ -47,4 +47,4 @@ TEST(ShadeDirect, WiresPhongPerPixel) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

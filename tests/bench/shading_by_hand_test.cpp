@@ -15,7 +15,7 @@
 #include <memory>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 const glm::vec3 kKd(0.5f, 0.4f, 0.3f);
@@ -75,9 +75,9 @@ TEST(ShadingByHand, EveryMethodGivesTheHandComputedPixels) {
   for (const std::string name : {"truth", "embree-single", "embree-packet16", "oq"}) {
     std::unique_ptr<RayCaster> m;
     if (name == "oq") {
-      OqParams p;
+      oq::OqParams p;
       p.gl_debug = true;
-      m = std::make_unique<OqMethod>(p);
+      m = std::make_unique<oq::OqMethod>(p);
     } else {
       m = make_reference_caster(name);
     }
@@ -93,10 +93,10 @@ TEST(ShadingByHand, EveryMethodGivesTheHandComputedPixels) {
 // The GPU frame path (8-bit output) with one mirror bounce.
 TEST(ShadingByHand, FramePathGivesTheHandComputedPixels) {
   const Scene scene = two_quads();
-  OqParams p;
+  oq::OqParams p;
   p.gl_debug = true;
   p.frame_reflections = 1;
-  OqMethod oq(p);
+  oq::OqMethod oq(p);
   oq.build(scene);
   for (const Expected& e : cases()) {
     FrameStats s;
@@ -107,4 +107,4 @@ TEST(ShadingByHand, FramePathGivesTheHandComputedPixels) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

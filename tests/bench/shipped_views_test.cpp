@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 constexpr int kW = 128, kH = 96;
@@ -102,4 +102,4 @@ TEST(ShippedViews, CornellBoxes) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

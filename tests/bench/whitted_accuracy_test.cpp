@@ -18,14 +18,14 @@
 #include <cmath>
 #include <cstdio>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 const std::vector<std::string> kEmbree = {"embree-single", "embree-packet4", "embree-packet8", "embree-packet16"};
 
 // The OQ method comes through the same RayCaster interface (on llvmpipe here).
 std::unique_ptr<RayCaster> make_caster(const std::string& name) {
-  if (name == "oq") return std::make_unique<OqMethod>(OqParams{});
+  if (name == "oq") return std::make_unique<oq::OqMethod>(oq::OqParams{});
   return make_reference_caster(name);
 }
 
@@ -169,4 +169,4 @@ TEST(WhittedAccuracy, OqMethodCornellBoxSphere) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

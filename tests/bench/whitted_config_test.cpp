@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 Scene room() {
@@ -98,4 +98,4 @@ TEST(WhittedConfig, ErrorsNameTheKey) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -12,7 +12,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 Material glass_material(float ior) {
@@ -162,4 +162,4 @@ TEST(WhittedGlass, IndexOneSphereLeavesRaysUnbent) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

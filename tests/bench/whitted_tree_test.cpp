@@ -10,7 +10,7 @@
 
 #include <algorithm>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 struct Room {
@@ -190,4 +190,4 @@ TEST(WhittedTree, IncompleteResultsAreRejected) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // Checks every structural invariant the ground truth and the OQ method rely on.
@@ -255,4 +255,4 @@ TEST(Bvh, BuildInfoReportsTheTree) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

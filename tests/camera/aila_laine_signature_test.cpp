@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 struct Listed {
@@ -290,4 +290,4 @@ TEST(AilaLaineSignature, RejectsNonFiniteValues) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 void expect_same(const CameraPose& a, const CameraPose& b) {
@@ -208,4 +208,4 @@ TEST(OrbitPath, WorksAboutOtherUpAxes) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(FrameMapping, ZUpToYUpIsARotation) {
@@ -63,4 +63,4 @@ TEST(FrameMapping, RejectsBadAxesAndScales) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

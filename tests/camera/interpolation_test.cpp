@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(MonotoneCubic, ExactAtKnotsAndClampedOutside) {
@@ -114,4 +114,4 @@ TEST(CentripetalSpline, NoLoopBetweenCloseKeyframes) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(Ray, ActiveAndInactive) {
@@ -149,4 +149,4 @@ TEST(SecondaryRays, ShadowRayRule) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 void expect_usable(const GlContext& context, const std::string& backend) {
@@ -123,4 +123,4 @@ TEST(GlContext, UnknownBackendIsAnInputError) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 constexpr GLenum kBogusTarget = 0x1234;
@@ -72,4 +72,4 @@ TEST(GlDebug, DefaultFollowsTheBuildType) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

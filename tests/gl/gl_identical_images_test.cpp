@@ -22,7 +22,7 @@
 #include <set>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 constexpr int kWidth = 96;
@@ -223,4 +223,4 @@ TEST(GlIdenticalImages, HitDistancesMatchTheCpu) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // The backends this machine offers (osmesa always; EGL where it works).
@@ -73,4 +73,4 @@ TEST(GlContexts, SideBySideWithMakeCurrent) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 class GlObjects : public ::testing::Test {
@@ -193,4 +193,4 @@ TEST_F(GlObjects, Rgb32fRenderability) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

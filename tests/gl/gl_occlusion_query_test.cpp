@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 constexpr int kWidth = 40;
@@ -119,4 +119,4 @@ TEST_F(OcclusionQueries, BatchedQueriesFromThePool) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

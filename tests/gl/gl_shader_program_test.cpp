@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(InjectPrelude, GoesRightAfterTheVersionLineAndKeepsLineNumbers) {
@@ -116,4 +116,4 @@ void main() {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

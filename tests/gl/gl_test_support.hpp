@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-namespace oq::test {
+namespace oqbench::test {
 
 // A context of `backend`, or nullopt with the failure message in `why` (backends other than osmesa
 // may be absent on a machine).
@@ -46,4 +46,4 @@ class EmptyVertexArray {
   GLuint id_ = 0;
 };
 
-}  // namespace oq::test
+}  // namespace oqbench::test

@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <string>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // Enough per-pixel work that a pass takes measurable time on llvmpipe.
@@ -108,4 +108,4 @@ INSTANTIATE_TEST_SUITE_P(BothClocks, PassClockTiming,
                          [](const auto& p) { return std::string(pass_clock_name(p.param)); });
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -18,7 +18,7 @@
 #include <span>
 #include <vector>
 
-namespace oq::test {
+namespace oqbench::oq::test {
 
 // Möller-Trumbore in double; t strictly inside (tnear, tfar); degenerate triangles never hit.
 inline bool cpu_triangle_hit(const Scene& scene, std::uint32_t tri, const Ray& r, double tfar, double& t, double& u,
@@ -181,4 +181,4 @@ inline void brute_force(const Scene& scene, std::span<const Ray> rays, bool any_
   }
 }
 
-}  // namespace oq::test
+}  // namespace oqbench::oq::test

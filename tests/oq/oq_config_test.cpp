@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 OqParams parse(const std::string& text) {
@@ -85,4 +85,4 @@ TEST(OqConfig, OneLineErrorsNameFileLineAndKey) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -21,7 +21,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 struct FrameAccuracy {
@@ -130,4 +130,4 @@ TEST(OqFramePath, SibenikMatchesTruth) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

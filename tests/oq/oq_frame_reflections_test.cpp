@@ -17,7 +17,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 using test::closest;
@@ -279,4 +279,4 @@ TEST(OqFrameReflections, TheFramePathHonoursTheShadingParameters) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -12,7 +12,7 @@
 #include <memory>
 #include <set>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 using test::compare_hits;
@@ -386,4 +386,4 @@ TEST(OqMethod, EglAndOsMesaGiveIdenticalHits) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -11,7 +11,7 @@
 #include <string>
 #include <utility>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 using test::closest;
@@ -259,4 +259,4 @@ TEST(OqRaySets, OnlyLiveRaysTakePart) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 using test::closest;
@@ -202,4 +202,4 @@ TEST(OqSecondaryRays, RefractionThroughAGlassSlab) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 const Scene& sibenik() {
@@ -68,4 +68,4 @@ TEST(OqSibenik, PrimaryAndShadowRaysAgreeWithTruth) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -4,6 +4,7 @@
 #include "reference/reference_casters.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/oq/oq_method.hpp"
+#include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,10 @@
 #include <random>
 #include <vector>
 
-namespace oq::test {
+namespace oqbench::oq::test {
+
+// The project-wide test helpers (tests/test_support.hpp) under the same test:: name.
+using namespace oqbench::test;
 
 struct Agreement {
   std::size_t rays = 0;   // compared rays (active ones for secondary rays)
@@ -143,4 +147,4 @@ inline std::vector<Hit> primary_hits(RayCaster& caster, const PinholeCamera& cam
   return hits;
 }
 
-}  // namespace oq::test
+}  // namespace oqbench::oq::test

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 using test::CpuPairingBackend;
@@ -282,9 +282,9 @@ TEST(Pairing, RejectsBadOptions) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 // The visible QPH leaves after a frame (what step 3 of the next frame may re-query).
@@ -336,4 +336,4 @@ TEST(Pairing, RequeriesCountTheVisibleLeavesQueriedAgain) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 TEST(QueryPairHierarchy, StartsWithTheInvisibleRootPair) {
@@ -43,4 +43,4 @@ TEST(QueryPairHierarchy, AddRemoveAndReuse) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

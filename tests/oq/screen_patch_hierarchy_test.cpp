@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 // Every pixel lies in exactly one leaf, and every inner patch is the union of its children.
@@ -111,4 +111,4 @@ TEST(ScreenPatchHierarchy, RejectsBadArguments) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -13,7 +13,7 @@
 
 #include <span>
 
-namespace oq::test {
+namespace oqbench::oq::test {
 
 inline RayImage camera_rays(const PinholeCamera& cam) {
   RayImage rays(cam.width(), cam.height());
@@ -107,4 +107,4 @@ inline std::vector<std::uint8_t> occluded(RayCaster& caster, const RayImage& ray
   return o;
 }
 
-}  // namespace oq::test
+}  // namespace oqbench::oq::test

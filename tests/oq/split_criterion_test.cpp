@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench::oq {
 namespace {
 
 BvhNode node(glm::vec3 lo, glm::vec3 hi, bool leaf) {
@@ -49,4 +49,4 @@ TEST(SplitCriterion, RelativeAreaSplitsTheRelativelyLarger) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench::oq

@@ -8,7 +8,7 @@
 
 #include <limits>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 constexpr float kSize = 4.f;  // the room is [-2, 2]^3
@@ -108,4 +108,4 @@ TEST(AxisParallel, EveryMethodFindsTheNearestSurface) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

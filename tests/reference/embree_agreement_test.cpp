@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 struct Case {
@@ -161,4 +161,4 @@ TEST(EmbreeAgreement, ShadowRaysMatchSingleRays) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

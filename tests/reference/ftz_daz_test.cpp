@@ -10,7 +10,7 @@
 #include <atomic>
 #include <thread>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // Enough work per task that the workers take part.
@@ -77,4 +77,4 @@ TEST(FtzDaz, EmbreeBuildOnAFreshThreadDoesNotLeak) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -10,7 +10,7 @@
 #include <regex>
 #include <stdexcept>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(ReferenceCasters, NamesAndFactory) {
@@ -114,4 +114,4 @@ TEST(ReferenceCasters, EmptySceneAndInactiveRays) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

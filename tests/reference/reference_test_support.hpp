@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-namespace oq::test {
+namespace oqbench::test {
 
 inline const std::vector<std::string>& embree_names() {
   static const std::vector<std::string> names = {"embree-single", "embree-packet4", "embree-packet8",
@@ -73,4 +73,4 @@ inline Agreement compare(const std::vector<Hit>& a, const std::vector<Hit>& b) {
   return r;
 }
 
-}  // namespace oq::test
+}  // namespace oqbench::test

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(SibenikAgreement, TruthMatchesEmbreeOnPrimaryAndShadowRays) {
@@ -54,4 +54,4 @@ TEST(SibenikAgreement, TruthMatchesEmbreeOnPrimaryAndShadowRays) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

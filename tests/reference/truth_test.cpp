@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 CameraPose look(glm::vec3 from, glm::vec3 at, float fov = 60.f) {
@@ -228,4 +228,4 @@ TEST(Truth, CountersMeasureTheTraversal) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-namespace oq::truth {
+namespace oqbench::truth {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -102,4 +102,4 @@ TEST(Watertight, TriangleHitValues) {
 }
 
 }  // namespace
-}  // namespace oq::truth
+}  // namespace oqbench::truth

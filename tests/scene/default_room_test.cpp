@@ -13,7 +13,7 @@
 #include <numbers>
 #include <set>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // The walls are the first 12 triangles (6 quads).
@@ -123,4 +123,4 @@ TEST(DefaultRoom, CameraSeesEveryObjectAndNoRayEscapes) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -1,4 +1,4 @@
-// Malformed input: every case is an oq::InputError whose message names the file and the line.
+// Malformed input: every case is an oqbench::InputError whose message names the file and the line.
 #include "renderer/scene/obj_loader.hpp"
 
 #include "renderer/core/errors.hpp"
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // A fresh folder per test for the files it writes.
@@ -161,4 +161,4 @@ TEST_F(ObjErrors, UnreadableMtlNamesTheMtllibLine) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

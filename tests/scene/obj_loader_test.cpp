@@ -9,7 +9,7 @@
 #include <fstream>
 #include <iterator>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 std::filesystem::path data(const char* name) { return test::test_data_dir() / "scene" / name; }
@@ -166,4 +166,4 @@ TEST(ObjLoader, ReadsXzCompressedFilesDirectly) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -9,7 +9,7 @@
 
 #include <chrono>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 std::filesystem::path scene_file(const char* relative) { return test::shared_scenes_dir() / relative; }
@@ -163,4 +163,4 @@ TEST(RealScenes, StanfordBunny) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-namespace oq::test {
+namespace oqbench::test {
 
 // The largest | |n| - 1 | over all stored normals.
 inline float max_normal_error(const Scene& s) {
@@ -89,4 +89,4 @@ inline Hit brute_force_closest(const Scene& s, const glm::vec3& org, const glm::
   return best;
 }
 
-}  // namespace oq::test
+}  // namespace oqbench::test

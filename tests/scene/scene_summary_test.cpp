@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(SceneSummary, GroupsThousands) {
@@ -34,4 +34,4 @@ TEST(SceneSummary, NamesCountsBoundsMaterialKindsAndWarnings) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(TestScenes, GridHasItsTrianglesOnThePlaneAndBoxesAbove) {
@@ -135,4 +135,4 @@ TEST(TestScenes, TransformedScalesAndMoves) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

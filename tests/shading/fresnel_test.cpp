@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -137,4 +137,4 @@ TEST(Reflect, MirrorsAboutTheNormal) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

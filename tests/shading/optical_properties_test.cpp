@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 Material mtl(int illum, glm::vec3 ks, float ns, glm::vec3 tf = glm::vec3(1.f), float d = 1.f, float ni = 1.f) {
@@ -126,4 +126,4 @@ TEST(OpticalProperties, DefaultRoom) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 TEST(Phong, NormalsFaceTheViewer) {
@@ -26,4 +26,4 @@ TEST(Phong, NormalsFaceTheViewer) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench

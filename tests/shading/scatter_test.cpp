@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-namespace oq {
+namespace oqbench {
 namespace {
 
 // One big triangle in the plane z = 0 whose front (outward side) is +z, with an optionally tilted
@@ -151,4 +151,4 @@ TEST(Scatter, OpaqueMirrorReflectsItsWeight) {
 }
 
 }  // namespace
-}  // namespace oq
+}  // namespace oqbench
