@@ -15,6 +15,13 @@
 
 namespace oqbench::oq {
 
+namespace {
+// RayTexturePool names of the shadow rays' textures: those of the primary surface, and the
+// ping-pong pair of the shadow rays at the reflection bounces' hits.
+constexpr const char* kPrimaryShadows = "frame:shadow";
+constexpr const char* kBounceShadows = "frame:reflection-shadow";
+}  // namespace
+
 OqFramePath::OqFramePath(const OqParams& params, const Scene& scene, RaySetPairings& pairings, int width, int height)
     : params_(params),
       scene_(scene),
@@ -39,14 +46,15 @@ void OqFramePath::create_targets() {
   shading_fbo_.check_complete();
   composite_fbo_.attach_color(0, color_);
   composite_fbo_.check_complete();
-  // Shadow rays: bounce 0 from the G-buffer, bounce k + 1 at reflection bounce k's hits.
-  const int shadow_pairs = reflections_ > 0 ? 2 : 1;
-  for (int p = 0; p < shadow_pairs; ++p) {
-    RayTextures& t = rays_.get("frame:shadow", p);
+  // Shadow rays: bounce 0 from the G-buffer, in textures of their own (the composite reads them
+  // after every bounce); bounce k + 1 at reflection bounce k's hits, ping-pong by parity.
+  for (int b = 0; b <= std::min(reflections_, 2); ++b) {
+    RayTextures& t = shadow_textures(b);
     t.reserve(width_, height_);
-    shadow_fbo_[std::size_t(p)].attach_color(0, t.origin());
-    shadow_fbo_[std::size_t(p)].attach_color(1, t.direction());
-    shadow_fbo_[std::size_t(p)].check_complete();
+    GlFramebuffer& f = shadow_fbo(b);
+    f.attach_color(0, t.origin());
+    f.attach_color(1, t.direction());
+    f.check_complete();
   }
   if (reflections_ == 0) return;
   reflected_ = GlTexture2D(width_, height_, TextureFormat::RGBA16F);
@@ -120,15 +128,15 @@ void OqFramePath::init_primary_shadow_rays(const PinholeCamera& camera) {
   auto s = pairings_.clock().scope("ray_init");
   const CameraPose& pose = camera.pose();
   ray_init_.set("u_depth_error", float((double(pose.far) - pose.near) / (double(pose.near) * pose.far) * 0x1p-24));
-  shadow_fbo_[0].bind();
+  shadow_fbo(0).bind();
   ray_init_.use();
   draw_fullscreen();
 }
 
 CastSet& OqFramePath::cast_primary_shadow_rays() {
-  shadow_written_ = {0, -1};
+  shadow_written_ = {-1, -1};
   reflection_written_ = {-1, -1};
-  RayTextures& rays = rays_.get("frame:shadow", 0);
+  RayTextures& rays = shadow_textures(0);
   shadow_live_ = live_mask(rays);
   return cast_gpu_rays(RaySetKey{"frame:shadow", 0, true, RaySource::Textures}, rays, 1.f, shadow_live_);
 }
@@ -149,7 +157,7 @@ void OqFramePath::cast_reflections(const ShadingParams& shading) {
         cast_gpu_rays(RaySetKey{"frame:reflection", k, false, RaySource::Textures}, rays, depth_scale, std::move(live));
     bounces_cast_ = k + 1;
     init_reflection_shadow_rays(k, reflections);
-    const RayTextures& shadow_rays = rays_.get("frame:shadow", k + 1);
+    const RayTextures& shadow_rays = shadow_textures(k + 1);
     const CastSet& shadows = cast_gpu_rays(RaySetKey{"frame:shadow", k + 1, true, RaySource::Textures}, shadow_rays,
                                            1.f, live_mask(shadow_rays));
     shade_reflection(k, reflections, shadows, shading);
@@ -181,7 +189,7 @@ void OqFramePath::init_reflection_shadow_rays(int k, const CastSet& reflections)
   const RayTextures& rays = rays_.get("frame:reflection", k);
   auto s = pairings_.clock().scope("ray_init");
   gbuffer_.bind_inputs();
-  shadow_fbo_[parity].bind();
+  shadow_fbo(k + 1).bind();
   reflect_shadow_.use();
   rays.origin().bind_unit(frame_layout::RAYS_ORG_UNIT);
   rays.direction().bind_unit(frame_layout::RAYS_DIR_UNIT);
@@ -193,7 +201,7 @@ void OqFramePath::init_reflection_shadow_rays(int k, const CastSet& reflections)
 void OqFramePath::shade_reflection(int k, const CastSet& reflections, const CastSet& shadows,
                                    const ShadingParams& shading) {
   const RayTextures& rays = rays_.get("frame:reflection", k);
-  const RayTextures& shadow_rays = rays_.get("frame:shadow", k + 1);
+  const RayTextures& shadow_rays = shadow_textures(k + 1);
   auto s = pairings_.clock().scope("shading");
   gbuffer_.bind_inputs();
   reflected_fbo_.bind();
@@ -215,7 +223,7 @@ void OqFramePath::shade_reflection(int k, const CastSet& reflections, const Cast
 }
 
 void OqFramePath::composite(const CastSet& shadows, const ShadingParams& shading) {
-  const RayTextures& shadow_rays = rays_.get("frame:shadow", 0);
+  const RayTextures& shadow_rays = shadow_textures(0);
   auto s = pairings_.clock().scope("composite");
   gbuffer_.bind_inputs();
   composite_fbo_.bind();
@@ -308,7 +316,22 @@ std::vector<Hit> OqFramePath::read_reflection_hits(int bounce) const {
   return hits;
 }
 
-RayImage OqFramePath::read_shadow_rays(int bounce) const { return read_rays("frame:shadow", bounce, shadow_written_); }
+RayImage OqFramePath::read_shadow_rays(int bounce) const {
+  if (bounce == 0) {
+    if (!pairings_.find(RaySetKey{"frame:shadow", 0, true, RaySource::Textures}))
+      throw std::out_of_range("OqFramePath: no frame rendered yet");
+    return read_rays(kPrimaryShadows, 0, {0, -1});
+  }
+  return read_rays(kBounceShadows, bounce, shadow_written_);
+}
+
+RayTextures& OqFramePath::shadow_textures(int bounce) {
+  return bounce == 0 ? rays_.get(kPrimaryShadows, 0) : rays_.get(kBounceShadows, bounce);
+}
+
+GlFramebuffer& OqFramePath::shadow_fbo(int bounce) {
+  return bounce == 0 ? shadow_fbo_[0] : shadow_fbo_[1 + std::size_t(bounce & 1)];
+}
 
 std::vector<std::uint8_t> OqFramePath::read_shadow_occluded(int bounce) const {
   if (bounce < 0 || bounce > bounces_cast_)

@@ -93,6 +93,10 @@ class OqFramePath {
   CastSet& cast_gpu_rays(const RaySetKey& key, const RayTextures& rays, float depth_scale,
                          std::vector<std::uint8_t> live);
   RayImage read_rays(const char* type, int bounce, const std::array<int, 2>& written) const;
+  // The textures and framebuffer of the shadow rays of a bounce (0: the primary surface's, kept
+  // for the composite; k > 0: the ping-pong pair of parity k & 1).
+  RayTextures& shadow_textures(int bounce);
+  GlFramebuffer& shadow_fbo(int bounce);
 
   const OqParams& params_;
   const Scene& scene_;
@@ -104,15 +108,16 @@ class OqFramePath {
   GpuLivePatches live_;
   FrameGBuffer gbuffer_;
   FrameView view_;       // this frame's
-  RayTexturePool rays_;  // "frame:shadow" / "frame:reflection" x bounce parity, screen-sized
+  RayTexturePool rays_;  // shadow and reflection rays (frame_path.cpp's names) x bounce parity, screen-sized
   GlTexture2D direct_, color_, reflected_;
   std::array<GlTexture2D, 2> throughput_;  // reflection weights, per bounce parity
   GlFramebuffer shading_fbo_{"oq-shading"}, composite_fbo_{"oq-composite"}, reflected_fbo_{"oq-reflected"};
-  std::array<GlFramebuffer, 2> shadow_fbo_, reflect_fbo_;  // per bounce parity
+  std::array<GlFramebuffer, 3> shadow_fbo_;   // bounce 0, then the bounces k > 0 by parity
+  std::array<GlFramebuffer, 2> reflect_fbo_;  // per bounce parity
   GlShaderProgram shading_, ray_init_, reflect_init_, reflect_shadow_, reflect_shade_, composite_;
   std::vector<std::uint8_t> shadow_live_;
   std::vector<CastSet*> cast_sets_;  // this frame's, in cast order (their counters go into its row)
-  // The bounce whose rays each ping-pong pair holds (-1: none yet).
+  // The bounce whose rays each ping-pong pair holds (-1: none yet; shadow rays of bounces k > 0).
   std::array<int, 2> reflection_written_{-1, -1}, shadow_written_{-1, -1};
 };
 

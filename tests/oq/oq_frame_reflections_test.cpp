@@ -162,6 +162,54 @@ TEST(OqFrameReflections, MirrorsChangeOnlyMirrorPixels) {
   EXPECT_LE(far_differs, h0.size() / 50);
 }
 
+// A second bounce writes the shadow rays at its hits into textures of their own: the primary
+// surface's shadow rays, which the composite reads, survive every bounce. So a pixel without a
+// bounce-1 reflection ray looks exactly as with one bounce, and the frame's primary shadow rays
+// are the same with 0, 1 and 2 bounces.
+TEST(OqFrameReflections, LaterBouncesKeepThePrimaryShadowRays) {
+  const Scene scene = mirror_room();
+  const PinholeCamera cam = mirror_camera(48, 36);
+  struct Frame {
+    RgbImage image;
+    RayImage shadows;
+    RayImage second;  // bounce-1 reflection rays (bounces >= 2)
+  };
+  auto render = [&](int bounces) {
+    OqParams p = test::small_params();
+    p.frame_reflections = bounces;
+    OqMethod oq(p);
+    oq.build(scene);
+    FrameStats s;
+    Frame f;
+    f.image = oq.render_frame(cam, kLight, s);
+    f.shadows = oq.frame_shadow_rays();
+    if (bounces >= 2) f.second = oq.frame_path()->read_reflection_rays(1);
+    return f;
+  };
+  const Frame none = render(0), one = render(1), two = render(2), three = render(3);
+  auto same_rays = [](const RayImage& a, const RayImage& b) {
+    if (a.rays.size() != b.rays.size()) return false;
+    for (std::size_t i = 0; i < a.rays.size(); ++i)
+      if (a.rays[i].org != b.rays[i].org || a.rays[i].dir != b.rays[i].dir || a.rays[i].tnear != b.rays[i].tnear ||
+          a.rays[i].tfar != b.rays[i].tfar)
+        return false;
+    return true;
+  };
+  EXPECT_TRUE(same_rays(none.shadows, one.shadows));
+  EXPECT_TRUE(same_rays(none.shadows, two.shadows));
+  EXPECT_TRUE(same_rays(none.shadows, three.shadows));
+  std::size_t second = 0, differs_without = 0, differs_with = 0;
+  for (std::size_t i = 0; i < one.image.pixels.size(); ++i) {
+    const bool has_second = two.second.rays[i].active();
+    second += has_second;
+    const bool differs = one.image.pixels[i] != two.image.pixels[i];
+    (has_second ? differs_with : differs_without) += differs;
+  }
+  ASSERT_GT(second, one.image.pixels.size() / 20);  // the facing mirrors: many second bounces
+  EXPECT_EQ(differs_without, 0u);
+  EXPECT_GT(differs_with, second / 2);  // the second bounce adds light
+}
+
 TEST(OqFrameReflections, ShadowRaysOfBackgroundAndUnlitPixelsAreNeverQueried) {
   const Scene scene = make_grid_scene(8);
   CameraPose pose;
