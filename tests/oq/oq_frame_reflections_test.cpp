@@ -177,13 +177,11 @@ TEST(OqFrameReflections, LaterBouncesKeepThePrimaryShadowRays) {
   auto render = [&](int bounces) {
     OqParams p = test::small_params();
     p.frame_reflections = bounces;
-    OqMethod oq(p);
-    oq.build(scene);
+    auto oq = std::make_unique<OqMethod>(p);
+    oq->build(scene);
     FrameStats s;
-    Frame f;
-    f.image = oq.render_frame(cam, kLight, s);
-    f.shadows = oq.frame_shadow_rays();
-    if (bounces >= 2) f.second = oq.frame_path()->read_reflection_rays(1);
+    Frame f{oq->render_frame(cam, kLight, s), oq->frame_shadow_rays(), {}};
+    if (bounces >= 2) f.second = oq->frame_path()->read_reflection_rays(1);
     return f;
   };
   const Frame none = render(0), one = render(1), two = render(2), three = render(3);
