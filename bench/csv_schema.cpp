@@ -38,7 +38,12 @@ const std::vector<std::string>& csv_columns() {
                                   "rmse",
                                   "psnr_db",
                                   "frame_shadow_agreement",
-                                  "frame_shadow_agreement_exact"};
+                                  "frame_shadow_agreement_exact",
+                                  "wrong_hits",
+                                  "t_rel_err_max",
+                                  "t_rel_err_mean",
+                                  "false_occlusion",
+                                  "false_light"};
     for (const auto& p : pass_names()) c.push_back("pass_" + p + "_ms");
     for (const auto& n : counter_names()) c.push_back(n);
     c.push_back("box_tests_per_ray");

@@ -16,6 +16,7 @@ FrameShadowAgreement frame_shadow_agreement(const FrameRenderer& frame, RayCaste
   truth.trace_occluded(RaySet{RayType::shadow, 0}, rays, truth_occluded, ignored);
   FrameShadowAgreement a;
   a.own_rays = shadow_agreement(rays, occluded, truth_occluded);
+  a.errors = shadow_errors(rays, occluded, truth_occluded);
   a.exact = lit_agreement(rays, occluded, truth_lit, truth_primary);
   return a;
 }

@@ -2,6 +2,7 @@
 // The accuracy of the OQ method's frame path (render_frame) beyond its image: its per-pixel
 // lit/shadowed decisions against the ground truth's (the frame rows' frame_shadow_agreement and
 // frame_shadow_agreement_exact columns).
+#include "bench/metrics.hpp"
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_caster.hpp"
 #include "renderer/core/frame_renderer.hpp"
@@ -18,6 +19,8 @@ struct FrameShadowAgreement {
   // Its lit decisions against truth's from the exact primary hits (lit_agreement): what building
   // the rays on the GPU costs.
   double exact = 1.0;
+  // The frame's own shadow rays against truth's occlusion of them: acne and leaks.
+  ShadowErrors errors;
 };
 
 // `truth_lit`: truth's lit decisions (lit_pixels of make_shadow_rays' rays from `truth_primary`).

@@ -347,9 +347,16 @@ void BenchmarkRun::cast_ray_sets(MethodState& m, const FrameInput& in, RayTreeRe
       const RayTreeResults& truth = truth_frame_.res;
       if (set.occlusion()) {
         row.shadow_agreement = set_agreement(tree, i, res, truth);
+        const ShadowErrors e = shadow_errors(set.rays, res.occluded[i], truth.occluded[i]);
+        row.false_occlusion = e.false_occlusion;
+        row.false_light = e.false_light;
       } else {
         row.hit_agreement = hit_agreement(res.hits[i], truth.hits[i], set.rays, set.camera);
         row.triangle_agreement = triangle_agreement(res.hits[i], truth.hits[i], set.rays, set.camera);
+        const HitErrors e = hit_errors(res.hits[i], truth.hits[i], set.rays, set.camera);
+        row.wrong_hits = e.wrong_hits;
+        row.t_rel_err_max = e.t_rel_err_max;
+        row.t_rel_err_mean = e.t_rel_err_mean;
       }
     }
     row.cast_ms = cast_ms_of(row);
@@ -410,6 +417,8 @@ std::optional<FrameRow> BenchmarkRun::render_frame_row(MethodState& m, const Fra
         frame_shadow_agreement(*fr, *truth_, truth_frame_.lit, truth_frame_.res.hits[*primary_set]);
     row.frame_shadow_agreement = a.own_rays;
     row.frame_shadow_agreement_exact = a.exact;
+    row.false_occlusion = a.errors.false_occlusion;
+    row.false_light = a.errors.false_light;
   }
   if (in.write_images) {
     write_image_file(img, fmt::format("{}-{}-frame-f{:04d}", scene_.name, m.name, in.frame));

@@ -65,6 +65,43 @@ double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a, s
   return active ? double(same) / double(active) : 1.0;
 }
 
+HitErrors hit_errors(std::span<const Hit> a, std::span<const Hit> b, const RayImage& rays, bool all_active) {
+  if (a.size() != b.size() || (!all_active && a.size() != rays.rays.size()))
+    throw std::logic_error("hit_errors: sizes differ");
+  HitErrors e;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!all_active && !rays.rays[i].active()) continue;
+    if (!same_hit(a[i], b[i])) ++e.wrong_hits;
+    if (!a[i].hit() || !b[i].hit()) continue;
+    ++e.both_hit;
+    const double ref = double(b[i].t);
+    const double err = std::abs(double(a[i].t) - ref) / (ref > 0.0 ? ref : 1.0);
+    e.t_rel_err_max = std::max(e.t_rel_err_max, err);
+    sum += err;
+  }
+  if (e.both_hit) e.t_rel_err_mean = sum / double(e.both_hit);
+  return e;
+}
+
+ShadowErrors shadow_errors(const RayImage& rays, std::span<const std::uint8_t> a, std::span<const std::uint8_t> b) {
+  if (a.size() != rays.rays.size() || b.size() != rays.rays.size())
+    throw std::logic_error("shadow_errors: sizes differ");
+  std::size_t active = 0, acne = 0, leak = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!rays.rays[i].active()) continue;
+    ++active;
+    acne += a[i] != 0 && b[i] == 0;
+    leak += a[i] == 0 && b[i] != 0;
+  }
+  ShadowErrors e;
+  if (active) {
+    e.false_occlusion = double(acne) / double(active);
+    e.false_light = double(leak) / double(active);
+  }
+  return e;
+}
+
 std::vector<std::uint8_t> lit_pixels(const RayImage& shadow_rays, std::span<const std::uint8_t> occluded) {
   if (occluded.size() != shadow_rays.rays.size()) throw std::logic_error("lit_pixels: sizes differ");
   std::vector<std::uint8_t> lit(occluded.size());

@@ -24,6 +24,22 @@ double hit_agreement(std::span<const Hit> a, std::span<const Hit> b, const RayIm
 double triangle_agreement(std::span<const Hit> a, std::span<const Hit> b, const RayImage& rays, bool all_active);
 // Fraction of active rays of `rays` whose occlusion agrees (1 when none is active).
 double shadow_agreement(const RayImage& rays, std::span<const std::uint8_t> a, std::span<const std::uint8_t> b);
+// What went wrong on the closest-hit rays of a set (the active rays of `rays`; every ray when
+// `all_active`), `a` against the reference `b`:
+struct HitErrors {
+  std::uint64_t wrong_hits = 0;  // hit/miss differs, or another triangle beyond ties (!same_hit)
+  std::uint64_t both_hit = 0;    // rays both hit (the t errors are over these)
+  double t_rel_err_max = 0.0;    // max |ta - tb| / tb over those (0 when none)
+  double t_rel_err_mean = 0.0;   // mean of the same
+};
+HitErrors hit_errors(std::span<const Hit> a, std::span<const Hit> b, const RayImage& rays, bool all_active);
+// What went wrong on the active shadow rays of `rays`, `a` against the reference `b` (1 =
+// occluded), as fractions of the active rays (0 when none is active):
+struct ShadowErrors {
+  double false_occlusion = 0.0;  // occluded in `a`, not in `b`: shadow acne, lost light
+  double false_light = 0.0;      // not occluded in `a`, occluded in `b`: light leaking through
+};
+ShadowErrors shadow_errors(const RayImage& rays, std::span<const std::uint8_t> a, std::span<const std::uint8_t> b);
 // Per pixel: 1 where the light reaches the surface (an active shadow ray that is not occluded),
 // else 0 (occluded, no surface, or a surface facing away from the light: make_shadow_rays' rule).
 std::vector<std::uint8_t> lit_pixels(const RayImage& shadow_rays, std::span<const std::uint8_t> occluded);

@@ -54,6 +54,19 @@ def test_default_run_writes_rows_and_metadata(run, tmp_path):
     assert meta["config"]["render"]["width"] == 64
     assert set(meta["methods"]) == {"embree-single", "embree-packet16", "truth"}
     assert meta["csv_columns"] == list(rows[0].keys())
+    # Every column is documented in docs/output.md's table, and the error columns say what went
+    # wrong: the Embree tracers and truth agree here, so nothing is wrong.
+    doc = (ROOT / "docs" / "output.md").read_text()
+    for column in rows[0].keys():
+        assert f"`{column}`" in doc, column
+    for r in rows:
+        if r["ray_type"] == "primary":
+            assert int(r["wrong_hits"]) == 0
+            assert float(r["t_rel_err_max"]) <= 1e-6  # measured 8.4e-7 (Embree float t vs truth double t)
+            assert r["false_occlusion"] == "" and r["false_light"] == ""
+        else:
+            assert float(r["false_occlusion"]) <= 4e-4 and float(r["false_light"]) <= 4e-4  # measured 0
+            assert r["wrong_hits"] == ""
 
 
 def test_images_are_written_on_request(run, tmp_path):
