@@ -24,6 +24,12 @@ oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
     p.seed = std::uint64_t(oq_table->get_int("seed", 1, 0, (1LL << 62)));
     p.gpu_counters = oq_table->get_bool("gpu_counters", p.gpu_counters);
     p.frame_reflections = int(oq_table->get_int("frame_reflections", p.frame_reflections, 0, 16));
+    p.visibility_threshold =
+        std::uint64_t(oq_table->get_int("visibility_threshold", (long long)p.visibility_threshold, 0, 1LL << 40));
+    p.query_stride = int(oq_table->get_int("query_stride", p.query_stride, 1, 64));
+    p.invisible_requery_interval =
+        int(oq_table->get_int("invisible_requery_interval", p.invisible_requery_interval, 1, 1 << 16));
+    p.robust_numerics = oq_table->get_bool("robust_numerics", p.robust_numerics);
     const std::string surface = oq_table->get_choice(
         "frame_surface", oq::frame_surface_name(p.frame_surface),
         {oq::frame_surface_name(oq::FrameSurface::Exact), oq::frame_surface_name(oq::FrameSurface::GBuffer)});

@@ -43,7 +43,7 @@ float depth_scale_for(double max_distance) {
 
 OqMethod::OqMethod(const OqParams& params)
     : params_(params), context_(std::make_unique<GlContext>(context_options(params))), clock_(context_->info()) {
-  programs_ = std::make_unique<PairPrograms>();
+  programs_ = std::make_unique<PairPrograms>(PairShaderOptions{params_.query_stride, params_.robust_numerics});
 }
 
 OqMethod::~OqMethod() {
@@ -81,6 +81,10 @@ std::map<std::string, double> OqMethod::build_info() const {
   info["oq_frame_reflections"] = params_.frame_reflections;
   info["oq_seed"] = double(params_.seed);
   info["oq_gpu_counters"] = params_.gpu_counters ? 1.0 : 0.0;
+  info["oq_visibility_threshold"] = double(params_.visibility_threshold);
+  info["oq_query_stride"] = params_.query_stride;
+  info["oq_invisible_requery_interval"] = params_.invisible_requery_interval;
+  info["oq_robust_numerics"] = params_.robust_numerics ? 1.0 : 0.0;
   return info;
 }
 

@@ -31,6 +31,15 @@ struct OqParams {
   double requery_probability = 0.1;
   int query_batch = 64;
   std::uint64_t seed = 1;
+  // Approximations, each measured for what it costs (docs/oq-method.md, "Approximate settings");
+  // the defaults are exact. A query passing at most visibility_threshold samples counts as
+  // invisible; query passes test every query_stride-th ray in x and y; invisible QPH leaves are
+  // re-queried every invisible_requery_interval frames (staggered); robust_numerics = false gives
+  // the pair passes plain float slab and triangle tests.
+  std::uint64_t visibility_threshold = 0;
+  int query_stride = 1;
+  int invisible_requery_interval = 1;
+  bool robust_numerics = true;
   // Count ray-box and ray-triangle tests in the shaders with atomics (exact); false: estimate
   // them on the CPU from the patch rectangles (see OqMethod) and leave the shaders without atomics.
   bool gpu_counters = true;

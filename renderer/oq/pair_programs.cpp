@@ -14,6 +14,8 @@ const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit, bool gp
   defines.set("RAY_SOURCE_CAMERA", source == RaySource::Camera ? 1LL : 0LL);
   defines.set("ANY_HIT", any_hit ? 1LL : 0LL);
   defines.set("GPU_COUNTERS", gpu_counters ? 1LL : 0LL);
+  defines.set("QUERY_STRIDE", (long long)options_.query_stride);
+  defines.set("ROBUST_NUMERICS", options_.robust_numerics ? 1LL : 0LL);
   const std::string variant =
       std::string(source == RaySource::Camera ? "camera" : "textures") + (any_hit ? "-any" : "-closest");
   const std::string query_src = assemble_shader({"pair_common.glsl"}, "pair_query.frag.glsl");

@@ -13,6 +13,7 @@ Pairing::Pairing(std::span<const BvhNode> nodes, const ScreenPatchHierarchy& sph
   if (options.query_batch < 1) throw std::invalid_argument("pairing: query_batch < 1");
   if (!(options.requery_probability >= 0.0 && options.requery_probability <= 1.0))
     throw std::invalid_argument("pairing: requery_probability outside [0, 1]");
+  if (options.invisible_requery_interval < 1) throw std::invalid_argument("pairing: invisible_requery_interval < 1");
   if (!nodes_.empty()) root_area_ = nodes_[0].bounds().area();
 }
 
@@ -75,6 +76,10 @@ void Pairing::render_previously_visible_pairs(PairingBackend& backend) {
       ++counters_.pairs_skipped;
       continue;
     }
+    if (!q.visible && defer_invisible(q)) {  // stays an invisible leaf until its frame comes
+      ++counters_.queries_deferred;
+      continue;
+    }
     traversal_queue_.push_back(i);
     if (!q.visible) continue;
     q.rendered_frame = frame_;
@@ -82,6 +87,15 @@ void Pairing::render_previously_visible_pairs(PairingBackend& backend) {
   }
   if (!render_list_.empty()) backend.render_pairs(render_list_);
   counters_.pairs_rendered += render_list_.size();
+}
+
+bool Pairing::defer_invisible(const QueryPair& q) const {
+  const int k = options_.invisible_requery_interval;
+  if (k <= 1 || q.queried_frame < 0) return false;  // exact, or never queried: query now
+  // A fixed hash of (node, patch) spreads the leaves over the k phases.
+  const std::uint64_t h = (std::uint64_t(std::uint32_t(q.node)) * 0x9E3779B97F4A7C15ull) ^
+                          (std::uint64_t(std::uint32_t(q.patch)) * 0xC2B2AE3D27D4EB4Full);
+  return (std::uint64_t(frame_) + (h >> 32)) % std::uint64_t(k) != 0;
 }
 
 bool Pairing::requery_now() {
@@ -123,6 +137,7 @@ void Pairing::recursive_pairing(PairingBackend& backend) {
         ++counters_.requeries;
       }
       q.query = acquire_slot();
+      q.queried_frame = frame_;
       backend.issue_query(q.query, PairRef{q.node, q.patch});
       query_queue_.push_back(id);
       ++issued;
@@ -146,7 +161,7 @@ void Pairing::recursive_pairing(PairingBackend& backend) {
       query_queue_.pop_front();
       qph_.pair(id).query = -1;
       free_slots_.push_back(slot);
-      handle_result(id, samples > 0);
+      handle_result(id, samples > options_.visibility_threshold);
     }
   }
 }

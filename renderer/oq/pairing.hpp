@@ -60,6 +60,14 @@ struct PairingOptions {
   double requery_probability = 0.1;  // visible leaves re-queried per frame with this probability
   int query_batch = 64;              // queries issued before results are read (>= 1)
   std::uint64_t seed = 1;            // of the re-query random choice (deterministic)
+  // Approximations (the defaults are exact):
+  // a query that passes at most this many samples counts as invisible (CHC++'s approximate
+  // visibility); 0: any sample makes a pair visible.
+  std::uint64_t visibility_threshold = 0;
+  // Invisible leaves that were queried before are re-queried only every k-th frame, staggered by
+  // (node, patch) so each frame re-queries about 1/k of them; in between they stay invisible and
+  // unrendered, so what became visible there is missed until their turn. 1: every frame.
+  int invisible_requery_interval = 1;
 };
 
 // Per-frame counters of the pairing (zeroed by begin_frame()).
@@ -72,6 +80,7 @@ struct PairingCounters {
   std::uint64_t splits = 0;              // pairs split in step 3
   std::uint64_t merges = 0;              // pairs that lost their children in step 1
   std::uint64_t pairs_skipped = 0;       // leaves left unqueried and unrendered: no live ray in the patch
+  std::uint64_t queries_deferred = 0;    // invisible leaves not re-queried this frame (invisible_requery_interval)
   double query_wait_ms = 0.0;            // CPU time blocked in query_samples() on unready results
 };
 
@@ -116,6 +125,8 @@ class Pairing {
   void split(std::int32_t id, SplitChoice choice);
   std::int32_t acquire_slot();
   bool requery_now();
+  // Whether an invisible leaf waits for a later frame (invisible_requery_interval).
+  bool defer_invisible(const QueryPair& q) const;
 
   std::span<const BvhNode> nodes_;
   const ScreenPatchHierarchy* sph_;

@@ -18,6 +18,7 @@ struct QueryPair {
   std::int32_t depth = 0;            // depth in the QPH (root = 0)
   bool visible = false;              // leaves: result of the last query; inner pairs: true
   std::int32_t rendered_frame = -1;  // frame it was last rendered in
+  std::int32_t queried_frame = -1;   // frame it was last queried in (-1: never)
   std::int32_t query = -1;           // pending occlusion query (slot), -1 if none
   std::int32_t parent = -1;
   std::array<std::int32_t, 4> children{-1, -1, -1, -1};

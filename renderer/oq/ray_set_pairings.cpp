@@ -30,6 +30,8 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
   o.requery_probability = params_.requery_probability;
   o.query_batch = params_.query_batch;
   o.seed = params_.seed;
+  o.visibility_threshold = params_.visibility_threshold;
+  o.invisible_requery_interval = params_.invisible_requery_interval;
   s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, o);
   return s;
 }

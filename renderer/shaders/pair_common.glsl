@@ -2,8 +2,9 @@
 // triangles in BVH order, and the robust ray/box and ray/triangle tests. The C++ side assembles
 //   "#version 450 core" + defines + this file + the stage's file
 // with the defines RAY_SOURCE_CAMERA (1: primary rays generated from the camera uniforms, 0: rays
-// read from the origin/direction textures), ANY_HIT (1: shadow rays, 0: closest hit) and
-// GPU_COUNTERS (1: count ray-box and ray-triangle tests with atomics).
+// read from the origin/direction textures), ANY_HIT (1: shadow rays, 0: closest hit),
+// GPU_COUNTERS (1: count ray-box and ray-triangle tests with atomics), QUERY_STRIDE (1: every ray
+// is queried) and ROBUST_NUMERICS (1, exact; 0: the plain float tests, an approximation).
 //
 // Framebuffer row y holds image row y (y = 0 the TOP row of the image, as in RayImage and
 // PinholeCamera): nothing is flipped anywhere, the read-back rows come out in image order.
@@ -93,6 +94,17 @@ bool load_ray(ivec2 px, out Ray r) {
 const float kFarSlack = 1.0 + 4.0e-6;
 const float kNearSlack = 1.0 - 4.0e-6;
 bool ray_box(Ray r, vec3 lo, vec3 hi, out float entry) {
+#if !ROBUST_NUMERICS
+  // The plain slab test: no padding, no slack, zero direction components through 1 / 0 = inf
+  // (a ray inside a face plane gives 0 * inf = NaN there).
+  const vec3 inv = 1.0 / r.dir;
+  const vec3 ta = (lo - r.org) * inv, tb = (hi - r.org) * inv;
+  const vec3 tmin = min(ta, tb), tmax = max(ta, tb);
+  const float near = max(r.tnear, max(tmin.x, max(tmin.y, tmin.z)));
+  const float far = min(r.tfar, min(tmax.x, min(tmax.y, tmax.z)));
+  entry = near;
+  return near <= far;
+#endif
   const vec3 m = max(max(abs(lo), abs(hi)), abs(r.org));
   const float pad = 1.0e-6 * max(max(m.x, m.y), m.z) + 1.0e-30;
   lo -= vec3(pad);
@@ -153,7 +165,7 @@ bool ray_triangle(Ray r, RayShear sh, vec3 a, vec3 b, vec3 c, float tmax, out fl
   precise float U = cx * by - cy * bx;
   precise float V = ax * cy - ay * cx;
   precise float W = bx * ay - by * ax;
-  if (U == 0.0 || V == 0.0 || W == 0.0) {
+  if (ROBUST_NUMERICS != 0 && (U == 0.0 || V == 0.0 || W == 0.0)) {
     precise double du = double(cx) * double(by) - double(cy) * double(bx);
     precise double dv = double(ax) * double(cy) - double(ay) * double(cx);
     precise double dw = double(bx) * double(ay) - double(by) * double(ax);

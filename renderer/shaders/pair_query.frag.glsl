@@ -3,10 +3,18 @@
 // distances of the pairs rendered so far culls boxes that start behind the closest hit. Any hit:
 // occluded pixels hold depth 0 and every query writes 0.5, so they never pass again.
 flat in uint v_node;
+flat in ivec2 v_patch_origin;
 uniform float u_depth_scale;  // 2^-k: hit distance -> depth, exact in a 32-bit float depth buffer
 void main() {
+  const ivec2 px = ivec2(gl_FragCoord.xy);
+#if QUERY_STRIDE > 1
+  // Approximate: only every QUERY_STRIDE-th ray in x and y of the patch, from its first pixel,
+  // is tested (OqParams::query_stride); every patch keeps at least that one.
+  const ivec2 d = px - v_patch_origin;
+  if (d.x % QUERY_STRIDE != 0 || d.y % QUERY_STRIDE != 0) discard;
+#endif
   Ray r;
-  if (!load_ray(ivec2(gl_FragCoord.xy), r)) discard;
+  if (!load_ray(px, r)) discard;
   count_tests(kBoxTests, 1u);
   float entry;
   if (!ray_box(r, nodes[v_node].lo, nodes[v_node].hi, entry)) discard;

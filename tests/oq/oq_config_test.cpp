@@ -33,6 +33,11 @@ TEST(OqConfig, DefaultsWithoutTables) {
   EXPECT_TRUE(p.temporal_coherence);
   EXPECT_EQ(p.gl_backend, "auto");
   EXPECT_EQ(p.frame_reflections, 0);
+  // The approximations default to exact.
+  EXPECT_EQ(p.visibility_threshold, 0u);
+  EXPECT_EQ(p.query_stride, 1);
+  EXPECT_EQ(p.invisible_requery_interval, 1);
+  EXPECT_TRUE(p.robust_numerics);
 }
 
 TEST(OqConfig, ReadsEveryKey) {
@@ -48,6 +53,10 @@ requery_probability = 1
 query_batch = 128
 seed = 9
 frame_reflections = 3
+visibility_threshold = 4
+query_stride = 2
+invisible_requery_interval = 8
+robust_numerics = false
 [gl]
 backend = "osmesa"
 device = 1
@@ -63,6 +72,10 @@ debug = true
   EXPECT_EQ(p.query_batch, 128);
   EXPECT_EQ(p.seed, 9u);
   EXPECT_EQ(p.frame_reflections, 3);
+  EXPECT_EQ(p.visibility_threshold, 4u);
+  EXPECT_EQ(p.query_stride, 2);
+  EXPECT_EQ(p.invisible_requery_interval, 8);
+  EXPECT_FALSE(p.robust_numerics);
   EXPECT_EQ(p.gl_backend, "osmesa");
   EXPECT_EQ(p.gl_device, 1);
   EXPECT_TRUE(p.gl_debug);
@@ -77,6 +90,10 @@ TEST(OqConfig, OneLineErrorsNameFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(error_of("[oq]\nframe_reflections = -1\n").find("test.toml:2:21: oq.frame_reflections:"),
             std::string::npos);
+  EXPECT_NE(error_of("[oq]\nquery_stride = 0\n").find("test.toml:2:16: oq.query_stride:"), std::string::npos);
+  EXPECT_NE(error_of("[oq]\ninvisible_requery_interval = 0\n").find("oq.invisible_requery_interval:"),
+            std::string::npos);
+  EXPECT_NE(error_of("[oq]\nvisibility_threshold = -1\n").find("oq.visibility_threshold:"), std::string::npos);
   EXPECT_NE(error_of("[oq]\nsph_depth = 40\n").find("oq.sph_depth"), std::string::npos);
   EXPECT_NE(error_of("[oq]\nleaf_size = 4\n").find("test.toml:2:13: oq.leaf_size: unknown key"), std::string::npos);
   EXPECT_NE(error_of("[gl]\nbackend = \"glx\"\n").find("gl.backend: 'glx' is not one of"), std::string::npos);
