@@ -30,6 +30,11 @@ oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
     p.invisible_requery_interval =
         int(oq_table->get_int("invisible_requery_interval", p.invisible_requery_interval, 1, 1 << 16));
     p.robust_numerics = oq_table->get_bool("robust_numerics", p.robust_numerics);
+    const std::string depth = oq_table->get_choice("frame_depth", oq::frame_depth_name(p.frame_depth),
+                                                   {"auto", "depth32f", "depth24", "depth16"});
+    for (oq::FrameDepth d :
+         {oq::FrameDepth::Auto, oq::FrameDepth::Depth32F, oq::FrameDepth::Depth24, oq::FrameDepth::Depth16})
+      if (depth == oq::frame_depth_name(d)) p.frame_depth = d;
     const std::string surface = oq_table->get_choice(
         "frame_surface", oq::frame_surface_name(p.frame_surface),
         {oq::frame_surface_name(oq::FrameSurface::Exact), oq::frame_surface_name(oq::FrameSurface::GBuffer)});

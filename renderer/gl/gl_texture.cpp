@@ -27,6 +27,7 @@ const TextureFormatInfo& texture_format_info(TextureFormat format) {
       {"R32I", GL_R32I, GL_RED_INTEGER, GL_INT, 1, 4, false, true},
       {"Depth24", GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false},
       {"Depth32F", GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false},
+      {"Depth16", GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false},
       {"Depth24Stencil8", GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, 1, 4, true, false},
   };
   static_assert(std::size(table) == static_cast<std::size_t>(TextureFormat::Depth24Stencil8) + 1);

@@ -26,6 +26,7 @@ enum class TextureFormat {
   R32I,
   Depth24,
   Depth32F,
+  Depth16,
   Depth24Stencil8,
 };
 

@@ -24,12 +24,21 @@ struct GpuVertex {
 };
 static_assert(sizeof(GpuVertex) == frame_layout::VERTEX_FLOATS * sizeof(float));
 static_assert(offsetof(GpuVertex, normal) == 3 * sizeof(float) && offsetof(GpuVertex, material) == 6 * sizeof(float));
+TextureFormat depth_format(FrameDepth d, bool exact) {
+  switch (d) {
+    case FrameDepth::Depth32F: return TextureFormat::Depth32F;
+    case FrameDepth::Depth24: return TextureFormat::Depth24;
+    case FrameDepth::Depth16: return TextureFormat::Depth16;
+    default: return exact ? TextureFormat::Depth32F : TextureFormat::Depth24;
+  }
+}
 }  // namespace
 
-FrameGBuffer::FrameGBuffer(const Scene& scene, int width, int height, bool exact, bool triangle_ids)
+FrameGBuffer::FrameGBuffer(const Scene& scene, int width, int height, bool exact, bool triangle_ids, FrameDepth depth)
     : width_(width),
       height_(height),
-      depth_(width, height, exact ? TextureFormat::Depth32F : TextureFormat::Depth24),
+      reversed_z_(exact && depth_format(depth, exact) == TextureFormat::Depth32F),
+      depth_(width, height, depth_format(depth, exact)),
       normal_(width, height, TextureFormat::RG16F),
       diffuse_(width, height, TextureFormat::RGBA8),
       specular_(width, height, TextureFormat::RGBA8),

@@ -17,13 +17,17 @@
 #include "renderer/gl/gl_vertex_array.hpp"
 #include "renderer/gl/pass_clock.hpp"
 #include "renderer/oq/frame_pass.hpp"
+#include "renderer/oq/oq_params.hpp"
 
 namespace oqbench::oq {
 
 class FrameGBuffer {
  public:
-  // exact: the exact surface (above); triangle_ids: write the triangle ids without it too.
-  FrameGBuffer(const Scene& scene, int width, int height, bool exact, bool triangle_ids);
+  // exact: the exact surface (above); triangle_ids: write the triangle ids without it too; depth:
+  // the depth format (OqParams::frame_depth; reversed Z only with a float depth and the exact
+  // surface).
+  FrameGBuffer(const Scene& scene, int width, int height, bool exact, bool triangle_ids,
+               FrameDepth depth = FrameDepth::Auto);
 
   // Rasterizes the scene (and, exact, resolves each pixel's triangle), timed as "gbuffer".
   void render(const PinholeCamera& camera, const FrameView& view, PassClock& clock);
@@ -31,7 +35,9 @@ class FrameGBuffer {
   // (resolved) triangle ids and the scene's vertex and material buffers bound.
   void bind_inputs() const;
 
-  bool reversed_z() const { return depth_.format() == TextureFormat::Depth32F; }
+  bool reversed_z() const { return reversed_z_; }
+  // The relative depth step of the depth format (2^-24 for 24-bit and float, 2^-16 for 16-bit).
+  double depth_step() const { return depth_.format() == TextureFormat::Depth16 ? 0x1p-16 : 0x1p-24; }
   TextureFormat optical_format() const { return optical_.format(); }
 
  private:
@@ -41,6 +47,7 @@ class FrameGBuffer {
   void resolve_visibility(const FrameView& view);
 
   int width_, height_;
+  bool reversed_z_;
   GlTexture2D depth_, normal_, diffuse_, specular_, optical_;
   GlTexture2D triangle_;  // rasterized triangle ids (exact surface or reflections)
   GlTexture2D visible_;   // exact surface: the triangle each pixel's ray hits first

@@ -31,7 +31,7 @@ OqFramePath::OqFramePath(const OqParams& params, const Scene& scene, RaySetPairi
       reflections_(scene_has_mirrors(scene) ? params.frame_reflections : 0),
       sph_(width, height, params.sph_depth, params.min_patch_pixels),
       live_(sph_),
-      gbuffer_(scene, width, height, params.frame_surface == FrameSurface::Exact, reflections_ > 0),
+      gbuffer_(scene, width, height, params.frame_surface == FrameSurface::Exact, reflections_ > 0, params.frame_depth),
       direct_(width, height, TextureFormat::RGBA16F),
       color_(width, height, TextureFormat::RGBA8) {
   create_targets();
@@ -127,7 +127,8 @@ void OqFramePath::shade_direct() {
 void OqFramePath::init_primary_shadow_rays(const PinholeCamera& camera) {
   auto s = pairings_.clock().scope("ray_init");
   const CameraPose& pose = camera.pose();
-  ray_init_.set("u_depth_error", float((double(pose.far) - pose.near) / (double(pose.near) * pose.far) * 0x1p-24));
+  ray_init_.set("u_depth_error",
+                float((double(pose.far) - pose.near) / (double(pose.near) * pose.far) * gbuffer_.depth_step()));
   shadow_fbo(0).bind();
   ray_init_.use();
   draw_fullscreen();

@@ -101,7 +101,8 @@ std::map<std::string, std::string> OqMethod::description() const {
           {"oq_clock", clock_.clock_name()},
           {"oq_split", std::string(split_criterion_name(params_.split))},
           {"oq_temporal_coherence", params_.temporal_coherence ? "true" : "false"},
-          {"oq_frame_surface", frame_surface_name(params_.frame_surface)}};
+          {"oq_frame_surface", frame_surface_name(params_.frame_surface)},
+          {"oq_frame_depth", frame_depth_name(params_.frame_depth)}};
 }
 
 void OqMethod::reset_pairing() {

@@ -18,6 +18,22 @@ enum class FrameSurface { Exact, GBuffer };
 // Its config and run.json spelling: "exact" | "gbuffer".
 inline const char* frame_surface_name(FrameSurface f) { return f == FrameSurface::Exact ? "exact" : "gbuffer"; }
 
+// The frame path's G-buffer depth format: Auto is the exact default (a 32-bit float depth with
+// reversed Z for the exact surface, the thesis's 24-bit depth for the G-buffer surface); the others
+// are approximations for the exact surface (fewer bits decide which triangle the rasterizer keeps
+// where two surfaces are close) and, for the G-buffer surface, the precision of its reconstructed
+// positions and so of its GPU-built shadow rays. Config spelling: "auto" | "depth32f" | "depth24" |
+// "depth16".
+enum class FrameDepth { Auto, Depth32F, Depth24, Depth16 };
+inline const char* frame_depth_name(FrameDepth d) {
+  switch (d) {
+    case FrameDepth::Depth32F: return "depth32f";
+    case FrameDepth::Depth24: return "depth24";
+    case FrameDepth::Depth16: return "depth16";
+    default: return "auto";
+  }
+}
+
 struct OqParams {
   // BVH (thesis sweep: 4..64 triangles per leaf).
   int max_leaf_triangles = 16;
@@ -48,6 +64,7 @@ struct OqParams {
   // Only scenes with a mirror material get them.
   int frame_reflections = 0;
   FrameSurface frame_surface = FrameSurface::Exact;
+  FrameDepth frame_depth = FrameDepth::Auto;
   // GL context: backend "auto" | "egl" | "egl-device" | "osmesa", the EGL device index, and
   // whether to create a debug context (KHR_debug callback aborting on GL errors; default: in
   // debug builds).

@@ -9,7 +9,7 @@
 // With the thesis's G-buffer surface (EXACT_SURFACE 0) the position error of the depth
 // reconstruction is added to the offset: 4 depth steps at that distance (u_depth_error per z^2).
 uniform vec3 u_light;
-uniform float u_depth_error;  // (far - near) / (near * far) / 2^24
+uniform float u_depth_error;  // (far - near) / (near * far) x the depth step (2^-24, 2^-16 for 16-bit)
 layout(location = 0) out vec4 o_origin;
 layout(location = 1) out vec4 o_direction;
 void main() {

@@ -172,5 +172,41 @@ TEST(OqApproximations, PlainNumericsMissRaysInsideBoxFaces) {
   }
 }
 
+// A green quad 1 mm in front of a red wall 2 units away: the 32-bit float depth with reversed Z
+// (the exact default) keeps the quad, a 16-bit depth (a step of about 6 mm there with near 0.01 and
+// far 100) cannot tell them apart and lets the wall through.
+TEST(OqApproximations, ShallowFrameDepthLetsTheSurfaceBehindThrough) {
+  Scene scene = wall_and_quad(0.f, 0.f, 1.2f, 1.2f);
+  for (glm::vec3& p : scene.positions)
+    if (p.z == -1.f) p.z = -2.f + 1e-3f;
+  scene.materials[0].kd = {0.8f, 0.f, 0.f};
+  scene.materials[1].kd = {0.f, 0.8f, 0.f};
+  CameraPose pose = front_camera(64, 48).pose();
+  pose.near = 0.01f;
+  pose.far = 100.f;
+  const PinholeCamera cam(pose, 64, 48);
+  auto truth = test::truth_for(scene);
+  const std::vector<Hit> h = test::primary_hits(*truth, cam);
+  auto red_on_quad = [&](FrameDepth depth) {
+    OqParams p = test::small_params();
+    p.frame_depth = depth;
+    OqMethod oq(p);
+    oq.build(scene);
+    FrameStats s;
+    const RgbImage img = oq.render_frame(cam, glm::vec3(0.f, 0.f, 0.5f), s);
+    std::size_t quad = 0, red = 0;
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      if (!h[i].hit() || scene.material_ids[h[i].prim] != 1) continue;
+      ++quad;
+      red += img.pixels[i].r > img.pixels[i].g;
+    }
+    EXPECT_GT(quad, h.size() / 8);
+    return double(red) / double(quad);
+  };
+  EXPECT_EQ(red_on_quad(FrameDepth::Auto), 0.0);
+  EXPECT_EQ(red_on_quad(FrameDepth::Depth32F), 0.0);
+  EXPECT_GE(red_on_quad(FrameDepth::Depth16), 0.9);  // measured 1.0: the wall wins every pixel
+}
+
 }  // namespace
 }  // namespace oqbench::oq

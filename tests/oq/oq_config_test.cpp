@@ -38,6 +38,7 @@ TEST(OqConfig, DefaultsWithoutTables) {
   EXPECT_EQ(p.query_stride, 1);
   EXPECT_EQ(p.invisible_requery_interval, 1);
   EXPECT_TRUE(p.robust_numerics);
+  EXPECT_EQ(p.frame_depth, FrameDepth::Auto);
 }
 
 TEST(OqConfig, ReadsEveryKey) {
@@ -57,6 +58,7 @@ visibility_threshold = 4
 query_stride = 2
 invisible_requery_interval = 8
 robust_numerics = false
+frame_depth = "depth16"
 [gl]
 backend = "osmesa"
 device = 1
@@ -76,6 +78,7 @@ debug = true
   EXPECT_EQ(p.query_stride, 2);
   EXPECT_EQ(p.invisible_requery_interval, 8);
   EXPECT_FALSE(p.robust_numerics);
+  EXPECT_EQ(p.frame_depth, FrameDepth::Depth16);
   EXPECT_EQ(p.gl_backend, "osmesa");
   EXPECT_EQ(p.gl_device, 1);
   EXPECT_TRUE(p.gl_debug);
