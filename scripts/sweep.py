@@ -4,6 +4,7 @@
     sweep.py CONFIG --grid oq.max_leaf_triangles=4,8,16,32,64 --grid oq.sph_depth=3,4,5,6 \\
              --grid oq.split=relative_area,first_sph --out DIR [--set k=v ...] [--oqbench PATH] [--dry-run]
     sweep.py configs/sibenik.toml --preset thesis-figures --out results/sweeps/sibenik-fig6
+    sweep.py configs/sibenik.toml --preset tradeoff --out results/sweeps/sibenik-tradeoff
 
 Writes DIR/<point>/ (oqbench's frames.csv and run.json, plus oqbench.log), DIR/sweep.json (the
 index: settings and every point's status) and, at the end, DIR/sweep.csv: one row per point x
@@ -37,7 +38,27 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 # frame time against the maximum triangles per BVH leaf (the thesis swept 4..64; its best values
 # were 20 for Sibenik and 44 for FairyForest), one curve per SPH depth (3..6), one panel per split
 # criterion. Only the OQ method is run; plot with `plot.py sweep DIR`.
+# tradeoff: the speed/accuracy trade (scripts/tradeoff.py draws it). Not a grid but a list of
+# points: the exact default, each approximate setting alone over its values, and a few
+# combinations. Runs the OQ method and the Embree 16-wide tracer (whose own approximation is
+# [reference] embree_robust = false) on primary and shadow rays and the frame, validated by truth.
+TRADEOFF_POINTS = (
+    [{}]
+    + [{"oq.visibility_threshold": v} for v in ("1", "4", "16", "64")]
+    + [{"oq.query_stride": v} for v in ("2", "3", "4")]
+    + [{"oq.invisible_requery_interval": v} for v in ("2", "4", "8")]
+    + [{"oq.robust_numerics": "false"}]
+    + [{"oq.frame_depth": v} for v in ('"depth24"', '"depth16"')]
+    + [{"reference.embree_robust": "false"}]
+    + [{"oq.query_stride": "2", "oq.invisible_requery_interval": "4"},
+       {"oq.visibility_threshold": "4", "oq.robust_numerics": "false"},
+       {"oq.query_stride": "2", "oq.invisible_requery_interval": "4", "oq.robust_numerics": "false"}]
+)
 PRESETS = {
+    "tradeoff": {
+        "points": TRADEOFF_POINTS,
+        "set": ['run.methods=["oq","embree-packet16"]', 'run.ray_types=["primary","shadow","frame"]'],
+    },
     "thesis-figures": {
         "grid": [("oq.max_leaf_triangles", ["4", "8", "12", "16", "20", "24", "32", "44", "64"]),
                  ("oq.sph_depth", ["3", "4", "5", "6"]),
@@ -120,6 +141,25 @@ def expand(grid: list[tuple[str, list[str]]]) -> list[dict]:
         seen[name] = values
         points.append({"name": name, "values": values})
     return points
+
+
+def expand_points(points: list[dict]) -> tuple[list[tuple[str, list[str]]], list[dict]]:
+    """A preset's list of points (each {key: value}, {} = every key at its default): the keys as a
+    grid (every key any point sets, with the values it takes; for sweep.csv's columns) and the
+    points, named like the grid's, "exact" for the point of defaults only."""
+    keys: list[str] = []
+    for values in points:
+        keys += [k for k in values if k not in keys]
+    names = short_names(keys)
+    out, seen = [], {}
+    for values in points:
+        name = "__".join(f"{names[k]}-{safe(v)}" for k, v in values.items()) or "exact"
+        if name in seen:
+            raise SweepError(f"points {seen[name]} and {values} get the same folder name {name!r}")
+        seen[name] = values
+        out.append({"name": name, "values": dict(values)})
+    grid = [(k, sorted({p[k] for p in points if k in p})) for k in keys]
+    return grid, out
 
 
 def command(oqbench: str, config: str, out_dir: pathlib.Path, sets: list[str], values: dict) -> list[str]:
@@ -259,7 +299,13 @@ def main(argv: list[str] | None = None) -> int:
 
 def sweep(args) -> int:
     preset = PRESETS.get(args.preset) or {"grid": [], "set": []}
-    grid = parse_grid([f"{k}={','.join(v)}" for k, v in preset["grid"]] + args.grid)
+    if "points" in preset:
+        if args.grid:
+            raise SweepError(f"--preset {args.preset} lists its own points; --grid cannot be added to it")
+        grid, points = expand_points(preset["points"])
+    else:
+        grid = parse_grid([f"{k}={','.join(v)}" for k, v in preset["grid"]] + args.grid)
+        points = expand(grid)
     if not grid:
         raise SweepError("nothing to sweep: give --grid KEY=V1,V2,... (or --preset)")
     if args.skip_frames < 0:
@@ -278,7 +324,6 @@ def sweep(args) -> int:
     oqbench = args.oqbench
     extra = ["--scenes", str(pathlib.Path(args.scenes).resolve())] if args.scenes else []
     out = pathlib.Path(args.out)
-    points = expand(grid)
 
     if args.dry_run:
         print(f"{len(points)} points, into {out}/<point>/")

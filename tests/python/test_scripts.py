@@ -368,6 +368,19 @@ def test_sweep_preset_and_conflicts(tmp_path):
     assert p.returncode == 0, p.stderr
     assert p.stdout.startswith("72 points")
     assert "max_leaf_triangles-20__sph_depth-4__split-relative_area" in p.stdout
+    # A preset of listed points (the speed/accuracy trade): the exact point first, each setting alone,
+    # combinations; sweep.csv's columns are every key the points set.
+    p = run_script("sweep.py", cfg, "--preset", "tradeoff", "--out", tmp_path / "sw", "--dry-run")
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.startswith(f"{len(sweep.TRADEOFF_POINTS)} points")
+    assert "[1/18] exact (would run)" in p.stdout and "] query_stride-2__invisible_requery_interval-4 (" in p.stdout
+    assert "--set oq.visibility_threshold=16" in p.stdout and "--set 'run.methods=[\"oq\",\"embree-packet16\"]'" in p.stdout
+    grid, points = sweep.expand_points([{}, {"oq.a": "1"}, {"oq.a": "2", "oq.b": "x"}])
+    assert grid == [("oq.a", ["1", "2"]), ("oq.b", ["x"])]
+    assert [q["name"] for q in points] == ["exact", "a-1", "a-2__b-x"]
+    p = run_script("sweep.py", cfg, "--preset", "tradeoff", "--grid", "oq.sph_depth=3", "--out", tmp_path / "sw",
+                   "--dry-run")
+    assert p.returncode == 2 and "lists its own points" in p.stderr
     p = run_script("sweep.py", cfg, "--grid", "oq.sph_depth=3,4", "--set", "oq.sph_depth=5",
                    "--out", tmp_path / "sw", "--dry-run")
     assert p.returncode == 2 and "also swept" in p.stderr

@@ -1,0 +1,154 @@
+"""Tests of scripts/tradeoff.py on synthetic sweeps: which points a setting counts for, the Pareto
+front and the dominated points, the error budgets, an empty front, and the files the command
+writes (the plot through matplotlib, as the pinned requirements install it)."""
+import csv
+import json
+import pathlib
+import subprocess
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCRIPTS = ROOT / "scripts"
+sys.path.insert(0, str(SCRIPTS))
+
+import tradeoff  # noqa: E402
+
+COLUMNS = ["scene", "method", "ray_type", "bounce", "frame", "rays", "cast_ms", "clock", "hit_agreement",
+           "shadow_agreement", "psnr_db"]
+
+# point -> values, and per method x ray type: (ms per frame, worst agreement, PSNR)
+POINTS = {
+    "exact": ({}, {("oq", "primary"): (10.0, 1.0, 60.0), ("oq", "shadow"): (8.0, 1.0, 60.0),
+                   ("embree-packet16", "primary"): (1.0, 1.0, 60.0)}),
+    # faster and a little wrong
+    "visibility_threshold-4": ({"oq.visibility_threshold": "4"},
+                               {("oq", "primary"): (5.0, 0.995, 35.0), ("oq", "shadow"): (4.0, 0.99, 35.0),
+                                ("embree-packet16", "primary"): (1.1, 1.0, 60.0)}),
+    # slower and wrong: dominated
+    "query_stride-2": ({"oq.query_stride": "2"},
+                       {("oq", "primary"): (12.0, 0.98, 30.0), ("oq", "shadow"): (9.0, 0.97, 30.0),
+                        ("embree-packet16", "primary"): (0.9, 1.0, 60.0)}),
+    # as exact and faster: exact is dominated on primary rays
+    "invisible_requery_interval-2": ({"oq.invisible_requery_interval": "2"},
+                                     {("oq", "primary"): (9.0, 1.0, 60.0), ("oq", "shadow"): (8.5, 0.9995, 55.0),
+                                      ("embree-packet16", "primary"): (1.0, 1.0, 60.0)}),
+    # only the Embree tracer's
+    "embree_robust-false": ({"reference.embree_robust": "false"},
+                            {("oq", "primary"): (3.0, 0.5, 10.0), ("oq", "shadow"): (3.0, 0.5, 10.0),
+                             ("embree-packet16", "primary"): (0.8, 0.9999, 58.0)}),
+}
+
+
+def write_sweep(path, points=POINTS, frames=3, incomplete=()):
+    path.mkdir(parents=True, exist_ok=True)
+    index = {"points": []}
+    for name, (values, figures) in points.items():
+        index["points"].append({"name": name, "values": values, "status": "complete"})
+        d = path / name
+        d.mkdir(exist_ok=True)
+        (d / "run.json").write_text(json.dumps({"status": "interrupted" if name in incomplete else "complete"}))
+        with open(d / "frames.csv", "w", newline="") as f:
+            w = csv.writer(f, lineterminator="\n")
+            w.writerow(COLUMNS)
+            for frame in range(frames):
+                for (method, ray_type), (ms, agreement, psnr) in figures.items():
+                    # the worst frame is the last; shadow rays in two bounces that add up to ms
+                    ag = agreement if frame == frames - 1 else 1.0
+                    bounces = [(0, ms / 2), (1, ms / 2)] if ray_type == "shadow" else [(0, ms)]
+                    for bounce, bms in bounces:
+                        w.writerow(["room", method, ray_type, bounce, frame, 100, bms, "cpu_wall",
+                                    ag if ray_type != "shadow" else "", ag if ray_type == "shadow" else "", psnr])
+    (path / "sweep.json").write_text(json.dumps(index))
+    return path
+
+
+def series_of(tmp_path, **kw):
+    points = tradeoff.load_points(write_sweep(tmp_path / "sw"))
+    return tradeoff.build_series(points, kw.get("skip_frames", 0), kw.get("max_error"))
+
+
+def by_point(entries):
+    return {e["point"]: e for e in entries}
+
+
+def test_settings_count_only_for_the_methods_they_reach(tmp_path):
+    series = series_of(tmp_path)
+    assert set(series) == {("room", "oq", "primary"), ("room", "oq", "shadow"), ("room", "embree-packet16", "primary")}
+    assert set(by_point(series[("room", "oq", "primary")])) == {
+        "exact", "visibility_threshold-4", "query_stride-2", "invisible_requery_interval-2"}
+    assert set(by_point(series[("room", "embree-packet16", "primary")])) == {"exact", "embree_robust-false"}
+    assert tradeoff.affects("oq", "frame", "oq.frame_depth") and not tradeoff.affects("oq", "primary", "oq.frame_depth")
+    assert tradeoff.affects("truth", "primary", "render.max_depth") and not tradeoff.affects("oq", "shadow", "reference.x")
+
+
+def test_front_dominated_points_cost_and_speedup(tmp_path):
+    oq = by_point(series_of(tmp_path)[("room", "oq", "primary")])
+    assert not oq["invisible_requery_interval-2"]["dominated"]  # as exact, faster
+    assert not oq["visibility_threshold-4"]["dominated"]  # fastest, a little wrong
+    assert oq["exact"]["dominated"]  # the interval-2 point is as exact and faster
+    assert oq["query_stride-2"]["dominated"]  # slower and wrong
+    assert oq["visibility_threshold-4"]["speedup"] == 2.0
+    assert abs(oq["visibility_threshold-4"]["error"] - 0.005) < 1e-12  # the worst frame
+    shadow = by_point(series_of(tmp_path)[("room", "oq", "shadow")])
+    assert shadow["exact"]["cost_ms"] == 8.0  # bounces summed per frame
+    assert not shadow["exact"]["dominated"]  # the only error-free point
+    assert shadow["invisible_requery_interval-2"]["dominated"]
+
+
+def test_budgets_pick_the_fastest_within(tmp_path):
+    oq = series_of(tmp_path)[("room", "oq", "primary")]
+    choices = {b["budget"]: b["best"] and b["best"]["point"]
+               for b in tradeoff.budget_choices(oq, [0.9999, 0.99, 0.999999], [50, 30, 100])}
+    assert choices == {"agreement >= 0.9999": "invisible_requery_interval-2", "agreement >= 0.99": "visibility_threshold-4",
+                       "agreement >= 0.999999": "invisible_requery_interval-2", "PSNR >= 50 dB": "invisible_requery_interval-2",
+                       "PSNR >= 30 dB": "visibility_threshold-4", "PSNR >= 100 dB": None}
+
+
+def test_skip_frames_and_max_error(tmp_path):
+    series = series_of(tmp_path, skip_frames=2)  # the last (worst) frame only
+    assert by_point(series[("room", "oq", "primary")])["query_stride-2"]["agreement"] == 0.98
+    series = series_of(tmp_path, max_error=0.001)
+    oq = by_point(series[("room", "oq", "primary")])
+    assert oq["visibility_threshold-4"]["beyond"] and oq["visibility_threshold-4"]["dominated"] is None
+    assert not oq["exact"]["beyond"]
+
+
+def test_an_empty_front(tmp_path):
+    series = series_of(tmp_path, max_error=-1.0)  # every point beyond
+    text = tradeoff.markdown(series, [0.999], [40])
+    assert "The front is empty" in text and "| agreement >= 0.999 | none | | |" in text
+    assert "No validated point" in tradeoff.markdown({}, [0.999], [40])
+
+
+def run_tradeoff(*args):
+    return subprocess.run([sys.executable, str(SCRIPTS / "tradeoff.py"), *map(str, args)], capture_output=True,
+                          text=True, timeout=120, stdin=subprocess.DEVNULL)
+
+
+def test_command_writes_the_report(tmp_path):
+    sw = write_sweep(tmp_path / "sw", incomplete=("query_stride-2",))
+    p = run_tradeoff(sw, "--out", tmp_path / "rep")
+    assert p.returncode == 0, p.stderr
+    with open(tmp_path / "rep" / "front.csv") as f:
+        front = list(csv.DictReader(f))
+    assert {(r["method"], r["ray_type"], r["point"]) for r in front} == {
+        ("oq", "primary", "invisible_requery_interval-2"), ("oq", "primary", "visibility_threshold-4"),
+        ("oq", "shadow", "exact"), ("oq", "shadow", "visibility_threshold-4"),
+        ("embree-packet16", "primary", "exact"), ("embree-packet16", "primary", "embree_robust-false")}
+    with open(tmp_path / "rep" / "tradeoff.csv") as f:
+        every = list(csv.DictReader(f))
+    assert "query_stride-2" not in {r["point"] for r in every}  # its run did not complete
+    md = (tmp_path / "rep" / "front.md").read_text()
+    assert "## room: oq, primary rays" in md and "| agreement >= 0.99 | oq.visibility_threshold=4 | 5.00 | 2.00 |" in md
+    for name in ("pareto.png", "pareto.pdf"):
+        assert (tmp_path / "rep" / name).stat().st_size > 1000
+
+
+def test_command_errors_are_one_line(tmp_path):
+    p = run_tradeoff(tmp_path / "nothing")
+    assert p.returncode == 2 and p.stderr.count("\n") == 1 and "no sweep.json" in p.stderr
+    sw = write_sweep(tmp_path / "sw", incomplete=tuple(POINTS))
+    p = run_tradeoff(sw)
+    assert p.returncode == 2 and "no complete point" in p.stderr
+    p = run_tradeoff(sw, "--agreement-budgets", "high")
+    assert p.returncode == 2 and "--agreement-budgets" in p.stderr
