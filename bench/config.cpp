@@ -129,6 +129,13 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
     c.render.width = int(t->get_int("width", c.render.width, 1, 16384));
     c.render.height = int(t->get_int("height", c.render.height, 1, 16384));
     c.render.max_depth = int(t->get_int("max_depth", c.render.max_depth, 0, 8));
+    const double offset = t->get_double("ray_offset_scale", c.render.ray_offset_scale);
+    if (!(offset >= 0.0 && offset <= 1e6)) t->fail("ray_offset_scale", "must be within [0, 1e6]");
+    c.render.ray_offset_scale = float(offset);
+    c.render.resolution_scale = t->get_double("resolution_scale", c.render.resolution_scale);
+    if (!(c.render.resolution_scale > 0.0 && c.render.resolution_scale <= 1.0))
+      t->fail("resolution_scale", "must be within (0, 1]");
+    c.render.reconstruction = t->get_choice("reconstruction", c.render.reconstruction, {"nearest", "bilinear"});
     t->finish();
   }
   if (auto t = root.table("run")) {
@@ -138,6 +145,8 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
     c.run.validate = t->get_bool("validate", c.run.validate);
     c.run.images = t->get_bool("images", c.run.images);
     c.run.image_frames = t->get_ints("image_frames", c.run.image_frames);
+    c.run.deep_reference = t->get_bool("deep_reference", c.run.deep_reference);
+    c.run.reference_depth = int(t->get_int("reference_depth", c.run.reference_depth, 0, 16));
     t->finish();
     if (c.run.methods.empty()) t->fail("methods", "must name at least one method");
     if (c.run.ray_types.empty()) t->fail("ray_types", "must name at least one ray type");

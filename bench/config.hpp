@@ -27,6 +27,13 @@ struct RenderConfig {
   int width = 1024;
   int height = 768;
   int max_depth = 3;  // bounces of reflection / refraction rays (0: direct light only)
+  // Approximations (exact defaults; their cost is measured against the run's reference, see
+  // RunConfig): the offset rule of secondary ray origins times this (renderer/core/secondary_rays.hpp);
+  // the fraction of the resolution in x and y that is cast, the image reconstructed to the full
+  // resolution ("nearest" | "bilinear").
+  float ray_offset_scale = 1.f;
+  double resolution_scale = 1.0;
+  std::string reconstruction = "bilinear";
 };
 
 struct RunConfig {
@@ -36,6 +43,11 @@ struct RunConfig {
   bool validate = true;
   bool images = false;
   std::vector<long long> image_frames = {0, -1};  // frames whose images are written; < 0 counts from the end
+  // The reference every approximation is measured against (psnr_ref_db, ref_false_*): truth on
+  // the exact rays (offset scale 1, full resolution) and, with deep_reference, reflection and
+  // refraction down to reference_depth bounces with min_throughput 0.
+  bool deep_reference = true;
+  int reference_depth = 8;
 };
 
 struct BenchConfig {

@@ -43,7 +43,10 @@ const std::vector<std::string>& csv_columns() {
                                   "t_rel_err_max",
                                   "t_rel_err_mean",
                                   "false_occlusion",
-                                  "false_light"};
+                                  "false_light",
+                                  "psnr_ref_db",
+                                  "ref_false_occlusion",
+                                  "ref_false_light"};
     for (const auto& p : pass_names()) c.push_back("pass_" + p + "_ms");
     for (const auto& n : counter_names()) c.push_back(n);
     c.push_back("box_tests_per_ray");

@@ -48,12 +48,13 @@ void CsvWriter::write(const FrameRow& r) {
     if (!known) throw std::logic_error("FrameStats counter '" + k + "' has no CSV column");
   }
   std::string line = fmt::format(
-      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", csv_escape(r.scene),
+      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", csv_escape(r.scene),
       csv_escape(r.method), r.ray_type, r.bounce, r.frame, r.width, r.height, r.rays, r.hits, num(r.cast_ms),
       num(r.wall_ms), num(r.mrays_s()), r.clock, num(r.build_ms), opt(r.hit_agreement), opt(r.triangle_agreement),
       opt(r.shadow_agreement), opt(r.rmse), opt(r.psnr_db), opt(r.frame_shadow_agreement),
       opt(r.frame_shadow_agreement_exact), r.wrong_hits ? std::to_string(*r.wrong_hits) : std::string(),
-      opt(r.t_rel_err_max), opt(r.t_rel_err_mean), opt(r.false_occlusion), opt(r.false_light));
+      opt(r.t_rel_err_max), opt(r.t_rel_err_mean), opt(r.false_occlusion), opt(r.false_light), opt(r.psnr_ref_db),
+      opt(r.ref_false_occlusion), opt(r.ref_false_light));
   for (const auto& p : pass_names()) {
     auto it = r.stats.pass_ms.find(p);
     line += ",";

@@ -63,11 +63,13 @@ struct Totals {
 };
 
 // The ground truth of the current camera pose, reused while the camera does not move (same rays).
+// The run's reference is one too, on its own rays (exact, full resolution, deep).
 struct FrameTruth {
   RayTreeResults res;             // truth's answers on every set of the frame's rays
   RgbImage image;                 // its Whitted image
   RgbImage direct;                // direct light with shadows only (what the frame path renders)
   std::vector<std::uint8_t> lit;  // its direct-light decisions per pixel (frame rows)
+  std::vector<Hit> primary;       // its primary hits
   bool valid = false;
   CameraPose pose;
 };
@@ -103,6 +105,13 @@ class BenchmarkRun {
   // One frame.
   void run_frame(int frame);
   void update_truth(const PinholeCamera& camera, const RayTree& tree);
+  // Truth's images and lit decisions from its answers `res` on `tree` (shaded by `tracer`).
+  void shade_truth(FrameTruth& t, const WhittedTracer& tracer, const PinholeCamera& camera, const RayTree& tree);
+  // What every approximation is measured against: the reference (separate_reference_) or truth.
+  const FrameTruth& reference() const { return separate_reference_ ? reference_frame_ : truth_frame_; }
+  // Against the reference: an image of the cast resolution (psnr_ref_db), and lit decisions.
+  double psnr_against_reference(const RgbImage& img, const RgbImage& reference_img) const;
+  ShadowErrors lit_against_reference(std::span<const std::uint8_t> lit) const;
   std::vector<FrameRow> method_rows(MethodState& m, const FrameInput& in);
   void cast_ray_sets(MethodState& m, const FrameInput& in, RayTreeResults& res, std::vector<FrameRow>& rows);
   void add_zero_rows(const MethodState& m, int frame, std::vector<FrameRow>& rows) const;
@@ -123,10 +132,18 @@ class BenchmarkRun {
   glm::vec3 light_{0.f};
   std::unique_ptr<CameraPath> path_;
   int frames_ = 0;
-  int width_ = 0, height_ = 0;
+  int width_ = 0, height_ = 0;            // the cast resolution (render.resolution_scale of the full one)
+  int full_width_ = 0, full_height_ = 0;  // [render] width x height
+  Reconstruction reconstruction_ = Reconstruction::Bilinear;
   bool want_frame_ = false;  // "frame" rows (the OQ method's whole frame)
   RayPlan plan_;
   std::optional<WhittedTracer> tracer_;
+  // The reference's tracer, when it differs from the run's (an approximate [render] or [shading]
+  // setting, a deep reference of a scene with reflection or refraction): exact offsets, full
+  // resolution, run.reference_depth bounces, min_throughput 0.
+  bool separate_reference_ = false;
+  std::optional<WhittedTracer> reference_tracer_;
+  FrameTruth reference_frame_;
   std::optional<RunMetadata> meta_;
   std::optional<CsvWriter> csv_;
   std::vector<MethodState> methods_;
@@ -195,8 +212,12 @@ void BenchmarkRun::plan_rays() {
   path_ = parse_camera_config(camera_reader, default_pose(config_.scene, scene_));
   frames_ = path_->frames();
   result_.frames_planned = frames_;
-  width_ = config_.render.width;
-  height_ = config_.render.height;
+  full_width_ = config_.render.width;
+  full_height_ = config_.render.height;
+  const double s = config_.render.resolution_scale;
+  width_ = std::max(1, int(std::lround(full_width_ * s)));
+  height_ = std::max(1, int(std::lround(full_height_ * s)));
+  reconstruction_ = config_.render.reconstruction == "nearest" ? Reconstruction::Nearest : Reconstruction::Bilinear;
   want_frame_ = contains(config_.run.ray_types, "frame");
 
   toml::table shading_table = config_.shading;
@@ -206,7 +227,18 @@ void BenchmarkRun::plan_rays() {
   plan_ = make_ray_plan(scene_, optics, light_, config_.run.ray_types, config_.run.ray_types_explicit,
                         config_.render.max_depth);
   for (const auto& w : plan_.warnings) fmt::print(stderr, "warning: {}\n", w);
-  tracer_.emplace(scene_, optics, light_, whitted_params(plan_, shading));
+  tracer_.emplace(scene_, optics, light_, whitted_params(plan_, shading, config_.render.ray_offset_scale));
+  WhittedParams exact = tracer_->params();
+  exact.ray_offset_scale = 1.f;
+  if (config_.run.deep_reference && (exact.reflection || exact.refraction)) {
+    exact.max_depth = std::max(exact.max_depth, config_.run.reference_depth);
+    exact.min_throughput = 0.f;
+  }
+  const WhittedParams& run = tracer_->params();
+  separate_reference_ = width_ != full_width_ || height_ != full_height_ ||
+                        run.ray_offset_scale != exact.ray_offset_scale || run.max_depth != exact.max_depth ||
+                        run.min_throughput != exact.min_throughput;
+  if (separate_reference_) reference_tracer_.emplace(scene_, optics, light_, exact);
 }
 
 // The output folder, run.json (status "running") and frames.csv.
@@ -282,18 +314,29 @@ void BenchmarkRun::run_frame(int frame) {
 }
 
 void BenchmarkRun::update_truth(const PinholeCamera& camera, const RayTree& tree) {
-  FrameTruth& t = truth_frame_;
-  t.res = trace_tree(*truth_, camera, tree);
-  t.image = tracer_->composite(tree, t.res);
-  // Direct light with shadows only (what the OQ method's frame path renders); when the plan casts
-  // no shadow rays the ground truth casts its own, by the same rule.
-  if (want_frame_) {
-    const std::optional<std::size_t> primary_set = tree.find(RayType::primary, 0);
-    const std::optional<std::size_t> shadow0 = tree.find(RayType::shadow, 0);
+  truth_frame_.res = trace_tree(*truth_, camera, tree);
+  shade_truth(truth_frame_, *tracer_, camera, tree);
+  if (!separate_reference_) return;
+  // The reference: truth builds and casts its own exact, deep rays at the full resolution.
+  const PinholeCamera full(camera.pose(), full_width_, full_height_);
+  const RayTree reference_tree = trace_ray_tree(*truth_, *reference_tracer_, full, &reference_frame_.res);
+  shade_truth(reference_frame_, *reference_tracer_, full, reference_tree);
+}
+
+void BenchmarkRun::shade_truth(FrameTruth& t, const WhittedTracer& tracer, const PinholeCamera& camera,
+                               const RayTree& tree) {
+  t.image = tracer.composite(tree, t.res);
+  const std::optional<std::size_t> primary_set = tree.find(RayType::primary, 0);
+  t.primary = t.res.hits[*primary_set];
+  // Direct light with shadows only (what the OQ method's frame path renders) and the lit decisions;
+  // when the plan casts no shadow rays the ground truth casts its own, by the same rule.
+  const std::optional<std::size_t> shadow0 = tree.find(RayType::shadow, 0);
+  if (want_frame_ || shadow0) {
     RayImage own_shadows;
     std::vector<std::uint8_t> own_occluded;
     if (!shadow0) {
-      own_shadows = make_shadow_rays(scene_, t.res.hits[*primary_set], width_, height_, camera.origin(), light_);
+      own_shadows = make_shadow_rays(scene_, t.primary, camera.width(), camera.height(), camera.origin(), light_,
+                                     tracer.params().ray_offset_scale);
       own_occluded.assign(own_shadows.rays.size(), 0);
       FrameStats ignored;
       truth_->trace_occluded(RaySet{RayType::shadow, 0}, own_shadows, own_occluded, ignored);
@@ -301,12 +344,20 @@ void BenchmarkRun::update_truth(const PinholeCamera& camera, const RayTree& tree
     const RayImage& shadow_rays = shadow0 ? tree.sets[*shadow0].rays : own_shadows;
     const std::span<const std::uint8_t> occluded =
         shadow0 ? std::span<const std::uint8_t>(t.res.occluded[*shadow0]) : std::span<const std::uint8_t>(own_occluded);
-    t.direct =
-        shade_direct(scene_, camera, light_, t.res.hits[*primary_set], &shadow_rays, occluded, tracer_->params());
+    t.direct = shade_direct(scene_, camera, light_, t.primary, &shadow_rays, occluded, tracer.params());
     t.lit = lit_pixels(shadow_rays, occluded);
   }
   t.valid = true;
   t.pose = camera.pose();
+}
+
+double BenchmarkRun::psnr_against_reference(const RgbImage& img, const RgbImage& reference_img) const {
+  return psnr_db(rmse(resample_image(img, full_width_, full_height_, reconstruction_), reference_img));
+}
+
+ShadowErrors BenchmarkRun::lit_against_reference(std::span<const std::uint8_t> lit) const {
+  const FrameTruth& r = reference();
+  return lit_errors(lit, width_, height_, r.lit, r.primary, full_width_, full_height_);
 }
 
 // One method's rows of a frame: a row per ray set it casts, zero rows for ray types the scene
@@ -350,6 +401,11 @@ void BenchmarkRun::cast_ray_sets(MethodState& m, const FrameInput& in, RayTreeRe
         const ShadowErrors e = shadow_errors(set.rays, res.occluded[i], truth.occluded[i]);
         row.false_occlusion = e.false_occlusion;
         row.false_light = e.false_light;
+        if (set.bounce == 0) {  // the primary surface's shadow rays: its lit decisions per pixel
+          const ShadowErrors r = lit_against_reference(lit_pixels(set.rays, res.occluded[i]));
+          row.ref_false_occlusion = r.false_occlusion;
+          row.ref_false_light = r.false_light;
+        }
       } else {
         row.hit_agreement = hit_agreement(res.hits[i], truth.hits[i], set.rays, set.camera);
         row.triangle_agreement = triangle_agreement(res.hits[i], truth.hits[i], set.rays, set.camera);
@@ -383,9 +439,11 @@ void BenchmarkRun::compare_whitted_image(const MethodState& m, const FrameInput&
   const RgbImage img = tracer_->composite(in.tree, res);
   if (truth_) {
     const double e = rmse(img, truth_frame_.image);
+    const double ref = psnr_against_reference(img, reference().image);
     for (auto& r : rows) {
       r.rmse = e;
       r.psnr_db = psnr_db(e);
+      r.psnr_ref_db = ref;
     }
   }
   if (!in.write_images) return;
@@ -419,6 +477,10 @@ std::optional<FrameRow> BenchmarkRun::render_frame_row(MethodState& m, const Fra
     row.frame_shadow_agreement_exact = a.exact;
     row.false_occlusion = a.errors.false_occlusion;
     row.false_light = a.errors.false_light;
+    row.psnr_ref_db = psnr_against_reference(img, reference().direct);
+    const ShadowErrors r = lit_against_reference(lit_pixels(fr->frame_shadow_rays(), fr->frame_shadow_occluded()));
+    row.ref_false_occlusion = r.false_occlusion;
+    row.ref_false_light = r.false_light;
   }
   if (in.write_images) {
     write_image_file(img, fmt::format("{}-{}-frame-f{:04d}", scene_.name, m.name, in.frame));
@@ -433,6 +495,10 @@ void BenchmarkRun::write_truth_images(int frame) const {
   write_image_file(truth_frame_.image, fmt::format("{}-groundtruth-f{:04d}", scene_.name, frame));
   if (want_frame_)
     write_image_file(truth_frame_.direct, fmt::format("{}-groundtruth-direct-f{:04d}", scene_.name, frame));
+  if (!separate_reference_) return;
+  write_image_file(reference_frame_.image, fmt::format("{}-reference-f{:04d}", scene_.name, frame));
+  if (want_frame_)
+    write_image_file(reference_frame_.direct, fmt::format("{}-reference-direct-f{:04d}", scene_.name, frame));
 }
 
 void BenchmarkRun::add_to_totals(const std::string& method, const FrameRow& r) {

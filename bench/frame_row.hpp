@@ -30,6 +30,10 @@ struct FrameRow {
   // rays) false occlusion and false light, fractions of the active rays (ShadowErrors).
   std::optional<std::uint64_t> wrong_hits;
   std::optional<double> t_rel_err_max, t_rel_err_mean, false_occlusion, false_light;
+  // Against the run's reference (RunConfig: truth on the exact, full-resolution, deep rays): the
+  // method's image (reconstructed to the full resolution) and, for bounce-0 shadow rows and frame
+  // rows, its per-pixel lit decisions (fractions of the reference's surface pixels).
+  std::optional<double> psnr_ref_db, ref_false_occlusion, ref_false_light;
   FrameStats stats;
 
   double mrays_s() const { return cast_ms > 0.0 ? double(rays) / (cast_ms * 1e3) : 0.0; }

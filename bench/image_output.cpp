@@ -1,5 +1,7 @@
 #include "bench/image_output.hpp"
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -44,6 +46,21 @@ RgbImage side_by_side(const RgbImage& left, const RgbImage& right) {
     for (int x = 0; x < right.width && y < right.height; ++x)
       out.pixels[std::size_t(y) * out.width + left.width + gap + x] = right.pixels[std::size_t(y) * right.width + x];
   }
+  return out;
+}
+
+RgbImage resample_image(const RgbImage& image, int width, int height, Reconstruction how) {
+  if (image.width == width && image.height == height) return image;
+  const OIIO::ImageSpec in_spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf src(in_spec, const_cast<glm::vec3*>(image.pixels.data()));  // wraps, read only here
+  OIIO::ImageBuf dst(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT));
+  if (!OIIO::ImageBufAlgo::resample(dst, src, how == Reconstruction::Bilinear))
+    throw std::runtime_error("resampling an image failed: " + dst.geterror());
+  RgbImage out;
+  out.width = width;
+  out.height = height;
+  out.pixels.resize(std::size_t(width) * std::size_t(height));
+  dst.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, out.pixels.data());
   return out;
 }
 

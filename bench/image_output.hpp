@@ -11,4 +11,9 @@ void write_image(const RgbImage& image, const std::filesystem::path& base);
 // `left` and `right` next to each other (same height), 8 white pixels apart: method | ground truth.
 RgbImage side_by_side(const RgbImage& left, const RgbImage& right);
 
+// `image` resampled to width x height (OpenImageIO's ImageBufAlgo::resample, the image windows
+// mapped onto each other): nearest pixel, or bilinear. The image itself when the sizes are equal.
+enum class Reconstruction { Nearest, Bilinear };
+RgbImage resample_image(const RgbImage& image, int width, int height, Reconstruction how);
+
 }  // namespace oqbench

@@ -102,6 +102,35 @@ ShadowErrors shadow_errors(const RayImage& rays, std::span<const std::uint8_t> a
   return e;
 }
 
+ShadowErrors lit_errors(std::span<const std::uint8_t> lit, int lit_width, int lit_height,
+                        std::span<const std::uint8_t> reference_lit, std::span<const Hit> reference_primary,
+                        int reference_width, int reference_height) {
+  const std::size_t n = std::size_t(reference_width) * std::size_t(reference_height);
+  if (lit.size() != std::size_t(lit_width) * std::size_t(lit_height) || reference_lit.size() != n ||
+      reference_primary.size() != n)
+    throw std::logic_error("lit_errors: sizes differ");
+  std::size_t surface = 0, acne = 0, leak = 0;
+  for (int y = 0; y < reference_height; ++y)
+    for (int x = 0; x < reference_width; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(reference_width) + std::size_t(x);
+      if (!reference_primary[i].hit()) continue;
+      ++surface;
+      // The nearest pixel of the cast image: the one whose area holds this pixel's centre.
+      const int lx = std::min(lit_width - 1, int((x + 0.5) * lit_width / reference_width));
+      const int ly = std::min(lit_height - 1, int((y + 0.5) * lit_height / reference_height));
+      const bool got = lit[std::size_t(ly) * std::size_t(lit_width) + std::size_t(lx)] != 0;
+      const bool ref = reference_lit[i] != 0;
+      acne += ref && !got;
+      leak += !ref && got;
+    }
+  ShadowErrors e;
+  if (surface) {
+    e.false_occlusion = double(acne) / double(surface);
+    e.false_light = double(leak) / double(surface);
+  }
+  return e;
+}
+
 std::vector<std::uint8_t> lit_pixels(const RayImage& shadow_rays, std::span<const std::uint8_t> occluded) {
   if (occluded.size() != shadow_rays.rays.size()) throw std::logic_error("lit_pixels: sizes differ");
   std::vector<std::uint8_t> lit(occluded.size());

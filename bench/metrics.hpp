@@ -40,6 +40,13 @@ struct ShadowErrors {
   double false_light = 0.0;      // not occluded in `a`, occluded in `b`: light leaking through
 };
 ShadowErrors shadow_errors(const RayImage& rays, std::span<const std::uint8_t> a, std::span<const std::uint8_t> b);
+// Per-pixel lit decisions against a reference's at another resolution: each reference pixel takes
+// the nearest of `lit` (lit_width x lit_height); over the pixels where `reference_primary` has a
+// hit, the fractions shadowed where the reference is lit (false_occlusion) and lit where it is
+// shadowed (false_light).
+ShadowErrors lit_errors(std::span<const std::uint8_t> lit, int lit_width, int lit_height,
+                        std::span<const std::uint8_t> reference_lit, std::span<const Hit> reference_primary,
+                        int reference_width, int reference_height);
 // Per pixel: 1 where the light reaches the surface (an active shadow ray that is not occluded),
 // else 0 (occluded, no surface, or a surface facing away from the light: make_shadow_rays' rule).
 std::vector<std::uint8_t> lit_pixels(const RayImage& shadow_rays, std::span<const std::uint8_t> occluded);

@@ -82,7 +82,7 @@ std::vector<OpticalProperties> scene_optics(const Scene& scene, const ShadingCon
   return out;
 }
 
-WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading) {
+WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading, float ray_offset_scale) {
   WhittedParams p;
   p.max_depth = plan.max_depth;
   p.shadows = plan.runs(RayType::shadow);
@@ -90,6 +90,7 @@ WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading) 
   p.refraction = plan.runs(RayType::refraction);
   p.min_throughput = shading.min_throughput;
   p.environment = shading.environment;
+  p.ray_offset_scale = ray_offset_scale;
   return p;
 }
 

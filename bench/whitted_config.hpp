@@ -42,6 +42,6 @@ std::vector<OpticalProperties> scene_optics(const Scene& scene, const ShadingCon
 
 // The Whitted tracer's parameters for a run: the ray types the plan runs, its depth, and the
 // [shading] settings.
-WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading);
+WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading, float ray_offset_scale = 1.f);
 
 }  // namespace oqbench

@@ -41,7 +41,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 # tradeoff: the speed/accuracy trade (scripts/tradeoff.py draws it). Not a grid but a list of
 # points: the exact default, each approximate setting alone over its values, and a few
 # combinations. Runs the OQ method and the Embree 16-wide tracer (whose own approximation is
-# [reference] embree_robust = false) on primary and shadow rays and the frame, validated by truth.
+# [reference] embree_robust = false) on primary and shadow rays and the frame, validated by truth;
+# the [render] and [shading] approximations are measured against the run's exact deep reference
+# (max_depth and min_throughput only matter with reflection or refraction rays in run.ray_types).
 TRADEOFF_POINTS = (
     [{}]
     + [{"oq.visibility_threshold": v} for v in ("1", "4", "16", "64")]
@@ -50,6 +52,11 @@ TRADEOFF_POINTS = (
     + [{"oq.robust_numerics": "false"}]
     + [{"oq.frame_depth": v} for v in ('"depth24"', '"depth16"')]
     + [{"reference.embree_robust": "false"}]
+    + [{"render.ray_offset_scale": v} for v in ("0", "0.1", "10", "100")]
+    + [{"render.resolution_scale": "0.5"}, {"render.resolution_scale": "0.5", "render.reconstruction": '"nearest"'},
+       {"render.resolution_scale": "0.7071"}]
+    + [{"render.max_depth": v} for v in ("1", "2")]
+    + [{"shading.min_throughput": v} for v in ("0.01", "0.1")]
     + [{"oq.query_stride": "2", "oq.invisible_requery_interval": "4"},
        {"oq.visibility_threshold": "4", "oq.robust_numerics": "false"},
        {"oq.query_stride": "2", "oq.invisible_requery_interval": "4", "oq.robust_numerics": "false"}]

@@ -8,7 +8,9 @@ Reads every complete point of a sweep (sweep.py, e.g. --preset tradeoff) and, pe
 x ray type, takes each point's cost (cast ms per frame: the mean over frames of the sum over
 bounces) and its error (1 - the worst frame's agreement with truth: hit_agreement for
 primary/reflection/refraction rays, shadow_agreement for shadow rays, frame_shadow_agreement_exact
-for the frame; and the worst frame's psnr_db). A point only counts for the methods its settings
+for the frame, and for the primary surface's shadow rays and the frame also 1 - ref_false_occlusion
+- ref_false_light, the lit decisions per pixel against the run's reference; and the worst frame's
+psnr_ref_db, against the reference, or psnr_db where a run has none). A point only counts for the methods its settings
 reach (oq.* keys: the OQ method; reference.*: the Embree tracers and truth; other sections: every
 method; the frame's own keys, oq.frame_*, only the frame); for the others it is the exact point
 again and is left out. Writes into DIR (default
@@ -109,7 +111,12 @@ def measure(run: summarize.Run, skip_frames: int) -> dict[tuple, dict]:
             continue
         column = AGREEMENT_COLUMN.get(key[2])
         agreements = [r[column] for rows in kept for r in rows if column and r.get(column) is not None]
-        psnrs = [r["psnr_db"] for rows in kept for r in rows if r.get("psnr_db") is not None]
+        # Per pixel against the run's reference (the exact, full-resolution, deep rays): what the
+        # same-ray agreement cannot see of a [render] or [shading] approximation.
+        agreements += [1.0 - r["ref_false_occlusion"] - r["ref_false_light"] for rows in kept for r in rows
+                       if r.get("ref_false_occlusion") is not None and r.get("ref_false_light") is not None]
+        psnrs = [r["psnr_ref_db"] if r.get("psnr_ref_db") is not None else r["psnr_db"] for rows in kept for r in rows
+                 if r.get("psnr_ref_db") is not None or r.get("psnr_db") is not None]
         out[key] = {"cost_ms": sum(sum(r["cast_ms"] for r in rows) for rows in kept) / len(kept),
                     "agreement": min(agreements) if agreements else None,
                     "psnr_db": min(psnrs) if psnrs else None, "frames": len(kept)}

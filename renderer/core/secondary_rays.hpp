@@ -15,14 +15,18 @@ namespace oqbench {
 glm::vec3 hit_position(const Scene& scene, const Hit& hit);
 
 // Offset rule: push p along the geometric normal n (unit, on the side the new ray leaves) by
-//   eps = 1e-5 * scene_diagonal + 64 ulp(max |p_i|)
+//   eps = scale * (1e-5 * scene_diagonal + 64 ulp(max |p_i|))
 // which is scale-aware (tiny and huge scenes) and never smaller than the float spacing at p.
-float offset_epsilon(const glm::vec3& p, float scene_diagonal);
-glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& unit_normal, float scene_diagonal);
+// `scale` ([render] ray_offset_scale, ShadingParams) is 1 for the exact rule; other values are an
+// approximation that trades self-intersection (smaller: shadow acne) against light leaking
+// through thin geometry (larger).
+float offset_epsilon(const glm::vec3& p, float scene_diagonal, float scale = 1.f);
+glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& unit_normal, float scene_diagonal, float scale = 1.f);
 
 // The shadow ray of one hit seen from `eye` (the rule below), or Ray::inactive() when the hit is a
 // miss, on a degenerate triangle, or on a surface facing away from the light as seen from `eye`.
-Ray shadow_ray(const Scene& scene, const Hit& hit, const glm::vec3& eye, const glm::vec3& light, float scene_diagonal);
+Ray shadow_ray(const Scene& scene, const Hit& hit, const glm::vec3& eye, const glm::vec3& light, float scene_diagonal,
+               float offset_scale = 1.f);
 
 // Shadow rays from the primary hits (seen from `eye`) towards the point light: origin offset to the
 // viewer's side of the surface, direction = light - origin (not normalised), tnear = 0,
@@ -30,6 +34,6 @@ Ray shadow_ray(const Scene& scene, const Hit& hit, const glm::vec3& eye, const g
 // missed, hits on degenerate triangles, and points whose surface faces away from the light as seen
 // from the eye (unlit without a test: the shading knows it from the normals).
 RayImage make_shadow_rays(const Scene& scene, std::span<const Hit> primary, int width, int height, const glm::vec3& eye,
-                          const glm::vec3& light);
+                          const glm::vec3& light, float offset_scale = 1.f);
 
 }  // namespace oqbench

@@ -14,6 +14,8 @@ struct ShadingParams {
   glm::vec3 environment = kBackground;  // colour of secondary rays that leave the scene ([shading] environment)
   float min_throughput = 1e-3f;         // reflection/refraction rays whose weight falls below this in every
                                         // channel are not cast ([shading] min_throughput)
+  float ray_offset_scale = 1.f;         // multiplies the offset rule of secondary ray origins
+                                        // (renderer/core/secondary_rays.hpp; [render] ray_offset_scale)
 };
 
 }  // namespace oqbench

@@ -26,6 +26,7 @@ void set_frame_view(const GlShaderProgram& p, const FrameView& v) {
   p.set("u_cam_dv", v.cam_dv);
   p.set("u_light", v.light);
   p.set("u_scene_diagonal", v.scene_diagonal);
+  p.set("u_offset_scale", v.offset_scale);
 }
 
 void draw_fullscreen() { glDrawArrays(GL_TRIANGLES, 0, 3); }

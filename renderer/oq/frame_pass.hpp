@@ -19,6 +19,7 @@ struct FrameView {
   glm::vec3 cam_org{0.f}, cam_w{0.f}, cam_du{0.f}, cam_dv{0.f};
   glm::vec3 light{0.f};
   float scene_diagonal = 0.f;
+  float offset_scale = 1.f;  // ShadingParams::ray_offset_scale
 };
 void set_frame_view(const GlShaderProgram& program, const FrameView& view);
 

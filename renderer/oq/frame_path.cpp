@@ -96,6 +96,7 @@ RgbImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& light
   view_.cam_dv = camera.dv();
   view_.light = light;
   view_.scene_diagonal = scene_.bounds().diagonal();
+  view_.offset_scale = shading.ray_offset_scale;
   for (const GlShaderProgram* p :
        {&shading_, &ray_init_, &composite_, &reflect_init_, &reflect_shadow_, &reflect_shade_})
     if (*p) set_frame_view(*p, view_);

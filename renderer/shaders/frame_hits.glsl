@@ -9,6 +9,7 @@ layout(std430, binding = MATERIAL_BINDING) readonly buffer MaterialBuffer { GpuM
 layout(std430, binding = VERTEX_BINDING) readonly buffer VertexBuffer { float vertex_data[]; };
 
 uniform float u_scene_diagonal;
+uniform float u_offset_scale;  // [render] ray_offset_scale: 1 is the exact rule
 
 vec3 corner_position(uint tri, uint k) {
   const uint b = uint(VERTEX_FLOATS) * (3u * tri + k);
@@ -52,12 +53,12 @@ Surface surface_at(uint tri, float u, float v, vec3 from) {
   return s;
 }
 
-// eps = 1e-5 * scene diagonal + 64 ulp(max |p_i|), along the unit normal n.
+// eps = scale * (1e-5 * scene diagonal + 64 ulp(max |p_i|)), along the unit normal n.
 vec3 offset_origin(vec3 p, vec3 n) {
   const vec3 ap = abs(p);
   const float m = max(max(ap.x, ap.y), ap.z);
   const float ulp = uintBitsToFloat(floatBitsToUint(m) + 1u) - m;
-  return p + (1.0e-5 * u_scene_diagonal + 64.0 * ulp) * n;
+  return p + (u_offset_scale * (1.0e-5 * u_scene_diagonal + 64.0 * ulp)) * n;
 }
 
 bool faces_light(Surface s, vec3 light) { return dot(s.ng, normalize(light - s.p)) > 0.0; }

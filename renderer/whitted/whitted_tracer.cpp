@@ -106,7 +106,7 @@ int WhittedTracer::add_shadow_set(RayTree& tree, int level, const RayTreeResults
         const std::uint32_t mid = scene_->material_ids[h.prim];
         if (!takes_direct_light(scene_->materials[mid], optics_[mid])) continue;
         // make_shadow_rays' rule, with the ray's origin as the eye.
-        out.rays.rays[offset + i] = shadow_ray(*scene_, h, ray.org, light_, diagonal_);
+        out.rays.rays[offset + i] = shadow_ray(*scene_, h, ray.org, light_, diagonal_, params_.ray_offset_scale);
       }
     });
     offset += n;
@@ -154,7 +154,7 @@ WhittedTracer::Children WhittedTracer::scatter_children(const RayTree& tree, con
         for (int k = 0; k < 2; ++k) {
           if (!want[k] || !(max_component(w[k]) >= params_.min_throughput) || !any_positive(w[k])) continue;
           Ray c;
-          c.org = offset_origin(sp.p, side[k], diagonal_);
+          c.org = offset_origin(sp.p, side[k], diagonal_, params_.ray_offset_scale);
           c.dir = dir[k];
           c.tnear = 0.f;
           c.tfar = kInfinity;

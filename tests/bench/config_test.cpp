@@ -70,6 +70,39 @@ TEST(Config, OutOfRangeAndBadRayType) {
   EXPECT_NE(e.find("ambient"), std::string::npos) << e;
 }
 
+TEST(Config, ApproximateRenderSettingsAndTheReference) {
+  const BenchConfig d = load_config(write_config("empty.toml", ""), {});
+  EXPECT_EQ(d.render.ray_offset_scale, 1.f);
+  EXPECT_EQ(d.render.resolution_scale, 1.0);
+  EXPECT_EQ(d.render.reconstruction, "bilinear");
+  EXPECT_TRUE(d.run.deep_reference);
+  EXPECT_EQ(d.run.reference_depth, 8);
+  const BenchConfig c = load_config(write_config("approx.toml", R"([render]
+ray_offset_scale = 0
+resolution_scale = 0.5
+reconstruction = "nearest"
+[run]
+deep_reference = false
+reference_depth = 12
+)"),
+                                    {});
+  EXPECT_EQ(c.render.ray_offset_scale, 0.f);
+  EXPECT_EQ(c.render.resolution_scale, 0.5);
+  EXPECT_EQ(c.render.reconstruction, "nearest");
+  EXPECT_FALSE(c.run.deep_reference);
+  EXPECT_EQ(c.run.reference_depth, 12);
+  EXPECT_NE(error_of(write_config("o.toml", "[render]\nray_offset_scale = -1\n")).find("render.ray_offset_scale"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_config("r.toml", "[render]\nresolution_scale = 0\n")).find("render.resolution_scale"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_config("r2.toml", "[render]\nresolution_scale = 1.5\n")).find("must be within (0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_config("k.toml", "[render]\nreconstruction = \"cubic\"\n")).find("render.reconstruction"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_config("d.toml", "[run]\nreference_depth = 17\n")).find("run.reference_depth"),
+            std::string::npos);
+}
+
 TEST(Config, SyntaxErrorHasLine) {
   const std::string e = error_of(write_config("syntax.toml", "[render]\nwidth = = 3\n"));
   EXPECT_NE(e.find("syntax.toml:2:"), std::string::npos) << e;

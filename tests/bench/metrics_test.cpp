@@ -62,6 +62,19 @@ TEST(Metrics, ShadowErrorsSplitAcneFromLeaks) {
   EXPECT_EQ(none.false_light, 0.0);
 }
 
+TEST(Metrics, LitErrorsAgainstAFullResolutionReference) {
+  // Cast at 2 x 1, the reference at 4 x 2: each reference pixel takes the cast pixel over it.
+  const std::vector<std::uint8_t> lit{1, 0};
+  const std::vector<std::uint8_t> ref_lit{1, 1, 1, 0,  //
+                                          0, 0, 0, 0};
+  std::vector<Hit> ref_primary(8, Hit{1.f, 0, 0.f, 0.f});
+  ref_primary[4] = Hit{};  // no surface: not counted
+  const ShadowErrors e = lit_errors(lit, 2, 1, ref_lit, ref_primary, 4, 2);
+  EXPECT_DOUBLE_EQ(e.false_occlusion, 1.0 / 7.0);  // pixel 2: lit in the reference, the cast pixel 1 is not
+  EXPECT_DOUBLE_EQ(e.false_light, 1.0 / 7.0);      // pixel 5: shadowed in the reference, cast pixel 0 lit
+  EXPECT_THROW(lit_errors(lit, 2, 2, ref_lit, ref_primary, 4, 2), std::logic_error);
+}
+
 TEST(Metrics, RmseAndPsnr) {
   RgbImage a{1, 2, {glm::vec3(0.f), glm::vec3(1.f)}};
   RgbImage b{1, 2, {glm::vec3(0.f), glm::vec3(0.f)}};

@@ -281,3 +281,93 @@ def test_a_failed_run_says_failed_with_its_error(run, tmp_path):
     assert meta["status"] == "failed" and meta["frames_done"] == 0
     assert "device index 99" in meta["error"] and meta["error"] in p.stderr
     assert (out / "frames.csv").read_text().startswith("scene,method,")  # the header, no torn row
+
+
+# ------------------------------------------------------------------------ approximate render settings
+# A floor and, 5 cm above it, a plate that shades the floor below it from a light high above; the
+# camera looks into the gap under the plate with a narrow field of view.
+GAP_OBJ = """\
+v -2 0 -2
+v 2 0 -2
+v 2 0 2
+v -2 0 2
+v -1 0.05 -1
+v 1 0.05 -1
+v 1 0.05 1
+v -1 0.05 1
+f 1 3 2
+f 1 4 3
+f 5 6 7
+f 5 7 8
+"""
+GAP_TOML = """\
+[scene]
+path = "gap.obj"
+light = [0.0, 3.0, 0.0]
+[render]
+width = 64
+height = 48
+[camera]
+type = "static"
+frames = 1
+position = [0.0, 0.025, 4.0]
+look_at = [0.0, 0.02, 0.0]
+fov = 5.0
+[run]
+methods = ["embree-packet16"]
+ray_types = ["primary", "shadow"]
+"""
+
+
+def shadow_row(out):
+    return next(r for r in read_csv(out / "frames.csv") if r["ray_type"] == "shadow" and r["bounce"] == "0")
+
+
+def test_ray_offset_scale_leaks_light_through_thin_gaps(run, tmp_path):
+    (tmp_path / "gap.obj").write_text(GAP_OBJ)
+    (tmp_path / "gap.toml").write_text(GAP_TOML)
+    rows = {}
+    for scale in (1, 0, 2000):  # 2000 x the rule: about 11 cm, above the 5 cm plate
+        out = tmp_path / f"s{scale}"
+        p = run("run", "gap.toml", "--out", out, "--no-progress", "--set", f"render.ray_offset_scale={scale}")
+        assert p.returncode == 0, p.stderr
+        rows[scale] = shadow_row(out)
+    # The exact rule: the run is its own reference, nothing is wrong.
+    assert float(rows[1]["ref_false_light"]) == 0 and float(rows[1]["ref_false_occlusion"]) == 0
+    assert rows[1]["psnr_ref_db"] == rows[1]["psnr_db"]
+    # 2000 x: the floor under the plate is lit. The same-ray columns cannot see it (truth casts the
+    # same leaking rays), the reference's can.
+    assert float(rows[2000]["shadow_agreement"]) >= 0.9995
+    assert float(rows[2000]["ref_false_light"]) > 0.25, rows[2000]["ref_false_light"]  # measured 0.333
+    assert float(rows[2000]["psnr_ref_db"]) < 25  # measured 17.1 dB (163 dB with the exact rule)
+    # No offset: the origins lie on their surfaces and the lit floor shadows itself (acne).
+    assert float(rows[0]["ref_false_occlusion"]) > 0.25, rows[0]["ref_false_occlusion"]  # measured 0.333
+
+
+def test_resolution_scale_and_deep_reference(run, tmp_path):
+    def go(name, *sets):
+        out = tmp_path / name
+        args = []
+        for s in sets:
+            args += ["--set", s]
+        p = run(*SMALL, "--out", out, "--set", 'run.methods=["embree-packet16"]', "--set", "camera.frames=1", *args)
+        assert p.returncode == 0, p.stderr
+        return {(r["ray_type"], r["bounce"]): r for r in read_csv(out / "frames.csv")}, json.loads(
+            (out / "run.json").read_text())
+    full, _ = go("full")
+    half, meta = go("half", "render.resolution_scale=0.5")
+    nearest, _ = go("nearest", "render.resolution_scale=0.5", 'render.reconstruction="nearest"')
+    shallow, _ = go("shallow", "render.max_depth=1")
+    plain, _ = go("plain", "run.deep_reference=false")
+    primary = ("primary", "0")
+    assert (int(half[primary]["width"]), int(half[primary]["height"]), int(half[primary]["rays"])) == (32, 24, 32 * 24)
+    assert meta["config"]["render"]["resolution_scale"] == 0.5
+    # Against the deep full-resolution reference: fewer pixels and fewer bounces cost accuracy.
+    ref = {k: float(v[primary]["psnr_ref_db"]) for k, v in
+           {"full": full, "half": half, "nearest": nearest, "shallow": shallow}.items()}
+    assert ref["half"] < ref["full"] - 3 and ref["nearest"] < ref["full"] - 3, ref
+    assert ref["half"] != ref["nearest"]
+    assert ref["shallow"] < ref["full"], ref  # max_depth 1 against depth 8; the default 3 is closer
+    # Without the deep reference (and without approximations) the reference is truth itself.
+    assert plain[primary]["psnr_ref_db"] == plain[primary]["psnr_db"]
+    assert float(half[primary]["hit_agreement"]) >= 0.9996  # the rays it casts are right

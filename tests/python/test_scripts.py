@@ -373,7 +373,7 @@ def test_sweep_preset_and_conflicts(tmp_path):
     p = run_script("sweep.py", cfg, "--preset", "tradeoff", "--out", tmp_path / "sw", "--dry-run")
     assert p.returncode == 0, p.stderr
     assert p.stdout.startswith(f"{len(sweep.TRADEOFF_POINTS)} points")
-    assert "[1/18] exact (would run)" in p.stdout and "] query_stride-2__invisible_requery_interval-4 (" in p.stdout
+    assert "[1/" in p.stdout and "] exact (would run)" in p.stdout and "] query_stride-2__invisible_requery_interval-4 (" in p.stdout
     assert "--set oq.visibility_threshold=16" in p.stdout and "--set 'run.methods=[\"oq\",\"embree-packet16\"]'" in p.stdout
     grid, points = sweep.expand_points([{}, {"oq.a": "1"}, {"oq.a": "2", "oq.b": "x"}])
     assert grid == [("oq.a", ["1", "2"]), ("oq.b", ["x"])]

@@ -152,3 +152,27 @@ def test_command_errors_are_one_line(tmp_path):
     assert p.returncode == 2 and "no complete point" in p.stderr
     p = run_tradeoff(sw, "--agreement-budgets", "high")
     assert p.returncode == 2 and "--agreement-budgets" in p.stderr
+
+
+def test_render_settings_are_measured_against_the_reference(tmp_path):
+    # truth casts the same leaking rays (shadow_agreement 1), the reference's lit decisions and
+    # image see the leak: the point's error and PSNR come from those.
+    sw = tmp_path / "sw"
+    sw.mkdir()
+    index = {"points": []}
+    cols = COLUMNS + ["psnr_ref_db", "ref_false_occlusion", "ref_false_light"]
+    for name, values, ref_light, ref_psnr in (("exact", {}, 0.0, 60.0),
+                                              ("ray_offset_scale-100", {"render.ray_offset_scale": "100"}, 0.01, 25.0)):
+        index["points"].append({"name": name, "values": values})
+        d = sw / name
+        d.mkdir()
+        (d / "run.json").write_text(json.dumps({"status": "complete"}))
+        with open(d / "frames.csv", "w", newline="") as f:
+            w = csv.writer(f, lineterminator="\n")
+            w.writerow(cols)
+            w.writerow(["room", "embree-packet16", "shadow", 0, 0, 100, 1.0, "cpu_wall", "", 1.0, 60.0, ref_psnr, 0.0,
+                        ref_light])
+    (sw / "sweep.json").write_text(json.dumps(index))
+    series = tradeoff.build_series(tradeoff.load_points(sw), 0, None)
+    leak = by_point(series[("room", "embree-packet16", "shadow")])["ray_offset_scale-100"]
+    assert abs(leak["agreement"] - 0.99) < 1e-12 and leak["psnr_db"] == 25.0
