@@ -3,6 +3,7 @@
 #include "bench/camera_config.hpp"
 #include "bench/config_table.hpp"
 #include "bench/csv_writer.hpp"
+#include "bench/error_image.hpp"
 #include "bench/frame_accuracy.hpp"
 #include "bench/image_output.hpp"
 #include "bench/json_file.hpp"
@@ -448,9 +449,11 @@ void BenchmarkRun::compare_whitted_image(const MethodState& m, const FrameInput&
   }
   if (!in.write_images) return;
   write_image_file(img, fmt::format("{}-{}-f{:04d}", scene_.name, m.name, in.frame));
-  if (truth_)
-    write_image_file(side_by_side(img, truth_frame_.image),
-                     fmt::format("{}-{}-vs-groundtruth-f{:04d}", scene_.name, m.name, in.frame));
+  if (!truth_) return;
+  write_image_file(side_by_side(img, truth_frame_.image),
+                   fmt::format("{}-{}-vs-groundtruth-f{:04d}", scene_.name, m.name, in.frame));
+  write_image_file(error_heat_map(wrong_rays_per_pixel(in.tree, res, truth_frame_.res), truth_frame_.image),
+                   fmt::format("{}-{}-errors-f{:04d}", scene_.name, m.name, in.frame));
 }
 
 // The thesis's whole frame (only the OQ method has one: rasterized G-buffer, Phong, shadow rays

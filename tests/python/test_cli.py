@@ -78,6 +78,12 @@ def test_images_are_written_on_request(run, tmp_path):
     assert "default-room-embree-packet8-f0000.png" in names
     assert "default-room-embree-packet8-f0002.exr" in names
     assert "default-room-groundtruth-f0000.png" in names
+    # The error heat map: the Embree tracer agrees with truth, so it is truth's image in grey (no
+    # red, orange or yellow pixel).
+    assert "default-room-embree-packet8-errors-f0000.png" in names
+    from PIL import Image  # the pinned requirements' Pillow
+    heat = Image.open(out / "images" / "default-room-embree-packet8-errors-f0000.png").convert("RGB")
+    assert all(r == g == b for r, g, b in heat.getdata())
 
 
 def test_bad_config_is_one_line_error(run, tmp_path):
