@@ -64,7 +64,8 @@ TRADEOFF_POINTS = (
 PRESETS = {
     "tradeoff": {
         "points": TRADEOFF_POINTS,
-        "set": ['run.methods=["oq","embree-packet16"]', 'run.ray_types=["primary","shadow","frame"]'],
+        "set": ['run.methods=["oq","embree-packet16"]', 'run.ray_types=["primary","shadow","frame"]',
+                'run.images=true', 'run.image_frames=[-1]'],
     },
     "thesis-figures": {
         "grid": [("oq.max_leaf_triangles", ["4", "8", "12", "16", "20", "24", "32", "44", "64"]),

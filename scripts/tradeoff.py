@@ -10,7 +10,8 @@ bounces) and its error (1 - the worst frame's agreement with truth: hit_agreemen
 primary/reflection/refraction rays, shadow_agreement for shadow rays, frame_shadow_agreement_exact
 for the frame, and for the primary surface's shadow rays and the frame also 1 - ref_false_occlusion
 - ref_false_light, the lit decisions per pixel against the run's reference; and the worst frame's
-psnr_ref_db, against the reference, or psnr_db where a run has none). A point only counts for the methods its settings
+psnr_ref_db, against the reference, or psnr_db where a run has none; with images, the worst mean
+FLIP error of the method's images, scripts/image_metrics.py). A point only counts for the methods its settings
 reach (oq.* keys: the OQ method; reference.*: the Embree tracers and truth; other sections: every
 method; the frame's own keys, oq.frame_*, only the frame); for the others it is the exact point
 again and is left out. Writes into DIR (default
@@ -34,7 +35,8 @@ import pathlib
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import summarize  # noqa: E402 -- the sibling module
+import image_metrics  # noqa: E402 -- the sibling modules
+import summarize  # noqa: E402
 
 AGREEMENT_COLUMN = {"primary": "hit_agreement", "reflection": "hit_agreement", "refraction": "hit_agreement",
                     "shadow": "shadow_agreement", "frame": "frame_shadow_agreement_exact"}
@@ -96,6 +98,29 @@ def load_points(sweep_dir: pathlib.Path) -> list[dict]:
     return points
 
 
+def flip_of(run_dir: pathlib.Path) -> dict[tuple, float]:
+    """(scene, method, "whitted" | "frame") -> the worst mean FLIP error of the run's images
+    (image_metrics.py; read from its image_metrics.csv, else computed and written); {} without
+    images."""
+    cached = run_dir / "image_metrics.csv"
+    if cached.is_file():
+        with open(cached, newline="") as f:
+            rows = [{**r, "flip_mean": float(r["flip_mean"])} for r in csv.DictReader(f)]
+    elif (run_dir / "images").is_dir():
+        try:
+            rows = image_metrics.evaluate(run_dir)
+        except image_metrics.ImageMetricsError:
+            return {}
+        image_metrics.write_csv(cached, rows)
+    else:
+        return {}
+    worst: dict[tuple, float] = {}
+    for r in rows:
+        key = (r["scene"], r["method"], r["image"])
+        worst[key] = max(worst.get(key, 0.0), r["flip_mean"])
+    return worst
+
+
 def measure(run: summarize.Run, skip_frames: int) -> dict[tuple, dict]:
     """(scene, method, ray_type) -> {"cost_ms", "agreement", "psnr_db", "frames"} of one run."""
     by_frame: dict[tuple, dict[int, list[dict]]] = {}
@@ -136,6 +161,7 @@ def build_series(points: list[dict], skip_frames: int, max_error: float | None) 
     speed-up over exact, dominated, beyond (error above max_error)."""
     series: dict[tuple, list[dict]] = {}
     for p in points:
+        flips = flip_of(p["run"].path)
         for key, m in measure(p["run"], skip_frames).items():
             if p["name"] != EXACT and not any(affects(key[1], key[2], k) for k in p["values"]):
                 continue  # the exact point again for this method
@@ -144,7 +170,8 @@ def build_series(points: list[dict], skip_frames: int, max_error: float | None) 
             series.setdefault(key, []).append({
                 "point": p["name"], "values": p["values"], "cost_ms": m["cost_ms"],
                 "agreement": m["agreement"], "error": max(0.0, 1.0 - m["agreement"]),
-                "psnr_db": m["psnr_db"], "frames": m["frames"]})
+                "psnr_db": m["psnr_db"], "frames": m["frames"],
+                "flip": flips.get((key[0], key[1], "frame" if key[2] == "frame" else "whitted"))})
     for key, entries in series.items():
         entries.sort(key=lambda e: (e["point"] != EXACT, e["cost_ms"]))
         exact = next((e for e in entries if e["point"] == EXACT), None)
@@ -164,7 +191,8 @@ def series_order(key: tuple) -> tuple:
     return (scene, rank, method)
 
 
-def budget_choices(entries: list[dict], agreement_budgets: list[float], psnr_budgets: list[float]) -> list[dict]:
+def budget_choices(entries: list[dict], agreement_budgets: list[float], psnr_budgets: list[float],
+                   flip_budgets: list[float] = ()) -> list[dict]:
     """For each budget, the fastest point within it (None when no point is)."""
     rows = []
     candidates = [e for e in entries if not e["beyond"]]
@@ -174,6 +202,10 @@ def budget_choices(entries: list[dict], agreement_budgets: list[float], psnr_bud
     for b in psnr_budgets:
         within = [e for e in candidates if e["psnr_db"] is not None and e["psnr_db"] >= b]
         rows.append({"budget": f"PSNR >= {b:g} dB", "best": min(within, key=lambda e: e["cost_ms"]) if within else None})
+    if any(e.get("flip") is not None for e in candidates):
+        for b in flip_budgets:
+            within = [e for e in candidates if e.get("flip") is not None and e["flip"] <= b]
+            rows.append({"budget": f"FLIP <= {b:g}", "best": min(within, key=lambda e: e["cost_ms"]) if within else None})
     return rows
 
 
@@ -194,20 +226,22 @@ def write_csv(path: pathlib.Path, series: dict[tuple, list[dict]], front_only: b
     with open(path, "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["scene", "method", "ray_type", "point", "settings", "frames", "cost_ms", "agreement", "error",
-                    "psnr_db", "speedup_vs_exact", "on_front", "note"])
+                    "psnr_db", "flip", "speedup_vs_exact", "on_front", "note"])
         for key in sorted(series, key=series_order):
             for e in series[key]:
                 if front_only and (e["beyond"] or e["dominated"]):
                     continue
                 w.writerow([*key, e["point"], setting_text(e), e["frames"], fmt(e["cost_ms"], ".6g"),
                             fmt(e["agreement"], ".8g"), fmt(e["error"], ".6g"), fmt(e["psnr_db"], ".6g"),
+                            fmt(e.get("flip"), ".6g"),
                             fmt(e["speedup"], ".4g"), "" if e["beyond"] else str(not e["dominated"]).lower(),
                             "beyond --max-error" if e["beyond"] else ""])
                 n += 1
     return n
 
 
-def markdown(series: dict[tuple, list[dict]], agreement_budgets: list[float], psnr_budgets: list[float]) -> str:
+def markdown(series: dict[tuple, list[dict]], agreement_budgets: list[float], psnr_budgets: list[float],
+             flip_budgets: list[float] = ()) -> str:
     lines = ["# Speed/accuracy trade", "",
              "Cost: cast ms per frame (mean over frames, bounces summed). Error: 1 - the worst frame's agreement "
              "with truth. Speed-up: exact cost / cost, measured in the same sweep on the same machine.", ""]
@@ -221,13 +255,14 @@ def markdown(series: dict[tuple, list[dict]], agreement_budgets: list[float], ps
         if not front:
             lines += ["The front is empty (every point is beyond --max-error).", ""]
         else:
-            lines += ["| setting | ms/frame | agreement | min PSNR dB | speed-up |", "|---|---:|---:|---:|---:|"]
+            lines += ["| setting | ms/frame | agreement | min PSNR dB | max FLIP | speed-up |",
+                      "|---|---:|---:|---:|---:|---:|"]
             for e in sorted(front, key=lambda e: e["cost_ms"]):
                 lines.append(f"| {setting_text(e)} | {fmt(e['cost_ms'], '.2f')} | {fmt(e['agreement'], '.6f')} | "
-                             f"{fmt(e['psnr_db'], '.2f')} | {fmt(e['speedup'], '.2f')} |")
+                             f"{fmt(e['psnr_db'], '.2f')} | {fmt(e.get('flip'), '.4f')} | {fmt(e['speedup'], '.2f')} |")
             lines.append("")
         lines += ["| budget | fastest setting within it | ms/frame | speed-up over exact |", "|---|---|---:|---:|"]
-        for b in budget_choices(entries, agreement_budgets, psnr_budgets):
+        for b in budget_choices(entries, agreement_budgets, psnr_budgets, flip_budgets):
             e = b["best"]
             if e is None:
                 lines.append(f"| {b['budget']} | none | | |")
@@ -314,12 +349,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--max-error", type=float, help="leave out points whose error (1 - agreement) exceeds this")
     parser.add_argument("--agreement-budgets", default="0.9999,0.999,0.99")
     parser.add_argument("--psnr-budgets", default="50,40,30")
+    parser.add_argument("--flip-budgets", default="0.02,0.05,0.1",
+                        help="mean FLIP error budgets (runs with images; image_metrics.py)")
     args = parser.parse_args(argv)
     try:
         if args.skip_frames < 0:
             raise TradeoffError("--skip-frames must be >= 0")
         agreement_budgets = parse_floats(args.agreement_budgets, "--agreement-budgets")
         psnr_budgets = parse_floats(args.psnr_budgets, "--psnr-budgets")
+        flip_budgets = parse_floats(args.flip_budgets, "--flip-budgets")
         sweep_dir = pathlib.Path(args.sweep_dir)
         points = load_points(sweep_dir)
         if not points:
@@ -329,7 +367,7 @@ def main(argv: list[str] | None = None) -> int:
         series = build_series(points, args.skip_frames, args.max_error)
         n_all = write_csv(out / "tradeoff.csv", series, front_only=False)
         n_front = write_csv(out / "front.csv", series, front_only=True)
-        (out / "front.md").write_text(markdown(series, agreement_budgets, psnr_budgets))
+        (out / "front.md").write_text(markdown(series, agreement_budgets, psnr_budgets, flip_budgets))
         plots = plot(series, out)
     except TradeoffError as e:
         print(f"tradeoff.py: error: {e}", file=sys.stderr)

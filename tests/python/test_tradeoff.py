@@ -176,3 +176,48 @@ def test_render_settings_are_measured_against_the_reference(tmp_path):
     series = tradeoff.build_series(tradeoff.load_points(sw), 0, None)
     leak = by_point(series[("room", "embree-packet16", "shadow")])["ray_offset_scale-100"]
     assert abs(leak["agreement"] - 0.99) < 1e-12 and leak["psnr_db"] == 25.0
+
+
+def write_images_run(d, scene="room", methods=("oq",), size=(16, 8), test_size=None, reference="groundtruth",
+                     spot=True):
+    """A run folder with a grey reference image and, per method, the same image with a white spot."""
+    from PIL import Image
+    images = d / "images"
+    images.mkdir(parents=True)
+    (d / "run.json").write_text(json.dumps({"status": "complete", "scene": {"name": scene},
+                                            "methods": {m: {} for m in methods}}))
+    Image.new("RGB", size, (90, 90, 90)).save(images / f"{scene}-{reference}-f0000.png")
+    for m in methods:
+        img = Image.new("RGB", test_size or size, (90, 90, 90))
+        if spot:
+            img.putpixel((2, 2), (255, 255, 255))
+        img.save(images / f"{scene}-{m}-f0000.png")
+        img.save(images / f"{scene}-{m}-errors-f0000.png")  # not a method image: skipped
+    return d
+
+
+def test_image_metrics_flip(tmp_path):
+    import image_metrics
+    same = image_metrics.evaluate(write_images_run(tmp_path / "same", spot=False))
+    assert [(r["method"], r["image"], r["against"], r["flip_mean"]) for r in same] == [("oq", "whitted", "groundtruth", 0.0)]
+    spot = image_metrics.evaluate(write_images_run(tmp_path / "spot", reference="reference"), maps=True)
+    assert len(spot) == 1 and spot[0]["against"] == "reference" and 0.0 < spot[0]["flip_mean"] < 0.2
+    assert (tmp_path / "spot" / "images" / "room-oq-f0000-flip.png").is_file()
+    # A half-resolution image is brought to the reference's size first.
+    half = image_metrics.evaluate(write_images_run(tmp_path / "half", size=(16, 8), test_size=(8, 4)))
+    assert half[0]["flip_mean"] > 0.0
+    p = subprocess.run([sys.executable, str(SCRIPTS / "image_metrics.py"), str(tmp_path / "nothing")],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2 and "no images/" in p.stderr
+    # tradeoff.py takes the worst FLIP of each point's images (and caches image_metrics.csv).
+    sw = write_sweep(tmp_path / "sw")
+    for name in ("exact", "visibility_threshold-4"):
+        (sw / name / "run.json").unlink()
+        write_images_run(sw / name, spot=name != "exact")
+        (sw / name / "run.json").write_text(json.dumps({"status": "complete", "scene": {"name": "room"},
+                                                       "methods": {"oq": {}}}))
+    series = tradeoff.build_series(tradeoff.load_points(sw), 0, None)
+    oq = by_point(series[("room", "oq", "primary")])
+    assert oq["exact"]["flip"] == 0.0 and oq["visibility_threshold-4"]["flip"] > 0.0
+    assert (sw / "exact" / "image_metrics.csv").is_file()
+    assert {b["budget"] for b in tradeoff.budget_choices(list(oq.values()), [], [], [0.05])} == {"FLIP <= 0.05"}
