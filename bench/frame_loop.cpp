@@ -439,11 +439,26 @@ void BenchmarkRun::compare_whitted_image(const MethodState& m, const FrameInput&
                                          std::vector<FrameRow>& rows) {
   const RgbImage img = tracer_->composite(in.tree, res);
   if (truth_) {
-    const double e = rmse(img, truth_frame_.image);
+    // A row's rmse / psnr_db: the image with the method's answers for that ray type (every
+    // bounce) and truth's for every other set, against truth's: the error its own rays cause.
+    std::map<std::string, double> by_type;
+    for (const auto& r : rows) {
+      if (r.clock == "none" || by_type.contains(r.ray_type)) continue;
+      RayTreeResults mixed = truth_frame_.res;
+      for (std::size_t i = 0; i < in.tree.sets.size(); ++i)
+        if (ray_type_name(in.tree.sets[i].type) == r.ray_type) {
+          mixed.hits[i] = res.hits[i];
+          mixed.occluded[i] = res.occluded[i];
+        }
+      by_type[r.ray_type] = rmse(tracer_->composite(in.tree, mixed), truth_frame_.image);
+    }
+    // psnr_ref_db: the method's whole image (all its answers) against the reference.
     const double ref = psnr_against_reference(img, reference().image);
     for (auto& r : rows) {
-      r.rmse = e;
-      r.psnr_db = psnr_db(e);
+      if (const auto it = by_type.find(r.ray_type); it != by_type.end()) {
+        r.rmse = it->second;
+        r.psnr_db = psnr_db(it->second);
+      }
       r.psnr_ref_db = ref;
     }
   }

@@ -340,7 +340,7 @@ def test_ray_offset_scale_leaks_light_through_thin_gaps(run, tmp_path):
         rows[scale] = shadow_row(out)
     # The exact rule: the run is its own reference, nothing is wrong.
     assert float(rows[1]["ref_false_light"]) == 0 and float(rows[1]["ref_false_occlusion"]) == 0
-    assert rows[1]["psnr_ref_db"] == rows[1]["psnr_db"]
+    assert float(rows[1]["psnr_ref_db"]) > 150  # measured 163 dB (float rounding of the Embree hits)
     # 2000 x: the floor under the plate is lit. The same-ray columns cannot see it (truth casts the
     # same leaking rays), the reference's can.
     assert float(rows[2000]["shadow_agreement"]) >= 0.9995
@@ -375,5 +375,5 @@ def test_resolution_scale_and_deep_reference(run, tmp_path):
     assert ref["half"] != ref["nearest"]
     assert ref["shallow"] < ref["full"], ref  # max_depth 1 against depth 8; the default 3 is closer
     # Without the deep reference (and without approximations) the reference is truth itself.
-    assert plain[primary]["psnr_ref_db"] == plain[primary]["psnr_db"]
+    assert float(plain[primary]["psnr_ref_db"]) > 120 and float(full[primary]["psnr_ref_db"]) < 100
     assert float(half[primary]["hit_agreement"]) >= 0.9996  # the rays it casts are right
