@@ -56,6 +56,22 @@ HitErrors primary_errors(OqMethod& oq, RayCaster& truth, const PinholeCamera& ca
   return hit_errors(got, test::primary_hits(truth, cam), RayImage(cam.width(), cam.height()), true);
 }
 
+// The first frame's wrong primary hits of the OQ method with `p` (fine_params at SPH depth 2,
+// patches of 16 x 12 pixels) on `scene`.
+std::uint64_t first_frame_wrong_hits(const Scene& scene, OqParams p, RayCaster& truth, const PinholeCamera& cam) {
+  p.sph_depth = 2;
+  OqMethod oq(p);
+  oq.build(scene);
+  return primary_errors(oq, truth, cam).wrong_hits;
+}
+
+// Pixels whose truth hit is the quad of wall_and_quad.
+std::size_t quad_pixels(const Scene& scene, RayCaster& truth, const PinholeCamera& cam) {
+  std::size_t n = 0;
+  for (const Hit& h : test::primary_hits(truth, cam)) n += h.hit() && scene.material_ids[h.prim] == 1;
+  return n;
+}
+
 // The quad covers 4 pixels: a threshold of 8 samples makes every query of its pairs invisible, so
 // its rays see the wall behind. (Patches of at most 8 pixels would be lost whatever they show:
 // the patches here are 16 x 12.)
@@ -65,18 +81,13 @@ TEST(OqApproximations, VisibilityThresholdLosesTrianglesSmallerThanIt) {
   const float px = 2.f * std::tan(glm::radians(30.f)) / 48.f;
   const Scene scene = wall_and_quad(0.5f * px, 0.5f * px, 1.9f * px, 1.9f * px);
   auto truth = test::truth_for(scene);
-  std::size_t on_quad = 0;
-  for (const Hit& h : test::primary_hits(*truth, cam)) on_quad += h.hit() && scene.material_ids[h.prim] == 1;
+  const std::size_t on_quad = quad_pixels(scene, *truth, cam);
   ASSERT_GE(on_quad, 1u);
   ASSERT_LE(on_quad, 8u);
   for (std::uint64_t threshold : {0u, 8u}) {
     OqParams p = fine_params();
-    p.sph_depth = 2;
     p.visibility_threshold = threshold;
-    OqMethod oq(p);
-    oq.build(scene);
-    const HitErrors e = primary_errors(oq, *truth, cam);
-    EXPECT_EQ(e.wrong_hits, threshold == 0 ? 0u : on_quad) << "threshold " << threshold;
+    EXPECT_EQ(first_frame_wrong_hits(scene, p, *truth, cam), threshold == 0 ? 0u : on_quad) << threshold;
   }
 }
 
@@ -89,17 +100,12 @@ TEST(OqApproximations, QueryStrideLosesWhatFallsBetweenTheQueriedRays) {
   // Column 33 (odd): its centre is at x = (33 + 0.5 - 32) px = 1.5 px; rows 20..27.
   const Scene scene = wall_and_quad(1.5f * px, 0.f, 0.5f * px, 8.f * px);
   auto truth = test::truth_for(scene);
-  std::size_t on_quad = 0;
-  for (const Hit& h : test::primary_hits(*truth, cam)) on_quad += h.hit() && scene.material_ids[h.prim] == 1;
+  const std::size_t on_quad = quad_pixels(scene, *truth, cam);
   ASSERT_GE(on_quad, 6u);
   for (int stride : {1, 2}) {
     OqParams p = fine_params();
-    p.sph_depth = 2;
     p.query_stride = stride;
-    OqMethod oq(p);
-    oq.build(scene);
-    const HitErrors e = primary_errors(oq, *truth, cam);
-    EXPECT_EQ(e.wrong_hits, stride == 1 ? 0u : on_quad) << "stride " << stride;
+    EXPECT_EQ(first_frame_wrong_hits(scene, p, *truth, cam), stride == 1 ? 0u : on_quad) << stride;
   }
 }
 
