@@ -377,3 +377,25 @@ def test_resolution_scale_and_deep_reference(run, tmp_path):
     # Without the deep reference (and without approximations) the reference is truth itself.
     assert float(plain[primary]["psnr_ref_db"]) > 120 and float(full[primary]["psnr_ref_db"]) < 100
     assert float(half[primary]["hit_agreement"]) >= 0.9996  # the rays it casts are right
+
+
+def test_approximate_settings_at_their_exact_values_change_nothing(run, tmp_path):
+    """Every approximate setting given at its exact value reproduces the default run bit for bit:
+    every column but the times."""
+    exact = ["oq.visibility_threshold=0", "oq.query_stride=1", "oq.invisible_requery_interval=1",
+             "oq.robust_numerics=true", 'oq.frame_depth="auto"', "render.ray_offset_scale=1",
+             "render.resolution_scale=1", "reference.embree_robust=true"]
+    outs = {}
+    for name, sets in (("default", []), ("explicit", exact)):
+        args = [*SMALL, "--out", tmp_path / name, "--set", 'run.methods=["oq","embree-packet16","truth"]',
+                "--set", 'run.ray_types=["primary","shadow","reflection","refraction","frame"]']
+        for s in sets:
+            args += ["--set", s]
+        p = run(*args)
+        assert p.returncode == 0, p.stderr
+        outs[name] = read_csv(tmp_path / name / "frames.csv")
+    timed = {"cast_ms", "wall_ms", "mrays_s", "build_ms"}
+    strip = [[{k: v for k, v in r.items() if k not in timed and not (k.startswith("pass_") and k.endswith("_ms"))}
+              for r in rows] for rows in outs.values()]
+    assert len(strip[0]) == len(strip[1]) > 20
+    assert strip[0] == strip[1]
