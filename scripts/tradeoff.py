@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The speed/accuracy trade of a sweep (matplotlib: pip install -r scripts/requirements.txt).
 
-    tradeoff.py SWEEP_DIR [--out DIR] [--skip-frames K] [--max-error E]
+    tradeoff.py SWEEP_DIR [--out DIR] [--skip-frames K] [--max-error E] [--exact POINT]
                 [--agreement-budgets 0.9999,0.999,0.99] [--psnr-budgets 50,40,30]
 
 Reads every complete point of a sweep (sweep.py, e.g. --preset tradeoff) and, per scene x method
@@ -24,6 +24,8 @@ SWEEP_DIR/tradeoff):
                   points hollow, the exact default a star, the front a line
 
 --max-error leaves out points whose error exceeds E (their rows say "beyond --max-error").
+--exact names the point that speed-ups are taken against (default "exact", the tradeoff preset's;
+e.g. invisible_requery_interval-1 for a --grid sweep whose first value is the default).
 """
 from __future__ import annotations
 
@@ -156,14 +158,15 @@ def pareto(points: list[dict]) -> None:
                              and (q["cost_ms"] < p["cost_ms"] or q["error"] < p["error"]) for q in points)
 
 
-def build_series(points: list[dict], skip_frames: int, max_error: float | None) -> dict[tuple, list[dict]]:
+def build_series(points: list[dict], skip_frames: int, max_error: float | None,
+                 exact_point: str = EXACT) -> dict[tuple, list[dict]]:
     """(scene, method, ray_type) -> its entries, exact first: point, values, cost, error, psnr,
     speed-up over exact, dominated, beyond (error above max_error)."""
     series: dict[tuple, list[dict]] = {}
     for p in points:
         flips = flip_of(p["run"].path)
         for key, m in measure(p["run"], skip_frames).items():
-            if p["name"] != EXACT and not any(affects(key[1], key[2], k) for k in p["values"]):
+            if p["name"] != exact_point and not any(affects(key[1], key[2], k) for k in p["values"]):
                 continue  # the exact point again for this method
             if m["agreement"] is None:
                 continue  # not validated: no error to plot
@@ -173,8 +176,10 @@ def build_series(points: list[dict], skip_frames: int, max_error: float | None) 
                 "psnr_db": m["psnr_db"], "frames": m["frames"],
                 "flip": flips.get((key[0], key[1], "frame" if key[2] == "frame" else "whitted"))})
     for key, entries in series.items():
-        entries.sort(key=lambda e: (e["point"] != EXACT, e["cost_ms"]))
-        exact = next((e for e in entries if e["point"] == EXACT), None)
+        entries.sort(key=lambda e: (e["point"] != exact_point, e["cost_ms"]))
+        exact = next((e for e in entries if e["point"] == exact_point), None)
+        for e in entries:
+            e["exact"] = e["point"] == exact_point
         for e in entries:
             e["speedup"] = exact["cost_ms"] / e["cost_ms"] if exact and e["cost_ms"] > 0 else None
             e["beyond"] = max_error is not None and e["error"] > max_error
@@ -218,7 +223,8 @@ def fmt(v, spec: str) -> str:
 
 
 def setting_text(e: dict) -> str:
-    return ", ".join(f"{k}={v}" for k, v in e["values"].items()) or "exact (defaults)"
+    text = ", ".join(f"{k}={v}" for k, v in e["values"].items()) or "defaults"
+    return text + " (exact)" if e.get("exact") else text
 
 
 def write_csv(path: pathlib.Path, series: dict[tuple, list[dict]], front_only: bool) -> int:
@@ -270,7 +276,7 @@ def markdown(series: dict[tuple, list[dict]], agreement_budgets: list[float], ps
                 lines.append(f"| {b['budget']} | {setting_text(e)} | {fmt(e['cost_ms'], '.2f')} | "
                              f"{fmt(e['speedup'], '.2f')} |")
         buys_nothing = [e["point"] for e in entries
-                        if e["point"] != EXACT and not e["beyond"] and e["speedup"] is not None and e["speedup"] <= 1.0]
+                        if not e["exact"] and not e["beyond"] and e["speedup"] is not None and e["speedup"] <= 1.0]
         if buys_nothing:
             lines += ["", "No faster than exact here: " + ", ".join(buys_nothing) + "."]
         lines.append("")
@@ -309,7 +315,7 @@ def plot(series: dict[tuple, list[dict]], out: pathlib.Path) -> list[pathlib.Pat
                 ax.step([x(e) for e in front], [e["cost_ms"] for e in front], where="post", color=c, lw=1.2,
                         label=f"{k[1]} front")
             for e in shown:
-                if e["point"] == EXACT:
+                if e["exact"]:
                     ax.scatter([x(e)], [e["cost_ms"]], marker="*", s=180, color=c, edgecolor="black", zorder=4,
                                label=f"{k[1]} exact")
                 else:
@@ -348,6 +354,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("sweep_dir", help="a sweep.py --out folder")
     parser.add_argument("--out", help="output folder (default SWEEP_DIR/tradeoff)")
     parser.add_argument("--skip-frames", type=int, default=0, help="drop each run's first K frames (warm-up)")
+    parser.add_argument("--exact", default=EXACT, help="the point of exact defaults (default: %(default)s)")
     parser.add_argument("--max-error", type=float, help="leave out points whose error (1 - agreement) exceeds this")
     parser.add_argument("--agreement-budgets", default="0.9999,0.999,0.99")
     parser.add_argument("--psnr-budgets", default="50,40,30")
@@ -366,7 +373,7 @@ def main(argv: list[str] | None = None) -> int:
             raise TradeoffError(f"{sweep_dir}: no complete point (run sweep.py first)")
         out = pathlib.Path(args.out) if args.out else sweep_dir / "tradeoff"
         out.mkdir(parents=True, exist_ok=True)
-        series = build_series(points, args.skip_frames, args.max_error)
+        series = build_series(points, args.skip_frames, args.max_error, args.exact)
         n_all = write_csv(out / "tradeoff.csv", series, front_only=False)
         n_front = write_csv(out / "front.csv", series, front_only=True)
         (out / "front.md").write_text(markdown(series, agreement_budgets, psnr_budgets, flip_budgets))

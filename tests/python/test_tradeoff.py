@@ -113,6 +113,15 @@ def test_skip_frames_and_max_error(tmp_path):
     assert not oq["exact"]["beyond"]
 
 
+def test_the_exact_point_can_be_named(tmp_path):
+    points = tradeoff.load_points(write_sweep(tmp_path / "sw"))
+    series = tradeoff.build_series(points, 0, None, exact_point="query_stride-2")
+    oq = by_point(series[("room", "oq", "primary")])
+    assert oq["query_stride-2"]["exact"] and oq["query_stride-2"]["speedup"] == 1.0
+    assert oq["visibility_threshold-4"]["speedup"] == 12.0 / 5.0
+    assert "exact" not in oq  # the preset's exact point is now one setting among others: it sets none
+
+
 def test_an_empty_front(tmp_path):
     series = series_of(tmp_path, max_error=-1.0)  # every point beyond
     text = tradeoff.markdown(series, [0.999], [40])
