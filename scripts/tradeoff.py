@@ -50,6 +50,8 @@ class TradeoffError(Exception):
     """Bad input: one line, exit status 2."""
 
 
+# Approximations of the Whitted tree's depth: judged by the images alone (PSNR, FLIP).
+IMAGE_ONLY_KEYS = ("render.max_depth", "shading.min_throughput")
 # Keys of the OQ method that change only its frame ("frame" rows).
 FRAME_ONLY_KEYS = ("oq.frame_depth", "oq.frame_surface", "oq.frame_reflections")
 
@@ -137,17 +139,23 @@ def measure(run: summarize.Run, skip_frames: int) -> dict[tuple, dict]:
         if not kept:
             continue
         column = AGREEMENT_COLUMN.get(key[2])
-        agreements = [r[column] for rows in kept for r in rows if column and r.get(column) is not None]
+        same = [r[column] for rows in kept for r in rows if column and r.get(column) is not None]
         # Per pixel against the run's reference (the exact, full-resolution, deep rays): what the
         # same-ray agreement cannot see of a [render] or [shading] approximation.
-        agreements += [1.0 - r["ref_false_occlusion"] - r["ref_false_light"] for rows in kept for r in rows
-                       if r.get("ref_false_occlusion") is not None and r.get("ref_false_light") is not None]
+        ref = [1.0 - r["ref_false_occlusion"] - r["ref_false_light"] for rows in kept for r in rows
+               if r.get("ref_false_occlusion") is not None and r.get("ref_false_light") is not None]
         psnrs = [r["psnr_ref_db"] if r.get("psnr_ref_db") is not None else r["psnr_db"] for rows in kept for r in rows
                  if r.get("psnr_ref_db") is not None or r.get("psnr_db") is not None]
         out[key] = {"cost_ms": sum(sum(r["cast_ms"] for r in rows) for rows in kept) / len(kept),
-                    "agreement": min(agreements) if agreements else None,
+                    "agreement": min(same + ref) if same else None,
+                    "ref_agreement": min(ref) if ref else None,
                     "psnr_db": min(psnrs) if psnrs else None, "frames": len(kept)}
     return out
+
+
+def ray_approximation(values: dict) -> bool:
+    """Whether a point approximates the rays every method and truth cast ([render], [shading])."""
+    return any(k.split(".", 1)[0] in ("render", "shading") for k in values)
 
 
 def pareto(points: list[dict]) -> None:
@@ -170,9 +178,15 @@ def build_series(points: list[dict], skip_frames: int, max_error: float | None,
                 continue  # the exact point again for this method
             if m["agreement"] is None:
                 continue  # not validated: no error to plot
+            # An approximation of the rays themselves ([render], [shading]) changes truth's rays
+            # too: only the reference judges it (its per-pixel lit decisions where there are any,
+            # else PSNR and FLIP alone: no agreement, off the plot and the agreement budgets).
+            agreement = m["ref_agreement"] if ray_approximation(p["values"]) else m["agreement"]
+            if any(k in IMAGE_ONLY_KEYS for k in p["values"]):
+                agreement = None  # it drops later bounces, which a bounce-0 agreement cannot see
             series.setdefault(key, []).append({
                 "point": p["name"], "values": p["values"], "cost_ms": m["cost_ms"],
-                "agreement": m["agreement"], "error": max(0.0, 1.0 - m["agreement"]),
+                "agreement": agreement, "error": None if agreement is None else max(0.0, 1.0 - agreement),
                 "psnr_db": m["psnr_db"], "frames": m["frames"],
                 "flip": flips.get((key[0], key[1], "frame" if key[2] == "frame" else "whitted"))})
     for key, entries in series.items():
@@ -182,10 +196,10 @@ def build_series(points: list[dict], skip_frames: int, max_error: float | None,
             e["exact"] = e["point"] == exact_point
         for e in entries:
             e["speedup"] = exact["cost_ms"] / e["cost_ms"] if exact and e["cost_ms"] > 0 else None
-            e["beyond"] = max_error is not None and e["error"] > max_error
-        pareto([e for e in entries if not e["beyond"]])
+            e["beyond"] = max_error is not None and e["error"] is not None and e["error"] > max_error
+        pareto([e for e in entries if not e["beyond"] and e["error"] is not None])
         for e in entries:
-            if e["beyond"]:
+            if e["beyond"] or e["error"] is None:
                 e["dominated"] = None
     return series
 
@@ -202,7 +216,7 @@ def budget_choices(entries: list[dict], agreement_budgets: list[float], psnr_bud
     rows = []
     candidates = [e for e in entries if not e["beyond"]]
     for b in agreement_budgets:
-        within = [e for e in candidates if e["agreement"] >= b]
+        within = [e for e in candidates if e["agreement"] is not None and e["agreement"] >= b]
         rows.append({"budget": f"agreement >= {b:g}", "best": min(within, key=lambda e: e["cost_ms"]) if within else None})
     for b in psnr_budgets:
         within = [e for e in candidates if e["psnr_db"] is not None and e["psnr_db"] >= b]
@@ -235,13 +249,14 @@ def write_csv(path: pathlib.Path, series: dict[tuple, list[dict]], front_only: b
                     "psnr_db", "flip", "speedup_vs_exact", "on_front", "note"])
         for key in sorted(series, key=series_order):
             for e in series[key]:
-                if front_only and (e["beyond"] or e["dominated"]):
+                if front_only and (e["beyond"] or e["dominated"] is not False):
                     continue
                 w.writerow([*key, e["point"], setting_text(e), e["frames"], fmt(e["cost_ms"], ".6g"),
                             fmt(e["agreement"], ".8g"), fmt(e["error"], ".6g"), fmt(e["psnr_db"], ".6g"),
                             fmt(e.get("flip"), ".6g"),
-                            fmt(e["speedup"], ".4g"), "" if e["beyond"] else str(not e["dominated"]).lower(),
-                            "beyond --max-error" if e["beyond"] else ""])
+                            fmt(e["speedup"], ".4g"), "" if e["dominated"] is None else str(not e["dominated"]).lower(),
+                            "beyond --max-error" if e["beyond"] else
+                            "no agreement: judged by PSNR / FLIP against the reference" if e["error"] is None else ""])
                 n += 1
     return n
 
@@ -256,7 +271,7 @@ def markdown(series: dict[tuple, list[dict]], agreement_budgets: list[float], ps
     for key in sorted(series, key=series_order):
         scene, method, ray_type = key
         entries = series[key]
-        front = [e for e in entries if not e["beyond"] and not e["dominated"]]
+        front = [e for e in entries if e["dominated"] is False]
         lines += [f"## {scene}: {method}, {ray_type} rays", ""]
         if not front:
             lines += ["The front is empty (every point is beyond --max-error).", ""]
@@ -304,11 +319,12 @@ def plot(series: dict[tuple, list[dict]], out: pathlib.Path) -> list[pathlib.Pat
         keys = [k for k in series if k[0] == scene and k[2] == ray_type]
         if not keys:
             ax.text(0.5, 0.5, "empty front", ha="center", va="center", transform=ax.transAxes)
-        smallest = min([e["error"] for k in keys for e in series[k] if e["error"] > 0] or [1e-6])
+        smallest = min([e["error"] for k in keys for e in series[k] if e["error"] is not None and e["error"] > 0]
+                       or [1e-6])
         floor = 10 ** math.floor(math.log10(smallest)) / 10  # where exact (error 0) is drawn
         for k in keys:
             c = colours[k[1]]
-            shown = [e for e in series[k] if not e["beyond"]]
+            shown = [e for e in series[k] if not e["beyond"] and e["error"] is not None]
             x = lambda e: max(e["error"], floor)  # noqa: E731
             front = sorted([e for e in shown if not e["dominated"]], key=lambda e: e["error"])
             if front:

@@ -181,10 +181,19 @@ def test_render_settings_are_measured_against_the_reference(tmp_path):
             w.writerow(cols)
             w.writerow(["room", "embree-packet16", "shadow", 0, 0, 100, 1.0, "cpu_wall", "", 1.0, 60.0, ref_psnr, 0.0,
                         ref_light])
+            w.writerow(["room", "embree-packet16", "primary", 0, 0, 100, 0.5 if values else 1.0, "cpu_wall", 1.0, "",
+                        60.0, ref_psnr, "", ""])
     (sw / "sweep.json").write_text(json.dumps(index))
     series = tradeoff.build_series(tradeoff.load_points(sw), 0, None)
     leak = by_point(series[("room", "embree-packet16", "shadow")])["ray_offset_scale-100"]
     assert abs(leak["agreement"] - 0.99) < 1e-12 and leak["psnr_db"] == 25.0
+    # Primary rays have no per-pixel reference agreement: the same-ray agreement (1: truth casts
+    # the same approximate rays) does not count; the point is judged by PSNR alone.
+    primary = by_point(series[("room", "embree-packet16", "primary")])
+    assert primary["ray_offset_scale-100"]["agreement"] is None and primary["ray_offset_scale-100"]["dominated"] is None
+    choices = {b["budget"]: b["best"] and b["best"]["point"]
+               for b in tradeoff.budget_choices(list(primary.values()), [0.999], [20, 50])}
+    assert choices == {"agreement >= 0.999": "exact", "PSNR >= 20 dB": "ray_offset_scale-100", "PSNR >= 50 dB": "exact"}
 
 
 def write_images_run(d, scene="room", methods=("oq",), size=(16, 8), test_size=None, reference="groundtruth",
