@@ -348,7 +348,7 @@ def plot(series: dict[tuple, list[dict]], out: pathlib.Path) -> list[pathlib.Pat
         lo, hi = ax.get_ylim()
         ax.set_ylim(lo / 1.3, hi * 1.5)  # every point and its label inside the axes
         lo, hi = ax.get_xlim()
-        ax.set_xlim(lo, hi * 30)  # room for the labels of the rightmost points
+        ax.set_xlim(lo, min(hi * 30, 3.0))  # room for the labels of the rightmost points (errors are <= 1)
         if keys:
             ax.legend(fontsize=7, loc="best")
     for ax in list(axes.flat)[len(panels):]:
