@@ -27,6 +27,7 @@ find_package(glm REQUIRED)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(LibLZMA REQUIRED)
 find_package(Threads REQUIRED)
@@ -78,7 +79,7 @@ oq_library(oq_reference reference
 oq_library(oq_bench bench
   EXCLUDE bench/main.cpp
   PUBLIC oq_core oq_scene oq_camera oq_shading oq_whitted oq_reference oq_method tomlplusplus::tomlplusplus
-  PRIVATE PkgConfig::OIIO TBB::tbb embree)
+  PRIVATE PkgConfig::OIIO TBB::tbb embree nlohmann_json::nlohmann_json)
 
 # git revision and build facts, for run.json
 add_custom_target(oq_build_info

@@ -28,8 +28,12 @@ std::string csv_escape(const std::string& s) {
   return q + "\"";
 }
 
-CsvWriter::CsvWriter(const std::filesystem::path& file) : out_(file), file_(file) {
+CsvWriter::CsvWriter(const std::filesystem::path& file) : CsvWriter(file, false) {}
+
+CsvWriter::CsvWriter(const std::filesystem::path& file, bool append)
+    : out_(file, append ? std::ios::app : std::ios::trunc), file_(file) {
   if (!out_) throw std::runtime_error("cannot write " + file.string());
+  if (append) return;
   const auto& cols = csv_columns();
   for (std::size_t i = 0; i < cols.size(); ++i) out_ << (i ? "," : "") << cols[i];
   out_ << '\n';

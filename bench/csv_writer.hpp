@@ -11,6 +11,8 @@ namespace oqbench {
 class CsvWriter {
  public:
   explicit CsvWriter(const std::filesystem::path& file);  // writes the header
+  // append: continue an existing file (a resumed run), whose header is already there.
+  CsvWriter(const std::filesystem::path& file, bool append);
   void write(const FrameRow& row);
   void flush();
 

@@ -13,6 +13,7 @@
 #include "bench/run_metadata.hpp"
 #include "bench/scene_source.hpp"
 #include "bench/ray_plan.hpp"
+#include "bench/run_resume.hpp"
 #include "renderer/whitted/direct_shading.hpp"
 #include "bench/whitted_config.hpp"
 #include "renderer/whitted/whitted_render.hpp"
@@ -105,6 +106,9 @@ class BenchmarkRun {
 
   // One frame.
   void run_frame(int frame);
+  // A frame an earlier run wrote (resume): cast again, untimed and unwritten, by the methods that
+  // keep state across frames, exactly as the first time.
+  void replay_frame(int frame);
   void update_truth(const PinholeCamera& camera, const RayTree& tree);
   // Truth's images and lit decisions from its answers `res` on `tree` (shaded by `tracer`).
   void shade_truth(FrameTruth& t, const WhittedTracer& tracer, const PinholeCamera& camera, const RayTree& tree);
@@ -242,15 +246,33 @@ void BenchmarkRun::plan_rays() {
   if (separate_reference_) reference_tracer_.emplace(scene_, optics, light_, exact);
 }
 
-// The output folder, run.json (status "running") and frames.csv.
+// The output folder, run.json (status "running") and frames.csv; a resumed run checks that its
+// config and scene are the previous run's, and keeps that run's frames.
 void BenchmarkRun::open_output() {
   result_.out_dir = options_.out_dir.empty() ? default_out_dir(config_.name) : options_.out_dir;
   fs::create_directories(result_.out_dir);
   meta_.emplace(config_, scene_, stats_, light_, options_.command_line);
   meta_->set_ray_plan(ray_plan_table(plan_));
-  meta_->set_status("running", 0, frames_);
+  meta_->set_invocation(options_.config_file, options_.overrides, options_.scenes_dir);
+  const int kept = options_.resume_frames;
+  if (kept > 0) {
+    check_resume_matches(meta_->document(), options_.resume_previous, result_.out_dir / "run.json");
+    for (const KeptRow& r : keep_frames(result_.out_dir / "frames.csv", kept)) {
+      Totals& t = totals_[r.method][r.ray_type + "/" + std::to_string(r.bounce)];
+      t.rays += r.rays;
+      t.cast_ms += r.cast_ms;
+      t.frames += 1;
+      if (r.agreement) {
+        t.validated = true;
+        t.min_agreement = std::min(t.min_agreement, *r.agreement);
+      }
+    }
+    meta_->add_resume(kept);
+    result_.frames_done = result_.frames_resumed = kept;
+  }
+  meta_->set_status("running", kept, frames_);
   write_json_file(meta_->document(), result_.out_dir / "run.json");
-  csv_.emplace(result_.out_dir / "frames.csv");
+  csv_.emplace(result_.out_dir / "frames.csv", kept > 0);
 }
 
 // Each method built once (timed), the validating truth and the setup tracer.
@@ -285,9 +307,17 @@ void BenchmarkRun::run_frames() {
       result_.interrupted = true;
       break;
     }
+    if (frame < options_.resume_frames) {
+      replay_frame(frame);
+      progress_->update(frame + 1, "");
+      continue;
+    }
     run_frame(frame);
     result_.frames_done = frame + 1;
     progress_->update(frame + 1, "");
+    // frames_done stays current, so that a killed run says how far it got.
+    meta_->set_status("running", result_.frames_done, frames_);
+    write_json_file(meta_->document(), result_.out_dir / "run.json");
   }
   progress_->finish();
 }
@@ -312,6 +342,23 @@ void BenchmarkRun::run_frame(int frame) {
   if (write_images && truth_) write_truth_images(frame);
   for (const auto& r : rows) csv_->write(r);
   csv_->flush();
+}
+
+void BenchmarkRun::replay_frame(int frame) {
+  const PinholeCamera camera(path_->at(frame), width_, height_);
+  RayTreeResults setup_res;
+  const RayTree tree = trace_ray_tree(*setup_, *tracer_, camera, &setup_res);
+  for (auto& m : methods_) {
+    if (!m.caster->keeps_state()) continue;
+    progress_->update(frame, fmt::format("frame {} {}: replaying", frame, m.name));
+    RayTreeResults res;
+    res.resize_for(tree);
+    FrameStats ignored;
+    for (std::size_t i = 0; i < tree.sets.size(); ++i)
+      if (plan_.at(tree.sets[i].type).run) trace_set(*m.caster, camera, tree, i, res, ignored);
+    if (want_frame_)
+      if (FrameRenderer* fr = m.caster->frame_renderer()) fr->render_frame(camera, light_, ignored, tracer_->params());
+  }
 }
 
 void BenchmarkRun::update_truth(const PinholeCamera& camera, const RayTree& tree) {

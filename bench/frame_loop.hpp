@@ -18,6 +18,14 @@ struct RunOptions {
   bool progress = true;                     // progress line (only if stderr is a terminal)
   bool quiet = false;                       // no scene statistics / summary on stdout
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after the current frame
+  // How the config was given, for run.json's "invocation" (what --resume reads back).
+  std::string config_file;             // "" for the embedded default
+  std::vector<std::string> overrides;  // --set
+  std::string scenes_dir;              // --scenes
+  // A resumed run (bench/run_resume.hpp): frames [0, resume_frames) are in out_dir's frames.csv
+  // already; they are replayed untimed through the methods that keep state, then the run goes on.
+  int resume_frames = 0;
+  std::string resume_previous;  // the run.json it resumes (its "config" and "scene" must not change)
 };
 
 struct RunResult {
@@ -25,6 +33,7 @@ struct RunResult {
   int frames_done = 0;
   int frames_planned = 0;
   bool interrupted = false;
+  int frames_resumed = 0;  // of frames_done, those an earlier run had written
 };
 
 RunResult run_benchmark(const BenchConfig& config, const RunOptions& options);

@@ -2,6 +2,7 @@
 #include "bench/config.hpp"
 #include "bench/frame_loop.hpp"
 #include "bench/method_registry.hpp"
+#include "bench/run_resume.hpp"
 #include "renderer/core/errors.hpp"
 
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -40,8 +42,11 @@ int main(int argc, char** argv) {
   };
   add_common(&app);
   CLI::App* run = app.add_subcommand("run", "run the benchmark described by a TOML config");
-  std::string config_file;
-  run->add_option("config", config_file, "config file (see configs/ and docs/configuration.md)")->required();
+  std::string config_file, resume_dir;
+  run->add_option("config", config_file, "config file (see configs/ and docs/configuration.md)");
+  run->add_option("--resume", resume_dir,
+                  "continue the stopped run in DIR after its last complete frame (its own config and "
+                  "settings; give nothing else)");
   add_common(run);
   CLI::App* list = app.add_subcommand("methods", "list the method names");
 
@@ -56,17 +61,36 @@ int main(int argc, char** argv) {
       for (const auto& n : oqbench::method_names()) fmt::print("{}\n", n);
       return 0;
     }
-    const oqbench::BenchConfig config = *run ? oqbench::load_config(config_file, overrides, scenes_dir)
-                                             : oqbench::default_config(overrides, scenes_dir);
+    if (*run && resume_dir.empty() && config_file.empty())
+      throw oqbench::InputError("run: give a CONFIG file, or --resume DIR (see oqbench run --help)");
+    if (!resume_dir.empty() && (!config_file.empty() || !overrides.empty() || !scenes_dir.empty() || !out_dir.empty()))
+      throw oqbench::InputError(
+          "run --resume DIR takes the run's own config, settings and folder: give no CONFIG, "
+          "--set, --scenes or --out with it");
+    oqbench::RunOptions options;
+    oqbench::BenchConfig config;
+    if (!resume_dir.empty()) {
+      oqbench::ResumePlan plan = oqbench::plan_resume(resume_dir);
+      config = std::move(plan.config);
+      options = std::move(plan.options);
+    } else {
+      config = *run ? oqbench::load_config(config_file, overrides, scenes_dir)
+                    : oqbench::default_config(overrides, scenes_dir);
+      options.out_dir = out_dir;
+      options.config_file = *run ? std::filesystem::absolute(config_file).string() : std::string();
+      options.overrides = overrides;
+      options.scenes_dir = scenes_dir.empty() ? std::string() : std::filesystem::absolute(scenes_dir).string();
+    }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    oqbench::RunOptions options;
-    options.out_dir = out_dir;
     options.command_line.assign(argv, argv + argc);
     options.progress = !no_progress && !quiet;
     options.quiet = quiet;
     options.stop = &g_stop;
     const oqbench::RunResult r = oqbench::run_benchmark(config, options);
+    if (r.frames_resumed > 0 && !quiet)
+      fmt::print("resumed {}: {} frames kept, {} cast now\n", r.out_dir.string(), r.frames_resumed,
+                 r.frames_done - r.frames_resumed);
     if (r.interrupted) {
       fmt::print(stderr, "interrupted after {} of {} frames; {} keeps them\n", r.frames_done, r.frames_planned,
                  (r.out_dir / "frames.csv").string());

@@ -1,5 +1,7 @@
 #include "bench/run_metadata.hpp"
 
+#include <unistd.h>
+
 #include "bench/csv_schema.hpp"
 #include "bench/system_info.hpp"
 #include "reference/reference_casters.hpp"
@@ -33,30 +35,29 @@ toml::table resolved_config(const BenchConfig& c) {
   if (c.scene.light) scene.insert("light", vec3(*c.scene.light));
   toml::array frames;
   for (long long f : c.run.image_frames) frames.push_back(int64_t(f));
-  return toml::table{
-      {"file", c.file},
-      {"scene", scene},
-      {"render", toml::table{{"width", c.render.width},
-                             {"height", c.render.height},
-                             {"max_depth", c.render.max_depth},
-                             {"ray_offset_scale", double(c.render.ray_offset_scale)},
-                             {"resolution_scale", c.render.resolution_scale},
-                             {"reconstruction", c.render.reconstruction}}},
-      {"shading", c.shading},
-      {"run", toml::table{{"methods", strings(c.run.methods)},
-                          {"ray_types", strings(c.run.ray_types)},
-                          {"ray_types_explicit", c.run.ray_types_explicit},
-                          {"validate", c.run.validate},
-                          {"images", c.run.images},
-                          {"image_frames", frames},
-                          {"deep_reference", c.run.deep_reference},
-                          {"reference_depth", c.run.reference_depth}}},
-      {"reference", toml::table{{"embree_robust", c.reference.embree_robust},
-                                {"truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles}}},
-      {"camera", c.camera},
-      {"oq", c.oq},
-      {"gl", c.gl},
-      {"input", c.input}};
+  return toml::table{{"file", c.file},
+                     {"scene", scene},
+                     {"render", toml::table{{"width", c.render.width},
+                                            {"height", c.render.height},
+                                            {"max_depth", c.render.max_depth},
+                                            {"ray_offset_scale", double(c.render.ray_offset_scale)},
+                                            {"resolution_scale", c.render.resolution_scale},
+                                            {"reconstruction", c.render.reconstruction}}},
+                     {"shading", c.shading},
+                     {"run", toml::table{{"methods", strings(c.run.methods)},
+                                         {"ray_types", strings(c.run.ray_types)},
+                                         {"ray_types_explicit", c.run.ray_types_explicit},
+                                         {"validate", c.run.validate},
+                                         {"images", c.run.images},
+                                         {"image_frames", frames},
+                                         {"deep_reference", c.run.deep_reference},
+                                         {"reference_depth", c.run.reference_depth}}},
+                     {"reference", toml::table{{"embree_robust", c.reference.embree_robust},
+                                               {"truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles}}},
+                     {"camera", c.camera},
+                     {"oq", c.oq},
+                     {"gl", c.gl},
+                     {"input", c.input}};
 }
 
 RunMetadata::RunMetadata(const BenchConfig& config, const Scene& scene, const SceneStats& stats, const glm::vec3& light,
@@ -89,6 +90,19 @@ RunMetadata::RunMetadata(const BenchConfig& config, const Scene& scene, const Sc
   doc_.insert("methods", toml::table{});
   doc_.insert("summary", toml::array{});
   doc_.insert("started_utc", utc_now());
+  // Who writes it, so that a killed run (its process gone) can be told from a running one.
+  doc_.insert("process", toml::table{{"pid", int64_t(getpid())}, {"host", sys.hostname}});
+}
+
+void RunMetadata::set_invocation(const std::string& config_file, const std::vector<std::string>& overrides,
+                                 const std::string& scenes_dir) {
+  doc_.insert_or_assign("invocation",
+                        toml::table{{"config", config_file}, {"set", strings(overrides)}, {"scenes", scenes_dir}});
+}
+
+void RunMetadata::add_resume(int frames_kept) {
+  if (!doc_.contains("resumed")) doc_.insert("resumed", toml::array{});
+  doc_["resumed"].as_array()->push_back(toml::table{{"utc", utc_now()}, {"frames_kept", frames_kept}});
 }
 
 void RunMetadata::set_status(const std::string& status, int frames_done, int frames_planned) {

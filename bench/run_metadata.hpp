@@ -23,6 +23,11 @@ class RunMetadata {
   void add_method(const std::string& name, double build_ms, const std::map<std::string, double>& build_info,
                   const std::map<std::string, std::string>& description);
   void set_ray_plan(const toml::table& plan);
+  // How the run was started ("invocation": config file, --set, --scenes; what --resume reads).
+  void set_invocation(const std::string& config_file, const std::vector<std::string>& overrides,
+                      const std::string& scenes_dir);
+  // A resume of this run: when, and the frames it kept ("resumed", one entry per resume).
+  void add_resume(int frames_kept);
   void add_summary(const std::string& method, const std::string& ray_type, int bounce, std::uint64_t rays,
                    double cast_ms, int frames, std::optional<double> min_agreement);
   const toml::table& document() const { return doc_; }

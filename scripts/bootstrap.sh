@@ -24,7 +24,7 @@ done
 packages=(
   g++ cmake ninja-build pkg-config git xz-utils ca-certificates
   libembree-dev libtbb-dev libglm-dev libfmt-dev libtomlplusplus-dev libcli11-dev
-  libtinyobjloader-dev libopenimageio-dev liblzma-dev
+  libtinyobjloader-dev libopenimageio-dev liblzma-dev nlohmann-json3-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev python3-glad
   libgtest-dev python3 python3-pytest
 )

@@ -45,6 +45,9 @@ class RayCaster {
   // The method's own whole-frame renderer (renderer/core/frame_renderer.hpp), or nullptr for a
   // method that only casts rays (every one but the OQ method).
   virtual FrameRenderer* frame_renderer() { return nullptr; }
+  // Whether what the method casts in one frame depends on the frames before (the OQ method keeps
+  // its query-pair hierarchies): a resumed run replays the earlier frames through it.
+  virtual bool keeps_state() const { return false; }
 };
 
 }  // namespace oqbench

@@ -80,6 +80,7 @@ class OqMethod : public RayCaster, public FrameRenderer {
   RgbImage render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
                         const ShadingParams& shading = {}) override;
   FrameRenderer* frame_renderer() override { return this; }
+  bool keeps_state() const override { return true; }  // its QPHs and their re-query random sequence
   // The last render_frame's bounce-0 shadow rays and their occlusion (std::logic_error before one).
   RayImage frame_shadow_rays() const override;
   std::vector<std::uint8_t> frame_shadow_occluded() const override;

@@ -399,3 +399,107 @@ def test_approximate_settings_at_their_exact_values_change_nothing(run, tmp_path
               for r in rows] for rows in outs.values()]
     assert len(strip[0]) == len(strip[1]) > 20
     assert strip[0] == strip[1]
+
+
+# ---------------------------------------------------------------------------------------- --resume
+RESUME = ["--no-progress", "--set", "render.width=64", "--set", "render.height=48", "--set",
+          "scene.object_triangles=2000", "--set", 'run.methods=["oq","embree-packet16"]',
+          "--set", 'run.ray_types=["primary","shadow","frame"]']
+TIMED = {"cast_ms", "wall_ms", "mrays_s", "build_ms"}
+
+
+def untimed(rows):
+    return [{k: v for k, v in r.items() if k not in TIMED and not (k.startswith("pass_") and k.endswith("_ms"))}
+            for r in rows]
+
+
+def start_and_stop(oqbench, tmp_path, out, frames, stop_after, sig, args=()):
+    """Starts a run of `frames` frames and stops it with `sig` once run.json says `stop_after`
+    frames are done."""
+    proc = subprocess.Popen([str(oqbench), *map(str, args), *RESUME, "--set", f"camera.frames={frames}",
+                             "--out", str(out)], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        try:
+            if json.loads((out / "run.json").read_text()).get("frames_done", 0) >= stop_after:
+                break
+        except (OSError, ValueError):
+            pass
+        time.sleep(0.02)
+    proc.send_signal(sig)
+    proc.communicate(timeout=120)
+    return proc.returncode
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT], ids=["kill-9", "SIGINT"])
+def test_resume_continues_a_stopped_run_with_the_same_counters(oqbench, run, tmp_path, sig):
+    """kill -9 (or Ctrl-C) in the middle, then --resume: the earlier frames are replayed untimed
+    through the OQ method, so every row of every frame equals an uninterrupted run's, counters of
+    its kept query-pair hierarchies included."""
+    frames = 8
+    full = tmp_path / "full"
+    p = run(*RESUME, "--set", f"camera.frames={frames}", "--out", full)
+    assert p.returncode == 0, p.stderr
+    cut = tmp_path / "cut"
+    rc = start_and_stop(oqbench, tmp_path, cut, frames, 2, sig)
+    assert rc == (-9 if sig == signal.SIGKILL else 130)
+    meta = json.loads((cut / "run.json").read_text())
+    kept = meta["frames_done"]
+    assert 2 <= kept < frames, kept
+    assert meta["status"] == ("running" if sig == signal.SIGKILL else "interrupted")
+    assert meta["process"]["pid"] > 0 and meta["process"]["host"]
+    p = run("run", "--resume", cut)
+    assert p.returncode == 0, p.stderr
+    assert f"{kept} frames kept, {frames - kept} cast now" in p.stdout
+    meta = json.loads((cut / "run.json").read_text())
+    assert meta["status"] == "complete" and meta["frames_done"] == frames
+    assert [r["frames_kept"] for r in meta["resumed"]] == [kept]
+    full_rows, cut_rows = read_csv(full / "frames.csv"), read_csv(cut / "frames.csv")
+    assert untimed(cut_rows) == untimed(full_rows)
+    later = [r for r in cut_rows if r["method"] == "oq" and r["ray_type"] == "primary" and int(r["frame"]) >= kept]
+    first = next(r for r in cut_rows if r["method"] == "oq" and r["ray_type"] == "primary" and r["frame"] == "0")
+    assert all(int(r["queries"]) < int(first["queries"]) for r in later)  # the kept QPH, not the roots again
+    # The summary covers every frame, the kept ones too.
+    summary = {(s["method"], s["ray_type"]): s for s in meta["summary"]}
+    assert summary[("oq", "primary")]["frames"] == frames
+
+
+def test_resume_refuses_what_it_cannot_continue(oqbench, run, tmp_path):
+    # A complete run: nothing to resume.
+    done = tmp_path / "done"
+    assert run(*RESUME, "--set", "camera.frames=2", "--out", done).returncode == 0
+    p = run("run", "--resume", done)
+    assert p.returncode == 2 and "nothing to resume" in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    # The config file changed since the run started.
+    cfg = tmp_path / "c.toml"
+    cfg.write_text("[render]\nwidth = 64\nheight = 48\n[scene]\nobject_triangles = 2000\n")
+    cut = tmp_path / "cut"
+    start_and_stop(oqbench, tmp_path, cut, 50, 1, signal.SIGKILL, args=["run", cfg])
+    cfg.write_text("[render]\nwidth = 64\nheight = 48\nmax_depth = 1\n[scene]\nobject_triangles = 2000\n")
+    p = run("run", "--resume", cut)
+    assert p.returncode == 2 and '"config" is not what the run started with' in p.stderr, p.stderr
+    # Another build.
+    meta = json.loads((cut / "run.json").read_text())
+    meta["oqbench"]["git_revision"] = "0" * 40
+    (cut / "run.json").write_text(json.dumps(meta))
+    p = run("run", "--resume", cut)
+    assert p.returncode == 2 and "resume it with that build" in p.stderr
+    # Still running: the recorded oqbench process is alive on this host.
+    live = tmp_path / "live"
+    proc = subprocess.Popen([str(oqbench), *RESUME, "--set", "camera.frames=100000", "--out", str(live)],
+                            cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.time() + 60
+        while not (live / "run.json").exists() and time.time() < deadline:
+            time.sleep(0.05)
+        p = run("run", "--resume", live)
+        assert p.returncode == 2 and "still going" in p.stderr and str(proc.pid) in p.stderr
+    finally:
+        proc.kill()
+        proc.wait()
+    # --resume takes nothing else.
+    p = run("run", "--resume", live, "--set", "render.width=8")
+    assert p.returncode == 2 and "give no CONFIG" in p.stderr
+    p = run("run")
+    assert p.returncode == 2 and "--resume DIR" in p.stderr
