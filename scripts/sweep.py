@@ -10,8 +10,8 @@ Writes DIR/<point>/ (oqbench's frames.csv and run.json, plus oqbench.log), DIR/s
 index: settings and every point's status) and, at the end, DIR/sweep.csv: one row per point x
 method x ray type x bounce with the grid values and the summarize.py figures (bounce among them;
 a point run before the bounce column gives bounce 0) as columns. Rerunning the
-same command skips points whose run.json says "complete" and runs the rest (interrupted, failed,
-new). Python standard library only.
+same command skips points whose run.json says "complete", resumes those an earlier run stopped
+after some frames (`oqbench run --resume`: killed, interrupted, timed out, failed) and runs the rest. Python standard library only.
 """
 from __future__ import annotations
 
@@ -187,6 +187,18 @@ def point_is_complete(point_dir: pathlib.Path) -> bool:
     except (OSError, ValueError):
         return False
     return isinstance(meta, dict) and meta.get("status") == "complete" and (point_dir / "frames.csv").is_file()
+
+
+def point_is_resumable(point_dir: pathlib.Path) -> bool:
+    """True when an earlier run of this point stopped after some frames (killed, interrupted, timed
+    out, failed) and left what `oqbench run --resume` needs: run.json with frames done and an
+    invocation, and frames.csv."""
+    try:
+        meta = json.loads((point_dir / "run.json").read_text())
+    except (OSError, ValueError):
+        return False
+    return (isinstance(meta, dict) and meta.get("status") in ("running", "interrupted", "failed")
+            and (meta.get("frames_done") or 0) > 0 and "invocation" in meta and (point_dir / "frames.csv").is_file())
 
 
 def utc_now() -> str:
@@ -391,11 +403,19 @@ def sweep(args) -> int:
                 print(f"{label}: complete, skipped", flush=True)
                 continue
             cmd = command(oqbench, config, point_dir, sets, p["values"]) + extra
-            print(f"{label}: running ...", end="", flush=True)
+            resume = point_is_resumable(point_dir)
+            print(f"{label}: {'resuming' if resume else 'running'} ...", end="", flush=True)
             t0 = time.monotonic()
             entry.update({"status": "running", "started_utc": utc_now()})
             save()
-            status, rc = run_point(cmd, point_dir, args.timeout)
+            if resume:  # after its last complete frame; a refused resume (exit 2) runs it afresh
+                status, rc = run_point([oqbench, "run", "--resume", str(point_dir), "--no-progress"], point_dir,
+                                       args.timeout)
+                entry["resumed"] = entry.get("resumed", 0) + 1
+                if status == "failed" and rc == 2:
+                    status, rc = run_point(cmd, point_dir, args.timeout)
+            else:
+                status, rc = run_point(cmd, point_dir, args.timeout)
             entry.update({"status": status, "exit_code": rc, "seconds": round(time.monotonic() - t0, 3)})
             entry.pop("error", None)
             if status != "complete":

@@ -256,10 +256,15 @@ def test_sweep_sigterm_records_the_point_and_resumes(oqbench, tmp_path):
     assert not (out / "frames-2").exists()  # the sweep stopped: the next point never started
     rows = read_csv(out / "frames-300" / "frames.csv")
     assert 4 <= len(rows) < 600 and len(rows) % 2 == 0
-    # The same command again: the interrupted point runs anew, then the one never started.
+    # The same command again: the interrupted point resumes after its last frame (oqbench run
+    # --resume: its frames stay), then the one never started runs.
     p = sweep(*args)
     stdout, stderr = p.communicate(timeout=300)
     assert p.returncode == 0, stdout + stderr
-    assert [pt["status"] for pt in json.loads((out / "sweep.json").read_text())["points"]] == ["complete"] * 2
-    assert len(read_csv(out / "frames-300" / "frames.csv")) == 600
+    points = json.loads((out / "sweep.json").read_text())["points"]
+    assert [pt["status"] for pt in points] == ["complete"] * 2
+    assert points[0]["resumed"] == 1 and "frames-300: resuming" in stdout
+    again = read_csv(out / "frames-300" / "frames.csv")
+    assert len(again) == 600 and again[:len(rows)] == rows  # the kept frames are the first run's rows
+    assert json.loads((out / "frames-300" / "run.json").read_text())["resumed"][0]["frames_kept"] == len(rows) // 2
     assert {r["point"] for r in read_csv(out / "sweep.csv")} == {"frames-300", "frames-2"}
