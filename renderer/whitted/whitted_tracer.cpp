@@ -32,6 +32,24 @@ const std::vector<Hit>& hits_of(const RayTreeResults& r, const RayTree& tree, st
   return r.hits[set];
 }
 
+// Calls f(node, set, i, hit) for every active ray i of the `sources` sets that hits, in parallel;
+// node is the ray's index in node order (the sources' rays one after the other).
+template <class F>
+void for_each_hit(const RayTree& tree, const std::vector<std::size_t>& sources, const RayTreeResults& feed,
+                  const F& f) {
+  std::size_t base = 0;
+  for (std::size_t s : sources) {
+    const RayTreeSet& src = tree.sets[s];
+    const std::vector<Hit>& hits = hits_of(feed, tree, s);
+    const std::size_t n = src.rays.rays.size();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i)
+        if (src.rays.rays[i].active() && hits[i].hit()) f(base + i, src, i, hits[i]);
+    });
+    base += n;
+  }
+}
+
 RayTreeSet make_set(RayType type, int bounce, int width, int height, int layers) {
   RayTreeSet s;
   s.type = type;
@@ -93,24 +111,17 @@ int WhittedTracer::add_shadow_set(RayTree& tree, int level, const RayTreeResults
   const int index = int(tree.sets.size());
   std::size_t offset = 0;
   for (std::size_t s : sources) {
-    RayTreeSet& src = tree.sets[s];
-    const std::vector<Hit>& hits = hits_of(feed, tree, s);
-    src.shadow_set = index;
-    src.shadow_offset = offset;
-    const std::size_t n = src.rays.rays.size();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        const Ray& ray = src.rays.rays[i];
-        const Hit& h = hits[i];
-        if (!ray.active() || !h.hit()) continue;
-        const std::uint32_t mid = scene_->material_ids[h.prim];
-        if (!takes_direct_light(scene_->materials[mid], optics_[mid])) continue;
-        // make_shadow_rays' rule, with the ray's origin as the eye.
-        out.rays.rays[offset + i] = shadow_ray(*scene_, h, ray.org, light_, diagonal_, params_.ray_offset_scale);
-      }
-    });
-    offset += n;
+    tree.sets[s].shadow_set = index;
+    tree.sets[s].shadow_offset = offset;
+    offset += tree.sets[s].rays.rays.size();
   }
+  // Shadow ray j of the set is node j: the sources' rays in order.
+  for_each_hit(tree, sources, feed, [&](std::size_t node, const RayTreeSet& src, std::size_t i, const Hit& h) {
+    const std::uint32_t mid = scene_->material_ids[h.prim];
+    if (!takes_direct_light(scene_->materials[mid], optics_[mid])) return;
+    // make_shadow_rays' rule, with the ray's origin as the eye.
+    out.rays.rays[node] = shadow_ray(*scene_, h, src.rays.rays[i].org, light_, diagonal_, params_.ray_offset_scale);
+  });
   out.active = out.rays.active_count();
   tree.sets.push_back(std::move(out));
   return index;
@@ -133,38 +144,27 @@ WhittedTracer::Children WhittedTracer::scatter_children(const RayTree& tree, con
     kids.ray[k].assign(nodes, Ray::inactive());
     kids.weight[k].assign(nodes, glm::vec3(0.f));
   }
-  std::size_t base = 0;
-  for (std::size_t s : sources) {
-    const RayTreeSet& src = tree.sets[s];
-    const std::vector<Hit>& hits = hits_of(feed, tree, s);
-    const std::size_t n = src.rays.rays.size();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        const Ray& ray = src.rays.rays[i];
-        const Hit& h = hits[i];
-        if (!ray.active() || !h.hit()) continue;
-        const OpticalProperties& o = optics_[scene_->material_ids[h.prim]];
-        if (!o.reflective && !o.refractive) continue;
-        const SurfacePoint sp = surface_point(*scene_, h, ray.org);
-        if (sp.degenerate) continue;
-        const Scatter sc = scatter(glm::normalize(ray.dir), sp, o);
-        const glm::vec3 w[2] = {src.weight[i] * sc.reflect_weight, src.weight[i] * sc.refract_weight};
-        const glm::vec3 dir[2] = {sc.reflect_dir, sc.refract_dir};
-        const glm::vec3 side[2] = {sc.incident_side, -sc.incident_side};
-        for (int k = 0; k < 2; ++k) {
-          if (!want[k] || !(max_component(w[k]) >= params_.min_throughput) || !any_positive(w[k])) continue;
-          Ray c;
-          c.org = offset_origin(sp.p, side[k], diagonal_, params_.ray_offset_scale);
-          c.dir = dir[k];
-          c.tnear = 0.f;
-          c.tfar = kInfinity;
-          kids.ray[k][base + i] = c;
-          kids.weight[k][base + i] = w[k];
-        }
-      }
-    });
-    base += n;
-  }
+  for_each_hit(tree, sources, feed, [&](std::size_t node, const RayTreeSet& src, std::size_t i, const Hit& h) {
+    const Ray& ray = src.rays.rays[i];
+    const OpticalProperties& o = optics_[scene_->material_ids[h.prim]];
+    if (!o.reflective && !o.refractive) return;
+    const SurfacePoint sp = surface_point(*scene_, h, ray.org);
+    if (sp.degenerate) return;
+    const Scatter sc = scatter(glm::normalize(ray.dir), sp, o);
+    const glm::vec3 w[2] = {src.weight[i] * sc.reflect_weight, src.weight[i] * sc.refract_weight};
+    const glm::vec3 dir[2] = {sc.reflect_dir, sc.refract_dir};
+    const glm::vec3 side[2] = {sc.incident_side, -sc.incident_side};
+    for (int k = 0; k < 2; ++k) {
+      if (!want[k] || !(max_component(w[k]) >= params_.min_throughput) || !any_positive(w[k])) continue;
+      Ray c;
+      c.org = offset_origin(sp.p, side[k], diagonal_, params_.ray_offset_scale);
+      c.dir = dir[k];
+      c.tnear = 0.f;
+      c.tfar = kInfinity;
+      kids.ray[k][node] = c;
+      kids.weight[k][node] = w[k];
+    }
+  });
   return kids;
 }
 
