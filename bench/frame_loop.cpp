@@ -62,6 +62,16 @@ struct Totals {
   double min_agreement = 1.0;
   bool validated = false;
   int frames = 0;
+
+  // One frame's row (its agreement: shadow_agreement of shadow rows, else hit_agreement).
+  void add(std::uint64_t row_rays, double row_cast_ms, std::optional<double> agreement) {
+    rays += row_rays;
+    cast_ms += row_cast_ms;
+    frames += 1;
+    if (!agreement) return;
+    validated = true;
+    min_agreement = std::min(min_agreement, *agreement);
+  }
 };
 
 // The ground truth of the current camera pose, reused while the camera does not move (same rays).
@@ -257,16 +267,8 @@ void BenchmarkRun::open_output() {
   const int kept = options_.resume_frames;
   if (kept > 0) {
     check_resume_matches(meta_->document(), options_.resume_previous, result_.out_dir / "run.json");
-    for (const KeptRow& r : keep_frames(result_.out_dir / "frames.csv", kept)) {
-      Totals& t = totals_[r.method][r.ray_type + "/" + std::to_string(r.bounce)];
-      t.rays += r.rays;
-      t.cast_ms += r.cast_ms;
-      t.frames += 1;
-      if (r.agreement) {
-        t.validated = true;
-        t.min_agreement = std::min(t.min_agreement, *r.agreement);
-      }
-    }
+    for (const KeptRow& r : keep_frames(result_.out_dir / "frames.csv", kept))
+      totals_[r.method][r.ray_type + "/" + std::to_string(r.bounce)].add(r.rays, r.cast_ms, r.agreement);
     meta_->add_resume(kept);
     result_.frames_done = result_.frames_resumed = kept;
   }
@@ -567,15 +569,8 @@ void BenchmarkRun::write_truth_images(int frame) const {
 }
 
 void BenchmarkRun::add_to_totals(const std::string& method, const FrameRow& r) {
-  Totals& t = totals_[method][r.ray_type + "/" + std::to_string(r.bounce)];
-  t.rays += r.rays;
-  t.cast_ms += r.cast_ms;
-  t.frames += 1;
-  const auto& ag = r.ray_type == "shadow" ? r.shadow_agreement : r.hit_agreement;
-  if (ag) {
-    t.validated = true;
-    t.min_agreement = std::min(t.min_agreement, *ag);
-  }
+  totals_[method][r.ray_type + "/" + std::to_string(r.bounce)].add(
+      r.rays, r.cast_ms, r.ray_type == "shadow" ? r.shadow_agreement : r.hit_agreement);
 }
 
 // run.json's final status and summary.
