@@ -42,16 +42,17 @@ def _imports():
     return flip_evaluator, numpy, Image
 
 
-def pairs(run_dir: pathlib.Path) -> list[dict]:
-    """The (test, reference) image pairs of a run: {"scene", "method", "image", "frame", "against",
-    "test", "reference"}."""
-    images = run_dir / "images"
-    if not images.is_dir():
-        raise ImageMetricsError(f"{run_dir}: no images/ (run it with --set run.images=true)")
+def read_meta(run_dir: pathlib.Path) -> dict:
     try:
-        meta = json.loads((run_dir / "run.json").read_text())
+        return json.loads((run_dir / "run.json").read_text())
     except (OSError, ValueError) as e:
         raise ImageMetricsError(f"{run_dir / 'run.json'}: cannot read it ({e})") from None
+
+
+def pairs(run_dir: pathlib.Path, meta: dict) -> list[dict]:
+    """The (test, reference) image pairs of a run (`meta`: its run.json): {"scene", "method",
+    "image", "frame", "against", "test", "reference"}."""
+    images = run_dir / "images"
     scene = (meta.get("scene") or {}).get("name") or ""
     methods = list(meta.get("methods") or {})
     out = []
@@ -73,13 +74,12 @@ def pairs(run_dir: pathlib.Path) -> list[dict]:
 
 def evaluate(run_dir: pathlib.Path, maps: bool = False) -> list[dict]:
     flip, np, Image = _imports()
-    try:
-        meta = json.loads((run_dir / "run.json").read_text())
-    except (OSError, ValueError):
-        meta = {}
+    if not (run_dir / "images").is_dir():
+        raise ImageMetricsError(f"{run_dir}: no images/ (run it with --set run.images=true)")
+    meta = read_meta(run_dir)
     nearest = ((meta.get("config") or {}).get("render") or {}).get("reconstruction") == "nearest"
     rows = []
-    for p in pairs(run_dir):
+    for p in pairs(run_dir, meta):
         ref = Image.open(p["reference"]).convert("RGB")
         test = Image.open(p["test"]).convert("RGB")
         if test.size != ref.size:

@@ -305,8 +305,7 @@ def plot(series: dict[tuple, list[dict]], out: pathlib.Path) -> list[pathlib.Pat
         import matplotlib.pyplot as plt
     except ImportError as e:  # pragma: no cover -- depends on the environment
         raise TradeoffError(f"{e.name} is missing: pip install -r {pathlib.Path(__file__).parent / 'requirements.txt'}")
-    panels = sorted({(k[0], k[2]) for k in series}, key=lambda p: (p[0], RAY_TYPE_ORDER.index(p[1])
-                                                                   if p[1] in RAY_TYPE_ORDER else 99))
+    panels = sorted({(k[0], k[2]) for k in series}, key=lambda p: series_order((p[0], "", p[1])))
     if not panels:
         panels = [("", "no validated point")]
     cols = min(3, len(panels))
