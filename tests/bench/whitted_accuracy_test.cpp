@@ -122,14 +122,19 @@ void expect_all_agree(const Case& k, int width, int height, double min_psnr,
   }
 }
 
-TEST(WhittedAccuracy, DefaultRoom) {
+// The default room with a 3000-triangle knot, its light and its view.
+Case default_room_case() {
   DefaultRoomParams p;
   p.object_triangles = 3000;
   Case k;
   k.scene = make_default_room(p);
   k.light = default_room_light();
   k.pose = default_room_camera();
-  expect_all_agree(k, 128, 96, 130.0);  // measured 137.9 dB (float rounding)
+  return k;
+}
+
+TEST(WhittedAccuracy, DefaultRoom) {
+  expect_all_agree(default_room_case(), 128, 96, 130.0);  // measured 137.9 dB (float rounding)
 }
 
 TEST(WhittedAccuracy, CornellBoxSphere) {
@@ -154,13 +159,7 @@ TEST(WhittedAccuracy, CornellBoxMirror) {
 
 // The OQ method on the same Whitted rays, frame after frame.
 TEST(WhittedAccuracy, OqMethodDefaultRoom) {
-  DefaultRoomParams p;
-  p.object_triangles = 3000;
-  Case k;
-  k.scene = make_default_room(p);
-  k.light = default_room_light();
-  k.pose = default_room_camera();
-  expect_all_agree(k, 128, 96, 130.0, {"oq"}, 2);  // measured 139.1
+  expect_all_agree(default_room_case(), 128, 96, 130.0, {"oq"}, 2);  // measured 139.1
 }
 
 TEST(WhittedAccuracy, OqMethodCornellBoxSphere) {
