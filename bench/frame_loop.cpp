@@ -155,7 +155,7 @@ class BenchmarkRun {
   std::optional<WhittedTracer> tracer_;
   // The reference's tracer, when it differs from the run's (an approximate [render] or [shading]
   // setting, a deep reference of a scene with reflection or refraction): exact offsets, full
-  // resolution, run.reference_depth bounces, min_throughput 0.
+  // resolution, run.reference_depth bounces, min_throughput 0, refraction at back faces too.
   bool separate_reference_ = false;
   std::optional<WhittedTracer> reference_tracer_;
   FrameTruth reference_frame_;
@@ -245,6 +245,7 @@ void BenchmarkRun::plan_rays() {
   tracer_.emplace(scene_, optics, light_, whitted_params(plan_, shading, config_.render.ray_offset_scale));
   WhittedParams exact = tracer_->params();
   exact.ray_offset_scale = 1.f;
+  exact.refract_exits = true;
   if (config_.run.deep_reference && (exact.reflection || exact.refraction)) {
     exact.max_depth = std::max(exact.max_depth, config_.run.reference_depth);
     exact.min_throughput = 0.f;
@@ -252,7 +253,7 @@ void BenchmarkRun::plan_rays() {
   const WhittedParams& run = tracer_->params();
   separate_reference_ = width_ != full_width_ || height_ != full_height_ ||
                         run.ray_offset_scale != exact.ray_offset_scale || run.max_depth != exact.max_depth ||
-                        run.min_throughput != exact.min_throughput;
+                        run.min_throughput != exact.min_throughput || run.refract_exits != exact.refract_exits;
   if (separate_reference_) reference_tracer_.emplace(scene_, optics, light_, exact);
 }
 

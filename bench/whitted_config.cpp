@@ -52,6 +52,10 @@ ShadingConfig parse_shading_config(ConfigTable& t, const Scene& scene) {
   const double mt = t.get_double("min_throughput", c.min_throughput);
   if (!(mt >= 0.0 && mt < 1.0)) t.fail("min_throughput", fmt::format("{} is out of range [0, 1)", mt));
   c.min_throughput = float(mt);
+  const std::string faces = t.get_string("refraction", "front_and_back");
+  if (faces != "front_and_back" && faces != "front_only")
+    t.fail("refraction", fmt::format("'{}': expected \"front_and_back\" or \"front_only\"", faces));
+  c.refract_exits = faces == "front_and_back";
   if (auto mats = t.table("materials")) {
     for (const Material& m : scene.materials)
       if (mats->has(m.name)) {
@@ -89,6 +93,7 @@ WhittedParams whitted_params(const RayPlan& plan, const ShadingConfig& shading, 
   p.reflection = plan.runs(RayType::reflection);
   p.refraction = plan.runs(RayType::refraction);
   p.min_throughput = shading.min_throughput;
+  p.refract_exits = shading.refract_exits;
   p.environment = shading.environment;
   p.ray_offset_scale = ray_offset_scale;
   return p;

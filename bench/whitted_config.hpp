@@ -6,6 +6,8 @@
 //                                     # (default: the background colour of missed primary rays)
 //   min_throughput = 0.001            # a ray whose weight falls below this in every channel is
 //                                     # not cast (its contribution is below 8-bit resolution)
+//   refraction = "front_and_back"     # or "front_only": rays leaving an object are not refracted
+//                                     # (the thesis's limit; an approximation, measured)
 //   [shading.materials.<name>]        # override the MTL mapping of one material of the scene
 //   mirror = 0.9                      # reflection weight: a number or [r, g, b] in [0, 1]
 //   transmission = [0.9, 0.9, 0.9]    # refraction weight: a number or [r, g, b] in [0, 1]
@@ -30,6 +32,7 @@ namespace oqbench {
 struct ShadingConfig {
   glm::vec3 environment = kBackground;
   float min_throughput = 1e-3f;
+  bool refract_exits = true;                          // refraction = "front_and_back"
   std::map<std::string, MaterialOverride> materials;  // by material name
 };
 

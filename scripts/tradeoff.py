@@ -50,8 +50,8 @@ class TradeoffError(Exception):
     """Bad input: one line, exit status 2."""
 
 
-# Approximations of the Whitted tree's depth: judged by the images alone (PSNR, FLIP).
-IMAGE_ONLY_KEYS = ("render.max_depth", "shading.min_throughput")
+# Approximations of the Whitted tree (its depth, front-face-only refraction): judged by the images alone (PSNR, FLIP).
+IMAGE_ONLY_KEYS = ("render.max_depth", "shading.min_throughput", "shading.refraction")
 # Keys of the OQ method that change only its frame ("frame" rows).
 FRAME_ONLY_KEYS = ("oq.frame_depth", "oq.frame_surface", "oq.frame_reflections")
 

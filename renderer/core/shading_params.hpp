@@ -16,6 +16,9 @@ struct ShadingParams {
                                         // channel are not cast ([shading] min_throughput)
   float ray_offset_scale = 1.f;         // multiplies the offset rule of secondary ray origins
                                         // (renderer/core/secondary_rays.hpp; [render] ray_offset_scale)
+  bool refract_exits = true;            // refract rays leaving an object too (exact); false: they pass the
+                                        // back face straight and unreflected, the thesis's front-face-only
+                                        // refraction ([shading] refraction = "front_only", an approximation)
 };
 
 }  // namespace oqbench

@@ -4,13 +4,19 @@
 
 namespace oqbench {
 
-Scatter scatter(const glm::vec3& incident, const SurfacePoint& s, const OpticalProperties& o) {
+Scatter scatter(const glm::vec3& incident, const SurfacePoint& s, const OpticalProperties& o, bool refract_exits) {
   Scatter out;
   const glm::vec3& I = incident;
   out.entering = glm::dot(I, s.outward) < 0.f;
   out.incident_side = out.entering ? s.outward : -s.outward;
   out.n1 = out.entering ? 1.f : o.ior;
   out.n2 = out.entering ? o.ior : 1.f;
+  if (!out.entering && !refract_exits && o.refractive) {  // front face only: the back face is not there
+    out.reflect_dir = I;
+    out.refract_dir = I;
+    out.refract_weight = o.transmission;
+    return out;
+  }
   const glm::vec3 ng = out.incident_side;
   const glm::vec3 ns = glm::dot(s.n, ng) < 0.f ? -s.n : s.n;  // shading normal on the incident side
 

@@ -31,7 +31,10 @@ struct Scatter {
   glm::vec3 refract_weight{0.f};  // zero: no refracted ray
 };
 
-// `incident`: unit direction of the ray that hit `s` (not degenerate).
-Scatter scatter(const glm::vec3& incident, const SurfacePoint& s, const OpticalProperties& optics);
+// `incident`: unit direction of the ray that hit `s` (not degenerate). `refract_exits` false is the
+// thesis's front-face-only refraction: a ray leaving a refractive object goes on unbent, with its
+// whole transmitted share and no internal reflection (ShadingParams::refract_exits).
+Scatter scatter(const glm::vec3& incident, const SurfacePoint& s, const OpticalProperties& optics,
+                bool refract_exits = true);
 
 }  // namespace oqbench

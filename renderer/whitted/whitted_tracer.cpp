@@ -150,7 +150,7 @@ WhittedTracer::Children WhittedTracer::scatter_children(const RayTree& tree, con
     if (!o.reflective && !o.refractive) return;
     const SurfacePoint sp = surface_point(*scene_, h, ray.org);
     if (sp.degenerate) return;
-    const Scatter sc = scatter(glm::normalize(ray.dir), sp, o);
+    const Scatter sc = scatter(glm::normalize(ray.dir), sp, o, params_.refract_exits);
     const glm::vec3 w[2] = {src.weight[i] * sc.reflect_weight, src.weight[i] * sc.refract_weight};
     const glm::vec3 dir[2] = {sc.reflect_dir, sc.refract_dir};
     const glm::vec3 side[2] = {sc.incident_side, -sc.incident_side};

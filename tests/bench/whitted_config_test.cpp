@@ -35,6 +35,7 @@ TEST(WhittedConfig, Defaults) {
   const ShadingConfig c = parse("", room());
   EXPECT_EQ(c.environment, kBackground);
   EXPECT_FLOAT_EQ(c.min_throughput, 1e-3f);
+  EXPECT_TRUE(c.refract_exits);  // refraction = "front_and_back": exact
   EXPECT_TRUE(c.materials.empty());
 }
 
@@ -93,6 +94,9 @@ TEST(WhittedConfig, ErrorsNameTheKey) {
   EXPECT_NE(top.find("shading.max_depth: unknown key"), std::string::npos) << top;
   const std::string thr = error_of("[shading]\nmin_throughput = 1.0\n", s);
   EXPECT_NE(thr.find("shading.min_throughput"), std::string::npos) << thr;
+  const std::string faces = error_of("[shading]\nrefraction = \"back_only\"\n", s);
+  EXPECT_NE(faces.find("shading.refraction: 'back_only': expected"), std::string::npos) << faces;
+  EXPECT_FALSE(parse("[shading]\nrefraction = \"front_only\"\n", s).refract_exits);
   const std::string env = error_of("[shading]\nenvironment = [1, -1, 0]\n", s);
   EXPECT_NE(env.find("shading.environment"), std::string::npos) << env;
 }

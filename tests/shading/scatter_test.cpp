@@ -150,5 +150,26 @@ TEST(Scatter, OpaqueMirrorReflectsItsWeight) {
   EXPECT_NEAR(glm::length(sc.reflect_dir - glm::vec3(d.x, d.y, -d.z)), 0.f, 1e-6f);
 }
 
+// The thesis's front-face-only refraction ([shading] refraction = "front_only"): a ray leaving the
+// object goes on unbent with its whole transmitted share, even past the critical angle; a ray
+// entering refracts as in the exact mode.
+TEST(Scatter, FrontFaceOnlyLeavesUnbent) {
+  const Scene s = plane_scene();
+  const glm::vec3 out = glm::normalize(at_angle(1.2, 1.f));  // leaving past the critical angle of 1.5
+  const Scatter exact = scatter(out, hit_from(s, out), glass(1.5f));
+  EXPECT_TRUE(exact.total_internal_reflection);
+  const Scatter front = scatter(out, hit_from(s, out), glass(1.5f), false);
+  EXPECT_FALSE(front.entering);
+  EXPECT_FALSE(front.total_internal_reflection);
+  EXPECT_EQ(front.refract_dir, out);
+  EXPECT_EQ(front.refract_weight, glm::vec3(0.9f));
+  EXPECT_EQ(front.reflect_weight, glm::vec3(0.f));
+  const glm::vec3 in = glm::normalize(glm::vec3(0.5f, 0.f, -1.f));
+  const Scatter a = scatter(in, hit_from(s, in), glass(1.5f), false), b = scatter(in, hit_from(s, in), glass(1.5f));
+  EXPECT_EQ(a.refract_dir, b.refract_dir);
+  EXPECT_EQ(a.refract_weight, b.refract_weight);
+  EXPECT_EQ(a.reflect_weight, b.reflect_weight);
+}
+
 }  // namespace
 }  // namespace oqbench
