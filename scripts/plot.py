@@ -34,6 +34,7 @@ LABELS = {"oq.max_leaf_triangles": "maximum triangles per BVH leaf", "oq.sph_dep
           "oq.split": "split criterion"}
 THESIS_FIGURE = {"primary": "Figure 6.2", "shadow": "Figure 6.4"}
 NOT_CAST_CLOCK = "none"  # rows of a ray type the scene cannot produce (0 rays)
+THESIS_SPLIT_ORDER = ("first_sph", "relative_area")  # the panels of Figures 6.2 and 6.4, left to right
 
 
 class PlotError(Exception):
@@ -156,6 +157,8 @@ def plot_sweep(args) -> list[pathlib.Path]:
         figures += [(ray_type, b, sub) for b, sub in subs]
     for ray_type, bounce, sub in figures:
         panels = sorted(sub[panel].unique(), key=sort_key) if panel else [None]
+        if panel == "oq.split":  # the thesis's layout: FirstSPH left, RelativeArea right
+            panels = sorted(panels, key=lambda v: THESIS_SPLIT_ORDER.index(v) if v in THESIS_SPLIT_ORDER else 2)
         fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2), sharey=True, squeeze=False)
         for ax, pv in zip(axes[0], panels):
             part = sub if pv is None else sub[sub[panel] == pv]

@@ -30,7 +30,9 @@ import sys
 import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import summarize  # noqa: E402 -- the sibling module, found through the line above
+sys.modules.setdefault("sweep", sys.modules[__name__])  # slurm_backend's `import sweep` is this module
+import slurm_backend  # noqa: E402 -- sibling modules, found through the line above
+import summarize  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
@@ -57,6 +59,7 @@ TRADEOFF_POINTS = (
        {"render.resolution_scale": "0.7071"}]
     + [{"render.max_depth": v} for v in ("1", "2")]
     + [{"shading.min_throughput": v} for v in ("0.01", "0.1")]
+    + [{"shading.refraction": '"front_only"'}]
     + [{"oq.query_stride": "2", "oq.invisible_requery_interval": "4"},
        {"oq.visibility_threshold": "4", "oq.robust_numerics": "false"},
        {"oq.query_stride": "2", "oq.invisible_requery_interval": "4", "oq.robust_numerics": "false"}]
@@ -70,7 +73,7 @@ PRESETS = {
     "thesis-figures": {
         "grid": [("oq.max_leaf_triangles", ["4", "8", "12", "16", "20", "24", "32", "44", "64"]),
                  ("oq.sph_depth", ["3", "4", "5", "6"]),
-                 ("oq.split", ["relative_area", "first_sph"])],
+                 ("oq.split", ["first_sph", "relative_area"])],
         "set": ['run.methods=["oq"]', 'run.ray_types=["primary","shadow"]'],
     },
 }
@@ -289,6 +292,61 @@ def stop(proc: subprocess.Popen) -> int:
         return proc.wait()
 
 
+def run_or_resume(oqbench: str, cmd: list[str], point_dir: pathlib.Path,
+                  timeout: float | None) -> tuple[str, int | None, int]:
+    """Runs a point, or resumes it after its last complete frame when an earlier run stopped after
+    some (a refused resume, exit 2, runs it afresh). Returns (status, exit code, 1 if resumed)."""
+    if not point_is_resumable(point_dir):
+        return (*run_point(cmd, point_dir, timeout), 0)
+    status, rc = run_point([oqbench, "run", "--resume", str(point_dir), "--no-progress"], point_dir, timeout)
+    if status == "failed" and rc == 2:
+        status, rc = run_point(cmd, point_dir, timeout)
+    return status, rc, 1
+
+
+def run_local(args, out: pathlib.Path, points: list[dict], current: list[dict], save, oqbench: str, config: str,
+              sets: list[str], extra: list[str]) -> tuple[list[str], bool]:
+    """The points one after another on this machine; returns (names of failed points, interrupted)."""
+    failed, interrupted = [], False
+    try:
+        save()
+        for i, (p, entry) in enumerate(zip(points, current), 1):
+            point_dir = out / p["name"]
+            label = f"[{i}/{len(points)}] {p['name']}"
+            if point_is_complete(point_dir):
+                entry["status"] = "complete"
+                print(f"{label}: complete, skipped", flush=True)
+                continue
+            cmd = command(oqbench, config, point_dir, sets, p["values"]) + extra
+            resume = point_is_resumable(point_dir)
+            print(f"{label}: {'resuming' if resume else 'running'} ...", end="", flush=True)
+            t0 = time.monotonic()
+            entry.update({"status": "running", "started_utc": utc_now()})
+            save()
+            status, rc, resumed = run_or_resume(oqbench, cmd, point_dir, args.timeout)
+            entry["resumed"] = entry.get("resumed", 0) + resumed
+            entry.update({"status": status, "exit_code": rc, "seconds": round(time.monotonic() - t0, 3)})
+            entry.pop("error", None)
+            if status != "complete":
+                entry["error"] = last_line(point_dir / "oqbench.log")
+            save()
+            print(f" {status} in {entry['seconds']:.1f} s", flush=True)
+            if status == "interrupted":
+                interrupted = True
+                break
+            if status != "complete":
+                failed.append(p["name"])
+                print(f"sweep.py: {p['name']}: {status} (exit {rc}): {entry['error']} "
+                      f"(see {point_dir / 'oqbench.log'})", file=sys.stderr, flush=True)
+    except (KeyboardInterrupt, Terminated):  # between two points: nothing is running
+        interrupted = True
+        for entry in current:
+            if entry["status"] == "running":
+                entry["status"] = "interrupted"
+        save()
+    return failed, interrupted
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description="Run oqbench over a parameter grid (one run folder per point, resumable) and "
@@ -309,10 +367,25 @@ def main(argv: list[str] | None = None) -> int:
                         help="warm-up frames left out of sweep.csv's figures (as in summarize.py)")
     parser.add_argument("--timeout", type=float, metavar="SECONDS", help="stop a point that runs longer")
     parser.add_argument("--dry-run", action="store_true", help="print the points and commands, run nothing")
+    slurm = parser.add_argument_group("Slurm (--backend slurm; see docs/scripts.md, \"Sweeps on a Slurm cluster\")")
+    parser.add_argument("--backend", choices=["local", "slurm"], default="local",
+                        help="local: the points one after another here; slurm: one job array (default local)")
+    slurm.add_argument("--partition", metavar="NAME", help="sbatch --partition")
+    slurm.add_argument("--time", metavar="LIMIT", help="sbatch --time, per point (e.g. 2:00:00)")
+    slurm.add_argument("--gres", metavar="SPEC", help="sbatch --gres (e.g. gpu:1: one GPU per point)")
+    slurm.add_argument("--sbatch-arg", action="append", default=[], metavar="ARG",
+                       help="another sbatch option, e.g. --sbatch-arg=--exclusive (repeatable)")
+    slurm.add_argument("--no-requeue", action="store_true",
+                       help="submit without --requeue (by default a pre-empted task is requeued and resumes)")
+    slurm.add_argument("--poll", type=float, default=5.0, metavar="SECONDS", help="how often squeue is asked (default 5)")
+    if argv is None:
+        argv = sys.argv[1:]
+    if argv[:1] == ["--slurm-task"] and len(argv) == 2:  # inside a job of the array (slurm_backend)
+        return slurm_backend.run_task(argv[1])
     args = parser.parse_args(argv)
     try:
         return sweep(args)
-    except (SweepError, summarize.InputError) as e:
+    except (SweepError, summarize.InputError, slurm_backend.SlurmError) as e:
         print(f"sweep.py: error: {e}", file=sys.stderr)
         return 2
 
@@ -345,7 +418,15 @@ def sweep(args) -> int:
     extra = ["--scenes", str(pathlib.Path(args.scenes).resolve())] if args.scenes else []
     out = pathlib.Path(args.out)
 
+    if args.backend == "local" and (args.partition or args.time or args.gres or args.sbatch_arg or args.no_requeue):
+        raise SweepError("--partition, --time, --gres, --sbatch-arg and --no-requeue need --backend slurm")
+    if not args.poll > 0:
+        raise SweepError("--poll must be > 0")
     if args.dry_run:
+        if args.backend == "slurm":
+            n = sum(not point_is_complete(out / p["name"]) for p in points)
+            print("would submit: " + shlex.join(slurm_backend.sbatch_command(args, out / "slurm" / "submit-K.sh",
+                                                                             max(n, 1), out / "slurm")))
         print(f"{len(points)} points, into {out}/<point>/")
         for i, p in enumerate(points, 1):
             status = "complete, would skip" if point_is_complete(out / p["name"]) else "would run"
@@ -383,7 +464,7 @@ def sweep(args) -> int:
                              f"use another --out")
     names = {p["name"] for p in points}
     index.update(settings)
-    index.update({"oqbench": oqbench, "grid": [{"key": k, "values": v} for k, v in grid],
+    index.update({"oqbench": oqbench, "backend": args.backend, "grid": [{"key": k, "values": v} for k, v in grid],
                   "points": current, "other_points": [p for n, p in earlier.items() if n not in names],
                   "created_utc": index.get("created_utc", utc_now())})
 
@@ -392,49 +473,12 @@ def sweep(args) -> int:
         write_json(index_path, index)
 
     previous = signal.signal(signal.SIGTERM, raise_terminated)
-    failed, interrupted = [], False
     try:
-        save()
-        for i, (p, entry) in enumerate(zip(points, current), 1):
-            point_dir = out / p["name"]
-            label = f"[{i}/{len(points)}] {p['name']}"
-            if point_is_complete(point_dir):
-                entry["status"] = "complete"
-                print(f"{label}: complete, skipped", flush=True)
-                continue
-            cmd = command(oqbench, config, point_dir, sets, p["values"]) + extra
-            resume = point_is_resumable(point_dir)
-            print(f"{label}: {'resuming' if resume else 'running'} ...", end="", flush=True)
-            t0 = time.monotonic()
-            entry.update({"status": "running", "started_utc": utc_now()})
-            save()
-            if resume:  # after its last complete frame; a refused resume (exit 2) runs it afresh
-                status, rc = run_point([oqbench, "run", "--resume", str(point_dir), "--no-progress"], point_dir,
-                                       args.timeout)
-                entry["resumed"] = entry.get("resumed", 0) + 1
-                if status == "failed" and rc == 2:
-                    status, rc = run_point(cmd, point_dir, args.timeout)
-            else:
-                status, rc = run_point(cmd, point_dir, args.timeout)
-            entry.update({"status": status, "exit_code": rc, "seconds": round(time.monotonic() - t0, 3)})
-            entry.pop("error", None)
-            if status != "complete":
-                entry["error"] = last_line(point_dir / "oqbench.log")
-            save()
-            print(f" {status} in {entry['seconds']:.1f} s", flush=True)
-            if status == "interrupted":
-                interrupted = True
-                break
-            if status != "complete":
-                failed.append(p["name"])
-                print(f"sweep.py: {p['name']}: {status} (exit {rc}): {entry['error']} "
-                      f"(see {point_dir / 'oqbench.log'})", file=sys.stderr, flush=True)
-    except (KeyboardInterrupt, Terminated):  # between two points: nothing is running
-        interrupted = True
-        for entry in current:
-            if entry["status"] == "running":
-                entry["status"] = "interrupted"
-        save()
+        if args.backend == "slurm":
+            failed, interrupted = slurm_backend.run(args, out, points, current, index, save,
+                                                   lambda p: command(oqbench, config, out / p["name"], sets, p["values"]) + extra)
+        else:
+            failed, interrupted = run_local(args, out, points, current, save, oqbench, config, sets, extra)
     finally:
         signal.signal(signal.SIGTERM, previous)
     if interrupted:

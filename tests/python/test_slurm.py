@@ -1,0 +1,168 @@
+"""sweep.py --backend slurm against a real single-node Slurm (scripts/slurm_local.sh: Debian's
+slurmctld, slurmd and munged), with the real oqbench on a tiny default room: submission as one
+array, a failed point resubmitted by the rerun, Ctrl-C cancelling the array, and a requeued task
+resuming after its last complete frame with the same counters as an uninterrupted run."""
+import csv
+import json
+import os
+import pathlib
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SWEEP = ROOT / "scripts" / "sweep.py"
+SLURM_LOCAL = ROOT / "scripts" / "slurm_local.sh"
+TINY = ["--set", "render.width=48", "--set", "render.height=32", "--set", "scene.object_triangles=2000",
+        "--set", 'run.methods=["oq"]', "--set", 'run.ray_types=["primary","shadow"]']
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    if os.geteuid() != 0:
+        pytest.skip("slurm_local.sh needs root (slurmd, munged as the munge user)")
+    missing = [t for t in ("slurmctld", "slurmd", "munged", "sbatch") if not shutil.which(t)]
+    if missing:  # bootstrap.sh --test-deps installs them; a test machine without them is broken
+        pytest.fail(f"{', '.join(missing)} not installed: run scripts/bootstrap.sh --test-deps")
+    folder = pathlib.Path(tempfile.mkdtemp(prefix="oqbench-slurm-"))  # munged (as munge) must reach it
+    folder.chmod(0o755)
+    env = dict(os.environ, OQBENCH_SLURM_PORT=str(7100 + os.getpid() % 800))
+    up = subprocess.run(["bash", str(SLURM_LOCAL), "up", "--dir", str(folder)], env=env, capture_output=True,
+                        text=True, timeout=60)
+    assert up.returncode == 0, up.stderr
+    env["SLURM_CONF"] = str(folder / "slurm.conf")
+    yield env
+    down = subprocess.run(["bash", str(SLURM_LOCAL), "down", "--dir", str(folder)], env=env, capture_output=True,
+                          text=True, timeout=60)
+    assert down.returncode == 0, down.stderr
+    status = subprocess.run(["bash", str(SLURM_LOCAL), "status", "--dir", str(folder)], env=env,
+                            capture_output=True, text=True)
+    assert status.returncode == 1 and "running" not in status.stdout, status.stdout
+    shutil.rmtree(folder, ignore_errors=True)
+
+
+def sweep_cmd(oqbench, out, frames, *extra):
+    return [sys.executable, str(SWEEP), str(ROOT / "configs" / "default.toml"), "--grid", "oq.sph_depth=3,4",
+            *TINY, "--set", f"camera.frames={frames}", "--out", str(out), "--backend", "slurm", "--poll", "0.3",
+            "--oqbench", str(oqbench), *extra]
+
+
+def index(out):
+    return {p["name"]: p for p in json.loads((out / "sweep.json").read_text())["points"]}
+
+
+def squeue(env, *args):
+    return subprocess.run(["squeue", "-h", "-r", "-t", "all", "-o", "%i|%T", *args], env=env, capture_output=True,
+                          text=True).stdout.split()
+
+
+def untimed_rows(path):
+    with open(path, newline="") as f:
+        return [{k: v for k, v in r.items() if not (k.endswith("_ms") or k == "mrays_s")} for r in csv.DictReader(f)]
+
+
+def wait_for(predicate, timeout, what):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return
+        time.sleep(0.2)
+    pytest.fail(f"timed out waiting for {what}")
+
+
+def frames_done(point_dir):
+    try:
+        return json.loads((point_dir / "run.json").read_text()).get("frames_done", 0)
+    except (OSError, ValueError):
+        return 0
+
+
+def test_failed_point_is_resubmitted(cluster, oqbench, tmp_path):
+    # A wrapper that fails the sph_depth=4 point while the marker file exists.
+    marker = tmp_path / "fail-depth-4"
+    marker.touch()
+    wrapper = tmp_path / "oqbench-wrapper"
+    wrapper.write_text(f"#!/bin/sh\ncase \"$*\" in *oq.sph_depth=4*) [ -e {marker} ] && "
+                       f"{{ echo 'injected failure' >&2; exit 1; }} ;; esac\nexec {oqbench} \"$@\"\n")
+    wrapper.chmod(0o755)
+    out = tmp_path / "sweep"
+    first = subprocess.run(sweep_cmd(wrapper, out, 2), env=cluster, capture_output=True, text=True, timeout=300)
+    assert first.returncode == 1, first.stdout + first.stderr
+    points = index(out)
+    assert points["sph_depth-3"]["status"] == "complete"
+    assert points["sph_depth-4"]["status"] == "failed"
+    assert points["sph_depth-4"]["slurm_state"] == "FAILED"
+    assert "injected failure" in points["sph_depth-4"]["error"]
+    assert "submitted 2 point(s) as job array" in first.stdout
+    marker.unlink()
+    second = subprocess.run(sweep_cmd(wrapper, out, 2), env=cluster, capture_output=True, text=True, timeout=300)
+    assert second.returncode == 0, second.stdout + second.stderr
+    assert "submitted 1 point(s)" in second.stdout  # only the failed one
+    points = index(out)
+    assert all(p["status"] == "complete" for p in points.values())
+    assert len(points["sph_depth-4"]["slurm_job_ids"]) == 2 and len(points["sph_depth-3"]["slurm_job_ids"]) == 1
+    submissions = json.loads((out / "sweep.json").read_text())["slurm_submissions"]
+    assert [s["points"] for s in submissions] == [["sph_depth-3", "sph_depth-4"], ["sph_depth-4"]]
+    with open(out / "sweep.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert {r["point"] for r in rows} == {"sph_depth-3", "sph_depth-4"}
+
+
+def test_ctrl_c_cancels_the_array_and_the_rerun_resumes(cluster, oqbench, tmp_path):
+    out = tmp_path / "sweep"
+    frames = 400
+    proc = subprocess.Popen(sweep_cmd(oqbench, out, frames), env=cluster, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    wait_for(lambda: frames_done(out / "sph_depth-3") >= 5, 120, "the first point's frames")
+    proc.send_signal(signal.SIGINT)
+    output, _ = proc.communicate(timeout=180)
+    assert proc.returncode == 130, output
+    assert "cancelling job array" in output
+    array = json.loads((out / "sweep.json").read_text())["slurm_submissions"][0]["array_job_id"]
+    states = dict(line.split("|") for line in squeue(cluster, "-j", array))
+    assert states and all(s == "CANCELLED" for s in states.values()), states
+    points = index(out)
+    assert all(p["status"] == "cancelled" for p in points.values()), points
+    kept = frames_done(out / "sph_depth-3")
+    assert 0 < kept < frames
+    assert json.loads((out / "sph_depth-3" / "run.json").read_text())["status"] == "interrupted"
+
+    rerun = subprocess.run(sweep_cmd(oqbench, out, frames), env=cluster, capture_output=True, text=True, timeout=600)
+    assert rerun.returncode == 0, rerun.stdout + rerun.stderr
+    meta = json.loads((out / "sph_depth-3" / "run.json").read_text())
+    assert meta["status"] == "complete" and meta["frames_done"] == frames
+    assert meta.get("resumed"), "the rerun started the point afresh instead of resuming it"
+    rows = untimed_rows(out / "sph_depth-3" / "frames.csv")
+    assert sorted({int(r["frame"]) for r in rows}) == list(range(frames))
+
+
+def test_requeued_task_resumes_with_the_same_counters(cluster, oqbench, tmp_path):
+    frames = 150
+    reference = tmp_path / "reference"
+    subprocess.run([str(oqbench), "run", str(ROOT / "configs" / "default.toml"), "--out", str(reference),
+                    "--no-progress", *TINY, "--set", f"camera.frames={frames}", "--set", "oq.sph_depth=3"],
+                   check=True, capture_output=True, timeout=300)
+    out = tmp_path / "sweep"
+    proc = subprocess.Popen(sweep_cmd(oqbench, out, frames), env=cluster, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    wait_for(lambda: frames_done(out / "sph_depth-3") >= 10, 120, "the first point's frames")
+    job = index(out)["sph_depth-3"]["slurm_job_id"]
+    subprocess.run(["scontrol", "requeue", job], env=cluster, check=True, capture_output=True)
+    # A requeued job waits for a begin time (about two minutes); let it start again now.
+    wait_for(lambda: f"{job}|PENDING" in squeue(cluster, "-j", job.split("_")[0]), 60, "the requeued task")
+    subprocess.run(["scontrol", "update", f"JobId={job}", "StartTime=now"], env=cluster, check=True,
+                   capture_output=True)
+    output, _ = proc.communicate(timeout=600)
+    assert proc.returncode == 0, output
+    assert "sph_depth-3: pending" in output.split("sph_depth-3: running", 1)[1], output  # it ran, then was requeued
+    meta = json.loads((out / "sph_depth-3" / "run.json").read_text())
+    assert meta["status"] == "complete" and meta.get("resumed"), meta.get("resumed")
+    ours, theirs = untimed_rows(out / "sph_depth-3" / "frames.csv"), untimed_rows(reference / "frames.csv")
+    assert len(ours) == len(theirs)
+    for a, b in zip(ours, theirs):
+        assert a == b  # counters, agreements and errors of every frame, the kept and the resumed ones

@@ -1,0 +1,135 @@
+"""scripts/thesis.py --quick end to end with the real oqbench: the sweeps, Tables 6.1/6.2 (best
+point, both shadow conventions, published rows, missing scenes), Figures 6.1-6.6, and thesis.tex
+compiled by pdflatex and looked at through pdftoppm."""
+import csv
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import matplotlib.image as mpimg
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+THESIS = ROOT / "scripts" / "thesis.py"
+PUBLISHED = """table,scene,scene_triangles,method,rays,mrays_s,time_ms,hardware,source_note
+6.1,Sibenik,75283,oq (thesis),primary,6.4,122.01,GeForce GTX 470 + Core 2 Quad Q9550,best configuration: max 20 triangles per leaf; SPH depth 4
+6.1,Sibenik,75283,AL09 Kepler dynamic fetch,primary,120.8,6.52,GeForce GTX 470,
+6.2,Sibenik,75283,oq (thesis),shadow,5.4,140,GeForce GTX 470 + Core 2 Quad Q9550,printed as 0.14 s
+"""
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.fixture(scope="module")
+def quick(oqbench, tmp_path_factory):
+    for tool in ("pdflatex", "pdftoppm"):
+        if not shutil.which(tool):
+            pytest.fail(f"{tool} not installed: run scripts/bootstrap.sh --test-deps")
+    out = tmp_path_factory.mktemp("thesis")
+    published = out / "published.csv"
+    published.write_text(PUBLISHED)
+    empty = out / "no-scenes"
+    empty.mkdir()
+    cmd = [sys.executable, str(THESIS), "--quick", "--out", str(out / "thesis"), "--scenes", str(empty),
+           "--scene", f"Room=configs/default.toml", "--set", "scene.object_triangles=3000",
+           "--thesis-results", str(published), "--oqbench", str(oqbench), "--pdf"]
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert done.returncode == 0, done.stdout + done.stderr
+    return out / "thesis", done
+
+
+def test_tables_hold_the_best_point_and_the_published_rows(quick):
+    out, _ = quick
+    rows = read_csv(out / "table-6-1.csv")
+    by_scene = {}
+    for r in rows:
+        by_scene.setdefault(r["scene"], []).append(r)
+    # Scenes that are not here are marked, not fatal: Sibenik and Conference (no scene folder),
+    # FairyForest (no config at all).
+    for name in ("Sibenik", "Conference", "FairyForest"):
+        ours = [r for r in by_scene[name] if r["method"] == "OQ method (this build)"]
+        assert [r["status"] for r in ours] == ["missing"], name
+    assert "no config" in next(r["note"] for r in by_scene["FairyForest"])
+    published = [r for r in by_scene["Sibenik"] if r["status"] == "published"]
+    assert [r["method"] for r in published] == ["OQ method (published)",
+                                                "Aila & Laine 2009 kernel: Kepler dynamic fetch (published)"]
+    assert published[0]["hardware"].endswith(", 2014") and published[0]["time_ms"] == "122.01"
+    room = {r["method"]: r for r in by_scene["Room"]}
+    assert set(room) == {"OQ method (this build)", "Embree 3, single rays (rtcIntersect1)",
+                         "Embree 3, 4-wide packets (rtcIntersect4)", "Embree 3, 8-wide packets (rtcIntersect8)",
+                         "Embree 3, 16-wide packets (rtcIntersect16)"}
+    oq = room["OQ method (this build)"]
+    assert oq["resolution"] == "128x96" and oq["frames"] == "3"
+    # The best-point rule: the lowest mean cast time of the sweep's primary rows.
+    sweep = [r for r in read_csv(out / "sweeps" / "room-oq" / "sweep.csv")
+             if r["ray_type"] == "primary" and r["bounce"] == "0"]
+    assert len(sweep) == 8
+    best = min(sweep, key=lambda r: float(r["cast_ms_mean"]))
+    assert oq["configuration"].startswith(f"{best['oq.max_leaf_triangles']} tris/leaf, SPH depth {best['oq.sph_depth']}")
+    assert float(oq["time_ms"]) == pytest.approx(float(best["cast_ms_mean"]), rel=1e-6)
+    assert float(oq["mrays_pixels"]) == pytest.approx(128 * 96 / (float(oq["time_ms"]) * 1e3), rel=1e-6)
+    assert float(oq["agreement"]) >= 0.999
+
+
+def test_shadow_table_reports_both_ray_counts(quick):
+    out, _ = quick
+    oq = next(r for r in read_csv(out / "table-6-2.csv") if r["scene"] == "Room" and r["status"] == "measured")
+    pixels, active = int(oq["pixels"]), float(oq["active_rays"])
+    assert pixels == 128 * 96 and 0 < active < pixels  # shadow rays only from hits that face the light
+    ms = float(oq["time_ms"])
+    assert float(oq["mrays_pixels"]) == pytest.approx(pixels / (ms * 1e3), rel=1e-6)
+    assert float(oq["mrays_active"]) == pytest.approx(active / (ms * 1e3), rel=1e-3)
+    md = (out / "table-6-2.md").read_text()
+    assert "MRays/s (per pixel)" in md and "MRays/s (active rays)" in md and "Time [s]" in md
+    tex = (out / "table-6-2.tex").read_text()
+    assert r"\toprule" in tex and r"\bottomrule" in tex and "Room (" in tex
+
+
+def test_figures_and_the_compiled_pdf(quick, tmp_path):
+    out, _ = quick
+    for n in ("6-1", "6-2", "6-3", "6-4", "6-5", "6-6"):
+        assert (out / f"figure-{n}.pdf").stat().st_size > 1000
+        image = mpimg.imread(out / f"figure-{n}.png")
+        assert image.std() > 0.05, n  # not blank
+    # 6.6: front-face-only refraction differs from the exact image (the glass sphere of the room).
+    front = mpimg.imread(next((out / "images").glob("6.6-*-front-face-only/images/*-oq-f0000.png")))
+    both = mpimg.imread(next((out / "images").glob("6.6-*-front-and-back-faces/images/*-oq-f0000.png")))
+    assert np.abs(front - both).max() > 0.1
+    # 6.3 without shadows is brighter than with them.
+    without = mpimg.imread(next((out / "images").glob("6.3-*-without-shadows/images/*-oq-f0000.png")))
+    with_ = mpimg.imread(next((out / "images").glob("6.3-*-with-shadows/images/*-oq-f0000.png")))
+    assert without.mean() > with_.mean()
+    pdf = out / "thesis.pdf"
+    assert pdf.stat().st_size > 10000
+    subprocess.run(["pdftoppm", "-r", "40", "-png", str(pdf), str(tmp_path / "page")], check=True)
+    pages = sorted(tmp_path.glob("page-*.png"))
+    assert len(pages) >= 8  # two tables, six figures
+    first = mpimg.imread(pages[0])
+    assert first.std() > 0.02  # the first page holds Table 6.1, not white
+    log = (out / "thesis.log").read_text(errors="replace")
+    assert "LaTeX Warning: Reference" not in log and "Overfull \\hbox" not in log.split("table-6-1.tex")[0]
+
+
+def test_rerun_reads_what_is_there(quick, oqbench):
+    out, _ = quick
+    again = subprocess.run([sys.executable, str(THESIS), "--quick", "--out", str(out), "--scene",
+                            "Room=configs/default.toml", "--set", "scene.object_triangles=3000", "--no-run",
+                            "--no-images", "--oqbench", str(oqbench), "--scenes", str(out.parent / "no-scenes"),
+                            "--thesis-results", str(out.parent / "published.csv")],
+                           cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert again.returncode == 0, again.stderr
+    assert "image run" not in again.stdout and "wrote" in again.stdout
+
+
+def test_bad_arguments_are_one_line_errors(tmp_path):
+    for args, text in ((["--resolution", "big"], "--resolution 'big'"), (["--scene", "nameonly"], "NAME=CONFIG"),
+                       (["--frames", "0"], "--frames")):
+        done = subprocess.run([sys.executable, str(THESIS), "--out", str(tmp_path / "t"), *args, "--no-run"],
+                              capture_output=True, text=True)
+        assert done.returncode == 2 and text in done.stderr, done.stderr
+        assert len(done.stderr.strip().splitlines()) == 1
