@@ -17,6 +17,9 @@ oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
         oq_table->get_choice("split", std::string(oq::split_criterion_name(p.split)), {"relative_area", "first_sph"});
     p.split = *oq::parse_split_criterion(split);
     p.temporal_coherence = oq_table->get_bool("temporal_coherence", p.temporal_coherence);
+    p.cull_pairs = oq_table->get_bool("cull_pairs", p.cull_pairs);
+    p.demote_stale_leaves = oq_table->get_bool("demote_stale_leaves", p.demote_stale_leaves);
+    p.max_merge_hold = int(oq_table->get_int("max_merge_hold", p.max_merge_hold, 0, 1 << 16));
     p.requery_probability = oq_table->get_double("requery_probability", p.requery_probability);
     if (p.requery_probability < 0.0 || p.requery_probability > 1.0)
       oq_table->fail("requery_probability", "must be within [0, 1]");

@@ -357,7 +357,7 @@ def triangles_text(r: dict) -> str:
 
 def caption(ray_type: str, args, rows: list[dict]) -> str:
     protocol = (f"{args.resolution[0]}x{args.resolution[1]}, {args.frames} frames" if args.resolution
-                else "the scene config's resolution and frames (thesis protocol: 1024x768, 50 frames)")
+                else "the scene config's resolution and frames: the thesis protocol, 1024x768 and 50 frames")
     rule = ("OQ method: the grid point with the lowest mean cast time over the frames"
             f"{f' after the first {args.skip_frames}' if args.skip_frames else ''} ({protocol}); "
             "its configuration is printed. Published rows: the thesis's figures.")
@@ -443,6 +443,7 @@ def sweep_figure(args, scenes: list[dict], ray_type: str, number: str) -> list[p
                 if pts:
                     ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", ms=3, label=f"SPH depth {depth}")
             ax.set_ylim(0, top * 1.08)
+            ax.set_xticks(sorted({int(v) for v in args.leaf_sizes}))
             ax.set_title(f"{name}: {SPLIT_LABELS.get(split, split)}", fontsize=9)
             ax.grid(alpha=0.3)
             if j == 0:

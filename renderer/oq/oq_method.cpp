@@ -84,6 +84,9 @@ std::map<std::string, double> OqMethod::build_info() const {
   info["oq_visibility_threshold"] = double(params_.visibility_threshold);
   info["oq_query_stride"] = params_.query_stride;
   info["oq_invisible_requery_interval"] = params_.invisible_requery_interval;
+  info["oq_cull_pairs"] = params_.cull_pairs ? 1.0 : 0.0;
+  info["oq_max_merge_hold"] = params_.max_merge_hold;
+  info["oq_demote_stale_leaves"] = params_.demote_stale_leaves ? 1.0 : 0.0;
   info["oq_robust_numerics"] = params_.robust_numerics ? 1.0 : 0.0;
   return info;
 }
@@ -132,6 +135,7 @@ void OqMethod::use_uploaded_rays(CastSet& s, const RayImage& rays) {
   tex.upload(rays);
   s.passes->use_ray_textures(tex.origin(), tex.direction(), &rays);
   sets_->set_live_patches(s, live_patch_mask(*s.sph, s.passes->active()));
+  if (params_.cull_pairs) sets_->set_patch_bounds(s, PatchRayBounds::from_rays(*s.sph, rays));
 }
 
 void OqMethod::report(CastSet& s, FrameStats& stats) {
@@ -151,12 +155,14 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
     s.passes->set_depth_scale(depth_scale_for(farthest_corner(scene_->bounds(), camera.origin())));
     s.passes->clear_target();
     sets_->set_live_patches(s, {});  // every camera ray is live
+    if (params_.cull_pairs) sets_->set_patch_bounds(s, PatchRayBounds::from_camera(*s.sph, camera));
   }
   sets_->cast(s);
   {
     auto sc = clock_.scope("readback");
     s.passes->read_hits(hits);
   }
+  sets_->demote_stale_leaves(s);
   report(s, stats);
 }
 
@@ -185,6 +191,7 @@ void OqMethod::trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hi
     auto sc = clock_.scope("readback");
     s.passes->read_hits(hits);
   }
+  sets_->demote_stale_leaves(s);
   report(s, stats);
 }
 
@@ -204,6 +211,7 @@ void OqMethod::trace_occluded(RaySet set, const RayImage& rays, std::span<std::u
     auto sc = clock_.scope("readback");
     s.passes->read_occluded(occluded);
   }
+  sets_->demote_stale_leaves(s);
   report(s, stats);
 }
 

@@ -44,6 +44,15 @@ struct OqParams {
   // QPH.
   SplitCriterion split = SplitCriterion::RelativeArea;
   bool temporal_coherence = true;
+  // Levers (exact; each a switch so that a sweep shows what it does): cull_pairs tests each pair's
+  // box against the bounds of its patch's rays on the CPU before querying or rendering it
+  // (PatchRayBounds; rays known on the CPU only, not the frame path's GPU-built rays).
+  bool cull_pairs = true;
+  // max_merge_hold: merge hysteresis (PairingOptions::max_merge_hold; 0 = the thesis's merge).
+  int max_merge_hold = 32;
+  // demote_stale_leaves: a visible leaf without a hit of its own becomes invisible after the frame
+  // (Pairing::demote_leaves_without_hits).
+  bool demote_stale_leaves = true;
   double requery_probability = 0.1;
   int query_batch = 64;
   std::uint64_t seed = 1;

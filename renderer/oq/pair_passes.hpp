@@ -67,6 +67,9 @@ class GlPairPasses : public PairingBackend {
   // After the pairing.
   void read_hits(std::span<Hit> hits);
   void read_occluded(std::span<std::uint8_t> occluded);
+  // The triangle id of every pixel's hit (closest hit, or the occluder that was kept; kNoHit) as
+  // the last read_hits / read_occluded read it.
+  std::span<const std::uint32_t> hit_ids() const { return ids_; }
 
   // Ray-box and ray-triangle tests since reset_counters(): counted by the shaders (exact) with
   // gpu_counters, else estimated on the CPU: box tests = active pixels of the queried and rendered
@@ -113,6 +116,7 @@ class GlPairPasses : public PairingBackend {
   std::vector<PairItem> pending_items_;
   std::vector<PairItem> render_items_;
   ActivePixelTable active_;
+  std::vector<std::uint32_t> ids_;
   bool gpu_counters_;
   GlBuffer counters_;
   std::uint64_t box_tests_ = 0, tri_tests_ = 0;

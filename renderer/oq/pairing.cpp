@@ -1,12 +1,21 @@
 #include "renderer/oq/pairing.hpp"
 
+#include "renderer/core/ray.hpp"
 #include "renderer/core/stopwatch.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <string>
 
 namespace oqbench::oq {
+
+namespace {
+// A pair split again within this many frames of its merge churns (merge hysteresis).
+constexpr int kChurnFrames = 4;
+// The longest a leaf that keeps coming back after a demotion stays undemoted.
+constexpr int kMaxDemoteHold = 32;
+}  // namespace
 
 Pairing::Pairing(std::span<const BvhNode> nodes, const ScreenPatchHierarchy& sph, const PairingOptions& options)
     : nodes_(nodes), sph_(&sph), options_(options), rng_(options.seed) {
@@ -14,6 +23,7 @@ Pairing::Pairing(std::span<const BvhNode> nodes, const ScreenPatchHierarchy& sph
   if (!(options.requery_probability >= 0.0 && options.requery_probability <= 1.0))
     throw std::invalid_argument("pairing: requery_probability outside [0, 1]");
   if (options.invisible_requery_interval < 1) throw std::invalid_argument("pairing: invisible_requery_interval < 1");
+  if (options.max_merge_hold < 0) throw std::invalid_argument("pairing: max_merge_hold < 0");
   if (!nodes_.empty()) root_area_ = nodes_[0].bounds().area();
 }
 
@@ -33,6 +43,10 @@ void Pairing::begin_frame(bool temporal_coherence) {
   traversal_queue_.clear();
   query_queue_.clear();
   newly_visible_.clear();
+}
+
+bool Pairing::culled(const QueryPair& q) const {
+  return bounds_ && !bounds_->may_hit(std::size_t(q.patch), nodes_[std::size_t(q.node)].bounds());
 }
 
 bool Pairing::terminal(const QueryPair& q) const {
@@ -59,8 +73,14 @@ void Pairing::merge_previously_invisible_pairs() {
       all_invisible = c.leaf() && !c.visible;
     }
     if (!all_invisible) continue;
+    QueryPair& m = qph_.pair(*it);
+    if (frame_ < m.hold_until) {  // merged and split again recently: keep the children
+      ++counters_.merges_held;
+      continue;
+    }
     qph_.remove_children(*it);
-    qph_.pair(*it).visible = false;
+    m.visible = false;
+    m.merged_frame = frame_;
     ++counters_.merges;
   }
 }
@@ -78,6 +98,12 @@ void Pairing::render_previously_visible_pairs(PairingBackend& backend) {
     }
     if (!q.visible && defer_invisible(q)) {  // stays an invisible leaf until its frame comes
       ++counters_.queries_deferred;
+      continue;
+    }
+    if (culled(q)) {  // no ray of the patch can reach the box: invisible, nothing to render or query
+      q.visible = false;
+      q.queried_frame = frame_;
+      ++counters_.pairs_culled;
       continue;
     }
     traversal_queue_.push_back(i);
@@ -135,6 +161,10 @@ void Pairing::recursive_pairing(PairingBackend& backend) {
       if (q.visible) {
         if (!requery_now()) continue;  // rendered in step 2; stays a visible leaf
         ++counters_.requeries;
+      } else if (culled(q)) {  // a new child (or a leaf culled in step 2): invisible, no query
+        q.queried_frame = frame_;
+        ++counters_.pairs_culled;
+        continue;
       }
       q.query = acquire_slot();
       q.queried_frame = frame_;
@@ -176,6 +206,12 @@ void Pairing::handle_result(std::int32_t id, bool visible) {
       choose_split(options_.split, nodes_[std::size_t(q.node)], root_area_, *sph_, std::size_t(q.patch));
   if (choice == SplitChoice::None) {
     if (!was_visible) newly_visible_.push_back(id);
+    if (!was_visible && q.demoted_frame >= 0 && frame_ - q.demoted_frame <= 1) {
+      // Demoted after the last frame and visible again at once: its box stays in front of hits
+      // its triangles never win. Keep it visible for the next 1, 2, 4, ... frames (hysteresis).
+      q.demote_hold = std::min(std::max(1, 2 * q.demote_hold), kMaxDemoteHold);
+      q.demote_hold_until = frame_ + 1 + q.demote_hold;
+    }
     return;
   }
   split(id, choice);
@@ -183,6 +219,11 @@ void Pairing::handle_result(std::int32_t id, bool visible) {
 
 void Pairing::split(std::int32_t id, SplitChoice choice) {
   ++counters_.splits;
+  QueryPair& q = qph_.pair(id);
+  if (options_.max_merge_hold > 0 && q.merged_frame >= 0 && frame_ - q.merged_frame <= kChurnFrames) {  // churn
+    q.merge_hold = std::min(std::max(1, 2 * q.merge_hold), options_.max_merge_hold);
+    q.hold_until = frame_ + 1 + q.merge_hold;
+  }
   const std::int32_t node = qph_.pair(id).node;
   const std::int32_t patch = qph_.pair(id).patch;
   if (choice == SplitChoice::Bvh) {
@@ -209,6 +250,33 @@ void Pairing::render_newly_visible_pairs(PairingBackend& backend) {
   counters_.pairs_rendered += render_list_.size();
   counters_.pairs_rendered_new += render_list_.size();
   newly_visible_.clear();
+}
+
+void Pairing::demote_leaves_without_hits(std::span<const std::uint32_t> ids,
+                                         std::span<const std::int32_t> leaf_of_triangle) {
+  if (nodes_.empty() || ids.size() != std::size_t(sph_->width()) * std::size_t(sph_->height())) return;
+  // Per SPH leaf, the BVH leaves holding a hit of one of its pixels (sorted, unique).
+  std::vector<std::vector<std::int32_t>> hit_nodes(sph_->size());
+  for (const std::uint32_t leaf : sph_->leaves()) {
+    const ScreenPatch& p = sph_->patch(leaf);
+    std::vector<std::int32_t>& v = hit_nodes[leaf];
+    for (int y = p.y0; y < p.y1; ++y)
+      for (int x = p.x0; x < p.x1; ++x) {
+        const std::uint32_t id = ids[std::size_t(y) * std::size_t(sph_->width()) + std::size_t(x)];
+        if (id != kNoHit && id < leaf_of_triangle.size()) v.push_back(leaf_of_triangle[id]);
+      }
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  for (const std::int32_t i : qph_.leaves()) {
+    QueryPair& q = qph_.pair(i);
+    if (!q.visible || !sph_->is_leaf(std::size_t(q.patch))) continue;
+    const std::vector<std::int32_t>& v = hit_nodes[std::size_t(q.patch)];
+    if (std::binary_search(v.begin(), v.end(), q.node) || frame_ < q.demote_hold_until) continue;
+    q.visible = false;
+    q.demoted_frame = frame_;
+    ++counters_.leaves_demoted;
+  }
 }
 
 void Pairing::run_frame(PairingBackend& backend, bool temporal_coherence) {

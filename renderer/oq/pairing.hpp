@@ -18,8 +18,15 @@
 // ray is never queried nor rendered in steps 2 and 3; it becomes an invisible leaf without a query
 // (counted in pairs_skipped), so step 1 of the next frame merges what died with it.
 //
+// Culling (set_patch_bounds(), exact): a pair whose node box no live ray of its patch can meet
+// (PatchRayBounds) is invisible without a query in step 3, and a visible leaf of such a pair is
+// neither rendered nor queried in step 2 (it becomes invisible: the rays moved away from it). Both
+// count in pairs_culled. A query of such a pair would pass no sample and rendering it would give no
+// hit, so the hits are those of the unculled method.
+//
 // The GL work goes through PairingBackend, so the logic is testable without a GL context.
 #include "renderer/bvh/bvh.hpp"
+#include "renderer/oq/patch_ray_bounds.hpp"
 #include "renderer/oq/query_pair_hierarchy.hpp"
 #include "renderer/oq/screen_patch_hierarchy.hpp"
 #include "renderer/oq/split_criterion.hpp"
@@ -68,6 +75,10 @@ struct PairingOptions {
   // (node, patch) so each frame re-queries about 1/k of them; in between they stay invisible and
   // unrendered, so what became visible there is missed until their turn. 1: every frame.
   int invisible_requery_interval = 1;
+  // Merge hysteresis (exact): a pair that step 1 merges and step 3 splits again in the same frame
+  // (visible while all its children are invisible: churn) keeps its children in step 1 for the
+  // next 1, 2, 4, ... up to max_merge_hold frames. 0: merge whenever the children are invisible.
+  int max_merge_hold = 32;
 };
 
 // Per-frame counters of the pairing (zeroed by begin_frame()).
@@ -79,8 +90,11 @@ struct PairingCounters {
   std::uint64_t pairs_rendered_new = 0;  // of those, in step 4
   std::uint64_t splits = 0;              // pairs split in step 3
   std::uint64_t merges = 0;              // pairs that lost their children in step 1
+  std::uint64_t merges_held = 0;         // merges step 1 left out (merge hysteresis)
+  std::uint64_t leaves_demoted = 0;      // visible leaves made invisible: no hit of theirs (demote_leaves_without_hits)
   std::uint64_t pairs_skipped = 0;       // leaves left unqueried and unrendered: no live ray in the patch
   std::uint64_t queries_deferred = 0;    // invisible leaves not re-queried this frame (invisible_requery_interval)
+  std::uint64_t pairs_culled = 0;        // pairs found invisible on the CPU (PatchRayBounds), not by a query
   double query_wait_ms = 0.0;            // CPU time blocked in query_samples() on unready results
 };
 
@@ -104,12 +118,27 @@ class Pairing {
   // Throws std::invalid_argument for a size other than 0 or sph.size().
   void set_live_patches(std::vector<std::uint8_t> live);
   bool patch_live(std::int32_t patch) const { return live_.empty() || live_[std::size_t(patch)] != 0; }
+  // Bounds of every patch's live rays for culling (nullptr: no culling). Kept until replaced; it
+  // must stay alive and match the rays of every frame cast while it is set.
+  void set_patch_bounds(const PatchRayBounds* bounds) { bounds_ = bounds; }
+  // Whether no live ray of the pair's patch can meet its node's box (false without bounds).
+  bool culled(const QueryPair& q) const;
 
   // The four steps, in this order, once per frame.
   void merge_previously_invisible_pairs();
   void render_previously_visible_pairs(PairingBackend& backend);
   void recursive_pairing(PairingBackend& backend);
   void render_newly_visible_pairs(PairingBackend& backend);
+
+  // After the frame's hits are known (exact lever, [oq] demote_stale_leaves): every visible leaf
+  // whose node holds the hit of no pixel of its patch becomes invisible (leaves_demoted). It is
+  // queried in the next frame's step 3 and rendered there in step 4 if it is still visible, so no
+  // hit is lost; a leaf that only stays visible because nothing re-queries it (after a camera cut,
+  // or the first frame, which queries with no hits rendered yet) stops being rendered. A leaf
+  // that is visible again in the very next frame (its box lies in front of hits its triangles
+  // never win) is not demoted again for 1, 2, 4, ... up to 32 frames.
+  // `ids`: the triangle id per pixel (kNoHit: none), `leaf_of_triangle`: the BVH leaf of each id.
+  void demote_leaves_without_hits(std::span<const std::uint32_t> ids, std::span<const std::int32_t> leaf_of_triangle);
 
   // All four steps (tests; the OQ method times each step itself).
   void run_frame(PairingBackend& backend, bool temporal_coherence);
@@ -143,6 +172,7 @@ class Pairing {
   std::vector<PairRef> render_list_;
   std::mt19937_64 rng_;
   std::vector<std::uint8_t> live_;  // by SPH index; empty: all live
+  const PatchRayBounds* bounds_ = nullptr;
 };
 
 }  // namespace oqbench::oq

@@ -20,6 +20,12 @@ struct QueryPair {
   std::int32_t rendered_frame = -1;  // frame it was last rendered in
   std::int32_t queried_frame = -1;   // frame it was last queried in (-1: never)
   std::int32_t query = -1;           // pending occlusion query (slot), -1 if none
+  std::int32_t merged_frame = -1;    // frame step 1 last merged its children away (-1: never)
+  std::int32_t merge_hold = 0;       // merge hysteresis: frames step 1 keeps its children after a churn
+  std::int32_t hold_until = -1;      // step 1 does not merge it before this frame
+  std::int32_t demoted_frame = -1;   // frame it was last demoted after (visible without a hit of its own)
+  std::int32_t demote_hold = 0;      // frames it stays undemoted after it came back at once
+  std::int32_t demote_hold_until = -1;
   std::int32_t parent = -1;
   std::array<std::int32_t, 4> children{-1, -1, -1, -1};
   std::int32_t child_count = 0;

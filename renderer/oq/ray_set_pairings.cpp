@@ -10,7 +10,17 @@ namespace oqbench::oq {
 
 RaySetPairings::RaySetPairings(const OqParams& params, const Bvh& bvh, const OqGpuScene& gpu, PairPrograms& programs,
                                PassClock& clock)
-    : params_(params), bvh_(bvh), gpu_(gpu), programs_(programs), clock_(clock) {}
+    : params_(params), bvh_(bvh), gpu_(gpu), programs_(programs), clock_(clock) {
+  const std::vector<std::uint32_t>& tri = bvh_.triangle_indices();
+  for (std::size_t n = 0; n < bvh_.nodes().size(); ++n) {
+    const BvhNode& node = bvh_.nodes()[n];
+    if (!node.leaf()) continue;
+    for (std::uint32_t k = node.first; k <= node.last && k < tri.size(); ++k) {
+      if (tri[k] >= leaf_of_triangle_.size()) leaf_of_triangle_.resize(std::size_t(tri[k]) + 1, -1);
+      leaf_of_triangle_[tri[k]] = std::int32_t(n);
+    }
+  }
+}
 
 CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
   CastSet& s = sets_[key];
@@ -32,6 +42,7 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
   o.seed = params_.seed;
   o.visibility_threshold = params_.visibility_threshold;
   o.invisible_requery_interval = params_.invisible_requery_interval;
+  o.max_merge_hold = params_.max_merge_hold;
   s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, o);
   return s;
 }
@@ -39,6 +50,11 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
 void RaySetPairings::set_live_patches(CastSet& s, std::vector<std::uint8_t> live) {
   s.live_patches = live_patch_count(*s.sph, live);
   s.pairing->set_live_patches(std::move(live));
+}
+
+void RaySetPairings::set_patch_bounds(CastSet& s, PatchRayBounds bounds) {
+  s.bounds = std::move(bounds);
+  s.pairing->set_patch_bounds(&s.bounds);
 }
 
 void RaySetPairings::cast(CastSet& s) {
@@ -66,6 +82,18 @@ void RaySetPairings::cast(CastSet& s) {
   }
 }
 
+void RaySetPairings::demote_stale_leaves(CastSet& s) {
+  // Primary rays only. An any-hit target keeps one occluder per ray, so a leaf that occludes rays
+  // another leaf occluded first has no id of its own there; and the incoherent reflection and
+  // refraction rays keep re-finding what was demoted. Measured (default room, 256x192, frames
+  // 2-7): primary box tests -24%, triangle tests -12%; reflection queries +40%, refraction queries
+  // x4, shadow queries +60% with it.
+  if (!params_.demote_stale_leaves || s.key.any_hit || s.key.type != "primary") return;
+  const Stopwatch t0;
+  s.pairing->demote_leaves_without_hits(s.passes->hit_ids(), leaf_of_triangle_);
+  merge_ms_ += t0.ms();
+}
+
 void RaySetPairings::report_times(FrameStats& stats) {
   clock_.report(stats);
   stats.pass_ms["merge"] += merge_ms_;
@@ -81,6 +109,12 @@ void RaySetPairings::add_counters(CastSet& s, FrameStats& stats, bool test_count
   stats.add("queries_visible", k.queries_visible);
   stats.add("pairs_rendered", k.pairs_rendered);
   stats.add("pairs_skipped", k.pairs_skipped);
+  stats.add("pairs_culled", k.pairs_culled);
+  stats.add("splits", k.splits);
+  stats.add("merges", k.merges);
+  stats.add("merges_held", k.merges_held);
+  stats.add("leaves_demoted", k.leaves_demoted);
+  stats.add("requeries", k.requeries);
   stats.add("qph_pairs", s.pairing->qph().pair_count());
   stats.add("qph_leaves", s.pairing->qph().leaf_count());
   if (!test_counters) return;

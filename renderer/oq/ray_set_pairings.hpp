@@ -12,6 +12,7 @@
 #include "renderer/oq/pair_passes.hpp"
 #include "renderer/oq/pair_programs.hpp"
 #include "renderer/oq/pairing.hpp"
+#include "renderer/oq/patch_ray_bounds.hpp"
 #include "renderer/oq/ray_set.hpp"
 #include "renderer/oq/screen_patch_hierarchy.hpp"
 
@@ -31,6 +32,7 @@ struct CastSet {
   std::unique_ptr<Pairing> pairing;           // its QPH and the four steps
   int frames = 0;                             // casts since created (or its resolution changed)
   std::size_t live_patches = 0;               // patches with a live ray in its last cast
+  PatchRayBounds bounds;                      // its rays' bounds per patch, when culling ([oq] cull_pairs)
 };
 
 class RaySetPairings {
@@ -44,8 +46,13 @@ class RaySetPairings {
   CastSet& ensure(const RaySetKey& key, int width, int height);
   // The set's live patches for its next cast (empty: every patch live).
   void set_live_patches(CastSet& s, std::vector<std::uint8_t> live);
+  // The bounds of the set's rays for its next cast: its pairing culls pairs no ray can reach.
+  void set_patch_bounds(CastSet& s, PatchRayBounds bounds);
   // The four steps on the set's current rays (merge timed on the CPU clock, the others by clock()).
   void cast(CastSet& s);
+  // After the hits were read ([oq] demote_stale_leaves): visible leaves without a hit become
+  // invisible (Pairing::demote_leaves_without_hits); CPU time, counted with the merge.
+  void demote_stale_leaves(CastSet& s);
 
   // Into `stats`: the pass times since the last report (merge included) and cast_ms = merge +
   // render_visible + query + render_new.
@@ -70,7 +77,8 @@ class RaySetPairings {
   PassClock& clock_;
   std::map<RaySetKey, CastSet> sets_;  // node-based: references stay valid as sets are added
   CastSet* last_ = nullptr;
-  double merge_ms_ = 0.0;  // step 1 of the casts since the last report (CPU clock)
+  double merge_ms_ = 0.0;                       // step 1 of the casts since the last report (CPU clock)
+  std::vector<std::int32_t> leaf_of_triangle_;  // the BVH leaf of every scene triangle
 };
 
 }  // namespace oqbench::oq

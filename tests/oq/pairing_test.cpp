@@ -5,6 +5,7 @@
 #include "oq_test_support.hpp"
 #include "renderer/oq/live_patches.hpp"
 #include "renderer/oq/pairing.hpp"
+#include "renderer/oq/patch_ray_bounds.hpp"
 #include "renderer/scene/test_scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -22,7 +23,20 @@ struct Case {
   bool coherence = true;
   double requery = 0.1;
   int batch = 8;
+  bool cull = false;    // PatchRayBounds of the rays (Pairing::set_patch_bounds)
+  bool demote = false;  // demote_leaves_without_hits after every frame
+  int merge_hold = 32;  // PairingOptions::max_merge_hold (0: the thesis's merge)
 };
+
+// The BVH leaf of every triangle.
+std::vector<std::int32_t> leaf_of_triangle(const Bvh& bvh, std::size_t triangles) {
+  std::vector<std::int32_t> out(triangles, -1);
+  for (std::size_t n = 0; n < bvh.nodes().size(); ++n)
+    if (bvh.nodes()[n].leaf())
+      for (std::uint32_t k = bvh.nodes()[n].first; k <= bvh.nodes()[n].last; ++k)
+        out[bvh.triangle_indices()[k]] = std::int32_t(n);
+  return out;
+}
 
 // Runs `frames` frames and checks each against brute force.
 void expect_exact(const Scene& scene, const std::vector<Ray>& rays, int w, int h, const Case& c, bool any_hit,
@@ -35,8 +49,14 @@ void expect_exact(const Scene& scene, const std::vector<Ray>& rays, int w, int h
   o.split = c.split;
   o.requery_probability = c.requery;
   o.query_batch = c.batch;
+  o.max_merge_hold = c.merge_hold;
   Pairing pairing(bvh.nodes(), sph, o);
   CpuPairingBackend backend(scene, bvh, sph, any_hit);
+  const std::vector<std::int32_t> leaves = leaf_of_triangle(bvh, scene.triangle_count());
+  RayImage image(w, h);
+  image.rays = rays;
+  const PatchRayBounds bounds = PatchRayBounds::from_rays(sph, image);
+  if (c.cull) pairing.set_patch_bounds(&bounds);
   std::vector<std::uint32_t> prims;
   std::vector<double> ts;
   test::brute_force(scene, rays, any_hit, prims, ts);
@@ -58,8 +78,15 @@ void expect_exact(const Scene& scene, const std::vector<Ray>& rays, int w, int h
     if (!any_hit) {
       EXPECT_GE(double(same), 0.999 * double(rays.size()));  // ties at shared edges
     }
+    if (c.demote) pairing.demote_leaves_without_hits(backend.prims(), leaves);
     const PairingCounters& k = pairing.counters();
     EXPECT_LE(k.queries_visible, k.queries);
+    if (c.demote && f == 0 && !any_hit) {
+      EXPECT_GT(k.leaves_demoted, 0u);
+    }
+    if (!c.cull) {
+      EXPECT_EQ(k.pairs_culled, 0u);
+    }
   }
 }
 
@@ -74,6 +101,64 @@ TEST(Pairing, ExactClosestHitsForEveryParameterCombination) {
                                         << requery);
         expect_exact(scene, rays, w, h, Case{4, 3, split, coherence, requery, 8}, false);
       }
+}
+
+// Culling pairs whose box no ray of the patch can reach keeps every hit exact, for camera rays and
+// shadow-like rays, with and without temporal coherence.
+TEST(Pairing, CullingByRayBoundsKeepsHitsExact) {
+  const int w = 40, h = 30;
+  const Scene scene = make_grid_scene(6);
+  const auto rays = CpuPairingBackend::camera_rays(grid_camera(w, h));
+  for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
+    for (bool coherence : {true, false}) {
+      SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence);
+      expect_exact(scene, rays, w, h, Case{4, 3, split, coherence, 0.1, 8, true}, false);
+    }
+  expect_exact(scene, rays, w, h, Case{1, 16, SplitCriterion::RelativeArea, true, 1.0, 1, true}, false);
+}
+
+// And saves queries: the same frames with culling issue fewer queries, the difference found on the
+// CPU (pairs_culled), and the same pairs are rendered from the second frame on.
+TEST(Pairing, CullingSavesQueries) {
+  const int w = 64, h = 48;
+  const Scene scene = make_grid_scene(8);
+  const auto rays = CpuPairingBackend::camera_rays(grid_camera(w, h));
+  const Bvh bvh = Bvh::build(scene, BvhBuildParams{});
+  ScreenPatchHierarchy sph(w, h, 4);
+  RayImage image(w, h);
+  image.rays = rays;
+  const PatchRayBounds bounds = PatchRayBounds::from_rays(sph, image);
+  std::uint64_t queries[2] = {0, 0}, culled[2] = {0, 0};
+  for (int cull = 0; cull < 2; ++cull) {
+    Pairing pairing(bvh.nodes(), sph, PairingOptions{});
+    if (cull) pairing.set_patch_bounds(&bounds);
+    CpuPairingBackend backend(scene, bvh, sph, false);
+    for (int f = 0; f < 3; ++f) {
+      backend.set_rays(rays);
+      pairing.run_frame(backend, true);
+      queries[cull] += pairing.counters().queries;
+      culled[cull] += pairing.counters().pairs_culled;
+    }
+  }
+  EXPECT_EQ(culled[0], 0u);
+  EXPECT_GT(culled[1], 0u);
+  EXPECT_LT(queries[1], queries[0]);
+}
+
+// Demoting visible leaves without a hit of their own after every frame keeps every later frame
+// exact (the demoted leaves are queried again), with the merge hysteresis on and off.
+TEST(Pairing, DemotingLeavesWithoutHitsKeepsHitsExact) {
+  const int w = 40, h = 30;
+  const Scene scene = make_grid_scene(6);
+  const auto rays = CpuPairingBackend::camera_rays(grid_camera(w, h));
+  for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
+    for (int hold : {0, 32}) {
+      SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " merge hold " << hold);
+      Case c{4, 3, split, true, 0.1, 8, true, true, hold};
+      expect_exact(scene, rays, w, h, c, false, 6);
+      c.cull = false;
+      expect_exact(scene, rays, w, h, c, false, 6);
+    }
 }
 
 TEST(Pairing, ExtremeLeafSizesAndSphDepths) {
@@ -111,6 +196,7 @@ TEST(Pairing, ExactAnyHitWithInactiveRays) {
   for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
     for (bool coherence : {true, false}) {
       expect_exact(scene, rays, w, h, Case{4, 3, split, coherence, 0.1, 16}, true);
+      expect_exact(scene, rays, w, h, Case{4, 3, split, coherence, 0.1, 16, true}, true);
     }
 }
 
