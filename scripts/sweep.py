@@ -380,6 +380,9 @@ def main(argv: list[str] | None = None) -> int:
     slurm.add_argument("--poll", type=float, default=5.0, metavar="SECONDS", help="how often squeue is asked (default 5)")
     if argv is None:
         argv = sys.argv[1:]
+    # Ctrl-C must reach the sweep even when it was started with SIGINT ignored (a shell's
+    # background job, nohup, a CI runner): Python only installs its handler when it is not.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     if argv[:1] == ["--slurm-task"] and len(argv) == 2:  # inside a job of the array (slurm_backend)
         return slurm_backend.run_task(argv[1])
     args = parser.parse_args(argv)

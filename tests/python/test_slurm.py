@@ -36,6 +36,7 @@ def cluster():
                         text=True, timeout=60)
     assert up.returncode == 0, up.stderr
     env["SLURM_CONF"] = str(folder / "slurm.conf")
+    env["OQBENCH_TEST_SLURM_DIR"] = str(folder)
     yield env
     down = subprocess.run(["bash", str(SLURM_LOCAL), "down", "--dir", str(folder)], env=env, capture_output=True,
                           text=True, timeout=60)
@@ -59,6 +60,15 @@ def index(out):
 def squeue(env, *args):
     return subprocess.run(["squeue", "-h", "-r", "-t", "all", "-o", "%i|%T", *args], env=env, capture_output=True,
                           text=True).stdout.split()
+
+
+def cluster_log(env, job=None):
+    """The tail of slurmctld's log (and the job's record), for a failed assertion's message."""
+    log = pathlib.Path(env["OQBENCH_TEST_SLURM_DIR"]) / "log" / "slurmctld.log"
+    text = "\n".join(log.read_text(errors="replace").splitlines()[-25:]) if log.exists() else "(no log)"
+    if job:
+        text += "\n" + subprocess.run(["scontrol", "show", "job", job], env=env, capture_output=True, text=True).stdout
+    return text
 
 
 def untimed_rows(path):
@@ -158,7 +168,7 @@ def test_requeued_task_resumes_with_the_same_counters(cluster, oqbench, tmp_path
     subprocess.run(["scontrol", "update", f"JobId={job}", "StartTime=now"], env=cluster, check=True,
                    capture_output=True)
     output, _ = proc.communicate(timeout=600)
-    assert proc.returncode == 0, output
+    assert proc.returncode == 0, output + cluster_log(cluster, job)
     assert "sph_depth-3: pending" in output.split("sph_depth-3: running", 1)[1], output  # it ran, then was requeued
     meta = json.loads((out / "sph_depth-3" / "run.json").read_text())
     assert meta["status"] == "complete" and meta.get("resumed"), meta.get("resumed")
