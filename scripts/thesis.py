@@ -30,6 +30,7 @@ import json
 import os
 import pathlib
 import shutil
+import signal
 import subprocess
 import sys
 import tomllib
@@ -612,6 +613,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--no-images", action="store_true", help="leave out the image figures 6.1, 6.3, 6.5, 6.6")
     p.add_argument("--pdf", action="store_true", help="compile thesis.tex with pdflatex")
     args = p.parse_args(argv)
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C even if started with SIGINT ignored
     try:
         return thesis(args)
     except (ThesisError, summarize.InputError) as e:

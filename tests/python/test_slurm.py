@@ -85,6 +85,13 @@ def wait_for(predicate, timeout, what):
     pytest.fail(f"timed out waiting for {what}")
 
 
+def status_of(point_dir):
+    try:
+        return json.loads((point_dir / "run.json").read_text()).get("status")
+    except (OSError, ValueError):
+        return None
+
+
 def frames_done(point_dir):
     try:
         return json.loads((point_dir / "run.json").read_text()).get("frames_done", 0)
@@ -163,8 +170,15 @@ def test_requeued_task_resumes_with_the_same_counters(cluster, oqbench, tmp_path
     wait_for(lambda: frames_done(out / "sph_depth-3") >= 10, 120, "the first point's frames")
     job = index(out)["sph_depth-3"]["slurm_job_id"]
     subprocess.run(["scontrol", "requeue", job], env=cluster, check=True, capture_output=True)
-    # A requeued job waits for a begin time (about two minutes); let it start again now.
+    # A requeued job waits for a begin time (about two minutes) so that it never starts within the
+    # second its old credential was revoked in (slurmd would kill it: "Job credential revoked").
+    # Let it start sooner, but only a few seconds after the requeue.
+    requeued_at = time.monotonic()
     wait_for(lambda: f"{job}|PENDING" in squeue(cluster, "-j", job.split("_")[0]), 60, "the requeued task")
+    # Only once the first instance has stopped (oqbench recorded the point as interrupted), as it
+    # has long since when Slurm's begin time comes.
+    wait_for(lambda: status_of(out / "sph_depth-3") == "interrupted", 120, "the first instance to stop")
+    time.sleep(max(0.0, 3.0 - (time.monotonic() - requeued_at)))
     subprocess.run(["scontrol", "update", f"JobId={job}", "StartTime=now"], env=cluster, check=True,
                    capture_output=True)
     output, _ = proc.communicate(timeout=600)
