@@ -12,8 +12,7 @@
 //                                          after a batch is issued; visible non-terminal pairs are
 //                                          split and their children queued; newly visible terminal
 //                                          pairs are collected
-//   4. render_newly_visible_pairs()        renders the pairs found in step 3 (with render_during_pairing,
-//                                          those step 3 has not rendered itself in batches)
+//   4. render_newly_visible_pairs()        renders the pairs found in step 3
 //
 // Only live rays take part: with set_live_patches(), a pair whose patch holds no live (castable)
 // ray is never queried nor rendered in steps 2 and 3; it becomes an invisible leaf without a query
