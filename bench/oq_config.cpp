@@ -18,7 +18,6 @@ oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
     p.split = *oq::parse_split_criterion(split);
     p.temporal_coherence = oq_table->get_bool("temporal_coherence", p.temporal_coherence);
     p.cull_pairs = oq_table->get_bool("cull_pairs", p.cull_pairs);
-    p.render_during_pairing = oq_table->get_bool("render_during_pairing", p.render_during_pairing);
     p.demote_stale_leaves = oq_table->get_bool("demote_stale_leaves", p.demote_stale_leaves);
     p.max_merge_hold = int(oq_table->get_int("max_merge_hold", p.max_merge_hold, 0, 1 << 16));
     p.requery_probability = oq_table->get_double("requery_probability", p.requery_probability);

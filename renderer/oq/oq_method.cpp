@@ -86,7 +86,6 @@ std::map<std::string, double> OqMethod::build_info() const {
   info["oq_invisible_requery_interval"] = params_.invisible_requery_interval;
   info["oq_cull_pairs"] = params_.cull_pairs ? 1.0 : 0.0;
   info["oq_max_merge_hold"] = params_.max_merge_hold;
-  info["oq_render_during_pairing"] = params_.render_during_pairing ? 1.0 : 0.0;
   info["oq_demote_stale_leaves"] = params_.demote_stale_leaves ? 1.0 : 0.0;
   info["oq_robust_numerics"] = params_.robust_numerics ? 1.0 : 0.0;
   return info;

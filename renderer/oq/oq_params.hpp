@@ -50,8 +50,6 @@ struct OqParams {
   bool cull_pairs = true;
   // max_merge_hold: merge hysteresis (PairingOptions::max_merge_hold; 0 = the thesis's merge).
   int max_merge_hold = 32;
-  // render_during_pairing: newly visible pairs are rendered in batches during step 3 (PairingOptions).
-  bool render_during_pairing = true;
   // demote_stale_leaves: a visible leaf without a hit of its own becomes invisible after the frame
   // (Pairing::demote_leaves_without_hits).
   bool demote_stale_leaves = true;

@@ -174,7 +174,6 @@ void Pairing::recursive_pairing(PairingBackend& backend) {
     }
     counters_.queries += issued;
     if (issued > 0) backend.flush_queries();
-    if (options_.render_during_pairing && newly_visible_.size() >= batch) render_newly_visible_pairs(backend);
     // Read what is ready; wait only when there is nothing left to issue (or too much in flight).
     while (!query_queue_.empty()) {
       const std::int32_t id = query_queue_.front();

@@ -79,11 +79,6 @@ struct PairingOptions {
   // (visible while all its children are invisible: churn) keeps its children in step 1 for the
   // next 1, 2, 4, ... up to max_merge_hold frames. 0: merge whenever the children are invisible.
   int max_merge_hold = 32;
-  // Render newly visible pairs during step 3, a batch of query_batch at a time, instead of all in
-  // step 4 (exact: the depth test keeps the closest hit in any order). Later queries of the same
-  // frame then see their hits, so boxes behind them are found invisible (above all in the first
-  // frame, which otherwise queries before anything is rendered). false: the thesis's step 4.
-  bool render_during_pairing = true;
 };
 
 // Per-frame counters of the pairing (zeroed by begin_frame()).

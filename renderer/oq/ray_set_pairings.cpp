@@ -43,7 +43,6 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
   o.visibility_threshold = params_.visibility_threshold;
   o.invisible_requery_interval = params_.invisible_requery_interval;
   o.max_merge_hold = params_.max_merge_hold;
-  o.render_during_pairing = params_.render_during_pairing;
   s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, o);
   return s;
 }
