@@ -13,6 +13,20 @@ double sah_cost(const std::vector<BvhNode>& nodes, float traversal_cost, float i
   return cost;
 }
 
+std::vector<std::int32_t> Bvh::leaf_of_triangle() const {
+  std::vector<std::int32_t> out;
+  for (std::size_t n = 0; n < nodes_.size(); ++n) {
+    const BvhNode& node = nodes_[n];
+    if (!node.leaf()) continue;
+    for (std::uint32_t k = node.first; k <= node.last && k < triangle_indices_.size(); ++k) {
+      const std::uint32_t tri = triangle_indices_[k];
+      if (tri >= out.size()) out.resize(std::size_t(tri) + 1, -1);
+      out[tri] = std::int32_t(n);
+    }
+  }
+  return out;
+}
+
 std::map<std::string, double> Bvh::build_info() const {
   return {
       {"bvh_nodes", double(node_count())},

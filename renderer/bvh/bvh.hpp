@@ -58,6 +58,8 @@ class Bvh {
   const BvhNode& root() const { return nodes_.front(); }
   // Slot k -> Scene triangle id; every triangle appears exactly once.
   const std::vector<std::uint32_t>& triangle_indices() const { return triangle_indices_; }
+  // Scene triangle id -> index of the leaf node holding it (-1 for ids no leaf holds).
+  std::vector<std::int32_t> leaf_of_triangle() const;
   const BvhBuildParams& params() const { return params_; }
 
   std::size_t node_count() const { return nodes_.size(); }

@@ -211,7 +211,6 @@ void OqMethod::trace_occluded(RaySet set, const RayImage& rays, std::span<std::u
     auto sc = clock_.scope("readback");
     s.passes->read_occluded(occluded);
   }
-  sets_->demote_stale_leaves(s);
   report(s, stats);
 }
 

@@ -195,8 +195,7 @@ void GlPairPasses::read_hits(std::span<Hit> hits) {
 void GlPairPasses::read_occluded(std::span<std::uint8_t> occluded) {
   const std::size_t n = std::size_t(width_) * std::size_t(height_);
   if (occluded.size() != n) throw std::invalid_argument("GlPairPasses::read_occluded: wrong size");
-  std::vector<std::uint32_t>& ids = ids_;  // only the id channel travels (gl_readback reads every channel)
-  ids.resize(n);
+  std::vector<std::uint32_t> ids(n);  // only the id channel travels (gl_readback reads every channel)
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glGetTextureImage(hit_.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, GLsizei(ids.size() * 4), ids.data());
   for (std::size_t i = 0; i < n; ++i) occluded[i] = ids[i] != kNoHit ? 1 : 0;

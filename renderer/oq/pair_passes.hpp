@@ -67,8 +67,7 @@ class GlPairPasses : public PairingBackend {
   // After the pairing.
   void read_hits(std::span<Hit> hits);
   void read_occluded(std::span<std::uint8_t> occluded);
-  // The triangle id of every pixel's hit (closest hit, or the occluder that was kept; kNoHit) as
-  // the last read_hits / read_occluded read it.
+  // The triangle id of every pixel's closest hit (kNoHit: none) as the last read_hits read it.
   std::span<const std::uint32_t> hit_ids() const { return ids_; }
 
   // Ray-box and ray-triangle tests since reset_counters(): counted by the shaders (exact) with

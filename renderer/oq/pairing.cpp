@@ -74,7 +74,7 @@ void Pairing::merge_previously_invisible_pairs() {
     }
     if (!all_invisible) continue;
     QueryPair& m = qph_.pair(*it);
-    if (frame_ < m.hold_until) {  // merged and split again recently: keep the children
+    if (m.merge_hold.active(frame_)) {  // merged and split again recently: keep the children
       ++counters_.merges_held;
       continue;
     }
@@ -161,10 +161,6 @@ void Pairing::recursive_pairing(PairingBackend& backend) {
       if (q.visible) {
         if (!requery_now()) continue;  // rendered in step 2; stays a visible leaf
         ++counters_.requeries;
-      } else if (culled(q)) {  // a new child (or a leaf culled in step 2): invisible, no query
-        q.queried_frame = frame_;
-        ++counters_.pairs_culled;
-        continue;
       }
       q.query = acquire_slot();
       q.queried_frame = frame_;
@@ -209,8 +205,7 @@ void Pairing::handle_result(std::int32_t id, bool visible) {
     if (!was_visible && q.demoted_frame >= 0 && frame_ - q.demoted_frame <= 1) {
       // Demoted after the last frame and visible again at once: its box stays in front of hits
       // its triangles never win. Keep it visible for the next 1, 2, 4, ... frames (hysteresis).
-      q.demote_hold = std::min(std::max(1, 2 * q.demote_hold), kMaxDemoteHold);
-      q.demote_hold_until = frame_ + 1 + q.demote_hold;
+      q.demote_hold.extend(frame_, kMaxDemoteHold);
     }
     return;
   }
@@ -220,21 +215,30 @@ void Pairing::handle_result(std::int32_t id, bool visible) {
 void Pairing::split(std::int32_t id, SplitChoice choice) {
   ++counters_.splits;
   QueryPair& q = qph_.pair(id);
-  if (options_.max_merge_hold > 0 && q.merged_frame >= 0 && frame_ - q.merged_frame <= kChurnFrames) {  // churn
-    q.merge_hold = std::min(std::max(1, 2 * q.merge_hold), options_.max_merge_hold);
-    q.hold_until = frame_ + 1 + q.merge_hold;
-  }
-  const std::int32_t node = qph_.pair(id).node;
-  const std::int32_t patch = qph_.pair(id).patch;
+  if (options_.max_merge_hold > 0 && q.merged_frame >= 0 && frame_ - q.merged_frame <= kChurnFrames)  // churn
+    q.merge_hold.extend(frame_, options_.max_merge_hold);
+  const std::int32_t node = q.node, patch = q.patch;  // q does not outlive add_child (the pool grows)
   if (choice == SplitChoice::Bvh) {
     const BvhNode& n = nodes_[std::size_t(node)];
-    traversal_queue_.push_back(qph_.add_child(id, n.left, patch));
-    traversal_queue_.push_back(qph_.add_child(id, n.right, patch));
+    queue_child(qph_.add_child(id, n.left, patch));
+    queue_child(qph_.add_child(id, n.right, patch));
     return;
   }
   const ScreenPatchHierarchy::Children ch = sph_->children(std::size_t(patch));
-  for (int k = 0; k < ch.count; ++k)
-    traversal_queue_.push_back(qph_.add_child(id, node, std::int32_t(ch.index[std::size_t(k)])));
+  for (int k = 0; k < ch.count; ++k) queue_child(qph_.add_child(id, node, std::int32_t(ch.index[std::size_t(k)])));
+}
+
+// A new (invisible) child of a split: into TraversalQueue, unless no ray of its patch can reach
+// its box (it stays an invisible leaf without a query). A patch without a live ray is left to
+// step 3, which counts it in pairs_skipped.
+void Pairing::queue_child(std::int32_t id) {
+  QueryPair& c = qph_.pair(id);
+  if (patch_live(c.patch) && culled(c)) {
+    c.queried_frame = frame_;
+    ++counters_.pairs_culled;
+    return;
+  }
+  traversal_queue_.push_back(id);
 }
 
 // Step 4.
@@ -272,7 +276,7 @@ void Pairing::demote_leaves_without_hits(std::span<const std::uint32_t> ids,
     QueryPair& q = qph_.pair(i);
     if (!q.visible || !sph_->is_leaf(std::size_t(q.patch))) continue;
     const std::vector<std::int32_t>& v = hit_nodes[std::size_t(q.patch)];
-    if (std::binary_search(v.begin(), v.end(), q.node) || frame_ < q.demote_hold_until) continue;
+    if (std::binary_search(v.begin(), v.end(), q.node) || q.demote_hold.active(frame_)) continue;
     q.visible = false;
     q.demoted_frame = frame_;
     ++counters_.leaves_demoted;

@@ -152,6 +152,7 @@ class Pairing {
  private:
   void handle_result(std::int32_t id, bool visible);
   void split(std::int32_t id, SplitChoice choice);
+  void queue_child(std::int32_t id);
   std::int32_t acquire_slot();
   bool requery_now();
   // Whether an invisible leaf waits for a later frame (invisible_requery_interval).

@@ -5,12 +5,25 @@
 // has none. Inner pairs are visible by construction; leaves carry the visibility found by their
 // last occlusion query. Kept from frame to frame (temporal coherence). Pairs live in a pool with
 // a free list, so merging and re-splitting reuse storage and indices stay stable.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace oqbench::oq {
+
+// A hysteresis hold: each time it is extended it lasts twice as long as the last time (1, 2, 4,
+// ... frames, up to a cap), from the frame after the extension.
+struct Hold {
+  std::int32_t length = 0;  // frames of the last extension
+  std::int32_t until = -1;  // the hold is active before this frame
+  bool active(std::int32_t frame) const { return frame < until; }
+  void extend(std::int32_t frame, std::int32_t max_length) {
+    length = std::min(std::max(1, 2 * length), max_length);
+    until = frame + 1 + length;
+  }
+};
 
 struct QueryPair {
   std::int32_t node = -1;            // BVH node index
@@ -21,11 +34,9 @@ struct QueryPair {
   std::int32_t queried_frame = -1;   // frame it was last queried in (-1: never)
   std::int32_t query = -1;           // pending occlusion query (slot), -1 if none
   std::int32_t merged_frame = -1;    // frame step 1 last merged its children away (-1: never)
-  std::int32_t merge_hold = 0;       // merge hysteresis: frames step 1 keeps its children after a churn
-  std::int32_t hold_until = -1;      // step 1 does not merge it before this frame
+  Hold merge_hold;                   // step 1 keeps its children while active (merge hysteresis)
   std::int32_t demoted_frame = -1;   // frame it was last demoted after (visible without a hit of its own)
-  std::int32_t demote_hold = 0;      // frames it stays undemoted after it came back at once
-  std::int32_t demote_hold_until = -1;
+  Hold demote_hold;                  // not demoted while active (it came back at once after a demotion)
   std::int32_t parent = -1;
   std::array<std::int32_t, 4> children{-1, -1, -1, -1};
   std::int32_t child_count = 0;

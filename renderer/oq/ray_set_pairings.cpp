@@ -10,17 +10,7 @@ namespace oqbench::oq {
 
 RaySetPairings::RaySetPairings(const OqParams& params, const Bvh& bvh, const OqGpuScene& gpu, PairPrograms& programs,
                                PassClock& clock)
-    : params_(params), bvh_(bvh), gpu_(gpu), programs_(programs), clock_(clock) {
-  const std::vector<std::uint32_t>& tri = bvh_.triangle_indices();
-  for (std::size_t n = 0; n < bvh_.nodes().size(); ++n) {
-    const BvhNode& node = bvh_.nodes()[n];
-    if (!node.leaf()) continue;
-    for (std::uint32_t k = node.first; k <= node.last && k < tri.size(); ++k) {
-      if (tri[k] >= leaf_of_triangle_.size()) leaf_of_triangle_.resize(std::size_t(tri[k]) + 1, -1);
-      leaf_of_triangle_[tri[k]] = std::int32_t(n);
-    }
-  }
-}
+    : params_(params), bvh_(bvh), gpu_(gpu), programs_(programs), clock_(clock) {}
 
 CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
   CastSet& s = sets_[key];
@@ -90,6 +80,7 @@ void RaySetPairings::demote_stale_leaves(CastSet& s) {
   // x4, shadow queries +60% with it.
   if (!params_.demote_stale_leaves || s.key.any_hit || s.key.type != "primary") return;
   const Stopwatch t0;
+  if (leaf_of_triangle_.empty()) leaf_of_triangle_ = bvh_.leaf_of_triangle();  // once, on first use
   s.pairing->demote_leaves_without_hits(s.passes->hit_ids(), leaf_of_triangle_);
   merge_ms_ += t0.ms();
 }

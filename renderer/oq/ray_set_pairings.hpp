@@ -78,7 +78,7 @@ class RaySetPairings {
   std::map<RaySetKey, CastSet> sets_;  // node-based: references stay valid as sets are added
   CastSet* last_ = nullptr;
   double merge_ms_ = 0.0;                       // step 1 of the casts since the last report (CPU clock)
-  std::vector<std::int32_t> leaf_of_triangle_;  // the BVH leaf of every scene triangle
+  std::vector<std::int32_t> leaf_of_triangle_;  // Bvh::leaf_of_triangle(), made by the first demotion
 };
 
 }  // namespace oqbench::oq

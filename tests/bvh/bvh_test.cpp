@@ -156,6 +156,23 @@ TEST(Bvh, LeafSizeOneGivesOneTrianglePerLeaf) {
   EXPECT_EQ(bvh.max_leaf_size(), 1u);
 }
 
+// leaf_of_triangle maps every scene triangle to the one leaf whose slots hold it.
+TEST(Bvh, LeafOfTriangleIsTheLeafHoldingIt) {
+  const Scene scene = make_grid_scene(6);
+  BvhBuildParams p;
+  p.max_leaf_triangles = 4;
+  const Bvh bvh = Bvh::build(scene, p);
+  const std::vector<std::int32_t> leaf = bvh.leaf_of_triangle();
+  ASSERT_EQ(leaf.size(), scene.triangle_count());
+  for (std::size_t t = 0; t < leaf.size(); ++t) {
+    ASSERT_GE(leaf[t], 0) << t;
+    const BvhNode& n = bvh.node(std::size_t(leaf[t]));
+    EXPECT_TRUE(n.leaf()) << t;
+    const auto first = bvh.triangle_indices().begin() + n.first, last = bvh.triangle_indices().begin() + n.last + 1;
+    EXPECT_NE(std::find(first, last, std::uint32_t(t)), last) << t;
+  }
+}
+
 TEST(Bvh, LeafLargerThanSceneMakesTheRootALeaf) {
   const Scene scene = make_random_soup(100, 5);
   for (int leaf : {100, 101, 1 << 20}) {

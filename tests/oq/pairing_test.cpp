@@ -28,16 +28,6 @@ struct Case {
   int merge_hold = 32;  // PairingOptions::max_merge_hold (0: the thesis's merge)
 };
 
-// The BVH leaf of every triangle.
-std::vector<std::int32_t> leaf_of_triangle(const Bvh& bvh, std::size_t triangles) {
-  std::vector<std::int32_t> out(triangles, -1);
-  for (std::size_t n = 0; n < bvh.nodes().size(); ++n)
-    if (bvh.nodes()[n].leaf())
-      for (std::uint32_t k = bvh.nodes()[n].first; k <= bvh.nodes()[n].last; ++k)
-        out[bvh.triangle_indices()[k]] = std::int32_t(n);
-  return out;
-}
-
 // Runs `frames` frames and checks each against brute force.
 void expect_exact(const Scene& scene, const std::vector<Ray>& rays, int w, int h, const Case& c, bool any_hit,
                   int frames = 3) {
@@ -52,7 +42,7 @@ void expect_exact(const Scene& scene, const std::vector<Ray>& rays, int w, int h
   o.max_merge_hold = c.merge_hold;
   Pairing pairing(bvh.nodes(), sph, o);
   CpuPairingBackend backend(scene, bvh, sph, any_hit);
-  const std::vector<std::int32_t> leaves = leaf_of_triangle(bvh, scene.triangle_count());
+  const std::vector<std::int32_t> leaves = bvh.leaf_of_triangle();
   RayImage image(w, h);
   image.rays = rays;
   const PatchRayBounds bounds = PatchRayBounds::from_rays(sph, image);
