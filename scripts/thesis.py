@@ -36,7 +36,8 @@ import sys
 import tomllib
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import summarize  # noqa: E402 -- sibling module
+import perf_track  # noqa: E402 -- sibling modules
+import summarize  # noqa: E402
 import sweep as sweep_mod  # noqa: E402 -- sibling module
 
 try:
@@ -87,15 +88,6 @@ class ThesisError(Exception):
 # Scenes
 
 
-def scene_dirs(scenes_arg: str | None) -> list[pathlib.Path]:
-    """Where "scenes:" paths are looked up, as oqbench does: --scenes, $OQBENCH_SCENES, ../shared/scenes."""
-    if scenes_arg:
-        return [pathlib.Path(scenes_arg)]
-    if os.environ.get("OQBENCH_SCENES"):
-        return [pathlib.Path(os.environ["OQBENCH_SCENES"])]
-    return [ROOT.parent / "shared" / "scenes"]
-
-
 def scene_missing(config: pathlib.Path | None, scenes_arg: str | None) -> str | None:
     """Why the scene of `config` cannot run here (None when it can)."""
     if config is None:
@@ -109,10 +101,9 @@ def scene_missing(config: pathlib.Path | None, scenes_arg: str | None) -> str | 
     if path.startswith("builtin:"):
         return None
     if path.startswith("scenes:"):
-        rel = path[len("scenes:"):]
-        if any((d / rel).is_file() for d in scene_dirs(scenes_arg)):
-            return None
-        return f"{rel} not found in {', '.join(str(d) for d in scene_dirs(scenes_arg))}"
+        # Where oqbench looks "scenes:" up: --scenes, $OQBENCH_SCENES, ../shared/scenes.
+        rel, folder = path[len("scenes:"):], perf_track.scenes_dir(scenes_arg)
+        return None if (folder / rel).is_file() else f"{rel} not found in {folder}"
     return None if (config.parent / path).is_file() else f"{config.parent / path}: no such scene file"
 
 
@@ -291,8 +282,9 @@ def table_rows(args, scenes: list[dict], ray_type: str) -> list[dict]:
                         "configuration": configuration(b), "status": "measured"})
             emb_dir = args.out / "sweeps" / f"{slug(name)}-embree"
             emb_meta = first_run_json(emb_dir)
+            emb_rows = read_sweep_csv(emb_dir)
             for m in EMBREE_METHODS:
-                r = next((r for r in read_sweep_csv(emb_dir) if r["method"] == m and r["ray_type"] == ray_type), None)
+                r = next((r for r in emb_rows if r["method"] == m and r["ray_type"] == ray_type), None)
                 if r:
                     out.append({**base, **measured(r), "method": EMBREE_LABELS[m],
                                 "hardware": hardware(emb_meta, False), "configuration": "", "status": "measured"})
