@@ -21,9 +21,12 @@ import json
 import os
 import pathlib
 import shlex
+import signal
 import subprocess
 import sys
 import time
+
+import sweep  # the sibling module that imports this one (sweep.py registers itself in sys.modules first)
 
 # Job states after which a task does nothing more (squeue's long names).
 TERMINAL = {"COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "NODE_FAIL", "PREEMPTED", "OUT_OF_MEMORY",
@@ -98,8 +101,6 @@ def run(args, out: pathlib.Path, points: list[dict], current: list[dict], index:
         command_of) -> tuple[list[str], bool]:
     """Submits the points that are not complete as one array and follows it to the end. Returns
     (names of the points that did not complete, interrupted)."""
-    import sweep  # the calling module, for point_is_complete and friends
-
     pending = []
     for p, entry in zip(points, current):
         if sweep.point_is_complete(out / p["name"]):
@@ -167,8 +168,6 @@ def wait_cancelled(array_id: str, tasks: int) -> dict[int, str]:
 
 def finish(out: pathlib.Path, pending: list[tuple[dict, dict]], states: dict[int, str], save) -> list[str]:
     """Each point's status from its run.json (complete or not) and its task's last state."""
-    import sweep
-
     failed = []
     for i, (p, entry) in enumerate(pending):
         state = states.get(i, "GONE")
@@ -191,10 +190,6 @@ def run_task(spec_path: str) -> int:
     """The body of one array task: the point of $SLURM_ARRAY_TASK_ID, run or resumed as locally.
     Exit status 0 when the point is complete, 1 when it failed, 130 when it was stopped (scancel,
     pre-emption), so that Slurm's state says what happened."""
-    import signal
-
-    import sweep
-
     task = int(os.environ.get("SLURM_ARRAY_TASK_ID", "-1"))
     tasks = json.loads(pathlib.Path(spec_path).read_text())["tasks"]
     if not 0 <= task < len(tasks):
