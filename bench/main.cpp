@@ -1,5 +1,6 @@
 // oqbench: the command line. See README.md ("Usage", exit codes) and `oqbench --help`.
 #include "bench/config.hpp"
+#include "bench/embree_loop.hpp"
 #include "bench/frame_loop.hpp"
 #include "bench/method_registry.hpp"
 #include "bench/run_resume.hpp"
@@ -8,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -49,6 +51,18 @@ int main(int argc, char** argv) {
                   "settings; give nothing else)");
   add_common(run);
   CLI::App* list = app.add_subcommand("methods", "list the method names");
+  CLI::App* loop = app.add_subcommand(
+      "embree-loop",
+      "the bare Embree loop: cast the config's primary rays as embree-packet16 does, with nothing of "
+      "the harness around it; prints CSV (frame,repeat,cast_ms,mrays_per_s,hits) to stdout");
+  std::string loop_config;
+  int loop_frames = 0, loop_repeat = 1;
+  loop->add_option("config", loop_config, "config file (default: the embedded default scene)");
+  loop->add_option("--frames", loop_frames, "cast the first N frames of the camera path (default: all)")
+      ->check(CLI::NonNegativeNumber);
+  loop->add_option("--repeat", loop_repeat, "cast each frame K times in a row (default 1)")->check(CLI::PositiveNumber);
+  loop->add_option("--set", overrides, "override a config key (as for run; repeatable)");
+  loop->add_option("--scenes", scenes_dir, "folder that \"scenes:...\" paths refer to (as for run)");
 
   try {
     app.parse(argc, argv);
@@ -59,6 +73,17 @@ int main(int argc, char** argv) {
   try {
     if (*list) {
       for (const auto& n : oqbench::method_names()) fmt::print("{}\n", n);
+      return 0;
+    }
+    if (*loop) {
+      const oqbench::BenchConfig c = loop_config.empty() ? oqbench::default_config(overrides, scenes_dir)
+                                                         : oqbench::load_config(loop_config, overrides, scenes_dir);
+      const oqbench::EmbreeLoopResult r = oqbench::run_embree_loop(c, loop_frames, loop_repeat);
+      fmt::print("frame,repeat,cast_ms,mrays_per_s,hits\n");
+      const int k = std::max(1, loop_repeat);
+      for (std::size_t i = 0; i < r.frame_ms.size(); ++i)
+        fmt::print("{},{},{:.4f},{:.4f},{}\n", int(i) / k, int(i) % k, r.frame_ms[i],
+                   double(r.rays_per_frame) / (r.frame_ms[i] * 1e3), r.frame_hits[i]);
       return 0;
     }
     if (*run && resume_dir.empty() && config_file.empty())

@@ -1,0 +1,29 @@
+#pragma once
+// The bare Embree loop: `oqbench embree-loop`, a benchmark of its own that casts a config's primary
+// rays with nothing of the harness around it, so that the harness's embree-packet16 can be held
+// against what Embree reaches by itself (issue 12; scripts/embree_overhead.py runs the two in turn).
+//
+// Same rays, tiles and flags as embree-packet16: the scene built by EmbreeScene ([reference]
+// embree_robust, high build quality), PinholeCamera::direction for every pixel, 16x16 tiles
+// (ScreenTiles) in a tbb::parallel_for, 4x4 pixel blocks cast with rtcIntersect16 under
+// RTC_INTERSECT_CONTEXT_FLAG_COHERENT, FTZ/DAZ in every task. Its own loop is written out here, not
+// shared with EmbreeCaster, and each frame is cast back to back with nothing in between.
+#include "bench/config.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace oqbench {
+
+struct EmbreeLoopResult {
+  int width = 0, height = 0;
+  std::vector<double> frame_ms;           // the cast time of each frame (the parallel loop only)
+  std::vector<std::uint64_t> frame_hits;  // rays that hit something, per frame (a check on the rays)
+  std::uint64_t rays_per_frame = 0;
+};
+
+// Casts frames 0..frames-1 of the config's camera path (all of them when frames <= 0), each
+// `repeat` times in a row. Throws InputError for a bad config.
+EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repeat);
+
+}  // namespace oqbench
