@@ -12,6 +12,7 @@
 #include "bench/progress.hpp"
 #include "bench/run_metadata.hpp"
 #include "bench/scene_source.hpp"
+#include "bench/system_info.hpp"
 #include "bench/ray_plan.hpp"
 #include "bench/run_resume.hpp"
 #include "renderer/whitted/direct_shading.hpp"
@@ -112,6 +113,8 @@ class BenchmarkRun {
   void build_methods();
   void run_frames();
   void finish();
+  // run.json's memory: each method's (GPU bytes) and the process's peak RSS.
+  void record_memory();
   void print_summary() const;
 
   // One frame.
@@ -165,9 +168,12 @@ class BenchmarkRun {
   // The ground truth used for validation: the "truth" method if it runs, else a private one.
   RayCaster* truth_ = nullptr;
   std::unique_ptr<RayCaster> own_truth_;
-  // The frame's rays are derived from one set of hits (an Embree 16-wide packet tracer of its
-  // own, untimed), so that every method casts exactly the same secondary rays.
-  std::unique_ptr<RayCaster> setup_;
+  // The frame's rays are derived from one set of hits (an Embree 16-wide packet tracer, untimed),
+  // so that every method casts exactly the same secondary rays. It is the run's embree-packet16
+  // when the run has one (its casts are stateless), so that no second Embree BVH evicts the
+  // measured one from the caches between frames; else one of its own.
+  RayCaster* setup_ = nullptr;
+  std::unique_ptr<RayCaster> own_setup_;
   std::optional<Progress> progress_;
   std::map<std::string, std::map<std::string, Totals>> totals_;  // method -> "type/bounce"
   FrameTruth truth_frame_;
@@ -285,6 +291,7 @@ void BenchmarkRun::build_methods() {
     const Stopwatch t0;
     m.caster->build(scene_);
     m.build_ms = t0.ms();
+    if (FrameRenderer* fr = m.caster->frame_renderer()) fr->plan_gbuffer(plan_.gbuffer_channels);
     meta_->add_method(name, m.build_ms, m.caster->build_info(), m.caster->description());
     methods_.push_back(std::move(m));
   }
@@ -297,8 +304,13 @@ void BenchmarkRun::build_methods() {
       truth_ = own_truth_.get();
     }
   }
-  setup_ = make_reference_caster("embree-packet16", config_.reference);
-  setup_->build(scene_);
+  for (auto& m : methods_)
+    if (m.name == "embree-packet16") setup_ = m.caster.get();
+  if (!setup_) {
+    own_setup_ = make_reference_caster("embree-packet16", config_.reference);
+    own_setup_->build(scene_);
+    setup_ = own_setup_.get();
+  }
   write_json_file(meta_->document(), result_.out_dir / "run.json");
 }
 
@@ -320,6 +332,7 @@ void BenchmarkRun::run_frames() {
     progress_->update(frame + 1, "");
     // frames_done stays current, so that a killed run says how far it got.
     meta_->set_status("running", result_.frames_done, frames_);
+    record_memory();
     write_json_file(meta_->document(), result_.out_dir / "run.json");
   }
   progress_->finish();
@@ -577,11 +590,17 @@ void BenchmarkRun::add_to_totals(const std::string& method, const FrameRow& r) {
 // run.json's final status and summary.
 void BenchmarkRun::finish() {
   meta_->set_status(result_.interrupted ? "interrupted" : "complete", result_.frames_done, frames_);
+  record_memory();
   for (const auto& [m, per_type] : totals_)
     for (const auto& [rt, t] : per_type)
       meta_->add_summary(m, rt.substr(0, rt.find('/')), std::stoi(rt.substr(rt.find('/') + 1)), t.rays, t.cast_ms,
                          t.frames, t.validated ? std::optional<double>(t.min_agreement) : std::nullopt);
   write_json_file(meta_->document(), result_.out_dir / "run.json");
+}
+
+void BenchmarkRun::record_memory() {
+  for (const auto& m : methods_) meta_->set_method_memory(m.name, m.caster->memory_info());
+  meta_->set_peak_rss(peak_rss_bytes());
 }
 
 void BenchmarkRun::print_summary() const {
