@@ -52,6 +52,7 @@ const std::vector<std::string>& csv_columns() {
     for (const auto& n : counter_names()) c.push_back(n);
     c.push_back("box_tests_per_ray");
     c.push_back("tri_tests_per_ray");
+    c.push_back("gpu_peak_bytes");
     c.push_back("note");
     return c;
   }();

@@ -75,6 +75,8 @@ void CsvWriter::write(const FrameRow& r) {
     if (it != r.stats.counters.end() && r.rays > 0) line += num(double(it->second) / double(r.rays));
   }
   line += ',';
+  if (r.stats.gpu_peak_bytes >= 0) line += std::to_string(r.stats.gpu_peak_bytes);
+  line += ',';
   line += csv_escape(r.note);
   out_ << line << '\n';
 }

@@ -16,7 +16,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 namespace oqbench {
 
@@ -68,7 +70,7 @@ std::uint64_t cast_tile(RTCScene scene, const PinholeCamera& camera, const Scree
 
 }  // namespace
 
-EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repeat) {
+EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repeat, double idle_ms) {
   const Scene scene = load_scene(config.scene);
   toml::table camera_table = config.camera;
   ConfigTable camera_reader(camera_table, "camera", config.file);
@@ -87,6 +89,7 @@ EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repe
   for (int f = 0; f < n; ++f) {
     const PinholeCamera camera(path->at(f), r.width, r.height);
     for (int k = 0; k < std::max(1, repeat); ++k) {
+      if (idle_ms > 0.0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(idle_ms));
       std::atomic<std::uint64_t> hits{0};
       const Stopwatch clock;
       tbb::parallel_for(tbb::blocked_range<int>(0, tiles.count()), [&](const tbb::blocked_range<int>& range) {

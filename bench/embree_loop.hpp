@@ -23,7 +23,8 @@ struct EmbreeLoopResult {
 };
 
 // Casts frames 0..frames-1 of the config's camera path (all of them when frames <= 0), each
-// `repeat` times in a row. Throws InputError for a bad config.
-EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repeat);
+// `repeat` times in a row, sleeping `idle_ms` before each cast (0: none; a harness's gap between
+// casts, in which TBB's workers fall asleep). Throws InputError for a bad config.
+EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repeat, double idle_ms = 0.0);
 
 }  // namespace oqbench

@@ -57,10 +57,14 @@ int main(int argc, char** argv) {
       "the harness around it; prints CSV (frame,repeat,cast_ms,mrays_per_s,hits) to stdout");
   std::string loop_config;
   int loop_frames = 0, loop_repeat = 1;
+  double loop_idle_ms = 0.0;
   loop->add_option("config", loop_config, "config file (default: the embedded default scene)");
   loop->add_option("--frames", loop_frames, "cast the first N frames of the camera path (default: all)")
       ->check(CLI::NonNegativeNumber);
   loop->add_option("--repeat", loop_repeat, "cast each frame K times in a row (default 1)")->check(CLI::PositiveNumber);
+  loop->add_option("--idle-ms", loop_idle_ms,
+                   "sleep this long before each cast, as between a harness's casts (default 0)")
+      ->check(CLI::NonNegativeNumber);
   loop->add_option("--set", overrides, "override a config key (as for run; repeatable)");
   loop->add_option("--scenes", scenes_dir, "folder that \"scenes:...\" paths refer to (as for run)");
 
@@ -78,7 +82,7 @@ int main(int argc, char** argv) {
     if (*loop) {
       const oqbench::BenchConfig c = loop_config.empty() ? oqbench::default_config(overrides, scenes_dir)
                                                          : oqbench::load_config(loop_config, overrides, scenes_dir);
-      const oqbench::EmbreeLoopResult r = oqbench::run_embree_loop(c, loop_frames, loop_repeat);
+      const oqbench::EmbreeLoopResult r = oqbench::run_embree_loop(c, loop_frames, loop_repeat, loop_idle_ms);
       fmt::print("frame,repeat,cast_ms,mrays_per_s,hits\n");
       const int k = std::max(1, loop_repeat);
       for (std::size_t i = 0; i < r.frame_ms.size(); ++i)

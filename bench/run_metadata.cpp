@@ -131,6 +131,16 @@ void RunMetadata::add_method(const std::string& name, double build_ms, const std
 
 void RunMetadata::set_ray_plan(const toml::table& plan) { doc_.insert_or_assign("ray_plan", plan); }
 
+void RunMetadata::set_method_memory(const std::string& name, const std::map<std::string, double>& memory) {
+  toml::table* m = doc_["methods"][name].as_table();
+  if (!m || memory.empty()) return;
+  toml::table t;
+  for (const auto& [k, v] : memory) t.insert(k, v);
+  m->insert_or_assign("memory", t);
+}
+
+void RunMetadata::set_peak_rss(double bytes) { doc_.insert_or_assign("peak_rss_bytes", bytes); }
+
 void RunMetadata::add_summary(const std::string& method, const std::string& ray_type, int bounce, std::uint64_t rays,
                               double cast_ms, int frames, std::optional<double> min_agreement) {
   toml::table s{{"method", method},

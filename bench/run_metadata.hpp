@@ -23,6 +23,10 @@ class RunMetadata {
   void add_method(const std::string& name, double build_ms, const std::map<std::string, double>& build_info,
                   const std::map<std::string, std::string>& description);
   void set_ray_plan(const toml::table& plan);
+  // A method's memory (RayCaster::memory_info: its GPU bytes by pool), replaced at every call.
+  void set_method_memory(const std::string& name, const std::map<std::string, double>& memory);
+  // The process's peak resident set size ("peak_rss_bytes").
+  void set_peak_rss(double bytes);
   // How the run was started ("invocation": config file, --set, --scenes; what --resume reads).
   void set_invocation(const std::string& config_file, const std::vector<std::string>& overrides,
                       const std::string& scenes_dir);

@@ -1,5 +1,7 @@
 #include "bench/system_info.hpp"
 
+#include <sys/resource.h>
+
 #include "oq_build_info.hpp"
 
 #include <sys/utsname.h>
@@ -42,6 +44,12 @@ SystemInfo system_info() {
   s.compiler = OQ_COMPILER;
   s.build_type = OQ_BUILD_TYPE;
   return s;
+}
+
+double peak_rss_bytes() {
+  rusage u{};
+  if (getrusage(RUSAGE_SELF, &u) != 0) return 0.0;
+  return double(u.ru_maxrss) * 1024.0;  // KiB on Linux
 }
 
 }  // namespace oqbench

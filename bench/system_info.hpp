@@ -18,4 +18,7 @@ struct SystemInfo {
 
 SystemInfo system_info();
 
+// The process's peak resident set size so far, in bytes (getrusage's ru_maxrss).
+double peak_rss_bytes();
+
 }  // namespace oqbench

@@ -9,6 +9,7 @@
 #include "renderer/core/shading_params.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace oqbench {
@@ -24,6 +25,11 @@ class FrameRenderer {
   // can be checked against the ground truth.
   virtual RayImage frame_shadow_rays() const = 0;
   virtual std::vector<std::uint8_t> frame_shadow_occluded() const = 0;
+  // The G-buffer channels the run's ray plan needs ("depth", "normal", "diffuse", "specular",
+  // "shininess", "mirror", "transparency", "ior"; bench/ray_plan.hpp), before the first frame: a
+  // frame renderer allocates and fills only those it supports of them. Without a call it models
+  // what the scene needs.
+  virtual void plan_gbuffer(const std::vector<std::string>& channels) = 0;
 };
 
 }  // namespace oqbench

@@ -16,6 +16,9 @@ struct FrameStats {
   std::string clock = "cpu_wall";
   std::map<std::string, double> pass_ms;          // e.g. "gbuffer", "query", ...
   std::map<std::string, std::uint64_t> counters;  // e.g. "box_tests", "tri_tests", "queries"
+  // The most bytes its GPU objects held during the call (< 0: it holds none; the CSV's
+  // gpu_peak_bytes).
+  std::int64_t gpu_peak_bytes = -1;
 
   void add(const std::string& counter, std::uint64_t n) { counters[counter] += n; }
 };

@@ -1,6 +1,7 @@
 #include "renderer/gl/gl_buffer.hpp"
 
 #include "renderer/gl/gl_error.hpp"
+#include "renderer/gl/gpu_memory.hpp"
 
 #include <fmt/format.h>
 
@@ -13,28 +14,36 @@ GlBuffer::GlBuffer(std::size_t bytes, const void* data, GLenum usage) { allocate
 GlBuffer::~GlBuffer() { release(); }
 
 GlBuffer::GlBuffer(GlBuffer&& other) noexcept
-    : id_(std::exchange(other.id_, 0)), size_(std::exchange(other.size_, 0)) {}
+    : id_(std::exchange(other.id_, 0)), size_(std::exchange(other.size_, 0)), pool_(other.pool_) {}
 
 GlBuffer& GlBuffer::operator=(GlBuffer&& other) noexcept {
   if (this != &other) {
     release();
     id_ = std::exchange(other.id_, 0);
     size_ = std::exchange(other.size_, 0);
+    pool_ = other.pool_;
   }
   return *this;
 }
 
 void GlBuffer::release() {
-  if (id_) glDeleteBuffers(1, &id_);
+  if (id_) {
+    glDeleteBuffers(1, &id_);
+    gpu_bytes_freed(pool_, size_);
+  }
   id_ = 0;
   size_ = 0;
 }
 
 void GlBuffer::allocate(std::size_t bytes, const void* data, GLenum usage) {
-  if (!id_) glCreateBuffers(1, &id_);
+  if (id_)
+    gpu_bytes_freed(pool_, size_);
+  else
+    glCreateBuffers(1, &id_);
   // A zero-sized store is legal but cannot be bound with glBindBufferRange; keep one byte.
   glNamedBufferData(id_, static_cast<GLsizeiptr>(bytes == 0 ? 1 : bytes), bytes ? data : nullptr, usage);
   size_ = bytes;
+  pool_ = gpu_bytes_allocated(bytes);
 }
 
 bool GlBuffer::reserve(std::size_t bytes, GLenum usage) {

@@ -1,7 +1,9 @@
 #pragma once
 // A GL buffer object (SSBO, UBO, VBO, index or indirect buffer: the target is chosen at bind time).
-// Move-only; the storage is mutable (glNamedBufferData), so allocate() may resize it.
+// Move-only; the storage is mutable (glNamedBufferData), so allocate() may resize it. Its bytes
+// count in the GpuPool current at allocate() (renderer/gl/gpu_memory.hpp).
 #include "renderer/gl/gl.hpp"
+#include "renderer/gl/gpu_memory.hpp"
 
 #include <cstddef>
 #include <span>
@@ -67,6 +69,7 @@ class GlBuffer {
   void release();
   GLuint id_ = 0;
   std::size_t size_ = 0;
+  GpuPool pool_ = GpuPool::other;  // where its bytes are counted (gpu_memory.hpp)
 };
 
 }  // namespace oqbench

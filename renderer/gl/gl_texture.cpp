@@ -4,31 +4,32 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <utility>
 
 namespace oqbench {
 
 const TextureFormatInfo& texture_format_info(TextureFormat format) {
   static const TextureFormatInfo table[] = {
-      {"R8", GL_R8, GL_RED, GL_UNSIGNED_BYTE, 1, 1, false, false},
-      {"RG8", GL_RG8, GL_RG, GL_UNSIGNED_BYTE, 2, 2, false, false},
-      {"RGBA8", GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4, false, false},
-      {"R16F", GL_R16F, GL_RED, GL_FLOAT, 1, 4, false, false},
-      {"RG16F", GL_RG16F, GL_RG, GL_FLOAT, 2, 8, false, false},
-      {"RGB16F", GL_RGB16F, GL_RGB, GL_FLOAT, 3, 12, false, false},
-      {"RGBA16F", GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, 16, false, false},
-      {"R32F", GL_R32F, GL_RED, GL_FLOAT, 1, 4, false, false},
-      {"RG32F", GL_RG32F, GL_RG, GL_FLOAT, 2, 8, false, false},
-      {"RGB32F", GL_RGB32F, GL_RGB, GL_FLOAT, 3, 12, false, false},
-      {"RGBA32F", GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, 16, false, false},
-      {"R32UI", GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, 1, 4, false, true},
-      {"RG32UI", GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, 2, 8, false, true},
-      {"RGBA32UI", GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT, 4, 16, false, true},
-      {"R32I", GL_R32I, GL_RED_INTEGER, GL_INT, 1, 4, false, true},
-      {"Depth24", GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false},
-      {"Depth32F", GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false},
-      {"Depth16", GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false},
-      {"Depth24Stencil8", GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, 1, 4, true, false},
+      {"R8", GL_R8, GL_RED, GL_UNSIGNED_BYTE, 1, 1, false, false, 1},
+      {"RG8", GL_RG8, GL_RG, GL_UNSIGNED_BYTE, 2, 2, false, false, 2},
+      {"RGBA8", GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4, false, false, 4},
+      {"R16F", GL_R16F, GL_RED, GL_FLOAT, 1, 4, false, false, 2},
+      {"RG16F", GL_RG16F, GL_RG, GL_FLOAT, 2, 8, false, false, 4},
+      {"RGB16F", GL_RGB16F, GL_RGB, GL_FLOAT, 3, 12, false, false, 6},
+      {"RGBA16F", GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, 16, false, false, 8},
+      {"R32F", GL_R32F, GL_RED, GL_FLOAT, 1, 4, false, false, 4},
+      {"RG32F", GL_RG32F, GL_RG, GL_FLOAT, 2, 8, false, false, 8},
+      {"RGB32F", GL_RGB32F, GL_RGB, GL_FLOAT, 3, 12, false, false, 12},
+      {"RGBA32F", GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, 16, false, false, 16},
+      {"R32UI", GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, 1, 4, false, true, 4},
+      {"RG32UI", GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, 2, 8, false, true, 8},
+      {"RGBA32UI", GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT, 4, 16, false, true, 16},
+      {"R32I", GL_R32I, GL_RED_INTEGER, GL_INT, 1, 4, false, true, 4},
+      {"Depth24", GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false, 4},
+      {"Depth32F", GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false, 4},
+      {"Depth16", GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT, GL_FLOAT, 1, 4, true, false, 2},
+      {"Depth24Stencil8", GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, 1, 4, true, false, 4},
   };
   static_assert(std::size(table) == static_cast<std::size_t>(TextureFormat::Depth24Stencil8) + 1);
   return table[static_cast<std::size_t>(format)];
@@ -40,6 +41,9 @@ GlTexture2D::GlTexture2D(int width, int height, TextureFormat format, int levels
     throw GlError(fmt::format("GlTexture2D: invalid size {}x{} ({} levels)", width, height, levels));
   glCreateTextures(GL_TEXTURE_2D, 1, &id_);
   glTextureStorage2D(id_, levels, format_info().internal_format, width, height);
+  for (int l = 0, w = width, h = height; l < levels; ++l, w = std::max(1, w / 2), h = std::max(1, h / 2))
+    bytes_ += std::size_t(w) * std::size_t(h) * format_info().gpu_bytes;
+  pool_ = gpu_bytes_allocated(bytes_);
   glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTextureParameteri(id_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -52,7 +56,9 @@ GlTexture2D::GlTexture2D(GlTexture2D&& other) noexcept
     : id_(std::exchange(other.id_, 0)),
       width_(std::exchange(other.width_, 0)),
       height_(std::exchange(other.height_, 0)),
-      format_(other.format_) {}
+      format_(other.format_),
+      bytes_(std::exchange(other.bytes_, 0)),
+      pool_(other.pool_) {}
 
 GlTexture2D& GlTexture2D::operator=(GlTexture2D&& other) noexcept {
   if (this != &other) {
@@ -61,13 +67,19 @@ GlTexture2D& GlTexture2D::operator=(GlTexture2D&& other) noexcept {
     width_ = std::exchange(other.width_, 0);
     height_ = std::exchange(other.height_, 0);
     format_ = other.format_;
+    bytes_ = std::exchange(other.bytes_, 0);
+    pool_ = other.pool_;
   }
   return *this;
 }
 
 void GlTexture2D::release() {
-  if (id_) glDeleteTextures(1, &id_);
+  if (id_) {
+    glDeleteTextures(1, &id_);
+    gpu_bytes_freed(pool_, bytes_);
+  }
   id_ = 0;
+  bytes_ = 0;
 }
 
 void GlTexture2D::upload(const void* data, std::size_t bytes) {

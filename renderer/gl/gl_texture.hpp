@@ -2,6 +2,7 @@
 // 2D textures with immutable storage (glTextureStorage2D), nearest filtering and clamp-to-edge by
 // default: the passes of the OQ method read texels, they never filter them.
 #include "renderer/gl/gl.hpp"
+#include "renderer/gl/gpu_memory.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -40,6 +41,7 @@ struct TextureFormatInfo {
   std::size_t cpu_bytes;   // bytes per texel on the CPU side (pixel_format x pixel_type)
   bool depth;              // a depth (or depth-stencil) format: attach as depth
   bool integer;            // an integer format (read with usampler/isampler, clear with uint/int)
+  std::size_t gpu_bytes;   // bytes per texel of the internal format (GPU memory accounting)
 };
 // CPU-side types: 8-bit formats -> std::uint8_t; 16F/32F and depth formats -> float (converted by
 // GL); 32UI -> std::uint32_t; 32I -> std::int32_t; Depth24Stencil8 -> packed std::uint32_t.
@@ -60,6 +62,8 @@ class GlTexture2D {
   int height() const { return height_; }
   TextureFormat format() const { return format_; }
   const TextureFormatInfo& format_info() const { return texture_format_info(format_); }
+  // The bytes its storage needs (all levels), counted in the GpuPool current at construction.
+  std::size_t bytes() const { return bytes_; }
   explicit operator bool() const { return id_ != 0; }
 
   // Whole level 0 from tightly packed CPU data in the format's CPU layout, rows bottom-up (GL order);
@@ -81,6 +85,8 @@ class GlTexture2D {
   int width_ = 0;
   int height_ = 0;
   TextureFormat format_ = TextureFormat::RGBA8;
+  std::size_t bytes_ = 0;
+  GpuPool pool_ = GpuPool::other;
 };
 
 }  // namespace oqbench

@@ -34,23 +34,20 @@ TextureFormat depth_format(FrameDepth d, bool exact) {
 }
 }  // namespace
 
-FrameGBuffer::FrameGBuffer(const Scene& scene, int width, int height, bool exact, bool triangle_ids, FrameDepth depth)
+FrameGBuffer::FrameGBuffer(const Scene& scene, int width, int height, const FrameGBufferChannels& channels,
+                           FrameDepth depth)
     : width_(width),
       height_(height),
-      reversed_z_(exact && depth_format(depth, exact) == TextureFormat::Depth32F),
-      depth_(width, height, depth_format(depth, exact)),
-      normal_(width, height, TextureFormat::RG16F),
-      diffuse_(width, height, TextureFormat::RGBA8),
-      specular_(width, height, TextureFormat::RGBA8),
-      optical_(width, height, TextureFormat::RGB16F) {
-  create_targets(exact, triangle_ids);
+      reversed_z_(channels.exact && depth_format(depth, channels.exact) == TextureFormat::Depth32F) {
+  create_targets(channels, depth_format(depth, channels.exact));
   ShaderDefines gbuffer_defines;
   gbuffer_defines.set("TRIANGLE_ID", triangle_ ? 1LL : 0LL);
+  gbuffer_defines.set("OPTICAL", optical_ ? 1LL : 0LL);
   gbuffer_ = GlShaderProgram::graphics(
       "oq-gbuffer", {GL_VERTEX_SHADER, "gbuffer.vert.glsl", shader_source("gbuffer.vert.glsl")},
       {GL_FRAGMENT_SHADER, "gbuffer.frag.glsl", assemble_shader({"frame_layout.glsl"}, "gbuffer.frag.glsl")},
       gbuffer_defines);
-  if (exact) {
+  if (channels.exact) {
     ShaderDefines surface_defines;
     surface_defines.set("EXACT_SURFACE", 1LL);
     visibility_ = fullscreen_program("visibility.frag.glsl", surface_defines);
@@ -59,25 +56,34 @@ FrameGBuffer::FrameGBuffer(const Scene& scene, int width, int height, bool exact
   gl_check("creating the frame path's G-buffer");
 }
 
-void FrameGBuffer::create_targets(bool exact, bool triangle_ids) {
+void FrameGBuffer::create_targets(const FrameGBufferChannels& channels, TextureFormat depth_format) {
+  const GpuPoolScope pool(GpuPool::gbuffer);
+  depth_ = GlTexture2D(width_, height_, depth_format);
+  normal_ = GlTexture2D(width_, height_, TextureFormat::RG16F);
+  diffuse_ = GlTexture2D(width_, height_, TextureFormat::RGBA8);
+  specular_ = GlTexture2D(width_, height_, TextureFormat::RGBA8);
   gbuffer_fbo_.attach_depth(depth_);
   gbuffer_fbo_.attach_color(0, normal_);
   gbuffer_fbo_.attach_color(1, diffuse_);
   gbuffer_fbo_.attach_color(2, specular_);
-  gbuffer_fbo_.attach_color(3, optical_);
-  if (exact || triangle_ids) {
+  if (channels.optical) {
+    optical_ = GlTexture2D(width_, height_, TextureFormat::RGB16F);
+    gbuffer_fbo_.attach_color(3, optical_);
+  }
+  if (channels.exact || channels.triangle_ids) {
     triangle_ = GlTexture2D(width_, height_, TextureFormat::R32UI);
     gbuffer_fbo_.attach_color(4, triangle_);
   }
   try {
     gbuffer_fbo_.check_complete();
   } catch (const GlError&) {
+    if (!optical_) throw;
     // RGB16F is not a required colour-renderable format: fall back to RGBA16F.
     optical_ = GlTexture2D(width_, height_, TextureFormat::RGBA16F);
     gbuffer_fbo_.attach_color(3, optical_);
     gbuffer_fbo_.check_complete();
   }
-  if (exact) {
+  if (channels.exact) {
     visible_ = GlTexture2D(width_, height_, TextureFormat::R32UI);
     visibility_fbo_.attach_color(0, visible_);
     visibility_fbo_.check_complete();
@@ -95,6 +101,7 @@ void FrameGBuffer::upload_scene(const Scene& scene) {
   }
   vertex_count_ = GLsizei(vertices.size());
   std::vector<GpuMaterial> materials;
+  const GpuPoolScope pool(GpuPool::scene);
   for (const Material& mt : scene.materials) {
     const FrameMaterialOptics o = frame_material_optics(mt);
     materials.push_back({glm::vec4(mt.kd, mt.d), glm::vec4(mt.ks, mt.ns), glm::vec4(mt.ka, mt.ni),
@@ -129,7 +136,7 @@ void FrameGBuffer::rasterize(const glm::mat4& view_projection, const glm::vec3& 
   gbuffer_fbo_.bind();
   if (reversed) glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   gbuffer_fbo_.clear_depth(reversed ? 0.f : 1.f);
-  for (int i = 0; i < 4; ++i) gbuffer_fbo_.clear_color(i, 0.f, 0.f, 0.f, 0.f);
+  for (int i = 0; i < (optical_ ? 4 : 3); ++i) gbuffer_fbo_.clear_color(i, 0.f, 0.f, 0.f, 0.f);
   if (triangle_) gbuffer_fbo_.clear_color_uint(4, kNoHit);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(reversed ? GL_GREATER : GL_LESS);

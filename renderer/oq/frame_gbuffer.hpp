@@ -1,8 +1,9 @@
 #pragma once
 // The frame path's G-buffer: the scene rasterized once from the camera into depth, normal (RG16F
-// spherical), diffuse (RGBA8), specular (RGBA8) and optical properties (RGB16F, or RGBA16F where
-// the driver cannot render RGB16F), plus the triangle id (R32UI) with the exact surface or where
-// reflection rays need it. With the exact surface (OqParams::frame_surface, the default) the depth
+// spherical), diffuse (RGBA8), specular (RGBA8), and only where the ray plan has mirror or glass
+// channels the optical properties (RGB16F, or RGBA16F where the driver cannot render RGB16F), plus
+// the triangle id (R32UI) with the exact surface or where reflection rays need it. Its textures
+// count in GpuPool::gbuffer, its vertex and material buffers in GpuPool::scene. With the exact surface (OqParams::frame_surface, the default) the depth
 // is reversed-Z 32-bit float (frame_view_projection) and a visibility pass then corrects each
 // pixel's triangle id where rasterization and the pixel's ray disagree: the nearest triangle of
 // the 3x3 neighbourhood's ids that the ray hits (visibility.frag.glsl). The full-screen passes
@@ -21,12 +22,18 @@
 
 namespace oqbench::oq {
 
+// Which of the optional channels a G-buffer has.
+struct FrameGBufferChannels {
+  bool exact = true;          // the exact surface (above): float depth and the visibility pass
+  bool triangle_ids = false;  // triangle ids without the exact surface too (reflection rays)
+  bool optical = false;       // optical properties (the plan's "mirror", "transparency", "ior")
+};
+
 class FrameGBuffer {
  public:
-  // exact: the exact surface (above); triangle_ids: write the triangle ids without it too; depth:
-  // the depth format (OqParams::frame_depth; reversed Z only with a float depth and the exact
-  // surface).
-  FrameGBuffer(const Scene& scene, int width, int height, bool exact, bool triangle_ids,
+  // depth: the depth format (OqParams::frame_depth; reversed Z only with a float depth and the
+  // exact surface).
+  FrameGBuffer(const Scene& scene, int width, int height, const FrameGBufferChannels& channels,
                FrameDepth depth = FrameDepth::Auto);
 
   // Rasterizes the scene (and, exact, resolves each pixel's triangle), timed as "gbuffer".
@@ -38,10 +45,13 @@ class FrameGBuffer {
   bool reversed_z() const { return reversed_z_; }
   // The relative depth step of the depth format (2^-24 for 24-bit and float, 2^-16 for 16-bit).
   double depth_step() const { return depth_.format() == TextureFormat::Depth16 ? 0x1p-16 : 0x1p-24; }
+  // The optical-properties format (meaningful only when has_optical()).
   TextureFormat optical_format() const { return optical_.format(); }
+  bool has_optical() const { return bool(optical_); }
+  bool has_triangle_ids() const { return bool(triangle_); }
 
  private:
-  void create_targets(bool exact, bool triangle_ids);
+  void create_targets(const FrameGBufferChannels& channels, TextureFormat depth_format);
   void upload_scene(const Scene& scene);
   void rasterize(const glm::mat4& view_projection, const glm::vec3& eye);
   void resolve_visibility(const FrameView& view);

@@ -22,7 +22,8 @@ constexpr const char* kPrimaryShadows = "frame:shadow";
 constexpr const char* kBounceShadows = "frame:reflection-shadow";
 }  // namespace
 
-OqFramePath::OqFramePath(const OqParams& params, const Scene& scene, RaySetPairings& pairings, int width, int height)
+OqFramePath::OqFramePath(const OqParams& params, const Scene& scene, RaySetPairings& pairings, int width, int height,
+                         bool optical)
     : params_(params),
       scene_(scene),
       pairings_(pairings),
@@ -31,7 +32,9 @@ OqFramePath::OqFramePath(const OqParams& params, const Scene& scene, RaySetPairi
       reflections_(scene_has_mirrors(scene) ? params.frame_reflections : 0),
       sph_(width, height, params.sph_depth, params.min_patch_pixels),
       live_(sph_),
-      gbuffer_(scene, width, height, params.frame_surface == FrameSurface::Exact, reflections_ > 0, params.frame_depth),
+      gbuffer_(scene, width, height,
+               FrameGBufferChannels{params.frame_surface == FrameSurface::Exact, reflections_ > 0, optical},
+               params.frame_depth),
       direct_(width, height, TextureFormat::RGBA16F),
       color_(width, height, TextureFormat::RGBA8) {
   create_targets();

@@ -36,9 +36,12 @@ namespace oqbench::oq {
 
 class OqFramePath {
  public:
-  // Casts through `pairings` (the OQ method's ray sets); built for width x height. Every
-  // reference outlives the frame path.
-  OqFramePath(const OqParams& params, const Scene& scene, RaySetPairings& pairings, int width, int height);
+  // Casts through `pairings` (the OQ method's ray sets); built for width x height. optical: the
+  // G-buffer's optical-properties channel (the ray plan has mirror or glass channels). Every
+  // reference outlives the frame path. Its targets count in GpuPool::frame, its G-buffer in
+  // GpuPool::gbuffer, its ray textures in GpuPool::rays.
+  OqFramePath(const OqParams& params, const Scene& scene, RaySetPairings& pairings, int width, int height,
+              bool optical);
   ~OqFramePath();
   OqFramePath(const OqFramePath&) = delete;
   OqFramePath& operator=(const OqFramePath&) = delete;
@@ -50,6 +53,7 @@ class OqFramePath {
   // The optical-properties format actually used (RGB16F, or RGBA16F where RGB16F is not
   // renderable on the driver).
   TextureFormat optical_format() const { return gbuffer_.optical_format(); }
+  const FrameGBuffer& gbuffer() const { return gbuffer_; }
   // Reflection bounces this frame path casts (0 without mirrors or with frame_reflections = 0).
   int reflection_bounces() const { return reflections_; }
   // Bounces of the last frame that had a live reflection ray (later ones were not cast).

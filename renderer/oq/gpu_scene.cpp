@@ -18,6 +18,7 @@ OqGpuScene::OqGpuScene(const Scene& scene, const Bvh& bvh)
     t.pad = 0;
   }
   // Empty buffers still get storage, so binding them is valid.
+  const GpuPoolScope pool(GpuPool::scene);
   nodes_.allocate(bvh.nodes().size() * sizeof(BvhNode), bvh.nodes().data(), GL_STATIC_DRAW);
   triangles_.allocate(tris.size() * sizeof(GpuTriangle), tris.data(), GL_STATIC_DRAW);
 }

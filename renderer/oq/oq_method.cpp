@@ -2,6 +2,8 @@
 
 #include "renderer/core/stopwatch.hpp"
 #include "renderer/gl/gl_error.hpp"
+#include "renderer/gl/gpu_memory.hpp"
+#include "renderer/oq/frame_materials.hpp"
 #include "renderer/oq/frame_path.hpp"
 #include "renderer/oq/live_patches.hpp"
 
@@ -66,6 +68,7 @@ void OqMethod::build(const Scene& scene) {
   sets_.reset();
   bvh_ = Bvh::build(scene, bp);
   gpu_ = std::make_unique<OqGpuScene>(scene, bvh_);
+  const GpuPoolScope pool(GpuPool::pairing);
   sets_ = std::make_unique<RaySetPairings>(params_, bvh_, *gpu_, *programs_, clock_);
   gl_check("uploading the scene");
 }
@@ -139,6 +142,7 @@ void OqMethod::use_uploaded_rays(CastSet& s, const RayImage& rays) {
 }
 
 void OqMethod::report(CastSet& s, FrameStats& stats) {
+  stats.gpu_peak_bytes = std::int64_t(gpu_bytes().peak);
   sets_->report_times(stats);
   sets_->add_counters(s, stats, true);
 }
@@ -146,6 +150,8 @@ void OqMethod::report(CastSet& s, FrameStats& stats) {
 void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
   require_built();
   context_->make_current();
+  reset_gpu_peak();
+  const GpuPoolScope pool(GpuPool::pairing);
   if (hits.size() != std::size_t(camera.width()) * std::size_t(camera.height()))
     throw std::invalid_argument("OqMethod::trace_primary: hits must hold width * height entries");
   CastSet& s = sets_->ensure(RaySetKey{"primary", 0, false, RaySource::Camera}, camera.width(), camera.height());
@@ -169,6 +175,8 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
 void OqMethod::trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
   require_built();
   context_->make_current();
+  reset_gpu_peak();
+  const GpuPoolScope pool(GpuPool::pairing);
   if (hits.size() != rays.rays.size())
     throw std::invalid_argument("OqMethod::trace_closest: hits must hold one entry per ray");
   CastSet& s = sets_->ensure(key_of(set, false), rays.width, rays.height);
@@ -198,6 +206,8 @@ void OqMethod::trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hi
 void OqMethod::trace_occluded(RaySet set, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
   require_built();
   context_->make_current();
+  reset_gpu_peak();
+  const GpuPoolScope pool(GpuPool::pairing);
   if (occluded.size() != rays.rays.size())
     throw std::invalid_argument("OqMethod::trace_occluded: occluded must hold one entry per ray");
   CastSet& s = sets_->ensure(key_of(set, true), rays.width, rays.height);
@@ -220,9 +230,31 @@ RgbImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& li
   context_->make_current();
   if (frame_path_ && (frame_path_->width() != camera.width() || frame_path_->height() != camera.height()))
     frame_path_.reset();
-  if (!frame_path_)
-    frame_path_ = std::make_unique<OqFramePath>(params_, *scene_, *sets_, camera.width(), camera.height());
-  return frame_path_->render(camera, light, stats, shading);
+  if (!frame_path_) {
+    const GpuPoolScope pool(GpuPool::frame);
+    const bool optical = optical_planned_ ? *optical_planned_ : scene_has_mirrors(*scene_);
+    frame_path_ = std::make_unique<OqFramePath>(params_, *scene_, *sets_, camera.width(), camera.height(), optical);
+  }
+  RgbImage image = frame_path_->render(camera, light, stats, shading);
+  stats.gpu_peak_bytes = std::int64_t(gpu_bytes().peak);
+  return image;
+}
+
+void OqMethod::plan_gbuffer(const std::vector<std::string>& channels) {
+  bool optical = false;
+  for (const auto& c : channels) optical = optical || c == "mirror" || c == "transparency" || c == "ior";
+  if (optical_planned_ != optical) frame_path_.reset();
+  optical_planned_ = optical;
+}
+
+std::map<std::string, double> OqMethod::memory_info() const {
+  const GpuBytes b = gpu_bytes();
+  std::map<std::string, double> m;
+  for (std::size_t p = 0; p < kGpuPools; ++p)
+    m[std::string("gpu_") + gpu_pool_name(GpuPool(p)) + "_bytes"] = double(b.live[p]);
+  m["gpu_total_bytes"] = double(b.total);
+  m["gpu_peak_bytes"] = double(b.peak_ever);
+  return m;
 }
 
 RayImage OqMethod::frame_shadow_rays() const {

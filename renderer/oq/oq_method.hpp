@@ -44,6 +44,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,12 @@ class OqMethod : public RayCaster, public FrameRenderer {
   // The last render_frame's bounce-0 shadow rays and their occlusion (std::logic_error before one).
   RayImage frame_shadow_rays() const override;
   std::vector<std::uint8_t> frame_shadow_occluded() const override;
+  // The optical-properties channel only with "mirror", "transparency" or "ior" in `channels`
+  // (without a plan: when the scene has mirrors).
+  void plan_gbuffer(const std::vector<std::string>& channels) override;
+  // GPU bytes of its GL objects by pool, live now ("gpu_<pool>_bytes", "gpu_total_bytes") and their
+  // peak over the process ("gpu_peak_bytes"); renderer/gl/gpu_memory.hpp.
+  std::map<std::string, double> memory_info() const override;
   // The frame path of the last render_frame (nullptr before one), for tests and diagnostics.
   const OqFramePath* frame_path() const { return frame_path_.get(); }
 
@@ -120,6 +127,7 @@ class OqMethod : public RayCaster, public FrameRenderer {
   RayTexturePool ray_textures_;
   std::unique_ptr<RaySetPairings> sets_;  // created by build()
   std::unique_ptr<OqFramePath> frame_path_;
+  std::optional<bool> optical_planned_;  // plan_gbuffer()'s answer; none: from the scene
 };
 
 // 2^-k with 2^k >= 2 * max_distance (so every hit distance maps into [0, 0.5] exactly).

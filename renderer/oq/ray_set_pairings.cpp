@@ -21,6 +21,7 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
   s.frames = 0;
   s.passes.reset();
   s.pairing.reset();
+  const GpuPoolScope pool(GpuPool::pairing);
   s.sph = std::make_unique<ScreenPatchHierarchy>(width, height, params_.sph_depth, params_.min_patch_pixels);
   s.passes =
       std::make_unique<GlPairPasses>(gpu_, bvh_, *s.sph, programs_.get(key.source, key.any_hit, params_.gpu_counters),

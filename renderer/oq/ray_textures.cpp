@@ -13,6 +13,7 @@ void RayTextures::reserve(int width, int height) {
   if (origin_ && width <= origin_.width() && height <= origin_.height()) return;
   const int w = std::max(width, origin_ ? origin_.width() : 0);
   const int h = std::max(height, origin_ ? origin_.height() : 0);
+  const GpuPoolScope pool(GpuPool::rays);
   origin_ = GlTexture2D(w, h, TextureFormat::RGBA32F);
   direction_ = GlTexture2D(w, h, TextureFormat::RGBA32F);
 }

@@ -171,6 +171,45 @@ def test_scene_without_glass_casts_no_refraction_rays(run, tmp_path):
     assert plan["reflection"]["run"] is False
 
 
+def test_gpu_memory_only_for_what_the_scene_needs(run, tmp_path):
+    """A scene without glass or mirrors: no optical channel, no reflection targets or rays; the
+    same scene with a mirror gets exactly those (run.json's memory, the CSV's gpu_peak_bytes)."""
+    w, h = 32, 24
+    runs = {}
+    for name, illum in (("plain", 2), ("mirror", 3)):
+        d = tmp_path / name
+        d.mkdir()
+        (d / "m.mtl").write_text(f"newmtl wall\nKd 0.7 0.7 0.7\nKs 0.8 0.8 0.8\nillum {illum}\n")
+        (d / "q.obj").write_text("mtllib m.mtl\nusemtl wall\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\n"
+                                 "v -1 0 -3\nv 1 0 -3\nv 1 2 -3\nv -1 2 -3\nf 1 2 3 4\nf 5 6 7 8\n")
+        cfg = d / "q.toml"
+        cfg.write_text(f'[scene]\npath = "{d / "q.obj"}"\nlight = [0, 1.5, 0]\n[camera]\nposition = [0, 1, 3]\n'
+                       f'look_at = [0, 0.5, -1]\nframes = 2\n[render]\nwidth = {w}\nheight = {h}\n'
+                       '[run]\nmethods = ["oq", "embree-packet16"]\n'
+                       'ray_types = ["primary", "shadow", "reflection", "frame"]\n[oq]\nframe_reflections = 1\n')
+        p = run("run", cfg, "--out", d / "out", "--no-progress")
+        assert p.returncode == 0, p.stderr
+        meta = json.loads((d / "out" / "run.json").read_text())
+        runs[name] = (meta, read_csv(d / "out" / "frames.csv"))
+    (plain, plain_rows), (mirror, mirror_rows) = runs["plain"], runs["mirror"]
+    assert not {"mirror", "transparency", "ior"} & set(plain["ray_plan"]["gbuffer_channels"])
+    assert "mirror" in mirror["ray_plan"]["gbuffer_channels"]
+    pm, mm = plain["methods"]["oq"]["memory"], mirror["methods"]["oq"]["memory"]
+    assert pm["gpu_total_bytes"] == sum(v for k, v in pm.items() if k not in ("gpu_total_bytes", "gpu_peak_bytes"))
+    assert pm["gpu_peak_bytes"] >= pm["gpu_total_bytes"] > 0 and pm["gpu_scene_bytes"] > 0
+    # Exact surface: depth, normal, diffuse, specular, two triangle-id targets at 4 bytes a pixel;
+    # with the mirror the optical channel (RGB16F, or RGBA16F where RGB16F is not renderable).
+    assert pm["gpu_gbuffer_bytes"] == w * h * 24
+    assert mm["gpu_gbuffer_bytes"] - pm["gpu_gbuffer_bytes"] in (w * h * 6, w * h * 8)
+    assert mm["gpu_frame_bytes"] - pm["gpu_frame_bytes"] == w * h * 16  # reflected light, weights
+    assert mm["gpu_rays_bytes"] > pm["gpu_rays_bytes"]  # reflection rays (frame and CPU-built)
+    assert plain["peak_rss_bytes"] > 0
+    for rows in (plain_rows, mirror_rows):
+        assert all(int(r["gpu_peak_bytes"]) > 0 for r in rows if r["method"] == "oq" and r["rays"] != "0")
+        assert all(r["gpu_peak_bytes"] == "" for r in rows if r["method"] != "oq")
+    assert all(r["rays"] == "0" for r in plain_rows if r["ray_type"] == "reflection")
+
+
 def test_zero_rows_say_why(run, tmp_path):
     obj = tmp_path / "tri.obj"
     obj.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
