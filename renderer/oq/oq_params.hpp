@@ -53,6 +53,12 @@ struct OqParams {
   // demote_stale_leaves: a visible leaf without a hit of its own becomes invisible after the frame
   // (Pairing::demote_leaves_without_hits).
   bool demote_stale_leaves = true;
+  // early_out_rounds: render passes in this many front-to-back rounds, each reading the hits of
+  // the rounds before it (a depth snapshot), so that fragments whose box starts behind their ray's
+  // closest hit so far skip the triangles, any-hit rays already occluded skip everything, and the
+  // queries of step 3 skip fragments behind step 2's hits before their slab test
+  // (GlPairPasses::set_early_out_rounds). 0: the thesis's passes (no snapshot).
+  int early_out_rounds = 64;
   double requery_probability = 0.1;
   int query_batch = 64;
   std::uint64_t seed = 1;

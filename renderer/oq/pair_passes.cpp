@@ -3,7 +3,9 @@
 #include "renderer/gl/gl_error.hpp"
 #include "renderer/gl/gl_readback.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <stdexcept>
 
 namespace oqbench::oq {
@@ -25,10 +27,11 @@ GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPa
   fbo_.check_complete();
   glVertexArrayAttribIFormat(vao_.id(), 0, 4, GL_INT, 0);
   glVertexArrayAttribIFormat(vao_.id(), 1, 1, GL_UNSIGNED_INT, 16);
-  glVertexArrayAttribBinding(vao_.id(), 0, 0);
-  glVertexArrayAttribBinding(vao_.id(), 1, 0);
-  glEnableVertexArrayAttrib(vao_.id(), 0);
-  glEnableVertexArrayAttrib(vao_.id(), 1);
+  glVertexArrayAttribIFormat(vao_.id(), 2, 1, GL_UNSIGNED_INT, 20);
+  for (GLuint a = 0; a < 3; ++a) {
+    glVertexArrayAttribBinding(vao_.id(), a, 0);
+    glEnableVertexArrayAttrib(vao_.id(), a);
+  }
   glVertexArrayBindingDivisor(vao_.id(), 0, 1);
   items_.allocate(sizeof(PairItem) * 256, nullptr, GL_STREAM_DRAW);
   glVertexArrayVertexBuffer(vao_.id(), 0, items_.id(), 0, sizeof(PairItem));
@@ -68,11 +71,26 @@ void GlPairPasses::set_depth_scale(float scale) { depth_scale_ = scale; }
 void GlPairPasses::clear_target() {
   fbo_.clear_color_uint(0, kNoHit, 0u, 0u, 0u);
   fbo_.clear_depth(1.f);
+  if (early_out_rounds_ > 0) snapshot_fbo_.clear_depth(1.f);
+}
+
+float GlPairPasses::near_bound(std::int32_t node) const {
+  if (source_ != RaySource::Camera || early_out_rounds_ == 0) return 0.f;
+  // The distance from the eye to the box, less twice the shaders' box padding (1e-6 of the largest
+  // coordinate) and a relative 1e-5 for the rounding of their slab entries and ray directions.
+  const BvhNode& n = bvh_.node(std::size_t(node));
+  const glm::dvec3 lo(n.lo), hi(n.hi), eye(camera_.org);
+  const glm::dvec3 d = glm::max(glm::max(lo - eye, eye - hi), glm::dvec3(0.0));
+  const glm::dvec3 m = glm::max(glm::max(glm::abs(lo), glm::abs(hi)), glm::abs(eye));
+  const double pad = 1e-6 * std::max({m.x, m.y, m.z});
+  const double near = (std::sqrt(glm::dot(d, d)) - 4.0 * pad) * (1.0 - 1e-5);
+  return near > 0.0 ? std::nextafter(float(near), 0.f) : 0.f;
 }
 
 PairItem GlPairPasses::item(const PairRef& p) const {
   const ScreenPatch& s = sph_.patch(std::size_t(p.patch));
-  return PairItem{s.x0, s.y0, s.x1, s.y1, std::uint32_t(p.node), {0, 0, 0}};
+  return PairItem{s.x0,  s.y0, s.x1, s.y1, std::uint32_t(p.node), std::bit_cast<std::uint32_t>(near_bound(p.node)),
+                  {0, 0}};
 }
 
 void GlPairPasses::bind_common(const GlShaderProgram& program) {
@@ -81,6 +99,8 @@ void GlPairPasses::bind_common(const GlShaderProgram& program) {
   // set's uniforms go in before each of its passes.
   program.set("u_size", glm::ivec2(width_, height_));
   program.set("u_depth_scale", depth_scale_);
+  program.set("u_early_out", early_out_rounds_ > 0 ? 1 : 0);
+  if (early_out_rounds_ > 0) snapshot_.bind_unit(2);
   if (source_ == RaySource::Camera) {
     program.set("u_cam_org", camera_.org);
     program.set("u_cam_w", camera_.w);
@@ -102,7 +122,16 @@ void GlPairPasses::bind_common(const GlShaderProgram& program) {
   glEnable(GL_DEPTH_TEST);
 }
 
-void GlPairPasses::upload_items(const std::vector<PairItem>& items) {
+void GlPairPasses::set_early_out_rounds(int rounds) {
+  early_out_rounds_ = std::max(rounds, 0);
+  if (early_out_rounds_ == 0 || snapshot_) return;
+  snapshot_ = GlTexture2D(width_, height_, TextureFormat::Depth32F);
+  snapshot_fbo_.attach_depth(snapshot_);
+  snapshot_fbo_.check_complete();
+  snapshot_fbo_.clear_depth(1.f);
+}
+
+void GlPairPasses::upload_items(std::span<const PairItem> items) {
   // Fresh storage each time (orphaning): earlier draws may still read the old contents.
   items_.allocate(items.size() * sizeof(PairItem), items.data(), GL_STREAM_DRAW);
 }
@@ -117,12 +146,39 @@ void GlPairPasses::render_pairs(std::span<const PairRef> pairs) {
     box_tests_ += active;
     tri_tests_ += active * bvh_.node(std::size_t(p.node)).count();
   }
-  upload_items(render_items_);
+  if (early_out_rounds_ == 0) {
+    draw_render_items(render_items_);
+    return;
+  }
+  // Nearest boxes first (stable: texture rays, whose bounds are all 0, keep their order).
+  std::stable_sort(render_items_.begin(), render_items_.end(), [](const PairItem& a, const PairItem& b) {
+    return std::bit_cast<float>(a.near_bits) < std::bit_cast<float>(b.near_bits);
+  });
+  const std::size_t n = render_items_.size();
+  // At most early_out_rounds_ rounds of at least kMinRoundPairs pairs (each round costs a draw and a
+  // full-target depth copy).
+  constexpr std::size_t kMinRoundPairs = 32;
+  const std::size_t rounds =
+      std::clamp((n + kMinRoundPairs - 1) / kMinRoundPairs, std::size_t(1), std::size_t(early_out_rounds_));
+  for (std::size_t r = 0; r < rounds; ++r) {
+    const std::size_t first = n * r / rounds, last = n * (r + 1) / rounds;
+    draw_render_items(std::span<const PairItem>(render_items_).subspan(first, last - first));
+    snapshot_depth();
+  }
+}
+
+void GlPairPasses::draw_render_items(std::span<const PairItem> items) {
+  upload_items(items);
   fbo_.bind({0});
   bind_common(programs_.render);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
-  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(render_items_.size()));
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(items.size()));
+}
+
+void GlPairPasses::snapshot_depth() {
+  glBlitNamedFramebuffer(fbo_.id(), snapshot_fbo_.id(), 0, 0, width_, height_, 0, 0, width_, height_,
+                         GL_DEPTH_BUFFER_BIT, GL_NEAREST);
 }
 
 void GlPairPasses::issue_query(std::int32_t slot, const PairRef& pair) {

@@ -34,7 +34,10 @@ namespace oqbench::oq {
 struct PairItem {
   std::int32_t x0, y0, x1, y1;
   std::uint32_t node;
-  std::uint32_t pad[3];
+  // A lower bound of the slab entry distance of every ray of the patch into the node's box (the
+  // bits of a float; 0 where none is known: texture rays), for the early-out of the passes.
+  std::uint32_t near_bits;
+  std::uint32_t pad[2];
 };
 static_assert(sizeof(PairItem) == 32);
 
@@ -60,6 +63,15 @@ class GlPairPasses : public PairingBackend {
   void use_ray_textures(const GlTexture2D& origin, const GlTexture2D& direction, const RayImage* rays = nullptr);
   void set_depth_scale(float scale);
   void clear_target();
+  // The early-out lever (OqParams::early_out_rounds; 0: off). With k > 0 each render_pairs() call
+  // draws its pairs in k rounds, nearest boxes first (camera rays; texture rays in their given
+  // order), and after each round copies the hit depths into a snapshot that the later rounds and
+  // the queries read: a fragment skips its triangles when its box entry is not in front of the
+  // snapshot's hit (it could not pass the depth test), an any-hit ray already occluded skips the
+  // pair, and a query fragment whose box lies behind the snapshot's hit is discarded before its
+  // slab test. The hits and the queries' results are those of the thesis's passes; only the work
+  // counted in box_tests and tri_tests falls.
+  void set_early_out_rounds(int rounds);
   // Active rays as the CPU knows them (all active for camera rays and GPU-built rays).
   const ActivePixelTable& active() const { return active_; }
   GLuint ray_origin_texture() const { return rays_org_ ? rays_org_->id() : 0; }
@@ -92,8 +104,13 @@ class GlPairPasses : public PairingBackend {
 
  private:
   PairItem item(const PairRef& p) const;
+  // A lower bound of the entry distance of the camera's rays into the node's box (0 for texture
+  // rays), rounded down so the shaders' slab entries never fall below it.
+  float near_bound(std::int32_t node) const;
+  void draw_render_items(std::span<const PairItem> items);
+  void snapshot_depth();
   void bind_common(const GlShaderProgram& program);
-  void upload_items(const std::vector<PairItem>& items);
+  void upload_items(std::span<const PairItem> items);
 
   const OqGpuScene& gpu_;
   const Bvh& bvh_;
@@ -104,6 +121,9 @@ class GlPairPasses : public PairingBackend {
   int width_, height_;
   GlTexture2D hit_;
   GlTexture2D depth_;
+  GlTexture2D snapshot_;  // early-out: the depth of the hits of the rounds drawn so far
+  GlFramebuffer snapshot_fbo_{"oq-pair-snapshot"};
+  int early_out_rounds_ = 0;
   const GlTexture2D* rays_org_ = nullptr;  // the textures in use (not owned)
   const GlTexture2D* rays_dir_ = nullptr;
   GlFramebuffer fbo_{"oq-pair-target"};

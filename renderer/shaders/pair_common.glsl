@@ -43,6 +43,12 @@ const uint kTriangleTests = 2u;
 
 float positive_infinity() { return uintBitsToFloat(0x7F800000u); }
 
+// The early-out lever (GlPairPasses::set_early_out_rounds): the depth (hit distance x
+// u_depth_scale; 0: an any-hit ray occluded; 1: nothing yet) of the rounds drawn before this one.
+uniform int u_early_out;
+layout(binding = 2) uniform sampler2D u_snapshot;
+float snapshot_depth(ivec2 px) { return u_early_out != 0 ? texelFetch(u_snapshot, px, 0).r : 1.0; }
+
 struct Ray {
   vec3 org;
   float tnear;

@@ -337,24 +337,33 @@ TEST(OqMethod, GpuCountersMatchTheCpuCount) {
   const Scene scene = make_grid_scene(8);
   const PinholeCamera cam = grid_camera(64, 48);
   std::vector<Hit> a(64 * 48), b(64 * 48);
-  OqParams p = test::small_params();
-  p.gpu_counters = true;
-  OqMethod gpu(p);
-  p.gpu_counters = false;
-  OqMethod cpu(p);
-  gpu.build(scene);
-  cpu.build(scene);
-  for (int f = 0; f < 2; ++f) {
-    FrameStats sg, sc;
-    gpu.trace_primary(cam, a, sg);
-    cpu.trace_primary(cam, b, sc);
-    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i].prim, b[i].prim);
-    EXPECT_EQ(sg.counters["queries"], sc.counters["queries"]);
-    // Every active fragment of a pair pass runs exactly one slab test.
-    EXPECT_EQ(sg.counters["box_tests"], sc.counters["box_tests"]);
-    // The CPU's fragments x triangles bounds what the shaders ran (pixels off the box skip).
-    EXPECT_LT(sg.counters["tri_tests"], sc.counters["tri_tests"]);
-    EXPECT_GT(sg.counters["tri_tests"], 0u);
+  for (int rounds : {0, 64}) {
+    SCOPED_TRACE(testing::Message() << "early_out_rounds " << rounds);
+    OqParams p = test::small_params();
+    p.early_out_rounds = rounds;
+    p.gpu_counters = true;
+    OqMethod gpu(p);
+    p.gpu_counters = false;
+    OqMethod cpu(p);
+    gpu.build(scene);
+    cpu.build(scene);
+    for (int f = 0; f < 2; ++f) {
+      FrameStats sg, sc;
+      gpu.trace_primary(cam, a, sg);
+      cpu.trace_primary(cam, b, sc);
+      for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i].prim, b[i].prim);
+      EXPECT_EQ(sg.counters["queries"], sc.counters["queries"]);
+      // Without the early-out every active fragment of a pair pass runs exactly one slab test;
+      // with it, fragments behind the hits so far stop before theirs.
+      if (rounds == 0) {
+        EXPECT_EQ(sg.counters["box_tests"], sc.counters["box_tests"]);
+      } else {
+        EXPECT_LT(sg.counters["box_tests"], sc.counters["box_tests"]);
+      }
+      // The CPU's fragments x triangles bounds what the shaders ran (pixels off the box skip).
+      EXPECT_LT(sg.counters["tri_tests"], sc.counters["tri_tests"]);
+      EXPECT_GT(sg.counters["tri_tests"], 0u);
+    }
   }
 }
 
