@@ -59,6 +59,9 @@ struct OqParams {
   // queries of step 3 skip fragments behind step 2's hits before their slab test
   // (GlPairPasses::set_early_out_rounds). 0: the thesis's passes (no snapshot).
   int early_out_rounds = 64;
+  // query_wave: step 3 in waves of this many pairs, nearest first, the visible leaves of each
+  // rendered before the next (PairingOptions::query_wave; 0: the thesis's step 3).
+  int query_wave = 64;
   double requery_probability = 0.1;
   int query_batch = 64;
   std::uint64_t seed = 1;

@@ -75,7 +75,7 @@ void GlPairPasses::clear_target() {
 }
 
 float GlPairPasses::near_bound(std::int32_t node) const {
-  if (source_ != RaySource::Camera || early_out_rounds_ == 0) return 0.f;
+  if (source_ != RaySource::Camera) return 0.f;
   // The distance from the eye to the box, less twice the shaders' box padding (1e-6 of the largest
   // coordinate) and a relative 1e-5 for the rounding of their slab entries and ray directions.
   const BvhNode& n = bvh_.node(std::size_t(node));

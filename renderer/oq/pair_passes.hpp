@@ -99,6 +99,7 @@ class GlPairPasses : public PairingBackend {
   void render_pairs(std::span<const PairRef> pairs) override;
   void issue_query(std::int32_t slot, const PairRef& pair) override;
   void flush_queries() override;
+  float near_distance(const PairRef& pair) const override { return near_bound(pair.node); }
   bool query_ready(std::int32_t slot) override;
   std::uint64_t query_samples(std::int32_t slot) override;
 

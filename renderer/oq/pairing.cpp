@@ -24,6 +24,7 @@ Pairing::Pairing(std::span<const BvhNode> nodes, const ScreenPatchHierarchy& sph
     throw std::invalid_argument("pairing: requery_probability outside [0, 1]");
   if (options.invisible_requery_interval < 1) throw std::invalid_argument("pairing: invisible_requery_interval < 1");
   if (options.max_merge_hold < 0) throw std::invalid_argument("pairing: max_merge_hold < 0");
+  if (options.query_wave < 0) throw std::invalid_argument("pairing: query_wave < 0");
   if (!nodes_.empty()) root_area_ = nodes_[0].bounds().area();
 }
 
@@ -70,7 +71,11 @@ void Pairing::merge_previously_invisible_pairs() {
     bool all_invisible = true;
     for (int k = 0; k < q.child_count && all_invisible; ++k) {
       const QueryPair& c = qph_.pair(q.children[std::size_t(k)]);
-      all_invisible = c.leaf() && !c.visible;
+      // A leaf demoted after the last frame (no hit of its own) has not been queried since: it is
+      // left for step 3 to query, where coming back visible starts its demotion hold. Merging it
+      // now would re-create it without that history, and the merge, the split and the demotion
+      // would repeat every other frame.
+      all_invisible = c.leaf() && !c.visible && c.demoted_frame != frame_ - 1;
     }
     if (!all_invisible) continue;
     QueryPair& m = qph_.pair(*it);
@@ -144,14 +149,46 @@ std::int32_t Pairing::acquire_slot() {
 // Step 3.
 void Pairing::recursive_pairing(PairingBackend& backend) {
   if (nodes_.empty()) return;
+  if (options_.query_wave <= 0) {
+    query_pairs(backend, traversal_queue_);
+    return;
+  }
+  while (!traversal_queue_.empty()) {
+    take_wave(backend);
+    query_pairs(backend, wave_);
+    render_newly_visible_pairs(backend);
+  }
+}
+
+void Pairing::take_wave(const PairingBackend& backend) {
+  const std::size_t n = std::min(traversal_queue_.size(), std::size_t(options_.query_wave));
+  std::vector<std::pair<float, std::size_t>> order(traversal_queue_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const QueryPair& q = qph_.pair(traversal_queue_[i]);
+    order[i] = {backend.near_distance(PairRef{q.node, q.patch}), i};
+  }
+  std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(n), order.end());
+  std::vector<std::uint8_t> taken(order.size(), 0);
+  wave_.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    wave_.push_back(traversal_queue_[order[k].second]);
+    taken[order[k].second] = 1;
+  }
+  TraversalQueue rest;
+  for (std::size_t i = 0; i < taken.size(); ++i)
+    if (!taken[i]) rest.push_back(traversal_queue_[i]);
+  traversal_queue_.swap(rest);
+}
+
+void Pairing::query_pairs(PairingBackend& backend, TraversalQueue& queue) {
   const std::size_t batch = std::size_t(options_.query_batch);
   // Queries in flight are bounded so that the pool of GL query objects stays small.
   const std::size_t max_in_flight = 4 * batch;
-  while (!traversal_queue_.empty() || !query_queue_.empty()) {
+  while (!queue.empty() || !query_queue_.empty()) {
     std::size_t issued = 0;
-    while (!traversal_queue_.empty() && issued < batch && query_queue_.size() < max_in_flight) {
-      const std::int32_t id = traversal_queue_.front();
-      traversal_queue_.pop_front();
+    while (!queue.empty() && issued < batch && query_queue_.size() < max_in_flight) {
+      const std::int32_t id = queue.front();
+      queue.pop_front();
       QueryPair& q = qph_.pair(id);
       if (!patch_live(q.patch)) {  // a child of a split whose quarter holds no live ray
         q.visible = false;
@@ -175,7 +212,7 @@ void Pairing::recursive_pairing(PairingBackend& backend) {
       const std::int32_t id = query_queue_.front();
       const std::int32_t slot = qph_.pair(id).query;
       const bool ready = backend.query_ready(slot);
-      if (!ready && !traversal_queue_.empty() && query_queue_.size() < max_in_flight) break;
+      if (!ready && !queue.empty() && query_queue_.size() < max_in_flight) break;
       std::uint64_t samples;
       if (ready) {
         samples = backend.query_samples(slot);

@@ -56,6 +56,12 @@ class PairingBackend {
   virtual void issue_query(std::int32_t slot, const PairRef& pair) = 0;
   // Called after each batch of issued queries (e.g. glFlush).
   virtual void flush_queries() = 0;
+  // A lower bound of the distance along any ray of the pair's patch to the node's box (the order
+  // of step 3's waves, nearest first); 0 where none is known.
+  virtual float near_distance(const PairRef& pair) const {
+    (void)pair;
+    return 0.f;
+  }
   // Whether the result of `slot` can be read without waiting.
   virtual bool query_ready(std::int32_t slot) = 0;
   // The number of samples that passed in `slot` (waits for the result).
@@ -79,6 +85,13 @@ struct PairingOptions {
   // (visible while all its children are invisible: churn) keeps its children in step 1 for the
   // next 1, 2, 4, ... up to max_merge_hold frames. 0: merge whenever the children are invisible.
   int max_merge_hold = 32;
+  // Step 3 in waves (exact): the query_wave pairs of TraversalQueue nearest the rays
+  // (PairingBackend::near_distance; queue order among equals) are queried, their results handled,
+  // and the leaves they found visible rendered at once, before the next wave is chosen from what
+  // is left and their children; so later queries meet the hits of nearer leaves. Deterministic: a
+  // wave's results are all read before the next. 0: the thesis's step 3 (queries stream, every
+  // newly visible leaf is rendered in step 4).
+  int query_wave = 0;
 };
 
 // Per-frame counters of the pairing (zeroed by begin_frame()).
@@ -154,6 +167,11 @@ class Pairing {
   void split(std::int32_t id, SplitChoice choice);
   void queue_child(std::int32_t id);
   std::int32_t acquire_slot();
+  // Step 3's query loop over `queue` (TraversalQueue itself, or a wave taken from it); split
+  // children always go into TraversalQueue.
+  void query_pairs(PairingBackend& backend, TraversalQueue& queue);
+  // The next wave: the query_wave pairs of TraversalQueue nearest the rays, nearest first.
+  void take_wave(const PairingBackend& backend);
   bool requery_now();
   // Whether an invisible leaf waits for a later frame (invisible_requery_interval).
   bool defer_invisible(const QueryPair& q) const;
@@ -167,6 +185,7 @@ class Pairing {
   PairingCounters counters_;
   TraversalQueue traversal_queue_;
   QueryQueue query_queue_;
+  TraversalQueue wave_;
   std::vector<std::int32_t> newly_visible_;
   std::vector<std::int32_t> free_slots_;
   std::int32_t slot_count_ = 0;

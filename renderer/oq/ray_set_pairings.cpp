@@ -35,6 +35,7 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
   o.visibility_threshold = params_.visibility_threshold;
   o.invisible_requery_interval = params_.invisible_requery_interval;
   o.max_merge_hold = params_.max_merge_hold;
+  o.query_wave = params_.query_wave;
   s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, o);
   return s;
 }

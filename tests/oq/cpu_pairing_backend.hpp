@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -122,6 +123,15 @@ class CpuPairingBackend : public PairingBackend {
       }
     pending_[std::size_t(slot)] = Pending{samples, false, true};
   }
+  // With an eye (every ray starts there): the eye's distance to the box, as GlPairPasses gives for
+  // camera rays; else 0 (no order).
+  void set_eye(std::optional<glm::dvec3> eye) { eye_ = eye; }
+  float near_distance(const PairRef& pair) const override {
+    if (!eye_) return 0.f;
+    const BvhNode& n = bvh_.node(std::size_t(pair.node));
+    const glm::dvec3 d = glm::max(glm::max(glm::dvec3(n.lo) - *eye_, *eye_ - glm::dvec3(n.hi)), glm::dvec3(0.0));
+    return float(std::sqrt(glm::dot(d, d)));
+  }
   void flush_queries() override {
     for (Pending& p : pending_) p.flushed = p.flushed || p.live;
     ++flushes;
@@ -158,6 +168,7 @@ class CpuPairingBackend : public PairingBackend {
   const Bvh& bvh_;
   const ScreenPatchHierarchy& sph_;
   bool any_hit_;
+  std::optional<glm::dvec3> eye_;
   std::vector<Ray> rays_;
   std::vector<double> best_t_;
   std::vector<std::uint32_t> prim_;

@@ -26,6 +26,8 @@ struct Case {
   bool cull = false;    // PatchRayBounds of the rays (Pairing::set_patch_bounds)
   bool demote = false;  // demote_leaves_without_hits after every frame
   int merge_hold = 32;  // PairingOptions::max_merge_hold (0: the thesis's merge)
+  int wave = 0;         // PairingOptions::query_wave (0: the thesis's step 3)
+  bool eye = false;     // the backend orders waves by the eye's distance (camera rays)
 };
 
 // Runs `frames` frames and checks each against brute force.
@@ -40,8 +42,10 @@ void expect_exact(const Scene& scene, const std::vector<Ray>& rays, int w, int h
   o.requery_probability = c.requery;
   o.query_batch = c.batch;
   o.max_merge_hold = c.merge_hold;
+  o.query_wave = c.wave;
   Pairing pairing(bvh.nodes(), sph, o);
   CpuPairingBackend backend(scene, bvh, sph, any_hit);
+  if (c.eye) backend.set_eye(glm::dvec3(rays.front().org));
   const std::vector<std::int32_t> leaves = bvh.leaf_of_triangle();
   RayImage image(w, h);
   image.rays = rays;
@@ -149,6 +153,53 @@ TEST(Pairing, DemotingLeavesWithoutHitsKeepsHitsExact) {
       c.cull = false;
       expect_exact(scene, rays, w, h, c, false, 6);
     }
+}
+
+// Step 3 in waves, nearest first, rendering each wave's visible leaves before the next: every
+// hit stays exact, closest and any hit, with the other levers on and off, the smallest waves too.
+TEST(Pairing, QueryWavesKeepHitsExact) {
+  const int w = 40, h = 30;
+  const Scene scene = make_grid_scene(6);
+  const auto rays = CpuPairingBackend::camera_rays(grid_camera(w, h));
+  for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph})
+    for (int wave : {1, 7, 64})
+      for (bool levers : {false, true}) {
+        SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " wave " << wave << " levers " << levers);
+        Case c{4, 3, split, true, 0.1, 8, levers, levers, levers ? 32 : 0, wave, true};
+        expect_exact(scene, rays, w, h, c, false, 4);
+        c.eye = false;  // queue order
+        expect_exact(scene, rays, w, h, c, false, 2);
+      }
+}
+
+// The first frame meets the hits of the nearest leaves: fewer pairs are visible, so fewer are
+// split and queried, and the smaller QPH is queried less in later frames too.
+TEST(Pairing, QueryWavesSaveQueriesInTheFirstFrame) {
+  const int w = 64, h = 48;
+  const Scene scene = make_random_soup(3000, 5, 0.f);  // deep: most triangles lie behind others
+  CameraPose pose;
+  pose.position = {0.5f, 0.5f, 2.4f};
+  pose.forward = {0.f, 0.f, -1.f};
+  pose.fov_y_deg = 45.f;
+  const auto rays = CpuPairingBackend::camera_rays(PinholeCamera(pose, w, h));
+  const Bvh bvh = Bvh::build(scene, BvhBuildParams{4});
+  ScreenPatchHierarchy sph(w, h, 4);
+  std::uint64_t first[2] = {0, 0}, later[2] = {0, 0};
+  for (int waves = 0; waves < 2; ++waves) {
+    PairingOptions o;
+    o.query_wave = waves ? 16 : 0;
+    Pairing pairing(bvh.nodes(), sph, o);
+    CpuPairingBackend backend(scene, bvh, sph, false);
+    backend.set_eye(glm::dvec3(rays.front().org));
+    for (int f = 0; f < 4; ++f) {
+      backend.set_rays(rays);
+      pairing.run_frame(backend, true);
+      (f == 0 ? first : later)[waves] += pairing.counters().queries;
+    }
+  }
+  // Measured: 10,705 against 35,715 first-frame queries (0.30), 15,469 against 45,596 later (0.34).
+  EXPECT_LT(first[1] * 10, first[0] * 4) << first[1] << " vs " << first[0];
+  EXPECT_LT(later[1] * 100, later[0] * 45) << later[1] << " vs " << later[0];
 }
 
 TEST(Pairing, ExtremeLeafSizesAndSphDepths) {
