@@ -112,6 +112,8 @@ class BenchmarkRun {
   // From here on a failure is recorded in run.json.
   void build_methods();
   void run_frames();
+  // The run's method of that name (a reference caster), else one of its own, built, kept in `own`.
+  RayCaster* method_or_own(const std::string& name, std::unique_ptr<RayCaster>& own);
   void finish();
   // run.json's memory: each method's (GPU bytes) and the process's peak RSS.
   void record_memory();
@@ -295,23 +297,17 @@ void BenchmarkRun::build_methods() {
     meta_->add_method(name, m.build_ms, m.caster->build_info(), m.caster->description());
     methods_.push_back(std::move(m));
   }
-  if (config_.run.validate) {
-    for (auto& m : methods_)
-      if (m.name == "truth") truth_ = m.caster.get();
-    if (!truth_) {
-      own_truth_ = make_reference_caster("truth", config_.reference);
-      own_truth_->build(scene_);
-      truth_ = own_truth_.get();
-    }
-  }
-  for (auto& m : methods_)
-    if (m.name == "embree-packet16") setup_ = m.caster.get();
-  if (!setup_) {
-    own_setup_ = make_reference_caster("embree-packet16", config_.reference);
-    own_setup_->build(scene_);
-    setup_ = own_setup_.get();
-  }
+  if (config_.run.validate) truth_ = method_or_own("truth", own_truth_);
+  setup_ = method_or_own("embree-packet16", own_setup_);
   write_json_file(meta_->document(), result_.out_dir / "run.json");
+}
+
+RayCaster* BenchmarkRun::method_or_own(const std::string& name, std::unique_ptr<RayCaster>& own) {
+  for (auto& m : methods_)
+    if (m.name == name) return m.caster.get();
+  own = make_reference_caster(name, config_.reference);
+  own->build(scene_);
+  return own.get();
 }
 
 void BenchmarkRun::run_frames() {

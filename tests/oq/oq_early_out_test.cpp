@@ -122,17 +122,12 @@ TEST(OqEarlyOut, SameAnswersWithDegenerateTrianglesAndAtTinyAndHugeScales) {
                                 view({0.9f, 0.4f, 2.2f}, {0.5f, 0.5f, 0.f}, 48, 36), false);
   for (float scale : {1e-4f, 1e4f}) {
     SCOPED_TRACE(testing::Message() << "scale " << scale);
+    const test::ScaledGrid g = test::scaled_grid(scale);
+    CameraPose moved = g.pose;
     const glm::vec3 offset = glm::vec3(3.f, -2.f, 5.f) * scale;
-    const Scene scene = transformed(make_grid_scene(6), scale, offset);
-    CameraPose pose;
-    pose.position = glm::vec3(0.3f, 1.2f, 2.2f) * scale + offset;
-    pose.forward = offset - pose.position;
-    pose.near = 0.01f * scale;
-    pose.far = 1000.f * scale;
-    CameraPose moved = pose;
     moved.position = glm::vec3(-0.5f, 1.0f, 2.0f) * scale + offset;
     moved.forward = offset - moved.position;
-    expect_same_answers_less_work(scene, PinholeCamera(pose, 48, 36), PinholeCamera(moved, 48, 36));
+    expect_same_answers_less_work(g.scene, PinholeCamera(g.pose, 48, 36), PinholeCamera(moved, 48, 36));
   }
 }
 

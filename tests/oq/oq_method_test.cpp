@@ -147,15 +147,8 @@ TEST(OqMethod, DegenerateTrianglesNeverHit) {
 TEST(OqMethod, TinyAndHugeScenes) {
   for (float scale : {1e-4f, 1e4f}) {
     SCOPED_TRACE(testing::Message() << "scale " << scale);
-    const glm::vec3 offset = glm::vec3(3.f, -2.f, 5.f) * scale;
-    const Scene scene = transformed(make_grid_scene(6), scale, offset);
-    CameraPose pose;
-    pose.position = glm::vec3(0.3f, 1.2f, 2.2f) * scale + offset;
-    pose.forward = offset - pose.position;
-    pose.fov_y_deg = 55.f;
-    pose.near = 0.01f * scale;
-    pose.far = 1000.f * scale;
-    expect_primary_agreement(scene, PinholeCamera(pose, 64, 48), test::small_params());
+    const test::ScaledGrid g = test::scaled_grid(scale);
+    expect_primary_agreement(g.scene, PinholeCamera(g.pose, 64, 48), test::small_params());
   }
 }
 

@@ -4,6 +4,7 @@
 #include "reference/reference_casters.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/oq/oq_method.hpp"
+#include "renderer/scene/test_scenes.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -105,6 +106,23 @@ inline double active_hit_agreement(const RayImage& rays, std::span<const Hit> a,
 }
 
 // `b` appended to `a` (its triangles after a's, its materials after a's).
+// make_grid_scene(6) scaled by `scale` and moved by (3, -2, 5) x scale, and grid_camera's view of
+// it (near and far scaled too), for the tiny and huge scene tests.
+struct ScaledGrid {
+  Scene scene;
+  CameraPose pose;
+};
+inline ScaledGrid scaled_grid(float scale) {
+  const glm::vec3 offset = glm::vec3(3.f, -2.f, 5.f) * scale;
+  ScaledGrid g{transformed(make_grid_scene(6), scale, offset), CameraPose{}};
+  g.pose.position = glm::vec3(0.3f, 1.2f, 2.2f) * scale + offset;
+  g.pose.forward = offset - g.pose.position;
+  g.pose.fov_y_deg = 55.f;
+  g.pose.near = 0.01f * scale;
+  g.pose.far = 1000.f * scale;
+  return g;
+}
+
 inline Scene merged(Scene a, const Scene& b) {
   const auto base = std::uint32_t(a.materials.size());
   a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
