@@ -70,8 +70,17 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Every other command-line error is bad input: one line, exit status 2 (README, "Exit codes"),
+    // not CLI11's own codes (e.g. 109 for an unknown option, 114 for a repeated one).
+    fmt::print(stderr, "oqbench: error: {} (see oqbench --help)\n", e.what());
+    return 2;
   }
 
   try {

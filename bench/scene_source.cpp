@@ -2,6 +2,9 @@
 
 #include "renderer/scene/default_room.hpp"
 #include "renderer/scene/obj_loader.hpp"
+#include "renderer/core/errors.hpp"
+
+#include <fmt/format.h>
 
 namespace oqbench {
 
@@ -19,6 +22,12 @@ Scene load_scene(const SceneConfig& config) {
     s = load_obj(config.resolved);
   }
   s.name = config.name;
+  const SceneStats st = s.stats();
+  if (st.triangles == st.degenerate_triangles)
+    throw InputError(
+        fmt::format("{}: the scene has no triangle of non-zero area ({} triangles, {} degenerate): "
+                    "nothing for a ray to hit",
+                    config.resolved.string(), st.triangles, st.degenerate_triangles));
   return s;
 }
 

@@ -104,6 +104,38 @@ def test_unknown_method_and_missing_scene(run, tmp_path):
     assert len(p.stderr.strip().splitlines()) == 1
 
 
+@pytest.mark.parametrize("args,says", [
+    (["--bogus"], "--bogus"),                                   # CLI11's own code: 109
+    (["--out", "a", "--out", "b"], "--out"),                    # CLI11's own code: 114
+    (["run", "x.toml", "y.toml"], "y.toml"),                    # an extra positional
+    (["embree-loop", "--frames", "-3"], "--frames"),            # a check that fails
+    (["nosuchcommand"], "nosuchcommand"),
+], ids=["unknown-option", "repeated-option", "extra-argument", "negative-frames", "unknown-command"])
+def test_every_command_line_error_exits_2_with_one_line(run, args, says):
+    p = run(*args)
+    assert p.returncode == 2, (p.returncode, p.stderr)
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("oqbench: error: ") and says in lines[0], p.stderr
+
+
+def test_help_still_exits_0(run):
+    p = run("--help")
+    assert p.returncode == 0 and "embree-loop" in p.stdout
+
+
+@pytest.mark.parametrize("obj,says", [("", "no faces"),
+                                      ("v 0 0 0\nv 1 1 1\nv 2 2 2\nf 1 2 3\n", "no triangle of non-zero area")],
+                         ids=["empty", "all-degenerate"])
+def test_a_scene_without_area_is_a_scene_error(run, tmp_path, obj, says):
+    path = tmp_path / "flat.obj"
+    path.write_text(obj)
+    p = run("--set", f'scene.path="{path}"', "--no-progress")
+    assert p.returncode == 2
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and str(path) in lines[0] and says in lines[0], p.stderr
+    assert "camera" not in lines[0]
+
+
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_interrupt_keeps_completed_frames(oqbench, tmp_path, sig):
     """Ctrl-C and SIGTERM alike: the run stops after its frame, exits 130 (documented), keeps every
