@@ -9,7 +9,8 @@ the same camera rays, 16x16 tiles, coherent flag, robust scene, nothing else in 
 `oqbench run CONFIG` with only embree-packet16 on primary rays for the same N frames. From each it
 takes the cast time of every frame but the first (the first frame of a process pays thread start-up
 and cold caches in both), and prints the best and the median MRays/s of each and their ratios,
-harness / bare (issue 12 asks for >= 0.95 on both). It also checks that both hit the same number
+harness / bare (issue 12 asks for >= 0.95 on both), per pair and over all frames, and the median of
+the pairs' ratios (robust where the machine's load changes between pairs). It also checks that both hit the same number
 of rays in every frame: the same rays. `--json` writes the figures. Standard library only.
 """
 from __future__ import annotations
@@ -86,14 +87,23 @@ def main(argv: list[str] | None = None) -> int:
            "harness_best": max(wrapped), "harness_median": statistics.median(wrapped)}
     res["ratio_best"] = res["harness_best"] / res["bare_best"]
     res["ratio_median"] = res["harness_median"] / res["bare_median"]
-    print(f"{'run':<8} {'bare best':>10} {'median':>8} {'harness best':>13} {'median':>8}   (MRays/s)")
+    for p in pairs:
+        p["ratio_best"] = p["harness_best"] / p["bare_best"]
+        p["ratio_median"] = p["harness_median"] / p["bare_median"]
+    # A shared machine's load changes between runs more than within a pair run back to back: the
+    # median of the pairs' own ratios is the robust figure.
+    res["pair_ratio_best"] = statistics.median(p["ratio_best"] for p in pairs)
+    res["pair_ratio_median"] = statistics.median(p["ratio_median"] for p in pairs)
+    print(f"{'run':<8} {'bare best':>10} {'median':>8} {'harness best':>13} {'median':>8}   (MRays/s)"
+          f"  {'ratio best':>10} {'median':>7}")
     for k, p in enumerate(pairs):
         print(f"{k:<8} {p['bare_best']:>10.2f} {p['bare_median']:>8.2f} {p['harness_best']:>13.2f} "
-              f"{p['harness_median']:>8.2f}")
+              f"{p['harness_median']:>8.2f}              {p['ratio_best']:>10.3f} {p['ratio_median']:>7.3f}")
     print(f"{'all':<8} {res['bare_best']:>10.2f} {res['bare_median']:>8.2f} {res['harness_best']:>13.2f} "
           f"{res['harness_median']:>8.2f}")
     print(f"harness / bare: best {res['ratio_best']:.3f}, median {res['ratio_median']:.3f} "
           f"({len(bare)} frames each, first frame of each run left out; {rays} rays a frame)")
+    print(f"median of the pairs' ratios: best {res['pair_ratio_best']:.3f}, median {res['pair_ratio_median']:.3f}")
     if a.json:
         pathlib.Path(a.json).write_text(json.dumps(res, indent=1) + "\n")
     return 0

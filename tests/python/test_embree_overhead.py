@@ -50,4 +50,7 @@ def test_overhead_script_reports_both_and_their_ratio(oqbench, tmp_path):
     res = json.loads(out.read_text())
     assert len(res["pairs"]) == 2 and res["rays_per_frame"] == 96 * 64
     assert res["ratio_best"] == res["harness_best"] / res["bare_best"] > 0
-    assert "harness / bare: best" in r.stdout
+    assert "harness / bare: best" in r.stdout and "median of the pairs' ratios" in r.stdout
+    assert all(p["ratio_best"] == p["harness_best"] / p["bare_best"] for p in res["pairs"])
+    assert min(p["ratio_median"] for p in res["pairs"]) <= res["pair_ratio_median"] <= max(
+        p["ratio_median"] for p in res["pairs"])
