@@ -22,6 +22,7 @@ oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
     p.max_merge_hold = int(oq_table->get_int("max_merge_hold", p.max_merge_hold, 0, 1 << 16));
     p.early_out_rounds = int(oq_table->get_int("early_out_rounds", p.early_out_rounds, 0, 64));
     p.query_wave = int(oq_table->get_int("query_wave", p.query_wave, 0, 1 << 20));
+    p.batched_queries = oq_table->get_bool("batched_queries", p.batched_queries);
     p.requery_probability = oq_table->get_double("requery_probability", p.requery_probability);
     if (p.requery_probability < 0.0 || p.requery_probability > 1.0)
       oq_table->fail("requery_probability", "must be within [0, 1]");

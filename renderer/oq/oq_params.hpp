@@ -62,6 +62,9 @@ struct OqParams {
   // query_wave: step 3 in waves of this many pairs, nearest first, the visible leaves of each
   // rendered before the next (PairingOptions::query_wave; 0: the thesis's step 3).
   int query_wave = 64;
+  // batched_queries: each batch of pair tests is one instanced draw counting every pair's samples
+  // into an SSBO instead of one occlusion query per pair (GlPairPasses::set_batched_queries).
+  bool batched_queries = true;
   double requery_probability = 0.1;
   int query_batch = 64;
   std::uint64_t seed = 1;

@@ -71,7 +71,7 @@ void GlPairPasses::set_depth_scale(float scale) { depth_scale_ = scale; }
 void GlPairPasses::clear_target() {
   fbo_.clear_color_uint(0, kNoHit, 0u, 0u, 0u);
   fbo_.clear_depth(1.f);
-  if (early_out_rounds_ > 0) snapshot_fbo_.clear_depth(1.f);
+  if (snapshot_kept()) snapshot_fbo_.clear_depth(1.f);
 }
 
 float GlPairPasses::near_bound(std::int32_t node) const {
@@ -100,7 +100,8 @@ void GlPairPasses::bind_common(const GlShaderProgram& program) {
   program.set("u_size", glm::ivec2(width_, height_));
   program.set("u_depth_scale", depth_scale_);
   program.set("u_early_out", early_out_rounds_ > 0 ? 1 : 0);
-  if (early_out_rounds_ > 0) snapshot_.bind_unit(2);
+  program.set("u_snapshot", snapshot_kept() ? 1 : 0);
+  if (snapshot_kept()) snapshot_.bind_unit(2);
   if (source_ == RaySource::Camera) {
     program.set("u_cam_org", camera_.org);
     program.set("u_cam_w", camera_.w);
@@ -124,7 +125,16 @@ void GlPairPasses::bind_common(const GlShaderProgram& program) {
 
 void GlPairPasses::set_early_out_rounds(int rounds) {
   early_out_rounds_ = std::max(rounds, 0);
-  if (early_out_rounds_ == 0 || snapshot_) return;
+  ensure_snapshot();
+}
+
+void GlPairPasses::set_batched_queries(bool batched) {
+  batched_ = batched;
+  ensure_snapshot();
+}
+
+void GlPairPasses::ensure_snapshot() {
+  if (!snapshot_kept() || snapshot_) return;
   snapshot_ = GlTexture2D(width_, height_, TextureFormat::Depth32F);
   snapshot_fbo_.attach_depth(snapshot_);
   snapshot_fbo_.check_complete();
@@ -148,6 +158,7 @@ void GlPairPasses::render_pairs(std::span<const PairRef> pairs) {
   }
   if (early_out_rounds_ == 0) {
     draw_render_items(render_items_);
+    if (batched_) snapshot_depth();  // the batched queries' depth test reads it
     return;
   }
   // Nearest boxes first (stable: texture rays, whose bounds are all 0, keep their order).
@@ -182,8 +193,10 @@ void GlPairPasses::snapshot_depth() {
 }
 
 void GlPairPasses::issue_query(std::int32_t slot, const PairRef& pair) {
-  if (std::size_t(slot) >= slot_queries_.size()) slot_queries_.resize(std::size_t(slot) + 1, 0);
-  if (slot_queries_[std::size_t(slot)] == 0) slot_queries_[std::size_t(slot)] = query_pool_.acquire();
+  if (!batched_) {
+    if (std::size_t(slot) >= slot_queries_.size()) slot_queries_.resize(std::size_t(slot) + 1, 0);
+    if (slot_queries_[std::size_t(slot)] == 0) slot_queries_[std::size_t(slot)] = query_pool_.acquire();
+  }
   pending_slots_.push_back(slot);
   pending_items_.push_back(item(pair));
   if (!gpu_counters_) box_tests_ += active_.count(sph_.patch(std::size_t(pair.patch)));
@@ -194,6 +207,18 @@ void GlPairPasses::flush_queries() {
   upload_items(pending_items_);
   fbo_.bind({});
   bind_common(programs_.query);
+  programs_.query.set("u_batched", batched_ ? 1 : 0);
+  if (batched_) {
+    // The depth test happens in the shader, against the snapshot (the depth buffer's copy).
+    glDisable(GL_DEPTH_TEST);
+    batches_.begin(pending_slots_).bind_base(GL_SHADER_STORAGE_BUFFER, 4);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(pending_items_.size()));
+    batches_.end();
+    glFlush();
+    pending_slots_.clear();
+    pending_items_.clear();
+    return;
+  }
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   for (std::size_t i = 0; i < pending_slots_.size(); ++i) {
@@ -207,10 +232,12 @@ void GlPairPasses::flush_queries() {
   pending_items_.clear();
 }
 
-bool GlPairPasses::query_ready(std::int32_t slot) { return GlQueryPool::available(slot_queries_[std::size_t(slot)]); }
+bool GlPairPasses::query_ready(std::int32_t slot) {
+  return batched_ ? batches_.ready(slot) : GlQueryPool::available(slot_queries_[std::size_t(slot)]);
+}
 
 std::uint64_t GlPairPasses::query_samples(std::int32_t slot) {
-  return GlQueryPool::result(slot_queries_[std::size_t(slot)]);
+  return batched_ ? batches_.samples(slot) : GlQueryPool::result(slot_queries_[std::size_t(slot)]);
 }
 
 void GlPairPasses::reset_counters() {

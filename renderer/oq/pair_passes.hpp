@@ -21,6 +21,7 @@
 #include "renderer/oq/active_pixel_table.hpp"
 #include "renderer/oq/gpu_scene.hpp"
 #include "renderer/oq/pair_programs.hpp"
+#include "renderer/oq/pair_test_batches.hpp"
 #include "renderer/oq/pairing.hpp"
 #include "renderer/oq/screen_patch_hierarchy.hpp"
 
@@ -37,7 +38,7 @@ struct PairItem {
   // A lower bound of the slab entry distance of every ray of the patch into the node's box (the
   // bits of a float; 0 where none is known: texture rays), for the early-out of the passes.
   std::uint32_t near_bits;
-  std::uint32_t pad[2];
+  std::uint32_t pad[2];  // unused (std430-like 32-byte rows)
 };
 static_assert(sizeof(PairItem) == 32);
 
@@ -72,6 +73,10 @@ class GlPairPasses : public PairingBackend {
   // slab test. The hits and the queries' results are those of the thesis's passes; only the work
   // counted in box_tests and tri_tests falls.
   void set_early_out_rounds(int rounds);
+  // The batched pair tests (OqParams::batched_queries; PairTestBatches): each flush_queries() is
+  // one instanced draw whose shader counts each pair's passing samples into an SSBO, instead of
+  // one draw inside one occlusion query per pair. The same counts, so the same decisions.
+  void set_batched_queries(bool batched);
   // Active rays as the CPU knows them (all active for camera rays and GPU-built rays).
   const ActivePixelTable& active() const { return active_; }
   GLuint ray_origin_texture() const { return rays_org_ ? rays_org_->id() : 0; }
@@ -110,6 +115,8 @@ class GlPairPasses : public PairingBackend {
   float near_bound(std::int32_t node) const;
   void draw_render_items(std::span<const PairItem> items);
   void snapshot_depth();
+  void ensure_snapshot();
+  bool snapshot_kept() const { return early_out_rounds_ > 0 || batched_; }
   void bind_common(const GlShaderProgram& program);
   void upload_items(std::span<const PairItem> items);
 
@@ -125,6 +132,8 @@ class GlPairPasses : public PairingBackend {
   GlTexture2D snapshot_;  // early-out: the depth of the hits of the rounds drawn so far
   GlFramebuffer snapshot_fbo_{"oq-pair-snapshot"};
   int early_out_rounds_ = 0;
+  bool batched_ = false;
+  PairTestBatches batches_;
   const GlTexture2D* rays_org_ = nullptr;  // the textures in use (not owned)
   const GlTexture2D* rays_dir_ = nullptr;
   GlFramebuffer fbo_{"oq-pair-target"};

@@ -27,6 +27,7 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
       std::make_unique<GlPairPasses>(gpu_, bvh_, *s.sph, programs_.get(key.source, key.any_hit, params_.gpu_counters),
                                      key.source, key.any_hit, params_.gpu_counters);
   s.passes->set_early_out_rounds(params_.early_out_rounds);
+  s.passes->set_batched_queries(params_.batched_queries);
   PairingOptions o;
   o.split = params_.split;
   o.requery_probability = params_.requery_probability;

@@ -9,6 +9,7 @@ uniform ivec2 u_size;
 flat out uint v_node;
 flat out ivec2 v_patch_origin;  // the rectangle's first pixel (query_stride samples from it)
 flat out float v_near;          // a lower bound of every slab entry of the pair (0: none known)
+flat out uint v_item;           // the instance: the pair's position in a batched draw
 void main() {
   const vec2 p = vec2((gl_VertexID & 1) != 0 ? a_rect.z : a_rect.x,
                       (gl_VertexID & 2) != 0 ? a_rect.w : a_rect.y);
@@ -16,4 +17,5 @@ void main() {
   v_node = a_node;
   v_patch_origin = a_rect.xy;
   v_near = uintBitsToFloat(a_near);
+  v_item = uint(gl_InstanceID);
 }

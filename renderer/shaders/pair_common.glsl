@@ -43,11 +43,13 @@ const uint kTriangleTests = 2u;
 
 float positive_infinity() { return uintBitsToFloat(0x7F800000u); }
 
-// The early-out lever (GlPairPasses::set_early_out_rounds): the depth (hit distance x
-// u_depth_scale; 0: an any-hit ray occluded; 1: nothing yet) of the rounds drawn before this one.
+// The depth snapshot (GlPairPasses): the depth (hit distance x u_depth_scale; 0: an any-hit ray
+// occluded; 1: nothing yet) of the render rounds drawn before this pass, kept with the early-out
+// (u_early_out: its skips) or the batched queries (their depth test); 1.0 where none is kept.
 uniform int u_early_out;
-layout(binding = 2) uniform sampler2D u_snapshot;
-float snapshot_depth(ivec2 px) { return u_early_out != 0 ? texelFetch(u_snapshot, px, 0).r : 1.0; }
+uniform int u_snapshot;
+layout(binding = 2) uniform sampler2D u_snapshot_depth;
+float snapshot_depth(ivec2 px) { return u_snapshot != 0 ? texelFetch(u_snapshot_depth, px, 0).r : 1.0; }
 
 struct Ray {
   vec3 org;

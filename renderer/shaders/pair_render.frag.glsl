@@ -14,7 +14,7 @@ void main() {
   Ray r;
   const ivec2 px = ivec2(gl_FragCoord.xy);
   if (!load_ray(px, r)) discard;
-  const float before = snapshot_depth(px);
+  const float before = u_early_out != 0 ? snapshot_depth(px) : 1.0;
 #if ANY_HIT
   if (before == 0.0) discard;
 #else

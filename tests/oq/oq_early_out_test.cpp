@@ -6,79 +6,33 @@
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/scene/test_scenes.hpp"
 #include "secondary_ray_builders.hpp"
+#include "three_frame_casts.hpp"
 
 #include <gtest/gtest.h>
 
 namespace oqbench::oq {
 namespace {
 
-struct Cast {
-  std::vector<std::vector<Hit>> hits;               // per frame (closest-hit casts)
-  std::vector<std::vector<std::uint8_t>> occluded;  // per frame (any-hit casts)
-  std::vector<FrameStats> stats;
-};
+using test::Cast;
+using test::Kind;
 
-enum class Kind { Primary, Shadow, Reflection };
-
-// Three frames of `kind` with early_out_rounds = `rounds`, the camera moving after frame 1.
-Cast cast(const Scene& scene, const PinholeCamera& cam, const PinholeCamera& moved, Kind kind, int rounds) {
+OqParams with_rounds(int rounds) {
   OqParams p = test::small_params();
   p.early_out_rounds = rounds;
-  OqMethod oq(p);
-  oq.build(scene);
-  auto truth = test::truth_for(scene);
-  Cast c;
-  for (int f = 0; f < 3; ++f) {
-    const PinholeCamera& view = f < 2 ? cam : moved;
-    const std::size_t n = std::size_t(view.width()) * std::size_t(view.height());
-    FrameStats s;
-    if (kind == Kind::Primary) {
-      std::vector<Hit> h(n);
-      oq.trace_primary(view, h, s);
-      c.hits.push_back(std::move(h));
-    } else {
-      const RayImage eye = test::camera_rays(view);
-      const std::vector<Hit> first = test::closest(*truth, eye);
-      if (kind == Kind::Shadow) {
-        const RayImage rays = test::shadow_rays_at(scene, eye, first, glm::vec3(0.4f, 1.1f, 0.3f));
-        std::vector<std::uint8_t> o(n);
-        oq.trace_occluded(RaySet{RayType::shadow, 0}, rays, o, s);
-        c.occluded.push_back(std::move(o));
-      } else {
-        const RayImage rays = test::reflected(scene, eye, first);
-        std::vector<Hit> h(n);
-        oq.trace_closest(RaySet{RayType::reflection, 0}, rays, h, s);
-        c.hits.push_back(std::move(h));
-      }
-    }
-    c.stats.push_back(s);
-  }
-  return c;
+  return p;
 }
 
 void expect_same_answers_less_work(const Scene& scene, const PinholeCamera& cam, const PinholeCamera& moved,
                                    bool expect_savings = true) {
   for (Kind kind : {Kind::Primary, Kind::Shadow, Kind::Reflection}) {
     SCOPED_TRACE(testing::Message() << "kind " << int(kind));
-    const Cast off = cast(scene, cam, moved, kind, 0);
+    const Cast off = test::cast(scene, cam, moved, kind, with_rounds(0));
     std::uint64_t saved = 0;
     for (int rounds : {1, 3, 64}) {
       SCOPED_TRACE(testing::Message() << "rounds " << rounds);
-      const Cast on = cast(scene, cam, moved, kind, rounds);
+      const Cast on = test::cast(scene, cam, moved, kind, with_rounds(rounds));
       for (std::size_t f = 0; f < 3; ++f) {
-        if (kind == Kind::Shadow) {
-          EXPECT_EQ(on.occluded[f], off.occluded[f]) << "frame " << f;
-        } else {
-          ASSERT_EQ(on.hits[f].size(), off.hits[f].size());
-          std::size_t differ = 0;
-          for (std::size_t i = 0; i < on.hits[f].size(); ++i) {
-            const Hit& a = on.hits[f][i];
-            const Hit& b = off.hits[f][i];
-            differ += !(a.prim == b.prim && std::bit_cast<std::uint32_t>(a.t) == std::bit_cast<std::uint32_t>(b.t) &&
-                        a.u == b.u && a.v == b.v);
-          }
-          EXPECT_EQ(differ, 0u) << "frame " << f;
-        }
+        EXPECT_EQ(test::differing_answers(on, off, f), 0u) << "frame " << f;
         auto counters = [&](const Cast& c) { return c.stats[f].counters; };
         for (const char* k : {"queries", "queries_visible", "qph_pairs", "qph_leaves", "pairs_rendered"})
           EXPECT_EQ(counters(on).at(k), counters(off).at(k)) << k << " frame " << f;
