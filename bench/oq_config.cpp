@@ -23,6 +23,7 @@ oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
     p.early_out_rounds = int(oq_table->get_int("early_out_rounds", p.early_out_rounds, 0, 64));
     p.query_wave = int(oq_table->get_int("query_wave", p.query_wave, 0, 1 << 20));
     p.batched_queries = oq_table->get_bool("batched_queries", p.batched_queries);
+    p.certain_visibility = oq_table->get_bool("certain_visibility", p.certain_visibility);
     p.requery_probability = oq_table->get_double("requery_probability", p.requery_probability);
     if (p.requery_probability < 0.0 || p.requery_probability > 1.0)
       oq_table->fail("requery_probability", "must be within [0, 1]");

@@ -57,7 +57,8 @@ GATE_CASES = {
 KEY = ("case", "method", "ray_type", "bounce", "frame")
 # Exact outputs: integers compared as integers, agreements as the CSV writes them (6 digits).
 EXACT_INT = ("rays", "hits", "queries", "queries_visible", "qph_pairs", "qph_leaves", "pairs_rendered",
-             "pairs_skipped", "box_tests", "tri_tests", "nodes_visited")
+             "pairs_skipped", "box_tests", "tri_tests", "nodes_visited", "pairs_culled", "splits", "merges",
+             "requeries", "merges_held", "leaves_demoted", "queries_certain")
 EXACT_TEXT = ("hit_agreement", "triangle_agreement", "shadow_agreement", "frame_shadow_agreement",
               "frame_shadow_agreement_exact", "plan")
 COLUMNS = list(KEY) + list(EXACT_INT) + list(EXACT_TEXT)

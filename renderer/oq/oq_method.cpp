@@ -93,6 +93,7 @@ std::map<std::string, double> OqMethod::build_info() const {
   info["oq_early_out_rounds"] = params_.early_out_rounds;
   info["oq_query_wave"] = params_.query_wave;
   info["oq_batched_queries"] = params_.batched_queries ? 1.0 : 0.0;
+  info["oq_certain_visibility"] = params_.certain_visibility ? 1.0 : 0.0;
   info["oq_robust_numerics"] = params_.robust_numerics ? 1.0 : 0.0;
   return info;
 }

@@ -65,6 +65,10 @@ struct OqParams {
   // batched_queries: each batch of pair tests is one instanced draw counting every pair's samples
   // into an SSBO instead of one occlusion query per pair (GlPairPasses::set_batched_queries).
   bool batched_queries = true;
+  // certain_visibility: step 3 takes a pair of camera rays as visible without a query where one of
+  // its rays surely meets its box in a pixel nothing was rendered in yet this frame
+  // (GlPairPasses::certainly_visible; only with visibility_threshold = 0).
+  bool certain_visibility = true;
   double requery_probability = 0.1;
   int query_batch = 64;
   std::uint64_t seed = 1;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace oqbench::oq {
@@ -71,6 +72,7 @@ void GlPairPasses::set_depth_scale(float scale) { depth_scale_ = scale; }
 void GlPairPasses::clear_target() {
   fbo_.clear_color_uint(0, kNoHit, 0u, 0u, 0u);
   fbo_.clear_depth(1.f);
+  written_.assign(certain_ ? std::size_t(width_) * std::size_t(height_) : 0, 0);
   if (snapshot_kept()) snapshot_fbo_.clear_depth(1.f);
 }
 
@@ -151,6 +153,12 @@ void GlPairPasses::render_pairs(std::span<const PairRef> pairs) {
   render_items_.clear();
   for (const PairRef& p : pairs) {
     render_items_.push_back(item(p));
+    if (!written_.empty()) {
+      const ScreenPatch& s = sph_.patch(std::size_t(p.patch));
+      for (int y = s.y0; y < s.y1; ++y)
+        std::fill_n(written_.begin() + std::ptrdiff_t(std::size_t(y) * std::size_t(width_) + std::size_t(s.x0)),
+                    s.x1 - s.x0, std::uint8_t(1));
+    }
     if (gpu_counters_) continue;
     const std::uint64_t active = active_.count(sph_.patch(std::size_t(p.patch)));
     box_tests_ += active;
@@ -176,6 +184,50 @@ void GlPairPasses::render_pairs(std::span<const PairRef> pairs) {
     draw_render_items(std::span<const PairItem>(render_items_).subspan(first, last - first));
     snapshot_depth();
   }
+}
+
+bool GlPairPasses::certainly_visible(const PairRef& pair) const {
+  if (!certain_ || source_ != RaySource::Camera || written_.empty()) return false;
+  const ScreenPatch& s = sph_.patch(std::size_t(pair.patch));
+  if (s.x1 <= s.x0 || s.y1 <= s.y0) return false;
+  // Nine pixels of the patch (first, middle, last in x and y), each on the query stride's grid
+  // from the patch's first pixel, so that the query would test them.
+  const int k = query_stride_;
+  auto on_grid = [k](int from, int at) { return from + (at - from) / k * k; };
+  const int xs[3] = {s.x0, on_grid(s.x0, (s.x0 + s.x1 - 1) / 2), on_grid(s.x0, s.x1 - 1)};
+  const int ys[3] = {s.y0, on_grid(s.y0, (s.y0 + s.y1 - 1) / 2), on_grid(s.y0, s.y1 - 1)};
+  for (int y : ys)
+    for (int x : xs)
+      if (!written_[std::size_t(y) * std::size_t(width_) + std::size_t(x)] && camera_ray_meets(x, y, pair.node))
+        return true;
+  return false;
+}
+
+bool GlPairPasses::camera_ray_meets(int x, int y, std::int32_t node) const {
+  // The pixel's ray as PinholeCamera (and the shaders) make it, tested in double against the box
+  // shrunk by 1e-5 of the largest coordinate involved: far more than the float rounding of the
+  // direction and of the shaders' padded slab test, so that a hit here is a hit there.
+  const float sx = float(x) + 0.5f - 0.5f * float(width_);
+  const float sy = 0.5f * float(height_) - float(y) - 0.5f;
+  const glm::vec3 d = glm::normalize(camera_.w + sx * camera_.du + sy * camera_.dv);
+  const BvhNode& n = bvh_.node(std::size_t(node));
+  const glm::dvec3 o(camera_.org), dir(d);
+  const glm::dvec3 m = glm::max(glm::max(glm::abs(glm::dvec3(n.lo)), glm::abs(glm::dvec3(n.hi))), glm::abs(o));
+  const double margin = 1e-5 * std::max({m.x, m.y, m.z, 1e-30});
+  double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double lo = double(n.lo[a]) + margin, hi = double(n.hi[a]) - margin;
+    if (lo >= hi) return false;  // too thin to be sure of
+    if (dir[a] == 0.0) {
+      if (o[a] <= lo || o[a] >= hi) return false;
+      continue;
+    }
+    double ta = (lo - o[a]) / dir[a], tb = (hi - o[a]) / dir[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 < t1;
 }
 
 void GlPairPasses::draw_render_items(std::span<const PairItem> items) {

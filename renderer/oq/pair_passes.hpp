@@ -25,6 +25,7 @@
 #include "renderer/oq/pairing.hpp"
 #include "renderer/oq/screen_patch_hierarchy.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -105,6 +106,16 @@ class GlPairPasses : public PairingBackend {
   void issue_query(std::int32_t slot, const PairRef& pair) override;
   void flush_queries() override;
   float near_distance(const PairRef& pair) const override { return near_bound(pair.node); }
+  // Camera rays only, with set_certain_visibility(true): the camera ray of one of nine pixels of
+  // the patch (on the query stride's grid, so the query would test it) meets the node's box shrunk
+  // by a margin, in double, and no pair rendered this frame covers that pixel (its depth is still
+  // the cleared 1), so the query would pass at least that sample.
+  bool certainly_visible(const PairRef& pair) const override;
+  // The certain-visibility lever (OqParams::certain_visibility); the programs' query stride.
+  void set_certain_visibility(bool on, int query_stride) {
+    certain_ = on;
+    query_stride_ = std::max(query_stride, 1);
+  }
   bool query_ready(std::int32_t slot) override;
   std::uint64_t query_samples(std::int32_t slot) override;
 
@@ -133,6 +144,10 @@ class GlPairPasses : public PairingBackend {
   GlFramebuffer snapshot_fbo_{"oq-pair-snapshot"};
   int early_out_rounds_ = 0;
   bool batched_ = false;
+  bool certain_ = false;
+  int query_stride_ = 1;
+  bool camera_ray_meets(int x, int y, std::int32_t node) const;
+  std::vector<std::uint8_t> written_;  // per pixel: covered by a pair rendered this frame
   PairTestBatches batches_;
   const GlTexture2D* rays_org_ = nullptr;  // the textures in use (not owned)
   const GlTexture2D* rays_dir_ = nullptr;

@@ -199,6 +199,12 @@ void Pairing::query_pairs(PairingBackend& backend, TraversalQueue& queue) {
         if (!requery_now()) continue;  // rendered in step 2; stays a visible leaf
         ++counters_.requeries;
       }
+      if (options_.visibility_threshold == 0 && backend.certainly_visible(PairRef{q.node, q.patch})) {
+        q.queried_frame = frame_;
+        ++counters_.queries_certain;
+        handle_result(id, true, false);  // children (if it splits) go into TraversalQueue
+        continue;
+      }
       q.query = acquire_slot();
       q.queried_frame = frame_;
       backend.issue_query(q.query, PairRef{q.node, q.patch});
@@ -229,12 +235,12 @@ void Pairing::query_pairs(PairingBackend& backend, TraversalQueue& queue) {
   }
 }
 
-void Pairing::handle_result(std::int32_t id, bool visible) {
+void Pairing::handle_result(std::int32_t id, bool visible, bool queried) {
   QueryPair& q = qph_.pair(id);
   const bool was_visible = q.visible;
   q.visible = visible;
   if (!visible) return;  // an invisible pair stays a leaf
-  ++counters_.queries_visible;
+  if (queried) ++counters_.queries_visible;
   const SplitChoice choice =
       choose_split(options_.split, nodes_[std::size_t(q.node)], root_area_, *sph_, std::size_t(q.patch));
   if (choice == SplitChoice::None) {

@@ -62,6 +62,13 @@ class PairingBackend {
     (void)pair;
     return 0.f;
   }
+  // Whether a query of the pair would certainly pass a sample now: a ray of its patch surely meets
+  // the box where nothing has been rendered yet this frame (step 3 then takes it as visible
+  // without a query). false where the backend cannot tell.
+  virtual bool certainly_visible(const PairRef& pair) const {
+    (void)pair;
+    return false;
+  }
   // Whether the result of `slot` can be read without waiting.
   virtual bool query_ready(std::int32_t slot) = 0;
   // The number of samples that passed in `slot` (waits for the result).
@@ -98,6 +105,7 @@ struct PairingOptions {
 struct PairingCounters {
   std::uint64_t queries = 0;             // occlusion queries issued
   std::uint64_t queries_visible = 0;     // of those, with samples passed > 0
+  std::uint64_t queries_certain = 0;     // pairs taken as visible without a query (certainly_visible)
   std::uint64_t requeries = 0;           // queries of visible leaves (part of `queries`)
   std::uint64_t pairs_rendered = 0;      // pairs rendered in steps 2 and 4
   std::uint64_t pairs_rendered_new = 0;  // of those, in step 4
@@ -163,7 +171,8 @@ class Pairing {
   bool terminal(const QueryPair& q) const;
 
  private:
-  void handle_result(std::int32_t id, bool visible);
+  // A query's result, or (queried = false) a visibility known without one.
+  void handle_result(std::int32_t id, bool visible, bool queried = true);
   void split(std::int32_t id, SplitChoice choice);
   void queue_child(std::int32_t id);
   std::int32_t acquire_slot();

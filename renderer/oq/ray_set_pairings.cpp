@@ -28,6 +28,7 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
                                      key.source, key.any_hit, params_.gpu_counters);
   s.passes->set_early_out_rounds(params_.early_out_rounds);
   s.passes->set_batched_queries(params_.batched_queries);
+  s.passes->set_certain_visibility(params_.certain_visibility, params_.query_stride);
   PairingOptions o;
   o.split = params_.split;
   o.requery_probability = params_.requery_probability;
@@ -102,6 +103,7 @@ void RaySetPairings::add_counters(CastSet& s, FrameStats& stats, bool test_count
   stats.pass_ms["query_wait"] += k.query_wait_ms;
   stats.add("queries", k.queries);
   stats.add("queries_visible", k.queries_visible);
+  stats.add("queries_certain", k.queries_certain);
   stats.add("pairs_rendered", k.pairs_rendered);
   stats.add("pairs_skipped", k.pairs_skipped);
   stats.add("pairs_culled", k.pairs_culled);

@@ -49,7 +49,8 @@ TEST(OqSibenik, PrimaryAndShadowRaysAgreeWithTruth) {
       for (int f = 0; f < 2; ++f) {
         FrameStats s;
         oq.trace_primary(cam, got, s);
-        queries.push_back(s.counters["queries"]);
+        // Decisions: the queries and the pairs taken as visible without one (certain_visibility).
+        queries.push_back(s.counters["queries"] + s.counters["queries_certain"]);
         const auto g = test::compare_hits(got, expected);
         // Sibenik has 217 duplicate and many coplanar overlapping triangles: where two are hit at
         // the same distance either is right (truth picks by its traversal order).
