@@ -151,6 +151,23 @@ def test_images_only_for_image_frames_and_their_content(real_run):
     assert [line[W + 8:] for line in pair] == truth
 
 
+def test_non_finite_values_are_written_as_documented_and_read_back(real_run):
+    """truth's images equal the reference's own rays' answers: PSNR is infinite, written as `inf`
+    (docs/output.md, "Non-finite values"), which Python and pandas read as float infinity."""
+    import math
+
+    import pandas
+    text = (real_run / "frames.csv").read_text()
+    truth_rows = [r for r in read_csv(real_run / "frames.csv") if r["method"] == "truth" and r["psnr_db"]]
+    assert truth_rows and all(r["psnr_db"] == "inf" for r in truth_rows)
+    assert "nan" not in text.split(",")
+    frame = pandas.read_csv(real_run / "frames.csv")
+    psnr = frame.loc[frame["method"] == "truth", "psnr_db"].dropna()
+    assert len(psnr) == len(truth_rows) and all(math.isinf(v) and v > 0 for v in psnr)
+    p = script("summarize.py", real_run)
+    assert p.returncode == 0, p.stderr
+
+
 def test_summarize_reads_the_run(real_run):
     p = script("summarize.py", real_run, "--format", "csv")
     assert p.returncode == 0, p.stderr
