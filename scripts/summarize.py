@@ -18,7 +18,9 @@ import argparse
 import csv
 import json
 import math
+import os
 import pathlib
+import socket
 import statistics
 import sys
 from dataclasses import dataclass, field
@@ -241,6 +243,21 @@ def gl_description(meta: dict) -> dict | None:
     return None
 
 
+def process_gone(process: dict) -> bool:
+    """Whether the oqbench that wrote a "running" run.json is gone: its pid on this host no longer
+    exists (a run of another host, or without the record, is never called gone)."""
+    pid, host = process.get("pid"), process.get("host")
+    if not isinstance(pid, int) or pid <= 0 or host != socket.gethostname():
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except PermissionError:  # exists, another user's
+        return False
+    return False
+
+
 def header_lines(run: Run) -> list[tuple[str, str]]:
     meta = run.meta
     lines = [("run", str(run.path))]
@@ -253,6 +270,10 @@ def header_lines(run: Run) -> list[tuple[str, str]]:
     if meta.get("started_utc"):
         state += f", started {meta['started_utc']}"
     lines.append(("status", state))
+    if status == "running" and process_gone(meta.get("process") or {}):
+        status = "killed"
+        state = state.replace("running", "killed (its process is gone; oqbench run --resume continues it)", 1)
+        lines[-1] = ("status", state)
     if status != "complete":
         lines.append(("warning", f"run is {status}: the figures cover the completed frames only"))
     ob = meta.get("oqbench") or {}

@@ -4,6 +4,7 @@ import json
 import pathlib
 import signal
 import subprocess
+import sys
 import time
 
 import pytest
@@ -520,6 +521,14 @@ def test_resume_continues_a_stopped_run_with_the_same_counters(oqbench, run, tmp
     assert 2 <= kept < frames, kept
     assert meta["status"] == ("running" if sig == signal.SIGKILL else "interrupted")
     assert meta["process"]["pid"] > 0 and meta["process"]["host"]
+    said = subprocess.run([sys.executable, str(ROOT / "scripts" / "summarize.py"), str(cut)], capture_output=True,
+                          text=True, timeout=60)
+    assert said.returncode == 0, said.stderr
+    status = next(line for line in said.stdout.splitlines() if line.startswith("status"))
+    if sig == signal.SIGKILL:  # a "running" run.json whose process is gone
+        assert "killed" in status and "--resume" in status and f"{kept} of {frames}" in status, status
+    else:
+        assert "interrupted" in status, status
     p = run("run", "--resume", cut)
     assert p.returncode == 0, p.stderr
     assert f"{kept} frames kept, {frames - kept} cast now" in p.stdout
