@@ -95,6 +95,7 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
   c.file = file;
   c.name = file == "<builtin>" ? "default" : file_stem_name(file);
   c.input = doc;
+  c.positions = std::make_shared<const SourcePositions>(source_positions(doc));
   ConfigTable root(doc, "", file);
 
   for (const auto& [k, v] : doc) {

@@ -5,6 +5,8 @@
 #include "renderer/camera/camera_path.hpp"
 
 #include <glm/glm.hpp>
+#include "bench/config_table.hpp"
+
 #include <toml++/toml.h>
 
 #include <filesystem>
@@ -62,6 +64,8 @@ struct BenchConfig {
   toml::table oq;              // the [oq] table as given
   toml::table gl;              // the [gl] table as given
   toml::table input;           // the whole document after --set overrides, for run.json
+  // Where each key of the file was written (for the messages about the copied sections above).
+  std::shared_ptr<const SourcePositions> positions = std::make_shared<SourcePositions>();
 };
 
 // Where "scenes:<relative>" paths are looked up: `scenes_dir` if non-empty, else $OQBENCH_SCENES,

@@ -20,8 +20,32 @@ std::string type_name(const toml::node& n) {
 }
 }  // namespace
 
-ConfigTable::ConfigTable(const toml::table& table, std::string path, std::string file)
-    : table_(&table), path_(std::move(path)), file_(std::move(file)) {}
+namespace {
+void record_positions(const toml::table& t, const std::string& prefix, SourcePositions& out);
+
+void record_node(const toml::node& n, const std::string& path, SourcePositions& out) {
+  const toml::source_region& src = n.source();
+  if (src.begin.line > 0) out[path] = fmt::format("{}:{}", src.begin.line, src.begin.column);
+  if (const toml::table* t = n.as_table()) record_positions(*t, path, out);
+  if (const toml::array* a = n.as_array())
+    for (std::size_t i = 0; i < a->size(); ++i)
+      if (const toml::table* e = a->get(i)->as_table()) record_positions(*e, fmt::format("{}[{}]", path, i), out);
+}
+
+void record_positions(const toml::table& t, const std::string& prefix, SourcePositions& out) {
+  for (const auto& [k, v] : t)
+    record_node(v, prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str()), out);
+}
+}  // namespace
+
+SourcePositions source_positions(const toml::table& doc) {
+  SourcePositions out;
+  record_positions(doc, "", out);
+  return out;
+}
+
+ConfigTable::ConfigTable(const toml::table& table, std::string path, std::string file, const SourcePositions* positions)
+    : table_(&table), path_(std::move(path)), file_(std::move(file)), positions_(positions) {}
 
 std::string ConfigTable::key_path(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
@@ -30,8 +54,12 @@ std::string ConfigTable::key_path(std::string_view key) const {
 std::string ConfigTable::where(std::string_view key) const {
   const toml::node* n = table_->get(key);
   const toml::source_region& src = n ? n->source() : table_->source();
-  if (src.begin.line == 0) return file_;  // built in code or from --set: no position
-  return fmt::format("{}:{}:{}", file_, src.begin.line, src.begin.column);
+  if (src.begin.line > 0) return fmt::format("{}:{}:{}", file_, src.begin.line, src.begin.column);
+  if (positions_) {  // a copy: its document's positions
+    const auto it = positions_->find(n ? key_path(key) : path_);
+    if (it != positions_->end()) return fmt::format("{}:{}", file_, it->second);
+  }
+  return file_;  // built in code or from --set: no position
 }
 
 void ConfigTable::fail(std::string_view key, const std::string& message) const {
@@ -137,7 +165,7 @@ std::optional<ConfigTable> ConfigTable::table(std::string_view key) {
   if (!n) return std::nullopt;
   const toml::table* t = n->as_table();
   if (!t) fail(key, "expected a table, got " + type_name(*n));
-  return ConfigTable(*t, key_path(key), file_);
+  return ConfigTable(*t, key_path(key), file_, positions_);
 }
 
 std::vector<ConfigTable> ConfigTable::tables(std::string_view key) {
@@ -149,7 +177,7 @@ std::vector<ConfigTable> ConfigTable::tables(std::string_view key) {
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::table* t = a->get(i)->as_table();
     if (!t) fail(key, fmt::format("element {} is {}, expected a table", i, type_name(*a->get(i))));
-    out.emplace_back(*t, fmt::format("{}[{}]", key_path(key), i), file_);
+    out.emplace_back(*t, fmt::format("{}[{}]", key_path(key), i), file_, positions_);
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include <optional>
+#include <map>
 #include <set>
 #include <string>
 #include <string_view>
@@ -15,10 +16,18 @@
 
 namespace oqbench {
 
+// Where each key of a parsed config was written ("line:column", by dotted path as ConfigTable
+// names keys: "camera.fov", "camera.keyframes[1].position"). toml++ keeps a node's position only
+// in the document it parsed, not in copies, so the sections kept for later (camera, shading, oq,
+// gl) name their lines through this.
+using SourcePositions = std::map<std::string, std::string, std::less<>>;
+// Every key of `doc` and of its nested tables and arrays of tables.
+SourcePositions source_positions(const toml::table& doc);
+
 class ConfigTable {
  public:
   // `table` belongs to a document parsed from `file`; `path` is its dotted name ("camera").
-  ConfigTable(const toml::table& table, std::string path, std::string file);
+  ConfigTable(const toml::table& table, std::string path, std::string file, const SourcePositions* positions = nullptr);
 
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
@@ -51,6 +60,7 @@ class ConfigTable {
   const toml::table* table_;
   std::string path_;
   std::string file_;
+  const SourcePositions* positions_ = nullptr;  // for tables copied out of their document
   std::set<std::string, std::less<>> used_;
 };
 

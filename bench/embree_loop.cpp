@@ -73,7 +73,7 @@ std::uint64_t cast_tile(RTCScene scene, const PinholeCamera& camera, const Scree
 EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repeat, double idle_ms) {
   const Scene scene = load_scene(config.scene);
   toml::table camera_table = config.camera;
-  ConfigTable camera_reader(camera_table, "camera", config.file);
+  ConfigTable camera_reader(camera_table, "camera", config.file, config.positions.get());
   const auto path = parse_camera_config(camera_reader, default_pose(config.scene, scene));
   const EmbreeScene embree(scene, config.reference.embree_robust);
 

@@ -114,6 +114,8 @@ class BenchmarkRun {
   void run_frames();
   // The run's method of that name (a reference caster), else one of its own, built, kept in `own`.
   RayCaster* method_or_own(const std::string& name, std::unique_ptr<RayCaster>& own);
+  // The config file and, where the key was written in it, its line and column.
+  std::string where(const std::string& key) const;
   void finish();
   // run.json's memory: each method's (GPU bytes) and the process's peak RSS.
   void record_memory();
@@ -202,12 +204,17 @@ RunResult BenchmarkRun::run() {
   return result_;
 }
 
+std::string BenchmarkRun::where(const std::string& key) const {
+  const auto it = config_.positions->find(key);
+  return it == config_.positions->end() ? config_.file : config_.file + ":" + it->second;
+}
+
 void BenchmarkRun::check_methods() const {
   for (const auto& m : config_.run.methods) {
     bool known = false;
     for (const auto& n : method_names()) known = known || n == m;
     if (!known)
-      throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})", config_.file, m,
+      throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})", where("run.methods"), m,
                                    fmt::join(method_names(), ", ")));
   }
 }
@@ -231,7 +238,7 @@ void BenchmarkRun::load_scene() {
 // tracer.
 void BenchmarkRun::plan_rays() {
   toml::table camera_table = config_.camera;
-  ConfigTable camera_reader(camera_table, "camera", config_.file);
+  ConfigTable camera_reader(camera_table, "camera", config_.file, config_.positions.get());
   path_ = parse_camera_config(camera_reader, default_pose(config_.scene, scene_));
   frames_ = path_->frames();
   result_.frames_planned = frames_;
@@ -244,7 +251,7 @@ void BenchmarkRun::plan_rays() {
   want_frame_ = contains(config_.run.ray_types, "frame");
 
   toml::table shading_table = config_.shading;
-  ConfigTable shading_reader(shading_table, "shading", config_.file);
+  ConfigTable shading_reader(shading_table, "shading", config_.file, config_.positions.get());
   const ShadingConfig shading = parse_shading_config(shading_reader, scene_);
   const std::vector<OpticalProperties> optics = scene_optics(scene_, shading);
   plan_ = make_ray_plan(scene_, optics, light_, config_.run.ray_types, config_.run.ray_types_explicit,

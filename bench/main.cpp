@@ -60,11 +60,12 @@ int main(int argc, char** argv) {
   double loop_idle_ms = 0.0;
   loop->add_option("config", loop_config, "config file (default: the embedded default scene)");
   loop->add_option("--frames", loop_frames, "cast the first N frames of the camera path (default: all)")
-      ->check(CLI::NonNegativeNumber);
-  loop->add_option("--repeat", loop_repeat, "cast each frame K times in a row (default 1)")->check(CLI::PositiveNumber);
+      ->check(CLI::Range(0, 1 << 24));
+  loop->add_option("--repeat", loop_repeat, "cast each frame K times in a row (default 1)")
+      ->check(CLI::Range(1, 1 << 20));
   loop->add_option("--idle-ms", loop_idle_ms,
                    "sleep this long before each cast, as between a harness's casts (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 60000.0));
   loop->add_option("--set", overrides, "override a config key (as for run; repeatable)");
   loop->add_option("--scenes", scenes_dir, "folder that \"scenes:...\" paths refer to (as for run)");
 

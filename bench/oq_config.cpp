@@ -59,8 +59,8 @@ oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
 }
 
 oq::OqParams parse_oq_config(const BenchConfig& config) {
-  ConfigTable oq_table(config.oq, "oq", config.file);
-  ConfigTable gl(config.gl, "gl", config.file);
+  ConfigTable oq_table(config.oq, "oq", config.file, config.positions.get());
+  ConfigTable gl(config.gl, "gl", config.file, config.positions.get());
   return parse_oq_config(&oq_table, &gl);
 }
 

@@ -1,0 +1,196 @@
+"""The bad-input table (README, "Exit codes"; docs/reliability.md): every bad input of a user, from
+the command line, a config, --set, a scene's OBJ and MTL, an Aila-Laine signature and the scripts'
+inputs, gets its exact one-line message on stderr and exit status 2 (a missing MTL is a warning,
+and the run goes on). {d} stands for the test's folder."""
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+TRI = "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+ONE = ["--set", "camera.frames=1", "--set", "scene.object_triangles=200", "--no-progress"]
+
+
+def toml(text):
+    return ("toml", text)
+
+
+def obj(text, mtl=None):
+    return ("obj", text, mtl)
+
+
+# (id, input file or None, arguments (FILE: the input file), exact stderr, exit status)
+CASES = [
+    # config files
+    ("toml-unknown-key", toml("[render]\nheigth = 4\n"), ["run", "FILE"],
+     "oqbench: error: {f}:2:10: render.heigth: unknown key (see docs/configuration.md for the keys of [render])", 2),
+    ("toml-wrong-type", toml('[render]\nwidth = "wide"\n'), ["run", "FILE"],
+     "oqbench: error: {f}:2:9: render.width: expected an integer, got a string", 2),
+    ("toml-zero-width", toml("[render]\nwidth = 0\n"), ["run", "FILE"],
+     "oqbench: error: {f}:2:9: render.width: 0 is out of range [1, 16384]", 2),
+    ("toml-unknown-section", toml("[fancy]\nx = 1\n"), ["run", "FILE"],
+     "oqbench: error: {f}:1:1: fancy: unknown section (known: scene, render, camera, run, shading, reference, oq, gl)",
+     2),
+    ("toml-syntax", toml("[render\nwidth = 4\n"), ["run", "FILE"],
+     "oqbench: error: {f}:1:8: Error while parsing table header: expected ']', saw '\\n'", 2),
+    ("toml-unknown-method", toml('[run]\nmethods = ["nope"]\n'), ["run", "FILE"],
+     "oqbench: error: {f}:2:11: run.methods: unknown method 'nope' (known: embree-single, embree-packet4, "
+     "embree-packet8, embree-packet16, truth, oq)", 2),
+    ("toml-unknown-ray-type", toml('[run]\nray_types = ["ultraviolet"]\n'), ["run", "FILE"],
+     "oqbench: error: {f}:2:13: run.ray_types: unknown ray type 'ultraviolet' (known: primary, shadow, "
+     "reflection, refraction, frame)", 2),
+    ("toml-camera-type", toml('[camera]\ntype = "spline"\n'), ["run", "FILE"],
+     "oqbench: error: {f}:2:8: camera.type: 'spline' is not one of: static, keyframes, orbit, signature", 2),
+    ("toml-camera-fov", toml("[camera]\nfov = 0\n"), ["run", "FILE"],
+     "oqbench: error: {f}:2:7: camera.fov: 0 is not a vertical field of view in (0, 180) degrees", 2),
+    ("toml-camera-near", toml("[camera]\nnear = -1\n"), ["run", "FILE"],
+     "oqbench: error: {f}:2:8: camera.near: must be > 0 (got -1)", 2),
+    ("toml-camera-far", toml("[camera]\nnear = 1\nfar = 0.5\n"), ["run", "FILE"],
+     "oqbench: error: {f}:3:7: camera.far: must be greater than near = 1 (got 0.5)", 2),
+    ("toml-oq-sph-depth", toml("[oq]\nsph_depth = 99\n"), ["run", "FILE"],
+     "oqbench: error: {f}:2:13: oq.sph_depth: 99 is out of range [0, 16]", 2),
+    ("toml-oq-split", toml('[oq]\nsplit = "median"\n'), ["run", "FILE"],
+     "oqbench: error: {f}:2:9: oq.split: 'median' is not one of: relative_area, first_sph", 2),
+    ("toml-oq-requery", toml("[oq]\nrequery_probability = 2\n"), ["run", "FILE"],
+     "oqbench: error: {f}:2:23: oq.requery_probability: must be within [0, 1]", 2),
+    ("toml-oq-unknown", toml("[oq]\nlevers = true\n"), ["run", "FILE"],
+     "oqbench: error: {f}:2:10: oq.levers: unknown key (see docs/configuration.md for the keys of [oq])", 2),
+    ("toml-oq-early-out", toml("[oq]\nearly_out_rounds = 65\n"), ["run", "FILE"],
+     "oqbench: error: {f}:2:20: oq.early_out_rounds: 65 is out of range [0, 64]", 2),
+    ("toml-gl-backend", toml('[gl]\nbackend = "vulkan"\n'), ["run", "FILE"],
+     "oqbench: error: {f}:2:11: gl.backend: 'vulkan' is not one of: auto, egl, egl-device, osmesa", 2),
+    ("toml-shading-unknown", toml("[shading]\nglow = 1\n"), ["run", "FILE"],
+     "oqbench: error: {f}:2:8: shading.glow: unknown key (see docs/configuration.md for the keys of [shading])", 2),
+    ("toml-resolution-scale", toml("[render]\nresolution_scale = 0\n"), ["run", "FILE"],
+     "oqbench: error: {f}:2:20: render.resolution_scale: must be within (0, 1]", 2),
+    ("toml-scene-missing", toml('[scene]\npath = "/nonexistent/x.obj"\n'), ["run", "FILE"],
+     "oqbench: error: /nonexistent/x.obj: file not found", 2),
+    ("toml-file-missing", None, ["run", "/nonexistent/config.toml"],
+     "oqbench: error: /nonexistent/config.toml: cannot open the config file", 2),
+    # --set
+    ("set-not-a-number", None, ["--set", "render.width=abc"],
+     "oqbench: error: <builtin>: render.width: expected an integer, got a string", 2),
+    ("set-no-dot", None, ["--set", "width=3"],
+     "oqbench: error: --set 'width=3': expected section.key=value (e.g. render.width=640)", 2),
+    ("set-unknown-key", None, ["--set", "render.nokey=1"],
+     "oqbench: error: <builtin>:1:5: render.nokey: unknown key (see docs/configuration.md for the keys of [render])",
+     2),
+    ("set-no-equals", None, ["--set", "render.width"],
+     "oqbench: error: --set 'render.width': expected section.key=value", 2),
+    ("set-methods-not-strings", None, ["--set", "run.methods=[1,2]"],
+     "oqbench: error: <builtin>:1:5: run.methods: expected an array of strings, element 0 is an integer", 2),
+    # the command line
+    ("cli-unknown-option", None, ["--bogus"],
+     "oqbench: error: The following argument was not expected: --bogus (see oqbench --help)", 2),
+    ("cli-repeated-out", None, ["--out", "a", "--out", "b"],
+     "oqbench: error: --out: At Most 1 required but received 2 (see oqbench --help)", 2),
+    ("cli-extra-argument", None, ["run", "x.toml", "y.toml"],
+     "oqbench: error: The following argument was not expected: y.toml (see oqbench --help)", 2),
+    ("cli-negative-frames", None, ["embree-loop", "--frames", "-3"],
+     "oqbench: error: --frames: Value -3 not in range 0 to 16777216 (see oqbench --help)", 2),
+    ("cli-unknown-command", None, ["nosuchcommand"],
+     "oqbench: error: The following argument was not expected: nosuchcommand (see oqbench --help)", 2),
+    ("cli-run-without-config", None, ["run"],
+     "oqbench: error: run: give a CONFIG file, or --resume DIR (see oqbench run --help)", 2),
+    ("cli-resume-missing", None, ["run", "--resume", "/nonexistent/run"],
+     "oqbench: error: /nonexistent/run/run.json: cannot read it (is /nonexistent/run an oqbench --out folder?)", 2),
+    ("cli-resume-with-set", None, ["run", "--resume", "{d}", "--set", "render.width=3"],
+     "oqbench: error: run --resume DIR takes the run's own config, settings and folder: give no CONFIG, --set, "
+     "--scenes or --out with it", 2),
+    # scenes: OBJ and MTL
+    ("obj-empty", obj(""), ["--set", 'scene.path="FILE"'], "oqbench: error: {f}: no faces ('f' lines)", 2),
+    ("obj-degenerate", obj("v 0 0 0\nv 1 1 1\nv 2 2 2\nf 1 2 3\n"), ["--set", 'scene.path="FILE"'],
+     "oqbench: error: {f}: the scene has no triangle of non-zero area (1 triangles, 1 degenerate): nothing for a ray "
+     "to hit", 2),
+    ("obj-index-out-of-range", obj(TRI + "f 1 2 9\n"), ["--set", 'scene.path="FILE"'],
+     "oqbench: error: {f}:4: face corner '9': vertex index 9 is out of range (the file has 3 'v' lines)", 2),
+    ("obj-bad-vertex", obj("v 1 x 3\n" + TRI + "f 1 2 3\n"), ["--set", 'scene.path="FILE"'],
+     "oqbench: error: {f}:1: 'v' line: value 'x' is not a number", 2),
+    ("obj-nan-vertex", obj("v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), ["--set", 'scene.path="FILE"'],
+     "oqbench: error: {f}:1: 'v' line: value 'nan' is not finite", 2),
+    ("obj-negative-index", obj(TRI + "f -9 -1 -2\n"), ["--set", 'scene.path="FILE"'],
+     "oqbench: error: {f}:4: face corner '-9': relative vertex index -9 reaches before the first one "
+     "(3 'v' lines so far)", 2),
+    ("obj-zero-index", obj(TRI + "f 0 1 2\n"), ["--set", 'scene.path="FILE"'],
+     "oqbench: error: {f}:4: face corner '0': vertex index 0 is invalid (OBJ indices start at 1)", 2),
+    ("obj-two-vertex-face", obj(TRI + "f 1 2\n"), ["--set", 'scene.path="FILE"'],
+     "oqbench: error: {f}:4: face has 2 vertices (needs at least 3)", 2),
+    ("mtl-bad-kd", obj("mtllib m.mtl\nusemtl a\n" + TRI + "f 1 2 3\n", "newmtl a\nKd x 0 0\n"),
+     ["--set", 'scene.path="FILE"'], "oqbench: error: {d}/m.mtl:2: 'Kd' value 'x' is not a number", 2),
+    # Aila-Laine signatures
+    ("signature-bad-character", toml('[camera]\ntype = "signature"\nsignature = "!!!not a signature"\n'),
+     ["run", "FILE"],
+     "oqbench: error: {f}:3:13: camera.signature: Aila-Laine signature: invalid character '!' at position 1 "
+     "(in position.x); digits are / 0-9 : A-Z a-z", 2),
+    ("signature-short", toml('[camera]\ntype = "signature"\nsignature = "abc"\n'), ["run", "FILE"],
+     "oqbench: error: {f}:3:13: camera.signature: Aila-Laine signature: ends after 3 characters, inside position.x "
+     "(a signature has 10 fields: position.x/y/z, forward, up, speed, fov, near, far, keepAligned)", 2),
+]
+
+SCRIPT_CASES = [
+    ("summarize-no-folder", ["summarize.py", "{d}/nothere"],
+     "summarize.py: error: {d}/nothere: not a run folder (no such directory)", 2),
+    ("summarize-bad-number", ["summarize.py", "{d}/badcsv"],
+     "summarize.py: error: {d}/badcsv/frames.csv:2: cast_ms: 'abc' is not a number", 2),
+    ("sweep-grid-without-values", ["sweep.py", str(ROOT / "configs" / "default.toml"), "--out", "{d}/sw", "--grid",
+                                   "oq.sph_depth"],
+     "sweep.py: error: --grid 'oq.sph_depth': expected section.key=value (e.g. oq.sph_depth=4)", 2),
+    ("sweep-grid-empty-value", ["sweep.py", str(ROOT / "configs" / "default.toml"), "--out", "{d}/sw", "--grid",
+                                "oq.sph_depth="],
+     "sweep.py: error: --grid 'oq.sph_depth=': empty value", 2),
+    ("perf-check-no-folder", ["perf_check.py", "{d}/nothere", "--baseline", "{d}/none.json"],
+     "perf_check.py: error: {d}/nothere: not a run folder (no such directory)", 2),
+]
+
+
+def test_the_table_holds_at_least_40_bad_inputs():
+    assert len(CASES) + len(SCRIPT_CASES) >= 40
+    assert len({c[0] for c in CASES + SCRIPT_CASES}) == len(CASES) + len(SCRIPT_CASES)
+
+
+@pytest.mark.parametrize("name,source,args,message,status", CASES, ids=[c[0] for c in CASES])
+def test_oqbench_bad_input(oqbench, tmp_path, name, source, args, message, status):
+    f = ""
+    if source and source[0] == "toml":
+        f = tmp_path / "c.toml"
+        f.write_text(source[1])
+    elif source:
+        if source[2] is not None:
+            (tmp_path / "m.mtl").write_text(source[2])
+        f = tmp_path / "s.obj"
+        f.write_text(source[1])
+    argv = [a.replace("FILE", str(f)).replace("{d}", str(tmp_path)) for a in args]
+    if "FILE" in args or args[0] == "--set":  # a run that would start: one small frame
+        argv += ONE
+    p = subprocess.run([str(oqbench), *argv], cwd=tmp_path, capture_output=True, text=True, timeout=120,
+                       stdin=subprocess.DEVNULL)
+    assert p.returncode == status, (p.returncode, p.stderr)
+    assert p.stderr.strip() == message.format(f=f, d=tmp_path), p.stderr
+
+
+def test_a_missing_material_library_is_a_warning_and_the_run_goes_on(oqbench, tmp_path):
+    scene = tmp_path / "s.obj"
+    scene.write_text("mtllib nothere.mtl\n" + TRI + "f 1 2 3\n")
+    p = subprocess.run([str(oqbench), "--set", f'scene.path="{scene}"', "--set", "render.width=16", "--set",
+                        "render.height=12", *ONE, "--out", str(tmp_path / "out")], capture_output=True,
+                       text=True, timeout=300, stdin=subprocess.DEVNULL)
+    assert p.returncode == 0, p.stderr
+    assert p.stderr.strip().splitlines() == [f"warning: {scene}:1: material library 'nothere.mtl' not found "
+                                             f"({tmp_path}/nothere.mtl); its materials are replaced by the default "
+                                             "material"]
+    assert (tmp_path / "out" / "frames.csv").exists()
+
+
+@pytest.mark.parametrize("name,args,message,status", SCRIPT_CASES, ids=[c[0] for c in SCRIPT_CASES])
+def test_script_bad_input(oqbench, tmp_path, name, args, message, status):
+    (tmp_path / "badcsv").mkdir()
+    (tmp_path / "badcsv" / "frames.csv").write_text(
+        "scene,method,ray_type,bounce,frame,rays,cast_ms\nx,oq,primary,0,0,10,abc\n")
+    argv = [a.replace("{d}", str(tmp_path)) for a in args]
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / argv[0]), *argv[1:]], cwd=tmp_path,
+                       capture_output=True, text=True, timeout=120, env={**os.environ, "OQBENCH_BIN": str(oqbench)})
+    assert p.returncode == status, (p.returncode, p.stderr)
+    assert p.stderr.strip() == message.format(d=tmp_path), p.stderr
