@@ -4,7 +4,14 @@
 
 #include <fmt/format.h>
 
+#include "bench/failpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace oqbench {
@@ -30,14 +37,38 @@ std::string csv_escape(const std::string& s) {
 
 CsvWriter::CsvWriter(const std::filesystem::path& file) : CsvWriter(file, false) {}
 
-CsvWriter::CsvWriter(const std::filesystem::path& file, bool append)
-    : out_(file, append ? std::ios::app : std::ios::trunc), file_(file) {
-  if (!out_) throw std::runtime_error("cannot write " + file.string());
+CsvWriter::CsvWriter(const std::filesystem::path& file, bool append) : file_(file) {
+  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (append ? 0 : O_TRUNC), 0644);
+  if (fd_ < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", file.string(), std::strerror(errno)));
   if (append) return;
   const auto& cols = csv_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i) out_ << (i ? "," : "") << cols[i];
-  out_ << '\n';
-  out_.flush();
+  for (std::size_t i = 0; i < cols.size(); ++i) pending_ += (i ? "," : "") + cols[i];
+  pending_ += '\n';
+  write_pending();
+}
+
+CsvWriter::~CsvWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void CsvWriter::flush() {
+  if (pending_.empty()) return;
+  failpoint("csv-write");
+  write_pending();
+}
+
+void CsvWriter::write_pending() {
+  std::size_t done = 0;
+  while (done < pending_.size()) {
+    const ssize_t n = ::write(fd_, pending_.data() + done, pending_.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0)
+      throw std::runtime_error(fmt::format("writing {} failed after {} of {} bytes of a frame's rows: {}",
+                                           file_.string(), done, pending_.size(),
+                                           n < 0 ? std::strerror(errno) : "nothing written"));
+    done += std::size_t(n);
+  }
+  pending_.clear();
 }
 
 void CsvWriter::write(const FrameRow& r) {
@@ -78,12 +109,8 @@ void CsvWriter::write(const FrameRow& r) {
   if (r.stats.gpu_peak_bytes >= 0) line += std::to_string(r.stats.gpu_peak_bytes);
   line += ',';
   line += csv_escape(r.note);
-  out_ << line << '\n';
-}
-
-void CsvWriter::flush() {
-  out_.flush();
-  if (!out_) throw std::runtime_error("writing " + file_.string() + " failed");
+  pending_ += line;
+  pending_ += '\n';
 }
 
 }  // namespace oqbench

@@ -4,6 +4,7 @@
 #include "bench/config_table.hpp"
 #include "bench/csv_writer.hpp"
 #include "bench/error_image.hpp"
+#include "bench/failpoint.hpp"
 #include "bench/frame_accuracy.hpp"
 #include "bench/image_output.hpp"
 #include "bench/json_file.hpp"
@@ -342,6 +343,7 @@ void BenchmarkRun::run_frames() {
 }
 
 void BenchmarkRun::run_frame(int frame) {
+  failpoint("frame");
   const CameraPose pose = path_->at(frame);
   const PinholeCamera camera(pose, width_, height_);
   const bool write_images =

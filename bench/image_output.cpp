@@ -1,5 +1,7 @@
 #include "bench/image_output.hpp"
 
+#include "bench/failpoint.hpp"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
@@ -12,10 +14,15 @@
 namespace oqbench {
 
 namespace {
+// Written to a temporary file of the same type and renamed over `file`, so a killed run leaves a
+// whole image or none.
 void write_one(const std::filesystem::path& file, const OIIO::ImageSpec& spec, const void* data) {
-  auto out = OIIO::ImageOutput::create(file.string());
-  if (!out || !out->open(file.string(), spec) || !out->write_image(spec.format, data) || !out->close())
+  const std::filesystem::path tmp = file.parent_path() / (file.stem().string() + ".tmp" + file.extension().string());
+  auto out = OIIO::ImageOutput::create(tmp.string());
+  if (!out || !out->open(tmp.string(), spec) || !out->write_image(spec.format, data) || !out->close())
     throw std::runtime_error("cannot write image " + file.string() + ": " + OIIO::geterror());
+  failpoint("image");
+  std::filesystem::rename(tmp, file);
 }
 float to_srgb(float c) {
   c = std::clamp(c, 0.f, 1.f);
