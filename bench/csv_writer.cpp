@@ -58,14 +58,18 @@ void CsvWriter::flush() {
 }
 
 void CsvWriter::write_pending() {
+  const off_t before = ::lseek(fd_, 0, SEEK_END);  // where the frame's rows start
   std::size_t done = 0;
   while (done < pending_.size()) {
     const ssize_t n = ::write(fd_, pending_.data() + done, pending_.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0)
-      throw std::runtime_error(fmt::format("writing {} failed after {} of {} bytes of a frame's rows: {}",
-                                           file_.string(), done, pending_.size(),
-                                           n < 0 ? std::strerror(errno) : "nothing written"));
+    if (n <= 0) {
+      const int e = n < 0 ? errno : ENOSPC;
+      const bool cut = before >= 0 && ::ftruncate(fd_, before) == 0;  // no half frame is left behind
+      throw std::runtime_error(fmt::format("writing {} failed: {} ({} of a frame's {} bytes of rows written{})",
+                                           file_.string(), std::strerror(e), done, pending_.size(),
+                                           cut ? ", then cut off again" : ""));
+    }
     done += std::size_t(n);
   }
   pending_.clear();
