@@ -106,9 +106,14 @@ def test_figures_and_the_compiled_pdf(quick, tmp_path):
     assert without.mean() > with_.mean()
     pdf = out / "thesis.pdf"
     assert pdf.stat().st_size > 10000
+    # Every float is in the PDF (LaTeX may put two on a page, so pages are not counted).
+    text = subprocess.run(["pdftotext", "-layout", str(pdf), "-"], check=True, capture_output=True,
+                          text=True).stdout
+    for caption in ("Table 6.1", "Table 6.2", *(f"Figure 6.{k}" for k in range(1, 7))):
+        assert caption in text, caption
     subprocess.run(["pdftoppm", "-r", "40", "-png", str(pdf), str(tmp_path / "page")], check=True)
     pages = sorted(tmp_path.glob("page-*.png"))
-    assert len(pages) >= 8  # two tables, six figures
+    assert len(pages) >= 4  # two tables and six figures take at least four pages
     first = mpimg.imread(pages[0])
     assert first.std() > 0.02  # the first page holds Table 6.1, not white
     log = (out / "thesis.log").read_text(errors="replace")
