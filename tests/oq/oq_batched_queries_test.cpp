@@ -30,17 +30,10 @@ void expect_same_as_occlusion_queries(const Scene& scene, const PinholeCamera& c
   }
 }
 
-PinholeCamera view(glm::vec3 position, glm::vec3 target, int w, int h) {
-  CameraPose pose;
-  pose.position = position;
-  pose.forward = target - position;
-  pose.fov_y_deg = 55.f;
-  return PinholeCamera(pose, w, h);
-}
-
 TEST(OqBatchedQueries, SameAsOneOcclusionQueryPerPair) {
   const Scene scene = make_grid_scene(10);
-  const PinholeCamera cam = test::grid_camera(64, 48), moved = view({-0.4f, 0.9f, 2.0f}, {0.f, 0.f, 0.f}, 64, 48);
+  const PinholeCamera cam = test::grid_camera(64, 48),
+                      moved = test::look_at({-0.4f, 0.9f, 2.0f}, {0.f, 0.f, 0.f}, 64, 48);
   for (int rounds : {0, 64})
     for (int wave : {0, 64}) {
       SCOPED_TRACE(testing::Message() << "early_out_rounds " << rounds << " query_wave " << wave);
@@ -56,10 +49,10 @@ TEST(OqBatchedQueries, SameWithAVisibilityThresholdAStrideAndADeepScene) {
   p.visibility_threshold = 3;  // decisions read the sample counts themselves
   p.query_stride = 2;
   expect_same_as_occlusion_queries(make_grid_scene(10), test::grid_camera(64, 48),
-                                   view({-0.4f, 0.9f, 2.0f}, {0.f, 0.f, 0.f}, 64, 48), p);
+                                   test::look_at({-0.4f, 0.9f, 2.0f}, {0.f, 0.f, 0.f}, 64, 48), p);
   expect_same_as_occlusion_queries(make_random_soup(1500, 11, 0.2f),
-                                   view({0.5f, 0.5f, 2.4f}, {0.5f, 0.5f, 0.f}, 48, 36),
-                                   view({0.9f, 0.4f, 2.2f}, {0.5f, 0.5f, 0.f}, 48, 36), test::small_params());
+                                   test::look_at({0.5f, 0.5f, 2.4f}, {0.5f, 0.5f, 0.f}, 48, 36),
+                                   test::look_at({0.9f, 0.4f, 2.2f}, {0.5f, 0.5f, 0.f}, 48, 36), test::small_params());
 }
 
 }  // namespace

@@ -15,14 +15,6 @@ namespace {
 using test::Cast;
 using test::Kind;
 
-PinholeCamera view(glm::vec3 position, glm::vec3 target, int w, int h) {
-  CameraPose pose;
-  pose.position = position;
-  pose.forward = target - position;
-  pose.fov_y_deg = 55.f;
-  return PinholeCamera(pose, w, h);
-}
-
 struct Views {
   Scene scene;
   PinholeCamera cam, moved;
@@ -30,9 +22,10 @@ struct Views {
 
 std::vector<Views> views() {
   std::vector<Views> v;
-  v.push_back({make_grid_scene(10), test::grid_camera(64, 48), view({-0.4f, 0.9f, 2.0f}, {0.f, 0.f, 0.f}, 64, 48)});
-  v.push_back({make_random_soup(1500, 11, 0.2f), view({0.5f, 0.5f, 2.4f}, {0.5f, 0.5f, 0.f}, 48, 36),
-               view({0.9f, 0.4f, 2.2f}, {0.5f, 0.5f, 0.f}, 48, 36)});
+  v.push_back(
+      {make_grid_scene(10), test::grid_camera(64, 48), test::look_at({-0.4f, 0.9f, 2.0f}, {0.f, 0.f, 0.f}, 64, 48)});
+  v.push_back({make_random_soup(1500, 11, 0.2f), test::look_at({0.5f, 0.5f, 2.4f}, {0.5f, 0.5f, 0.f}, 48, 36),
+               test::look_at({0.9f, 0.4f, 2.2f}, {0.5f, 0.5f, 0.f}, 48, 36)});
   const test::ScaledGrid tiny = test::scaled_grid(1e-4f), huge = test::scaled_grid(1e4f);
   v.push_back({tiny.scene, PinholeCamera(tiny.pose, 48, 36), PinholeCamera(tiny.pose, 48, 36)});
   v.push_back({huge.scene, PinholeCamera(huge.pose, 48, 36), PinholeCamera(huge.pose, 48, 36)});

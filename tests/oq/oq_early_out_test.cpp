@@ -50,30 +50,24 @@ void expect_same_answers_less_work(const Scene& scene, const PinholeCamera& cam,
   }
 }
 
-PinholeCamera view(glm::vec3 position, glm::vec3 target, int w, int h, float fov = 55.f) {
-  CameraPose pose;
-  pose.position = position;
-  pose.forward = target - position;
-  pose.fov_y_deg = fov;
-  return PinholeCamera(pose, w, h);
-}
-
 TEST(OqEarlyOut, SameAnswersLessWorkOnAGrid) {
   const Scene scene = make_grid_scene(10);
-  expect_same_answers_less_work(scene, test::grid_camera(64, 48), view({-0.4f, 0.9f, 2.0f}, {0.f, 0.f, 0.f}, 64, 48));
+  expect_same_answers_less_work(scene, test::grid_camera(64, 48),
+                                test::look_at({-0.4f, 0.9f, 2.0f}, {0.f, 0.f, 0.f}, 64, 48));
 }
 
 TEST(OqEarlyOut, SameAnswersWithAxisParallelRaysInABoxRoom) {
   // Odd sizes: exact zero direction components on the centre row and column; rays along the
   // walls' planes.
   const Scene scene = make_box_room(4.f);
-  expect_same_answers_less_work(scene, view({0.f, 0.f, 0.f}, {0.f, 0.f, -1.f}, 63, 47, 90.f),
-                                view({0.f, 0.f, 0.f}, {1.f, 0.f, 0.f}, 63, 47, 90.f), false);
+  expect_same_answers_less_work(scene, test::look_at({0.f, 0.f, 0.f}, {0.f, 0.f, -1.f}, 63, 47, 90.f),
+                                test::look_at({0.f, 0.f, 0.f}, {1.f, 0.f, 0.f}, 63, 47, 90.f), false);
 }
 
 TEST(OqEarlyOut, SameAnswersWithDegenerateTrianglesAndAtTinyAndHugeScales) {
-  expect_same_answers_less_work(make_random_soup(1500, 11, 0.2f), view({0.5f, 0.5f, 2.4f}, {0.5f, 0.5f, 0.f}, 48, 36),
-                                view({0.9f, 0.4f, 2.2f}, {0.5f, 0.5f, 0.f}, 48, 36), false);
+  expect_same_answers_less_work(make_random_soup(1500, 11, 0.2f),
+                                test::look_at({0.5f, 0.5f, 2.4f}, {0.5f, 0.5f, 0.f}, 48, 36),
+                                test::look_at({0.9f, 0.4f, 2.2f}, {0.5f, 0.5f, 0.f}, 48, 36), false);
   for (float scale : {1e-4f, 1e4f}) {
     SCOPED_TRACE(testing::Message() << "scale " << scale);
     const test::ScaledGrid g = test::scaled_grid(scale);

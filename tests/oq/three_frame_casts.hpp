@@ -16,6 +16,15 @@ struct Cast {
 
 enum class Kind { Primary, Shadow, Reflection };
 
+// A camera at `position` looking at `target`.
+inline PinholeCamera look_at(glm::vec3 position, glm::vec3 target, int w, int h, float fov = 55.f) {
+  CameraPose pose;
+  pose.position = position;
+  pose.forward = target - position;
+  pose.fov_y_deg = fov;
+  return PinholeCamera(pose, w, h);
+}
+
 // Three frames of `kind` with `p`, the camera moving after frame 1.
 inline Cast cast(const Scene& scene, const PinholeCamera& cam, const PinholeCamera& moved, Kind kind,
                  const OqParams& p) {
