@@ -36,14 +36,21 @@ void GlBuffer::release() {
 }
 
 void GlBuffer::allocate(std::size_t bytes, const void* data, GLenum usage) {
-  if (id_)
+  const bool resized = id_ != 0;
+  if (resized)
     gpu_bytes_freed(pool_, size_);
   else
     glCreateBuffers(1, &id_);
   // A zero-sized store is legal but cannot be bound with glBindBufferRange; keep one byte.
   glNamedBufferData(id_, static_cast<GLsizeiptr>(bytes == 0 ? 1 : bytes), bytes ? data : nullptr, usage);
   size_ = bytes;
-  pool_ = gpu_bytes_allocated(bytes);
+  // A new buffer counts in the current pool; a resized one stays in its own (its owner's).
+  if (resized) {
+    const GpuPoolScope own(pool_);
+    gpu_bytes_allocated(bytes);
+  } else {
+    pool_ = gpu_bytes_allocated(bytes);
+  }
 }
 
 bool GlBuffer::reserve(std::size_t bytes, GLenum usage) {

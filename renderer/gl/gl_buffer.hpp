@@ -1,7 +1,8 @@
 #pragma once
 // A GL buffer object (SSBO, UBO, VBO, index or indirect buffer: the target is chosen at bind time).
 // Move-only; the storage is mutable (glNamedBufferData), so allocate() may resize it. Its bytes
-// count in the GpuPool current at allocate() (renderer/gl/gpu_memory.hpp).
+// count in the GpuPool current at its first allocate(), and stay there when it is resized
+// (renderer/gl/gpu_memory.hpp).
 #include "renderer/gl/gl.hpp"
 #include "renderer/gl/gpu_memory.hpp"
 

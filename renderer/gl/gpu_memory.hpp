@@ -6,7 +6,8 @@
 // bytes the storage requires; a driver may pad textures or round buffers up, so the memory it
 // really reserves can be somewhat larger. Single-threaded like the GL contexts that use it.
 //
-// Pools are set with a GpuPoolScope around the code that allocates (the innermost scope wins):
+// Pools are set with a GpuPoolScope around the code that creates objects (the innermost scope
+// wins; a GlBuffer that is resized later stays in the pool it was created in):
 // the OQ method puts its scene buffers in `scene`, its pairing targets in `pairing`, the frame
 // path's G-buffer in `gbuffer`, ray textures in `rays` and the frame path's other targets in
 // `frame` (run.json's gpu_bytes; docs/output.md).

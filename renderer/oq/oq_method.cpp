@@ -68,7 +68,6 @@ void OqMethod::build(const Scene& scene) {
   sets_.reset();
   bvh_ = Bvh::build(scene, bp);
   gpu_ = std::make_unique<OqGpuScene>(scene, bvh_);
-  const GpuPoolScope pool(GpuPool::pairing);
   sets_ = std::make_unique<RaySetPairings>(params_, bvh_, *gpu_, *programs_, clock_);
   gl_check("uploading the scene");
 }
@@ -133,6 +132,12 @@ RaySetKey OqMethod::key_of(RaySet set, bool any_hit) {
   return RaySetKey{std::string(ray_type_name(set.type)), set.bounce, any_hit, RaySource::Textures};
 }
 
+void OqMethod::begin_call() {
+  require_built();
+  context_->make_current();
+  reset_gpu_peak();  // FrameStats::gpu_peak_bytes is this call's
+}
+
 void OqMethod::require_built() const {
   if (!gpu_) throw std::logic_error("OqMethod: build() a scene before tracing");
 }
@@ -152,10 +157,7 @@ void OqMethod::report(CastSet& s, FrameStats& stats) {
 }
 
 void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
-  require_built();
-  context_->make_current();
-  reset_gpu_peak();
-  const GpuPoolScope pool(GpuPool::pairing);
+  begin_call();
   if (hits.size() != std::size_t(camera.width()) * std::size_t(camera.height()))
     throw std::invalid_argument("OqMethod::trace_primary: hits must hold width * height entries");
   CastSet& s = sets_->ensure(RaySetKey{"primary", 0, false, RaySource::Camera}, camera.width(), camera.height());
@@ -177,10 +179,7 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
 }
 
 void OqMethod::trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
-  require_built();
-  context_->make_current();
-  reset_gpu_peak();
-  const GpuPoolScope pool(GpuPool::pairing);
+  begin_call();
   if (hits.size() != rays.rays.size())
     throw std::invalid_argument("OqMethod::trace_closest: hits must hold one entry per ray");
   CastSet& s = sets_->ensure(key_of(set, false), rays.width, rays.height);
@@ -208,10 +207,7 @@ void OqMethod::trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hi
 }
 
 void OqMethod::trace_occluded(RaySet set, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
-  require_built();
-  context_->make_current();
-  reset_gpu_peak();
-  const GpuPoolScope pool(GpuPool::pairing);
+  begin_call();
   if (occluded.size() != rays.rays.size())
     throw std::invalid_argument("OqMethod::trace_occluded: occluded must hold one entry per ray");
   CastSet& s = sets_->ensure(key_of(set, true), rays.width, rays.height);
@@ -230,8 +226,7 @@ void OqMethod::trace_occluded(RaySet set, const RayImage& rays, std::span<std::u
 
 RgbImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,
                                 const ShadingParams& shading) {
-  require_built();
-  context_->make_current();
+  begin_call();
   if (frame_path_ && (frame_path_->width() != camera.width() || frame_path_->height() != camera.height()))
     frame_path_.reset();
   if (!frame_path_) {

@@ -110,6 +110,8 @@ class OqMethod : public RayCaster, public FrameRenderer {
 
  private:
   void require_built() const;
+  // Every trace and render_frame call: built, its context current, a new GPU-bytes peak.
+  void begin_call();
   // The set a RayImage of `set` is cast with.
   static RaySetKey key_of(RaySet set, bool any_hit);
   // Rays of a texture set from the CPU: upload into the pool, live patches from the active table.

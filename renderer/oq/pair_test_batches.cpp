@@ -1,5 +1,7 @@
 #include "renderer/oq/pair_test_batches.hpp"
 
+#include "renderer/gl/gpu_memory.hpp"
+
 #include <stdexcept>
 
 namespace oqbench::oq {
@@ -15,6 +17,7 @@ const GlBuffer& PairTestBatches::begin(std::span<const std::int32_t> slots) {
   if (std::size_t(k) == batches_.size()) batches_.emplace_back();
   Batch& b = batches_[std::size_t(k)];
   retire(b);
+  const GpuPoolScope pool(GpuPool::pairing);  // whoever casts: the frame path or a ray type's call
   const std::vector<std::uint32_t> zeros(slots.size(), 0u);
   b.counters.allocate(zeros.size() * sizeof(std::uint32_t), zeros.data(), GL_DYNAMIC_READ);
   b.values.clear();

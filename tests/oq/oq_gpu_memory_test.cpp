@@ -93,6 +93,9 @@ TEST(OqGpuMemory, EveryByteGoesBackWhenTheMethodGoes) {
     EXPECT_GT(gpu_bytes().of(GpuPool::scene), before.of(GpuPool::scene));
     EXPECT_GT(gpu_bytes().of(GpuPool::pairing), before.of(GpuPool::pairing));
     EXPECT_GT(st.gpu_peak_bytes, 0);
+    // Buffers resized while the frame path casts stay in their owners' pools.
+    oq.render_frame(test::grid_camera(16, 12), glm::vec3(0.5f, 1.5f, 0.5f), st);
+    EXPECT_EQ(gpu_bytes().of(GpuPool::other), before.of(GpuPool::other));
   }
   const GpuBytes after = gpu_bytes();
   EXPECT_EQ(after.total, before.total);
