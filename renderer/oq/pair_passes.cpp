@@ -48,7 +48,7 @@ void GlPairPasses::set_camera(const PinholeCamera& camera) {
   if (source_ != RaySource::Camera) throw std::logic_error("GlPairPasses: camera rays on a texture pass");
   if (camera.width() != width_ || camera.height() != height_)
     throw std::logic_error("GlPairPasses: camera resolution differs from the target");
-  camera_ = CameraUniforms{camera.origin(), camera.forward(), camera.du(), camera.dv()};
+  camera_ = camera;
   active_.set_all_active(width_, height_);
 }
 
@@ -77,11 +77,11 @@ void GlPairPasses::clear_target() {
 }
 
 float GlPairPasses::near_bound(std::int32_t node) const {
-  if (source_ != RaySource::Camera) return 0.f;
+  if (source_ != RaySource::Camera || !camera_) return 0.f;
   // The distance from the eye to the box, less twice the shaders' box padding (1e-6 of the largest
   // coordinate) and a relative 1e-5 for the rounding of their slab entries and ray directions.
   const BvhNode& n = bvh_.node(std::size_t(node));
-  const glm::dvec3 lo(n.lo), hi(n.hi), eye(camera_.org);
+  const glm::dvec3 lo(n.lo), hi(n.hi), eye(camera_->origin());
   const glm::dvec3 d = glm::max(glm::max(lo - eye, eye - hi), glm::dvec3(0.0));
   const glm::dvec3 m = glm::max(glm::max(glm::abs(lo), glm::abs(hi)), glm::abs(eye));
   const double pad = 1e-6 * std::max({m.x, m.y, m.z});
@@ -105,10 +105,11 @@ void GlPairPasses::bind_common(const GlShaderProgram& program) {
   program.set("u_snapshot", snapshot_kept() ? 1 : 0);
   if (snapshot_kept()) snapshot_.bind_unit(2);
   if (source_ == RaySource::Camera) {
-    program.set("u_cam_org", camera_.org);
-    program.set("u_cam_w", camera_.w);
-    program.set("u_cam_du", camera_.du);
-    program.set("u_cam_dv", camera_.dv);
+    if (!camera_) throw std::logic_error("GlPairPasses: a camera pass before set_camera");
+    program.set("u_cam_org", camera_->origin());
+    program.set("u_cam_w", camera_->forward());
+    program.set("u_cam_du", camera_->du());
+    program.set("u_cam_dv", camera_->dv());
   }
   gpu_.bind();
   if (gpu_counters_) counters_.bind_base(GL_SHADER_STORAGE_BUFFER, 3);
@@ -187,7 +188,7 @@ void GlPairPasses::render_pairs(std::span<const PairRef> pairs) {
 }
 
 bool GlPairPasses::certainly_visible(const PairRef& pair) const {
-  if (!certain_ || source_ != RaySource::Camera || written_.empty()) return false;
+  if (!certain_ || source_ != RaySource::Camera || !camera_ || written_.empty()) return false;
   const ScreenPatch& s = sph_.patch(std::size_t(pair.patch));
   if (s.x1 <= s.x0 || s.y1 <= s.y0) return false;
   // Nine pixels of the patch (first, middle, last in x and y), each on the query stride's grid
@@ -204,14 +205,11 @@ bool GlPairPasses::certainly_visible(const PairRef& pair) const {
 }
 
 bool GlPairPasses::camera_ray_meets(int x, int y, std::int32_t node) const {
-  // The pixel's ray as PinholeCamera (and the shaders) make it, tested in double against the box
+  // The pixel's ray (PinholeCamera's, as the shaders make it), tested in double against the box
   // shrunk by 1e-5 of the largest coordinate involved: far more than the float rounding of the
   // direction and of the shaders' padded slab test, so that a hit here is a hit there.
-  const float sx = float(x) + 0.5f - 0.5f * float(width_);
-  const float sy = 0.5f * float(height_) - float(y) - 0.5f;
-  const glm::vec3 d = glm::normalize(camera_.w + sx * camera_.du + sy * camera_.dv);
   const BvhNode& n = bvh_.node(std::size_t(node));
-  const glm::dvec3 o(camera_.org), dir(d);
+  const glm::dvec3 o(camera_->origin()), dir(camera_->direction(x, y));
   const glm::dvec3 m = glm::max(glm::max(glm::abs(glm::dvec3(n.lo)), glm::abs(glm::dvec3(n.hi))), glm::abs(o));
   const double margin = 1e-5 * std::max({m.x, m.y, m.z, 1e-30});
   double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();

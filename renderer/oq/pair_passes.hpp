@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -164,11 +165,8 @@ class GlPairPasses : public PairingBackend {
   bool gpu_counters_;
   GlBuffer counters_;
   std::uint64_t box_tests_ = 0, tri_tests_ = 0;
-  // Uniforms of this set, set on the (shared) programs before each pass.
-  struct CameraUniforms {
-    glm::vec3 org{0.f}, w{0.f, 0.f, -1.f}, du{0.f}, dv{0.f};
-  };
-  CameraUniforms camera_;
+  // The camera of a camera set (its uniforms go on the shared programs before each pass).
+  std::optional<PinholeCamera> camera_;
   float depth_scale_ = 1.f;
 };
 

@@ -163,10 +163,7 @@ void Pairing::recursive_pairing(PairingBackend& backend) {
 void Pairing::take_wave(const PairingBackend& backend) {
   const std::size_t n = std::min(traversal_queue_.size(), std::size_t(options_.query_wave));
   std::vector<std::pair<float, std::size_t>> order(traversal_queue_.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const QueryPair& q = qph_.pair(traversal_queue_[i]);
-    order[i] = {backend.near_distance(PairRef{q.node, q.patch}), i};
-  }
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = {near_of(backend, traversal_queue_[i]), i};
   std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(n), order.end());
   std::vector<std::uint8_t> taken(order.size(), 0);
   wave_.clear();
@@ -178,6 +175,16 @@ void Pairing::take_wave(const PairingBackend& backend) {
   for (std::size_t i = 0; i < taken.size(); ++i)
     if (!taken[i]) rest.push_back(traversal_queue_[i]);
   traversal_queue_.swap(rest);
+}
+
+float Pairing::near_of(const PairingBackend& backend, std::int32_t id) {
+  const QueryPair& q = qph_.pair(id);
+  if (near_cache_.size() <= std::size_t(id)) near_cache_.resize(std::size_t(id) + 1);
+  NearCache& c = near_cache_[std::size_t(id)];
+  // Keyed by the pair too: an id freed by a merge may come back as another pair.
+  if (c.frame != frame_ || c.node != q.node || c.patch != q.patch)
+    c = NearCache{frame_, q.node, q.patch, backend.near_distance(PairRef{q.node, q.patch})};
+  return c.near;
 }
 
 void Pairing::query_pairs(PairingBackend& backend, TraversalQueue& queue) {

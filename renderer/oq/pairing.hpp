@@ -181,6 +181,9 @@ class Pairing {
   void query_pairs(PairingBackend& backend, TraversalQueue& queue);
   // The next wave: the query_wave pairs of TraversalQueue nearest the rays, nearest first.
   void take_wave(const PairingBackend& backend);
+  // PairingBackend::near_distance of a pair, asked once per pair and frame (every wave sorts the
+  // whole of TraversalQueue by it).
+  float near_of(const PairingBackend& backend, std::int32_t id);
   bool requery_now();
   // Whether an invisible leaf waits for a later frame (invisible_requery_interval).
   bool defer_invisible(const QueryPair& q) const;
@@ -195,6 +198,12 @@ class Pairing {
   TraversalQueue traversal_queue_;
   QueryQueue query_queue_;
   TraversalQueue wave_;
+  struct NearCache {
+    int frame = -1;
+    std::int32_t node = -1, patch = -1;
+    float near = 0.f;
+  };
+  std::vector<NearCache> near_cache_;  // by pair id (near_of)
   std::vector<std::int32_t> newly_visible_;
   std::vector<std::int32_t> free_slots_;
   std::int32_t slot_count_ = 0;
