@@ -55,11 +55,15 @@ std::string ConfigTable::where(std::string_view key) const {
   const toml::node* n = table_->get(key);
   const toml::source_region& src = n ? n->source() : table_->source();
   if (src.begin.line > 0) return fmt::format("{}:{}:{}", file_, src.begin.line, src.begin.column);
-  if (positions_) {  // a copy: its document's positions
-    const auto it = positions_->find(n ? key_path(key) : path_);
-    if (it != positions_->end()) return fmt::format("{}:{}", file_, it->second);
+  return config_location(file_, positions_, n ? key_path(key) : path_);  // a copy: its document's positions
+}
+
+std::string config_location(const std::string& file, const SourcePositions* positions, std::string_view path) {
+  if (positions) {
+    const auto it = positions->find(path);
+    if (it != positions->end()) return fmt::format("{}:{}", file, it->second);
   }
-  return file_;  // built in code or from --set: no position
+  return file;
 }
 
 void ConfigTable::fail(std::string_view key, const std::string& message) const {

@@ -23,6 +23,9 @@ namespace oqbench {
 using SourcePositions = std::map<std::string, std::string, std::less<>>;
 // Every key of `doc` and of its nested tables and arrays of tables.
 SourcePositions source_positions(const toml::table& doc);
+// "file:line:column" of a key path, or just "file" where it has no position (set with --set, or
+// not in `positions`).
+std::string config_location(const std::string& file, const SourcePositions* positions, std::string_view path);
 
 class ConfigTable {
  public:

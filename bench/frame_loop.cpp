@@ -115,8 +115,6 @@ class BenchmarkRun {
   void run_frames();
   // The run's method of that name (a reference caster), else one of its own, built, kept in `own`.
   RayCaster* method_or_own(const std::string& name, std::unique_ptr<RayCaster>& own);
-  // The config file and, where the key was written in it, its line and column.
-  std::string where(const std::string& key) const;
   void finish();
   // run.json's memory: each method's (GPU bytes) and the process's peak RSS.
   void record_memory();
@@ -205,26 +203,21 @@ RunResult BenchmarkRun::run() {
   return result_;
 }
 
-std::string BenchmarkRun::where(const std::string& key) const {
-  const auto it = config_.positions->find(key);
-  return it == config_.positions->end() ? config_.file : config_.file + ":" + it->second;
-}
-
 void BenchmarkRun::check_methods() const {
   for (const auto& m : config_.run.methods) {
     bool known = false;
     for (const auto& n : method_names()) known = known || n == m;
     if (!known)
-      throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})", where("run.methods"), m,
+      throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})",
+                                   config_location(config_.file, config_.positions.get(), "run.methods"), m,
                                    fmt::join(method_names(), ", ")));
   }
 }
 
 void BenchmarkRun::load_scene() {
   const Stopwatch t_load;
-  scene_ = oqbench::load_scene(config_.scene);
+  scene_ = oqbench::load_scene(config_.scene, &stats_);
   const double load_ms = t_load.ms();
-  stats_ = scene_.stats();
   light_ = scene_light(config_.scene, scene_);
   if (options_.quiet) return;
   fmt::print(

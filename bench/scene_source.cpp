@@ -12,7 +12,7 @@ namespace {
 bool builtin(const SceneConfig& c) { return c.resolved.empty(); }
 }  // namespace
 
-Scene load_scene(const SceneConfig& config) {
+Scene load_scene(const SceneConfig& config, SceneStats* stats) {
   Scene s;
   if (builtin(config)) {
     DefaultRoomParams p;
@@ -28,6 +28,7 @@ Scene load_scene(const SceneConfig& config) {
         fmt::format("{}: the scene has no triangle of non-zero area ({} triangles, {} degenerate): "
                     "nothing for a ray to hit",
                     config.resolved.string(), st.triangles, st.degenerate_triangles));
+  if (stats) *stats = st;
   return s;
 }
 

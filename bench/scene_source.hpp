@@ -6,7 +6,9 @@
 
 namespace oqbench {
 
-Scene load_scene(const SceneConfig& config);
+// Throws InputError for a scene without a triangle of non-zero area. `stats`: where to put the
+// scene's statistics (counted once, for that check), if wanted.
+Scene load_scene(const SceneConfig& config, SceneStats* stats = nullptr);
 // [scene] light if given; else the builtin scene's own; else a point below the top of the bounds
 // (centre in x and z, 90% of the height in y).
 glm::vec3 scene_light(const SceneConfig& config, const Scene& scene);
