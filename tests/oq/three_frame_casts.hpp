@@ -30,7 +30,7 @@ inline Cast cast(const Scene& scene, const PinholeCamera& cam, const PinholeCame
                  const OqParams& p) {
   OqMethod oq(p);
   oq.build(scene);
-  auto truth = truth_for(scene);
+  const auto truth = kind == Kind::Primary ? nullptr : truth_for(scene);  // derives the secondary rays
   Cast c;
   for (int f = 0; f < 3; ++f) {
     const PinholeCamera& view = f < 2 ? cam : moved;
