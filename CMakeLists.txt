@@ -11,12 +11,25 @@ endif()
 
 option(OQ_BUILD_TESTS "Build the test suite" ON)
 option(OQ_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(OQ_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; see docs/reliability.md)" OFF)
 
 # Warnings for our own code only (third-party headers come in as SYSTEM includes).
-set(OQ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
+set(OQ_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND OQ_WARNINGS -Wshadow=local)
+else()
+  list(APPEND OQ_WARNINGS -Wshadow)
+endif()
 if(OQ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(OQ_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OQ_FUZZ needs clang (libFuzzer): configure with the asan preset")
+  endif()
+  # Coverage feedback for libFuzzer in all our code; only tests/fuzz links the fuzzer's main().
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # ---- dependencies: Debian's packages only --------------------------------------------
@@ -47,9 +60,22 @@ include(cmake/EmbedShaders.cmake)
 oq_library(oq_core renderer/core
   PUBLIC glm::glm fmt::fmt)
 # renderer/scene: OBJ/MTL loading and the procedural scenes
+# Sanitized builds compile tinyobjloader from Debian's own header (the same version as its
+# libtinyobjloader.so) so that ASan, UBSan and the fuzzer's coverage see inside the OBJ parser.
+if(OQ_SANITIZE)
+  set(OQ_TINYOBJ_IMPL ${CMAKE_BINARY_DIR}/generated/tinyobjloader_impl.cpp)
+  file(CONFIGURE OUTPUT ${OQ_TINYOBJ_IMPL}
+       CONTENT "#define TINYOBJLOADER_IMPLEMENTATION\n#include <tiny_obj_loader.h>\n")
+  set(OQ_TINYOBJ_LIB)
+else()
+  set(OQ_TINYOBJ_LIB tinyobjloader::tinyobjloader)
+endif()
 oq_library(oq_scene renderer/scene
   PUBLIC oq_core
-  PRIVATE tinyobjloader::tinyobjloader LibLZMA::LibLZMA)
+  PRIVATE ${OQ_TINYOBJ_LIB} LibLZMA::LibLZMA)
+if(OQ_SANITIZE)
+  target_sources(oq_scene PRIVATE ${OQ_TINYOBJ_IMPL})
+endif()
 # renderer/camera: camera paths and the Aila-Laine signature decoder
 oq_library(oq_camera renderer/camera
   PUBLIC oq_core)

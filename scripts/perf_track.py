@@ -23,11 +23,13 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import json
 import os
 import pathlib
 import platform
 import random
+import re
 import statistics
 import subprocess
 import sys
@@ -145,12 +147,36 @@ def gate_workload(oqbench: str, scenes: pathlib.Path, work: pathlib.Path, env: d
 def read_rows(path: pathlib.Path) -> list[dict]:
     if not path.is_file():
         raise TrackError(f"{path}: no such baseline (write one with `perf_track.py gate --update`)")
-    with open(path, newline="") as f:
-        reader = csv.DictReader(f)
+    try:
+        text = path.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise TrackError(f"{path}: not UTF-8 text (byte {e.start})") from None
+    if "\0" in text:
+        raise TrackError(f"{path}: a NUL byte")
+    reader = csv.DictReader(io.StringIO(text, newline=""))
+    rows, seen = [], {}
+    try:
         missing = [c for c in KEY if c not in (reader.fieldnames or [])]
         if missing:
             raise TrackError(f"{path}:1: missing column(s) {', '.join(missing)}")
-        return [{c: r.get(c) or "" for c in COLUMNS} for r in reader]
+        for r in reader:
+            where = f"{path}:{reader.line_num}"
+            extra = r.pop(None, None)
+            if extra is not None or None in r.values():
+                n = len(reader.fieldnames) + len(extra) if extra is not None else sum(v is not None for v in r.values())
+                raise TrackError(f"{where}: {n} fields, the header has {len(reader.fieldnames)}")
+            row = {c: r.get(c) or "" for c in COLUMNS}
+            for c in EXACT_INT:
+                if row[c] and not re.fullmatch(r"-?[0-9]+", row[c]):
+                    raise TrackError(f"{where}: {c}: {row[c]!r} is not an integer")
+            key = key_of(row)
+            if key in seen:
+                raise TrackError(f"{where}: the row of {', '.join(key)} again (first on line {seen[key]})")
+            seen[key] = reader.line_num
+            rows.append(row)
+    except csv.Error as e:
+        raise TrackError(f"{path}:{reader.line_num}: {e}") from None
+    return rows
 
 
 def write_rows(path: pathlib.Path, rows: list[dict]) -> None:
@@ -475,14 +501,56 @@ def read_history(path: pathlib.Path) -> list[dict]:
     if not path.is_file():
         return []
     entries = []
-    for n, line in enumerate(path.read_text().splitlines(), 1):
+    try:
+        text = path.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise TrackError(f"{path}: not UTF-8 text (byte {e.start})") from None
+    for n, line in enumerate(text.split("\n"), 1):
         if not line.strip():
             continue
         try:
-            entries.append(json.loads(line))
+            entry = json.loads(line)
         except json.JSONDecodeError as e:
             raise TrackError(f"{path}:{n}: not JSON: {e.msg}") from None
+        check_history_entry(entry, f"{path}:{n}")
+        entries.append(entry)
     return entries
+
+
+# What `record` writes on a history line, and the JSON type export and html rely on: str, int,
+# "number" (int or float), "number?" (a number or null), bool? (true, false or null).
+HISTORY_SHAPE = {"revision": "str", "dirty": "bool?", "date_utc": "str", "machine": "str", "hostname": "str",
+                 "gl_renderer": "str", "case": "str", "run": "str", "figures": "list"}
+FIGURE_SHAPE = {"method": "str", "ray_type": "str", "bounce": "int", "frames": "int", "rays_per_frame": "number?",
+                "cast_ms_median": "number?", "cast_ms_mean": "number?", "cast_ms_min": "number?",
+                "mrays_s": "number?", "min_hit_agreement": "number?", "min_shadow_agreement": "number?",
+                "min_psnr_db": "psnr", "counters": "dict"}
+
+
+def _is(value, kind: str) -> bool:
+    number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    return {"str": isinstance(value, str), "int": isinstance(value, int) and not isinstance(value, bool),
+            "number": number, "number?": value is None or number, "bool?": value is None or isinstance(value, bool),
+            "list": isinstance(value, list), "dict": isinstance(value, dict),
+            "psnr": value is None or value == "inf" or number}[kind]
+
+
+def check_history_entry(entry, where: str) -> None:
+    """TrackError naming the line and key unless `entry` has the shape `record` writes."""
+    def check(obj, shape, prefix):
+        if not isinstance(obj, dict):
+            raise TrackError(f"{where}: {prefix or 'the line'}: expected an object")
+        for key, kind in shape.items():
+            if key not in obj:
+                raise TrackError(f"{where}: {prefix}{key}: missing")
+            if not _is(obj[key], kind):
+                raise TrackError(f"{where}: {prefix}{key}: {json.dumps(obj[key])[:40]} is not of type {kind}")
+    check(entry, HISTORY_SHAPE, "")
+    for i, f in enumerate(entry["figures"]):
+        check(f, FIGURE_SHAPE, f"figures[{i}].")
+        for c, v in f["counters"].items():
+            if not _is(v, "number"):
+                raise TrackError(f"{where}: figures[{i}].counters.{c}: {json.dumps(v)[:40]} is not a number")
 
 
 def cmd_record(args) -> int:

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import argparse
 import csv
+import functools
+import io
 import json
 import math
 import os
@@ -58,13 +60,14 @@ class Run:
     columns: list[str]              # frames.csv header
     rows: list[dict] = field(default_factory=list)  # parsed values; None where the cell is empty
 
-    @property
+    @functools.cached_property
     def pass_columns(self) -> list[str]:
         return [c for c in self.columns if c.startswith("pass_") and c.endswith("_ms")]
 
-    @property
+    @functools.cached_property
     def counter_columns(self) -> list[str]:
-        return [c for c in self.columns if c not in BASE_COLUMNS and c not in self.pass_columns]
+        passes = set(self.pass_columns)
+        return [c for c in self.columns if c not in BASE_COLUMNS and c not in passes]
 
 
 def _number(text: str, column: str, where: str) -> float | int | None:
@@ -74,6 +77,26 @@ def _number(text: str, column: str, where: str) -> float | int | None:
         return int(text) if column in INT_COLUMNS else float(text)  # float() accepts inf and nan
     except ValueError:
         raise InputError(f"{where}: {column}: {text!r} is not a number") from None
+
+
+# The scalars of run.json that the scripts print, and the JSON type each must have where present
+# ("a.b": key b of object a; "": the document). Its objects are read through obj(): one of
+# another type counts as absent.
+META_SHAPE = {"": dict, "status": str, "frames_done": int, "frames_planned": int, "started_utc": str,
+              "updated_utc": str}
+
+
+def check_meta(meta, where) -> None:
+    """InputError unless run.json's parts that the scripts read have the types of META_SHAPE."""
+    for key, kind in META_SHAPE.items():
+        node = meta
+        for part in key.split(".") if key else []:
+            node = node.get(part) if isinstance(node, dict) else None
+        if node is None and key:
+            continue
+        if not isinstance(node, kind) or (kind is int and isinstance(node, bool)):
+            name = {dict: "an object", str: "a string", int: "an integer"}[kind]
+            raise InputError(f"{where}: {key or 'the document'}: expected {name}, not {type(node).__name__}")
 
 
 def load_run(path: str | pathlib.Path) -> Run:
@@ -91,8 +114,15 @@ def load_run(path: str | pathlib.Path) -> Run:
             meta = json.loads(json_path.read_text())
         except (json.JSONDecodeError, UnicodeDecodeError) as e:
             raise InputError(f"{json_path}: not valid JSON ({e})") from None
-    with open(csv_path, newline="") as f:
-        reader = csv.reader(f)
+        check_meta(meta, json_path)
+    try:
+        text = csv_path.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise InputError(f"{csv_path}: not UTF-8 text (byte {e.start})") from None
+    if "\0" in text:
+        raise InputError(f"{csv_path}:{text.count(chr(10), 0, text.index(chr(0))) + 1}: a NUL byte")
+    reader = csv.reader(io.StringIO(text, newline=""))
+    try:
         header = next(reader, None)
         if not header:
             raise InputError(f"{csv_path}: empty file (no header)")
@@ -101,15 +131,15 @@ def load_run(path: str | pathlib.Path) -> Run:
             raise InputError(f"{csv_path}:1: missing column(s) {', '.join(missing)}")
         run = Run(path, meta, header)
         has_bounce = "bounce" in header
-        for line_no, cells in enumerate(reader, start=2):
+        for cells in reader:
             if not cells:
                 continue
+            where = f"{csv_path}:{reader.line_num}"
             if len(cells) != len(header):
-                raise InputError(f"{csv_path}:{line_no}: {len(cells)} fields, the header has {len(header)}")
-            where = f"{csv_path}:{line_no}"
+                raise InputError(f"{where}: {len(cells)} fields, the header has {len(header)}")
             row = {}
-            for column, text in zip(header, cells):
-                row[column] = text if column in TEXT_COLUMNS else _number(text, column, where)
+            for column, cell in zip(header, cells):
+                row[column] = cell if column in TEXT_COLUMNS else _number(cell, column, where)
             if row["frame"] is None or row["rays"] is None or row["cast_ms"] is None:
                 raise InputError(f"{where}: frame, rays and cast_ms must not be empty")
             if not has_bounce:
@@ -117,6 +147,8 @@ def load_run(path: str | pathlib.Path) -> Run:
             elif row["bounce"] is None:
                 raise InputError(f"{where}: bounce must not be empty")
             run.rows.append(row)
+    except csv.Error as e:
+        raise InputError(f"{csv_path}:{reader.line_num}: {e}") from None
     if not run.rows:
         raise InputError(f"{csv_path}: no frames (status in run.json: {meta.get('status', 'unknown')})")
     return run
@@ -134,9 +166,14 @@ def _min_or_none(values: list[float]) -> float | None:
     return min(values) if values else None
 
 
+def obj(value) -> dict:
+    """`value` if it is a JSON object, else {} (run.json's optional parts, as written by any version)."""
+    return value if isinstance(value, dict) else {}
+
+
 def ray_plan_entry(meta: dict, ray_type: str) -> dict:
     """run.json's ray_plan.ray_types[ray_type] ({} for runs without a ray plan or other types)."""
-    entry = ((meta.get("ray_plan") or {}).get("ray_types") or {}).get(ray_type)
+    entry = obj(obj(meta.get("ray_plan")).get("ray_types")).get(ray_type)
     return entry if isinstance(entry, dict) else {}
 
 
@@ -236,8 +273,8 @@ def summary_fields(run: Run) -> list[str]:
 
 def gl_description(meta: dict) -> dict | None:
     """The GL context of the first method that reports one (the OQ method's description)."""
-    for info in (meta.get("methods") or {}).values():
-        desc = (info or {}).get("description") or {}
+    for info in obj(meta.get("methods")).values():
+        desc = obj(obj(info).get("description"))
         if desc.get("gl_renderer"):
             return desc
     return None
@@ -270,17 +307,17 @@ def header_lines(run: Run) -> list[tuple[str, str]]:
     if meta.get("started_utc"):
         state += f", started {meta['started_utc']}"
     lines.append(("status", state))
-    if status == "running" and process_gone(meta.get("process") or {}):
+    if status == "running" and process_gone(obj(meta.get("process"))):
         status = "killed"
         state = state.replace("running", "killed (its process is gone; oqbench run --resume continues it)", 1)
         lines[-1] = ("status", state)
     if status != "complete":
         lines.append(("warning", f"run is {status}: the figures cover the completed frames only"))
-    ob = meta.get("oqbench") or {}
+    ob = obj(meta.get("oqbench"))
     if ob:
-        rev = (ob.get("git_revision") or "?")[:12] + (" (dirty)" if ob.get("git_dirty") else "")
+        rev = str(ob.get("git_revision") or "?")[:12] + (" (dirty)" if ob.get("git_dirty") else "")
         lines.append(("oqbench", f"{rev}, {ob.get('build_type', '?')} build, {ob.get('compiler', '?')}"))
-    m = meta.get("machine") or {}
+    m = obj(meta.get("machine"))
     if m:
         mem = m.get("memory_gib")
         mem_text = f", {mem:.1f} GiB" if isinstance(mem, (int, float)) else ""
@@ -294,18 +331,18 @@ def header_lines(run: Run) -> list[tuple[str, str]]:
         if str(gl.get("gl_software")).lower() == "true":
             text += " (software renderer: not GPU timings)"
         lines.append(("GL", text))
-    libs = meta.get("libraries") or {}
+    libs = obj(meta.get("libraries"))
     if libs:
         lines.append(("libraries", ", ".join(f"{k} {v}" for k, v in sorted(libs.items()))))
-    sc = meta.get("scene") or {}
+    sc = obj(meta.get("scene"))
     if sc:
         tris = sc.get("triangles")
         tris_text = f"{tris:,} triangles" if isinstance(tris, int) else "? triangles"
-        render = (meta.get("config") or {}).get("render") or {}
+        render = obj(obj(meta.get("config")).get("render"))
         res = f"; {render['width']}x{render['height']}" if "width" in render and "height" in render else ""
         lines.append(("scene", f"{sc.get('name', '?')}: {tris_text} ({sc.get('source', '?')}){res}"))
     lines += ray_plan_lines(meta)
-    oq_config = (meta.get("config") or {}).get("oq") or {}
+    oq_config = obj(obj(meta.get("config")).get("oq"))
     if oq_config:
         lines.append(("[oq]", ", ".join(f"{k}={v}" for k, v in sorted(oq_config.items()))))
     return lines
@@ -324,7 +361,7 @@ def ray_plan_lines(meta: dict) -> list[tuple[str, str]]:
     plan = meta.get("ray_plan")
     if not isinstance(plan, dict):
         return []
-    types = plan.get("ray_types") or {}
+    types = obj(plan.get("ray_types"))
     # run.json's tables come sorted by name; the Whitted order reads better.
     types = dict(sorted(types.items(), key=lambda kv: (RAY_TYPE_ORDER.index(kv[0]) if kv[0] in RAY_TYPE_ORDER
                                                        else len(RAY_TYPE_ORDER), kv[0])))
@@ -335,7 +372,8 @@ def ray_plan_lines(meta: dict) -> list[tuple[str, str]]:
     for name, e in types.items():
         if isinstance(e, dict) and not e.get("run"):
             lines.append(("not cast", f"{name}: {e.get('reason') or 'no reason given'}"))
-    lines += [("warning", str(w)) for w in plan.get("warnings") or []]
+    warnings = plan.get("warnings")
+    lines += [("warning", str(w)) for w in (warnings if isinstance(warnings, list) else [])]
     return lines
 
 
@@ -448,7 +486,7 @@ def tables(records: list[dict], run: Run) -> list[tuple[str, list[str], list[str
 
 
 def text_table(headers: list[str], aligns: list[str], rows: list[list[str]]) -> str:
-    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(headers)]
+    widths = [max([len(h)] + [len(r[i]) for r in rows]) for i, h in enumerate(headers)]
 
     def line(cells):
         parts = [c.ljust(w) if a == "<" else c.rjust(w) for c, w, a in zip(cells, widths, aligns)]
