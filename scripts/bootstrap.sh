@@ -4,8 +4,9 @@
 #   scripts/bootstrap.sh [--preset release|debug|asan] [--no-build] [--test-deps]
 # --test-deps also installs what the whole test suite needs beyond the build: headless Chromium
 # (the dashboard test), pdflatex with booktabs and pdftoppm (thesis.py's tables), Slurm and munge
-# (the single-node cluster of scripts/slurm_local.sh) and .venv, a virtual environment with the pinned Python packages of
-# scripts/requirements-test.txt (pytest, and pandas/matplotlib for plot.py and the dashboard).
+# (the single-node cluster of scripts/slurm_local.sh), clang-14 with libFuzzer (the asan preset) and
+# .venv, a virtual environment with the pinned Python packages of scripts/requirements-test.txt
+# (pytest, hypothesis, and pandas/matplotlib for plot.py and the dashboard).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -29,9 +30,11 @@ packages=(
   libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev python3-glad
   libgtest-dev python3 python3-pytest
 )
-# The thesis tables (pdflatex, booktabs; pdftoppm to look at the PDF) and the local Slurm cluster.
+# The thesis tables (pdflatex, booktabs; pdftoppm to look at the PDF), the local Slurm cluster,
+# and clang with libFuzzer for the asan preset (sanitizers, fuzz targets).
 [ "$test_deps" -eq 1 ] && packages+=(chromium python3-venv texlive-latex-recommended poppler-utils
                                      slurmctld slurmd slurm-client munge)
+{ [ "$test_deps" -eq 1 ] || [ "$preset" = asan ]; } && packages+=(clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed' || missing+=("$p")

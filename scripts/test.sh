@@ -1,16 +1,36 @@
 #!/usr/bin/env bash
-# Runs every test: installs what is missing (the build's packages and the tests': Chromium and the
-# pinned Python packages in .venv), builds the release preset, runs the C++ tests (GoogleTest
-# through CTest), the Python tests (pytest) and the exact work-counters gate
-# (scripts/perf_track.py gate against results/ci/counters.csv). Used by .ci/run.
+# Runs every test (used by .ci/run), in five parts, each timed:
+#  1. installs what is missing (the build's packages and the tests': Chromium, clang, the pinned
+#     Python packages in .venv) and builds the release preset;
+#  2. the C++ tests (GoogleTest through CTest, the fuzz corpora replayed) and the Python tests
+#     (pytest: the CLI, the bad-input table, the kill and full-disk tests, the scripts);
+#  3. the exact work-counters gate (scripts/perf_track.py gate against results/ci/counters.csv);
+#  4. the asan preset (clang, Debug: KHR_debug aborts on a GL error; ASan + UBSan, LeakSanitizer
+#     with tests/lsan.supp): built, then the whole C++ suite, GL tests included;
+#  5. a fuzz smoke: scripts/fuzz.sh all for OQ_FUZZ_SMOKE_SECONDS (default 10) a target.
+# OQ_TEST_SKIP_ASAN=1 leaves out parts 4 and 5 (a quick local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/bootstrap.sh --test-deps
 jobs=$(nproc 2>/dev/null || echo 2)
-ctest --preset release -j "$jobs" --timeout 600
-if compgen -G "tests/python/test_*.py" >/dev/null; then
-  .venv/bin/python -m pytest -q tests/python
+declare -a report=()
+part() {  # part NAME COMMAND...: runs it and records its wall time
+  local name=$1 t0
+  shift
+  t0=$(date +%s)
+  "$@"
+  report+=("$(printf '%-28s %5d s' "$name" $(( $(date +%s) - t0 )))")
+}
+python_tests() { if compgen -G "tests/python/test_*.py" >/dev/null; then .venv/bin/python -m pytest -q tests/python; fi; }
+asan_build() { [ -f build/asan/CMakeCache.txt ] || cmake --preset asan >/dev/null; cmake --build --preset asan; }
+
+part "bootstrap + release build" bash scripts/bootstrap.sh --test-deps
+part "C++ tests (release)" ctest --preset release -j "$jobs" --timeout 600
+part "Python tests" python_tests
+part "counters gate" python3 scripts/perf_track.py gate
+if [ "${OQ_TEST_SKIP_ASAN:-0}" != 1 ]; then
+  part "asan build" asan_build
+  part "C++ tests (asan, Debug GL)" ctest --preset asan -j "$jobs" --timeout 900
+  part "fuzz smoke" bash scripts/fuzz.sh all "${OQ_FUZZ_SMOKE_SECONDS:-10}"
 fi
-t0=$(date +%s)
-python3 scripts/perf_track.py gate
-echo "perf_track.py gate: $(( $(date +%s) - t0 )) s"
+echo "test.sh: every part passed:"
+printf '  %s\n' "${report[@]}"

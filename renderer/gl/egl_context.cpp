@@ -2,6 +2,7 @@
 // NVIDIA's headless path). libEGL is opened at run time, so a machine without it still runs the
 // OSMesa backend and reports why EGL failed.
 #include "renderer/gl/gl_context_backend.hpp"
+#include "renderer/gl/leak_sanitizer.hpp"
 
 #include <glad/egl.h>
 
@@ -190,7 +191,7 @@ class EglBackend final : public GlContext::Backend {
     auto& users = display_users();
     if (--users[display_] == 0) {
       users.erase(display_);
-      eglTerminate(display_);
+      if (!kLeakSanitizer) eglTerminate(display_);  // see leak_sanitizer.hpp
     }
   }
 

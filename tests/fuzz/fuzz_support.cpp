@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 namespace {
 fs::path make_scratch() {
   const char* env = std::getenv("TMPDIR");
-  fs::path base = env && *env ? fs::path(env) : (fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path());
+  fs::path base =
+      env && *env ? fs::path(env) : (fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path());
   std::string tmpl = (base / "oqbench-fuzz-XXXXXX").string();
   if (!mkdtemp(tmpl.data())) throw std::runtime_error("fuzz: cannot make a scratch folder under " + base.string());
   static const fs::path dir = tmpl;

@@ -74,7 +74,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::filesystem::path obj;
   std::error_code ec;
   std::filesystem::remove(fz::scratch_dir() / "s.mtl", ec);
-  if (input.substr(0, 6) == std::string_view("\xFD" "7zXZ\0", 6)) {
+  if (input.substr(0, 6) == std::string_view("\xFD"
+                                             "7zXZ\0",
+                                             6)) {
     obj = fz::write_scratch("s.obj.xz", input);
   } else {
     const std::vector<std::string_view> parts = fz::split_parts(input, "%%mtl", 2);

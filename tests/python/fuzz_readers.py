@@ -200,15 +200,17 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("target", choices=sorted(TARGETS))
     p.add_argument("seconds", type=int)
-    p.add_argument("--batch", type=int, default=2000, help="examples per hypothesis run (default 2000)")
+    p.add_argument("--batch", type=int, help="examples per hypothesis run (default 200 for runs under a minute, "
+                                             "else 2000)")
     p.add_argument("--report", metavar="FILE", help="also write the last line here")
     args = p.parse_args(argv)
+    batch = args.batch or (200 if args.seconds < 60 else 2000)
     start = time.monotonic()
     rng = random.Random()
     batches = 0
     try:
         while time.monotonic() - start < args.seconds:
-            property_for(args.target, args.batch, rng.getrandbits(64))()
+            property_for(args.target, batch, rng.getrandbits(64))()
             batches += 1
     except Exception as e:  # a falsified property: hypothesis has printed the shrunk example
         traceback.print_exc()

@@ -1,0 +1,27 @@
+#pragma once
+// Whether this build runs under LeakSanitizer (the asan preset: ASan includes it), for the one
+// place where the GL code works around what LeakSanitizer cannot attribute (egl_context.cpp):
+// on Mesa's EGL, llvmpipe's JIT-compiled shaders allocate two 56-byte blocks that only the EGL
+// display holds; eglTerminate drops them, and the allocating code (unmapped JIT memory, no frame
+// pointers) leaves a stack of "<unknown module>" that no suppression by library name
+// (tests/lsan.supp) can match. So under the sanitizer the displays stay initialized until the
+// process ends, which keeps those blocks reachable; every other build terminates a display when its
+// last context goes.
+namespace oqbench {
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(leak_sanitizer)
+inline constexpr bool kLeakSanitizer = true;
+#define OQ_HAVE_LEAK_SANITIZER_FLAG 1
+#endif
+#endif
+#if !defined(OQ_HAVE_LEAK_SANITIZER_FLAG) && defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kLeakSanitizer = true;
+#define OQ_HAVE_LEAK_SANITIZER_FLAG 1
+#endif
+#ifndef OQ_HAVE_LEAK_SANITIZER_FLAG
+inline constexpr bool kLeakSanitizer = false;
+#endif
+#undef OQ_HAVE_LEAK_SANITIZER_FLAG
+
+}  // namespace oqbench
