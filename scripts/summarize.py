@@ -150,7 +150,11 @@ def load_run(path: str | pathlib.Path) -> Run:
     except csv.Error as e:
         raise InputError(f"{csv_path}:{reader.line_num}: {e}") from None
     if not run.rows:
-        raise InputError(f"{csv_path}: no frames (status in run.json: {meta.get('status', 'unknown')})")
+        status = meta.get("status", "unknown")
+        if status == "running" and process_gone(obj(meta.get("process"))):
+            raise InputError(f"{csv_path}: no frames: the run was killed before its first frame completed "
+                             f"(oqbench run --resume {path} runs it)")
+        raise InputError(f"{csv_path}: no frames (status in run.json: {status})")
     return run
 
 
@@ -280,19 +284,27 @@ def gl_description(meta: dict) -> dict | None:
     return None
 
 
-def process_gone(process: dict) -> bool:
-    """Whether the oqbench that wrote a "running" run.json is gone: its pid on this host no longer
-    exists (a run of another host, or without the record, is never called gone)."""
+def process_state(process: dict) -> str:
+    """What became of the oqbench that wrote a run.json's process record {pid, host}: "alive" or
+    "gone" when it ran on this host, "unknown" for another host or a run without the record."""
     pid, host = process.get("pid"), process.get("host")
-    if not isinstance(pid, int) or pid <= 0 or host != socket.gethostname():
-        return False
+    if not isinstance(pid, int) or isinstance(pid, bool) or pid <= 0 or host != socket.gethostname():
+        return "unknown"
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
-        return True
+        return "gone"
     except PermissionError:  # exists, another user's
-        return False
-    return False
+        return "alive"
+    except OverflowError:  # no pid at all
+        return "unknown"
+    return "alive"
+
+
+def process_gone(process: dict) -> bool:
+    """Whether the oqbench that wrote a "running" run.json is gone: its pid on this host no longer
+    exists (a run of another host, or without the record, is never called gone)."""
+    return process_state(process) == "gone"
 
 
 def header_lines(run: Run) -> list[tuple[str, str]]:

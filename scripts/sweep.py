@@ -267,7 +267,8 @@ def run_point(cmd: list[str], point_dir: pathlib.Path, timeout: float | None) ->
     with open(point_dir / "oqbench.log", "w") as log:
         log.write("$ " + shlex.join(cmd) + "\n")
         log.flush()
-        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                preexec_fn=stop_with_parent)
         try:
             rc = proc.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
@@ -279,6 +280,37 @@ def run_point(cmd: list[str], point_dir: pathlib.Path, timeout: float | None) ->
     if rc == 0 and point_is_complete(point_dir):
         return "complete", rc
     return "failed", rc
+
+
+def stop_with_parent() -> None:
+    """In the oqbench child, before it starts: Linux sends it SIGTERM when sweep.py dies, even by
+    SIGKILL, so that it stops after the frame in flight (resumable) instead of running on unseen."""
+    try:
+        import ctypes
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):  # not Linux: a killed sweep leaves its oqbench running
+        pass
+
+
+def wait_for_earlier_run(point_dir: pathlib.Path, patience: float = 120.0) -> None:
+    """When the point's run.json says "running" and names a live oqbench on this host (the child of
+    a sweep that was killed, still finishing its frame), waits for it to stop before touching the
+    folder; SweepError if it is still running after `patience` seconds."""
+    t0 = time.monotonic()
+    while True:
+        try:
+            meta = json.loads((point_dir / "run.json").read_text())
+        except (OSError, ValueError):
+            return
+        if not isinstance(meta, dict) or meta.get("status") != "running":
+            return
+        process = meta.get("process")
+        if not isinstance(process, dict) or summarize.process_state(process) != "alive":
+            return
+        if time.monotonic() - t0 > patience:
+            raise SweepError(f"{point_dir}: still being run by oqbench pid {process.get('pid')} "
+                             f"(an earlier sweep's); stop it, then run the sweep again")
+        time.sleep(0.2)
 
 
 def stop(proc: subprocess.Popen) -> int:
@@ -296,6 +328,7 @@ def run_or_resume(oqbench: str, cmd: list[str], point_dir: pathlib.Path,
                   timeout: float | None) -> tuple[str, int | None, int]:
     """Runs a point, or resumes it after its last complete frame when an earlier run stopped after
     some (a refused resume, exit 2, runs it afresh). Returns (status, exit code, 1 if resumed)."""
+    wait_for_earlier_run(point_dir)
     if not point_is_resumable(point_dir):
         return (*run_point(cmd, point_dir, timeout), 0)
     status, rc = run_point([oqbench, "run", "--resume", str(point_dir), "--no-progress"], point_dir, timeout)

@@ -84,7 +84,7 @@ def test_images_are_written_on_request(run, tmp_path):
     assert "default-room-embree-packet8-errors-f0000.png" in names
     from PIL import Image  # the pinned requirements' Pillow
     heat = Image.open(out / "images" / "default-room-embree-packet8-errors-f0000.png").convert("RGB")
-    assert all(r == g == b for r, g, b in heat.getdata())
+    assert all(r == g == b for r, g, b in heat.get_flattened_data())
 
 
 def test_bad_config_is_one_line_error(run, tmp_path):
