@@ -50,6 +50,8 @@ struct RunConfig {
   // refraction down to reference_depth bounces with min_throughput 0.
   bool deep_reference = true;
   int reference_depth = 8;
+  // Refuse a run whose memory estimate (bench/memory_estimate.hpp) exceeds the memory available.
+  bool memory_check = true;
 };
 
 struct BenchConfig {

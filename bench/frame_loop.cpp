@@ -8,6 +8,7 @@
 #include "bench/frame_accuracy.hpp"
 #include "bench/image_output.hpp"
 #include "bench/json_file.hpp"
+#include "bench/memory_estimate.hpp"
 #include "bench/method_registry.hpp"
 #include "bench/metrics.hpp"
 #include "bench/progress.hpp"
@@ -109,6 +110,7 @@ class BenchmarkRun {
   void check_methods() const;
   void load_scene();
   void plan_rays();
+  void check_memory();
   void open_output();
   // From here on a failure is recorded in run.json.
   void build_methods();
@@ -163,6 +165,8 @@ class BenchmarkRun {
   // setting, a deep reference of a scene with reflection or refraction): exact offsets, full
   // resolution, run.reference_depth bounces, min_throughput 0, refraction at back faces too.
   bool separate_reference_ = false;
+  MemoryEstimate memory_;
+  std::optional<AvailableMemory> available_;
   std::optional<WhittedTracer> reference_tracer_;
   FrameTruth reference_frame_;
   std::optional<RunMetadata> meta_;
@@ -187,6 +191,7 @@ RunResult BenchmarkRun::run() {
   check_methods();
   load_scene();
   plan_rays();
+  check_memory();
   open_output();
   // From here on a failure is recorded in run.json ("failed", with the error) before it propagates:
   // the frames already written stay, and a reader can tell a failed run from a running one.
@@ -266,6 +271,23 @@ void BenchmarkRun::plan_rays() {
   if (separate_reference_) reference_tracer_.emplace(scene_, optics, light_, exact);
 }
 
+// The memory estimate against what this process may use (bench/memory_estimate.hpp): a run that
+// cannot fit is refused before it allocates its ray sets and BVHs or writes anything.
+void BenchmarkRun::check_memory() {
+  const std::size_t methods = config_.run.methods.size() + (config_.run.validate ? 1 : 0);
+  memory_ = estimate_run_memory(scene_.triangle_count(), full_width_, full_height_, plan_, methods);
+  available_ = available_memory();
+  if (!config_.run.memory_check || !available_ || memory_.total_bytes <= available_->bytes) return;
+  const auto gib = [](std::uint64_t b) { return double(b) / double(1ull << 30); };
+  throw InputError(fmt::format(
+      "{}: the run needs about {:.1f} GiB ({:.1f} GiB for {} triangles, {:.1f} GiB for {}x{} pixels with {} "
+      "reflection/refraction levels), more than the {:.1f} GiB available ({}); lower render.width and "
+      "render.height, scene.object_triangles, run.ray_types or render.max_depth, or set run.memory_check = false",
+      config_location(config_.file, config_.positions.get(), "run"), gib(memory_.total_bytes),
+      gib(memory_.scene_bytes), scene_.triangle_count(), gib(memory_.pixel_bytes), full_width_, full_height_,
+      memory_.secondary_sets, gib(available_->bytes), available_->source));
+}
+
 // The output folder, run.json (status "running") and frames.csv; a resumed run checks that its
 // config and scene are the previous run's, and keeps that run's frames.
 void BenchmarkRun::open_output() {
@@ -273,6 +295,7 @@ void BenchmarkRun::open_output() {
   fs::create_directories(result_.out_dir);
   meta_.emplace(config_, scene_, stats_, light_, options_.command_line);
   meta_->set_ray_plan(ray_plan_table(plan_));
+  meta_->set_memory_estimate(memory_, available_);
   meta_->set_invocation(options_.config_file, options_.overrides, options_.scenes_dir);
   const int kept = options_.resume_frames;
   if (kept > 0) {

@@ -139,6 +139,19 @@ void RunMetadata::set_method_memory(const std::string& name, const std::map<std:
   m->insert_or_assign("memory", t);
 }
 
+void RunMetadata::set_memory_estimate(const MemoryEstimate& e, const std::optional<AvailableMemory>& available) {
+  toml::table t{{"bytes", double(e.total_bytes)},
+                {"base_bytes", double(e.base_bytes)},
+                {"scene_bytes", double(e.scene_bytes)},
+                {"pixel_bytes", double(e.pixel_bytes)},
+                {"secondary_sets", e.secondary_sets}};
+  if (available) {
+    t.insert("available_bytes", double(available->bytes));
+    t.insert("available_source", available->source);
+  }
+  doc_.insert_or_assign("memory_estimate", t);
+}
+
 void RunMetadata::set_peak_rss(double bytes) { doc_.insert_or_assign("peak_rss_bytes", bytes); }
 
 void RunMetadata::add_summary(const std::string& method, const std::string& ray_type, int bounce, std::uint64_t rays,

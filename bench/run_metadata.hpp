@@ -2,6 +2,7 @@
 // run.json: what a reader needs to trust and reproduce a run — git revision, machine, library
 // versions, the full resolved config, scene statistics, per-method build facts, status.
 #include "bench/config.hpp"
+#include "bench/memory_estimate.hpp"
 #include "renderer/core/scene.hpp"
 
 #include <toml++/toml.h>
@@ -25,6 +26,9 @@ class RunMetadata {
   void set_ray_plan(const toml::table& plan);
   // A method's memory (RayCaster::memory_info: its GPU bytes by pool), replaced at every call.
   void set_method_memory(const std::string& name, const std::map<std::string, double>& memory);
+  // "memory_estimate": {bytes, base_bytes, scene_bytes, pixel_bytes, secondary_sets, available_bytes,
+  // available_source} (bench/memory_estimate.hpp), to hold against peak_rss_bytes.
+  void set_memory_estimate(const MemoryEstimate& estimate, const std::optional<AvailableMemory>& available);
   // The process's peak resident set size ("peak_rss_bytes").
   void set_peak_rss(double bytes);
   // How the run was started ("invocation": config file, --set, --scenes; what --resume reads).
