@@ -283,9 +283,9 @@ void BenchmarkRun::check_memory() {
       "{}: the run needs about {:.1f} GiB ({:.1f} GiB for {} triangles, {:.1f} GiB for {}x{} pixels with {} "
       "reflection/refraction levels), more than the {:.1f} GiB available ({}); lower render.width and "
       "render.height, scene.object_triangles, run.ray_types or render.max_depth, or set run.memory_check = false",
-      config_location(config_.file, config_.positions.get(), "run"), gib(memory_.total_bytes),
-      gib(memory_.scene_bytes), scene_.triangle_count(), gib(memory_.pixel_bytes), full_width_, full_height_,
-      memory_.secondary_sets, gib(available_->bytes), available_->source));
+      config_location(config_.file, config_.positions.get(), "run"), gib(memory_.total_bytes), gib(memory_.scene_bytes),
+      scene_.triangle_count(), gib(memory_.pixel_bytes), full_width_, full_height_, memory_.secondary_sets,
+      gib(available_->bytes), available_->source));
 }
 
 // The output folder, run.json (status "running") and frames.csv; a resumed run checks that its

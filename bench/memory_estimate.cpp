@@ -80,7 +80,8 @@ std::optional<CgroupMemory> own_cgroup_memory() {
     }
     const std::uint64_t limit = read_u64(dir + "/" + limit_file);
     if (limit == 0 || limit >= (1ull << 60)) continue;  // "max", or v1's "no limit"
-    const std::uint64_t used = read_u64(dir + "/" + usage_file), inactive = stat_value(dir + "/memory.stat", inactive_key);
+    const std::uint64_t used = read_u64(dir + "/" + usage_file),
+                        inactive = stat_value(dir + "/memory.stat", inactive_key);
     return CgroupMemory{limit, used > inactive ? used - inactive : 0, dir + "/" + limit_file};
   }
   return std::nullopt;

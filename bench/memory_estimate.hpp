@@ -15,11 +15,11 @@
 namespace oqbench {
 
 struct MemoryEstimate {
-  std::uint64_t base_bytes = 0;    // the process, its libraries and the GL driver
-  std::uint64_t scene_bytes = 0;   // the scene, its BVHs (ours and Embree's) per triangle
-  std::uint64_t pixel_bytes = 0;   // ray sets, hits, G-buffer, images: per pixel and ray set
-  std::uint64_t total_bytes = 0;   // the sum
-  int secondary_sets = 0;          // reflection and refraction bounce levels cast
+  std::uint64_t base_bytes = 0;   // the process, its libraries and the GL driver
+  std::uint64_t scene_bytes = 0;  // the scene, its BVHs (ours and Embree's) per triangle
+  std::uint64_t pixel_bytes = 0;  // ray sets, hits, G-buffer, images: per pixel and ray set
+  std::uint64_t total_bytes = 0;  // the sum
+  int secondary_sets = 0;         // reflection and refraction bounce levels cast
 };
 
 // `methods`: how many methods the run casts with (truth included).

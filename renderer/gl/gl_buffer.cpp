@@ -14,7 +14,10 @@ GlBuffer::GlBuffer(std::size_t bytes, const void* data, GLenum usage) { allocate
 GlBuffer::~GlBuffer() { release(); }
 
 GlBuffer::GlBuffer(GlBuffer&& other) noexcept
-    : id_(std::exchange(other.id_, 0)), size_(std::exchange(other.size_, 0)), pool_(other.pool_) {}
+    : id_(std::exchange(other.id_, 0)),
+      size_(std::exchange(other.size_, 0)),
+      pool_(other.pool_),
+      label_(std::move(other.label_)) {}
 
 GlBuffer& GlBuffer::operator=(GlBuffer&& other) noexcept {
   if (this != &other) {
@@ -22,6 +25,7 @@ GlBuffer& GlBuffer::operator=(GlBuffer&& other) noexcept {
     id_ = std::exchange(other.id_, 0);
     size_ = std::exchange(other.size_, 0);
     pool_ = other.pool_;
+    label_ = std::move(other.label_);
   }
   return *this;
 }
@@ -41,8 +45,14 @@ void GlBuffer::allocate(std::size_t bytes, const void* data, GLenum usage) {
     gpu_bytes_freed(pool_, size_);
   else
     glCreateBuffers(1, &id_);
-  // A zero-sized store is legal but cannot be bound with glBindBufferRange; keep one byte.
-  glNamedBufferData(id_, static_cast<GLsizeiptr>(bytes == 0 ? 1 : bytes), bytes ? data : nullptr, usage);
+  if (!resized && !label_.empty()) glObjectLabel(GL_BUFFER, id_, GLsizei(label_.size()), label_.data());
+  {
+    // A zero-sized store is legal but cannot be bound with glBindBufferRange; keep one byte.
+    const GlAllocationScope scope;
+    glNamedBufferData(id_, static_cast<GLsizeiptr>(bytes == 0 ? 1 : bytes), bytes ? data : nullptr, usage);
+  }
+  size_ = 0;
+  gl_check_allocation(fmt::format("the buffer '{}'", label_.empty() ? "unnamed" : label_), bytes);
   size_ = bytes;
   // A new buffer counts in the current pool; a resized one stays in its own (its owner's).
   if (resized) {
@@ -51,6 +61,11 @@ void GlBuffer::allocate(std::size_t bytes, const void* data, GLenum usage) {
   } else {
     pool_ = gpu_bytes_allocated(bytes);
   }
+}
+
+void GlBuffer::set_label(std::string label) {
+  label_ = std::move(label);
+  if (id_ && !label_.empty()) glObjectLabel(GL_BUFFER, id_, GLsizei(label_.size()), label_.data());
 }
 
 bool GlBuffer::reserve(std::size_t bytes, GLenum usage) {

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace oqbench {
@@ -32,6 +33,9 @@ class GlBuffer {
 
   GLuint id() const { return id_; }
   std::size_t size() const { return size_; }
+  // The name errors give it ("BVH nodes"); also the GL object's KHR_debug label once it exists.
+  void set_label(std::string label);
+  const std::string& label() const { return label_; }
   explicit operator bool() const { return id_ != 0; }
 
   // (Re)creates the storage with `bytes` bytes (contents undefined unless `data` is given).
@@ -70,7 +74,8 @@ class GlBuffer {
   void release();
   GLuint id_ = 0;
   std::size_t size_ = 0;
-  GpuPool pool_ = GpuPool::other;  // where its bytes are counted (gpu_memory.hpp)
+  GpuPool pool_ = GpuPool::other;
+  std::string label_;  // where its bytes are counted (gpu_memory.hpp)
 };
 
 }  // namespace oqbench

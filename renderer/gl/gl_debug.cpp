@@ -1,6 +1,7 @@
 #include "renderer/gl/gl_debug.hpp"
 
 #include "renderer/gl/gl.hpp"
+#include "renderer/gl/gl_error.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +29,8 @@ void GLAD_API_PTR on_debug_message(GLenum source, GLenum type, GLuint id, GLenum
   // Mesa also reports compile failures as errors of the shader compiler; those are not failed GL
   // calls and reach the caller as GlError from GlShaderProgram, with the shader's name.
   if (type == GL_DEBUG_TYPE_ERROR && source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;
+  // Inside an allocation the error reaches the caller by name (gl_check_allocation).
+  if (type == GL_DEBUG_TYPE_ERROR && gl_allocation_in_progress()) return;
   if (type == GL_DEBUG_TYPE_ERROR) {
     std::fprintf(stderr, "GL error (KHR_debug, %s, id %u): %.*s\n", source_name(source), id, n < 0 ? 4096 : n, message);
     std::fflush(stderr);

@@ -1,5 +1,7 @@
 #include "renderer/gl/gl_error.hpp"
 
+#include "renderer/gl/gpu_memory.hpp"
+
 #include <fmt/format.h>
 
 namespace oqbench {
@@ -38,6 +40,39 @@ void gl_check(const char* what) {
     errors += gl_enum_name(e);
   }
   if (!errors.empty()) throw GlError(fmt::format("GL error {} after {}", errors, what));
+}
+
+namespace {
+thread_local bool allocating = false;
+}
+
+GlAllocationScope::GlAllocationScope() { allocating = true; }
+GlAllocationScope::~GlAllocationScope() { allocating = false; }
+bool gl_allocation_in_progress() { return allocating; }
+
+void gl_check_allocation(const std::string& what, std::uint64_t bytes) {
+  bool out_of_memory = false;
+  std::string others;
+  for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError()) {
+    if (e == GL_OUT_OF_MEMORY)
+      out_of_memory = true;
+    else
+      others += (others.empty() ? "" : ", ") + gl_enum_name(e);
+  }
+  if (out_of_memory) {
+    const GpuBytes t = gpu_bytes();
+    std::string held;
+    for (std::size_t p = 0; p < kGpuPools; ++p)
+      if (t.live[p])
+        held += fmt::format("{}{} {:.1f} MiB", held.empty() ? "" : ", ", gpu_pool_name(GpuPool(p)),
+                            double(t.live[p]) / double(1 << 20));
+    throw GlError(
+        fmt::format("GL out of memory: cannot allocate {} ({} bytes, {:.1f} MiB; GPU memory held by oqbench: "
+                    "{:.1f} MiB{}{}); lower render.width and render.height or the scene's size",
+                    what, bytes, double(bytes) / double(1 << 20), double(t.total) / double(1 << 20),
+                    held.empty() ? "" : ": ", held));
+  }
+  if (!others.empty()) throw GlError(fmt::format("GL error {} while allocating {}", others, what));
 }
 
 }  // namespace oqbench

@@ -36,13 +36,31 @@ const TextureFormatInfo& texture_format_info(TextureFormat format) {
 }
 
 GlTexture2D::GlTexture2D(int width, int height, TextureFormat format, int levels)
+    : GlTexture2D(width, height, format, nullptr, levels) {}
+
+GlTexture2D::GlTexture2D(int width, int height, TextureFormat format, const char* label, int levels)
     : width_(width), height_(height), format_(format) {
+  const std::string name =
+      fmt::format("the {}x{} {} texture '{}'", width, height, format_info().name, label ? label : "unnamed");
   if (width <= 0 || height <= 0 || levels <= 0)
-    throw GlError(fmt::format("GlTexture2D: invalid size {}x{} ({} levels)", width, height, levels));
+    throw GlError(fmt::format("GlTexture2D: invalid size {}x{} ({} levels) of {}", width, height, levels, name));
   glCreateTextures(GL_TEXTURE_2D, 1, &id_);
-  glTextureStorage2D(id_, levels, format_info().internal_format, width, height);
+  if (label) glObjectLabel(GL_TEXTURE, id_, -1, label);
+  std::size_t bytes = 0;
   for (int l = 0, w = width, h = height; l < levels; ++l, w = std::max(1, w / 2), h = std::max(1, h / 2))
-    bytes_ += std::size_t(w) * std::size_t(h) * format_info().gpu_bytes;
+    bytes += std::size_t(w) * std::size_t(h) * format_info().gpu_bytes;
+  {
+    const GlAllocationScope scope;
+    glTextureStorage2D(id_, levels, format_info().internal_format, width, height);
+  }
+  try {
+    gl_check_allocation(name, bytes);
+  } catch (...) {
+    glDeleteTextures(1, &id_);
+    id_ = 0;
+    throw;
+  }
+  bytes_ = bytes;
   pool_ = gpu_bytes_allocated(bytes_);
   glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);

@@ -51,6 +51,8 @@ class GlTexture2D {
  public:
   GlTexture2D() = default;  // no GL object
   GlTexture2D(int width, int height, TextureFormat format, int levels = 1);
+  // The same, with the name errors and KHR_debug give it ("ray origins").
+  GlTexture2D(int width, int height, TextureFormat format, const char* label, int levels = 1);
   ~GlTexture2D();
   GlTexture2D(GlTexture2D&& other) noexcept;
   GlTexture2D& operator=(GlTexture2D&& other) noexcept;

@@ -58,20 +58,20 @@ FrameGBuffer::FrameGBuffer(const Scene& scene, int width, int height, const Fram
 
 void FrameGBuffer::create_targets(const FrameGBufferChannels& channels, TextureFormat depth_format) {
   const GpuPoolScope pool(GpuPool::gbuffer);
-  depth_ = GlTexture2D(width_, height_, depth_format);
-  normal_ = GlTexture2D(width_, height_, TextureFormat::RG16F);
-  diffuse_ = GlTexture2D(width_, height_, TextureFormat::RGBA8);
-  specular_ = GlTexture2D(width_, height_, TextureFormat::RGBA8);
+  depth_ = GlTexture2D(width_, height_, depth_format, "G-buffer depth");
+  normal_ = GlTexture2D(width_, height_, TextureFormat::RG16F, "G-buffer normal");
+  diffuse_ = GlTexture2D(width_, height_, TextureFormat::RGBA8, "G-buffer diffuse");
+  specular_ = GlTexture2D(width_, height_, TextureFormat::RGBA8, "G-buffer specular");
   gbuffer_fbo_.attach_depth(depth_);
   gbuffer_fbo_.attach_color(0, normal_);
   gbuffer_fbo_.attach_color(1, diffuse_);
   gbuffer_fbo_.attach_color(2, specular_);
   if (channels.optical) {
-    optical_ = GlTexture2D(width_, height_, TextureFormat::RGB16F);
+    optical_ = GlTexture2D(width_, height_, TextureFormat::RGB16F, "G-buffer optical");
     gbuffer_fbo_.attach_color(3, optical_);
   }
   if (channels.exact || channels.triangle_ids) {
-    triangle_ = GlTexture2D(width_, height_, TextureFormat::R32UI);
+    triangle_ = GlTexture2D(width_, height_, TextureFormat::R32UI, "G-buffer triangle ids");
     gbuffer_fbo_.attach_color(4, triangle_);
   }
   try {
@@ -79,12 +79,12 @@ void FrameGBuffer::create_targets(const FrameGBufferChannels& channels, TextureF
   } catch (const GlError&) {
     if (!optical_) throw;
     // RGB16F is not a required colour-renderable format: fall back to RGBA16F.
-    optical_ = GlTexture2D(width_, height_, TextureFormat::RGBA16F);
+    optical_ = GlTexture2D(width_, height_, TextureFormat::RGBA16F, "G-buffer optical");
     gbuffer_fbo_.attach_color(3, optical_);
     gbuffer_fbo_.check_complete();
   }
   if (channels.exact) {
-    visible_ = GlTexture2D(width_, height_, TextureFormat::R32UI);
+    visible_ = GlTexture2D(width_, height_, TextureFormat::R32UI, "G-buffer visibility");
     visibility_fbo_.attach_color(0, visible_);
     visibility_fbo_.check_complete();
   }
@@ -113,7 +113,9 @@ void FrameGBuffer::upload_scene(const Scene& scene) {
                          glm::vec4(0.f, 0.f, 0.f, 2.f), glm::vec4(0.f), glm::vec4(1.f, 1.f, 0.f, 0.f)});
   // A buffer of at least one element: an empty SSBO cannot be bound.
   if (vertices.empty()) vertices.push_back(GpuVertex{});
+  vertices_.set_label("G-buffer vertices");
   vertices_.allocate(vertices.size() * sizeof(GpuVertex), vertices.data(), GL_STATIC_DRAW);
+  materials_.set_label("G-buffer materials");
   materials_.allocate(materials.size() * sizeof(GpuMaterial), materials.data(), GL_STATIC_DRAW);
   glVertexArrayVertexBuffer(scene_vao_.id(), 0, vertices_.id(), 0, sizeof(GpuVertex));
   glVertexArrayAttribFormat(scene_vao_.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);

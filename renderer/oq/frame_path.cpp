@@ -60,13 +60,13 @@ void OqFramePath::create_targets() {
     f.check_complete();
   }
   if (reflections_ == 0) return;
-  reflected_ = GlTexture2D(width_, height_, TextureFormat::RGBA16F);
+  reflected_ = GlTexture2D(width_, height_, TextureFormat::RGBA16F, "frame reflected colour");
   reflected_fbo_.attach_color(0, reflected_);
   reflected_fbo_.check_complete();
   for (int p = 0; p < std::min(reflections_, 2); ++p) {
     RayTextures& t = rays_.get("frame:reflection", p);
     t.reserve(width_, height_);
-    throughput_[std::size_t(p)] = GlTexture2D(width_, height_, TextureFormat::RGBA16F);
+    throughput_[std::size_t(p)] = GlTexture2D(width_, height_, TextureFormat::RGBA16F, "frame throughput");
     GlFramebuffer& f = reflect_fbo_[std::size_t(p)];
     f.attach_color(0, t.origin());
     f.attach_color(1, t.direction());

@@ -19,7 +19,9 @@ OqGpuScene::OqGpuScene(const Scene& scene, const Bvh& bvh)
   }
   // Empty buffers still get storage, so binding them is valid.
   const GpuPoolScope pool(GpuPool::scene);
+  nodes_.set_label("BVH nodes");
   nodes_.allocate(bvh.nodes().size() * sizeof(BvhNode), bvh.nodes().data(), GL_STATIC_DRAW);
+  triangles_.set_label("scene triangles");
   triangles_.allocate(tris.size() * sizeof(GpuTriangle), tris.data(), GL_STATIC_DRAW);
 }
 

@@ -45,8 +45,11 @@ GpuLivePatches::GpuLivePatches(const ScreenPatchHierarchy& sph) : sph_(sph) {
     rects[i] = glm::ivec4(p.x0, p.y0, p.x1, p.y1);
     leaf[i] = sph.is_leaf(i) ? 1u : 0u;
   }
+  patches_.set_label("live patches");
   patches_.allocate(rects.size() * sizeof(glm::ivec4), rects.data(), GL_STATIC_DRAW);
+  leaf_flags_.set_label("patch leaf flags");
   leaf_flags_.allocate(leaf.size() * sizeof(std::uint32_t), leaf.data(), GL_STATIC_DRAW);
+  live_.set_label("live patch flags");
   live_.allocate(sph.size() * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_READ);
   program_.set("u_size", glm::ivec2(sph.width(), sph.height()));
   gl_check("creating the live patch pass");

@@ -34,10 +34,12 @@ GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPa
     glEnableVertexArrayAttrib(vao_.id(), a);
   }
   glVertexArrayBindingDivisor(vao_.id(), 0, 1);
+  items_.set_label("pair items");
   items_.allocate(sizeof(PairItem) * 256, nullptr, GL_STREAM_DRAW);
   glVertexArrayVertexBuffer(vao_.id(), 0, items_.id(), 0, sizeof(PairItem));
   active_.set_all_active(width_, height_);
   gpu_counters_ = gpu_counters;
+  counters_.set_label("pair pass counters");
   if (gpu_counters_) counters_.allocate(4 * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_READ);
   reset_counters();
 }
@@ -138,7 +140,7 @@ void GlPairPasses::set_batched_queries(bool batched) {
 
 void GlPairPasses::ensure_snapshot() {
   if (!snapshot_kept() || snapshot_) return;
-  snapshot_ = GlTexture2D(width_, height_, TextureFormat::Depth32F);
+  snapshot_ = GlTexture2D(width_, height_, TextureFormat::Depth32F, "early-out depth snapshot");
   snapshot_fbo_.attach_depth(snapshot_);
   snapshot_fbo_.check_complete();
   snapshot_fbo_.clear_depth(1.f);

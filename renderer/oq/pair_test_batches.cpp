@@ -19,6 +19,7 @@ const GlBuffer& PairTestBatches::begin(std::span<const std::int32_t> slots) {
   retire(b);
   const GpuPoolScope pool(GpuPool::pairing);  // whoever casts: the frame path or a ray type's call
   const std::vector<std::uint32_t> zeros(slots.size(), 0u);
+  b.counters.set_label("pair test batch counters");
   b.counters.allocate(zeros.size() * sizeof(std::uint32_t), zeros.data(), GL_DYNAMIC_READ);
   b.values.clear();
   b.read = false;

@@ -14,8 +14,8 @@ void RayTextures::reserve(int width, int height) {
   const int w = std::max(width, origin_ ? origin_.width() : 0);
   const int h = std::max(height, origin_ ? origin_.height() : 0);
   const GpuPoolScope pool(GpuPool::rays);
-  origin_ = GlTexture2D(w, h, TextureFormat::RGBA32F);
-  direction_ = GlTexture2D(w, h, TextureFormat::RGBA32F);
+  origin_ = GlTexture2D(w, h, TextureFormat::RGBA32F, "ray origins");
+  direction_ = GlTexture2D(w, h, TextureFormat::RGBA32F, "ray directions");
 }
 
 void RayTextures::upload(const RayImage& rays) {

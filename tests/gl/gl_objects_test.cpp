@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace oqbench {
@@ -21,6 +22,41 @@ class GlObjects : public ::testing::Test {
  protected:
   GlContext context_{"osmesa"};
 };
+
+// GL_OUT_OF_MEMORY is an error naming the buffer (and, in debug builds, not an abort in the
+// KHR_debug callback); the context works on afterwards.
+TEST_F(GlObjects, OutOfMemoryNamesTheBuffer) {
+  GlBuffer giant;
+  giant.set_label("test giant");
+  const std::size_t bytes = std::size_t(1) << 46;  // 64 TiB
+  try {
+    giant.allocate(bytes);
+    FAIL() << "a 64 TiB buffer was allocated";
+  } catch (const GlError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("GL out of memory: cannot allocate the buffer 'test giant' (70368744177664 "
+                                          "bytes, 67108864.0 MiB; GPU memory held by oqbench: ",
+                                          0),
+              0u)
+        << e.what();
+  }
+  EXPECT_EQ(giant.size(), 0u);
+  giant.allocate(64);
+  EXPECT_EQ(giant.size(), 64u);
+  gl_check("after the failed allocation");
+}
+
+// A texture whose storage GL refuses names the texture.
+TEST_F(GlObjects, RefusedTextureStorageNamesTheTexture) {
+  try {
+    GlTexture2D bad(4, 4, TextureFormat::RGBA8, "test levels", 9);  // a 4x4 texture has 3 levels
+    FAIL() << "9 levels of a 4x4 texture were allocated";
+  } catch (const GlError& e) {
+    EXPECT_STREQ(e.what(), "GL error GL_INVALID_OPERATION while allocating the 4x4 RGBA8 texture 'test levels'");
+  }
+  GlTexture2D good(4, 4, TextureFormat::RGBA8, "test levels", 3);
+  EXPECT_NE(good.id(), 0u);
+  gl_check("after the refused texture");
+}
 
 TEST_F(GlObjects, BufferRoundTripAndBounds) {
   const std::vector<float> data = {1.0f, 2.5f, -3.0f, 4.0f};
