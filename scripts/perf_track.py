@@ -148,11 +148,9 @@ def read_rows(path: pathlib.Path) -> list[dict]:
     if not path.is_file():
         raise TrackError(f"{path}: no such baseline (write one with `perf_track.py gate --update`)")
     try:
-        text = path.read_bytes().decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise TrackError(f"{path}: not UTF-8 text (byte {e.start})") from None
-    if "\0" in text:
-        raise TrackError(f"{path}: a NUL byte")
+        text = summarize.read_csv_text(path)
+    except summarize.InputError as e:
+        raise TrackError(str(e)) from None
     reader = csv.DictReader(io.StringIO(text, newline=""))
     rows, seen = [], {}
     try:

@@ -99,6 +99,18 @@ def check_meta(meta, where) -> None:
             raise InputError(f"{where}: {key or 'the document'}: expected {name}, not {type(node).__name__}")
 
 
+def read_csv_text(path: pathlib.Path) -> str:
+    """A CSV file's text; InputError naming the file (and line) when it is not UTF-8 or holds a NUL
+    byte, which the csv module would pass on or fail on without saying where."""
+    try:
+        text = path.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise InputError(f"{path}: not UTF-8 text (byte {e.start})") from None
+    if "\0" in text:
+        raise InputError(f"{path}:{text.count(chr(10), 0, text.index(chr(0))) + 1}: a NUL byte")
+    return text
+
+
 def load_run(path: str | pathlib.Path) -> Run:
     """Reads RUN_DIR/frames.csv and, when present, RUN_DIR/run.json."""
     path = pathlib.Path(path)
@@ -115,13 +127,7 @@ def load_run(path: str | pathlib.Path) -> Run:
         except (json.JSONDecodeError, UnicodeDecodeError) as e:
             raise InputError(f"{json_path}: not valid JSON ({e})") from None
         check_meta(meta, json_path)
-    try:
-        text = csv_path.read_bytes().decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise InputError(f"{csv_path}: not UTF-8 text (byte {e.start})") from None
-    if "\0" in text:
-        raise InputError(f"{csv_path}:{text.count(chr(10), 0, text.index(chr(0))) + 1}: a NUL byte")
-    reader = csv.reader(io.StringIO(text, newline=""))
+    reader = csv.reader(io.StringIO(read_csv_text(csv_path), newline=""))
     try:
         header = next(reader, None)
         if not header:

@@ -9,6 +9,7 @@ set(OQ_FUZZ_LIBS_signature oq_camera)
 
 add_library(oq_fuzz_support STATIC fuzz_support.cpp)
 target_include_directories(oq_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(oq_fuzz_support PUBLIC glm::glm)
 target_compile_options(oq_fuzz_support PRIVATE ${OQ_WARNINGS})
 
 foreach(t IN LISTS OQ_FUZZ_TARGETS)

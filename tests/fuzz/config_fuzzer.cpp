@@ -25,13 +25,9 @@
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "config fuzzer: invariant broken: %s\n", what);
-  std::abort();
-}
+void require(bool ok, const char* what) { oqbench::fuzz::require(ok, "config", what); }
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+using oqbench::fuzz::finite;
 
 void set_up(const oqbench::BenchConfig& config) {
   static const oqbench::Scene room = oqbench::make_default_room();

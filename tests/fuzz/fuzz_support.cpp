@@ -40,6 +40,12 @@ fs::path write_scratch(const std::string& name, std::string_view bytes) {
   return p;
 }
 
+void require(bool ok, const char* target, const char* what) {
+  if (ok) return;
+  std::fprintf(stderr, "%s fuzzer: invariant broken: %s\n", target, what);
+  std::abort();
+}
+
 std::vector<std::string_view> split_parts(std::string_view input, std::string_view marker, std::size_t max_parts) {
   std::vector<std::string_view> parts;
   std::size_t start = 0, line = 0;

@@ -3,6 +3,9 @@
 // written into, so that each target reads them through the same file paths a user's run takes
 // (read_text_file, the .xz decoder, the MTL lookup next to the OBJ), and the splitting of one
 // fuzz input into the several files or strings a target needs.
+#include <glm/glm.hpp>
+
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -22,5 +25,11 @@ std::filesystem::path write_scratch(const std::string& name, std::string_view by
 // The parts of `input` separated by lines that are exactly `marker` (the marker lines dropped):
 // "a\n%%\nb" with marker "%%" gives {"a\n", "b"}. At most `max_parts` parts; the last holds the rest.
 std::vector<std::string_view> split_parts(std::string_view input, std::string_view marker, std::size_t max_parts);
+
+// Aborts (a finding, with the input saved by libFuzzer) with "<target> fuzzer: invariant broken:
+// <what>" unless `ok`.
+void require(bool ok, const char* target, const char* what);
+
+inline bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 }  // namespace oqbench::fuzz

@@ -19,13 +19,9 @@
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "obj fuzzer: invariant broken: %s\n", what);
-  std::abort();
-}
+void require(bool ok, const char* what) { oqbench::fuzz::require(ok, "obj", what); }
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+using oqbench::fuzz::finite;
 
 void check_scene(const oqbench::Scene& s) {
   const std::size_t n = s.triangle_count();

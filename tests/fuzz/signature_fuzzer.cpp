@@ -3,6 +3,7 @@
 // What must hold: either an oqbench::InputError, or a view with finite values and unit directions
 // that the encoder writes back into a signature decoding to the same view (positions and scalars
 // bit for bit, directions within 1e-6: the decoder normalises them).
+#include "fuzz/fuzz_support.hpp"
 #include "renderer/camera/aila_laine_signature.hpp"
 #include "renderer/core/errors.hpp"
 
@@ -14,13 +15,9 @@
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "signature fuzzer: invariant broken: %s\n", what);
-  std::abort();
-}
+void require(bool ok, const char* what) { oqbench::fuzz::require(ok, "signature", what); }
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+using oqbench::fuzz::finite;
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool same_bits(const glm::vec3& a, const glm::vec3& b) {
   return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
