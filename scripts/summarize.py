@@ -102,10 +102,12 @@ def check_meta(meta, where) -> None:
 def read_csv_text(path: pathlib.Path) -> str:
     """A CSV file's text; InputError naming the file (and line) when it is not UTF-8 or holds a NUL
     byte, which the csv module would pass on or fail on without saying where."""
+    data = path.read_bytes()
     try:
-        text = path.read_bytes().decode("utf-8")
+        text = data.decode("utf-8")
     except UnicodeDecodeError as e:
-        raise InputError(f"{path}: not UTF-8 text (byte {e.start})") from None
+        line = data.count(b"\n", 0, e.start) + 1
+        raise InputError(f"{path}:{line}: not UTF-8 text (byte {e.start})") from None
     if "\0" in text:
         raise InputError(f"{path}:{text.count(chr(10), 0, text.index(chr(0))) + 1}: a NUL byte")
     return text

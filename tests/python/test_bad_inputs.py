@@ -2,6 +2,7 @@
 the command line, a config, --set, a scene's OBJ and MTL, an Aila-Laine signature and the scripts'
 inputs, gets its exact one-line message on stderr and exit status 2 (a missing MTL is a warning,
 and the run goes on). {d} stands for the test's folder."""
+import json
 import os
 import subprocess
 import sys
@@ -143,6 +144,22 @@ SCRIPT_CASES = [
      "sweep.py: error: --grid 'oq.sph_depth=': empty value", 2),
     ("perf-check-no-folder", ["perf_check.py", "{d}/nothere", "--baseline", "{d}/none.json"],
      "perf_check.py: error: {d}/nothere: not a run folder (no such directory)", 2),
+    # What the fuzzing of the scripts' readers found (tests/python/fuzz_readers.py):
+    ("summarize-not-utf8", ["summarize.py", "{d}/latin1"],
+     "summarize.py: error: {d}/latin1/frames.csv:2: not UTF-8 text (byte 51)", 2),
+    ("summarize-nul-byte", ["summarize.py", "{d}/nul"], "summarize.py: error: {d}/nul/frames.csv:2: a NUL byte", 2),
+    ("summarize-run-json-not-an-object", ["summarize.py", "{d}/jsonlist"],
+     "summarize.py: error: {d}/jsonlist/run.json: the document: expected an object, not list", 2),
+    ("summarize-status-not-a-string", ["summarize.py", "{d}/jsonstatus"],
+     "summarize.py: error: {d}/jsonstatus/run.json: status: expected a string, not int", 2),
+    ("perf-track-baseline-not-integer", ["perf_track.py", "gate", "--baseline", "{d}/counters.csv"],
+     "perf_track.py: error: {d}/counters.csv:2: queries: '1.5' is not an integer", 2),
+    ("perf-track-history-shape", ["perf_track.py", "export", "--history", "{d}/history.jsonl", "--format", "gab"],
+     "perf_track.py: error: {d}/history.jsonl:1: figures[0].frames: \"2\" is not of type int", 2),
+    ("fuzz-unknown-target", ["../scripts/fuzz.sh", "toml", "10"],
+     "scripts/fuzz.sh: unknown target 'toml' (known: obj config signature summarize perf-track all)", 2),
+    ("fuzz-bad-seconds", ["../scripts/fuzz.sh", "obj", "ten"],
+     "scripts/fuzz.sh: SECONDS must be a whole number >= 1 (got 'ten')", 2),
 ]
 
 
@@ -189,8 +206,25 @@ def test_script_bad_input(oqbench, tmp_path, name, args, message, status):
     (tmp_path / "badcsv").mkdir()
     (tmp_path / "badcsv" / "frames.csv").write_text(
         "scene,method,ray_type,bounce,frame,rays,cast_ms\nx,oq,primary,0,0,10,abc\n")
+    header = b"scene,method,ray_type,bounce,frame,rays,cast_ms\n"
+    good = header + b"x,oq,primary,0,0,10,1.5\n"
+    for d, csv_bytes, run_json in [("latin1", header + b"caf\xe9,oq,primary,0,0,10,1\n", None), ("nul", header + b"x\0\n", None),
+                                   ("jsonlist", good, "[1, 2]"), ("jsonstatus", good, '{"status": 3}')]:
+        (tmp_path / d).mkdir()
+        (tmp_path / d / "frames.csv").write_bytes(csv_bytes)
+        if run_json:
+            (tmp_path / d / "run.json").write_text(run_json)
+    baseline = (ROOT / "results" / "ci" / "counters.csv").read_text().splitlines(keepends=True)
+    cells = baseline[1].split(",")
+    cells[baseline[0].split(",").index("queries")] = "1.5"
+    (tmp_path / "counters.csv").write_text(baseline[0] + ",".join(cells))
+    (tmp_path / "history.jsonl").write_text(json.dumps({
+        "revision": "abc", "dirty": False, "date_utc": "", "machine": "m", "hostname": "h", "gl_renderer": "",
+        "case": "c", "run": "r", "figures": [{"method": "oq", "ray_type": "primary", "bounce": 0, "frames": "2"}]}) + "\n")
     argv = [a.replace("{d}", str(tmp_path)) for a in args]
-    p = subprocess.run([sys.executable, str(ROOT / "scripts" / argv[0]), *argv[1:]], cwd=tmp_path,
+    script = [str(ROOT / "scripts" / argv[0][len("../scripts/"):])] if argv[0].endswith(".sh") else \
+        [sys.executable, str(ROOT / "scripts" / argv[0])]
+    p = subprocess.run([*script, *argv[1:]], cwd=tmp_path,
                        capture_output=True, text=True, timeout=120, env={**os.environ, "OQBENCH_BIN": str(oqbench)})
     assert p.returncode == status, (p.returncode, p.stderr)
     assert p.stderr.strip() == message.format(d=tmp_path), p.stderr
