@@ -74,9 +74,14 @@ def _number(text: str, column: str, where: str) -> float | int | None:
     if text == "":
         return None
     try:
-        return int(text) if column in INT_COLUMNS else float(text)  # float() accepts inf and nan
+        value = int(text) if column in INT_COLUMNS else float(text)  # float() accepts inf and nan
     except ValueError:
         raise InputError(f"{where}: {column}: {text!r} is not a number") from None
+    # Times are what oqbench measured: finite and not negative (other columns may be inf or nan,
+    # e.g. the PSNR of an image equal to its reference).
+    if column.endswith("_ms") and not (math.isfinite(value) and value >= 0):
+        raise InputError(f"{where}: {column}: {text!r} is not a time in milliseconds (finite, >= 0)")
+    return value
 
 
 # The scalars of run.json that the scripts print, and the JSON type each must have where present

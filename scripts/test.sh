@@ -7,7 +7,8 @@
 #  3. the exact work-counters gate (scripts/perf_track.py gate against results/ci/counters.csv);
 #  4. the asan preset (clang, Debug: KHR_debug aborts on a GL error; ASan + UBSan, LeakSanitizer
 #     with tests/lsan.supp): built, then the whole C++ suite, GL tests included;
-#  5. a fuzz smoke: scripts/fuzz.sh all for OQ_FUZZ_SMOKE_SECONDS (default 10) a target.
+#  5. a fuzz smoke: scripts/fuzz.sh all for OQ_FUZZ_SMOKE_SECONDS (default 10) a target, with fixed
+#     seeds (OQ_FUZZ_SEED, default 1): the same inputs on every run.
 # OQ_TEST_SKIP_ASAN=1 leaves out parts 4 and 5 (a quick local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,7 +31,7 @@ part "counters gate" python3 scripts/perf_track.py gate
 if [ "${OQ_TEST_SKIP_ASAN:-0}" != 1 ]; then
   part "asan build" asan_build
   part "C++ tests (asan, Debug GL)" ctest --preset asan -j "$jobs" --timeout 900
-  part "fuzz smoke" bash scripts/fuzz.sh all "${OQ_FUZZ_SMOKE_SECONDS:-10}"
+  part "fuzz smoke" env OQ_FUZZ_SEED="${OQ_FUZZ_SEED:-1}" bash scripts/fuzz.sh all "${OQ_FUZZ_SMOKE_SECONDS:-10}"
 fi
 echo "test.sh: every part passed:"
 printf '  %s\n' "${report[@]}"

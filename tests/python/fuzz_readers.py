@@ -203,10 +203,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--batch", type=int, help="examples per hypothesis run (default 200 for runs under a minute, "
                                              "else 2000)")
     p.add_argument("--report", metavar="FILE", help="also write the last line here")
+    p.add_argument("--seed", type=int, help="seed of the batches' seeds: the same examples every time")
     args = p.parse_args(argv)
-    batch = args.batch or (200 if args.seconds < 60 else 2000)
+    batch = args.batch or (200 if args.seconds < 60 or args.seed is not None else 2000)
     start = time.monotonic()
-    rng = random.Random()
+    rng = random.Random(args.seed)
     batches = 0
     try:
         while time.monotonic() - start < args.seconds:

@@ -147,6 +147,8 @@ SCRIPT_CASES = [
     # What the fuzzing of the scripts' readers found (tests/python/fuzz_readers.py):
     ("summarize-not-utf8", ["summarize.py", "{d}/latin1"],
      "summarize.py: error: {d}/latin1/frames.csv:2: not UTF-8 text (byte 51)", 2),
+    ("summarize-infinite-time", ["summarize.py", "{d}/inftime"],
+     "summarize.py: error: {d}/inftime/frames.csv:2: cast_ms: 'inf' is not a time in milliseconds (finite, >= 0)", 2),
     ("summarize-nul-byte", ["summarize.py", "{d}/nul"], "summarize.py: error: {d}/nul/frames.csv:2: a NUL byte", 2),
     ("summarize-run-json-not-an-object", ["summarize.py", "{d}/jsonlist"],
      "summarize.py: error: {d}/jsonlist/run.json: the document: expected an object, not list", 2),
@@ -209,7 +211,8 @@ def test_script_bad_input(oqbench, tmp_path, name, args, message, status):
     header = b"scene,method,ray_type,bounce,frame,rays,cast_ms\n"
     good = header + b"x,oq,primary,0,0,10,1.5\n"
     for d, csv_bytes, run_json in [("latin1", header + b"caf\xe9,oq,primary,0,0,10,1\n", None), ("nul", header + b"x\0\n", None),
-                                   ("jsonlist", good, "[1, 2]"), ("jsonstatus", good, '{"status": 3}')]:
+                                   ("jsonlist", good, "[1, 2]"),
+                                   ("inftime", header + b"x,oq,primary,0,0,10,inf\n", None), ("jsonstatus", good, '{"status": 3}')]:
         (tmp_path / d).mkdir()
         (tmp_path / d / "frames.csv").write_bytes(csv_bytes)
         if run_json:
