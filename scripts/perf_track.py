@@ -525,6 +525,10 @@ FIGURE_SHAPE = {"method": "str", "ray_type": "str", "bounce": "int", "frames": "
                 "min_psnr_db": "psnr", "counters": "dict"}
 
 
+# Set together by `record` (a group that cast rays) or all null (one that did not).
+TIMED_FIGURES = ("cast_ms_median", "cast_ms_mean", "cast_ms_min", "mrays_s")
+
+
 def _is(value, kind: str) -> bool:
     number = isinstance(value, (int, float)) and not isinstance(value, bool)
     return {"str": isinstance(value, str), "int": isinstance(value, int) and not isinstance(value, bool),
@@ -546,6 +550,10 @@ def check_history_entry(entry, where: str) -> None:
     check(entry, HISTORY_SHAPE, "")
     for i, f in enumerate(entry["figures"]):
         check(f, FIGURE_SHAPE, f"figures[{i}].")
+        timed = [f[k] is not None for k in TIMED_FIGURES]
+        if any(timed) and not all(timed):
+            raise TrackError(f"{where}: figures[{i}]: {', '.join(TIMED_FIGURES)} are all numbers or all null "
+                             f"(a group that cast rays, or one that did not)")
         for c, v in f["counters"].items():
             if not _is(v, "number"):
                 raise TrackError(f"{where}: figures[{i}].counters.{c}: {json.dumps(v)[:40]} is not a number")

@@ -70,17 +70,23 @@ class Run:
         return [c for c in self.columns if c not in BASE_COLUMNS and c not in passes]
 
 
+def shown(name: str) -> str:
+    """A column name for a one-line message: as it is, or quoted with escapes when it holds line
+    breaks or other unprintable characters."""
+    return name if name.isprintable() else repr(name)
+
+
 def _number(text: str, column: str, where: str) -> float | int | None:
     if text == "":
         return None
     try:
         value = int(text) if column in INT_COLUMNS else float(text)  # float() accepts inf and nan
     except ValueError:
-        raise InputError(f"{where}: {column}: {text!r} is not a number") from None
+        raise InputError(f"{where}: {shown(column)}: {text!r} is not a number") from None
     # Times are what oqbench measured: finite and not negative (other columns may be inf or nan,
     # e.g. the PSNR of an image equal to its reference).
     if column.endswith("_ms") and not (math.isfinite(value) and value >= 0):
-        raise InputError(f"{where}: {column}: {text!r} is not a time in milliseconds (finite, >= 0)")
+        raise InputError(f"{where}: {shown(column)}: {text!r} is not a time in milliseconds (finite, >= 0)")
     return value
 
 

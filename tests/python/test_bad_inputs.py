@@ -158,6 +158,12 @@ SCRIPT_CASES = [
      "perf_track.py: error: {d}/counters.csv:2: queries: '1.5' is not an integer", 2),
     ("perf-track-history-shape", ["perf_track.py", "export", "--history", "{d}/history.jsonl", "--format", "gab"],
      "perf_track.py: error: {d}/history.jsonl:1: figures[0].frames: \"2\" is not of type int", 2),
+    ("summarize-column-with-a-line-break", ["summarize.py", "{d}/nlcolumn"],
+     "summarize.py: error: {d}/nlcolumn/frames.csv:3: 'cast\\nms': 'x' is not a number", 2),
+    ("perf-track-history-half-timed", ["perf_track.py", "export", "--history", "{d}/halftimed.jsonl", "--format",
+                                       "bencher"],
+     "perf_track.py: error: {d}/halftimed.jsonl:1: figures[0]: cast_ms_median, cast_ms_mean, cast_ms_min, mrays_s "
+     "are all numbers or all null (a group that cast rays, or one that did not)", 2),
     ("fuzz-unknown-target", ["../scripts/fuzz.sh", "toml", "10"],
      "scripts/fuzz.sh: unknown target 'toml' (known: obj config signature summarize perf-track all)", 2),
     ("fuzz-bad-seconds", ["../scripts/fuzz.sh", "obj", "ten"],
@@ -212,7 +218,9 @@ def test_script_bad_input(oqbench, tmp_path, name, args, message, status):
     good = header + b"x,oq,primary,0,0,10,1.5\n"
     for d, csv_bytes, run_json in [("latin1", header + b"caf\xe9,oq,primary,0,0,10,1\n", None), ("nul", header + b"x\0\n", None),
                                    ("jsonlist", good, "[1, 2]"),
-                                   ("inftime", header + b"x,oq,primary,0,0,10,inf\n", None), ("jsonstatus", good, '{"status": 3}')]:
+                                   ("inftime", header + b"x,oq,primary,0,0,10,inf\n", None),
+                                   ("nlcolumn", header.replace(b"\n", b',"cast\nms"\n') + b"x,oq,primary,0,0,10,1,x\n",
+                                    None), ("jsonstatus", good, '{"status": 3}')]:
         (tmp_path / d).mkdir()
         (tmp_path / d / "frames.csv").write_bytes(csv_bytes)
         if run_json:
@@ -224,6 +232,12 @@ def test_script_bad_input(oqbench, tmp_path, name, args, message, status):
     (tmp_path / "history.jsonl").write_text(json.dumps({
         "revision": "abc", "dirty": False, "date_utc": "", "machine": "m", "hostname": "h", "gl_renderer": "",
         "case": "c", "run": "r", "figures": [{"method": "oq", "ray_type": "primary", "bounce": 0, "frames": "2"}]}) + "\n")
+    figure = {"method": "oq", "ray_type": "primary", "bounce": 0, "frames": 2, "rays_per_frame": 10.0,
+              "cast_ms_median": 1.0, "cast_ms_mean": 1.0, "cast_ms_min": None, "mrays_s": 0.01,
+              "min_hit_agreement": 1.0, "min_shadow_agreement": None, "min_psnr_db": None, "counters": {}}
+    (tmp_path / "halftimed.jsonl").write_text(json.dumps({
+        "revision": "abc", "dirty": False, "date_utc": "", "machine": "m", "hostname": "h", "gl_renderer": "",
+        "case": "c", "run": "r", "figures": [figure]}) + "\n")
     argv = [a.replace("{d}", str(tmp_path)) for a in args]
     script = [str(ROOT / "scripts" / argv[0][len("../scripts/"):])] if argv[0].endswith(".sh") else \
         [sys.executable, str(ROOT / "scripts" / argv[0])]
