@@ -144,14 +144,18 @@ def gate_workload(oqbench: str, scenes: pathlib.Path, work: pathlib.Path, env: d
     return rows, skipped, origin
 
 
+def read_text(path: pathlib.Path) -> str:
+    """summarize.read_text, with its errors as TrackError."""
+    try:
+        return summarize.read_text(path)
+    except summarize.InputError as e:
+        raise TrackError(str(e)) from None
+
+
 def read_rows(path: pathlib.Path) -> list[dict]:
     if not path.is_file():
         raise TrackError(f"{path}: no such baseline (write one with `perf_track.py gate --update`)")
-    try:
-        text = summarize.read_csv_text(path)
-    except summarize.InputError as e:
-        raise TrackError(str(e)) from None
-    reader = csv.DictReader(io.StringIO(text, newline=""))
+    reader = csv.DictReader(io.StringIO(read_text(path), newline=""))
     rows, seen = [], {}
     try:
         missing = [c for c in KEY if c not in (reader.fieldnames or [])]
@@ -499,11 +503,7 @@ def read_history(path: pathlib.Path) -> list[dict]:
     if not path.is_file():
         return []
     entries = []
-    try:
-        text = path.read_bytes().decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise TrackError(f"{path}: not UTF-8 text (byte {e.start})") from None
-    for n, line in enumerate(text.split("\n"), 1):
+    for n, line in enumerate(read_text(path).split("\n"), 1):
         if not line.strip():
             continue
         try:

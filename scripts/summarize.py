@@ -90,29 +90,25 @@ def _number(text: str, column: str, where: str) -> float | int | None:
     return value
 
 
-# The scalars of run.json that the scripts print, and the JSON type each must have where present
-# ("a.b": key b of object a; "": the document). Its objects are read through obj(): one of
-# another type counts as absent.
-META_SHAPE = {"": dict, "status": str, "frames_done": int, "frames_planned": int, "started_utc": str,
-              "updated_utc": str}
+# The top-level scalars of run.json that the scripts print, and the JSON type each must have where
+# present. Its objects are read through obj(): one of another type counts as absent.
+META_SHAPE = {"status": str, "frames_done": int, "frames_planned": int, "started_utc": str, "updated_utc": str}
+JSON_TYPE_NAMES = {dict: "an object", str: "a string", int: "an integer"}
 
 
 def check_meta(meta, where) -> None:
-    """InputError unless run.json's parts that the scripts read have the types of META_SHAPE."""
+    """InputError unless run.json is an object whose scalars have the types of META_SHAPE."""
+    if not isinstance(meta, dict):
+        raise InputError(f"{where}: the document: expected an object, not {type(meta).__name__}")
     for key, kind in META_SHAPE.items():
-        node = meta
-        for part in key.split(".") if key else []:
-            node = node.get(part) if isinstance(node, dict) else None
-        if node is None and key:
-            continue
-        if not isinstance(node, kind) or (kind is int and isinstance(node, bool)):
-            name = {dict: "an object", str: "a string", int: "an integer"}[kind]
-            raise InputError(f"{where}: {key or 'the document'}: expected {name}, not {type(node).__name__}")
+        value = meta.get(key)
+        if value is not None and (not isinstance(value, kind) or (kind is int and isinstance(value, bool))):
+            raise InputError(f"{where}: {key}: expected {JSON_TYPE_NAMES[kind]}, not {type(value).__name__}")
 
 
-def read_csv_text(path: pathlib.Path) -> str:
-    """A CSV file's text; InputError naming the file (and line) when it is not UTF-8 or holds a NUL
-    byte, which the csv module would pass on or fail on without saying where."""
+def read_text(path: pathlib.Path) -> str:
+    """A CSV or JSON-lines file's text; InputError naming the file and line when it is not UTF-8 or
+    holds a NUL byte, which the csv and json modules would pass on or fail on without saying where."""
     data = path.read_bytes()
     try:
         text = data.decode("utf-8")
@@ -140,7 +136,7 @@ def load_run(path: str | pathlib.Path) -> Run:
         except (json.JSONDecodeError, UnicodeDecodeError) as e:
             raise InputError(f"{json_path}: not valid JSON ({e})") from None
         check_meta(meta, json_path)
-    reader = csv.reader(io.StringIO(read_csv_text(csv_path), newline=""))
+    reader = csv.reader(io.StringIO(read_text(csv_path), newline=""))
     try:
         header = next(reader, None)
         if not header:

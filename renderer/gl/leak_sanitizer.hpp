@@ -7,21 +7,22 @@
 // (tests/lsan.supp) can match. So under the sanitizer the displays stay initialized until the
 // process ends, which keeps those blocks reachable; every other build terminates a display when its
 // last context goes.
+
+// gcc defines __SANITIZE_ADDRESS__; clang answers __has_feature (LeakSanitizer alone included).
+#if defined(__SANITIZE_ADDRESS__)
+#define OQ_LEAK_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(leak_sanitizer)
+#define OQ_LEAK_SANITIZER 1
+#endif
+#endif
+
 namespace oqbench {
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(leak_sanitizer)
+#ifdef OQ_LEAK_SANITIZER
 inline constexpr bool kLeakSanitizer = true;
-#define OQ_HAVE_LEAK_SANITIZER_FLAG 1
-#endif
-#endif
-#if !defined(OQ_HAVE_LEAK_SANITIZER_FLAG) && defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kLeakSanitizer = true;
-#define OQ_HAVE_LEAK_SANITIZER_FLAG 1
-#endif
-#ifndef OQ_HAVE_LEAK_SANITIZER_FLAG
+#else
 inline constexpr bool kLeakSanitizer = false;
 #endif
-#undef OQ_HAVE_LEAK_SANITIZER_FLAG
 
 }  // namespace oqbench

@@ -17,10 +17,9 @@ fs::path make_scratch() {
       env && *env ? fs::path(env) : (fs::is_directory("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path());
   std::string tmpl = (base / "oqbench-fuzz-XXXXXX").string();
   if (!mkdtemp(tmpl.data())) throw std::runtime_error("fuzz: cannot make a scratch folder under " + base.string());
-  static const fs::path dir = tmpl;
   std::atexit([] {
     std::error_code ec;
-    fs::remove_all(dir, ec);
+    fs::remove_all(scratch_dir(), ec);
   });
   return tmpl;
 }
