@@ -6,6 +6,7 @@
 #include "renderer/camera/orbit_path.hpp"
 #include "renderer/camera/static_path.hpp"
 #include "renderer/camera/view_sequence_path.hpp"
+#include "renderer/core/coordinate_range.hpp"
 
 #include <fmt/format.h>
 
@@ -228,6 +229,16 @@ std::unique_ptr<CameraPath> parse_camera_config(ConfigTable& t, const CameraPose
 
 std::unique_ptr<CameraPath> default_camera_path(const CameraPose& pose, int frames) {
   return std::make_unique<StaticPath>(pose, frames);
+}
+
+void check_camera_range(const CameraPath& path, const std::string& where) {
+  for (int f = 0; f < path.frames(); ++f) {
+    const glm::vec3 p = path.at(f).position;
+    if (!within_coordinate_range(p))
+      throw InputError(fmt::format("{}: camera: the position in frame {} ({:.3g}, {:.3g}, {:.3g}) is beyond "
+                                   "+-{:.0e}, the range within which every ray stays valid for Embree",
+                                   where, f, p.x, p.y, p.z, double(kMaxCoordinate)));
+  }
 }
 
 }  // namespace oqbench

@@ -20,6 +20,10 @@ namespace oqbench {
 std::unique_ptr<CameraPath> parse_camera_config(ConfigTable& camera_table, const CameraPose& defaults);
 std::unique_ptr<CameraPath> parse_camera_config(ConfigTable& camera_table);
 
+// Throws InputError "<where>: camera: the position in frame N (...) is beyond +-1e17, ..." for
+// the first frame whose position is outside kMaxCoordinate (renderer/core/coordinate_range.hpp).
+void check_camera_range(const CameraPath& path, const std::string& where);
+
 // For a scene whose config has no [camera] section: `pose` (e.g. a scene's built-in view) repeated.
 std::unique_ptr<CameraPath> default_camera_path(const CameraPose& pose, int frames);
 

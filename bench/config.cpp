@@ -2,6 +2,7 @@
 
 #include "bench/config_table.hpp"
 #include "bench/oq_config.hpp"
+#include "reference/embree_device.hpp"
 #include "renderer/core/errors.hpp"
 
 #include <fmt/format.h>
@@ -162,7 +163,11 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
     c.reference.embree_robust = t->get_bool("embree_robust", c.reference.embree_robust);
     c.reference.truth_bvh.max_leaf_triangles =
         int(t->get_int("truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles, 1, 1 << 20));
+    c.reference.embree_isa = t->get_choice("embree_isa", c.reference.embree_isa, embree_isa_names());
     t->finish();
+    if (!cpu_supports_embree_isa(c.reference.embree_isa))
+      t->fail("embree_isa", fmt::format("this CPU does not run Embree's '{}' kernels (it runs up to '{}')",
+                                        c.reference.embree_isa, cpu_embree_isa()));
   }
   for (const char* s : {"camera", "shading", "oq", "gl"})
     if (const toml::table* t = doc[s].as_table()) {

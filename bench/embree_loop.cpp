@@ -3,6 +3,7 @@
 #include "bench/camera_config.hpp"
 #include "bench/config_table.hpp"
 #include "bench/scene_source.hpp"
+#include "reference/embree_device.hpp"
 #include "reference/embree_scene.hpp"
 #include "reference/ftz_daz.hpp"
 #include "reference/screen_tiles.hpp"
@@ -75,7 +76,8 @@ EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repe
   toml::table camera_table = config.camera;
   ConfigTable camera_reader(camera_table, "camera", config.file, config.positions.get());
   const auto path = parse_camera_config(camera_reader, default_pose(config.scene, scene));
-  const EmbreeScene embree(scene, config.reference.embree_robust);
+  check_camera_range(*path, config_location(config.file, config.positions.get(), "camera"));
+  const EmbreeScene embree(scene, config.reference.embree_robust, embree_device(config.reference.embree_isa));
 
   EmbreeLoopResult r;
   const double s = config.render.resolution_scale;

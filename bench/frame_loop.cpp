@@ -22,6 +22,7 @@
 #include "renderer/whitted/whitted_render.hpp"
 #include "renderer/whitted/whitted_tracer.hpp"
 #include "reference/reference_casters.hpp"
+#include "renderer/core/coordinate_range.hpp"
 #include "renderer/core/errors.hpp"
 #include "renderer/core/stopwatch.hpp"
 #include "renderer/core/secondary_rays.hpp"
@@ -110,6 +111,7 @@ class BenchmarkRun {
   void check_methods() const;
   void load_scene();
   void plan_rays();
+  void check_coordinate_range() const;
   void check_memory();
   void open_output();
   // From here on a failure is recorded in run.json.
@@ -240,6 +242,7 @@ void BenchmarkRun::plan_rays() {
   ConfigTable camera_reader(camera_table, "camera", config_.file, config_.positions.get());
   path_ = parse_camera_config(camera_reader, default_pose(config_.scene, scene_));
   frames_ = path_->frames();
+  check_coordinate_range();
   result_.frames_planned = frames_;
   full_width_ = config_.render.width;
   full_height_ = config_.render.height;
@@ -269,6 +272,19 @@ void BenchmarkRun::plan_rays() {
                         run.ray_offset_scale != exact.ray_offset_scale || run.max_depth != exact.max_depth ||
                         run.min_throughput != exact.min_throughput || run.refract_exits != exact.refract_exits;
   if (separate_reference_) reference_tracer_.emplace(scene_, optics, light_, exact);
+}
+
+// The camera's position in every frame and the light within kMaxCoordinate (the scene's vertices
+// are checked when it loads), so that no ray Embree is given can fail its validity assertion.
+void BenchmarkRun::check_coordinate_range() const {
+  const auto where = [this](std::string_view key) {
+    return config_location(config_.file, config_.positions.get(), key);
+  };
+  if (!within_coordinate_range(light_))
+    throw InputError(fmt::format("{}: scene.light ({:.3g}, {:.3g}, {:.3g}) is beyond +-{:.0e}, the range within "
+                                 "which every ray stays valid for Embree",
+                                 where("scene.light"), light_.x, light_.y, light_.z, double(kMaxCoordinate)));
+  check_camera_range(*path_, where("camera"));
 }
 
 // The memory estimate against what this process may use (bench/memory_estimate.hpp): a run that

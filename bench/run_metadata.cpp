@@ -4,6 +4,7 @@
 
 #include "bench/csv_schema.hpp"
 #include "bench/system_info.hpp"
+#include "reference/embree_device.hpp"
 #include "reference/reference_casters.hpp"
 
 #include <ctime>
@@ -53,6 +54,7 @@ toml::table resolved_config(const BenchConfig& c) {
                                          {"deep_reference", c.run.deep_reference},
                                          {"reference_depth", c.run.reference_depth}}},
                      {"reference", toml::table{{"embree_robust", c.reference.embree_robust},
+                                               {"embree_isa", c.reference.embree_isa},
                                                {"truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles}}},
                      {"camera", c.camera},
                      {"oq", c.oq},
@@ -73,7 +75,14 @@ RunMetadata::RunMetadata(const BenchConfig& config, const Scene& scene, const Sc
                                      {"memory_gib", sys.memory_gib},
                                      {"os", sys.os},
                                      {"hostname", sys.hostname}});
-  doc_.insert("libraries", toml::table{{"embree", embree_version()}});
+  toml::array native;
+  for (int w : {1, 4, 8, 16})
+    if (embree_native_width(embree_device(config.reference.embree_isa), w)) native.push_back(w);
+  doc_.insert("libraries", toml::table{{"embree", embree_version()},
+                                       {"embree_isa", config.reference.embree_isa},
+                                       {"embree_isa_used", resolved_embree_isa(config.reference.embree_isa)},
+                                       {"embree_cpu_isa", cpu_embree_isa()},
+                                       {"embree_native_packet_widths", native}});
   doc_.insert("config", resolved_config(config));
   doc_.insert("scene", toml::table{{"name", scene.name},
                                    {"source", scene.source},

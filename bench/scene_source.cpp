@@ -2,6 +2,7 @@
 
 #include "renderer/scene/default_room.hpp"
 #include "renderer/scene/obj_loader.hpp"
+#include "renderer/core/coordinate_range.hpp"
 #include "renderer/core/errors.hpp"
 
 #include <fmt/format.h>
@@ -28,6 +29,13 @@ Scene load_scene(const SceneConfig& config, SceneStats* stats) {
         fmt::format("{}: the scene has no triangle of non-zero area ({} triangles, {} degenerate): "
                     "nothing for a ray to hit",
                     config.resolved.string(), st.triangles, st.degenerate_triangles));
+  if (!within_coordinate_range(st.bounds.lo) || !within_coordinate_range(st.bounds.hi))
+    throw InputError(fmt::format(
+        "{}: the scene's coordinates reach {:.3g}, beyond +-{:.0e}, the range within which every ray stays valid "
+        "for Embree (bounds ({:.3g}, {:.3g}, {:.3g}) - ({:.3g}, {:.3g}, {:.3g})); scale or move the scene",
+        builtin(config) ? config.path : config.resolved.string(),
+        std::max(max_abs_coordinate(st.bounds.lo), max_abs_coordinate(st.bounds.hi)), double(kMaxCoordinate),
+        st.bounds.lo.x, st.bounds.lo.y, st.bounds.lo.z, st.bounds.hi.x, st.bounds.hi.y, st.bounds.hi.z));
   if (stats) *stats = st;
   return s;
 }

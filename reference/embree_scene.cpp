@@ -14,24 +14,24 @@ namespace {
 // thread's first TBB call, oneTBB creates the thread's implicit arena right then and captures
 // FTZ/DAZ into it, and every later TBB task the thread starts (the ground truth's, the harness's)
 // would run with them. So the thread enters TBB once before, in IEEE mode.
-void commit(RTCScene scene) {
+void commit(RTCDevice device, RTCScene scene) {
   tbb::this_task_arena::isolate([] {});
   rtcCommitScene(scene);
-  check_embree("scene build");
+  check_embree(device, "scene build");
 }
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(const Scene& scene, bool robust) : triangles_(scene.triangle_count()) {
-  RTCDevice device = embree_device();
+EmbreeScene::EmbreeScene(const Scene& scene, bool robust, RTCDevice device)
+    : device_(device), triangles_(scene.triangle_count()) {
   scene_ = rtcNewScene(device);
-  check_embree("rtcNewScene");
+  check_embree(device, "rtcNewScene");
   if (robust) rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
 
   const std::size_t n = triangles_;
   if (n == 0) {  // nothing to hit
-    commit(scene_);
+    commit(device, scene_);
     return;
   }
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -40,7 +40,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, bool robust) : triangles_(scene.tri
       rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
   auto* idx = static_cast<unsigned*>(
       rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
-  check_embree("geometry buffers");
+  check_embree(device, "geometry buffers");
   for (std::size_t i = 0; i < 3 * n; ++i) {
     v[3 * i + 0] = scene.positions[i].x;
     v[3 * i + 1] = scene.positions[i].y;
@@ -57,7 +57,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, bool robust) : triangles_(scene.tri
   rtcCommitGeometry(geom);
   rtcAttachGeometryByID(scene_, geom, 0);
   rtcReleaseGeometry(geom);
-  commit(scene_);
+  commit(device, scene_);
 }
 
 EmbreeScene::~EmbreeScene() {
@@ -65,12 +65,15 @@ EmbreeScene::~EmbreeScene() {
 }
 
 EmbreeScene::EmbreeScene(EmbreeScene&& other) noexcept
-    : scene_(std::exchange(other.scene_, nullptr)), triangles_(other.triangles_), degenerate_(other.degenerate_) {}
+    : scene_(std::exchange(other.scene_, nullptr)),
+      device_(other.device_),
+      triangles_(other.triangles_), degenerate_(other.degenerate_) {}
 
 EmbreeScene& EmbreeScene::operator=(EmbreeScene&& other) noexcept {
   if (this != &other) {
     if (scene_) rtcReleaseScene(scene_);
     scene_ = std::exchange(other.scene_, nullptr);
+    device_ = other.device_;
     triangles_ = other.triangles_;
     degenerate_ = other.degenerate_;
   }

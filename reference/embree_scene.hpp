@@ -14,9 +14,9 @@ namespace oqbench {
 class EmbreeScene {
  public:
   EmbreeScene() = default;
-  // Builds and commits; throws std::runtime_error. robust: RTC_SCENE_FLAG_ROBUST (see
-  // EmbreeCaster).
-  EmbreeScene(const Scene& scene, bool robust);
+  // Builds and commits on `device` (embree_device(isa)); throws std::runtime_error. robust:
+  // RTC_SCENE_FLAG_ROBUST (see EmbreeCaster).
+  EmbreeScene(const Scene& scene, bool robust, RTCDevice device);
   ~EmbreeScene();
   EmbreeScene(EmbreeScene&& other) noexcept;
   EmbreeScene& operator=(EmbreeScene&& other) noexcept;
@@ -24,11 +24,13 @@ class EmbreeScene {
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
   RTCScene handle() const { return scene_; }
+  RTCDevice device() const { return device_; }
   std::size_t triangles() const { return triangles_; }
   std::size_t degenerate() const { return degenerate_; }
 
  private:
   RTCScene scene_ = nullptr;
+  RTCDevice device_ = nullptr;
   std::size_t triangles_ = 0;
   std::size_t degenerate_ = 0;
 };

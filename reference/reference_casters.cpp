@@ -13,10 +13,11 @@ std::vector<std::string> reference_caster_names() {
 
 std::unique_ptr<RayCaster> make_reference_caster(std::string_view name, const ReferenceOptions& options) {
   const bool robust = options.embree_robust;
-  if (name == "embree-single") return std::make_unique<EmbreeCaster>(1, robust);
-  if (name == "embree-packet4") return std::make_unique<EmbreeCaster>(4, robust);
-  if (name == "embree-packet8") return std::make_unique<EmbreeCaster>(8, robust);
-  if (name == "embree-packet16") return std::make_unique<EmbreeCaster>(16, robust);
+  const std::string& isa = options.embree_isa;
+  if (name == "embree-single") return std::make_unique<EmbreeCaster>(1, robust, isa);
+  if (name == "embree-packet4") return std::make_unique<EmbreeCaster>(4, robust, isa);
+  if (name == "embree-packet8") return std::make_unique<EmbreeCaster>(8, robust, isa);
+  if (name == "embree-packet16") return std::make_unique<EmbreeCaster>(16, robust, isa);
   if (name == "truth") return std::make_unique<TruthCaster>(options.truth_bvh);
   std::string known;
   for (const auto& n : reference_caster_names()) known += (known.empty() ? "" : ", ") + n;

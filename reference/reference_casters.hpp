@@ -17,6 +17,9 @@ struct ReferenceOptions {
   // Embree's RTC_SCENE_FLAG_ROBUST (see EmbreeCaster): correct at the extremes, up to ~30%
   // slower; false = Embree's default mode.
   bool embree_robust = true;
+  // The Embree device's ISA (embree_device.hpp): "auto" (the CPU's best) or "sse2", "sse4.2",
+  // "avx", "avx2", "avx512", to run a narrower ISA's kernels on any machine.
+  std::string embree_isa = "auto";
   // The ground truth's BVH.
   BvhBuildParams truth_bvh;
 };

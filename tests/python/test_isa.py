@@ -1,0 +1,132 @@
+"""The main job under each Embree ISA ([reference] embree_isa), end to end, and the inputs Embree
+cannot take. The default job (every method, every ray type and the OQ method's frame, 2 frames at
+64x48) runs under SSE4.2, AVX2 and the CPU's own ISA, so that a machine with AVX-512 also proves
+the paths of one without it (where Embree emulates 16-wide packets as two 8-wide halves, and where
+uninitialised packet lanes once aborted every run); every row is checked against the ground truth.
+The C++ side (every width and ray type under every ISA the CPU runs) is tests/bench/embree_isa_test.cpp."""
+import csv
+import json
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+METHODS = ["oq", "embree-single", "embree-packet4", "embree-packet8", "embree-packet16", "truth"]
+RAY_TYPES = ["primary", "shadow", "reflection", "refraction", "frame"]
+JOB = ["--set", "render.width=64", "--set", "render.height=48", "--set", "camera.frames=2", "--no-progress",
+       "--set", "run.methods=" + json.dumps(METHODS), "--set", "run.ray_types=" + json.dumps(RAY_TYPES)]
+
+
+def cpu_flags():
+    for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
+        if line.startswith("flags"):
+            return set(line.split(":", 1)[1].split())
+    return set()
+
+
+def has_avx512():
+    return {"avx512f", "avx512dq", "avx512cd", "avx512bw", "avx512vl"} <= cpu_flags()
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.mark.parametrize("isa", ["sse4.2", "avx2", "auto"])
+def test_default_job_under_each_isa(run, tmp_path, isa):
+    out = tmp_path / "out"
+    p = run(*JOB, "--set", f'reference.embree_isa="{isa}"', "--out", out)
+    assert p.returncode == 0, p.stderr
+    meta = json.loads((out / "run.json").read_text())
+    assert meta["status"] == "complete" and meta["frames_done"] == 2
+    lib = meta["libraries"]
+    assert lib["embree_isa"] == isa and meta["config"]["reference"]["embree_isa"] == isa
+    used = lib["embree_isa_used"]
+    assert used == (lib["embree_cpu_isa"] if isa == "auto" else isa)
+    native = lib["embree_native_packet_widths"]
+    assert native == {"sse4.2": [1, 4], "avx2": [1, 4, 8], "avx512": [1, 4, 8, 16]}[used]
+    for name, width in (("embree-single", 1), ("embree-packet4", 4), ("embree-packet8", 8), ("embree-packet16", 16)):
+        m = meta["methods"][name]
+        assert m["description"]["embree_isa"] == isa
+        assert m["build_info"]["embree_packet_native"] == (1.0 if width in native else 0.0), name
+        kernel = max(w for w in native if w <= width)
+        assert m["build_info"]["embree_kernel_width"] == kernel, name
+        if width > 1:
+            want = f"{width}-wide packets, native" if kernel == width else \
+                f"{width}-wide packets, emulated as {width // kernel} x {kernel}-wide"
+            assert m["description"]["embree_packets"] == want
+
+    rows = read_csv(out / "frames.csv")
+    # Every method and ray type, every bounce of the room's plan (reflection and refraction to
+    # bounce 2, their shadow rays to 3), in both frames; the frame is the OQ method's alone.
+    keys = {(r["method"], r["ray_type"], r["bounce"], r["frame"]) for r in rows}
+    for frame in ("0", "1"):
+        for m in METHODS:
+            assert (m, "primary", "0", frame) in keys
+            for b in ("0", "1", "2"):
+                assert (m, "reflection", b, frame) in keys and (m, "refraction", b, frame) in keys, (m, b)
+            for b in ("0", "1", "2", "3"):
+                assert (m, "shadow", b, frame) in keys, (m, b)
+        assert ("oq", "frame", "0", frame) in keys
+    assert len(rows) == 2 * (6 * 11 + 1)
+    for r in rows:
+        what = (isa, r["method"], r["ray_type"], r["bounce"], r["frame"])
+        assert int(r["rays"]) > 0, what
+        if r["ray_type"] == "frame":
+            # measured 1 and 1 at 64x48 (the frame path's lit decisions against truth's)
+            assert float(r["frame_shadow_agreement"]) >= 0.9996, what
+            assert float(r["frame_shadow_agreement_exact"]) >= 0.9996, what
+            assert float(r["psnr_db"]) >= 55, what  # measured 58.7 dB (the GPU's float shading)
+            continue
+        if r["ray_type"] == "shadow":
+            assert float(r["shadow_agreement"]) >= 0.9996, what  # measured 1.0: one ray of 3,072 allowed
+        else:
+            assert float(r["hit_agreement"]) >= 0.9996, what  # measured 1.0
+        assert float(r["psnr_db"]) >= 130, what  # measured 136.6 dB (SSE4.2) to 138.7 dB (AVX2)
+
+
+def test_unknown_isa_and_one_this_cpu_lacks(run, tmp_path):
+    p = run("--set", 'reference.embree_isa="avx512skx"', "--out", tmp_path / "a")
+    assert p.returncode == 2
+    assert p.stderr.strip() == ("oqbench: error: <builtin>:1:5: reference.embree_isa: 'avx512skx' is not one of: "
+                                "auto, sse2, sse4.2, avx, avx2, avx512")
+    assert not (tmp_path / "a").exists()
+    if has_avx512():
+        pytest.skip("this CPU runs avx512: no ISA left that it lacks")
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('[scene]\npath = "builtin:default-room"\n[reference]\nembree_isa = "avx512"\n')
+    p = run("run", cfg, "--out", tmp_path / "b")
+    assert p.returncode == 2
+    line = p.stderr.strip()
+    assert "\n" not in line
+    assert line.startswith(f"oqbench: error: {cfg}:4:14: reference.embree_isa: this CPU does not run Embree's "
+                           "'avx512' kernels (it runs up to '"), line
+
+
+def test_coordinates_beyond_what_embree_takes(run, tmp_path):
+    """A scene vertex, the light or a camera position beyond 1e17 is refused before anything is
+    cast (Embree's assertion on a ray's origin or direction beyond 1.8e18 would abort)."""
+    obj = tmp_path / "far.obj"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 3e20\nf 1 2 3\nf 1 2 4\n")
+    cfg = tmp_path / "far.toml"
+    cfg.write_text(f'[scene]\npath = "{obj}"\n')
+    p = run("run", cfg, "--out", tmp_path / "a")
+    assert p.returncode == 2, p.stderr
+    assert p.stderr.strip().startswith(f"oqbench: error: {obj}: the scene's coordinates reach 3e+20, beyond +-1e+17")
+    assert not (tmp_path / "a").exists()
+
+    p = run("--set", "scene.light=[0.0, -2e17, 0.0]", "--out", tmp_path / "b")
+    assert p.returncode == 2
+    assert p.stderr.strip() == ("oqbench: error: <builtin>:1:5: scene.light (0, -2e+17, 0) is beyond +-1e+17, the "
+                                "range within which every ray stays valid for Embree")
+
+    cam = tmp_path / "cam.toml"
+    cam.write_text('[scene]\npath = "builtin:default-room"\n[camera]\ntype = "keyframes"\nframes = 3\n'
+                   '[[camera.keyframes]]\ntime = 0\nposition = [0.0, 1.0, 3.0]\nlook_at = [0.0, 1.0, 0.0]\n'
+                   '[[camera.keyframes]]\ntime = 1\nposition = [0.0, 1.0, 4e17]\nlook_at = [0.0, 1.0, 0.0]\n')
+    p = run("run", cam, "--out", tmp_path / "c")
+    assert p.returncode == 2, p.stderr
+    line = p.stderr.strip()
+    assert line.startswith(f"oqbench: error: {cam}:3:1: camera: the position in frame 1 "), line
+    assert line.endswith("is beyond +-1e+17, the range within which every ray stays valid for Embree"), line
