@@ -29,8 +29,9 @@ from dataclasses import dataclass, field
 
 REFERENCE_METHOD = "embree-packet16"  # the ratio column compares every method with this one
 
-# frames.csv columns that are not pass times or counters (bench/csv_schema.cpp).
-TEXT_COLUMNS = ("scene", "method", "ray_type", "clock")
+# frames.csv columns that are not pass times or counters (bench/csv_schema.cpp). Every text column of
+# docs/output.md's table is here: any other cell is read as a number.
+TEXT_COLUMNS = ("scene", "method", "ray_type", "clock", "note")
 INT_COLUMNS = ("bounce", "frame", "width", "height", "rays", "hits")
 FLOAT_COLUMNS = ("cast_ms", "wall_ms", "mrays_s", "build_ms", "hit_agreement", "triangle_agreement",
                  "shadow_agreement", "rmse", "psnr_db")
@@ -46,7 +47,10 @@ LEADING_FIELDS = ("scene", "method", "ray_type", "bounce", "clock", "width", "he
                   "mrays_s", "vs_" + REFERENCE_METHOD, "build_ms",
                   "min_hit_agreement", "min_triangle_agreement", "min_shadow_agreement", "min_psnr_db")
 TEMPORAL_FIELDS = ("first_frame_queries", "later_queries_mean", "first_frame_cast_ms", "later_cast_ms_mean")
-TRAILING_FIELDS = ("note",)  # "0 rays: <the ray plan's reason>" for a ray type that was not cast
+# "0 rays: <the ray plan's reason>" for a ray type that was not cast; run.json's description of an
+# Embree method's packets ("16-wide packets, emulated as 2 x 8-wide"; empty for other methods and
+# runs written before it).
+TRAILING_FIELDS = ("note", "embree_packets")
 
 
 class InputError(Exception):
@@ -196,9 +200,48 @@ def ray_plan_entry(meta: dict, ray_type: str) -> dict:
     return entry if isinstance(entry, dict) else {}
 
 
-def not_cast_note(meta: dict, ray_type: str) -> str:
-    reason = ray_plan_entry(meta, ray_type).get("reason") or "the scene cannot produce them"
+def not_cast_note(meta: dict, ray_type: str, rows: list[dict] = ()) -> str:
+    """"0 rays: <reason>": the ray plan's reason, else the rows' own `note` cell (a run.json
+    without a ray plan), else a generic one."""
+    reason = (ray_plan_entry(meta, ray_type).get("reason")
+              or next((r["note"] for r in rows if r.get("note")), None) or "the scene cannot produce them")
     return f"0 rays: {reason}"
+
+
+def _number_or_none(value) -> float | None:
+    return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else None
+
+
+def packet_emulation(meta: dict, method: str) -> str | None:
+    """"emulated 2x8" when run.json says that `method`'s packet width has no native kernel on the
+    Embree device that ran it (methods.<m>.build_info.embree_packet_native = 0): Embree cast each
+    packet as narrower ones, of embree_kernel_width lanes. None for a native width, a method that
+    is not an Embree packet tracer, and runs written before these fields."""
+    info = obj(obj(obj(meta.get("methods")).get(method)).get("build_info"))
+    native = _number_or_none(info.get("embree_packet_native"))
+    if native is None or native != 0:
+        return None
+    width = _number_or_none(info.get("embree_packet_width"))
+    if width is None and method.startswith("embree-packet") and method[len("embree-packet"):].isdigit():
+        width = float(method[len("embree-packet"):])
+    kernel = _number_or_none(info.get("embree_kernel_width"))
+    if width and kernel and kernel >= 1 and width > kernel and width % kernel == 0:
+        return f"emulated {int(width // kernel)}x{int(kernel)}"
+    return f"emulated on {int(kernel)}-wide kernels" if kernel and kernel >= 1 else "emulated"
+
+
+def method_label(meta: dict, method: str) -> str:
+    """The method as a table names it: "embree-packet16 (emulated 2x8)" where its packets were
+    emulated, else the method's name (the machine-readable key, as in frames.csv)."""
+    emulation = packet_emulation(meta, method)
+    return f"{method} ({emulation})" if emulation else method
+
+
+def embree_packets(meta: dict, method: str) -> str | None:
+    """run.json's methods.<m>.description.embree_packets (e.g. "16-wide packets, emulated as 2 x
+    8-wide"), None where absent."""
+    text = obj(obj(obj(meta.get("methods")).get(method)).get("description")).get("embree_packets")
+    return text if isinstance(text, str) and text else None
 
 
 def _group_order(rows: list[dict]):
@@ -233,11 +276,12 @@ def summarize_run(run: Run, skip_frames: int = 0) -> list[dict]:
                              f"{scene}/{method}/{ray_type} bounce {bounce} ({len(all_rows)} frames)")
         rec = {name: None for name in summary_fields(run)}
         rec.update({"scene": scene, "method": method, "ray_type": ray_type, "bounce": bounce,
-                    "width": rows[0].get("width"), "height": rows[0].get("height")})
+                    "width": rows[0].get("width"), "height": rows[0].get("height"),
+                    "embree_packets": embree_packets(run.meta, method)})
         cast_rows = [r for r in rows if r.get("clock") != NOT_CAST_CLOCK]
         if not cast_rows:
             rec.update({"clock": NOT_CAST_CLOCK, "frames": len(rows), "rays_per_frame": 0,
-                        "build_ms": _mean(_present(rows, "build_ms")), "note": not_cast_note(run.meta, ray_type)})
+                        "build_ms": _mean(_present(rows, "build_ms")), "note": not_cast_note(run.meta, ray_type, rows)})
             records.append(rec)
             continue
         rows = cast_rows
@@ -359,8 +403,12 @@ def header_lines(run: Run) -> list[tuple[str, str]]:
             text += " (software renderer: not GPU timings)"
         lines.append(("GL", text))
     libs = obj(meta.get("libraries"))
-    if libs:
-        lines.append(("libraries", ", ".join(f"{k} {v}" for k, v in sorted(libs.items()))))
+    versions = {k: v for k, v in libs.items() if k not in EMBREE_DEVICE_KEYS}
+    if versions:
+        lines.append(("libraries", ", ".join(f"{k} {v}" for k, v in sorted(versions.items()))))
+    embree = embree_line(meta)
+    if embree:
+        lines.append(("embree", embree))
     sc = obj(meta.get("scene"))
     if sc:
         tris = sc.get("triangles")
@@ -373,6 +421,28 @@ def header_lines(run: Run) -> list[tuple[str, str]]:
     if oq_config:
         lines.append(("[oq]", ", ".join(f"{k}={v}" for k, v in sorted(oq_config.items()))))
     return lines
+
+
+# run.json's libraries entries that describe the Embree device rather than a library's version.
+EMBREE_DEVICE_KEYS = ("embree_isa", "embree_isa_used", "embree_cpu_isa", "embree_native_packet_widths")
+
+
+def embree_line(meta: dict) -> str | None:
+    """The Embree device of the run: the ISA used (and asked for), the native packet widths, and
+    each method whose packets were emulated; None for runs without these fields."""
+    libs = obj(meta.get("libraries"))
+    parts = []
+    if libs.get("embree_isa_used") or libs.get("embree_isa"):
+        asked = ([f"embree_isa = {libs['embree_isa']}"] if libs.get("embree_isa") else []) + \
+                ([f"the CPU's: {libs['embree_cpu_isa']}"] if libs.get("embree_cpu_isa") else [])
+        parts.append(f"ISA {libs.get('embree_isa_used') or '?'}" + (f" ({', '.join(asked)})" if asked else ""))
+    widths = libs.get("embree_native_packet_widths")
+    if isinstance(widths, list) and widths:
+        parts.append("native packet widths " + ", ".join(str(w) for w in widths))
+    for method in obj(meta.get("methods")):
+        if packet_emulation(meta, method):
+            parts.append(f"{method}: {embree_packets(meta, method) or packet_emulation(meta, method)}")
+    return "; ".join(parts) or None
 
 
 def _bounces(entry: dict) -> str:
@@ -482,20 +552,34 @@ TEMPORAL_COLUMNS = KEY_COLUMNS + [
     ("ms later/f0", "ratio", ">", _ratio("later_cast_ms_mean", "first_frame_cast_ms"))]
 
 
+def emulation_text(emulation: str) -> str:
+    """"emulated 2x8" -> "emulated as 2 x 8-wide packets" (other forms as they are)."""
+    count, x, kernel = emulation.removeprefix("emulated ").partition("x")
+    return f"emulated as {count} x {kernel}-wide packets" if x and count.isdigit() and kernel.isdigit() else emulation
+
+
 def tables(records: list[dict], run: Run) -> list[tuple[str, list[str], list[str], list[list[str]]]]:
     """(title, headers, alignments, rows) for every table worth printing: the main one, and the
     pass, counter and temporal-coherence ones where some method reports those figures."""
     out = []
+    # An Embree method whose packets were emulated is named so ("embree-packet16 (emulated 2x8)"):
+    # a row that says 16-wide measured two 8-wide halves on such a machine.
+    labels = {r["method"]: method_label(run.meta, r["method"]) for r in records}
 
     def table(title, columns, recs):
+        columns = [(h, k, a, (lambda rec: labels.get(rec["method"], rec["method"])) if h == "method" else get)
+                   for h, k, a, get in columns]
         rows = [[fmt_value(get(r), kind) for _, kind, _, get in columns] for r in recs]
         out.append((title, [c[0] for c in columns], [c[2] for c in columns], rows))
 
     # Columns of figures that no record has (runs from before triangle agreement) are left out.
     main = [c for c in MAIN_COLUMNS if c[0] != "tri agree" or _has(records, "min_triangle_agreement")]
     main += [("note", "text", "<", lambda rec: rec.get("note") or "")] if _has(records, "note") else []
+    emulated = packet_emulation(run.meta, REFERENCE_METHOD)
     table("Ray casting (cast time per frame; MRays/s = sum of rays / sum of cast time; "
-          f"vs p16 = MRays/s relative to {REFERENCE_METHOD} on the same rays: ray type and bounce)", main, records)
+          f"vs p16 = MRays/s relative to {REFERENCE_METHOD} on the same rays: ray type and bounce"
+          + (f"; {REFERENCE_METHOD} was {emulation_text(emulated)} on this machine" if emulated else "") + ")",
+          main, records)
     passes = [c for c in run.pass_columns if _has(records, c)]
     if passes:
         cols = KEY_COLUMNS + [(c[len("pass_"):-len("_ms")], "ms", ">", _get(c)) for c in passes]

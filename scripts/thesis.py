@@ -205,6 +205,35 @@ def first_run_json(sweep_dir: pathlib.Path) -> dict:
     return {}
 
 
+def point_run_json(sweep_dir: pathlib.Path, row: dict) -> dict:
+    """The run.json of the sweep point a sweep.csv row came from ({} when unreadable)."""
+    try:
+        meta = json.loads((sweep_dir / row.get("point", "") / "run.json").read_text())
+    except (OSError, ValueError):
+        return {}
+    return meta if isinstance(meta, dict) else {}
+
+
+def embree_label(meta: dict, method: str) -> str:
+    """The table's name of an Embree tracer; where run.json says its packet width had no native
+    kernel on the device that ran it, with how it ran ("..., emulated as 2 x 8-wide (avx2)"): a row
+    that says 16-wide packets on a machine that cast them as two 8-wide halves would mislead. Runs
+    written before those fields get the plain name."""
+    label = EMBREE_LABELS.get(method, method)
+    emulation = summarize.packet_emulation(meta, method)
+    if not emulation:
+        return label
+    isa = summarize.obj(meta.get("libraries")).get("embree_isa_used")
+    text = summarize.emulation_text(emulation).removesuffix(" packets")
+    return f"{label}, {text}" + (f" ({isa})" if isa else "")
+
+
+def embree_device(meta: dict, method: str) -> dict:
+    """The CSV's embree_isa and embree_packets cells of an Embree row (empty for older runs)."""
+    return {"embree_isa": summarize.obj(meta.get("libraries")).get("embree_isa_used") or "",
+            "embree_packets": summarize.embree_packets(meta, method) or ""}
+
+
 def hardware(meta: dict, gl: bool) -> str:
     cpu = (meta.get("machine") or {}).get("cpu_model", "?")
     threads = (meta.get("machine") or {}).get("hardware_threads")
@@ -286,8 +315,10 @@ def table_rows(args, scenes: list[dict], ray_type: str) -> list[dict]:
             for m in EMBREE_METHODS:
                 r = next((r for r in emb_rows if r["method"] == m and r["ray_type"] == ray_type), None)
                 if r:
-                    out.append({**base, **measured(r), "method": EMBREE_LABELS[m],
-                                "hardware": hardware(emb_meta, False), "configuration": "", "status": "measured"})
+                    point_meta = point_run_json(emb_dir, r) or emb_meta
+                    out.append({**base, **measured(r), "method": embree_label(point_meta, m),
+                                "hardware": hardware(point_meta, False), "configuration": "", "status": "measured",
+                                **embree_device(point_meta, m)})
         for r in pub:
             ms = float(r["time_ms"])
             out.append({**base, "method": published_label(r["method"]), "hardware": f"{r['hardware']}, {THESIS_YEAR}",
@@ -308,7 +339,8 @@ def measured(r: dict) -> dict:
 
 
 CSV_FIELDS = ["scene", "triangles", "method", "hardware", "configuration", "status", "resolution", "frames",
-              "pixels", "active_rays", "time_ms", "mrays_pixels", "mrays_active", "agreement", "note"]
+              "pixels", "active_rays", "time_ms", "mrays_pixels", "mrays_active", "agreement", "note",
+              "embree_isa", "embree_packets"]
 
 
 def cell(v, spec: str = "") -> str:
@@ -356,6 +388,9 @@ def caption(ray_type: str, args, rows: list[dict]) -> str:
             "its configuration is printed. Published rows: the thesis's figures.")
     ours = sorted({r["hardware"] for r in rows if r["status"] == "measured"})
     rule += (" Measured on: " + "; ".join(ours) + ".") if ours else ""
+    if any(r["status"] == "measured" and ", emulated as " in r["method"] for r in rows):
+        rule += (" Rows marked emulated: Embree had no kernel of that packet width for the ISA it ran (in "
+                 "brackets) and cast each packet as narrower ones; they measure those, not a native width.")
     if ray_type == "primary":
         return ("Table 6.1: primary rays, one per pixel. " + rule +
                 " The Embree 3 tracers stand where the thesis had Aila and Laine's GPU kernels.")

@@ -2,6 +2,7 @@
 point, both shadow conventions, published rows, missing scenes), Figures 6.1-6.6, and thesis.tex
 compiled by pdflatex and looked at through pdftoppm."""
 import csv
+import json
 import pathlib
 import shutil
 import subprocess
@@ -23,6 +24,30 @@ PUBLISHED = """table,scene,scene_triangles,method,rays,mrays_s,time_ms,hardware,
 def read_csv(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+EMBREE_NAMES = {"embree-single": "Embree 3, single rays (rtcIntersect1)",
+                "embree-packet4": "Embree 3, 4-wide packets (rtcIntersect4)",
+                "embree-packet8": "Embree 3, 8-wide packets (rtcIntersect8)",
+                "embree-packet16": "Embree 3, 16-wide packets (rtcIntersect16)"}
+
+
+def expected_embree_labels(sweep_dir):
+    """method -> the label Tables 6.1/6.2 must give it, from the run.json of the sweep point that
+    ran it: a packet width Embree emulated on this machine's ISA (build_info.embree_packet_native
+    = 0, e.g. 16 on AVX2) says so and how; a native one (and runs without the field) does not."""
+    labels = {}
+    for path in sorted(sweep_dir.glob("*/run.json")):
+        meta = json.loads(path.read_text())
+        for method in meta["config"]["run"]["methods"]:
+            info = meta["methods"][method]["build_info"]
+            label = EMBREE_NAMES[method]
+            if info.get("embree_packet_native") == 0:
+                width, kernel = int(info["embree_packet_width"]), int(info["embree_kernel_width"])
+                label += f", emulated as {width // kernel} x {kernel}-wide ({meta['libraries']['embree_isa_used']})"
+            labels[method] = label
+    assert set(labels) == set(EMBREE_NAMES), labels
+    return labels
 
 
 @pytest.fixture(scope="module")
@@ -60,9 +85,7 @@ def test_tables_hold_the_best_point_and_the_published_rows(quick):
                                                 "Aila & Laine 2009 kernel: Kepler dynamic fetch (published)"]
     assert published[0]["hardware"].endswith(", 2014") and published[0]["time_ms"] == "122.01"
     room = {r["method"]: r for r in by_scene["Room"]}
-    assert set(room) == {"OQ method (this build)", "Embree 3, single rays (rtcIntersect1)",
-                         "Embree 3, 4-wide packets (rtcIntersect4)", "Embree 3, 8-wide packets (rtcIntersect8)",
-                         "Embree 3, 16-wide packets (rtcIntersect16)"}
+    assert set(room) == {"OQ method (this build)", *expected_embree_labels(out / "sweeps" / "room-embree").values()}
     oq = room["OQ method (this build)"]
     assert oq["resolution"] == "128x96" and oq["frames"] == "3"
     # The best-point rule: the lowest mean cast time of the sweep's primary rows.
