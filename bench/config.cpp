@@ -150,6 +150,7 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
     c.run.deep_reference = t->get_bool("deep_reference", c.run.deep_reference);
     c.run.reference_depth = int(t->get_int("reference_depth", c.run.reference_depth, 0, 16));
     c.run.memory_check = t->get_bool("memory_check", c.run.memory_check);
+    c.run.setup_tracer = t->get_choice("setup_tracer", c.run.setup_tracer, reference_caster_names());
     t->finish();
     if (c.run.methods.empty()) t->fail("methods", "must name at least one method");
     if (c.run.ray_types.empty()) t->fail("ray_types", "must name at least one ray type");

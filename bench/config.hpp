@@ -52,6 +52,11 @@ struct RunConfig {
   int reference_depth = 8;
   // Refuse a run whose memory estimate (bench/memory_estimate.hpp) exceeds the memory available.
   bool memory_check = true;
+  // The tracer whose hits every frame's secondary rays are derived from (untimed), so that every
+  // method casts the same rays: a reference method's name. embree-packet16 is the fast one; truth
+  // makes the rays the same on every machine (Embree's choice between tied triangles follows its
+  // ISA and CPU, and a secondary ray starts from the triangle chosen).
+  std::string setup_tracer = "embree-packet16";
 };
 
 struct BenchConfig {

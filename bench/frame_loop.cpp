@@ -177,10 +177,11 @@ class BenchmarkRun {
   // The ground truth used for validation: the "truth" method if it runs, else a private one.
   RayCaster* truth_ = nullptr;
   std::unique_ptr<RayCaster> own_truth_;
-  // The frame's rays are derived from one set of hits (an Embree 16-wide packet tracer, untimed),
-  // so that every method casts exactly the same secondary rays. It is the run's embree-packet16
-  // when the run has one (its casts are stateless), so that no second Embree BVH evicts the
-  // measured one from the caches between frames; else one of its own.
+  // The frame's rays are derived from one set of hits (run.setup_tracer, by default an Embree
+  // 16-wide packet tracer; untimed), so that every method casts exactly the same secondary rays.
+  // It is the run's own method of that name when the run has one (its casts are stateless), so
+  // that no second Embree BVH evicts the measured one from the caches between frames; else one of
+  // its own.
   RayCaster* setup_ = nullptr;
   std::unique_ptr<RayCaster> own_setup_;
   std::optional<Progress> progress_;
@@ -338,7 +339,7 @@ void BenchmarkRun::build_methods() {
     methods_.push_back(std::move(m));
   }
   if (config_.run.validate) truth_ = method_or_own("truth", own_truth_);
-  setup_ = method_or_own("embree-packet16", own_setup_);
+  setup_ = config_.run.setup_tracer == "truth" && truth_ ? truth_ : method_or_own(config_.run.setup_tracer, own_setup_);
   write_json_file(meta_->document(), result_.out_dir / "run.json");
 }
 

@@ -42,8 +42,12 @@ import summarize  # noqa: E402 -- the sibling module: run folders, summaries, te
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DEFAULT_BASELINE = ROOT / "results" / "ci" / "counters.csv"
 
-# The gate's workload: small, a few frames (the QPH evolves over them), every ray type.
-GATE_COMMON = ["--set", "camera.frames=3", "--set", 'run.methods=["oq","embree-packet16","truth"]',
+# The gate's workload: small, a few frames (the QPH evolves over them), every ray type. The
+# secondary rays are derived from truth's hits (run.setup_tracer), not Embree's: which of two tied
+# triangles Embree reports follows its ISA and the CPU, and would move the rays, so every counter
+# of the OQ method and truth is the same on any x86-64 machine (docs/performance-tracking.md).
+GATE_COMMON = ["--set", 'run.setup_tracer="truth"',
+               "--set", "camera.frames=3", "--set", 'run.methods=["oq","embree-packet16","truth"]',
                "--set", 'run.ray_types=["primary","shadow","reflection","refraction","frame"]']
 GATE_CASES = {
     "default-room": {"config": None, "scene": None,
@@ -64,6 +68,25 @@ EXACT_INT = ("rays", "hits", "queries", "queries_visible", "qph_pairs", "qph_lea
 EXACT_TEXT = ("hit_agreement", "triangle_agreement", "shadow_agreement", "frame_shadow_agreement",
               "frame_shadow_agreement_exact", "plan")
 COLUMNS = list(KEY) + list(EXACT_INT) + list(EXACT_TEXT)
+# Embree's agreement with truth depends on which of two tied triangles it reports, and that
+# follows its ISA (BVH width, packet emulation) and the CPU (its rcp approximations): Sibenik's
+# embree-packet16 triangle_agreement is 0.997396 on an AVX-512 Xeon, 0.997477 on an AVX2 EPYC and
+# 0.995524 there under SSE4.2. On the rows of embree-* methods these columns are compared within
+# EMBREE_TIE_TOLERANCE (2.6x the largest difference measured), every other column exactly.
+EMBREE_TIE_COLUMNS = ("hit_agreement", "triangle_agreement", "shadow_agreement")
+EMBREE_TIE_TOLERANCE = 0.005
+
+
+def same_value(method: str, column: str, old: str, new: str) -> bool:
+    """Whether a baseline cell and a new one count as equal (exactly, but for Embree's ties)."""
+    if old == new:
+        return True
+    if method.startswith("embree-") and column in EMBREE_TIE_COLUMNS and old and new:
+        try:
+            return abs(float(old) - float(new)) <= EMBREE_TIE_TOLERANCE
+        except ValueError:
+            return False
+    return False
 
 
 class TrackError(Exception):
@@ -124,13 +147,16 @@ def where(run_dir: pathlib.Path) -> dict:
     return {"git_revision": meta.get("oqbench", {}).get("git_revision", ""),
             "cpu_model": meta.get("machine", {}).get("cpu_model", ""),
             "gl_renderer": meta.get("methods", {}).get("oq", {}).get("description", {}).get("gl_renderer", ""),
-            "embree": meta.get("libraries", {}).get("embree", "")}
+            "embree": meta.get("libraries", {}).get("embree", ""),
+            "embree_isa_used": meta.get("libraries", {}).get("embree_isa_used", "")}
 
 
 def gate_workload(oqbench: str, scenes: pathlib.Path, work: pathlib.Path, env: dict | None = None,
-                  warn=print) -> tuple[list[dict], list[str], dict]:
-    """Runs every gate case; returns its rows, the cases skipped (scene missing) and where it ran."""
+                  warn=print, embree_isa: str | None = None) -> tuple[list[dict], list[str], dict]:
+    """Runs every gate case; returns its rows, the cases skipped (scene missing) and where it ran.
+    embree_isa: run Embree's kernels of that ISA ([reference] embree_isa) instead of the CPU's own."""
     rows, skipped, origin = [], [], {}
+    isa = ["--set", f'reference.embree_isa="{embree_isa}"'] if embree_isa else []
     for case, spec in GATE_CASES.items():
         if spec["scene"] and not (scenes / spec["scene"]).is_file():
             skipped.append(case)
@@ -138,7 +164,7 @@ def gate_workload(oqbench: str, scenes: pathlib.Path, work: pathlib.Path, env: d
             continue
         args = (["run", str(spec["config"])] if spec["config"] else []) + ["--scenes", str(scenes)]
         out = work / case
-        run_oqbench(oqbench, args + GATE_COMMON + spec["set"], out, env)
+        run_oqbench(oqbench, args + GATE_COMMON + isa + spec["set"], out, env)
         rows += exact_rows(case, out)
         origin = where(out)
     return rows, skipped, origin
@@ -207,7 +233,7 @@ def diff_rows(old: list[dict], new: list[dict], skipped: list[str] = ()) -> list
                           "new": "present" if b else "absent", "ratio": ""})
             continue
         for c in EXACT_INT + EXACT_TEXT:
-            if (a.get(c) or "") != (b.get(c) or ""):
+            if not same_value(k[1], c, a.get(c) or "", b.get(c) or ""):
                 ratio = ""
                 if c in EXACT_INT and a.get(c) and b.get(c) and int(a[c]) != 0:
                     ratio = f"{int(b[c]) / int(a[c]):.6g}"
@@ -230,7 +256,8 @@ def cmd_gate(args) -> int:
     with tempfile.TemporaryDirectory(prefix="perf-gate-") as tmp:
         work = pathlib.Path(args.work) if args.work else pathlib.Path(tmp)
         rows, skipped, origin = gate_workload(args.oqbench, scenes, work,
-                                              warn=lambda m: print(m, file=sys.stderr, flush=True))
+                                              warn=lambda m: print(m, file=sys.stderr, flush=True),
+                                              embree_isa=args.embree_isa)
     sidecar = baseline.with_suffix(".json")
     if args.update:
         if skipped:
@@ -764,6 +791,8 @@ def main(argv: list[str] | None = None) -> int:
     g.add_argument("--baseline", default=str(DEFAULT_BASELINE), metavar="CSV")
     g.add_argument("--scenes", metavar="DIR", help="scene folder (default: $OQBENCH_SCENES, else ../shared/scenes)")
     g.add_argument("--work", metavar="DIR", help="keep the gate's runs here (default: a temporary folder)")
+    g.add_argument("--embree-isa", metavar="ISA", help="run Embree's kernels of this ISA (sse2, sse4.2, avx, avx2, "
+                   "avx512; [reference] embree_isa) instead of the CPU's own: the gate must pass under each")
     g.set_defaults(func=cmd_gate)
     t = sub.add_parser("time", help="timing samples, robust spreads, verdicts against a baseline")
     t.add_argument("--oqbench", default=default_oqbench(), metavar="PATH")

@@ -7,10 +7,15 @@ The C++ side (every width and ray type under every ISA the CPU runs) is tests/be
 import csv
 import json
 import pathlib
+import subprocess
+import sys
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+
+import perf_track  # noqa: E402
 METHODS = ["oq", "embree-single", "embree-packet4", "embree-packet8", "embree-packet16", "truth"]
 RAY_TYPES = ["primary", "shadow", "reflection", "refraction", "frame"]
 JOB = ["--set", "render.width=64", "--set", "render.height=48", "--set", "camera.frames=2", "--no-progress",
@@ -130,3 +135,34 @@ def test_coordinates_beyond_what_embree_takes(run, tmp_path):
     line = p.stderr.strip()
     assert line.startswith(f"oqbench: error: {cam}:3:1: camera: the position in frame 1 "), line
     assert line.endswith("is beyond +-1e+17, the range within which every ray stays valid for Embree"), line
+
+
+def test_gate_compares_embree_ties_within_tolerance_and_everything_else_exactly():
+    def row(method, **values):
+        r = {c: "" for c in perf_track.COLUMNS}
+        r.update(case="c", method=method, ray_type="primary", bounce="0", frame="0", rays="100",
+                 hit_agreement="1", triangle_agreement="0.997396")
+        r.update(values)
+        return r
+    base = [row("embree-packet16"), row("oq", queries="50"), row("truth", box_tests="1000")]
+    # Embree's tie choices (AVX-512 Xeon 0.997396, AVX2 EPYC 0.997477, SSE4.2 0.995524): within 0.005.
+    assert perf_track.diff_rows(base, [row("embree-packet16", triangle_agreement="0.995524"), *base[1:]]) == []
+    moved = perf_track.diff_rows(base, [row("embree-packet16", triangle_agreement="0.991"), *base[1:]])
+    assert [(m["key"][1], m["column"]) for m in moved] == [("embree-packet16", "triangle_agreement")]
+    # Every other method's agreements and every counter are exact: a +1 or a last-digit change fails.
+    moved = perf_track.diff_rows(base, [base[0], row("oq", queries="51", triangle_agreement="0.997397"),
+                                        row("truth", box_tests="1001")])
+    assert {(m["key"][1], m["column"]) for m in moved} == {("oq", "queries"), ("oq", "triangle_agreement"),
+                                                          ("truth", "box_tests")}
+
+
+@pytest.mark.parametrize("isa", ["sse4.2", "avx2"])
+def test_gate_passes_under_a_narrower_isa(oqbench, isa):
+    """The committed baseline holds under Embree's SSE4.2 and AVX2 kernels as under the CPU's own,
+    so a machine with AVX-512 proves what one without it would see."""
+    if not (perf_track.scenes_dir(None) / "sibenik" / "sibenik.obj").is_file():
+        pytest.skip("the real scenes are not here: the gate would skip its Sibenik cases")
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "perf_track.py"), "gate", "--oqbench", str(oqbench),
+                        "--embree-isa", isa], capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert p.stdout.startswith("ok: ") and " rows equal " in p.stdout, p.stdout

@@ -75,7 +75,10 @@ def test_gate_passes_on_the_committed_baseline_and_fails_on_a_changed_counter(tm
     # the baseline would lose their cases.
     p = script("gate", "--oqbench", oqbench, "--baseline", doctored, "--update")
     if (perf_track.scenes_dir(None) / "sibenik" / "sibenik.obj").is_file():
-        assert p.returncode == 0 and doctored.read_text() == base.read_text()
+        # Equal as the gate compares: Embree's agreement columns follow its ISA and the CPU
+        # (perf_track.EMBREE_TIE_COLUMNS), so on another machine they may differ within tolerance.
+        assert p.returncode == 0
+        assert perf_track.diff_rows(perf_track.read_rows(base), perf_track.read_rows(doctored)) == []
     else:
         assert p.returncode == 2 and "refusing to write a baseline without" in p.stderr
 
