@@ -190,3 +190,36 @@ def test_requeued_task_resumes_with_the_same_counters(cluster, oqbench, tmp_path
     assert len(ours) == len(theirs)
     for a, b in zip(ours, theirs):
         assert a == b  # counters, agreements and errors of every frame, the kept and the resumed ones
+
+
+def test_real_scene_sweep_over_max_depth(cluster, oqbench, real_scenes, tmp_path):
+    """Issue 20: a Slurm sweep of Conference over render.max_depth = 0, 1 ran both jobs and then
+    failed gathering them (summarize.py read the note of the ray types not cast as a number). Now
+    sweep.csv holds both points, with the notes of the reflection and refraction rays Conference
+    cannot produce (no mirror, no glass), the same as summarize.py gives each point's folder."""
+    out = tmp_path / "sweep"
+    cmd = [sys.executable, str(SWEEP), str(ROOT / "configs" / "conference.toml"), "--grid", "render.max_depth=0,1",
+           "--set", "render.width=32", "--set", "render.height=24", "--set", "camera.frames=1",
+           "--set", 'run.methods=["embree-packet16","truth"]', "--scenes", str(real_scenes), "--out", str(out),
+           "--backend", "slurm", "--poll", "0.3", "--oqbench", str(oqbench)]
+    done = subprocess.run(cmd, env=cluster, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "submitted 2 point(s) as job array" in done.stdout
+    points = index(out)
+    assert {n: (p["status"], p["slurm_state"]) for n, p in points.items()} == {
+        "max_depth-0": ("complete", "COMPLETED"), "max_depth-1": ("complete", "COMPLETED")}
+    with open(out / "sweep.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    summary = subprocess.run([sys.executable, str(ROOT / "scripts" / "summarize.py"), str(out / "max_depth-0"),
+                              "--format", "csv"], capture_output=True, text=True)
+    assert summary.returncode == 0, summary.stderr
+    depth0 = [r for r in rows if r["point"] == "max_depth-0"]
+    assert [{k: v for k, v in r.items() if k not in ("point", "render.max_depth")} for r in depth0] == \
+        [{k: v for k, v in r.items() if k != "run"} for r in csv.DictReader(summary.stdout.splitlines())]
+    for point in ("max_depth-0", "max_depth-1"):
+        notes = {(r["method"], r["ray_type"]): r["note"] for r in rows if r["point"] == point and r["note"]}
+        assert set(notes) == {(m, t) for m in ("embree-packet16", "truth") for t in ("reflection", "refraction")}
+        assert notes[("truth", "reflection")].startswith("0 rays: no material with mirror weight"), notes
+        assert notes[("truth", "refraction")].startswith("0 rays: no transparent material"), notes
+        assert all(float(r["rays_per_frame"]) > 0 for r in rows if r["point"] == point
+                   and r["ray_type"] in ("primary", "shadow") and r["bounce"] == "0")
