@@ -161,3 +161,70 @@ def test_bad_arguments_are_one_line_errors(tmp_path):
                               capture_output=True, text=True)
         assert done.returncode == 2 and text in done.stderr, done.stderr
         assert len(done.stderr.strip().splitlines()) == 1
+
+
+# ---- on the real scenes (issue 20, part 5): Sibenik and Conference measured, the image figures
+# from Conference and the Cornell boxes, a render.max_depth = 0 run among them ----------------
+
+
+@pytest.fixture(scope="module")
+def real(oqbench, real_scenes, tmp_path_factory):
+    """thesis.py on the real scenes: one grid point (8 tris/leaf, SPH depth 3, FirstSPH), 32x24, 1
+    frame; the Embree sweep and the image runs as always (about 25 s on 2 cores)."""
+    out = tmp_path_factory.mktemp("thesis-real")
+    published = out / "published.csv"
+    published.write_text(PUBLISHED)
+    cmd = [sys.executable, str(THESIS), "--out", str(out / "thesis"), "--scenes", str(real_scenes),
+           "--leaf-sizes", "8", "--sph-depths", "3", "--splits", "first_sph", "--resolution", "32x24",
+           "--frames", "1", "--thesis-results", str(published), "--oqbench", str(oqbench)]
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert done.returncode == 0, done.stdout + done.stderr
+    return out / "thesis"
+
+
+def test_real_scenes_tables(real):
+    for number, ray_type in (("6-1", "primary"), ("6-2", "shadow")):
+        rows = read_csv(real / f"table-{number}.csv")
+        for scene, slug in (("Sibenik", "sibenik"), ("Conference", "conference")):
+            mine = {r["method"]: r for r in rows if r["scene"] == scene and r["status"] == "measured"}
+            labels = expected_embree_labels(real / "sweeps" / f"{slug}-embree")
+            assert set(mine) == {"OQ method (this build)", *labels.values()}, (scene, set(mine))
+            point = next((real / "sweeps" / f"{slug}-oq").glob("*/run.json"))
+            meta = json.loads(point.read_text())
+            sweep = [r for r in read_csv(real / "sweeps" / f"{slug}-oq" / "sweep.csv")
+                     if r["ray_type"] == ray_type and r["bounce"] == "0"]
+            oq = mine["OQ method (this build)"]
+            assert int(oq["triangles"]) == meta["scene"]["triangles"] and meta["scene"]["name"] == slug
+            assert oq["configuration"] == "8 tris/leaf, SPH depth 3, FirstSPH" and oq["resolution"] == "32x24"
+            assert len(sweep) == 1 and float(oq["time_ms"]) == pytest.approx(float(sweep[0]["cast_ms_mean"]))
+            assert float(oq["agreement"]) >= 0.99, oq
+            for method, label in labels.items():
+                r = mine[label]
+                assert r["embree_isa"] and float(r["agreement"]) >= 0.99, r
+                emulated = ", emulated as " in label
+                assert ("emulated" in r["embree_packets"]) == emulated, r
+            md = (real / f"table-{number}.md").read_text()
+            if any(", emulated as " in label for label in labels.values()):
+                assert "Rows marked emulated" in md
+
+
+def test_real_scenes_image_figures(real):
+    """6.3 from Conference, 6.5 from CornellBox-Mirror (without reflection rays: render.max_depth =
+    0, whose run summarize.py reads, with the reflection rays' note), 6.6 from CornellBox-Sphere."""
+    images = real / "images"
+    for run, scene in (("6.3-conference-with-shadows", "conference"), ("6.5-cornellbox-mirror-reflection-rays",
+                                                                      "CornellBox-Mirror"),
+                       ("6.6-cornellbox-sphere-front-face-only", "CornellBox-Sphere")):
+        assert json.loads((images / run / "run.json").read_text())["scene"]["name"] == scene, run
+    depth0 = images / "6.5-cornellbox-mirror-no-reflection-rays"
+    assert json.loads((depth0 / "run.json").read_text())["config"]["render"]["max_depth"] == 0
+    done = subprocess.run([sys.executable, str(ROOT / "scripts" / "summarize.py"), str(depth0), "--format", "csv"],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    notes = {r["ray_type"]: r["note"] for r in csv.DictReader(done.stdout.splitlines()) if r["note"]}
+    assert notes["reflection"] == "0 rays: render.max_depth = 0", notes
+    mirror = mpimg.imread(next((images / "6.5-cornellbox-mirror-reflection-rays" / "images").glob("*-oq-f0000.png")))
+    flat = mpimg.imread(next((depth0 / "images").glob("*-oq-f0000.png")))
+    assert np.abs(mirror - flat).max() > 0.1  # the mirror shows the room only with reflection rays
+    for n in ("6-1", "6-2", "6-3", "6-4", "6-5", "6-6"):
+        assert mpimg.imread(real / f"figure-{n}.png").std() > 0.05, n
