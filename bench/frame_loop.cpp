@@ -264,14 +264,24 @@ void BenchmarkRun::plan_rays() {
   WhittedParams exact = tracer_->params();
   exact.ray_offset_scale = 1.f;
   exact.refract_exits = true;
-  if (config_.run.deep_reference && (exact.reflection || exact.refraction)) {
-    exact.max_depth = std::max(exact.max_depth, config_.run.reference_depth);
-    exact.min_throughput = 0.f;
+  if (config_.run.deep_reference) {
+    // What the scene's mirrors and glass produce at the reference's depth, whatever the run's
+    // render.max_depth (at 0 the run casts no reflection or refraction, and its reference must
+    // still show them, so that the loss is measured).
+    const RayPlan deep = make_ray_plan(scene_, optics, light_, config_.run.ray_types, false,
+                                       std::max(config_.render.max_depth, config_.run.reference_depth));
+    exact.reflection = deep.runs(RayType::reflection);
+    exact.refraction = deep.runs(RayType::refraction);
+    if (exact.reflection || exact.refraction) {
+      exact.max_depth = std::max(exact.max_depth, config_.run.reference_depth);
+      exact.min_throughput = 0.f;
+    }
   }
   const WhittedParams& run = tracer_->params();
   separate_reference_ = width_ != full_width_ || height_ != full_height_ ||
                         run.ray_offset_scale != exact.ray_offset_scale || run.max_depth != exact.max_depth ||
-                        run.min_throughput != exact.min_throughput || run.refract_exits != exact.refract_exits;
+                        run.min_throughput != exact.min_throughput || run.refract_exits != exact.refract_exits ||
+                        run.reflection != exact.reflection || run.refraction != exact.refraction;
   if (separate_reference_) reference_tracer_.emplace(scene_, optics, light_, exact);
 }
 

@@ -436,6 +436,7 @@ def test_resolution_scale_and_deep_reference(run, tmp_path):
     half, meta = go("half", "render.resolution_scale=0.5")
     nearest, _ = go("nearest", "render.resolution_scale=0.5", 'render.reconstruction="nearest"')
     shallow, _ = go("shallow", "render.max_depth=1")
+    flat, _ = go("flat", "render.max_depth=0")
     plain, _ = go("plain", "run.deep_reference=false")
     primary = ("primary", "0")
     assert (int(half[primary]["width"]), int(half[primary]["height"]), int(half[primary]["rays"])) == (32, 24, 32 * 24)
@@ -446,6 +447,10 @@ def test_resolution_scale_and_deep_reference(run, tmp_path):
     assert ref["half"] < ref["full"] - 3 and ref["nearest"] < ref["full"] - 3, ref
     assert ref["half"] != ref["nearest"]
     assert ref["shallow"] < ref["full"], ref  # max_depth 1 against depth 8; the default 3 is closer
+    # max_depth 0 casts no reflection or refraction rays, but its reference still has the mirror
+    # and the glass (until issue 20 it had none, and the run was its own exact reference).
+    ref["flat"] = float(flat[primary]["psnr_ref_db"])
+    assert ref["flat"] < ref["shallow"] - 3, ref  # measured 17.8 dB at 0, 21.6 dB at 1, 53.7 dB at 3
     # Without the deep reference (and without approximations) the reference is truth itself.
     assert float(plain[primary]["psnr_ref_db"]) > 120 and float(full[primary]["psnr_ref_db"]) < 100
     assert float(half[primary]["hit_agreement"]) >= 0.9996  # the rays it casts are right
