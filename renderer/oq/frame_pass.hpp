@@ -17,16 +17,30 @@ struct FrameView {
   glm::mat4 inverse_view_projection{1.f};
   glm::ivec2 size{0};
   glm::vec3 cam_org{0.f}, cam_w{0.f}, cam_du{0.f}, cam_dv{0.f};
+  glm::dvec3 cam_w_d{0.0}, cam_du_d{0.0}, cam_dv_d{0.0};  // camera_vectors_d: truth's camera rays
   glm::vec3 light{0.f};
   float scene_diagonal = 0.f;
   float offset_scale = 1.f;  // ShadingParams::ray_offset_scale
 };
 void set_frame_view(const GlShaderProgram& program, const FrameView& view);
 
+// PinholeCamera's forward and pixel steps in double, from which PinholeCamera::direction_d (the
+// ground truth's camera rays) builds a pixel's direction: its constructor's arithmetic, step by
+// step, so that frame_common.glsl's camera_direction_d gives truth's rays (a test holds the two to
+// the same bits).
+struct CameraVectorsD {
+  glm::dvec3 w, du, dv;
+};
+CameraVectorsD camera_vectors_d(const PinholeCamera& camera);
+
 // glDrawArrays of the full-screen triangle (fullscreen.vert.glsl needs no vertex attributes).
 void draw_fullscreen();
 
-// The G-buffer's view-projection, flipped in y (framebuffer row = image row). The thesis's
+// The G-buffer's view-projection, flipped in y (framebuffer row = image row), of positions relative
+// to the eye (p - camera.origin(), which the vertex shader subtracts in float: exact to half a
+// float step of the difference, so the rasterized image is as precise at 1e6 from the origin as
+// beside it). Its rotation is that of the camera's rays (PinholeCamera's forward and pixel
+// steps). The thesis's
 // G-buffer: the camera's near/far projection into a 24-bit depth buffer. reversed_z (the exact
 // surface): reversed Z with an infinite far plane into a 32-bit float depth buffer (depth = near /
 // view distance with glClipControl's [0, 1] depth range), whose relative precision is about 2^-24

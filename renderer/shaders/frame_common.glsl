@@ -19,12 +19,17 @@ layout(binding = NORMAL_UNIT) uniform sampler2D u_normal;
 layout(binding = DIFFUSE_UNIT) uniform sampler2D u_diffuse;
 layout(binding = SPECULAR_UNIT) uniform sampler2D u_specular;
 layout(binding = TRIANGLE_UNIT) uniform usampler2D u_triangle;  // Scene triangle id (EXACT_SURFACE or reflections)
-uniform mat4 u_inverse_view_projection;  // of the flipped projection the G-buffer used
+uniform mat4 u_inverse_view_projection;  // of the flipped projection the G-buffer used (eye-relative)
 uniform ivec2 u_size;
 uniform vec3 u_cam_org;  // PinholeCamera: origin, forward, pixel steps
 uniform vec3 u_cam_w;
 uniform vec3 u_cam_du;
 uniform vec3 u_cam_dv;
+// The same camera in double (PinholeCamera's own vectors, from which direction_d builds the ground
+// truth's camera rays): the exact surface's barycentrics come from these rays, in double.
+uniform dvec3 u_cam_w_d;
+uniform dvec3 u_cam_du_d;
+uniform dvec3 u_cam_dv_d;
 
 #if EXACT_SURFACE
 bool background(ivec2 px) { return texelFetch(u_triangle, px, 0).r == 0xFFFFFFFFu; }
@@ -36,7 +41,7 @@ vec3 world_position(ivec2 px) {
   const float d = texelFetch(u_depth, px, 0).r;
   const vec3 ndc = vec3((vec2(px) + 0.5) / vec2(u_size) * 2.0 - 1.0, d * 2.0 - 1.0);
   const vec4 w = u_inverse_view_projection * vec4(ndc, 1.0);
-  return w.xyz / w.w;
+  return w.xyz / w.w + u_cam_org;
 }
 
 vec3 decode_normal(vec2 e) {
@@ -52,7 +57,41 @@ vec3 camera_direction(ivec2 px) {
   return d * (1.0 / sqrt(len2));
 }
 
+// PinholeCamera::direction_d: truth's camera ray through the pixel centre, in double.
+dvec3 camera_direction_d(ivec2 px) {
+  precise double sx = double(px.x) + 0.5lf - 0.5lf * double(u_size.x);
+  precise double sy = 0.5lf * double(u_size.y) - double(px.y) - 0.5lf;
+  precise dvec3 d = u_cam_w_d + sx * u_cam_du_d + sy * u_cam_dv_d;
+  precise double len2 = d.x * d.x + d.y * d.y + d.z * d.z;
+  return d * (1.0lf / sqrt(len2));
+}
+
+// The barycentrics of truth's camera ray on the plane of Scene triangle `tri`: Moller-Trumbore in
+// double from the float corners and eye (their differences are exact in double), so u and v are
+// those truth computes (its watertight test, also in double) to far below a float's rounding, and
+// round to the same floats: the point rebuilt from them (surface_at) is then the CPU's
+// hit_position bit for bit, at any distance from the origin. (In float, u and v carry errors of
+// about 2^-24 relative; the point's terms have the magnitude of its coordinates, so far from the
+// origin those errors moved it by a float step there: 0.0625 at 1e6, where a step decides
+// whether a shadow ray clears an edge.) False when the ray is parallel to the plane.
+bool camera_barycentrics(uint tri, dvec3 dir, out float u, out float v) {
+  const dvec3 a = dvec3(corner_position(tri, 0u));
+  const dvec3 e1 = dvec3(corner_position(tri, 1u)) - a;
+  const dvec3 e2 = dvec3(corner_position(tri, 2u)) - a;
+  const dvec3 pv = cross(dir, e2);
+  const double det = dot(e1, pv);
+  u = v = 0.0;
+  if (det == 0.0lf) return false;
+  const dvec3 s = dvec3(u_cam_org) - a;
+  const dvec3 q = cross(s, e1);
+  u = float(dot(s, pv) / det);
+  v = float(dot(dir, q) / det);
+  return true;
+}
+
 // Moller-Trumbore of a camera ray with Scene triangle `tri`: false when the ray is parallel to it.
+// In float: it only chooses among the rasterized triangles (visible_triangle); the point comes from
+// camera_barycentrics.
 bool ray_triangle(uint tri, vec3 dir, out float u, out float v, out float t) {
   const vec3 a = corner_position(tri, 0u);
   const vec3 e1 = corner_position(tri, 1u) - a;
@@ -76,8 +115,8 @@ bool inside(float u, float v, float t) { return u >= 0.0 && v >= 0.0 && u + v <=
 // False for the background (no id) and for a ray parallel to the triangle.
 bool camera_hit(ivec2 px, out uint tri, out float u, out float v) {
   tri = texelFetch(u_triangle, px, 0).r;
-  float t;
-  return tri != 0xFFFFFFFFu && ray_triangle(tri, camera_direction(px), u, v, t);
+  u = v = 0.0;
+  return tri != 0xFFFFFFFFu && camera_barycentrics(tri, camera_direction_d(px), u, v);
 }
 
 // The triangle the pixel's camera ray hits first, from the rasterized ids in u_triangle (the

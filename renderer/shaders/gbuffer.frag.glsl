@@ -4,8 +4,7 @@
 // illumination model); with TRIANGLE_ID (frames with reflection rays, or the exact surface) also
 // the Scene triangle id (R32UI). Assembled after frame_layout.glsl.
 layout(std430, binding = MATERIAL_BINDING) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
-uniform vec3 u_eye;
-in vec3 v_position;
+in vec3 v_position;  // relative to the eye
 in vec3 v_normal;
 flat in uint v_material;
 layout(location = 0) out vec2 o_normal;
@@ -19,7 +18,7 @@ layout(location = 4) out uint o_triangle;
 #endif
 void main() {
   vec3 n = normalize(v_normal);
-  if (dot(n, u_eye - v_position) < 0.0) n = -n;  // the viewer's side of the surface
+  if (dot(n, v_position) > 0.0) n = -n;  // the viewer's side of the surface
   o_normal = vec2(acos(clamp(n.z, -1.0, 1.0)), atan(n.y, n.x));
   const GpuMaterial m = materials[v_material];
   o_diffuse = vec4(m.kd_d.rgb, m.kd_d.a);
