@@ -35,7 +35,7 @@ Surface surface_at(uint tri, float u, float v, vec3 from) {
   const vec3 b = corner_position(tri, 1u);
   const vec3 c = corner_position(tri, 2u);
   Surface s;
-  precise vec3 p = (1.0 - u - v) * a + u * b + v * c;
+  precise vec3 p = (1.0 - u - v) * a + u * b + v * c;  // hit_position's order: the CPU's bits
   s.p = p;
   s.v = normalize(from - s.p);
   const vec3 g = cross(b - a, c - a);
@@ -53,12 +53,17 @@ Surface surface_at(uint tri, float u, float v, vec3 from) {
   return s;
 }
 
-// eps = scale * (1e-5 * scene diagonal + 64 ulp(max |p_i|)), along the unit normal n.
+// eps = scale * (1e-5 * scene diagonal + 64 ulp(max |p_i|)), along the unit normal n: the CPU's
+// offset_epsilon and offset_origin, operation for operation (precise: no fused multiply-add, which
+// would round p + eps n otherwise than the CPU). 64 float steps of the largest coordinate hold at
+// any magnitude: they exceed the point's own rounding (a few steps) wherever it lies.
 vec3 offset_origin(vec3 p, vec3 n) {
   const vec3 ap = abs(p);
   const float m = max(max(ap.x, ap.y), ap.z);
-  const float ulp = uintBitsToFloat(floatBitsToUint(m) + 1u) - m;
-  return p + (u_offset_scale * (1.0e-5 * u_scene_diagonal + 64.0 * ulp)) * n;
+  precise float ulp = uintBitsToFloat(floatBitsToUint(m) + 1u) - m;
+  precise float eps = u_offset_scale * (1.0e-5 * u_scene_diagonal + 64.0 * ulp);
+  precise vec3 o = p + eps * n;
+  return o;
 }
 
 bool faces_light(Surface s, vec3 light) { return dot(s.ng, normalize(light - s.p)) > 0.0; }
