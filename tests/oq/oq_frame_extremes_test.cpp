@@ -11,7 +11,11 @@
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame_pass.hpp"
 #include "renderer/oq/frame_path.hpp"
+#include "renderer/shading/optical_properties.hpp"
+#include "renderer/shading/phong.hpp"
+#include "renderer/shading/scatter.hpp"
 #include "renderer/whitted/direct_shading.hpp"
+#include "secondary_ray_builders.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -186,6 +190,76 @@ TEST(OqFrameExtremes, GrazingViews) {
   // 60.68 dB, 1.000000 (4072 of 14160 rays identical); moved 1e6 away 22.28 dB, 0.931292.
   expect_frame_holds(grazing_hall("hall-grazing", glm::vec3(0.f)), {58.5, 0.9999});
   expect_frame_holds(grazing_hall("hall-grazing-far", {1e6f, 0.f, -1e6f}), {58.3, 0.9999});
+}
+
+// The frame path's mirror reflections moved 1e6 away: the box room (10 times larger) with facing
+// mirror walls. Bounce 0's GPU-built reflection rays against the CPU Whitted rule from truth's
+// primary hits, and every bounce's hits against truth on the GPU's own rays.
+TEST(OqFrameExtremes, ReflectionRaysFarFromTheOrigin) {
+  Scene room = make_box_room(4.f);
+  for (int k : {0, 1}) {
+    room.materials[std::size_t(k)].illum = 3;
+    room.materials[std::size_t(k)].ks = glm::vec3(0.8f);
+    room.materials[std::size_t(k)].kd = glm::vec3(0.1f);
+  }
+  const Extreme c = scaled("mirror-room-far", room, look({0.3f, 0.5f, 1.7f}, {-0.7f, 0.2f, 0.9f}, 75.f, 0.01f, 100.f),
+                           {0.6f, 1.5f, 0.4f}, 10.f, {1e6f, -1e6f, 1e6f});
+  const PinholeCamera cam(c.pose, kW / 2, kH / 2);
+  OqParams p = test::test_params();
+  p.frame_reflections = 2;
+  OqMethod oq(p);
+  oq.build(c.scene);
+  FrameStats s;
+  oq.render_frame(cam, c.light, s);
+  const OqFramePath& fp = *oq.frame_path();
+  ASSERT_EQ(fp.reflection_bounces_cast(), 2);
+  auto truth = test::truth_for(c.scene);
+  const std::vector<Hit> h0 = test::primary_hits(*truth, cam);
+  const std::vector<OpticalProperties> optics = optical_properties(c.scene);
+  const RayImage gpu0 = fp.read_reflection_rays(0);
+  const float diag = c.scene.bounds().diagonal();
+  std::size_t mirror = 0, same = 0, only_one = 0;
+  for (int y = 0; y < cam.height(); ++y)
+    for (int x = 0; x < cam.width(); ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(cam.width()) + std::size_t(x);
+      const bool cpu = h0[i].hit() && optics[c.scene.material_ids[h0[i].prim]].reflective;
+      const Ray& g = gpu0.rays[i];
+      mirror += cpu;
+      if (cpu != g.active()) {
+        ++only_one;
+        continue;
+      }
+      if (!cpu) continue;
+      const SurfacePoint sp = surface_point(c.scene, h0[i], cam.origin());
+      const Scatter sc = scatter(cam.direction(x, y), sp, optics[c.scene.material_ids[h0[i].prim]]);
+      const glm::vec3 o = offset_origin(sp.p, sc.incident_side, diag);
+      same += std::memcmp(&o, &g.org, sizeof o) == 0 ? 1 : 0;
+      EXPECT_LT(glm::length(g.dir - sc.reflect_dir), 1e-4f) << x << "," << y;
+    }
+  std::printf("measured %s: %zu mirror pixels, %zu GPU origins bit-identical to the CPU's, %zu only one side\n",
+              c.label, mirror, same, only_one);
+  // Measured: 2729 mirror pixels, all 2729 origins the CPU's bit for bit, none on one side only.
+  // Before (today's shaders): 1160 of them bit-identical, 31 pixels with a ray on one side only.
+  EXPECT_GT(mirror, 2000u);
+  EXPECT_LE(only_one, mirror / 200);
+  EXPECT_GE(same, mirror * 999 / 1000);
+  for (int b = 0; b < 2; ++b) {
+    SCOPED_TRACE(testing::Message() << "bounce " << b);
+    const RayImage rays = fp.read_reflection_rays(b);
+    const std::vector<Hit> frame_hits = fp.read_reflection_hits(b);
+    const double agree = test::active_hit_agreement(rays, frame_hits, test::closest(*truth, rays));
+    const std::vector<Hit> cast = test::closest(oq, rays);  // the same rays cast by the OQ method
+    std::size_t unlike_cast = 0;
+    for (std::size_t i = 0; i < cast.size(); ++i) unlike_cast += frame_hits[i].prim != cast[i].prim ? 1 : 0;
+    std::printf("measured %s bounce %d: %zu rays, hits agreeing with truth %.6f, unlike the ray cast's %zu\n", c.label,
+                b, rays.active_count(), agree, unlike_cast);
+    // Measured: 0.998168 (5 of 2729) and 0.997413 (2 of 773): rays whose offset origin, in a corner,
+    // rounds onto the neighbouring wall's plane (a float step is 1/16 there), which truth hits at
+    // t ~ 1e-15 and the OQ method's float test misses (or the other way round); its ray casts of
+    // the same rays answer the same, as the next line checks. The CPU rule's own ties.
+    EXPECT_GE(agree, 0.996);
+    EXPECT_EQ(unlike_cast, 0u);
+  }
 }
 
 // frame_pass's double camera vectors build PinholeCamera::direction_d's rays bit for bit (the
