@@ -25,7 +25,9 @@ void set_frame_view(const GlShaderProgram& p, const FrameView& v) {
   p.set("u_cam_w", v.cam_w);
   p.set("u_cam_du", v.cam_du);
   p.set("u_cam_dv", v.cam_dv);
-  for (const auto& [name, d] : {std::pair{"u_cam_w_d", v.cam_w_d}, {"u_cam_du_d", v.cam_du_d}, {"u_cam_dv_d", v.cam_dv_d}})
+  const std::pair<const char*, glm::dvec3> doubles[] = {
+      {"u_cam_w_d", v.cam_w_d}, {"u_cam_du_d", v.cam_du_d}, {"u_cam_dv_d", v.cam_dv_d}};
+  for (const auto& [name, d] : doubles)  // GlShaderProgram::set has no double overloads
     if (const GLint at = p.uniform_location(name); at >= 0) glProgramUniform3d(p.id(), at, d.x, d.y, d.z);
   p.set("u_light", v.light);
   p.set("u_scene_diagonal", v.scene_diagonal);
@@ -36,7 +38,8 @@ CameraVectorsD camera_vectors_d(const PinholeCamera& camera) {
   const CameraPose& pose = camera.pose();
   const glm::dvec3 wd = glm::normalize(glm::dvec3(pose.forward));
   glm::dvec3 right = glm::cross(wd, glm::dvec3(pose.up));
-  if (glm::length(right) < 1e-12) right = glm::cross(wd, std::abs(wd.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0));
+  if (glm::length(right) < 1e-12)  // up parallel to forward: pick any perpendicular
+    right = glm::cross(wd, std::abs(wd.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0));
   right = glm::normalize(right);
   const glm::dvec3 up = glm::cross(right, wd);
   const double scale = 2.0 * std::tan(glm::radians(double(pose.fov_y_deg)) * 0.5) / double(camera.height());

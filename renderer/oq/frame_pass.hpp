@@ -37,11 +37,10 @@ CameraVectorsD camera_vectors_d(const PinholeCamera& camera);
 void draw_fullscreen();
 
 // The G-buffer's view-projection, flipped in y (framebuffer row = image row), of positions relative
-// to the eye (p - camera.origin(), which the vertex shader subtracts in float: exact to half a
-// float step of the difference, so the rasterized image is as precise at 1e6 from the origin as
-// beside it). Its rotation is that of the camera's rays (PinholeCamera's forward and pixel
-// steps). The thesis's
-// G-buffer: the camera's near/far projection into a 24-bit depth buffer. reversed_z (the exact
+// to the eye (p - camera.origin(), which the vertex shader subtracts in float: one rounding of the
+// difference, so the rasterized image is as precise 1e6 from the origin as beside it); its rotation
+// is that of the camera's rays (PinholeCamera's forward and pixel steps). The thesis's G-buffer:
+// the camera's near/far projection into a 24-bit depth buffer. reversed_z (the exact
 // surface): reversed Z with an infinite far plane into a 32-bit float depth buffer (depth = near /
 // view distance with glClipControl's [0, 1] depth range), whose relative precision is about 2^-24
 // at every distance, so that the depth test keeps the nearest of two surfaces a hair apart, as

@@ -79,7 +79,7 @@ struct FrameFigures {
   std::size_t lit = 0, shadowed = 0;   // truth's, to show the view has both
   std::size_t rays = 0;                // pixels where the CPU or the GPU builds a shadow ray
   std::size_t identical_rays = 0;      // ... both, bit for bit the same
-  std::size_t unlike_ray_casts = 0;    // the frame's lit decision is not the OQ cast's of the CPU ray
+  std::size_t unlike_ray_casts = 0;    // pixels with the same ray (or none) lit otherwise than by trace_occluded
   double identical() const { return rays ? double(identical_rays) / double(rays) : 1.0; }
 };
 
@@ -119,14 +119,14 @@ FrameFigures measure(const Extreme& c) {
     const Ray& g = gpu.rays[i];
     f.lit += truth_lit[i];
     f.shadowed += r.active() && cpu_occ[i] ? 1 : 0;
-    f.unlike_ray_casts += (g.active() && !gpu_occ[i]) != (r.active() && !oq_cpu_occ[i]) ? 1 : 0;
+    const bool identical = r.active() && g.active() && std::memcmp(&r.org, &g.org, sizeof r.org) == 0 &&
+                           std::memcmp(&r.dir, &g.dir, sizeof r.dir) == 0 && r.tnear == g.tnear && r.tfar == g.tfar;
+    // Where the frame has the CPU's ray (or neither has one), it must decide as the ray casts do.
+    if (identical || (!r.active() && !g.active()))
+      f.unlike_ray_casts += (g.active() && !gpu_occ[i]) != (r.active() && !oq_cpu_occ[i]) ? 1 : 0;
     if (!r.active() && !g.active()) continue;
     ++f.rays;
-    f.identical_rays += r.active() && g.active() && std::memcmp(&r.org, &g.org, sizeof r.org) == 0 &&
-                                std::memcmp(&r.dir, &g.dir, sizeof r.dir) == 0 && r.tnear == g.tnear &&
-                                r.tfar == g.tfar
-                            ? 1
-                            : 0;
+    f.identical_rays += identical ? 1 : 0;
   }
   std::printf(
       "measured %s %dx%d: psnr %.2f dB, own rays %.6f, exact %.6f (lit %zu, shadowed %zu of %d); "
@@ -150,8 +150,10 @@ void expect_frame_holds(const Extreme& c, Bar bar) {
   EXPECT_GT(f.shadowed, std::size_t(15));
   EXPECT_GE(f.psnr_db, std::max(45.0, bar.psnr_db));
   EXPECT_GE(f.exact, std::max(0.999, bar.exact));
-  // Every GPU-built ray is the CPU's; their occlusion is the ray casts' (the few pixels where the
-  // frame differs from truth are the OQ method's own float ties, which its ray casts share).
+  // Every GPU-built ray is the CPU's (measured: all of them; a GL implementation whose double
+  // division or square root rounds otherwise may round a rare u or v the other way), and where it
+  // is, the frame decides as the ray casts do: the few pixels where the frame differs from truth
+  // are the OQ method's own float ties, which its ray casts share.
   EXPECT_GE(f.identical(), 0.999);
   EXPECT_EQ(f.unlike_ray_casts, 0u);
 }
