@@ -47,7 +47,13 @@ def test_runs_the_three_methods_and_summarizes(oqbench, tmp_path):
     assert meta["status"] == "complete" and meta["frames_done"] == 2
     assert set(meta["methods"]) == {"oq", "embree-packet16", "truth"}
     summary = (out / "summary.md").read_text()
+    # An Embree width the device emulates is labelled so (summarize.py): "embree-packet16 (emulated 2x8)".
+    emulated = meta["methods"]["embree-packet16"]["build_info"]["embree_packet_native"] == 0
     for method in ("oq", "embree-packet16", "truth"):
-        assert f"| {method} | primary |" in summary and f"| {method} | shadow |" in summary
+        label = method
+        if method == "embree-packet16" and emulated:
+            kernel = int(meta["methods"][method]["build_info"]["embree_kernel_width"])
+            label = f"{method} (emulated {16 // kernel}x{kernel})"
+        assert f"| {label} | primary |" in summary and f"| {label} | shadow |" in summary, (label, summary)
     gpu = (out / "gpu.txt").read_text()
     assert "git: " in gpu and "nvidia EGL: " in gpu
