@@ -29,7 +29,7 @@ import summarize  # noqa: E402 -- the sibling module, found through the line abo
 BASELINE_FIELDS = ("scene", "method", "ray_type", "bounce", "width", "height", "rays_per_frame", "frames",
                    "clock", "mrays_s", "cast_ms_mean", "min_hit_agreement", "min_triangle_agreement",
                    "min_shadow_agreement", "min_psnr_db", "git_revision", "cpu_model", "gl_renderer",
-                   "created_utc")
+                   "embree_isa", "created_utc")
 AGREEMENTS = ("hit", "triangle", "shadow")  # min_<kind>_agreement, each checked where the baseline has it
 DEFAULT_PSNR_TOLERANCE = 0.5  # dB: the exact methods repeat their images bit for bit
 AGREEMENT_EPSILON = 1e-9  # agreements are ray fractions: equal runs give equal numbers
@@ -40,7 +40,9 @@ def provenance(run: summarize.Run) -> dict:
     gl = summarize.gl_description(meta) or {}
     return {"git_revision": (meta.get("oqbench") or {}).get("git_revision", ""),
             "cpu_model": (meta.get("machine") or {}).get("cpu_model", ""),
-            "gl_renderer": gl.get("gl_renderer", "")}
+            "gl_renderer": gl.get("gl_renderer", ""),
+            # the ISA of Embree's kernels: another one emulates other packet widths (reference-tracers.md)
+            "embree_isa": (meta.get("libraries") or {}).get("embree_isa_used", "")}
 
 
 def write_baseline(path: pathlib.Path, run: summarize.Run, records: list[dict]) -> None:
@@ -214,11 +216,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"perf_check.py: error: {e}", file=sys.stderr)
         return 2
     results = compare(baseline, records, args.tolerance, args.psnr_tolerance)
-    now, then = provenance(run), {k: baseline[0].get(k, "") for k in ("git_revision", "cpu_model", "gl_renderer")}
+    now = provenance(run)
+    then = {k: baseline[0].get(k) or "" for k in ("git_revision", "cpu_model", "gl_renderer", "embree_isa")}
     print(f"baseline {baseline_path} (revision {then['git_revision'][:12] or '?'}, {baseline[0].get('created_utc') or '?'})")
     print(f"run      {run.path} (revision {now['git_revision'][:12] or '?'})")
-    for k, label in (("cpu_model", "CPU"), ("gl_renderer", "GL renderer")):
-        if then[k] != now[k]:
+    for k, label in (("cpu_model", "CPU"), ("gl_renderer", "GL renderer"), ("embree_isa", "Embree ISA")):
+        if then[k] != now[k] and (k != "embree_isa" or (then[k] and now[k])):  # older baselines have no ISA
             print(f"warning: {label} differs: baseline {then[k] or '-'}, run {now[k] or '-'}; timings may not compare")
     print()
     print(report(results))

@@ -166,3 +166,29 @@ def test_gate_passes_under_a_narrower_isa(oqbench, isa):
                         "--embree-isa", isa], capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stdout + p.stderr
     assert p.stdout.startswith("ok: ") and " rows equal " in p.stdout, p.stdout
+
+
+def test_perf_check_warns_when_the_embree_isa_differs(run, tmp_path):
+    """A baseline records the ISA of Embree's kernels; a run under another ISA (other packet widths
+    emulated) is compared with a warning, like a run on another CPU."""
+    outs = {}
+    for isa in ("sse4.2", "avx2"):
+        outs[isa] = tmp_path / isa
+        p = run("--set", "render.width=32", "--set", "render.height=24", "--set", "camera.frames=2",
+                "--set", "scene.object_triangles=2000", "--set", 'run.methods=["embree-packet16"]',
+                "--set", 'run.ray_types=["primary"]', "--set", f'reference.embree_isa="{isa}"',
+                "--out", outs[isa], "--no-progress")
+        assert p.returncode == 0, p.stderr
+    check = [sys.executable, str(ROOT / "scripts" / "perf_check.py")]
+    base = tmp_path / "base.csv"
+    p = subprocess.run(check + [str(outs["avx2"]), "--baseline", str(base), "--write-baseline"], capture_output=True,
+                       text=True)
+    assert p.returncode == 0, p.stdout + p.stderr
+    rows = read_csv(base)
+    assert {r["embree_isa"] for r in rows} == {"avx2"}
+    p = subprocess.run(check + [str(outs["sse4.2"]), "--baseline", str(base), "--tolerance", "0.99"],
+                       capture_output=True, text=True)
+    assert "warning: Embree ISA differs: baseline avx2, run sse4.2" in p.stdout, p.stdout
+    p = subprocess.run(check + [str(outs["avx2"]), "--baseline", str(base), "--tolerance", "0.99"],
+                       capture_output=True, text=True)
+    assert "Embree ISA differs" not in p.stdout, p.stdout
