@@ -361,10 +361,9 @@ def test_tradeoff_and_image_metrics_on_the_real_sweep(real_sweep, tmp_path):
         rows = read_csv(out / point / "image_metrics.csv")
         assert {(r["method"], r["image"]) for r in rows} == {("oq", "whitted"), ("oq", "frame"), ("truth", "whitted"),
                                                              ("embree-packet16", "whitted")}, point
-        # Against the run's deep reference where it has one; at max_depth 0 the plan casts no
-        # reflection, so the reference is truth itself and the images are held against truth's.
-        against = "groundtruth" if point.startswith("max_depth-0") else "reference"
-        assert all(r["against"] == against and 0 <= float(r["flip_mean"]) < 0.5 for r in rows), rows
+        # Against the run's deep reference, at max_depth 0 too: its plan casts no reflection, but the
+        # reference still shows the mirror (before issue 20 it was truth itself, and the loss hidden).
+        assert all(r["against"] == "reference" and 0 <= float(r["flip_mean"]) < 0.5 for r in rows), rows
         assert float(next(r["flip_mean"] for r in rows if r["method"] == "oq" and r["image"] == "whitted")) > 0
     exact = "max_depth-1__query_stride-1"
     p = script("tradeoff.py", out, "--out", tmp_path, "--exact", exact)
@@ -385,6 +384,12 @@ def test_tradeoff_and_image_metrics_on_the_real_sweep(real_sweep, tmp_path):
         assert float(r["speedup_vs_exact"]) == pytest.approx(
             float(next(x["cost_ms"] for x in rows if (x["method"], x["ray_type"], x["point"]) ==
                        (r["method"], r["ray_type"], exact))) / float(r["cost_ms"]), rel=1e-3)
+    # Fewer bounces cost accuracy: depth 0 (no mirror) is below depth 1 for every method's image
+    # (measured 20.3-20.8 dB against 28.4-32.9 dB at 32x24; before issue 20 depth 0 came out above).
+    psnr = {(r["method"], r["ray_type"], r["point"]): float(r["psnr_db"]) for r in rows}
+    for method in ("oq", "embree-packet16", "truth"):
+        assert psnr[(method, "primary", "max_depth-0__query_stride-1")] < \
+            psnr[(method, "primary", "max_depth-1__query_stride-1")] - 1, (method, psnr)
     assert (tmp_path / "front.md").read_text().startswith("# Speed/accuracy trade")
     assert (tmp_path / "pareto.png").stat().st_size > 10_000
 
