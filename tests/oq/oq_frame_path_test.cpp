@@ -95,7 +95,7 @@ TEST(OqFramePath, GBufferSurfaceLossIsMeasured) {
   const FrameAccuracy thesis =
       measure_frame(hall, hall_camera_pose(), hall_light(), 256, 192, surface(FrameSurface::GBuffer));
   // Measured: exact 1.0 / 59.7 dB, thesis 0.999662 / 43.4 dB (0.99954 / 42.2 dB before the eye-space
-  // G-buffer of issue 20).
+  // G-buffer).
   EXPECT_LT(thesis.shadow_agreement_exact, 0.9998);
   EXPECT_LT(thesis.psnr_db, exact.psnr_db - 5.0);
   // Its own rays are still cast right: the pairing is not what loses.

@@ -448,7 +448,7 @@ def test_resolution_scale_and_deep_reference(run, tmp_path):
     assert ref["half"] != ref["nearest"]
     assert ref["shallow"] < ref["full"], ref  # max_depth 1 against depth 8; the default 3 is closer
     # max_depth 0 casts no reflection or refraction rays, but its reference still has the mirror
-    # and the glass (until issue 20 it had none, and the run was its own exact reference).
+    # and the glass (the reference once had none, and the run was its own exact reference).
     ref["flat"] = float(flat[primary]["psnr_ref_db"])
     assert ref["flat"] < ref["shallow"] - 3, ref  # measured 17.8 dB at 0, 21.6 dB at 1, 53.7 dB at 3
     # Without the deep reference (and without approximations) the reference is truth itself.

@@ -1,4 +1,4 @@
-"""Every script on real oqbench output of every shipped config (issue 20, part 5): Conference, the
+"""Every script on real oqbench output of every shipped config: Conference, the
 three Cornell boxes, Sibenik and sibenik-glass, the walks and the Aila-Laine views, the default room,
 at 32x24 and 2 frames (5 for the signature views) with every ray type and the OQ method's frame;
 a run killed by SIGKILL; a real sweep.py sweep over render.max_depth = 0, 1 (local backend, and the
@@ -362,7 +362,7 @@ def test_tradeoff_and_image_metrics_on_the_real_sweep(real_sweep, tmp_path):
         assert {(r["method"], r["image"]) for r in rows} == {("oq", "whitted"), ("oq", "frame"), ("truth", "whitted"),
                                                              ("embree-packet16", "whitted")}, point
         # Against the run's deep reference, at max_depth 0 too: its plan casts no reflection, but the
-        # reference still shows the mirror (before issue 20 it was truth itself, and the loss hidden).
+        # reference still shows the mirror (it was once truth itself, and the loss hidden).
         assert all(r["against"] == "reference" and 0 <= float(r["flip_mean"]) < 0.5 for r in rows), rows
         assert float(next(r["flip_mean"] for r in rows if r["method"] == "oq" and r["image"] == "whitted")) > 0
     exact = "max_depth-1__query_stride-1"
@@ -385,7 +385,7 @@ def test_tradeoff_and_image_metrics_on_the_real_sweep(real_sweep, tmp_path):
             float(next(x["cost_ms"] for x in rows if (x["method"], x["ray_type"], x["point"]) ==
                        (r["method"], r["ray_type"], exact))) / float(r["cost_ms"]), rel=1e-3)
     # Fewer bounces cost accuracy: depth 0 (no mirror) is below depth 1 for every method's image
-    # (measured 20.3-20.8 dB against 28.4-32.9 dB at 32x24; before issue 20 depth 0 came out above).
+    # (measured 20.3-20.8 dB against 28.4-32.9 dB at 32x24; depth 0 once came out above).
     psnr = {(r["method"], r["ray_type"], r["point"]): float(r["psnr_db"]) for r in rows}
     for method in ("oq", "embree-packet16", "truth"):
         assert psnr[(method, "primary", "max_depth-0__query_stride-1")] < \

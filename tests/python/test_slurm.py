@@ -193,8 +193,8 @@ def test_requeued_task_resumes_with_the_same_counters(cluster, oqbench, tmp_path
 
 
 def test_real_scene_sweep_over_max_depth(cluster, oqbench, real_scenes, tmp_path):
-    """Issue 20: a Slurm sweep of Conference over render.max_depth = 0, 1 ran both jobs and then
-    failed gathering them (summarize.py read the note of the ray types not cast as a number). Now
+    """A Slurm sweep of Conference over render.max_depth = 0, 1 (once it ran both jobs and then
+    failed gathering them: summarize.py read the note of the ray types not cast as a number):
     sweep.csv holds both points, with the notes of the reflection and refraction rays Conference
     cannot produce (no mirror, no glass), the same as summarize.py gives each point's folder."""
     out = tmp_path / "sweep"

@@ -163,7 +163,7 @@ def test_bad_arguments_are_one_line_errors(tmp_path):
         assert len(done.stderr.strip().splitlines()) == 1
 
 
-# ---- on the real scenes (issue 20, part 5): Sibenik and Conference measured, the image figures
+# ---- on the real scenes: Sibenik and Conference measured, the image figures
 # from Conference and the Cornell boxes, a render.max_depth = 0 run among them ----------------
 
 
