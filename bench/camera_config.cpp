@@ -235,9 +235,10 @@ void check_camera_range(const CameraPath& path, const std::string& where) {
   for (int f = 0; f < path.frames(); ++f) {
     const glm::vec3 p = path.at(f).position;
     if (!within_coordinate_range(p))
-      throw InputError(fmt::format("{}: camera: the position in frame {} ({:.3g}, {:.3g}, {:.3g}) is beyond "
-                                   "+-{:.0e}, the range within which every ray stays valid for Embree",
-                                   where, f, p.x, p.y, p.z, double(kMaxCoordinate)));
+      throw InputError(
+          fmt::format("{}: camera: the position in frame {} ({:.3g}, {:.3g}, {:.3g}) is beyond "
+                      "+-{:.0e}, the range within which every ray stays valid for Embree",
+                      where, f, p.x, p.y, p.z, double(kMaxCoordinate)));
   }
 }
 

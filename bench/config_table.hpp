@@ -4,11 +4,11 @@
 //   "<file>:<line>:<column>: <section.key>: <what is wrong>"
 #include "renderer/core/errors.hpp"
 
-#include <glm/glm.hpp>
 #include <toml++/toml.h>
+#include <glm/glm.hpp>
 
-#include <optional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>

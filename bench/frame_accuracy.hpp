@@ -3,9 +3,9 @@
 // lit/shadowed decisions against the ground truth's (the frame rows' frame_shadow_agreement and
 // frame_shadow_agreement_exact columns).
 #include "bench/metrics.hpp"
+#include "renderer/core/frame_renderer.hpp"
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_caster.hpp"
-#include "renderer/core/frame_renderer.hpp"
 
 #include <cstdint>
 #include <span>

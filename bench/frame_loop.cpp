@@ -12,20 +12,20 @@
 #include "bench/method_registry.hpp"
 #include "bench/metrics.hpp"
 #include "bench/progress.hpp"
+#include "bench/ray_plan.hpp"
 #include "bench/run_metadata.hpp"
+#include "bench/run_resume.hpp"
 #include "bench/scene_source.hpp"
 #include "bench/system_info.hpp"
-#include "bench/ray_plan.hpp"
-#include "bench/run_resume.hpp"
-#include "renderer/whitted/direct_shading.hpp"
 #include "bench/whitted_config.hpp"
-#include "renderer/whitted/whitted_render.hpp"
-#include "renderer/whitted/whitted_tracer.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/coordinate_range.hpp"
 #include "renderer/core/errors.hpp"
-#include "renderer/core/stopwatch.hpp"
 #include "renderer/core/secondary_rays.hpp"
+#include "renderer/core/stopwatch.hpp"
+#include "renderer/whitted/direct_shading.hpp"
+#include "renderer/whitted/whitted_render.hpp"
+#include "renderer/whitted/whitted_tracer.hpp"
 
 #include <fmt/format.h>
 
@@ -292,9 +292,10 @@ void BenchmarkRun::check_coordinate_range() const {
     return config_location(config_.file, config_.positions.get(), key);
   };
   if (!within_coordinate_range(light_))
-    throw InputError(fmt::format("{}: scene.light ({:.3g}, {:.3g}, {:.3g}) is beyond +-{:.0e}, the range within "
-                                 "which every ray stays valid for Embree",
-                                 where("scene.light"), light_.x, light_.y, light_.z, double(kMaxCoordinate)));
+    throw InputError(
+        fmt::format("{}: scene.light ({:.3g}, {:.3g}, {:.3g}) is beyond +-{:.0e}, the range within "
+                    "which every ray stays valid for Embree",
+                    where("scene.light"), light_.x, light_.y, light_.z, double(kMaxCoordinate)));
   check_camera_range(*path_, where("camera"));
 }
 

@@ -6,8 +6,8 @@
 #include "bench/run_resume.hpp"
 #include "renderer/core/errors.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <atomic>

@@ -1,8 +1,8 @@
 #pragma once
 // Accuracy against the ground truth, frame by frame.
-#include "renderer/whitted/direct_shading.hpp"
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_image.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 
 #include <cstdint>
 #include <span>

@@ -6,8 +6,8 @@
 #include "renderer/core/scene.hpp"
 #include "renderer/shading/optical_properties.hpp"
 
-#include <glm/glm.hpp>
 #include <toml++/toml.h>
+#include <glm/glm.hpp>
 
 #include <array>
 #include <optional>

@@ -4,8 +4,8 @@
 #include "renderer/core/errors.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <signal.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <sstream>

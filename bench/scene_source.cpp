@@ -1,9 +1,9 @@
 #include "bench/scene_source.hpp"
 
-#include "renderer/scene/default_room.hpp"
-#include "renderer/scene/obj_loader.hpp"
 #include "renderer/core/coordinate_range.hpp"
 #include "renderer/core/errors.hpp"
+#include "renderer/scene/default_room.hpp"
+#include "renderer/scene/obj_loader.hpp"
 
 #include <fmt/format.h>
 

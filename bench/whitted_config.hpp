@@ -16,10 +16,10 @@
 //   direct = 1.0                      # weight of the surface's own Phong term, in [0, 1]
 #include "bench/config_table.hpp"
 #include "bench/ray_plan.hpp"
-#include "renderer/core/shading_params.hpp"
-#include "renderer/whitted/whitted_tracer.hpp"
 #include "renderer/core/scene.hpp"
+#include "renderer/core/shading_params.hpp"
 #include "renderer/shading/optical_properties.hpp"
+#include "renderer/whitted/whitted_tracer.hpp"
 
 #include <glm/glm.hpp>
 

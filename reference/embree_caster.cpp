@@ -1,10 +1,10 @@
 #include "reference/embree_caster.hpp"
 
-#include "renderer/core/stopwatch.hpp"
 #include "reference/embree_device.hpp"
-#include "reference/ftz_daz.hpp"
 #include "reference/embree_packet.hpp"
+#include "reference/ftz_daz.hpp"
 #include "reference/screen_tiles.hpp"
+#include "renderer/core/stopwatch.hpp"
 
 #include <tbb/blocked_range.h>
 

@@ -80,8 +80,8 @@ RTCDevice embree_device(std::string_view isa) {
   if (!is_embree_isa_name(isa))
     throw InputError(fmt::format("unknown Embree ISA '{}' (known: {})", isa, known_names()));
   if (!cpu_supports_embree_isa(isa))
-    throw InputError(fmt::format("Embree ISA '{}' is not supported by this CPU (it runs up to '{}')", isa,
-                                 cpu_embree_isa()));
+    throw InputError(
+        fmt::format("Embree ISA '{}' is not supported by this CPU (it runs up to '{}')", isa, cpu_embree_isa()));
   static std::mutex mutex;
   static std::map<std::string, RTCDevice, std::less<>> devices;
   const std::lock_guard lock(mutex);

@@ -14,10 +14,10 @@
 // within FLT_LARGE (1.844e18), tnear and tfar not NaN. ImageSource throws std::runtime_error
 // naming the pixel rather than let Embree's assertion abort; the inputs that could make such a ray (a scene,
 // a camera, a light too far out) are refused before (renderer/core/coordinate_range.hpp).
+#include "reference/screen_tiles.hpp"
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_image.hpp"
-#include "reference/screen_tiles.hpp"
 
 #include <embree3/rtcore.h>
 

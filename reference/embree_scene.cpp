@@ -67,7 +67,8 @@ EmbreeScene::~EmbreeScene() {
 EmbreeScene::EmbreeScene(EmbreeScene&& other) noexcept
     : scene_(std::exchange(other.scene_, nullptr)),
       device_(other.device_),
-      triangles_(other.triangles_), degenerate_(other.degenerate_) {}
+      triangles_(other.triangles_),
+      degenerate_(other.degenerate_) {}
 
 EmbreeScene& EmbreeScene::operator=(EmbreeScene&& other) noexcept {
   if (this != &other) {

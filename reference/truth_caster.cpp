@@ -1,8 +1,8 @@
 #include "reference/truth_caster.hpp"
 
-#include "renderer/core/stopwatch.hpp"
 #include "reference/screen_tiles.hpp"
 #include "reference/watertight.hpp"
+#include "renderer/core/stopwatch.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -4,7 +4,8 @@
 #   scripts/bootstrap.sh [--preset release|debug|asan] [--no-build] [--test-deps]
 # --test-deps also installs what the whole test suite needs beyond the build: headless Chromium
 # (the dashboard test), pdflatex with booktabs and pdftoppm (thesis.py's tables), Slurm and munge
-# (the single-node cluster of scripts/slurm_local.sh), clang-14 with libFuzzer (the asan preset) and
+# (the single-node cluster of scripts/slurm_local.sh), clang-14 with libFuzzer (the asan preset),
+# clang-format-14 (the format check) and
 # .venv, a virtual environment with the pinned Python packages of scripts/requirements-test.txt
 # (pytest, hypothesis, and pandas/matplotlib for plot.py and the dashboard).
 set -euo pipefail
@@ -35,6 +36,7 @@ packages=(
 [ "$test_deps" -eq 1 ] && packages+=(chromium python3-venv texlive-latex-recommended poppler-utils
                                      slurmctld slurmd slurm-client munge)
 { [ "$test_deps" -eq 1 ] || [ "$preset" = asan ]; } && packages+=(clang-14 libclang-rt-14-dev)
+[ "$test_deps" -eq 1 ] && packages+=(clang-format-14)  # scripts/test.sh checks the C++ format
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed' || missing+=("$p")

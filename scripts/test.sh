@@ -2,7 +2,7 @@
 # Runs every test (used by .ci/run), in five parts, each timed:
 #  1. installs what is missing (the build's packages and the tests': Chromium, clang, the pinned
 #     Python packages in .venv) and builds the release preset;
-#  2. the C++ tests (GoogleTest through CTest, the fuzz corpora replayed) and the Python tests
+#  2. the C++ sources' format (.clang-format, clang-format-14: any difference fails), the C++ tests (GoogleTest through CTest, the fuzz corpora replayed) and the Python tests
 #     (pytest: the CLI, the bad-input table, the kill and full-disk tests, the scripts);
 #  3. the exact work-counters gate (scripts/perf_track.py gate against results/ci/counters.csv);
 #  4. the asan preset (clang, Debug: KHR_debug aborts on a GL error; ASan + UBSan, LeakSanitizer
@@ -25,6 +25,8 @@ python_tests() { if compgen -G "tests/python/test_*.py" >/dev/null; then .venv/b
 asan_build() { [ -f build/asan/CMakeCache.txt ] || cmake --preset asan >/dev/null; cmake --build --preset asan; }
 
 part "bootstrap + release build" bash scripts/bootstrap.sh --test-deps
+format_check() { git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format-14 --dry-run -Werror; }
+part "format (clang-format-14)" format_check
 part "C++ tests (release)" ctest --preset release -j "$jobs" --timeout 600
 part "Python tests" python_tests
 part "counters gate" python3 scripts/perf_track.py gate

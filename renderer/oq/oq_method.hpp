@@ -33,6 +33,7 @@
 #include "renderer/core/frame_renderer.hpp"
 #include "renderer/core/ray_caster.hpp"
 #include "renderer/core/rgb_image.hpp"
+#include "renderer/core/shading_params.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/pass_clock.hpp"
 #include "renderer/oq/gpu_scene.hpp"
@@ -40,7 +41,6 @@
 #include "renderer/oq/pair_programs.hpp"
 #include "renderer/oq/ray_set_pairings.hpp"
 #include "renderer/oq/ray_textures.hpp"
-#include "renderer/core/shading_params.hpp"
 
 #include <map>
 #include <memory>

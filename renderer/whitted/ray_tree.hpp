@@ -14,12 +14,12 @@
 // keeps the screen's layout (coherent for packet tracers and for screen-patch methods; layer 0
 // holds every pixel's first ray). Every (type, bounce) the plan runs is present in every frame,
 // with at least one layer (possibly no active ray), so CSV rows stay the same from frame to frame.
-#include "renderer/core/ray_type.hpp"
 #include "renderer/core/frame_stats.hpp"
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray_caster.hpp"
 #include "renderer/core/ray_image.hpp"
 #include "renderer/core/ray_set.hpp"
+#include "renderer/core/ray_type.hpp"
 
 #include <glm/glm.hpp>
 

@@ -13,11 +13,11 @@
 // Colour: sum over the tree of throughput x clamp(Phong, 0, 1) x direct weight; a ray that misses
 // adds throughput x background (primary rays) or x environment (secondary rays); the sum is
 // clamped to [0, 1].
-#include "renderer/whitted/direct_shading.hpp"
-#include "renderer/whitted/ray_tree.hpp"
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/scene.hpp"
 #include "renderer/shading/optical_properties.hpp"
+#include "renderer/whitted/direct_shading.hpp"
+#include "renderer/whitted/ray_tree.hpp"
 
 #include <glm/glm.hpp>
 

@@ -82,8 +82,9 @@ TEST(EmbreeIsa, DescriptionNamesEmulatedWidths) {
     EXPECT_EQ(d.at("embree_isa_used"), resolved_embree_isa(isa));
     EXPECT_EQ(info.at("embree_packet_native"), kernel == 16 ? 1.0 : 0.0) << isa;
     EXPECT_EQ(info.at("embree_kernel_width"), double(kernel)) << isa;
-    const std::string want = kernel == 16 ? "16-wide packets, native"
-                                          : fmt::format("16-wide packets, emulated as {} x {}-wide", 16 / kernel, kernel);
+    const std::string want = kernel == 16
+                                 ? "16-wide packets, native"
+                                 : fmt::format("16-wide packets, emulated as {} x {}-wide", 16 / kernel, kernel);
     EXPECT_EQ(d.at("embree_packets"), want) << isa;
   }
 }
@@ -122,12 +123,18 @@ void expect_every_lane_written() {
     float ox, oy, oz, dx, dy, dz, tn, tf;
     if constexpr (N == 1) {
       const RTCRay& r = [&]() -> const RTCRay& {
-        if constexpr (std::is_same_v<typename Kind::Buffer, RTCRayHit>) return packet.ray; else return packet;
+        if constexpr (std::is_same_v<typename Kind::Buffer, RTCRayHit>)
+          return packet.ray;
+        else
+          return packet;
       }();
       ox = r.org_x, oy = r.org_y, oz = r.org_z, dx = r.dir_x, dy = r.dir_y, dz = r.dir_z, tn = r.tnear, tf = r.tfar;
     } else {
       const auto& r = [&]() -> const typename P::Ray& {
-        if constexpr (std::is_same_v<typename Kind::Buffer, typename P::RayHit>) return packet.ray; else return packet;
+        if constexpr (std::is_same_v<typename Kind::Buffer, typename P::RayHit>)
+          return packet.ray;
+        else
+          return packet;
       }();
       ox = r.org_x[i], oy = r.org_y[i], oz = r.org_z[i], dx = r.dir_x[i], dy = r.dir_y[i], dz = r.dir_z[i];
       tn = r.tnear[i], tf = r.tfar[i];
@@ -138,8 +145,8 @@ void expect_every_lane_written() {
     seen.tnear = tn;
     seen.tfar = tf;
     EXPECT_TRUE(embree_valid(seen)) << "lane " << i << " holds a ray Embree rejects";
-    EXPECT_TRUE(std::isfinite(ox) && std::isfinite(oy) && std::isfinite(oz) && std::isfinite(dx) &&
-                std::isfinite(dy) && std::isfinite(dz) && std::isfinite(tn) && std::isfinite(tf))
+    EXPECT_TRUE(std::isfinite(ox) && std::isfinite(oy) && std::isfinite(oz) && std::isfinite(dx) && std::isfinite(dy) &&
+                std::isfinite(dz) && std::isfinite(tn) && std::isfinite(tf))
         << "lane " << i;
     if (on) {
       EXPECT_EQ(seen.org, want.org) << "lane " << i;
@@ -267,8 +274,8 @@ TEST_P(EveryIsa, EveryWidthEveryRayTypeAgreesWithTruth) {
     EXPECT_GE(own, 130.0) << name << " isa=" << isa << " on its own rays";
     const double shared = psnr_db(rmse(f.tracer.composite(f.tree, r), f.tracer.composite(f.tree, f.truth_results)));
     EXPECT_GE(shared, 130.0) << name << " isa=" << isa << " on the shared rays";  // measured 142.2-143.4 dB
-    std::printf("  %-16s isa=%-7s own %6.1f dB  shared %6.1f dB  worst set agreement %.6f\n", name.c_str(),
-                isa.c_str(), own, shared, worst);
+    std::printf("  %-16s isa=%-7s own %6.1f dB  shared %6.1f dB  worst set agreement %.6f\n", name.c_str(), isa.c_str(),
+                own, shared, worst);
   }
 }
 

@@ -1,7 +1,7 @@
 // Every registered method builds from a config, and only the OQ method renders whole frames
 // itself (the capability the frame loop asks for instead of casting to a concrete type).
-#include "bench/config.hpp"
 #include "bench/method_registry.hpp"
+#include "bench/config.hpp"
 #include "renderer/core/frame_renderer.hpp"
 
 #include <gtest/gtest.h>

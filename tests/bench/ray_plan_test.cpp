@@ -2,10 +2,10 @@
 #include "bench/ray_plan.hpp"
 #include "bench/whitted_config.hpp"
 
-#include "renderer/whitted/whitted_render.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/scene/default_room.hpp"
 #include "renderer/scene/test_scenes.hpp"
+#include "renderer/whitted/whitted_render.hpp"
 
 #include <gtest/gtest.h>
 

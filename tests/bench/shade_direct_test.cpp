@@ -1,10 +1,10 @@
 // renderer/whitted/direct_shading.cpp's direct shading calls renderer/shading's Phong per pixel with the right
 // lit rule.
-#include "renderer/whitted/direct_shading.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/scene/default_room.hpp"
 #include "renderer/shading/phong.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 
 #include <gtest/gtest.h>
 

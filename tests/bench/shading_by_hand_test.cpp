@@ -3,11 +3,11 @@
 // Ks for MTL illum 3, the background colour for a miss), not by calling the shading code; every
 // method, and the OQ method's GPU frame path with one mirror bounce, must give them.
 #include "bench/image_output.hpp"
-#include "renderer/whitted/whitted_render.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/oq/oq_method.hpp"
 #include "renderer/scene/mesh_builder.hpp"
 #include "renderer/shading/optical_properties.hpp"
+#include "renderer/whitted/whitted_render.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,10 +5,10 @@
 #include "bench/config_table.hpp"
 #include "bench/metrics.hpp"
 #include "bench/scene_source.hpp"
-#include "renderer/whitted/whitted_render.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/oq/oq_method.hpp"
 #include "renderer/scene/default_room.hpp"
+#include "renderer/whitted/whitted_render.hpp"
 #include "test_support.hpp"
 
 #include <fmt/format.h>

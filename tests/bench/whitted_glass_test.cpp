@@ -1,12 +1,12 @@
 // Rays through glass objects: entering through the front face and leaving through the back face,
 // with the offset rule, the inside/outside decision and Snell's law working together (the
 // thesis's Whitted images showed artefacts exactly there).
-#include "renderer/whitted/whitted_render.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/scene/mesh_builder.hpp"
 #include "renderer/scene/test_scenes.hpp"
 #include "renderer/shading/fresnel.hpp"
+#include "renderer/whitted/whitted_render.hpp"
 
 #include <gtest/gtest.h>
 

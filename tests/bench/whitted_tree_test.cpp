@@ -1,10 +1,10 @@
 // The ray tree of a frame: which sets it holds, in which order and layout, and that its bounce 0
 // reproduces the harness's direct shading exactly.
-#include "renderer/whitted/direct_shading.hpp"
-#include "renderer/whitted/whitted_render.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/scene/default_room.hpp"
+#include "renderer/whitted/direct_shading.hpp"
+#include "renderer/whitted/whitted_render.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 #include "fuzz/fuzz_support.hpp"
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 namespace oqbench::fuzz {
 namespace fs = std::filesystem;

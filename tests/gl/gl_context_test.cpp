@@ -1,8 +1,8 @@
 // Context creation on every backend, the backend choice and its error messages.
-#include "renderer/core/errors.hpp"
 #include "renderer/gl/gl_context.hpp"
-#include "renderer/gl/gl_error.hpp"
 #include "gl/gl_test_support.hpp"
+#include "renderer/core/errors.hpp"
+#include "renderer/gl/gl_error.hpp"
 
 #include <gtest/gtest.h>
 

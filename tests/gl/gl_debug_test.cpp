@@ -1,9 +1,9 @@
 // GL error checking: gl_check at pass boundaries, and the KHR_debug callback of debug contexts that
 // stops at the first GL error with the driver's message.
-#include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/gl_debug.hpp"
-#include "renderer/gl/gl_error.hpp"
 #include "gl/gl_test_support.hpp"
+#include "renderer/gl/gl_context.hpp"
+#include "renderer/gl/gl_error.hpp"
 
 #include <gtest/gtest.h>
 

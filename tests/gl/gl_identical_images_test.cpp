@@ -1,6 +1,7 @@
 // EGL and OSMesa must give identical images: the same non-trivial scene (a few hundred random
 // triangles, each fragment intersecting the pixel's ray with a sphere and writing its own depth)
 // rendered on both and compared bit for bit.
+#include "gl/gl_test_support.hpp"
 #include "renderer/gl/gl_buffer.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/gl_error.hpp"
@@ -8,15 +9,14 @@
 #include "renderer/gl/gl_readback.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
 #include "renderer/gl/gl_texture.hpp"
-#include "gl/gl_test_support.hpp"
 
+#include <gtest/gtest.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-#include <gtest/gtest.h>
 
-#include <cstdint>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <random>
 #include <set>

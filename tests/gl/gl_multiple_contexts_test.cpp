@@ -1,10 +1,10 @@
 // Several contexts in one process: one after another (as the tests and a benchmark with several
 // methods create them) and alive side by side, switched with make_current().
+#include "gl/gl_test_support.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/gl_error.hpp"
 #include "renderer/gl/gl_readback.hpp"
 #include "renderer/gl/gl_texture.hpp"
-#include "gl/gl_test_support.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,5 @@
 // Buffers, textures of every format, framebuffers and read-back.
+#include "gl/gl_test_support.hpp"
 #include "renderer/gl/gl_buffer.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/gl_error.hpp"
@@ -6,7 +7,6 @@
 #include "renderer/gl/gl_readback.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
 #include "renderer/gl/gl_texture.hpp"
-#include "gl/gl_test_support.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // Occlusion queries count what passes: discarded fragments and depth-failed fragments do not.
+#include "gl/gl_test_support.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/gl_error.hpp"
 #include "renderer/gl/gl_framebuffer.hpp"
 #include "renderer/gl/gl_query_pool.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
 #include "renderer/gl/gl_texture.hpp"
-#include "gl/gl_test_support.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // Shader programs: the #define prelude, compile/link errors that name the shader, uniforms, compute.
 #include "renderer/gl/gl_shader_program.hpp"
 
+#include "gl/gl_test_support.hpp"
 #include "renderer/gl/gl_buffer.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/gl_error.hpp"
-#include "gl/gl_test_support.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the GL tests: contexts per backend and a tiny scene-free draw setup.
+#include "renderer/gl/gl.hpp"
 #include "renderer/gl/gl_context.hpp"
 
 #include <gtest/gtest.h>

@@ -2,12 +2,12 @@
 // into FrameStats under the fixed pass names.
 #include "renderer/gl/pass_clock.hpp"
 
+#include "gl/gl_test_support.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/gl_error.hpp"
 #include "renderer/gl/gl_framebuffer.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
 #include "renderer/gl/gl_texture.hpp"
-#include "gl/gl_test_support.hpp"
 
 #include <gtest/gtest.h>
 

@@ -36,8 +36,7 @@ struct Extreme {
 };
 
 // The case with every position scaled and moved: scene, camera (near and far too) and light.
-Extreme scaled(const char* label, const Scene& scene, CameraPose pose, glm::vec3 light, float scale,
-               glm::vec3 offset) {
+Extreme scaled(const char* label, const Scene& scene, CameraPose pose, glm::vec3 light, float scale, glm::vec3 offset) {
   pose.position = scale * pose.position + offset;
   pose.near *= scale;
   pose.far *= scale;
@@ -74,12 +73,12 @@ Extreme grazing_hall(const char* label, glm::vec3 offset) {
 
 struct FrameFigures {
   double psnr_db = 0.0;
-  double own_rays = 0.0;               // the frame's rays: the pairing against truth on the same rays
-  double exact = 0.0;                  // the frame's lit decisions against truth's from its exact hits
-  std::size_t lit = 0, shadowed = 0;   // truth's, to show the view has both
-  std::size_t rays = 0;                // pixels where the CPU or the GPU builds a shadow ray
-  std::size_t identical_rays = 0;      // ... both, bit for bit the same
-  std::size_t unlike_ray_casts = 0;    // pixels with the same ray (or none) lit otherwise than by trace_occluded
+  double own_rays = 0.0;              // the frame's rays: the pairing against truth on the same rays
+  double exact = 0.0;                 // the frame's lit decisions against truth's from its exact hits
+  std::size_t lit = 0, shadowed = 0;  // truth's, to show the view has both
+  std::size_t rays = 0;               // pixels where the CPU or the GPU builds a shadow ray
+  std::size_t identical_rays = 0;     // ... both, bit for bit the same
+  std::size_t unlike_ray_casts = 0;   // pixels with the same ray (or none) lit otherwise than by trace_occluded
   double identical() const { return rays ? double(identical_rays) / double(rays) : 1.0; }
 };
 
@@ -267,8 +266,8 @@ TEST(OqFrameExtremes, ReflectionRaysFarFromTheOrigin) {
 // frame_pass's double camera vectors build PinholeCamera::direction_d's rays bit for bit (the
 // GPU's camera_direction_d repeats that arithmetic; the exact surface's barycentrics come from it).
 TEST(OqFrameExtremes, DoubleCameraVectorsAreTruths) {
-  for (const Extreme& c : {grid("g", 1e6f, {3e6f, -2e6f, 5e5f}), hall("h", {1e6f, 0.f, -1e6f}),
-                           grazing_hall("z", glm::vec3(0.f))}) {
+  for (const Extreme& c :
+       {grid("g", 1e6f, {3e6f, -2e6f, 5e5f}), hall("h", {1e6f, 0.f, -1e6f}), grazing_hall("z", glm::vec3(0.f))}) {
     const PinholeCamera cam(c.pose, 33, 17);
     const CameraVectorsD v = camera_vectors_d(cam);
     for (int y = 0; y < cam.height(); ++y)

@@ -7,12 +7,12 @@
 #include "bench/frame_accuracy.hpp"
 #include "bench/image_output.hpp"
 #include "bench/metrics.hpp"
-#include "renderer/whitted/direct_shading.hpp"
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame_path.hpp"
 #include "renderer/scene/default_room.hpp"
 #include "renderer/scene/obj_loader.hpp"
 #include "renderer/scene/test_scenes.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>

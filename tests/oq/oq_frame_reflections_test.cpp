@@ -3,9 +3,6 @@
 // own QPHs, shadow rays at their hits; checked against rays built on the CPU and against truth.
 #include "bench/image_output.hpp"
 #include "bench/metrics.hpp"
-#include "renderer/whitted/direct_shading.hpp"
-#include "renderer/whitted/whitted_render.hpp"
-#include "renderer/whitted/whitted_tracer.hpp"
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame_materials.hpp"
 #include "renderer/oq/frame_path.hpp"
@@ -13,6 +10,9 @@
 #include "renderer/scene/test_scenes.hpp"
 #include "renderer/shading/optical_properties.hpp"
 #include "renderer/shading/scatter.hpp"
+#include "renderer/whitted/direct_shading.hpp"
+#include "renderer/whitted/whitted_render.hpp"
+#include "renderer/whitted/whitted_tracer.hpp"
 #include "secondary_ray_builders.hpp"
 
 #include <gtest/gtest.h>

@@ -3,11 +3,11 @@
 // shared offset rule (renderer/core/secondary_rays.hpp): camera rays as a RayImage, mirror
 // reflections of any ray image's hits, random directions into the hemisphere a ray came from, and
 // shadow rays from any ray image's hits.
+#include "oq_test_support.hpp"
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray_image.hpp"
 #include "renderer/core/scene.hpp"
 #include "renderer/core/secondary_rays.hpp"
-#include "oq_test_support.hpp"
 
 #include <glm/glm.hpp>
 
