@@ -1,7 +1,7 @@
 #pragma once
 // The bare Embree loop: `oqbench embree-loop`, a benchmark of its own that casts a config's primary
 // rays with nothing of the harness around it, so that the harness's embree-packet16 can be held
-// against what Embree reaches by itself (issue 12; scripts/embree_overhead.py runs the two in turn).
+// against what Embree reaches by itself (scripts/embree_overhead.py runs the two in turn).
 //
 // Same rays, tiles and flags as embree-packet16: the scene built by EmbreeScene ([reference]
 // embree_robust, high build quality), PinholeCamera::direction for every pixel, 16x16 tiles

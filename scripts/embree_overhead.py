@@ -9,7 +9,7 @@ the same camera rays, 16x16 tiles, coherent flag, robust scene, nothing else in 
 `oqbench run CONFIG` with only embree-packet16 on primary rays for the same N frames. From each it
 takes the cast time of every frame but the first (the first frame of a process pays thread start-up
 and cold caches in both), and prints the best and the median MRays/s of each and their ratios,
-harness / bare (issue 12 asks for >= 0.95 on both), per pair and over all frames, and the median of
+harness / bare (the harness should reach >= 0.95 on both), per pair and over all frames, and the median of
 the pairs' ratios (robust where the machine's load changes between pairs). It also checks that both hit the same number
 of rays in every frame: the same rays. `--json` writes the figures. Standard library only.
 """
