@@ -3,6 +3,7 @@
 #include "bench/config_table.hpp"
 #include "bench/oq_config.hpp"
 #include "reference/embree_device.hpp"
+#include "renderer/core/contains.hpp"
 #include "renderer/core/errors.hpp"
 
 #include <fmt/format.h>
@@ -100,9 +101,8 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
   ConfigTable root(doc, "", file);
 
   for (const auto& [k, v] : doc) {
-    bool known = false;
-    for (const auto& s : kSections) known = known || s == k.str();
-    if (!known) root.fail(k.str(), fmt::format("unknown section (known: {})", fmt::join(kSections, ", ")));
+    if (!contains(kSections, k.str()))
+      root.fail(k.str(), fmt::format("unknown section (known: {})", fmt::join(kSections, ", ")));
     if (!v.is_table()) root.fail(k.str(), "expected a table ([" + std::string(k.str()) + "])");
   }
 
@@ -155,9 +155,8 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
     if (c.run.methods.empty()) t->fail("methods", "must name at least one method");
     if (c.run.ray_types.empty()) t->fail("ray_types", "must name at least one ray type");
     for (const auto& r : c.run.ray_types) {
-      bool ok = false;
-      for (const auto& k : kRayTypes) ok = ok || k == r;
-      if (!ok) t->fail("ray_types", fmt::format("unknown ray type '{}' (known: {})", r, fmt::join(kRayTypes, ", ")));
+      if (!contains(kRayTypes, r))
+        t->fail("ray_types", fmt::format("unknown ray type '{}' (known: {})", r, fmt::join(kRayTypes, ", ")));
     }
   }
   if (auto t = root.table("reference")) {

@@ -1,6 +1,7 @@
 #include "bench/csv_writer.hpp"
 
 #include "bench/csv_schema.hpp"
+#include "renderer/core/contains.hpp"
 
 #include <fmt/format.h>
 
@@ -77,14 +78,10 @@ void CsvWriter::write_pending() {
 
 void CsvWriter::write(const FrameRow& r) {
   for (const auto& [k, v] : r.stats.pass_ms) {
-    bool known = false;
-    for (const auto& p : pass_names()) known = known || p == k;
-    if (!known) throw std::logic_error("FrameStats pass '" + k + "' has no CSV column");
+    if (!contains(pass_names(), k)) throw std::logic_error("FrameStats pass '" + k + "' has no CSV column");
   }
   for (const auto& [k, v] : r.stats.counters) {
-    bool known = false;
-    for (const auto& p : counter_names()) known = known || p == k;
-    if (!known) throw std::logic_error("FrameStats counter '" + k + "' has no CSV column");
+    if (!contains(counter_names(), k)) throw std::logic_error("FrameStats counter '" + k + "' has no CSV column");
   }
   std::string line = fmt::format(
       "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", csv_escape(r.scene),

@@ -19,6 +19,7 @@
 #include "bench/system_info.hpp"
 #include "bench/whitted_config.hpp"
 #include "reference/reference_casters.hpp"
+#include "renderer/core/contains.hpp"
 #include "renderer/core/coordinate_range.hpp"
 #include "renderer/core/errors.hpp"
 #include "renderer/core/secondary_rays.hpp"
@@ -47,12 +48,6 @@ struct MethodState {
 
 bool same_pose(const CameraPose& a, const CameraPose& b) {
   return a.position == b.position && a.forward == b.forward && a.up == b.up && a.fov_y_deg == b.fov_y_deg;
-}
-
-bool contains(const std::vector<std::string>& v, const std::string& s) {
-  for (const auto& x : v)
-    if (x == s) return true;
-  return false;
 }
 
 // A row's cast_ms: the method's own measurement of its casting (FrameStats::cast_ms: the pairing
@@ -213,9 +208,7 @@ RunResult BenchmarkRun::run() {
 
 void BenchmarkRun::check_methods() const {
   for (const auto& m : config_.run.methods) {
-    bool known = false;
-    for (const auto& n : method_names()) known = known || n == m;
-    if (!known)
+    if (!contains(method_names(), m))
       throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})",
                                    config_location(config_.file, config_.positions.get(), "run.methods"), m,
                                    fmt::join(method_names(), ", ")));

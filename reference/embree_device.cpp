@@ -1,5 +1,6 @@
 #include "reference/embree_device.hpp"
 
+#include "renderer/core/contains.hpp"
 #include "renderer/core/errors.hpp"
 
 #include <fmt/format.h>
@@ -59,11 +60,7 @@ const std::vector<std::string>& embree_isa_names() {
   return names;
 }
 
-bool is_embree_isa_name(std::string_view isa) {
-  for (const auto& n : embree_isa_names())
-    if (n == isa) return true;
-  return false;
-}
+bool is_embree_isa_name(std::string_view isa) { return contains(embree_isa_names(), isa); }
 
 std::string cpu_embree_isa() {
   const auto& names = embree_isa_names();
