@@ -148,10 +148,10 @@ void TruthCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits
   stats.cast_ms = start.ms();
 }
 
-void TruthCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits,
-                                FrameStats& stats) {
+template <bool kAnyHit, typename Result>
+void TruthCaster::cast_image(const RayImage& rays, std::span<Result> out, const char* what, FrameStats& stats) {
   require_size(rays.rays.size(), rays.width, rays.height, "rays");
-  require_size(hits.size(), rays.width, rays.height, "hits");
+  require_size(out.size(), rays.width, rays.height, what);
   if (!built_) throw std::logic_error("TruthCaster: trace before build");
   const Stopwatch start;
   const auto width = std::size_t(rays.width);
@@ -161,32 +161,25 @@ void TruthCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage
       for (int x = t.x0; x < t.x1; ++x) {
         const Ray& r = rays.at(x, y);
         Hit hit;
-        if (r.active()) traverse<false>(glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar, hit, work, stack.data());
-        hits[std::size_t(y) * width + std::size_t(x)] = hit;
+        const bool found = r.active() && traverse<kAnyHit>(glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar, hit,
+                                                           work, stack.data());
+        if constexpr (kAnyHit)
+          out[std::size_t(y) * width + std::size_t(x)] = found ? 1 : 0;
+        else
+          out[std::size_t(y) * width + std::size_t(x)] = hit;
       }
   });
   stats.cast_ms = start.ms();
 }
 
+void TruthCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits,
+                                FrameStats& stats) {
+  cast_image<false>(rays, hits, "hits", stats);
+}
+
 void TruthCaster::trace_occluded(RaySet /*set: no state per set*/, const RayImage& rays,
                                  std::span<std::uint8_t> occluded, FrameStats& stats) {
-  require_size(rays.rays.size(), rays.width, rays.height, "rays");
-  require_size(occluded.size(), rays.width, rays.height, "occluded");
-  if (!built_) throw std::logic_error("TruthCaster: trace before build");
-  const Stopwatch start;
-  const auto width = std::size_t(rays.width);
-  for_each_tile(rays.width, rays.height, stats, [&](const ScreenTile& t, Work& work) {
-    std::vector<StackEntry> stack(stack_size());
-    for (int y = t.y0; y < t.y1; ++y)
-      for (int x = t.x0; x < t.x1; ++x) {
-        const Ray& r = rays.at(x, y);
-        Hit hit;
-        const bool blocked = r.active() && traverse<true>(glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar, hit,
-                                                          work, stack.data());
-        occluded[std::size_t(y) * width + std::size_t(x)] = blocked ? 1 : 0;
-      }
-  });
-  stats.cast_ms = start.ms();
+  cast_image<true>(rays, occluded, "occluded", stats);
 }
 
 }  // namespace oqbench

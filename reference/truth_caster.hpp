@@ -57,6 +57,9 @@ class TruthCaster final : public RayCaster {
   bool traverse(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Hit& hit, Work& work,
                 StackEntry* stack) const;
   std::size_t stack_size() const { return std::size_t(bvh_.max_depth()) + 2; }
+  // An image of rays, tiles in parallel: out[pixel] = the hit (closest) or 1/0 (any hit, kAnyHit).
+  template <bool kAnyHit, typename Result>
+  void cast_image(const RayImage& rays, std::span<Result> out, const char* what, FrameStats& stats);
 
   BvhBuildParams params_;
   Bvh bvh_;
