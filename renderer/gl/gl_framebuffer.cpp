@@ -134,38 +134,30 @@ void GlFramebuffer::bind(std::initializer_list<int> draw_attachments) {
 void GlFramebuffer::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
 
 // Clears go through glClearTexImage: unlike glClearNamedFramebuffer* they address the attachment
-// itself (not a draw-buffer slot) and ignore the colour/depth masks and the scissor test.
-const GlTexture2D& GlFramebuffer::color_for_clear(int index) const {
-  const GlTexture2D* texture = color_texture(index);
-  if (!texture) throw GlError(fmt::format("framebuffer '{}': no colour attachment {} to clear", name_, index));
-  return *texture;
+// itself (not a draw-buffer slot) and ignore the colour/depth masks and the scissor test. A float
+// clear of an integer attachment, or the reverse, is a GlError.
+void GlFramebuffer::clear_attachment(int index, bool integer, GLenum format, GLenum type, const void* value) {
+  const GlTexture2D* t = color_texture(index);
+  if (!t) throw GlError(fmt::format("framebuffer '{}': no colour attachment {} to clear", name_, index));
+  if (t->format_info().integer != integer)
+    throw GlError(fmt::format("framebuffer '{}': colour attachment {} is {}, clear it with {}", name_, index,
+                              t->format_info().name, integer ? "floats" : "integers"));
+  glClearTexImage(t->id(), levels_[static_cast<std::size_t>(index)], format, type, value);
 }
 
 void GlFramebuffer::clear_color(int index, float r, float g, float b, float a) {
-  const GlTexture2D& t = color_for_clear(index);
-  if (t.format_info().integer)
-    throw GlError(fmt::format("framebuffer '{}': colour attachment {} is {}, clear it with integers", name_, index,
-                              t.format_info().name));
   const GLfloat v[4] = {r, g, b, a};
-  glClearTexImage(t.id(), levels_[static_cast<std::size_t>(index)], GL_RGBA, GL_FLOAT, v);
+  clear_attachment(index, false, GL_RGBA, GL_FLOAT, v);
 }
 
 void GlFramebuffer::clear_color_uint(int index, unsigned r, unsigned g, unsigned b, unsigned a) {
-  const GlTexture2D& t = color_for_clear(index);
-  if (!t.format_info().integer)
-    throw GlError(fmt::format("framebuffer '{}': colour attachment {} is {}, clear it with floats", name_, index,
-                              t.format_info().name));
   const GLuint v[4] = {r, g, b, a};
-  glClearTexImage(t.id(), levels_[static_cast<std::size_t>(index)], GL_RGBA_INTEGER, GL_UNSIGNED_INT, v);
+  clear_attachment(index, true, GL_RGBA_INTEGER, GL_UNSIGNED_INT, v);
 }
 
 void GlFramebuffer::clear_color_int(int index, int r, int g, int b, int a) {
-  const GlTexture2D& t = color_for_clear(index);
-  if (!t.format_info().integer)
-    throw GlError(fmt::format("framebuffer '{}': colour attachment {} is {}, clear it with floats", name_, index,
-                              t.format_info().name));
   const GLint v[4] = {r, g, b, a};
-  glClearTexImage(t.id(), levels_[static_cast<std::size_t>(index)], GL_RGBA_INTEGER, GL_INT, v);
+  clear_attachment(index, true, GL_RGBA_INTEGER, GL_INT, v);
 }
 
 void GlFramebuffer::clear_depth(float depth) {

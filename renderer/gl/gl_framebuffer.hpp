@@ -57,7 +57,8 @@ class GlFramebuffer {
 
  private:
   void adopt_size(const GlTexture2D& texture, int level);
-  const GlTexture2D& color_for_clear(int index) const;
+  // glClearTexImage of colour attachment `index`, whose format must be integer or not as `integer`.
+  void clear_attachment(int index, bool integer, GLenum format, GLenum type, const void* value);
   void release();
   GLuint id_ = 0;
   std::string name_;
