@@ -5,6 +5,7 @@
 #include "reference/embree_device.hpp"
 #include "renderer/core/contains.hpp"
 #include "renderer/core/errors.hpp"
+#include "renderer/core/ray_type.hpp"
 
 #include <fmt/format.h>
 
@@ -24,7 +25,12 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kSections = {"scene", "render", "camera", "run", "shading", "reference", "oq", "gl"};
-const std::vector<std::string> kRayTypes = {"primary", "shadow", "reflection", "refraction", "frame"};
+// run.ray_types: the ray types, and "frame", the OQ method's whole GPU frame.
+const std::vector<std::string> kRayTypes = [] {
+  std::vector<std::string> v = ray_type_names();
+  v.push_back("frame");
+  return v;
+}();
 
 toml::table parse_document(const std::string& text, const std::string& file) {
   try {
