@@ -16,9 +16,11 @@
 namespace oqbench::oq {
 
 namespace {
-// RayTexturePool names of the shadow rays' textures: those of the primary surface, and the
-// ping-pong pair of the shadow rays at the reflection bounces' hits.
+// The frame path's ray sets (RaySetKey names, and the RayTexturePool names of their textures): the
+// shadow rays of the primary surface and of the reflection bounces' hits, the reflection rays, and
+// the ping-pong pair of the textures of the shadow rays at the reflection bounces' hits.
 constexpr const char* kPrimaryShadows = "frame:shadow";
+constexpr const char* kReflections = "frame:reflection";
 constexpr const char* kBounceShadows = "frame:reflection-shadow";
 }  // namespace
 
@@ -64,7 +66,7 @@ void OqFramePath::create_targets() {
   reflected_fbo_.attach_color(0, reflected_);
   reflected_fbo_.check_complete();
   for (int p = 0; p < std::min(reflections_, 2); ++p) {
-    RayTextures& t = rays_.get("frame:reflection", p);
+    RayTextures& t = rays_.get(kReflections, p);
     t.reserve(width_, height_);
     throughput_[std::size_t(p)] = GlTexture2D(width_, height_, TextureFormat::RGBA16F, "frame throughput");
     GlFramebuffer& f = reflect_fbo_[std::size_t(p)];
@@ -147,7 +149,7 @@ CastSet& OqFramePath::cast_primary_shadow_rays() {
   reflection_written_ = {-1, -1};
   RayTextures& rays = shadow_textures(0);
   shadow_live_ = live_mask(rays);
-  return cast_gpu_rays(RaySetKey{"frame:shadow", 0, true, RaySource::Textures}, rays, 1.f, shadow_live_);
+  return cast_gpu_rays(RaySetKey{kPrimaryShadows, 0, true, RaySource::Textures}, rays, 1.f, shadow_live_);
 }
 
 void OqFramePath::cast_reflections(const ShadingParams& shading) {
@@ -159,15 +161,15 @@ void OqFramePath::cast_reflections(const ShadingParams& shading) {
   for (int k = 0; k < reflections_; ++k) {
     init_reflection_rays(k, previous, shading);
     // No live reflection ray left: the later bounces have none either.
-    const RayTextures& rays = rays_.get("frame:reflection", k);
+    const RayTextures& rays = rays_.get(kReflections, k);
     std::vector<std::uint8_t> live = live_mask(rays);
     if (live.empty() || live[0] == 0) break;
     const CastSet& reflections =
-        cast_gpu_rays(RaySetKey{"frame:reflection", k, false, RaySource::Textures}, rays, depth_scale, std::move(live));
+        cast_gpu_rays(RaySetKey{kReflections, k, false, RaySource::Textures}, rays, depth_scale, std::move(live));
     bounces_cast_ = k + 1;
     init_reflection_shadow_rays(k, reflections);
     const RayTextures& shadow_rays = shadow_textures(k + 1);
-    const CastSet& shadows = cast_gpu_rays(RaySetKey{"frame:shadow", k + 1, true, RaySource::Textures}, shadow_rays,
+    const CastSet& shadows = cast_gpu_rays(RaySetKey{kPrimaryShadows, k + 1, true, RaySource::Textures}, shadow_rays,
                                            1.f, live_mask(shadow_rays));
     shade_reflection(k, reflections, shadows, shading);
     previous = &reflections;
@@ -183,7 +185,7 @@ void OqFramePath::init_reflection_rays(int k, const CastSet* previous, const Sha
   reflect_init_.set("u_bounce", k);
   reflect_init_.set("u_min_throughput", shading.min_throughput);
   if (previous) {
-    const RayTextures& prev = rays_.get("frame:reflection", k - 1);
+    const RayTextures& prev = rays_.get(kReflections, k - 1);
     prev.origin().bind_unit(frame_layout::RAYS_ORG_UNIT);
     prev.direction().bind_unit(frame_layout::RAYS_DIR_UNIT);
     previous->passes->hit_texture().bind_unit(frame_layout::HITS_UNIT);
@@ -195,7 +197,7 @@ void OqFramePath::init_reflection_rays(int k, const CastSet* previous, const Sha
 
 void OqFramePath::init_reflection_shadow_rays(int k, const CastSet& reflections) {
   const std::size_t parity = std::size_t((k + 1) & 1);
-  const RayTextures& rays = rays_.get("frame:reflection", k);
+  const RayTextures& rays = rays_.get(kReflections, k);
   auto s = pairings_.clock().scope("ray_init");
   gbuffer_.bind_inputs();
   shadow_fbo(k + 1).bind();
@@ -209,7 +211,7 @@ void OqFramePath::init_reflection_shadow_rays(int k, const CastSet& reflections)
 
 void OqFramePath::shade_reflection(int k, const CastSet& reflections, const CastSet& shadows,
                                    const ShadingParams& shading) {
-  const RayTextures& rays = rays_.get("frame:reflection", k);
+  const RayTextures& rays = rays_.get(kReflections, k);
   const RayTextures& shadow_rays = shadow_textures(k + 1);
   auto s = pairings_.clock().scope("shading");
   gbuffer_.bind_inputs();
@@ -313,13 +315,13 @@ RayImage OqFramePath::read_rays(const char* type, int bounce, const std::array<i
 }
 
 RayImage OqFramePath::read_reflection_rays(int bounce) const {
-  return read_rays("frame:reflection", bounce, reflection_written_);
+  return read_rays(kReflections, bounce, reflection_written_);
 }
 
 std::vector<Hit> OqFramePath::read_reflection_hits(int bounce) const {
   if (bounce < 0 || bounce >= bounces_cast_)
     throw std::out_of_range("OqFramePath: reflection bounce " + std::to_string(bounce) + " was not cast");
-  const CastSet* s = pairings_.find(RaySetKey{"frame:reflection", bounce, false, RaySource::Textures});
+  const CastSet* s = pairings_.find(RaySetKey{kReflections, bounce, false, RaySource::Textures});
   std::vector<Hit> hits(std::size_t(width_) * std::size_t(height_));
   s->passes->read_hits(hits);
   return hits;
@@ -327,7 +329,7 @@ std::vector<Hit> OqFramePath::read_reflection_hits(int bounce) const {
 
 RayImage OqFramePath::read_shadow_rays(int bounce) const {
   if (bounce == 0) {
-    if (!pairings_.find(RaySetKey{"frame:shadow", 0, true, RaySource::Textures}))
+    if (!pairings_.find(RaySetKey{kPrimaryShadows, 0, true, RaySource::Textures}))
       throw std::out_of_range("OqFramePath: no frame rendered yet");
     return read_rays(kPrimaryShadows, 0, {0, -1});
   }
@@ -345,7 +347,7 @@ GlFramebuffer& OqFramePath::shadow_fbo(int bounce) {
 std::vector<std::uint8_t> OqFramePath::read_shadow_occluded(int bounce) const {
   if (bounce < 0 || bounce > bounces_cast_)
     throw std::out_of_range("OqFramePath: shadow bounce " + std::to_string(bounce) + " was not cast");
-  const CastSet* s = pairings_.find(RaySetKey{"frame:shadow", bounce, true, RaySource::Textures});
+  const CastSet* s = pairings_.find(RaySetKey{kPrimaryShadows, bounce, true, RaySource::Textures});
   std::vector<std::uint8_t> occluded(std::size_t(width_) * std::size_t(height_));
   s->passes->read_occluded(occluded);
   return occluded;
