@@ -36,6 +36,10 @@ class PinholeCamera {
   glm::vec3 forward() const { return w_; }  // unit
   glm::vec3 du() const { return du_; }      // per pixel to the right
   glm::vec3 dv() const { return dv_; }      // per pixel upwards
+  // The same vectors in double, from which direction_d builds truth's camera rays.
+  glm::dvec3 forward_d() const { return wd_; }
+  glm::dvec3 du_d() const { return dud_; }
+  glm::dvec3 dv_d() const { return dvd_; }
   // OpenGL view and projection matrices matching the ray generation (for rasterization passes).
   glm::mat4 view() const;
   glm::mat4 projection() const;

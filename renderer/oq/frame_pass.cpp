@@ -34,18 +34,6 @@ void set_frame_view(const GlShaderProgram& p, const FrameView& v) {
   p.set("u_offset_scale", v.offset_scale);
 }
 
-CameraVectorsD camera_vectors_d(const PinholeCamera& camera) {
-  const CameraPose& pose = camera.pose();
-  const glm::dvec3 wd = glm::normalize(glm::dvec3(pose.forward));
-  glm::dvec3 right = glm::cross(wd, glm::dvec3(pose.up));
-  if (glm::length(right) < 1e-12)  // up parallel to forward: pick any perpendicular
-    right = glm::cross(wd, std::abs(wd.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0));
-  right = glm::normalize(right);
-  const glm::dvec3 up = glm::cross(right, wd);
-  const double scale = 2.0 * std::tan(glm::radians(double(pose.fov_y_deg)) * 0.5) / double(camera.height());
-  return {wd, right * scale, up * scale};
-}
-
 void draw_fullscreen() { glDrawArrays(GL_TRIANGLES, 0, 3); }
 
 glm::mat4 frame_view_projection(const PinholeCamera& camera, bool reversed_z) {

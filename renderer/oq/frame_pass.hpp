@@ -17,21 +17,13 @@ struct FrameView {
   glm::mat4 inverse_view_projection{1.f};
   glm::ivec2 size{0};
   glm::vec3 cam_org{0.f}, cam_w{0.f}, cam_du{0.f}, cam_dv{0.f};
-  glm::dvec3 cam_w_d{0.0}, cam_du_d{0.0}, cam_dv_d{0.0};  // camera_vectors_d: truth's camera rays
+  // PinholeCamera::forward_d, du_d, dv_d, from which direction_d builds truth's camera rays
+  glm::dvec3 cam_w_d{0.0}, cam_du_d{0.0}, cam_dv_d{0.0};
   glm::vec3 light{0.f};
   float scene_diagonal = 0.f;
   float offset_scale = 1.f;  // ShadingParams::ray_offset_scale
 };
 void set_frame_view(const GlShaderProgram& program, const FrameView& view);
-
-// PinholeCamera's forward and pixel steps in double, from which PinholeCamera::direction_d (the
-// ground truth's camera rays) builds a pixel's direction: its constructor's arithmetic, step by
-// step, so that frame_common.glsl's camera_direction_d gives truth's rays (a test holds the two to
-// the same bits).
-struct CameraVectorsD {
-  glm::dvec3 w, du, dv;
-};
-CameraVectorsD camera_vectors_d(const PinholeCamera& camera);
 
 // glDrawArrays of the full-screen triangle (fullscreen.vert.glsl needs no vertex attributes).
 void draw_fullscreen();

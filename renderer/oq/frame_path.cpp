@@ -99,10 +99,9 @@ RgbImage OqFramePath::render(const PinholeCamera& camera, const glm::vec3& light
   view_.cam_w = camera.forward();
   view_.cam_du = camera.du();
   view_.cam_dv = camera.dv();
-  const CameraVectorsD d = camera_vectors_d(camera);
-  view_.cam_w_d = d.w;
-  view_.cam_du_d = d.du;
-  view_.cam_dv_d = d.dv;
+  view_.cam_w_d = camera.forward_d();
+  view_.cam_du_d = camera.du_d();
+  view_.cam_dv_d = camera.dv_d();
   view_.light = light;
   view_.scene_diagonal = scene_.bounds().diagonal();
   view_.offset_scale = shading.ray_offset_scale;

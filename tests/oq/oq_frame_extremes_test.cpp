@@ -263,18 +263,17 @@ TEST(OqFrameExtremes, ReflectionRaysFarFromTheOrigin) {
   }
 }
 
-// frame_pass's double camera vectors build PinholeCamera::direction_d's rays bit for bit (the
-// GPU's camera_direction_d repeats that arithmetic; the exact surface's barycentrics come from it).
+// PinholeCamera's double camera vectors, as frame_common.glsl's camera_direction_d combines them,
+// build direction_d's rays bit for bit (the exact surface's barycentrics come from those rays).
 TEST(OqFrameExtremes, DoubleCameraVectorsAreTruths) {
   for (const Extreme& c :
        {grid("g", 1e6f, {3e6f, -2e6f, 5e5f}), hall("h", {1e6f, 0.f, -1e6f}), grazing_hall("z", glm::vec3(0.f))}) {
     const PinholeCamera cam(c.pose, 33, 17);
-    const CameraVectorsD v = camera_vectors_d(cam);
     for (int y = 0; y < cam.height(); ++y)
       for (int x = 0; x < cam.width(); ++x) {
         const double sx = double(x) + 0.5 - 0.5 * double(cam.width());
         const double sy = 0.5 * double(cam.height()) - double(y) - 0.5;
-        const glm::dvec3 d = glm::normalize(v.w + sx * v.du + sy * v.dv);
+        const glm::dvec3 d = glm::normalize(cam.forward_d() + sx * cam.du_d() + sy * cam.dv_d());
         const glm::dvec3 t = cam.direction_d(x, y);
         ASSERT_TRUE(d.x == t.x && d.y == t.y && d.z == t.z) << c.label << " pixel " << x << "," << y;
       }
