@@ -112,7 +112,8 @@ class BenchmarkRun {
   // From here on a failure is recorded in run.json.
   void build_methods();
   void run_frames();
-  // The run's method of that name (a reference caster), else one of its own, built, kept in `own`.
+  // The run's method of that name (a reference caster) or, for "truth", the validating truth; else
+  // one of its own, built, kept in `own`.
   RayCaster* method_or_own(const std::string& name, std::unique_ptr<RayCaster>& own);
   void finish();
   // run.json's memory: each method's (GPU bytes) and the process's peak RSS.
@@ -343,13 +344,14 @@ void BenchmarkRun::build_methods() {
     methods_.push_back(std::move(m));
   }
   if (config_.run.validate) truth_ = method_or_own("truth", own_truth_);
-  setup_ = config_.run.setup_tracer == "truth" && truth_ ? truth_ : method_or_own(config_.run.setup_tracer, own_setup_);
+  setup_ = method_or_own(config_.run.setup_tracer, own_setup_);
   write_json_file(meta_->document(), result_.out_dir / "run.json");
 }
 
 RayCaster* BenchmarkRun::method_or_own(const std::string& name, std::unique_ptr<RayCaster>& own) {
   for (auto& m : methods_)
     if (m.name == name) return m.caster.get();
+  if (name == "truth" && truth_) return truth_;  // the validating truth, built already
   own = make_reference_caster(name, config_.reference);
   own->build(scene_);
   return own.get();

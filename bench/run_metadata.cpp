@@ -76,9 +76,10 @@ RunMetadata::RunMetadata(const BenchConfig& config, const Scene& scene, const Sc
                                      {"memory_gib", sys.memory_gib},
                                      {"os", sys.os},
                                      {"hostname", sys.hostname}});
+  const RTCDevice device = embree_device(config.reference.embree_isa);
   toml::array native;
   for (int w : {1, 4, 8, 16})
-    if (embree_native_width(embree_device(config.reference.embree_isa), w)) native.push_back(w);
+    if (embree_native_width(device, w)) native.push_back(w);
   doc_.insert("libraries", toml::table{{"embree", embree_version()},
                                        {"embree_isa", config.reference.embree_isa},
                                        {"embree_isa_used", resolved_embree_isa(config.reference.embree_isa)},

@@ -86,7 +86,7 @@ RTCDevice embree_device(std::string_view isa) {
   const std::string config = isa == "auto" ? std::string() : "isa=" + std::string(isa);
   RTCDevice d = rtcNewDevice(config.empty() ? nullptr : config.c_str());
   if (!d)
-    throw std::runtime_error(fmt::format("Embree: cannot create a device ({}): {}", isa.empty() ? "auto" : config,
+    throw std::runtime_error(fmt::format("Embree: cannot create a device ({}): {}", config.empty() ? "auto" : config,
                                          error_name(rtcGetDeviceError(nullptr))));
   rtcSetDeviceErrorFunction(d, on_error, nullptr);
   devices.emplace(std::string(isa), d);
