@@ -25,6 +25,7 @@ import pathlib
 import socket
 import statistics
 import sys
+import typing
 from dataclasses import dataclass, field
 
 REFERENCE_METHOD = "embree-packet16"  # the ratio column compares every method with this one
@@ -212,29 +213,44 @@ def _number_or_none(value) -> float | None:
     return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else None
 
 
-def packet_emulation(meta: dict, method: str) -> str | None:
-    """"emulated 2x8" when run.json says that `method`'s packet width has no native kernel on the
-    Embree device that ran it (methods.<m>.build_info.embree_packet_native = 0): Embree cast each
-    packet as narrower ones, of embree_kernel_width lanes. None for a native width, a method that
-    is not an Embree packet tracer, and runs written before these fields."""
+class Emulation(typing.NamedTuple):
+    """How Embree ran a packet width it has no kernel for: `count` packets of `kernel` lanes each
+    (either None where run.json does not say)."""
+    count: int | None
+    kernel: int | None
+
+    def short(self) -> str:
+        """"emulated 2x8" (a table's label)."""
+        if self.count:
+            return f"emulated {self.count}x{self.kernel}"
+        return f"emulated on {self.kernel}-wide kernels" if self.kernel else "emulated"
+
+    def text(self) -> str:
+        """"emulated as 2 x 8-wide packets" (a sentence's)."""
+        return f"emulated as {self.count} x {self.kernel}-wide packets" if self.count else self.short()
+
+
+def packet_emulation(meta: dict, method: str) -> Emulation | None:
+    """How `method`'s packets ran when run.json says their width has no native kernel on the Embree
+    device that ran it (methods.<m>.build_info.embree_packet_native = 0): Embree cast each packet as
+    narrower ones, of embree_kernel_width lanes. None for a native width, a method that is not an
+    Embree packet tracer, and runs written before these fields."""
     info = obj(obj(obj(meta.get("methods")).get(method)).get("build_info"))
     native = _number_or_none(info.get("embree_packet_native"))
     if native is None or native != 0:
         return None
     width = _number_or_none(info.get("embree_packet_width"))
-    if width is None and method.startswith("embree-packet") and method[len("embree-packet"):].isdigit():
-        width = float(method[len("embree-packet"):])
     kernel = _number_or_none(info.get("embree_kernel_width"))
-    if width and kernel and kernel >= 1 and width > kernel and width % kernel == 0:
-        return f"emulated {int(width // kernel)}x{int(kernel)}"
-    return f"emulated on {int(kernel)}-wide kernels" if kernel and kernel >= 1 else "emulated"
+    kernel = int(kernel) if kernel and kernel >= 1 and math.isfinite(kernel) else None
+    count = int(width // kernel) if width and kernel and width > kernel and width % kernel == 0 else None
+    return Emulation(count, kernel)
 
 
 def method_label(meta: dict, method: str) -> str:
     """The method as a table names it: "embree-packet16 (emulated 2x8)" where its packets were
     emulated, else the method's name (the machine-readable key, as in frames.csv)."""
     emulation = packet_emulation(meta, method)
-    return f"{method} ({emulation})" if emulation else method
+    return f"{method} ({emulation.short()})" if emulation else method
 
 
 def embree_packets(meta: dict, method: str) -> str | None:
@@ -440,8 +456,9 @@ def embree_line(meta: dict) -> str | None:
     if isinstance(widths, list) and widths:
         parts.append("native packet widths " + ", ".join(str(w) for w in widths))
     for method in obj(meta.get("methods")):
-        if packet_emulation(meta, method):
-            parts.append(f"{method}: {embree_packets(meta, method) or packet_emulation(meta, method)}")
+        emulation = packet_emulation(meta, method)
+        if emulation:
+            parts.append(f"{method}: {embree_packets(meta, method) or emulation.short()}")
     return "; ".join(parts) or None
 
 
@@ -552,12 +569,6 @@ TEMPORAL_COLUMNS = KEY_COLUMNS + [
     ("ms later/f0", "ratio", ">", _ratio("later_cast_ms_mean", "first_frame_cast_ms"))]
 
 
-def emulation_text(emulation: str) -> str:
-    """"emulated 2x8" -> "emulated as 2 x 8-wide packets" (other forms as they are)."""
-    count, x, kernel = emulation.removeprefix("emulated ").partition("x")
-    return f"emulated as {count} x {kernel}-wide packets" if x and count.isdigit() and kernel.isdigit() else emulation
-
-
 def tables(records: list[dict], run: Run) -> list[tuple[str, list[str], list[str], list[list[str]]]]:
     """(title, headers, alignments, rows) for every table worth printing: the main one, and the
     pass, counter and temporal-coherence ones where some method reports those figures."""
@@ -578,7 +589,7 @@ def tables(records: list[dict], run: Run) -> list[tuple[str, list[str], list[str
     emulated = packet_emulation(run.meta, REFERENCE_METHOD)
     table("Ray casting (cast time per frame; MRays/s = sum of rays / sum of cast time; "
           f"vs p16 = MRays/s relative to {REFERENCE_METHOD} on the same rays: ray type and bounce"
-          + (f"; {REFERENCE_METHOD} was {emulation_text(emulated)} on this machine" if emulated else "") + ")",
+          + (f"; {REFERENCE_METHOD} was {emulated.text()} on this machine" if emulated else "") + ")",
           main, records)
     passes = [c for c in run.pass_columns if _has(records, c)]
     if passes:

@@ -224,7 +224,7 @@ def embree_label(meta: dict, method: str) -> str:
     if not emulation:
         return label
     isa = summarize.obj(meta.get("libraries")).get("embree_isa_used")
-    text = summarize.emulation_text(emulation).removesuffix(" packets")
+    text = emulation.text().removesuffix(" packets")
     return f"{label}, {text}" + (f" ({isa})" if isa else "")
 
 
