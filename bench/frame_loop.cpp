@@ -655,6 +655,12 @@ void BenchmarkRun::print_summary() const {
       fmt::print("{:<18} {:<14} {:>7} {:>12.2f} {:>10.2f} {:>10}\n", m, rt, t.frames,
                  t.frames ? t.cast_ms / t.frames : 0.0, t.cast_ms > 0 ? double(t.rays) / (t.cast_ms * 1e3) : 0.0,
                  t.validated ? fmt::format("{:.5f}", t.min_agreement) : std::string("-"));
+  // A packet width Embree has no kernel for on this device is named, as summarize.py labels it.
+  for (const auto& m : methods_) {
+    const auto d = m.caster->description();
+    if (const auto it = d.find("embree_packets"); it != d.end() && it->second.find("emulated") != std::string::npos)
+      fmt::print("{}: {} (Embree's {} kernels)\n", m.name, it->second, d.at("embree_isa_used"));
+  }
   fmt::print("\nwrote {}\n", (result_.out_dir / "frames.csv").string());
 }
 

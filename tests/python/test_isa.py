@@ -61,6 +61,8 @@ def test_default_job_under_each_isa(run, tmp_path, isa):
             want = f"{width}-wide packets, native" if kernel == width else \
                 f"{width}-wide packets, emulated as {width // kernel} x {kernel}-wide"
             assert m["description"]["embree_packets"] == want
+            # The end-of-run summary names an emulated width.
+            assert (f"{name}: {want} (Embree's {used} kernels)" in p.stdout) == (kernel != width), p.stdout
 
     rows = read_csv(out / "frames.csv")
     # Every method and ray type, every bounce of the room's plan (reflection and refraction to
