@@ -101,10 +101,16 @@ oq_library(oq_method renderer/oq
 oq_library(oq_reference reference
   PUBLIC oq_core oq_bvh
   PRIVATE embree TBB::tbb)
+# evaluation: accuracy against the ground truth (hit, shadow and lit agreement, hit and shadow
+# errors, RMSE/PSNR), the frame path's shadow accuracy, error images: functions of hits, rays and
+# images, with no GL, Embree or OpenImageIO (bench/image_output writes the files)
+oq_library(oq_evaluation evaluation
+  PUBLIC oq_core oq_whitted)
 # bench: configuration, run plan, frame loop, CSV/JSON output (everything but main())
 oq_library(oq_bench bench
   EXCLUDE bench/main.cpp
-  PUBLIC oq_core oq_scene oq_camera oq_shading oq_whitted oq_reference oq_method tomlplusplus::tomlplusplus
+  PUBLIC oq_core oq_scene oq_camera oq_shading oq_whitted oq_reference oq_method oq_evaluation
+         tomlplusplus::tomlplusplus
   PRIVATE PkgConfig::OIIO TBB::tbb embree nlohmann_json::nlohmann_json)
 
 # git revision and build facts, for run.json

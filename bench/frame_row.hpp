@@ -26,7 +26,7 @@ struct FrameRow {
   // decisions from its exact primary hits (what building the rays on the GPU costs).
   std::optional<double> frame_shadow_agreement, frame_shadow_agreement_exact;
   // What went wrong (against truth): closest-hit rows' wrong hits and relative hit-distance
-  // errors (bench/metrics.hpp HitErrors); shadow rows' (and frame rows', on the frame's own shadow
+  // errors (evaluation/metrics.hpp HitErrors); shadow rows' (and frame rows', on the frame's own shadow
   // rays) false occlusion and false light, fractions of the active rays (ShadowErrors).
   std::optional<std::uint64_t> wrong_hits;
   std::optional<double> t_rel_err_max, t_rel_err_mean, false_occlusion, false_light;

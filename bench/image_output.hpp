@@ -8,8 +8,6 @@ namespace oqbench {
 
 // Writes `base`.png and `base`.exr; throws std::runtime_error naming the file on failure.
 void write_image(const RgbImage& image, const std::filesystem::path& base);
-// `left` and `right` next to each other (same height), 8 white pixels apart: method | ground truth.
-RgbImage side_by_side(const RgbImage& left, const RgbImage& right);
 
 // `image` resampled to width x height (OpenImageIO's ImageBufAlgo::resample, the image windows
 // mapped onto each other): nearest pixel, or bilinear. The image itself when the sizes are equal.

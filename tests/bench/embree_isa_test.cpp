@@ -6,7 +6,7 @@
 // hold a disabled ray: Embree's packet kernels read them (reference/embree_packet.hpp), and a
 // lane left as stack garbage aborts the process in Embree's assertion.
 #include "bench/config.hpp"
-#include "bench/metrics.hpp"
+#include "evaluation/metrics.hpp"
 #include "reference/embree_device.hpp"
 #include "reference/embree_packet.hpp"
 #include "reference/reference_casters.hpp"

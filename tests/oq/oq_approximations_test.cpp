@@ -1,8 +1,8 @@
 // The OQ method's approximate settings (OqParams: visibility_threshold, query_stride,
 // invisible_requery_interval, robust_numerics): at their exact defaults nothing moves (the counters
 // gate, results/ci/counters.csv, holds them bit for bit); at an approximate value, on a scene built
-// so that the approximation must fail, the error metrics (bench/metrics.hpp) report the loss.
-#include "bench/metrics.hpp"
+// so that the approximation must fail, the error metrics (evaluation/metrics.hpp) report the loss.
+#include "evaluation/metrics.hpp"
 #include "oq_test_support.hpp"
 #include "renderer/scene/test_scenes.hpp"
 #include "secondary_ray_builders.hpp"

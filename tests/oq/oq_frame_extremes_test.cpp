@@ -5,9 +5,9 @@
 // the CPU's (make_shadow_rays from truth's primary hits) bit for bit, and the frame's lit decisions
 // are those of the OQ method's own cast of the CPU-built rays (trace_occluded): the frame path is
 // exactly as robust as the ray casts.
-#include "bench/frame_accuracy.hpp"
-#include "bench/image_output.hpp"
-#include "bench/metrics.hpp"
+#include "evaluation/frame_accuracy.hpp"
+#include "evaluation/metrics.hpp"
+#include "evaluation/side_by_side.hpp"
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame_pass.hpp"
 #include "renderer/oq/frame_path.hpp"
@@ -16,6 +16,7 @@
 #include "renderer/shading/scatter.hpp"
 #include "renderer/whitted/direct_shading.hpp"
 #include "secondary_ray_builders.hpp"
+#include "test_images.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -101,7 +102,8 @@ FrameFigures measure(const Extreme& c) {
   const std::vector<std::uint8_t> truth_lit = lit_pixels(cpu, cpu_occ);
   const FrameShadowAgreement a = frame_shadow_agreement(oq, *truth, truth_lit, primary);
   if (const char* dir = std::getenv("OQ_TEST_IMAGE_DIR"))  // to look at: frame | truth
-    write_image(side_by_side(got, expected), std::filesystem::path(dir) / (std::string(c.label) + "-frame"));
+    oqbench::test::write_pfm(side_by_side(got, expected),
+                             std::filesystem::path(dir) / (std::string(c.label) + "-frame"));
   // The same CPU-built rays cast by the OQ method as a ray caster.
   std::vector<std::uint8_t> oq_cpu_occ(cpu.rays.size());
   FrameStats os;

@@ -4,15 +4,16 @@
 // primary hits (the ray set-up on the GPU). On scenes with what Sibenik has: occluders between
 // the light and the floors, surfaces seen through openings, distances up to 100 with near 0.01,
 // two surfaces 5 mm apart far away.
-#include "bench/frame_accuracy.hpp"
-#include "bench/image_output.hpp"
-#include "bench/metrics.hpp"
+#include "evaluation/frame_accuracy.hpp"
+#include "evaluation/metrics.hpp"
+#include "evaluation/side_by_side.hpp"
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame_path.hpp"
 #include "renderer/scene/default_room.hpp"
 #include "renderer/scene/obj_loader.hpp"
 #include "renderer/scene/test_scenes.hpp"
 #include "renderer/whitted/direct_shading.hpp"
+#include "test_images.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -50,8 +51,9 @@ FrameAccuracy measure_frame(const Scene& scene, const CameraPose& pose, const gl
   const FrameShadowAgreement shadows = frame_shadow_agreement(oq, *truth, truth_lit, primary);
 
   if (const char* dir = std::getenv("OQ_TEST_IMAGE_DIR"))  // to look at: frame | truth
-    write_image(side_by_side(got, expected),
-                std::filesystem::path(dir) / (scene.name + "-frame-" + std::to_string(int(params.frame_surface))));
+    oqbench::test::write_pfm(
+        side_by_side(got, expected),
+        std::filesystem::path(dir) / (scene.name + "-frame-" + std::to_string(int(params.frame_surface))));
   FrameAccuracy a;
   a.psnr_db = psnr_db(rmse(got, expected));
   a.shadow_agreement = shadows.own_rays;

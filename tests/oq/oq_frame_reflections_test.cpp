@@ -1,8 +1,7 @@
 // The frame path's mirror reflections (OqParams::frame_reflections): reflection rays built on the
 // GPU from the G-buffer and from the previous bounce's hits, cast through the pairing with their
 // own QPHs, shadow rays at their hits; checked against rays built on the CPU and against truth.
-#include "bench/image_output.hpp"
-#include "bench/metrics.hpp"
+#include "evaluation/metrics.hpp"
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame_materials.hpp"
 #include "renderer/oq/frame_path.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers of the OQ method's GL tests: running `oq` and `truth` on the same rays and comparing.
-#include "bench/metrics.hpp"
+#include "evaluation/metrics.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/oq/oq_method.hpp"
@@ -90,7 +90,7 @@ inline std::unique_ptr<RayCaster> truth_for(const Scene& scene) {
   return t;
 }
 
-// Fraction of the active rays whose hits agree as bench/metrics.hpp's same_hit (same triangle, both
+// Fraction of the active rays whose hits agree as evaluation/metrics.hpp's same_hit (same triangle, both
 // missing, or a tie at the same distance); 1 when none is active.
 inline double active_hit_agreement(const RayImage& rays, std::span<const Hit> a, std::span<const Hit> b) {
   std::size_t active = 0, same = 0;

@@ -1,5 +1,5 @@
 // The error heat map of run.images: wrong rays counted at their pixels over every set of a tree.
-#include "bench/error_image.hpp"
+#include "evaluation/error_image.hpp"
 
 #include <gtest/gtest.h>
 

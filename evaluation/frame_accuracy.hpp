@@ -2,7 +2,7 @@
 // The accuracy of the OQ method's frame path (render_frame) beyond its image: its per-pixel
 // lit/shadowed decisions against the ground truth's (the frame rows' frame_shadow_agreement and
 // frame_shadow_agreement_exact columns).
-#include "bench/metrics.hpp"
+#include "evaluation/metrics.hpp"
 #include "renderer/core/frame_renderer.hpp"
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_caster.hpp"

@@ -2,7 +2,6 @@
 // computed here by hand, from the formulas of the docs (Phong with ambient 0.1, a mirror weight of
 // Ks for MTL illum 3, the background colour for a miss), not by calling the shading code; every
 // method, and the OQ method's GPU frame path with one mirror bounce, must give them.
-#include "bench/image_output.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/oq/oq_method.hpp"
 #include "renderer/scene/mesh_builder.hpp"

@@ -2,7 +2,7 @@
 // Accuracy against the ground truth, frame by frame.
 #include "renderer/core/ray.hpp"
 #include "renderer/core/ray_image.hpp"
-#include "renderer/whitted/direct_shading.hpp"
+#include "renderer/core/rgb_image.hpp"
 
 #include <cstdint>
 #include <span>

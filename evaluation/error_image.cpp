@@ -1,6 +1,6 @@
-#include "bench/error_image.hpp"
+#include "evaluation/error_image.hpp"
 
-#include "bench/metrics.hpp"
+#include "evaluation/metrics.hpp"
 
 #include <stdexcept>
 

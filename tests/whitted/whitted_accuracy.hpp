@@ -1,30 +1,29 @@
-// Every Embree variant and the OQ method render the same Whitted image as the ground truth: on its own rays
+#pragma once
+// What the Whitted accuracy tests share (tests/whitted/whitted_accuracy_test.cpp on the default
+// room, tests/bench/whitted_accuracy_configs_test.cpp on the shipped configs' views): every Embree
+// variant and the OQ method render the same Whitted image as the ground truth, on their own rays
 // (render_whitted) and on the shared rays of a setup caster, as the harness times them.
-#include "bench/camera_config.hpp"
-#include "bench/config.hpp"
-#include "bench/config_table.hpp"
-#include "bench/metrics.hpp"
-#include "bench/scene_source.hpp"
+#include "evaluation/metrics.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/oq/oq_method.hpp"
-#include "renderer/scene/default_room.hpp"
 #include "renderer/whitted/whitted_render.hpp"
-#include "test_support.hpp"
 
-#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
 
-namespace oqbench {
-namespace {
+namespace oqbench::test {
 
-const std::vector<std::string> kEmbree = {"embree-single", "embree-packet4", "embree-packet8", "embree-packet16"};
+inline const std::vector<std::string> kEmbree = {"embree-single", "embree-packet4", "embree-packet8",
+                                                 "embree-packet16"};
 
 // The OQ method comes through the same RayCaster interface (on llvmpipe here).
-std::unique_ptr<RayCaster> make_caster(const std::string& name) {
+inline std::unique_ptr<RayCaster> make_caster(const std::string& name) {
   if (name == "oq") return std::make_unique<oq::OqMethod>(oq::OqParams{});
   return make_reference_caster(name);
 }
@@ -35,22 +34,8 @@ struct Case {
   CameraPose pose;
 };
 
-Case from_config(const std::string& name, int width, int height) {
-  const BenchConfig c = load_config(test::source_dir() / "configs" / name,
-                                    {fmt::format("render.width={}", width), fmt::format("render.height={}", height)});
-  Case k;
-  k.scene = load_scene(c.scene);
-  k.light = scene_light(c.scene, k.scene);
-  toml::table camera = c.camera;
-  ConfigTable t(camera, "camera", c.file);
-  k.pose = parse_camera_config(t, default_pose(c.scene, k.scene))->at(0);
-  return k;
-}
-
-std::filesystem::path cornell(const std::string& file) { return test::shared_scenes_dir() / "cornell_box" / file; }
-
 // Clear glass and water (their MTL Tf of 0.1 would hide refraction errors in the PSNR).
-std::vector<OpticalProperties> clear_glass(const Scene& s) {
+inline std::vector<OpticalProperties> clear_glass(const Scene& s) {
   std::vector<OpticalProperties> o = optical_properties(s);
   for (std::size_t i = 0; i < o.size(); ++i)
     if (o[i].refractive) {
@@ -63,8 +48,8 @@ std::vector<OpticalProperties> clear_glass(const Scene& s) {
 
 // Like set_agreement, but a hit on a different triangle of the same material at the same distance
 // counts as agreeing: CornellBox-Mirror's blocks have every face twice (coincident duplicates).
-double surface_agreement(const Scene& scene, const RayTree& tree, std::size_t set, const RayTreeResults& a,
-                         const RayTreeResults& b) {
+inline double surface_agreement(const Scene& scene, const RayTree& tree, std::size_t set, const RayTreeResults& a,
+                                const RayTreeResults& b) {
   const RayTreeSet& s = tree.sets[set];
   if (s.occlusion()) return set_agreement(tree, set, a, b);
   std::size_t active = 0, agree = 0;
@@ -82,8 +67,8 @@ double surface_agreement(const Scene& scene, const RayTree& tree, std::size_t se
 // Each method renders alone (its own rays), then answers the shared rays of `frames` frames (the
 // same view: methods that keep state across frames, like the OQ method's query-pair hierarchies,
 // must give the same answers again).
-void expect_all_agree(const Case& k, int width, int height, double min_psnr,
-                      const std::vector<std::string>& methods = kEmbree, int frames = 1) {
+inline void expect_all_agree(const Case& k, int width, int height, double min_psnr,
+                             const std::vector<std::string>& methods = kEmbree, int frames = 1) {
   WhittedParams params;
   params.max_depth = 3;
   const WhittedTracer tracer(k.scene, clear_glass(k.scene), k.light, params);
@@ -122,50 +107,4 @@ void expect_all_agree(const Case& k, int width, int height, double min_psnr,
   }
 }
 
-// The default room with a 3000-triangle knot, its light and its view.
-Case default_room_case() {
-  DefaultRoomParams p;
-  p.object_triangles = 3000;
-  Case k;
-  k.scene = make_default_room(p);
-  k.light = default_room_light();
-  k.pose = default_room_camera();
-  return k;
-}
-
-TEST(WhittedAccuracy, DefaultRoom) {
-  expect_all_agree(default_room_case(), 128, 96, 130.0);  // measured 137.9 dB (float rounding)
-}
-
-TEST(WhittedAccuracy, CornellBoxSphere) {
-  OQ_REQUIRE_FILE(cornell("CornellBox-Sphere.obj"));
-  expect_all_agree(from_config("cornellbox-sphere.toml", 160, 120), 160, 120, 125.0);  // measured 132.0
-}
-
-TEST(WhittedAccuracy, CornellBoxWater) {
-  OQ_REQUIRE_FILE(cornell("CornellBox-Water.obj"));
-  expect_all_agree(from_config("cornellbox-water.toml", 160, 120), 160, 120, 125.0);  // measured 130.7
-}
-
-TEST(WhittedAccuracy, CornellBoxMirror) {
-  OQ_REQUIRE_FILE(cornell("CornellBox-Mirror.obj"));
-  // The config's camera (x = 0, y = 1) sees the floor / right-wall edge (x = 1, y = 0) along the
-  // image diagonal: with an even width and height, the diagonal pixels' rays meet that edge exactly,
-  // a tie between a white and a green triangle that the tracers break differently. An odd width
-  // moves the pixel centres off it.
-  // Measured 55.4 dB: a few ties on other edges remain.
-  expect_all_agree(from_config("cornellbox-mirror.toml", 161, 120), 161, 120, 52.0);
-}
-
-// The OQ method on the same Whitted rays, frame after frame.
-TEST(WhittedAccuracy, OqMethodDefaultRoom) {
-  expect_all_agree(default_room_case(), 128, 96, 130.0, {"oq"}, 2);  // measured 139.1
-}
-
-TEST(WhittedAccuracy, OqMethodCornellBoxSphere) {
-  OQ_REQUIRE_FILE(cornell("CornellBox-Sphere.obj"));
-  expect_all_agree(from_config("cornellbox-sphere.toml", 160, 120), 160, 120, 125.0, {"oq"}, 2);  // measured 133.2
-}
-
-}  // namespace
-}  // namespace oqbench
+}  // namespace oqbench::test

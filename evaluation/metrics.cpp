@@ -1,4 +1,4 @@
-#include "bench/metrics.hpp"
+#include "evaluation/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "bench/frame_accuracy.hpp"
+#include "evaluation/frame_accuracy.hpp"
 
-#include "bench/metrics.hpp"
+#include "evaluation/metrics.hpp"
 
 #include <vector>
 
