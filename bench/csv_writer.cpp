@@ -11,20 +11,10 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
 namespace oqbench {
-
-namespace {
-std::string num(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (std::isnan(v)) return "nan";
-  return fmt::format("{:.6g}", v);
-}
-std::string opt(const std::optional<double>& v) { return v ? num(*v) : std::string(); }
-}  // namespace
 
 std::string csv_escape(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
@@ -83,34 +73,11 @@ void CsvWriter::write(const FrameRow& r) {
   for (const auto& [k, v] : r.stats.counters) {
     if (!contains(counter_names(), k)) throw std::logic_error("FrameStats counter '" + k + "' has no CSV column");
   }
-  std::string line = fmt::format(
-      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", csv_escape(r.scene),
-      csv_escape(r.method), r.ray_type, r.bounce, r.frame, r.width, r.height, r.rays, r.hits, num(r.cast_ms),
-      num(r.wall_ms), num(r.mrays_s()), r.clock, num(r.build_ms), opt(r.hit_agreement), opt(r.triangle_agreement),
-      opt(r.shadow_agreement), opt(r.rmse), opt(r.psnr_db), opt(r.frame_shadow_agreement),
-      opt(r.frame_shadow_agreement_exact), r.wrong_hits ? std::to_string(*r.wrong_hits) : std::string(),
-      opt(r.t_rel_err_max), opt(r.t_rel_err_mean), opt(r.false_occlusion), opt(r.false_light), opt(r.psnr_ref_db),
-      opt(r.ref_false_occlusion), opt(r.ref_false_light));
-  for (const auto& p : pass_names()) {
-    auto it = r.stats.pass_ms.find(p);
-    line += ",";
-    if (it != r.stats.pass_ms.end()) line += num(it->second);
+  const std::vector<CsvColumn>& table = csv_table();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (i) pending_ += ',';
+    pending_ += csv_escape(table[i].format(r));
   }
-  for (const auto& n : counter_names()) {
-    auto it = r.stats.counters.find(n);
-    line += ",";
-    if (it != r.stats.counters.end()) line += std::to_string(it->second);
-  }
-  for (const char* n : {"box_tests", "tri_tests"}) {
-    auto it = r.stats.counters.find(n);
-    line += ",";
-    if (it != r.stats.counters.end() && r.rays > 0) line += num(double(it->second) / double(r.rays));
-  }
-  line += ',';
-  if (r.stats.gpu_peak_bytes >= 0) line += std::to_string(r.stats.gpu_peak_bytes);
-  line += ',';
-  line += csv_escape(r.note);
-  pending_ += line;
   pending_ += '\n';
 }
 

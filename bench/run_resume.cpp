@@ -1,5 +1,6 @@
 #include "bench/run_resume.hpp"
 
+#include "bench/csv_schema.hpp"
 #include "bench/system_info.hpp"
 #include "renderer/core/errors.hpp"
 
@@ -7,6 +8,7 @@
 #include <signal.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -70,6 +72,41 @@ std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
+// A column that resume reads back (a csv_table column with a parser) and where it stands in the
+// file's header.
+struct ReadColumn {
+  const CsvColumn* column = nullptr;
+  std::size_t field = 0;
+};
+ReadColumn read_column(const CsvColumn& c, const std::vector<std::string>& header, const fs::path& csv) {
+  const auto it = std::find(header.begin(), header.end(), c.name);
+  if (it == header.end()) throw InputError(fmt::format("{}:1: no column {}", csv.string(), c.name));
+  return {&c, std::size_t(it - header.begin())};
+}
+// "frame" apart: a row of a later frame is dropped before its other fields are read.
+struct ResumeColumns {
+  ReadColumn frame;
+  std::vector<ReadColumn> others;
+};
+ResumeColumns resume_columns(const std::vector<std::string>& header, const fs::path& csv) {
+  ResumeColumns r;
+  r.frame = read_column(csv_column("frame"), header, csv);
+  for (const CsvColumn& c : csv_table())
+    if (c.parse && c.name != "frame") r.others.push_back(read_column(c, header, csv));
+  return r;
+}
+
+KeptRow kept_row(const FrameRow& r) {
+  KeptRow k;
+  k.method = r.method;
+  k.ray_type = r.ray_type;
+  k.bounce = r.bounce;
+  k.rays = r.rays;
+  k.cast_ms = r.cast_ms;
+  k.agreement = r.ray_type == "shadow" ? r.shadow_agreement : r.hit_agreement;
+  return k;
+}
+
 }  // namespace
 
 ResumePlan plan_resume(const fs::path& dir) {
@@ -128,14 +165,7 @@ std::vector<KeptRow> keep_frames(const fs::path& csv, int frames) {
   std::string header, line;
   std::getline(in, header);
   const std::vector<std::string> names = split_csv(header);
-  auto column = [&](const char* name) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == name) return i;
-    throw InputError(fmt::format("{}:1: no column {}", csv.string(), name));
-  };
-  const std::size_t c_frame = column("frame"), c_method = column("method"), c_type = column("ray_type"),
-                    c_bounce = column("bounce"), c_rays = column("rays"), c_cast = column("cast_ms"),
-                    c_hit = column("hit_agreement"), c_shadow = column("shadow_agreement");
+  const ResumeColumns columns = resume_columns(names, csv);
   std::vector<std::string> kept_lines;
   std::vector<KeptRow> rows;
   int line_no = 1;
@@ -144,20 +174,15 @@ std::vector<KeptRow> keep_frames(const fs::path& csv, int frames) {
     if (in.eof()) break;  // no newline: a line cut by the kill
     const std::vector<std::string> f = split_csv(line);
     if (f.size() != names.size()) continue;
-    KeptRow r;
+    FrameRow r;
     try {
-      if (std::stoi(f[c_frame]) >= frames) continue;
-      r.method = f[c_method];
-      r.ray_type = f[c_type];
-      r.bounce = std::stoi(f[c_bounce]);
-      r.rays = std::stoull(f[c_rays]);
-      r.cast_ms = std::stod(f[c_cast]);
-      const std::string& ag = r.ray_type == "shadow" ? f[c_shadow] : f[c_hit];
-      if (!ag.empty()) r.agreement = std::stod(ag);
+      columns.frame.column->parse(r, f[columns.frame.field]);
+      if (r.frame >= frames) continue;
+      for (const ReadColumn& c : columns.others) c.column->parse(r, f[c.field]);
     } catch (const std::logic_error&) {  // std::stoi and the like: not a number
       throw InputError(fmt::format("{}:{}: not a row oqbench wrote; resume refused", csv.string(), line_no));
     }
-    rows.push_back(r);
+    rows.push_back(kept_row(r));
     kept_lines.push_back(line);
   }
   in.close();
