@@ -97,7 +97,7 @@ oq_library(oq_gl renderer/gl
 # renderer/oq: the OQ method (Bvh, ScreenPatchHierarchy, QueryPair hierarchy, GL passes)
 oq_library(oq_method renderer/oq
   PUBLIC oq_core oq_bvh oq_shading oq_gl oq_shaders)
-# reference: Embree tracers and the ground truth
+# reference: Embree tracers, the bare Embree loop's kernel and the ground truth
 oq_library(oq_reference reference
   PUBLIC oq_core oq_bvh
   PRIVATE embree TBB::tbb)
@@ -111,7 +111,7 @@ oq_library(oq_bench bench
   EXCLUDE bench/main.cpp
   PUBLIC oq_core oq_scene oq_camera oq_shading oq_whitted oq_reference oq_method oq_evaluation
          tomlplusplus::tomlplusplus
-  PRIVATE PkgConfig::OIIO TBB::tbb embree nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json)
 
 # git revision and build facts, for run.json
 add_custom_target(oq_build_info

@@ -3,11 +3,9 @@
 // rays with nothing of the harness around it, so that the harness's embree-packet16 can be held
 // against what Embree reaches by itself (scripts/embree_overhead.py runs the two in turn).
 //
-// Same rays, tiles and flags as embree-packet16: the scene built by EmbreeScene ([reference]
-// embree_robust, high build quality), PinholeCamera::direction for every pixel, 16x16 tiles
-// (ScreenTiles) in a tbb::parallel_for, 4x4 pixel blocks cast with rtcIntersect16 under
-// RTC_INTERSECT_CONTEXT_FLAG_COHERENT, FTZ/DAZ in every task. Its own loop is written out here, not
-// shared with EmbreeCaster, and each frame is cast back to back with nothing in between.
+// This is the harness (config, camera path, timing); the loop that casts, with the same rays, tiles
+// and flags as embree-packet16, is its kernel in reference/embree_loop_kernel.hpp. Each frame is
+// cast back to back with nothing in between.
 #include "bench/config.hpp"
 
 #include <cstdint>
