@@ -84,6 +84,32 @@ TEST(Csv, RowsHaveOneFieldPerColumnAndStatsLandInTheirColumns) {
   EXPECT_EQ(col("hit_agreement"), "1");
 }
 
+TEST(Csv, TheColumnsResumeReadsBackParseWhatTheyWrite) {
+  FrameRow r;
+  r.method = "oq";
+  r.ray_type = "shadow";
+  r.bounce = 2;
+  r.frame = 17;
+  r.rays = 123456789012ull;
+  r.cast_ms = 1.25e-3;
+  r.hit_agreement = 0.999877;
+  std::set<std::string> read;
+  for (const CsvColumn& c : csv_table()) {
+    if (!c.parse) continue;
+    read.insert(c.name);
+    FrameRow back;
+    c.parse(back, c.format(r));
+    EXPECT_EQ(c.format(back), c.format(r)) << c.name;
+  }
+  EXPECT_EQ(read, (std::set<std::string>{"method", "ray_type", "bounce", "frame", "rays", "cast_ms", "hit_agreement",
+                                         "shadow_agreement"}));
+  FrameRow empty;
+  csv_column("shadow_agreement").parse(empty, "");
+  EXPECT_FALSE(empty.shadow_agreement);
+  EXPECT_THROW(csv_column("bounce").parse(empty, "x"), std::logic_error);
+  EXPECT_THROW(csv_column("no_such_column"), std::logic_error);
+}
+
 TEST(Csv, UnknownStatIsAProgrammingError) {
   const auto file = std::filesystem::temp_directory_path() / "oqbench-test2.csv";
   CsvWriter w(file);
