@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages oqbench needs (only those missing), then configures and builds
-# the release preset. Idempotent, and fast when nothing is missing. Run as root (or with sudo).
+# Installs the Debian 12 packages oqbench needs (only those missing), makes .venv, a virtual
+# environment with the oqtools package (python/oqtools, installed editable: .venv/bin/oqtools) and
+# the pinned Python packages of python/requirements.txt, then configures and builds the release
+# preset. Idempotent, and fast and quiet when nothing is missing. Run as root (or with sudo).
 #   scripts/bootstrap.sh [--preset release|debug|asan] [--no-build] [--test-deps]
 # --test-deps also installs what the whole test suite needs beyond the build: headless Chromium
-# (the dashboard test), pdflatex with booktabs and pdftoppm (thesis.py's tables), Slurm and munge
+# (the dashboard test), pdflatex with booktabs and pdftoppm (the thesis's tables), Slurm and munge
 # (the single-node cluster of scripts/slurm_local.sh), clang-14 with libFuzzer (the asan preset),
-# clang-format-14 (the format check) and
-# .venv, a virtual environment with the pinned Python packages of scripts/requirements-test.txt
-# (pytest, hypothesis, and pandas/matplotlib for plot.py and the dashboard).
+# clang-format-14 (the format check), and into .venv the packages of python/requirements-test.txt
+# (pytest, hypothesis).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -29,11 +30,11 @@ packages=(
   libembree-dev libtbb-dev libglm-dev libfmt-dev libtomlplusplus-dev libcli11-dev
   libtinyobjloader-dev libopenimageio-dev liblzma-dev nlohmann-json3-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev python3-glad
-  libgtest-dev python3 python3-pytest
+  libgtest-dev python3 python3-venv python3-pytest
 )
 # The thesis tables (pdflatex, booktabs; pdftoppm to look at the PDF), the local Slurm cluster,
 # and clang with libFuzzer for the asan preset (sanitizers, fuzz targets).
-[ "$test_deps" -eq 1 ] && packages+=(chromium python3-venv texlive-latex-recommended poppler-utils
+[ "$test_deps" -eq 1 ] && packages+=(chromium texlive-latex-recommended poppler-utils
                                      slurmctld slurmd slurm-client munge)
 { [ "$test_deps" -eq 1 ] || [ "$preset" = asan ]; } && packages+=(clang-14 libclang-rt-14-dev)
 [ "$test_deps" -eq 1 ] && packages+=(clang-format-14)  # scripts/test.sh checks the C++ format
@@ -53,16 +54,27 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-if [ "$test_deps" -eq 1 ]; then
-  # The virtual environment is made again when scripts/requirements*.txt change.
-  stamp=$(cat scripts/requirements.txt scripts/requirements-test.txt | sha256sum | cut -c1-16)
-  if [ "$(cat .venv/.requirements 2>/dev/null)" != "$stamp" ]; then
-    echo "bootstrap: creating .venv (scripts/requirements-test.txt)"
+# .venv/.requirements says what .venv holds: "<stamp> runtime" (python/requirements.txt and the
+# package) or "<stamp> test" (python/requirements-test.txt too), the stamp a hash of the package's
+# pyproject.toml and requirements files. It is made again when they change; a runtime .venv gets
+# the test packages added on top.
+kind=runtime requirements=python/requirements.txt
+[ "$test_deps" -eq 1 ] && kind=test requirements=python/requirements-test.txt
+stamp=$(cat python/pyproject.toml python/requirements.txt python/requirements-test.txt | sha256sum | cut -c1-16)
+have=$(cat .venv/.requirements 2>/dev/null || true)
+if [ "$have" != "$stamp test" ] && [ "$have" != "$stamp $kind" ]; then
+  if [ "$have" = "$stamp runtime" ] && [ -x .venv/bin/python ]; then
+    echo "bootstrap: adding $requirements to .venv"
+  else
+    echo "bootstrap: creating .venv ($requirements, the oqtools package)"
     rm -rf .venv
     python3 -m venv .venv
-    .venv/bin/pip install -q --disable-pip-version-check -r scripts/requirements-test.txt
-    echo "$stamp" > .venv/.requirements
   fi
+  pip=(.venv/bin/pip install -q --disable-pip-version-check)
+  "${pip[@]}" -r "$requirements"
+  # Editable: .venv/bin/oqtools runs python/oqtools of this checkout; setuptools comes pinned above.
+  "${pip[@]}" --no-build-isolation --no-deps -e python/
+  echo "$stamp $kind" > .venv/.requirements
 fi
 
 if [ "$build" -eq 1 ]; then

@@ -4,8 +4,8 @@
 # TARGET:
 #   obj, config, signature   libFuzzer targets (tests/fuzz/<target>_fuzzer.cpp), built in the
 #                            asan preset (clang, ASan + UBSan); seeds: tests/fuzz/corpus/<target>
-#   summarize, perf-track    the scripts' CSV/JSON readers under hypothesis
-#                            (tests/python/fuzz_readers.py)
+#   summarize, perf-track    oqtools' CSV/JSON readers (summarize, perf gate and the history)
+#                            under hypothesis (tests/python/fuzz_readers.py)
 #   all                      each of them for SECONDS
 # New inputs go to build/fuzz/<target>/corpus (the committed seeds are only read); a crash, leak,
 # UB report, hang (-timeout, 20 s) or out-of-memory (-rss_limit_mb, 2048) is written to

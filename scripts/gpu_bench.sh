@@ -13,7 +13,7 @@
 # (the binary and bundle-lib) and run it there; the script finds NVIDIA's libEGL_nvidia (through
 # libglvnd's vendor file, or one it writes when the driver is there without it) and refuses to
 # run on a software renderer unless --allow-software (the tests use that, here, on llvmpipe).
-# Writes $OUT/<scene>/{frames.csv,run.json}, $OUT/summary.md (summarize.py) and $OUT/gpu.txt
+# Writes $OUT/<scene>/{frames.csv,run.json}, $OUT/summary.md (oqtools summarize) and $OUT/gpu.txt
 # (nvidia-smi, the EGL vendor, the GL renderer). Each scene is limited to $OQBENCH_SCENE_TIMEOUT
 # seconds (default 200), so the whole script fits in 8 minutes.
 set -euo pipefail
@@ -101,6 +101,10 @@ for config in "${configs[@]}"; do
   [[ -f "$out/$name/frames.csv" ]] && runs+=("$out/$name")
 done
 [[ ${#runs[@]} -gt 0 ]] || die "no scene ran (see above)"
-python3 scripts/summarize.py "${runs[@]}" --format markdown > "$out/summary.md"
+# .venv/bin/oqtools where bootstrap.sh made it; else the package straight from python/ (summarize
+# needs the standard library only, and the GPU machine may have no .venv).
+oqtools=(.venv/bin/oqtools)
+[[ -x .venv/bin/oqtools ]] || oqtools=(env "PYTHONPATH=python${PYTHONPATH:+:$PYTHONPATH}" python3 -m oqtools)
+"${oqtools[@]}" summarize "${runs[@]}" --format markdown > "$out/summary.md"
 grep -m1 -i "gl renderer\|renderer" "$out/summary.md" >> "$out/gpu.txt" || true
 echo "gpu_bench.sh: wrote $out/summary.md"

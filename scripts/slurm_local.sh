@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A real single-node Slurm cluster on this machine, from Debian's packages (slurmctld, slurmd,
-# munge), for the tests of `sweep.py --backend slurm` and for trying a sweep before a lab cluster.
+# munge), for the tests of `oqtools sweep --backend slurm` and for trying a sweep before a lab cluster.
 #
 #   scripts/slurm_local.sh up [--dir DIR] [--gpus N]   start munged, slurmctld and slurmd
 #   scripts/slurm_local.sh env [--dir DIR]             print the export line for the client tools

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Runs every test (used by .ci/run), in five parts, each timed:
-#  1. installs what is missing (the build's packages and the tests': Chromium, clang, the pinned
-#     Python packages in .venv) and builds the release preset;
+#  1. installs what is missing (the build's packages and the tests': Chromium, clang, the oqtools
+#     package and the pinned Python packages in .venv) and builds the release preset;
 #  2. the C++ sources' format (.clang-format, clang-format-14: any difference fails), the C++ tests (GoogleTest through CTest, the fuzz corpora replayed) and the Python tests
-#     (pytest: the CLI, the bad-input table, the kill and full-disk tests, the scripts);
-#  3. the exact work-counters gate (scripts/perf_track.py gate against results/ci/counters.csv);
+#     (pytest: the CLI, the bad-input table, the kill and full-disk tests, the oqtools package);
+#  3. the exact work-counters gate (.venv/bin/oqtools perf gate against results/ci/counters.csv);
 #  4. the asan preset (clang, Debug: KHR_debug aborts on a GL error; ASan + UBSan, LeakSanitizer
 #     with tests/lsan.supp): built, then the whole C++ suite, GL tests included;
 #  5. a fuzz smoke: scripts/fuzz.sh all for OQ_FUZZ_SMOKE_SECONDS (default 10) a target, with fixed
@@ -29,7 +29,7 @@ format_check() { git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format-14 --dr
 part "format (clang-format-14)" format_check
 part "C++ tests (release)" ctest --preset release -j "$jobs" --timeout 600
 part "Python tests" python_tests
-part "counters gate" python3 scripts/perf_track.py gate
+part "counters gate" .venv/bin/oqtools perf gate
 if [ "${OQ_TEST_SKIP_ASAN:-0}" != 1 ]; then
   part "asan build" asan_build
   part "C++ tests (asan, Debug GL)" ctest --preset asan -j "$jobs" --timeout 900

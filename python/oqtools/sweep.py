@@ -267,7 +267,7 @@ def parser_for(prog: str) -> argparse.ArgumentParser:
     parser.add_argument("--grid", action="append", default=[], metavar="KEY=V1,V2,...",
                         help="a swept config key and its values (repeatable; the first varies slowest)")
     parser.add_argument("--preset", choices=sorted(PRESETS),
-                        help="a ready-made grid (thesis-figures, tradeoff: see docs/scripts.md)")
+                        help="a ready-made grid (thesis-figures, tradeoff: see docs/oqtools.md)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="a config override applied to every point (repeatable)")
     parser.add_argument("--out", required=True, metavar="DIR", help="sweep folder")
@@ -278,7 +278,7 @@ def parser_for(prog: str) -> argparse.ArgumentParser:
                         help="warm-up frames left out of sweep.csv's figures (as in oqtools summarize)")
     parser.add_argument("--timeout", type=float, metavar="SECONDS", help="stop a point that runs longer")
     parser.add_argument("--dry-run", action="store_true", help="print the points and commands, run nothing")
-    group = parser.add_argument_group("Slurm (--backend slurm; see docs/scripts.md, \"Sweeps on a Slurm cluster\")")
+    group = parser.add_argument_group("Slurm (--backend slurm; see docs/oqtools.md, \"Sweeps on a Slurm cluster\")")
     parser.add_argument("--backend", choices=["local", "slurm"], default="local",
                         help="local: the points one after another here; slurm: one job array (default local)")
     group.add_argument("--partition", metavar="NAME", help="sbatch --partition")

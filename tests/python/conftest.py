@@ -2,12 +2,26 @@ import concurrent.futures
 import json
 import os
 import pathlib
+import stat
 import subprocess
 import sys
 
 import pytest
 
+import synthetic
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+# The package's console entry as a user runs it: the `oqtools` script that scripts/bootstrap.sh
+# installs beside this Python (.venv/bin), else `python -m oqtools` (test_oqtools.py checks that
+# the script is there).
+CONSOLE_SCRIPT = pathlib.Path(sys.executable).with_name("oqtools")
+OQTOOLS = [str(CONSOLE_SCRIPT)] if CONSOLE_SCRIPT.is_file() else [sys.executable, "-m", "oqtools"]
+
+
+def oqtools(*args, timeout=600, **kw):
+    """Runs `oqtools ARGS...`; returns the CompletedProcess (text output captured)."""
+    return subprocess.run([*OQTOOLS, *map(str, args)], capture_output=True, text=True, timeout=timeout,
+                          stdin=subprocess.DEVNULL, **kw)
 
 
 @pytest.fixture(scope="session")
@@ -16,6 +30,24 @@ def oqbench():
     if not exe.exists():
         pytest.fail(f"{exe} not built: run scripts/bootstrap.sh first")
     return exe
+
+
+@pytest.fixture
+def fake_oqbench(tmp_path):
+    """A stand-in oqbench (synthetic.FAKE_OQBENCH) and an empty config: (executable, config,
+    invocations() -> the --out folder names it was run with since the last call)."""
+    log = tmp_path / "invocations.log"
+    exe = tmp_path / "fake-oqbench"
+    exe.write_text(synthetic.FAKE_OQBENCH.format(python=sys.executable, log=str(log)))
+    exe.chmod(exe.stat().st_mode | stat.S_IXUSR)
+    cfg = tmp_path / "c.toml"
+    cfg.write_text("")
+
+    def invocations():
+        names = log.read_text().split() if log.exists() else []
+        log.unlink(missing_ok=True)
+        return names
+    return exe, cfg, invocations
 
 
 @pytest.fixture
@@ -104,12 +136,12 @@ SWEEP_GRID = ["render.max_depth=0,1", "oq.query_stride=1,2"]
 
 @pytest.fixture(scope="session")
 def real_sweep(oqbench, real_scenes, tmp_path_factory):
-    """A real sweep.py sweep (local backend) of CornellBox-Mirror at 32x24, 2 frames, over
+    """A real `oqtools sweep` (local backend) of CornellBox-Mirror at 32x24, 2 frames, over
     render.max_depth = 0, 1 (at 0 the mirror's reflection rays are not cast: 0-ray rows with a
     note) x oq.query_stride = 1, 2, every ray type and the frame, with the last frame's images.
     Returns (sweep folder, the CompletedProcess)."""
     out = tmp_path_factory.mktemp("real-sweep") / "sweep"
-    cmd = [sys.executable, str(ROOT / "scripts" / "sweep.py"), str(ROOT / "configs" / "cornellbox-mirror.toml"),
+    cmd = [*OQTOOLS, "sweep", str(ROOT / "configs" / "cornellbox-mirror.toml"),
            "--out", str(out), "--oqbench", str(oqbench), "--scenes", str(real_scenes)]
     for g in SWEEP_GRID:
         cmd += ["--grid", g]

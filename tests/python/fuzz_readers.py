@@ -1,17 +1,18 @@
-"""Property-based fuzzing (hypothesis) of the scripts' CSV and JSON readers.
+"""Property-based fuzzing (hypothesis) of oqtools' CSV and JSON readers.
 
 Targets (what scripts/fuzz.sh calls `summarize` and `perf-track`):
-- summarize: a run folder (frames.csv, run.json) read by summarize.py, the reader that sweep.py,
-  thesis.py, perf_check.py and perf_track.py share, then summarized and printed in every format;
-- perf-track: the counters baseline of `perf_track.py gate` (read, compared with the committed
-  one, printed), and the JSON-lines history of `record`/`export`/`html`.
+- summarize: a run folder (frames.csv, run.json) read by oqtools.runs, the reader that every
+  command shares (sweep, thesis, tradeoff, perf check and record), then summarized and printed in
+  every format by `oqtools summarize`;
+- perf-track: the counters baseline of `oqtools perf gate` (read, compared with the committed
+  one, printed), and the JSON-lines history of `oqtools perf record`/`export`/`html`.
 The inputs are mutations of a real run (tests/python/data/fuzz_run, 2 frames of the default room
 at 32x24: `oqbench run configs/default.toml --set render.width=32 --set render.height=24
 --set camera.frames=2 --set 'run.methods=["oq","embree-packet16"]'`) and of the committed
 baseline: cells replaced by odd numbers and text, rows dropped, doubled or cut, bytes inserted,
 JSON values replaced by any JSON, or raw bytes.
-The property: the script's main() returns 0, or returns 2 after one line "<script>: error: ..."
-on stderr. Any exception, or another exit status, is a bug.
+The property: the command's main() returns 0, or returns 2 after one line "oqtools <command>:
+error: ..." on stderr. Any exception, or another exit status, is a bug.
 
   python tests/python/fuzz_readers.py TARGET SECONDS [--report FILE]
 runs batches of examples (a fresh seed each) until SECONDS have passed and prints the count;
@@ -33,10 +34,11 @@ import traceback
 
 from hypothesis import HealthCheck, Phase, given, settings, strategies as st
 
+from oqtools import perf, summarize
+from oqtools.common import ToolError
+from oqtools.perf import gate, history
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import perf_track  # noqa: E402
-import summarize  # noqa: E402
 
 TEMPLATE = pathlib.Path(__file__).resolve().parent / "data" / "fuzz_run"
 FRAMES = (TEMPLATE / "frames.csv").read_text()
@@ -116,7 +118,7 @@ def mutate_json(data: st.DataObject, doc) -> bytes:
 
 
 def expect_clean(name: str, run) -> None:
-    """run() must return 0, or 2 with one 'name: error: ...' line on stderr."""
+    """run() must return 0, or 2 with one '<name>: error: ...' line on stderr."""
     global EXAMPLES
     EXAMPLES += 1
     err, out = io.StringIO(), io.StringIO()
@@ -137,7 +139,7 @@ def summarize_case(data: st.DataObject) -> None:
             (run / "run.json").write_bytes(mutate_json(data, RUN_JSON))
         fmt = data.draw(st.sampled_from(["text", "markdown", "csv"]))
         skip = data.draw(st.sampled_from(["0", "1", "5"]))
-        expect_clean("summarize.py", lambda: summarize.main([str(run), "--format", fmt, "--skip-frames", skip]))
+        expect_clean("oqtools summarize", lambda: summarize.main([str(run), "--format", fmt, "--skip-frames", skip]))
 
 
 def history_template() -> dict:
@@ -145,7 +147,7 @@ def history_template() -> dict:
         run = pathlib.Path(d)
         (run / "frames.csv").write_text(FRAMES)
         (run / "run.json").write_text(json.dumps(RUN_JSON))
-        return perf_track.history_entry(str(run), None, None, 0)
+        return history.history_entry(str(run), None, None, 0)
 
 
 HISTORY = history_template()
@@ -163,14 +165,14 @@ def perf_track_case(data: st.DataObject) -> None:
 
             def gate_compare() -> int:
                 try:
-                    moved = perf_track.diff_rows(perf_track.read_rows(a), perf_track.read_rows(b))
-                    print(perf_track.moved_table(moved))
-                except perf_track.TrackError as e:
-                    print(f"perf_track.py: error: {e}", file=sys.stderr)
+                    moved = gate.diff_rows(gate.read_rows(a), gate.read_rows(b))
+                    print(gate.moved_table(moved))
+                except ToolError as e:
+                    print(f"oqtools perf gate: error: {e}", file=sys.stderr)
                     return 2
                 return 0
 
-            expect_clean("perf_track.py", gate_compare)
+            expect_clean("oqtools perf gate", gate_compare)
         else:
             history = work / "history.jsonl"
             lines = [mutate_json(data, HISTORY) for _ in range(data.draw(st.integers(1, 3)))]
@@ -178,7 +180,7 @@ def perf_track_case(data: st.DataObject) -> None:
             sub = data.draw(st.sampled_from(["gbench", "bencher", "gab", "html"]))
             argv = (["html", "--history", str(history), "--out", str(work / "html")] if sub == "html" else
                     ["export", "--history", str(history), "--format", sub, "--out", str(work / "x.json")])
-            expect_clean("perf_track.py", lambda: perf_track.main(argv))
+            expect_clean(f"oqtools perf {argv[0]}", lambda: perf.main(argv))
 
 
 TARGETS = {"summarize": summarize_case, "perf-track": perf_track_case}

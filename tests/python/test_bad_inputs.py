@@ -1,15 +1,14 @@
 """The bad-input table (README, "Exit codes"; docs/reliability.md): every bad input of a user, from
-the command line, a config, --set, a scene's OBJ and MTL, an Aila-Laine signature and the scripts'
-inputs, gets its exact one-line message on stderr and exit status 2 (a missing MTL is a warning,
-and the run goes on). {d} stands for the test's folder."""
+the command line, a config, --set, a scene's OBJ and MTL, an Aila-Laine signature, and the inputs
+of oqtools and the shell scripts, gets its exact one-line message on stderr and exit status 2 (a
+missing MTL is a warning, and the run goes on). {d} stands for the test's folder."""
 import json
 import os
 import subprocess
-import sys
 
 import pytest
 
-from conftest import ROOT
+from conftest import OQTOOLS, ROOT
 
 TRI = "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
 ONE = ["--set", "camera.frames=1", "--set", "scene.object_triangles=200", "--no-progress"]
@@ -132,37 +131,37 @@ CASES = [
 ]
 
 SCRIPT_CASES = [
-    ("summarize-no-folder", ["summarize.py", "{d}/nothere"],
-     "summarize.py: error: {d}/nothere: not a run folder (no such directory)", 2),
-    ("summarize-bad-number", ["summarize.py", "{d}/badcsv"],
-     "summarize.py: error: {d}/badcsv/frames.csv:2: cast_ms: 'abc' is not a number", 2),
-    ("sweep-grid-without-values", ["sweep.py", str(ROOT / "configs" / "default.toml"), "--out", "{d}/sw", "--grid",
+    ("summarize-no-folder", ["summarize", "{d}/nothere"],
+     "oqtools summarize: error: {d}/nothere: not a run folder (no such directory)", 2),
+    ("summarize-bad-number", ["summarize", "{d}/badcsv"],
+     "oqtools summarize: error: {d}/badcsv/frames.csv:2: cast_ms: 'abc' is not a number", 2),
+    ("sweep-grid-without-values", ["sweep", str(ROOT / "configs" / "default.toml"), "--out", "{d}/sw", "--grid",
                                    "oq.sph_depth"],
-     "sweep.py: error: --grid 'oq.sph_depth': expected section.key=value (e.g. oq.sph_depth=4)", 2),
-    ("sweep-grid-empty-value", ["sweep.py", str(ROOT / "configs" / "default.toml"), "--out", "{d}/sw", "--grid",
+     "oqtools sweep: error: --grid 'oq.sph_depth': expected section.key=value (e.g. oq.sph_depth=4)", 2),
+    ("sweep-grid-empty-value", ["sweep", str(ROOT / "configs" / "default.toml"), "--out", "{d}/sw", "--grid",
                                 "oq.sph_depth="],
-     "sweep.py: error: --grid 'oq.sph_depth=': empty value", 2),
-    ("perf-check-no-folder", ["perf_check.py", "{d}/nothere", "--baseline", "{d}/none.json"],
-     "perf_check.py: error: {d}/nothere: not a run folder (no such directory)", 2),
-    # What the fuzzing of the scripts' readers found (tests/python/fuzz_readers.py):
-    ("summarize-not-utf8", ["summarize.py", "{d}/latin1"],
-     "summarize.py: error: {d}/latin1/frames.csv:2: not UTF-8 text (byte 51)", 2),
-    ("summarize-infinite-time", ["summarize.py", "{d}/inftime"],
-     "summarize.py: error: {d}/inftime/frames.csv:2: cast_ms: 'inf' is not a time in milliseconds (finite, >= 0)", 2),
-    ("summarize-nul-byte", ["summarize.py", "{d}/nul"], "summarize.py: error: {d}/nul/frames.csv:2: a NUL byte", 2),
-    ("summarize-run-json-not-an-object", ["summarize.py", "{d}/jsonlist"],
-     "summarize.py: error: {d}/jsonlist/run.json: the document: expected an object, not list", 2),
-    ("summarize-status-not-a-string", ["summarize.py", "{d}/jsonstatus"],
-     "summarize.py: error: {d}/jsonstatus/run.json: status: expected a string, not int", 2),
-    ("perf-track-baseline-not-integer", ["perf_track.py", "gate", "--baseline", "{d}/counters.csv"],
-     "perf_track.py: error: {d}/counters.csv:2: queries: '1.5' is not an integer", 2),
-    ("perf-track-history-shape", ["perf_track.py", "export", "--history", "{d}/history.jsonl", "--format", "gab"],
-     "perf_track.py: error: {d}/history.jsonl:1: figures[0].frames: \"2\" is not of type int", 2),
-    ("summarize-column-with-a-line-break", ["summarize.py", "{d}/nlcolumn"],
-     "summarize.py: error: {d}/nlcolumn/frames.csv:3: 'cast\\nms': 'x' is not a number", 2),
-    ("perf-track-history-half-timed", ["perf_track.py", "export", "--history", "{d}/halftimed.jsonl", "--format",
+     "oqtools sweep: error: --grid 'oq.sph_depth=': empty value", 2),
+    ("perf-check-no-folder", ["perf", "check", "{d}/nothere", "--baseline", "{d}/none.json"],
+     "oqtools perf check: error: {d}/nothere: not a run folder (no such directory)", 2),
+    # What the fuzzing of the package's readers found (tests/python/fuzz_readers.py):
+    ("summarize-not-utf8", ["summarize", "{d}/latin1"],
+     "oqtools summarize: error: {d}/latin1/frames.csv:2: not UTF-8 text (byte 51)", 2),
+    ("summarize-infinite-time", ["summarize", "{d}/inftime"],
+     "oqtools summarize: error: {d}/inftime/frames.csv:2: cast_ms: 'inf' is not a time in milliseconds (finite, >= 0)", 2),
+    ("summarize-nul-byte", ["summarize", "{d}/nul"], "oqtools summarize: error: {d}/nul/frames.csv:2: a NUL byte", 2),
+    ("summarize-run-json-not-an-object", ["summarize", "{d}/jsonlist"],
+     "oqtools summarize: error: {d}/jsonlist/run.json: the document: expected an object, not list", 2),
+    ("summarize-status-not-a-string", ["summarize", "{d}/jsonstatus"],
+     "oqtools summarize: error: {d}/jsonstatus/run.json: status: expected a string, not int", 2),
+    ("perf-track-baseline-not-integer", ["perf", "gate", "--baseline", "{d}/counters.csv"],
+     "oqtools perf gate: error: {d}/counters.csv:2: queries: '1.5' is not an integer", 2),
+    ("perf-track-history-shape", ["perf", "export", "--history", "{d}/history.jsonl", "--format", "gab"],
+     "oqtools perf export: error: {d}/history.jsonl:1: figures[0].frames: \"2\" is not of type int", 2),
+    ("summarize-column-with-a-line-break", ["summarize", "{d}/nlcolumn"],
+     "oqtools summarize: error: {d}/nlcolumn/frames.csv:3: 'cast\\nms': 'x' is not a number", 2),
+    ("perf-track-history-half-timed", ["perf", "export", "--history", "{d}/halftimed.jsonl", "--format",
                                        "bencher"],
-     "perf_track.py: error: {d}/halftimed.jsonl:1: figures[0]: cast_ms_median, cast_ms_mean, cast_ms_min, mrays_s "
+     "oqtools perf export: error: {d}/halftimed.jsonl:1: figures[0]: cast_ms_median, cast_ms_mean, cast_ms_min, mrays_s "
      "are all numbers or all null (a group that cast rays, or one that did not)", 2),
     ("fuzz-unknown-target", ["../scripts/fuzz.sh", "toml", "10"],
      "scripts/fuzz.sh: unknown target 'toml' (known: obj config signature summarize perf-track all)", 2),
@@ -239,9 +238,9 @@ def test_script_bad_input(oqbench, tmp_path, name, args, message, status):
         "revision": "abc", "dirty": False, "date_utc": "", "machine": "m", "hostname": "h", "gl_renderer": "",
         "case": "c", "run": "r", "figures": [figure]}) + "\n")
     argv = [a.replace("{d}", str(tmp_path)) for a in args]
-    script = [str(ROOT / "scripts" / argv[0][len("../scripts/"):])] if argv[0].endswith(".sh") else \
-        [sys.executable, str(ROOT / "scripts" / argv[0])]
-    p = subprocess.run([*script, *argv[1:]], cwd=tmp_path,
+    command = [str(ROOT / "scripts" / argv[0][len("../scripts/"):]), *argv[1:]] if argv[0].endswith(".sh") else \
+        [*OQTOOLS, *argv]
+    p = subprocess.run(command, cwd=tmp_path,
                        capture_output=True, text=True, timeout=120, env={**os.environ, "OQBENCH_BIN": str(oqbench)})
     assert p.returncode == status, (p.returncode, p.stderr)
     assert p.stderr.strip() == message.format(d=tmp_path), p.stderr

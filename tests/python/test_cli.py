@@ -4,10 +4,11 @@ import json
 import pathlib
 import signal
 import subprocess
-import sys
 import time
 
 import pytest
+
+from conftest import OQTOOLS
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -526,7 +527,7 @@ def test_resume_continues_a_stopped_run_with_the_same_counters(oqbench, run, tmp
     assert 2 <= kept < frames, kept
     assert meta["status"] == ("running" if sig == signal.SIGKILL else "interrupted")
     assert meta["process"]["pid"] > 0 and meta["process"]["host"]
-    said = subprocess.run([sys.executable, str(ROOT / "scripts" / "summarize.py"), str(cut)], capture_output=True,
+    said = subprocess.run([*OQTOOLS, "summarize", str(cut)], capture_output=True,
                           text=True, timeout=60)
     assert said.returncode == 0, said.stderr
     status = next(line for line in said.stdout.splitlines() if line.startswith("status"))

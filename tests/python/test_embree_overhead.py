@@ -1,13 +1,11 @@
-"""The bare Embree loop (oqbench embree-loop) and scripts/embree_overhead.py, which holds the
+"""The bare Embree loop (oqbench embree-loop) and `oqtools embree-overhead`, which holds the
 harness's embree-packet16 against it on the same rays."""
 import csv
 import io
 import json
 import os
-import subprocess
-import sys
 
-from conftest import ROOT
+from conftest import oqtools
 
 SMALL = ["--set", "render.width=96", "--set", "render.height=64"]
 
@@ -43,9 +41,8 @@ def test_embree_loop_bad_config_is_exit_2(run, tmp_path):
 
 def test_overhead_script_reports_both_and_their_ratio(oqbench, tmp_path):
     out = tmp_path / "o.json"
-    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "embree_overhead.py"), "--frames", "3", "--pairs", "2",
-                        *SMALL, "--work", str(tmp_path / "w"), "--json", str(out)],
-                       capture_output=True, text=True, env={**os.environ, "OQBENCH_BIN": str(oqbench)}, timeout=300)
+    r = oqtools("embree-overhead", "--frames", "3", "--pairs", "2", *SMALL, "--work", tmp_path / "w", "--json", out,
+                env={**os.environ, "OQBENCH_BIN": str(oqbench)}, timeout=300)
     assert r.returncode == 0, r.stderr
     res = json.loads(out.read_text())
     assert len(res["pairs"]) == 2 and res["rays_per_frame"] == 96 * 64

@@ -1,4 +1,4 @@
-"""The scripts' readers under hypothesis (fuzz_readers.py), briefly: a fixed-seed run of each
+"""oqtools' readers under hypothesis (fuzz_readers.py), briefly: a fixed-seed run of each
 target's property, so that a regression of a fixed bug shows in the suite. The long runs are
 scripts/fuzz.sh summarize|perf-track SECONDS."""
 import pytest

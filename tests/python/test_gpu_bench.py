@@ -47,7 +47,7 @@ def test_runs_the_three_methods_and_summarizes(oqbench, tmp_path):
     assert meta["status"] == "complete" and meta["frames_done"] == 2
     assert set(meta["methods"]) == {"oq", "embree-packet16", "truth"}
     summary = (out / "summary.md").read_text()
-    # An Embree width the device emulates is labelled so (summarize.py): "embree-packet16 (emulated 2x8)".
+    # An Embree width the device emulates is labelled so (oqtools summarize): "embree-packet16 (emulated 2x8)".
     emulated = meta["methods"]["embree-packet16"]["build_info"]["embree_packet_native"] == 0
     for method in ("oq", "embree-packet16", "truth"):
         label = method

@@ -7,15 +7,13 @@ The C++ side (every width and ray type under every ISA the CPU runs) is tests/be
 import csv
 import json
 import pathlib
-import subprocess
-import sys
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
+from conftest import oqtools
+from oqtools import common
+from oqtools.perf import gate
 
-import perf_track  # noqa: E402
 METHODS = ["oq", "embree-single", "embree-packet4", "embree-packet8", "embree-packet16", "truth"]
 RAY_TYPES = ["primary", "shadow", "reflection", "refraction", "frame"]
 JOB = ["--set", "render.width=64", "--set", "render.height=48", "--set", "camera.frames=2", "--no-progress",
@@ -141,18 +139,18 @@ def test_coordinates_beyond_what_embree_takes(run, tmp_path):
 
 def test_gate_compares_embree_ties_within_tolerance_and_everything_else_exactly():
     def row(method, **values):
-        r = {c: "" for c in perf_track.COLUMNS}
+        r = {c: "" for c in gate.COLUMNS}
         r.update(case="c", method=method, ray_type="primary", bounce="0", frame="0", rays="100",
                  hit_agreement="1", triangle_agreement="0.997396")
         r.update(values)
         return r
     base = [row("embree-packet16"), row("oq", queries="50"), row("truth", box_tests="1000")]
     # Embree's tie choices (AVX-512 Xeon 0.997396, AVX2 EPYC 0.997477, SSE4.2 0.995524): within 0.005.
-    assert perf_track.diff_rows(base, [row("embree-packet16", triangle_agreement="0.995524"), *base[1:]]) == []
-    moved = perf_track.diff_rows(base, [row("embree-packet16", triangle_agreement="0.991"), *base[1:]])
+    assert gate.diff_rows(base, [row("embree-packet16", triangle_agreement="0.995524"), *base[1:]]) == []
+    moved = gate.diff_rows(base, [row("embree-packet16", triangle_agreement="0.991"), *base[1:]])
     assert [(m["key"][1], m["column"]) for m in moved] == [("embree-packet16", "triangle_agreement")]
     # Every other method's agreements and every counter are exact: a +1 or a last-digit change fails.
-    moved = perf_track.diff_rows(base, [base[0], row("oq", queries="51", triangle_agreement="0.997397"),
+    moved = gate.diff_rows(base, [base[0], row("oq", queries="51", triangle_agreement="0.997397"),
                                         row("truth", box_tests="1001")])
     assert {(m["key"][1], m["column"]) for m in moved} == {("oq", "queries"), ("oq", "triangle_agreement"),
                                                           ("truth", "box_tests")}
@@ -162,10 +160,9 @@ def test_gate_compares_embree_ties_within_tolerance_and_everything_else_exactly(
 def test_gate_passes_under_a_narrower_isa(oqbench, isa):
     """The committed baseline holds under Embree's SSE4.2 and AVX2 kernels as under the CPU's own,
     so a machine with AVX-512 proves what one without it would see."""
-    if not (perf_track.scenes_dir(None) / "sibenik" / "sibenik.obj").is_file():
+    if not (common.scenes_dir(None) / "sibenik" / "sibenik.obj").is_file():
         pytest.skip("the real scenes are not here: the gate would skip its Sibenik cases")
-    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "perf_track.py"), "gate", "--oqbench", str(oqbench),
-                        "--embree-isa", isa], capture_output=True, text=True, timeout=600)
+    p = oqtools("perf", "gate", "--oqbench", oqbench, "--embree-isa", isa)
     assert p.returncode == 0, p.stdout + p.stderr
     assert p.stdout.startswith("ok: ") and " rows equal " in p.stdout, p.stdout
 
@@ -181,16 +178,12 @@ def test_perf_check_warns_when_the_embree_isa_differs(run, tmp_path):
                 "--set", 'run.ray_types=["primary"]', "--set", f'reference.embree_isa="{isa}"',
                 "--out", outs[isa], "--no-progress")
         assert p.returncode == 0, p.stderr
-    check = [sys.executable, str(ROOT / "scripts" / "perf_check.py")]
     base = tmp_path / "base.csv"
-    p = subprocess.run(check + [str(outs["avx2"]), "--baseline", str(base), "--write-baseline"], capture_output=True,
-                       text=True)
+    p = oqtools("perf", "check", outs["avx2"], "--baseline", base, "--write-baseline")
     assert p.returncode == 0, p.stdout + p.stderr
     rows = read_csv(base)
     assert {r["embree_isa"] for r in rows} == {"avx2"}
-    p = subprocess.run(check + [str(outs["sse4.2"]), "--baseline", str(base), "--tolerance", "0.99"],
-                       capture_output=True, text=True)
+    p = oqtools("perf", "check", outs["sse4.2"], "--baseline", base, "--tolerance", "0.99")
     assert "warning: Embree ISA differs: baseline avx2, run sse4.2" in p.stdout, p.stdout
-    p = subprocess.run(check + [str(outs["avx2"]), "--baseline", str(base), "--tolerance", "0.99"],
-                       capture_output=True, text=True)
+    p = oqtools("perf", "check", outs["avx2"], "--baseline", base, "--tolerance", "0.99")
     assert "Embree ISA differs" not in p.stdout, p.stdout

@@ -1,18 +1,17 @@
 """Kill tests (docs/reliability.md): oqbench killed with SIGKILL at chosen points (failpoints,
 bench/failpoint.hpp: the process sends itself SIGKILL there, as `kill -9` or an out-of-memory kill
 would) leaves every completed frame readable with no torn row, a valid run.json, images that are
-whole or absent, a run summarize.py reads (as killed), and one that --resume completes."""
+whole or absent, a run `oqtools summarize` reads (as killed), and one that --resume completes."""
 import collections
 import csv
 import json
 import os
 import subprocess
-import sys
 
 import pytest
 from PIL import Image
 
-from conftest import ROOT
+from conftest import OQTOOLS, ROOT
 
 FRAMES = 5
 ARGS = ["--no-progress", "--set", "render.width=32", "--set", "render.height=24", "--set",
@@ -65,7 +64,7 @@ def test_killed_at_a_point_keeps_what_was_done_and_resumes(oqbench, tmp_path, po
             continue  # the image being written when the process died: never renamed into place
         with Image.open(png) as im:
             im.load()  # a whole image decodes
-    said = subprocess.run([sys.executable, str(ROOT / "scripts" / "summarize.py"), str(out)], capture_output=True,
+    said = subprocess.run([*OQTOOLS, "summarize", str(out)], capture_output=True,
                           text=True, timeout=60)
     if by:
         assert said.returncode == 0 and "killed" in said.stdout, said.stdout + said.stderr
@@ -92,14 +91,14 @@ def test_a_failpoint_that_is_not_reached_changes_nothing(oqbench, tmp_path):
     assert not list((out / "images").glob("*.tmp.*"))
 
 
-# sweep.py killed with SIGKILL in mid-point, with 300-frame points of the truth method (about 2 s
+# `oqtools sweep` killed with SIGKILL in mid-point, with 300-frame points of the truth method (about 2 s
 # each here), killed once the second point has written some frames.
 SWEEP_SETS = ["--set", "render.width=160", "--set", "render.height=120", "--set", "scene.object_triangles=2000",
               "--set", 'run.methods=["truth"]', "--set", 'run.ray_types=["primary","shadow"]']
 
 
 def start_sweep(oqbench, out, **kw):
-    args = [sys.executable, str(ROOT / "scripts" / "sweep.py"), str(ROOT / "configs" / "default.toml"), "--grid",
+    args = [*OQTOOLS, "sweep", str(ROOT / "configs" / "default.toml"), "--grid",
             "camera.frames=20,300,3", "--out", str(out), "--oqbench", str(oqbench), *SWEEP_SETS]
     return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             stdin=subprocess.DEVNULL, **kw)
@@ -129,8 +128,8 @@ def wait_gone(pid, seconds=60):
 
 @pytest.mark.parametrize("what", ["sweep", "group"])
 def test_killed_sweep_resumes_and_loses_no_frame(oqbench, tmp_path, what):
-    """SIGKILL of sweep.py alone (its oqbench gets SIGTERM from the kernel and stops after its
-    frame: the sweep arranges that) or of the whole process group (sweep.py and its oqbench, as a
+    """SIGKILL of the sweep alone (its oqbench gets SIGTERM from the kernel and stops after its
+    frame: the sweep arranges that) or of the whole process group (the sweep and its oqbench, as a
     cancelled Slurm job or an out-of-memory kill of the cgroup): the same command again resumes the
     killed point after its last complete frame and runs the rest; every point ends with each of its
     frames exactly once, and sweep.csv has every point."""

@@ -1,8 +1,8 @@
 """What oqbench really writes, read back as a user does: run.json's fields, the images (which frames,
-and what is in them), and the scripts (summarize.py, perf_check.py, plot.py) on that output rather
-than on synthetic files; one small run of the default room (every method kind, every ray type and
-the OQ method's frame) serves those tests. Then sweeps stopped from outside, with the real binary:
-SIGTERM of sweep.py and its --timeout (SIGINT and SIGTERM of oqbench itself: test_cli.py)."""
+and what is in them), and oqtools (summarize, perf check, plot run) on that output rather than on
+synthetic files; one small run of the default room (every method kind, every ray type and the OQ
+method's frame) serves those tests. Then sweeps stopped from outside, with the real binary:
+SIGTERM of `oqtools sweep` and its --timeout (SIGINT and SIGTERM of oqbench itself: test_cli.py)."""
 import csv
 import datetime
 import json
@@ -11,14 +11,13 @@ import pathlib
 import signal
 import struct
 import subprocess
-import sys
 import time
 import zlib
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-SCRIPTS = ROOT / "scripts"
+from conftest import OQTOOLS, ROOT, oqtools
+
 W, H, FRAMES = 48, 36, 3
 METHODS = ["oq", "embree-packet16", "truth"]
 
@@ -75,11 +74,6 @@ def real_run(oqbench, tmp_path_factory):
                        capture_output=True, text=True, timeout=600, stdin=subprocess.DEVNULL)
     assert p.returncode == 0, p.stderr
     return out
-
-
-def script(name, *args):
-    return subprocess.run([sys.executable, str(SCRIPTS / name), *map(str, args)], capture_output=True, text=True,
-                          timeout=600)
 
 
 def test_run_json_has_every_documented_field(real_run):
@@ -164,12 +158,12 @@ def test_non_finite_values_are_written_as_documented_and_read_back(real_run):
     frame = pandas.read_csv(real_run / "frames.csv")
     psnr = frame.loc[frame["method"] == "truth", "psnr_db"].dropna()
     assert len(psnr) == len(truth_rows) and all(math.isinf(v) and v > 0 for v in psnr)
-    p = script("summarize.py", real_run)
+    p = oqtools("summarize", real_run)
     assert p.returncode == 0, p.stderr
 
 
 def test_summarize_reads_the_run(real_run):
-    p = script("summarize.py", real_run, "--format", "csv")
+    p = oqtools("summarize", real_run, "--format", "csv")
     assert p.returncode == 0, p.stderr
     rows = list(csv.DictReader(p.stdout.splitlines()))
     frames = read_csv(real_run / "frames.csv")
@@ -183,16 +177,16 @@ def test_summarize_reads_the_run(real_run):
             assert float(r["mrays_s"]) == pytest.approx(rays / (ms * 1e3), rel=1e-3), r
     frame = [r for r in rows if r["ray_type"] == "frame"]
     assert len(frame) == 1 and frame[0]["method"] == "oq"
-    p = script("summarize.py", real_run)
+    p = oqtools("summarize", real_run)
     assert p.returncode == 0 and "embree-packet16" in p.stdout
 
 
 def test_perf_check_on_the_run_against_its_own_baseline(real_run, tmp_path):
     baseline = tmp_path / "baseline.csv"
-    p = script("perf_check.py", real_run, "--baseline", baseline, "--write-baseline")
+    p = oqtools("perf", "check", real_run, "--baseline", baseline, "--write-baseline")
     assert p.returncode == 0, p.stderr
     # Against itself every row passes, the PSNR included (a real run has inf and finite values).
-    p = script("perf_check.py", real_run, "--baseline", baseline)
+    p = oqtools("perf", "check", real_run, "--baseline", baseline)
     assert p.returncode == 0, p.stdout + p.stderr
     # A baseline that promised a better image fails the row.
     rows = read_csv(baseline)
@@ -203,14 +197,14 @@ def test_perf_check_on_the_run_against_its_own_baseline(real_run, tmp_path):
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    p = script("perf_check.py", real_run, "--baseline", baseline)
+    p = oqtools("perf", "check", real_run, "--baseline", baseline)
     assert p.returncode == 1 and "PSNR" in p.stdout and "below the baseline's" in p.stdout
 
 
 def test_plot_run_draws_the_real_run(real_run, tmp_path):
     pytest.importorskip("matplotlib")
     pytest.importorskip("pandas")
-    p = script("plot.py", "run", real_run, "--out", tmp_path)
+    p = oqtools("plot", "run", real_run, "--out", tmp_path)
     assert p.returncode == 0, p.stderr
     png = tmp_path / "frames.png"
     assert png.exists() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
@@ -232,7 +226,7 @@ def wait_for_rows(csv_path, rows, proc, seconds=120):
 
 
 def sweep(*args, **kw):
-    return subprocess.Popen([sys.executable, str(SCRIPTS / "sweep.py"), *map(str, args)], stdout=subprocess.PIPE,
+    return subprocess.Popen([*OQTOOLS, "sweep", *map(str, args)], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, **kw)
 
 

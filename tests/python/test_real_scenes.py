@@ -1,31 +1,24 @@
-"""Every script on real oqbench output of every shipped config: Conference, the
+"""Every oqtools command on real oqbench output of every shipped config: Conference, the
 three Cornell boxes, Sibenik and sibenik-glass, the walks and the Aila-Laine views, the default room,
 at 32x24 and 2 frames (5 for the signature views) with every ray type and the OQ method's frame;
-a run killed by SIGKILL; a real sweep.py sweep over render.max_depth = 0, 1 (local backend, and the
-Slurm backend's result reading on the same folder); tradeoff.py, image_metrics.py and plot.py on
-it; perf_check.py and perf_track.py on every run. The runs are made once per session
-(conftest.py: real_runs, real_sweep) and skipped with the reason where ../shared/scenes is absent.
+a run killed by SIGKILL; a real `oqtools sweep` over render.max_depth = 0, 1 (local backend, and the
+Slurm backend's result reading on the same folder); tradeoff, images and plot on it; perf check,
+record and export on every run. The runs are made once per session (conftest.py: real_runs,
+real_sweep) and skipped with the reason where ../shared/scenes is absent.
 
-Synthetic CSVs test the parsers (test_scripts.py); these show the workflows work on what the binary
-really writes: a ray type a scene cannot produce (Conference has no mirror and no glass) is a row
-with 0 rays, clock "none" and a text `note`, which summarize.py once read as a number and rejected."""
+Synthetic CSVs test the parsers (test_runs.py, test_summarize.py, ...); these show the workflows
+work on what the binary really writes: a ray type a scene cannot produce (Conference has no mirror
+and no glass) is a row with 0 rays, clock "none" and a text `note`, which the summary once read as
+a number and rejected."""
 import csv
 import json
 import math
 import shutil
-import subprocess
-import sys
 
 import pytest
 
-from conftest import KILLED_RUN, REAL_RUNS, ROOT, SWEEP_GRID
-
-SCRIPTS = ROOT / "scripts"
-sys.path.insert(0, str(SCRIPTS))
-
-import slurm_backend  # noqa: E402
-import summarize  # noqa: E402
-import sweep  # noqa: E402
+from conftest import KILLED_RUN, REAL_RUNS, ROOT, SWEEP_GRID, oqtools
+from oqtools import common, plot, runs, slurm, sweep
 
 RUN_NAMES = [*REAL_RUNS, "killed"]
 # What each scene cannot produce (run.json's ray plan; a text note on its 0-ray rows): Conference has
@@ -50,11 +43,6 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
-def script(name, *args, timeout=300):
-    return subprocess.run([sys.executable, str(SCRIPTS / name), *map(str, args)], capture_output=True, text=True,
-                          timeout=timeout, stdin=subprocess.DEVNULL)
-
-
 def meta_of(run):
     return json.loads((run / "run.json").read_text())
 
@@ -68,7 +56,7 @@ def groups(frames):
 
 
 def check_summary(run, rows):
-    """summarize.py's CSV records of one run against its own frames.csv and run.json: every group,
+    """`oqtools summarize`'s CSV records of one run against its own frames.csv and run.json: every group,
     the frames, rays per frame, MRays/s = sum rays / sum ms, vs p16, the minimum agreements, and the
     note of every ray type not cast (the plan's reason, which the rows' note cells carry too)."""
     meta, frames = meta_of(run), read_csv(run / "frames.csv")
@@ -112,7 +100,7 @@ def check_summary(run, rows):
 def test_summarize_every_real_run(real_runs, name):
     run = real_runs[name]
     meta = meta_of(run)
-    p = script("summarize.py", run, "--format", "csv")
+    p = oqtools("summarize", run, "--format", "csv")
     assert p.returncode == 0, p.stderr  # on the old TEXT_COLUMNS: "note: '...' is not a number", exit 2
     rows = list(csv.DictReader(p.stdout.splitlines()))
     check_summary(run, rows)
@@ -132,10 +120,10 @@ def test_summarize_every_real_run(real_runs, name):
     assert reached >= {"primary", "shadow", "frame"} | REACHED.get(REAL_RUNS.get(name, KILLED_RUN)[0], set())
     # The text and markdown tables: every method (by its label), ray type and note.
     for fmt in ("text", "markdown"):
-        p = script("summarize.py", run, "--format", fmt)
+        p = oqtools("summarize", run, "--format", fmt)
         assert p.returncode == 0, p.stderr
         for method in meta["config"]["run"]["methods"]:
-            assert summarize.method_label(meta, method) in p.stdout, (fmt, method)
+            assert runs.method_label(meta, method) in p.stdout, (fmt, method)
         for t in not_cast_expected(name):
             reason = plan[t]["reason"]
             assert f"{t}: {reason}" in p.stdout and f"0 rays: {reason}" in p.stdout, (fmt, t)
@@ -169,8 +157,8 @@ def test_the_real_runs_cover_every_shipped_config(real_runs):
 
 @pytest.mark.parametrize("name", ["conference", "sibenik", "cornellbox-water"])
 def test_emulated_packet_widths_are_labelled(real_runs, name, tmp_path):
-    """run.json says per Embree method whether its packet width is native on the device; summarize.py
-    names an emulated one "embree-packet16 (emulated 2x8)" in its tables (on this AVX2 machine
+    """run.json says per Embree method whether its packet width is native on the device; `oqtools
+    summarize` names an emulated one "embree-packet16 (emulated 2x8)" in its tables (on this AVX2 machine
     packet16 is two 8-wide halves), keeps the method key in its CSV, and a run without these
     fields (older binaries) prints plain names."""
     run = real_runs[name]
@@ -178,8 +166,8 @@ def test_emulated_packet_widths_are_labelled(real_runs, name, tmp_path):
     libs = meta["libraries"]
     native_widths = libs["embree_native_packet_widths"]
     assert libs["embree_isa_used"] and 1 in native_widths and 4 in native_widths
-    text = script("summarize.py", run).stdout
-    csv_rows = list(csv.DictReader(script("summarize.py", run, "--format", "csv").stdout.splitlines()))
+    text = oqtools("summarize", run).stdout
+    csv_rows = list(csv.DictReader(oqtools("summarize", run, "--format", "csv").stdout.splitlines()))
     embree = [m for m in meta["config"]["run"]["methods"] if m.startswith("embree-")]
     assert embree
     for method in embree:
@@ -208,10 +196,10 @@ def test_emulated_packet_widths_are_labelled(real_runs, name, tmp_path):
         for key in ("embree_packets", "embree_isa", "embree_isa_used"):
             meta["methods"][method]["description"].pop(key, None)
     (old / "run.json").write_text(json.dumps(meta))
-    p = script("summarize.py", old)
+    p = oqtools("summarize", old)
     assert p.returncode == 0 and "(emulated" not in p.stdout and " was emulated" not in p.stdout, p.stderr
     assert "\nembree " not in p.stdout and "libraries  embree 3." in p.stdout
-    p = script("summarize.py", old, "--format", "csv")
+    p = oqtools("summarize", old, "--format", "csv")
     assert p.returncode == 0 and {r["embree_packets"] for r in csv.DictReader(p.stdout.splitlines())} == {""}
 
 
@@ -219,7 +207,7 @@ def test_emulated_packet_widths_are_labelled(real_runs, name, tmp_path):
 def test_perf_check_every_real_run(real_runs, name, tmp_path):
     run = real_runs[name]
     baseline = tmp_path / "baseline.csv"
-    p = script("perf_check.py", run, "--baseline", baseline, "--write-baseline")
+    p = oqtools("perf", "check", run, "--baseline", baseline, "--write-baseline")
     if name == "killed":  # a baseline from an incomplete run is refused
         assert p.returncode == 2 and "complete" in p.stderr and not baseline.exists(), p.stderr
         return
@@ -232,7 +220,7 @@ def test_perf_check_every_real_run(real_runs, name, tmp_path):
             assert r["mrays_s"] == "" and r["rays_per_frame"] == "0", r
         else:
             assert r["mrays_s"] != "" or r["rays_per_frame"] == "0", r
-    p = script("perf_check.py", run, "--baseline", baseline)
+    p = oqtools("perf", "check", run, "--baseline", baseline)
     assert p.returncode == 0, p.stdout + p.stderr
     # A baseline that promised twice the rate of embree-packet16's primary rays fails that row.
     i = next(k for k, r in enumerate(base) if r["method"] == "embree-packet16" and r["ray_type"] == "primary")
@@ -241,7 +229,7 @@ def test_perf_check_every_real_run(real_runs, name, tmp_path):
         w = csv.DictWriter(f, fieldnames=list(base[0]), lineterminator="\n")
         w.writeheader()
         w.writerows(base)
-    p = script("perf_check.py", run, "--baseline", baseline)
+    p = oqtools("perf", "check", run, "--baseline", baseline)
     assert p.returncode == 1, p.stdout + p.stderr
     failed = [line.split() for line in p.stdout.splitlines() if "  FAIL  " in line]
     assert [line[1:4] for line in failed] == [["embree-packet16", "primary", "0"]], p.stdout
@@ -252,9 +240,9 @@ def test_perf_track_records_and_exports_every_real_run(real_runs, tmp_path):
     history = tmp_path / "history.jsonl"
     complete = [n for n in RUN_NAMES if n != "killed"]
     for name in complete:
-        p = script("perf_track.py", "record", real_runs[name], "--history", history, "--case", name)
+        p = oqtools("perf", "record", real_runs[name], "--history", history, "--case", name)
         assert p.returncode == 0, p.stderr
-    p = script("perf_track.py", "record", real_runs["killed"], "--history", history, "--case", "killed")
+    p = oqtools("perf", "record", real_runs["killed"], "--history", history, "--case", "killed")
     assert p.returncode == 2 and "record only complete runs" in p.stderr, p.stderr
     entries = [json.loads(line) for line in history.read_text().splitlines()]
     assert [e["case"] for e in entries] == complete
@@ -264,7 +252,7 @@ def test_perf_track_records_and_exports_every_real_run(real_runs, tmp_path):
             {(m, t, int(b)) for m, t, b in groups(frames)}
     for fmt in ("gbench", "bencher", "gab"):
         out = tmp_path / f"export.{fmt}.json"
-        p = script("perf_track.py", "export", "--history", history, "--format", fmt, "--out", out)
+        p = oqtools("perf", "export", "--history", history, "--format", fmt, "--out", out)
         assert p.returncode == 0, p.stderr
         doc = json.loads(out.read_text())
         names = ([b["name"] for b in doc["benchmarks"]] if fmt == "gbench" else list(doc) if fmt == "bencher"
@@ -278,7 +266,6 @@ def test_perf_track_records_and_exports_every_real_run(real_runs, tmp_path):
 def test_plot_run_draws_every_real_run(real_runs, tmp_path, capsys):
     pytest.importorskip("matplotlib")
     pytest.importorskip("pandas")
-    import plot  # in this process: one import of matplotlib for all the runs
     for name in RUN_NAMES:
         out = tmp_path / name
         assert plot.main(["run", str(real_runs[name]), "--out", str(out), "--dpi", "60"]) == 0, name
@@ -304,12 +291,12 @@ def test_sweep_gathers_the_real_points(real_sweep):
     assert list(rows[0])[:3] == ["point", "render.max_depth", "oq.query_stride"]
     for point in POINTS:
         mine = [r for r in rows if r["point"] == point]
-        # The point's rows are summarize.py's records of its folder, cell for cell.
-        run = summarize.load_run(out / point)
-        records = summarize.summarize_run(run)
+        # The point's rows are the summary records of its folder, cell for cell.
+        run = runs.load_run(out / point)
+        records = runs.summarize_run(run)
         assert len(mine) == len(records)
         for r, rec in zip(mine, records):
-            assert {k: r[k] for k in rec} == {k: summarize.csv_cell(v) for k, v in rec.items()}
+            assert {k: r[k] for k in rec} == {k: common.csv_cell(v) for k, v in rec.items()}
         check_summary(out / point, [{k: v for k, v in r.items()} for r in mine])
         reflection = [r for r in mine if r["ray_type"] == "reflection"]
         if point.startswith("max_depth-0"):  # the mirror's rays are not cast at depth 0
@@ -323,7 +310,7 @@ def test_sweep_gathers_the_real_points(real_sweep):
 
 
 def test_slurm_result_reading_on_the_real_sweep(real_sweep, tmp_path):
-    """What --backend slurm does after its array ends (slurm_backend.finish: each point's status from
+    """What --backend slurm does after its array ends (slurm.finish: each point's status from
     its run.json and its task's last state; then sweep.csv as locally) on the real points: the same
     sweep.csv, and a point whose run stopped early is reported, not gathered."""
     src, _ = real_sweep
@@ -336,7 +323,7 @@ def test_slurm_result_reading_on_the_real_sweep(real_sweep, tmp_path):
     grid = [(g["key"], g["values"]) for g in index["grid"]]
     pending = [(p, {"slurm_job_id": f"7_{i}"}) for i, p in enumerate(points)]
     saved = []
-    failed = slurm_backend.finish(out, pending, {i: "COMPLETED" for i in range(len(points))}, lambda: saved.append(1))
+    failed = slurm.finish(out, pending, {i: "COMPLETED" for i in range(len(points))}, lambda: saved.append(1))
     assert failed == [] and saved and all(e["status"] == "complete" for _, e in pending)
     n, left_out = sweep.write_sweep_csv(out, grid, points, 0)
     assert left_out == [] and (out / "sweep.csv").read_text() == local and n == len(local.splitlines()) - 1
@@ -344,7 +331,7 @@ def test_slurm_result_reading_on_the_real_sweep(real_sweep, tmp_path):
     stopped = out / POINTS[0] / "run.json"
     meta = json.loads(stopped.read_text())
     stopped.write_text(json.dumps({**meta, "status": "interrupted", "frames_done": 1}))
-    failed = slurm_backend.finish(out, pending, {i: "PREEMPTED" if i == 0 else "COMPLETED" for i in range(4)},
+    failed = slurm.finish(out, pending, {i: "PREEMPTED" if i == 0 else "COMPLETED" for i in range(4)},
                                   lambda: None)
     assert failed == [POINTS[0]] and pending[0][1]["status"] == "preempted"
     n, left_out = sweep.write_sweep_csv(out, grid, points, 0)
@@ -356,7 +343,7 @@ def test_tradeoff_and_image_metrics_on_the_real_sweep(real_sweep, tmp_path):
     pytest.importorskip("flip_evaluator")
     out, _ = real_sweep
     for point in POINTS:  # FLIP of every method's Whitted image and the OQ frame against the reference
-        p = script("image_metrics.py", out / point)
+        p = oqtools("images", out / point)
         assert p.returncode == 0, p.stderr
         rows = read_csv(out / point / "image_metrics.csv")
         assert {(r["method"], r["image"]) for r in rows} == {("oq", "whitted"), ("oq", "frame"), ("truth", "whitted"),
@@ -366,7 +353,7 @@ def test_tradeoff_and_image_metrics_on_the_real_sweep(real_sweep, tmp_path):
         assert all(r["against"] == "reference" and 0 <= float(r["flip_mean"]) < 0.5 for r in rows), rows
         assert float(next(r["flip_mean"] for r in rows if r["method"] == "oq" and r["image"] == "whitted")) > 0
     exact = "max_depth-1__query_stride-1"
-    p = script("tradeoff.py", out, "--out", tmp_path, "--exact", exact)
+    p = oqtools("tradeoff", out, "--out", tmp_path, "--exact", exact)
     assert p.returncode == 0, p.stdout + p.stderr
     rows = read_csv(tmp_path / "tradeoff.csv")
     series = {}
@@ -398,7 +385,7 @@ def test_plot_sweep_draws_the_real_sweep(real_sweep, tmp_path):
     pytest.importorskip("matplotlib")
     pytest.importorskip("pandas")
     out, _ = real_sweep
-    p = script("plot.py", "sweep", out, "--x", "query_stride", "--curve", "max_depth", "--reference",
+    p = oqtools("plot", "sweep", out, "--x", "query_stride", "--curve", "max_depth", "--reference",
                "embree-packet16", "--ray-types", "primary,shadow,reflection,frame", "--out", tmp_path)
     assert p.returncode == 0, p.stderr
     for t in ("primary", "shadow", "reflection", "frame"):

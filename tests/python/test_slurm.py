@@ -1,4 +1,4 @@
-"""sweep.py --backend slurm against a real single-node Slurm (scripts/slurm_local.sh: Debian's
+"""`oqtools sweep --backend slurm` against a real single-node Slurm (scripts/slurm_local.sh: Debian's
 slurmctld, slurmd and munged), with the real oqbench on a tiny default room: submission as one
 array, a failed point resubmitted by the rerun, Ctrl-C cancelling the array, and a requeued task
 resuming after its last complete frame with the same counters as an uninterrupted run."""
@@ -9,14 +9,15 @@ import pathlib
 import shutil
 import signal
 import subprocess
-import sys
 import tempfile
 import time
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-SWEEP = ROOT / "scripts" / "sweep.py"
+from conftest import OQTOOLS, ROOT
+from oqtools import slurm, sweep
+
+SWEEP = [*OQTOOLS, "sweep"]
 SLURM_LOCAL = ROOT / "scripts" / "slurm_local.sh"
 TINY = ["--set", "render.width=48", "--set", "render.height=32", "--set", "scene.object_triangles=2000",
         "--set", 'run.methods=["oq"]', "--set", 'run.ray_types=["primary","shadow"]']
@@ -48,7 +49,7 @@ def cluster():
 
 
 def sweep_cmd(oqbench, out, frames, *extra):
-    return [sys.executable, str(SWEEP), str(ROOT / "configs" / "default.toml"), "--grid", "oq.sph_depth=3,4",
+    return [*SWEEP, str(ROOT / "configs" / "default.toml"), "--grid", "oq.sph_depth=3,4",
             *TINY, "--set", f"camera.frames={frames}", "--out", str(out), "--backend", "slurm", "--poll", "0.3",
             "--oqbench", str(oqbench), *extra]
 
@@ -97,6 +98,33 @@ def frames_done(point_dir):
         return json.loads((point_dir / "run.json").read_text()).get("frames_done", 0)
     except (OSError, ValueError):
         return 0
+
+
+def test_the_job_script_runs_the_console_entry(fake_oqbench, tmp_path):
+    """What an array task runs, without a cluster: the job script execs `oqtools sweep
+    --slurm-task` (the same console entry, from the same environment) on task
+    $SLURM_ARRAY_TASK_ID, which runs its point as the local backend does."""
+    exe, cfg, invocations = fake_oqbench
+    out = tmp_path / "sweep"
+    out.mkdir()
+    tasks = [{"name": name, "dir": str(out / name), "oqbench": str(exe), "timeout": None,
+              "cmd": sweep.command(str(exe), str(cfg), out / name, [], {"oq.sph_depth": depth})}
+             for name, depth in (("sph_depth-3", "3"), ("sph_depth-99", "99"))]
+    script = slurm.write_submission(out, 1, tasks)
+    lines = script.read_text().splitlines()
+    assert lines[0] == "#!/bin/sh" and lines[-1].startswith(f"exec {OQTOOLS[0]} ")
+    assert lines[-1].endswith(f" sweep --slurm-task {out / 'slurm' / 'submit-1.json'}"), lines[-1]
+    env = dict(os.environ, SLURM_ARRAY_TASK_ID="0", SLURM_JOB_ID="7")
+    done = subprocess.run([str(script)], env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "oqtools sweep --slurm-task: sph_depth-3: complete (oqbench exit 0)" in done.stdout
+    assert invocations() == ["sph_depth-3"] and (out / "sph_depth-3" / "frames.csv").is_file()
+    failed = subprocess.run([str(script)], env=dict(env, SLURM_ARRAY_TASK_ID="1"), capture_output=True, text=True,
+                            timeout=120)
+    assert failed.returncode == 1 and "sph_depth-99: failed (oqbench exit 2)" in failed.stdout
+    beyond = subprocess.run([str(script)], env=dict(env, SLURM_ARRAY_TASK_ID="2"), capture_output=True, text=True,
+                            timeout=120)
+    assert beyond.returncode == 2 and "SLURM_ARRAY_TASK_ID 2 is not a task of" in beyond.stderr
 
 
 def test_failed_point_is_resubmitted(cluster, oqbench, tmp_path):
@@ -194,11 +222,11 @@ def test_requeued_task_resumes_with_the_same_counters(cluster, oqbench, tmp_path
 
 def test_real_scene_sweep_over_max_depth(cluster, oqbench, real_scenes, tmp_path):
     """A Slurm sweep of Conference over render.max_depth = 0, 1 (once it ran both jobs and then
-    failed gathering them: summarize.py read the note of the ray types not cast as a number):
+    failed gathering them: the summary read the note of the ray types not cast as a number):
     sweep.csv holds both points, with the notes of the reflection and refraction rays Conference
-    cannot produce (no mirror, no glass), the same as summarize.py gives each point's folder."""
+    cannot produce (no mirror, no glass), the same as `oqtools summarize` gives each point's folder."""
     out = tmp_path / "sweep"
-    cmd = [sys.executable, str(SWEEP), str(ROOT / "configs" / "conference.toml"), "--grid", "render.max_depth=0,1",
+    cmd = [*SWEEP, str(ROOT / "configs" / "conference.toml"), "--grid", "render.max_depth=0,1",
            "--set", "render.width=32", "--set", "render.height=24", "--set", "camera.frames=1",
            "--set", 'run.methods=["embree-packet16","truth"]', "--scenes", str(real_scenes), "--out", str(out),
            "--backend", "slurm", "--poll", "0.3", "--oqbench", str(oqbench)]
@@ -210,7 +238,7 @@ def test_real_scene_sweep_over_max_depth(cluster, oqbench, real_scenes, tmp_path
         "max_depth-0": ("complete", "COMPLETED"), "max_depth-1": ("complete", "COMPLETED")}
     with open(out / "sweep.csv", newline="") as f:
         rows = list(csv.DictReader(f))
-    summary = subprocess.run([sys.executable, str(ROOT / "scripts" / "summarize.py"), str(out / "max_depth-0"),
+    summary = subprocess.run([*OQTOOLS, "summarize", str(out / "max_depth-0"),
                               "--format", "csv"], capture_output=True, text=True)
     assert summary.returncode == 0, summary.stderr
     depth0 = [r for r in rows if r["point"] == "max_depth-0"]

@@ -1,19 +1,18 @@
-"""scripts/thesis.py --quick end to end with the real oqbench: the sweeps, Tables 6.1/6.2 (best
+"""`oqtools thesis --quick` end to end with the real oqbench: the sweeps, Tables 6.1/6.2 (best
 point, both shadow conventions, published rows, missing scenes), Figures 6.1-6.6, and thesis.tex
 compiled by pdflatex and looked at through pdftoppm."""
 import csv
 import json
-import pathlib
 import shutil
 import subprocess
-import sys
 
 import matplotlib.image as mpimg
 import numpy as np
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-THESIS = ROOT / "scripts" / "thesis.py"
+from conftest import OQTOOLS, ROOT
+
+THESIS = [*OQTOOLS, "thesis"]
 PUBLISHED = """table,scene,scene_triangles,method,rays,mrays_s,time_ms,hardware,source_note
 6.1,Sibenik,75283,oq (thesis),primary,6.4,122.01,GeForce GTX 470 + Core 2 Quad Q9550,best configuration: max 20 triangles per leaf; SPH depth 4
 6.1,Sibenik,75283,AL09 Kepler dynamic fetch,primary,120.8,6.52,GeForce GTX 470,
@@ -60,7 +59,7 @@ def quick(oqbench, tmp_path_factory):
     published.write_text(PUBLISHED)
     empty = out / "no-scenes"
     empty.mkdir()
-    cmd = [sys.executable, str(THESIS), "--quick", "--out", str(out / "thesis"), "--scenes", str(empty),
+    cmd = [*THESIS, "--quick", "--out", str(out / "thesis"), "--scenes", str(empty),
            "--scene", f"Room=configs/default.toml", "--set", "scene.object_triangles=3000",
            "--thesis-results", str(published), "--oqbench", str(oqbench), "--pdf"]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
@@ -145,7 +144,7 @@ def test_figures_and_the_compiled_pdf(quick, tmp_path):
 
 def test_rerun_reads_what_is_there(quick, oqbench):
     out, _ = quick
-    again = subprocess.run([sys.executable, str(THESIS), "--quick", "--out", str(out), "--scene",
+    again = subprocess.run([*THESIS, "--quick", "--out", str(out), "--scene",
                             "Room=configs/default.toml", "--set", "scene.object_triangles=3000", "--no-run",
                             "--no-images", "--oqbench", str(oqbench), "--scenes", str(out.parent / "no-scenes"),
                             "--thesis-results", str(out.parent / "published.csv")],
@@ -157,7 +156,7 @@ def test_rerun_reads_what_is_there(quick, oqbench):
 def test_bad_arguments_are_one_line_errors(tmp_path):
     for args, text in ((["--resolution", "big"], "--resolution 'big'"), (["--scene", "nameonly"], "NAME=CONFIG"),
                        (["--frames", "0"], "--frames")):
-        done = subprocess.run([sys.executable, str(THESIS), "--out", str(tmp_path / "t"), *args, "--no-run"],
+        done = subprocess.run([*THESIS, "--out", str(tmp_path / "t"), *args, "--no-run"],
                               capture_output=True, text=True)
         assert done.returncode == 2 and text in done.stderr, done.stderr
         assert len(done.stderr.strip().splitlines()) == 1
@@ -169,12 +168,12 @@ def test_bad_arguments_are_one_line_errors(tmp_path):
 
 @pytest.fixture(scope="module")
 def real(oqbench, real_scenes, tmp_path_factory):
-    """thesis.py on the real scenes: one grid point (8 tris/leaf, SPH depth 3, FirstSPH), 32x24, 1
+    """`oqtools thesis` on the real scenes: one grid point (8 tris/leaf, SPH depth 3, FirstSPH), 32x24, 1
     frame; the Embree sweep and the image runs as always (about 25 s on 2 cores)."""
     out = tmp_path_factory.mktemp("thesis-real")
     published = out / "published.csv"
     published.write_text(PUBLISHED)
-    cmd = [sys.executable, str(THESIS), "--out", str(out / "thesis"), "--scenes", str(real_scenes),
+    cmd = [*THESIS, "--out", str(out / "thesis"), "--scenes", str(real_scenes),
            "--leaf-sizes", "8", "--sph-depths", "3", "--splits", "first_sph", "--resolution", "32x24",
            "--frames", "1", "--thesis-results", str(published), "--oqbench", str(oqbench)]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
@@ -210,7 +209,7 @@ def test_real_scenes_tables(real):
 
 def test_real_scenes_image_figures(real):
     """6.3 from Conference, 6.5 from CornellBox-Mirror (without reflection rays: render.max_depth =
-    0, whose run summarize.py reads, with the reflection rays' note), 6.6 from CornellBox-Sphere."""
+    0, whose run `oqtools summarize` reads, with the reflection rays' note), 6.6 from CornellBox-Sphere."""
     images = real / "images"
     for run, scene in (("6.3-conference-with-shadows", "conference"), ("6.5-cornellbox-mirror-reflection-rays",
                                                                       "CornellBox-Mirror"),
@@ -218,7 +217,7 @@ def test_real_scenes_image_figures(real):
         assert json.loads((images / run / "run.json").read_text())["scene"]["name"] == scene, run
     depth0 = images / "6.5-cornellbox-mirror-no-reflection-rays"
     assert json.loads((depth0 / "run.json").read_text())["config"]["render"]["max_depth"] == 0
-    done = subprocess.run([sys.executable, str(ROOT / "scripts" / "summarize.py"), str(depth0), "--format", "csv"],
+    done = subprocess.run([*OQTOOLS, "summarize", str(depth0), "--format", "csv"],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     notes = {r["ray_type"]: r["note"] for r in csv.DictReader(done.stdout.splitlines()) if r["note"]}

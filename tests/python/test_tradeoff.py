@@ -1,17 +1,12 @@
-"""Tests of scripts/tradeoff.py on synthetic sweeps: which points a setting counts for, the Pareto
+"""`oqtools tradeoff` (oqtools.tradeoff) on synthetic sweeps: which points a setting counts for, the Pareto
 front and the dominated points, the error budgets, an empty front, and the files the command
 writes (the plot through matplotlib, as the pinned requirements install it)."""
 import csv
 import json
-import pathlib
-import subprocess
-import sys
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-SCRIPTS = ROOT / "scripts"
-sys.path.insert(0, str(SCRIPTS))
-
-import tradeoff  # noqa: E402
+from conftest import oqtools
+from oqtools import tradeoff
+from synthetic import write_images_run
 
 COLUMNS = ["scene", "method", "ray_type", "bounce", "frame", "rays", "cast_ms", "clock", "hit_agreement",
            "shadow_agreement", "psnr_db"]
@@ -130,8 +125,7 @@ def test_an_empty_front(tmp_path):
 
 
 def run_tradeoff(*args):
-    return subprocess.run([sys.executable, str(SCRIPTS / "tradeoff.py"), *map(str, args)], capture_output=True,
-                          text=True, timeout=120, stdin=subprocess.DEVNULL)
+    return oqtools("tradeoff", *args, timeout=120)
 
 
 def test_command_writes_the_report(tmp_path):
@@ -196,38 +190,8 @@ def test_render_settings_are_measured_against_the_reference(tmp_path):
     assert choices == {"agreement >= 0.999": "exact", "PSNR >= 20 dB": "ray_offset_scale-100", "PSNR >= 50 dB": "exact"}
 
 
-def write_images_run(d, scene="room", methods=("oq",), size=(16, 8), test_size=None, reference="groundtruth",
-                     spot=True):
-    """A run folder with a grey reference image and, per method, the same image with a white spot."""
-    from PIL import Image
-    images = d / "images"
-    images.mkdir(parents=True)
-    (d / "run.json").write_text(json.dumps({"status": "complete", "scene": {"name": scene},
-                                            "methods": {m: {} for m in methods}}))
-    Image.new("RGB", size, (90, 90, 90)).save(images / f"{scene}-{reference}-f0000.png")
-    for m in methods:
-        img = Image.new("RGB", test_size or size, (90, 90, 90))
-        if spot:
-            img.putpixel((2, 2), (255, 255, 255))
-        img.save(images / f"{scene}-{m}-f0000.png")
-        img.save(images / f"{scene}-{m}-errors-f0000.png")  # not a method image: skipped
-    return d
-
-
-def test_image_metrics_flip(tmp_path):
-    import image_metrics
-    same = image_metrics.evaluate(write_images_run(tmp_path / "same", spot=False))
-    assert [(r["method"], r["image"], r["against"], r["flip_mean"]) for r in same] == [("oq", "whitted", "groundtruth", 0.0)]
-    spot = image_metrics.evaluate(write_images_run(tmp_path / "spot", reference="reference"), maps=True)
-    assert len(spot) == 1 and spot[0]["against"] == "reference" and 0.0 < spot[0]["flip_mean"] < 0.2
-    assert (tmp_path / "spot" / "images" / "room-oq-f0000-flip.png").is_file()
-    # A half-resolution image is brought to the reference's size first.
-    half = image_metrics.evaluate(write_images_run(tmp_path / "half", size=(16, 8), test_size=(8, 4)))
-    assert half[0]["flip_mean"] > 0.0
-    p = subprocess.run([sys.executable, str(SCRIPTS / "image_metrics.py"), str(tmp_path / "nothing")],
-                       capture_output=True, text=True, timeout=60)
-    assert p.returncode == 2 and "no images/" in p.stderr
-    # tradeoff.py takes the worst FLIP of each point's images (and caches image_metrics.csv).
+def test_the_worst_flip_of_each_point(tmp_path):
+    # The worst FLIP of each point's images (oqtools images; image_metrics.csv caches it).
     sw = write_sweep(tmp_path / "sw")
     for name in ("exact", "visibility_threshold-4"):
         (sw / name / "run.json").unlink()
