@@ -139,6 +139,15 @@ def latest(history: list[dict], revision: str | None) -> list[dict]:
     return entries
 
 
+def timed_figures(entries: list[dict]):
+    """(entry, figure) of every figure of the entries that has a cast time (the exports leave out
+    the groups that cast no rays)."""
+    for e in entries:
+        for f in e["figures"]:
+            if f["cast_ms_median"] is not None:
+                yield e, f
+
+
 def bench_name(e: dict, f: dict) -> str:
     return f"{e['case']}/{f['method']}/{f['ray_type']}/{f['bounce']}"
 
@@ -170,51 +179,42 @@ def export_gbench(entries: list[dict]) -> dict:
                        "caches": cpu_caches(), "library_build_type": "release", "oqbench_revision": e0["revision"],
                        "machine": e0["machine"], "gl_renderer": e0["gl_renderer"]},
            "benchmarks": []}
-    for e in entries:
-        for f in e["figures"]:
-            if f["cast_ms_median"] is None:
+    for e, f in timed_figures(entries):
+        name = bench_name(e, f)
+        base = {"run_type": "iteration", "repetitions": 1, "repetition_index": 0, "threads": 1,
+                "iterations": f["frames"]}
+        out["benchmarks"].append({"name": name, "run_name": name, **base, "real_time": f["cast_ms_median"],
+                                  "cpu_time": f["cast_ms_median"], "time_unit": "ms"})
+        extra = dict(f["counters"], mrays_s=f["mrays_s"])
+        for k, v in extra.items():
+            if v is None:
                 continue
-            name = bench_name(e, f)
-            base = {"run_type": "iteration", "repetitions": 1, "repetition_index": 0, "threads": 1,
-                    "iterations": f["frames"]}
-            out["benchmarks"].append({"name": name, "run_name": name, **base, "real_time": f["cast_ms_median"],
-                                      "cpu_time": f["cast_ms_median"], "time_unit": "ms"})
-            extra = dict(f["counters"], mrays_s=f["mrays_s"])
-            for k, v in extra.items():
-                if v is None:
-                    continue
-                out["benchmarks"].append({"name": f"{name}/{k}", "run_name": f"{name}/{k}", **base, "real_time": v,
-                                          "cpu_time": v, "time_unit": "ns", "label": f"{k} (a count, not a time)"})
+            out["benchmarks"].append({"name": f"{name}/{k}", "run_name": f"{name}/{k}", **base, "real_time": v,
+                                      "cpu_time": v, "time_unit": "ns", "label": f"{k} (a count, not a time)"})
     return out
 
 
 def export_bencher(entries: list[dict]) -> dict:
     """Bencher Metric Format: a benchmark per case/method/ray type/bounce, a measure per figure."""
     out = {}
-    for e in entries:
-        for f in e["figures"]:
-            if f["cast_ms_median"] is None:
-                continue
-            m = {"latency": {"value": f["cast_ms_median"] * 1e6, "lower_value": f["cast_ms_min"] * 1e6},
-                 "throughput": {"value": f["mrays_s"]}}
-            for k, v in f["counters"].items():
-                m[k.replace("_", "-")] = {"value": v}
-            out[bench_name(e, f)] = m
+    for e, f in timed_figures(entries):
+        m = {"latency": {"value": f["cast_ms_median"] * 1e6, "lower_value": f["cast_ms_min"] * 1e6},
+             "throughput": {"value": f["mrays_s"]}}
+        for k, v in f["counters"].items():
+            m[k.replace("_", "-")] = {"value": v}
+        out[bench_name(e, f)] = m
     return out
 
 
 def export_gab(entries: list[dict]) -> list[dict]:
     """github-action-benchmark's customSmallerIsBetter: times in ms, the counters as their own entries."""
     out = []
-    for e in entries:
-        for f in e["figures"]:
-            if f["cast_ms_median"] is None:
-                continue
-            name = bench_name(e, f)
-            out.append({"name": name, "unit": "ms", "value": f["cast_ms_median"],
-                        "extra": f"{e['machine']}; {e['gl_renderer']}; {f['frames']} frames; revision {e['revision'][:12]}"})
-            for k, v in f["counters"].items():
-                out.append({"name": f"{name} {k}", "unit": "count", "value": v})
+    for e, f in timed_figures(entries):
+        name = bench_name(e, f)
+        out.append({"name": name, "unit": "ms", "value": f["cast_ms_median"],
+                    "extra": f"{e['machine']}; {e['gl_renderer']}; {f['frames']} frames; revision {e['revision'][:12]}"})
+        for k, v in f["counters"].items():
+            out.append({"name": f"{name} {k}", "unit": "count", "value": v})
     return out
 
 
