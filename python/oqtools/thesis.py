@@ -1,11 +1,10 @@
-#!/usr/bin/env python3
 """The thesis's tables and figures (Altman 2014, chapter 6) from one command.
 
-    thesis.py --out DIR [--quick] [--scene NAME=CONFIG ...] [--scenes DIR] [--oqbench PATH]
-              [--leaf-sizes 4,8,...] [--sph-depths 3,4,5,6] [--splits first_sph,relative_area]
-              [--frames N] [--resolution WxH] [--set KEY=VALUE ...] [--skip-frames K] [--sweep-arg ARG ...] [--no-images] [--pdf]
+    oqtools thesis --out DIR [--quick] [--scene NAME=CONFIG ...] [--scenes DIR] [--oqbench PATH]
+                   [--leaf-sizes 4,8,...] [--sph-depths 3,4,5,6] [--splits first_sph,relative_area]
+                   [--frames N] [--resolution WxH] [--set KEY=VALUE ...] [--skip-frames K] [--sweep-arg ARG ...] [--no-images] [--pdf]
 
-Runs (through sweep.py, so that a rerun skips what is complete and resumes what stopped) or reads:
+Runs (through oqtools sweep, so that a rerun skips what is complete and resumes what stopped) or reads:
   DIR/sweeps/<scene>-oq      the OQ method over max triangles per leaf x SPH depth x split
                              criterion, primary and shadow rays (the thesis's Figures 6.2 and 6.4);
   DIR/sweeps/<scene>-embree  each Embree 3 tracer on the same rays (where Aila & Laine's kernels
@@ -20,14 +19,12 @@ per pixel, 50 frames of one view); --quick uses a small grid, 128x96 and 3 frame
 Best-point rule (printed in the tables): per scene and ray type, the grid point whose mean cast
 time over the frames (after --skip-frames) is lowest; ties go to the earlier point of the grid.
 A scene whose config or files are missing is marked "missing" in the tables, not an error.
-Needs matplotlib (scripts/requirements.txt). Errors: one line, exit status 2.
+Needs matplotlib (python/requirements.txt). Errors: one line, exit status 2.
 """
 from __future__ import annotations
 
 import argparse
 import csv
-import json
-import os
 import pathlib
 import shutil
 import signal
@@ -35,20 +32,10 @@ import subprocess
 import sys
 import tomllib
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import perf_track  # noqa: E402 -- sibling modules
-import summarize  # noqa: E402
-import sweep as sweep_mod  # noqa: E402 -- sibling module
+from .common import (ROOT, ToolError, agreement, check_oqbench, default_oqbench, markdown_table, obj,
+                     oqtools_command, pyplot, require, run_command, safe_name, scenes_dir)
+from .runs import embree_packets, gl_description, packet_emulation, point_is_complete, read_meta
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")  # files only
-    import matplotlib.image as mpimg
-    import matplotlib.pyplot as plt
-except ImportError as e:  # pragma: no cover -- depends on the environment
-    sys.exit(f"thesis.py: error: {e.name} is missing: pip install -r {pathlib.Path(__file__).parent / 'requirements.txt'}")
-
-ROOT = pathlib.Path(__file__).resolve().parents[1]
 THESIS_RESULTS = ROOT.parent / "shared" / "docs" / "thesis-results.csv"
 THESIS_YEAR = 2014
 # The thesis's scenes, in its tables' order. FairyForest has no config: it is not available here.
@@ -80,7 +67,7 @@ IMAGE_FIGURES = {
 }
 
 
-class ThesisError(Exception):
+class ThesisError(ToolError):
     """Bad arguments or input: one line, exit status 2."""
 
 
@@ -102,7 +89,7 @@ def scene_missing(config: pathlib.Path | None, scenes_arg: str | None) -> str | 
         return None
     if path.startswith("scenes:"):
         # Where oqbench looks "scenes:" up: --scenes, $OQBENCH_SCENES, ../shared/scenes.
-        rel, folder = path[len("scenes:"):], perf_track.scenes_dir(scenes_arg)
+        rel, folder = path[len("scenes:"):], scenes_dir(scenes_arg)
         return None if (folder / rel).is_file() else f"{rel} not found in {folder}"
     return None if (config.parent / path).is_file() else f"{config.parent / path}: no such scene file"
 
@@ -124,7 +111,7 @@ def table_scenes(args) -> list[dict]:
 
 
 def slug(name: str) -> str:
-    return sweep_mod.safe(name.lower().replace(" ", "-"))
+    return safe_name(name.lower().replace(" ", "-"))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -142,8 +129,7 @@ def protocol_sets(args) -> list[str]:
 
 
 def run_sweep(args, config: pathlib.Path, out: pathlib.Path, grid: list[str], sets: list[str]) -> None:
-    cmd = [sys.executable, str(ROOT / "scripts" / "sweep.py"), str(config), "--out", str(out),
-           "--oqbench", args.oqbench]
+    cmd = [*oqtools_command(), "sweep", str(config), "--out", str(out), "--oqbench", args.oqbench]
     for g in grid:
         cmd += ["--grid", g]
     for s in sets + protocol_sets(args):
@@ -153,12 +139,12 @@ def run_sweep(args, config: pathlib.Path, out: pathlib.Path, grid: list[str], se
     if args.skip_frames:
         cmd += ["--skip-frames", str(args.skip_frames)]
     cmd += args.sweep_arg
-    print(f"thesis.py: sweep {out}", flush=True)
+    print(f"{args.prog}: sweep {out}", flush=True)
     rc = subprocess.run(cmd).returncode
     if rc == 130:
         raise KeyboardInterrupt
     if rc != 0:
-        raise ThesisError(f"sweep.py exited {rc} for {out} (see its output above; rerun to resume)")
+        raise ThesisError(f"oqtools sweep exited {rc} for {out} (see its output above; rerun to resume)")
 
 
 def oq_grid(args) -> list[str]:
@@ -197,21 +183,13 @@ def read_sweep_csv(sweep_dir: pathlib.Path) -> list[dict]:
 
 
 def first_run_json(sweep_dir: pathlib.Path) -> dict:
-    for p in sorted(sweep_dir.glob("*/run.json")):
-        try:
-            return json.loads(p.read_text())
-        except ValueError:
-            continue
-    return {}
+    """The run.json of the sweep's first point that has a readable one ({} when none has)."""
+    return next(filter(None, (read_meta(p.parent) for p in sorted(sweep_dir.glob("*/run.json")))), {})
 
 
 def point_run_json(sweep_dir: pathlib.Path, row: dict) -> dict:
     """The run.json of the sweep point a sweep.csv row came from ({} when unreadable)."""
-    try:
-        meta = json.loads((sweep_dir / row.get("point", "") / "run.json").read_text())
-    except (OSError, ValueError):
-        return {}
-    return meta if isinstance(meta, dict) else {}
+    return read_meta(sweep_dir / row.get("point", "")) or {}
 
 
 def embree_label(meta: dict, method: str) -> str:
@@ -220,18 +198,18 @@ def embree_label(meta: dict, method: str) -> str:
     that says 16-wide packets on a machine that cast them as two 8-wide halves would mislead. Runs
     written before those fields get the plain name."""
     label = EMBREE_LABELS.get(method, method)
-    emulation = summarize.packet_emulation(meta, method)
+    emulation = packet_emulation(meta, method)
     if not emulation:
         return label
-    isa = summarize.obj(meta.get("libraries")).get("embree_isa_used")
+    isa = obj(meta.get("libraries")).get("embree_isa_used")
     text = emulation.text().removesuffix(" packets")
     return f"{label}, {text}" + (f" ({isa})" if isa else "")
 
 
 def embree_device(meta: dict, method: str) -> dict:
     """The CSV's embree_isa and embree_packets cells of an Embree row (empty for older runs)."""
-    return {"embree_isa": summarize.obj(meta.get("libraries")).get("embree_isa_used") or "",
-            "embree_packets": summarize.embree_packets(meta, method) or ""}
+    return {"embree_isa": obj(meta.get("libraries")).get("embree_isa_used") or "",
+            "embree_packets": embree_packets(meta, method) or ""}
 
 
 def hardware(meta: dict, gl: bool) -> str:
@@ -240,7 +218,7 @@ def hardware(meta: dict, gl: bool) -> str:
     year = (meta.get("started_utc") or "????")[:4]
     text = f"{cpu}, {threads} threads" if threads else cpu
     if gl:
-        desc = summarize.gl_description(meta) or {}
+        desc = gl_description(meta) or {}
         text = f"{desc.get('gl_renderer', 'GL ?')} on {text}"
     return f"{text}, {year}"
 
@@ -265,10 +243,6 @@ def best(rows: list[dict], ray_type: str) -> dict | None:
 def configuration(r: dict) -> str:
     return (f"{r['oq.max_leaf_triangles']} tris/leaf, SPH depth {r['oq.sph_depth']}, "
             f"{SPLIT_LABELS.get(r['oq.split'], r['oq.split'])}")
-
-
-def agreement(r: dict) -> float | None:
-    return r["min_shadow_agreement"] if r["ray_type"] == "shadow" else r["min_hit_agreement"]
 
 
 def published(path: pathlib.Path) -> list[dict]:
@@ -435,7 +409,7 @@ def write_table(args, rows: list[dict], ray_type: str, number: str) -> list[path
             w.writerow({k: cell(r.get(k)) for k in CSV_FIELDS})
     aligns = ["<"] * 4 + [">"] * (len(head) - 4)
     text = caption(ray_type, args, rows)
-    md = f"**{text}**\n\n" + summarize.markdown_table(head, aligns, body) + "\n"
+    md = f"**{text}**\n\n" + markdown_table(head, aligns, body) + "\n"
     with_ext = {ext: stem.with_name(stem.name + ext) for ext in (".tex", ".md", ".csv")}
     with_ext[".md"].write_text(md)
     with_ext[".tex"].write_text(latex_table(head, body, text.split(": ", 1)[1], f"tab:{number}"))
@@ -457,7 +431,8 @@ def sweep_figure(args, scenes: list[dict], ray_type: str, number: str) -> list[p
     splits = [x for x in ("first_sph", "relative_area") if x in args.splits] + \
              [x for x in args.splits if x not in ("first_sph", "relative_area")]
     n = max(len(data), 1)
-    fig, axes = plt.subplots(n, len(splits), figsize=(4.2 * len(splits), 3.0 * n), squeeze=False, sharex=True)
+    fig, axes = pyplot().subplots(n, len(splits), figsize=(4.2 * len(splits), 3.0 * n), squeeze=False,
+                                  sharex=True)
     if not data:
         for ax in axes[0]:
             ax.text(0.5, 0.5, "no scene measured", ha="center", va="center", transform=ax.transAxes)
@@ -489,7 +464,7 @@ def save(fig, stem: pathlib.Path) -> list[pathlib.Path]:
     paths = [stem.with_name(stem.name + ".pdf"), stem.with_name(stem.name + ".png")]
     fig.savefig(paths[0])
     fig.savefig(paths[1], dpi=150)
-    plt.close(fig)
+    pyplot().close(fig)
     return paths
 
 
@@ -499,7 +474,7 @@ def save(fig, stem: pathlib.Path) -> list[pathlib.Path]:
 
 def image_run(args, config: pathlib.Path, out: pathlib.Path, sets: list[str]) -> pathlib.Path:
     """One frame of the OQ method with images (run again only when not complete); its image."""
-    if not sweep_mod.point_is_complete(out) and not args.no_run:
+    if not point_is_complete(out) and not args.no_run:
         if out.exists():
             shutil.rmtree(out)
         cmd = [args.oqbench, "run", str(config), "--out", str(out), "--no-progress", "--set", 'run.methods=["oq"]',
@@ -508,7 +483,7 @@ def image_run(args, config: pathlib.Path, out: pathlib.Path, sets: list[str]) ->
             cmd += ["--set", s]
         if args.scenes:
             cmd += ["--scenes", args.scenes]
-        print(f"thesis.py: image run {out.name}", flush=True)
+        print(f"{args.prog}: image run {out.name}", flush=True)
         done = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         if done.returncode != 0:
             raise ThesisError(f"{out.name}: oqbench exited {done.returncode}: "
@@ -530,7 +505,8 @@ def pick_scene(args, candidates: list[tuple[str, str]]) -> tuple[str, pathlib.Pa
 def image_figure(panels: list[tuple[str, pathlib.Path]], title: str, stem: pathlib.Path) -> list[pathlib.Path]:
     cols = min(len(panels), 3)
     rows = (len(panels) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+    fig, axes = pyplot().subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+    mpimg = require("matplotlib.image")
     for ax in axes.flat:
         ax.axis("off")
     for ax, (label, image) in zip(axes.flat, panels):
@@ -614,16 +590,16 @@ def resolution(text: str) -> tuple[int, int]:
     return int(w), int(h)
 
 
-def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description="The thesis's Tables 6.1/6.2 and Figures 6.1-6.6 from sweeps "
-                                            "(run through sweep.py where missing).")
+def main(argv: list[str] | None = None, prog: str = "oqtools thesis") -> int:
+    p = argparse.ArgumentParser(prog=prog, description="The thesis's Tables 6.1/6.2 and Figures 6.1-6.6 from sweeps "
+                                            "(run through oqtools sweep where missing).")
     p.add_argument("--out", required=True, type=pathlib.Path, metavar="DIR", help="output folder (sweeps go to DIR/sweeps)")
     p.add_argument("--quick", action="store_true", help=f"a small grid, {QUICK_RESOLUTION[0]}x{QUICK_RESOLUTION[1]}, "
                                                         f"{QUICK_FRAMES} frames (for tests)")
     p.add_argument("--scene", action="append", default=[], metavar="NAME=CONFIG",
                    help="add a scene (or replace one of the thesis's by name), e.g. FairyForest=my/fairy.toml")
     p.add_argument("--scenes", metavar="DIR", help="scene folder (passed to oqbench --scenes)")
-    p.add_argument("--oqbench", default=sweep_mod.default_oqbench(), metavar="PATH")
+    p.add_argument("--oqbench", default=default_oqbench(), metavar="PATH")
     p.add_argument("--leaf-sizes", metavar="LIST", help="max triangles per BVH leaf (default: the thesis's 4..64)")
     p.add_argument("--sph-depths", metavar="LIST", help="SPH depths (default 3,4,5,6)")
     p.add_argument("--splits", metavar="LIST", help="split criteria (default first_sph,relative_area)")
@@ -633,21 +609,19 @@ def main(argv: list[str] | None = None) -> int:
                    help="a config override for every run (repeatable), e.g. scene.object_triangles=5000")
     p.add_argument("--skip-frames", type=int, default=0, metavar="K", help="warm-up frames left out of the means")
     p.add_argument("--sweep-arg", action="append", default=[], metavar="ARG",
-                   help="passed to sweep.py, e.g. --sweep-arg=--backend=slurm (repeatable)")
+                   help="passed to oqtools sweep, e.g. --sweep-arg=--backend=slurm (repeatable)")
     p.add_argument("--thesis-results", type=pathlib.Path, default=THESIS_RESULTS, metavar="CSV",
                    help="the thesis's published figures (default ../shared/docs/thesis-results.csv)")
     p.add_argument("--no-run", action="store_true", help="only read existing sweeps and image runs")
     p.add_argument("--no-images", action="store_true", help="leave out the image figures 6.1, 6.3, 6.5, 6.6")
     p.add_argument("--pdf", action="store_true", help="compile thesis.tex with pdflatex")
     args = p.parse_args(argv)
+    args.prog = prog
     signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C even if started with SIGINT ignored
     try:
-        return thesis(args)
-    except (ThesisError, summarize.InputError) as e:
-        print(f"thesis.py: error: {e}", file=sys.stderr)
-        return 2
+        return run_command(prog, lambda: thesis(args))
     except KeyboardInterrupt:
-        print("thesis.py: interrupted; rerun the same command to resume", file=sys.stderr)
+        print(f"{prog}: interrupted; rerun the same command to resume", file=sys.stderr)
         return 130
 
 
@@ -662,12 +636,12 @@ def thesis(args) -> int:
     args.frames = args.frames or (QUICK_FRAMES if args.quick else None)
     if args.skip_frames < 0 or (args.frames and args.skip_frames >= args.frames):
         raise ThesisError("--skip-frames must be >= 0 and leave at least one frame")
-    if not args.no_run and not (os.path.isfile(args.oqbench) and os.access(args.oqbench, os.X_OK)):
-        raise ThesisError(f"{args.oqbench}: oqbench not found or not executable (build it, or give --oqbench PATH)")
+    if not args.no_run:
+        check_oqbench(args.oqbench)
     args.out.mkdir(parents=True, exist_ok=True)
     scenes = table_scenes(args)
     for s in scenes:
-        print(f"thesis.py: {s['name']}: {'missing: ' + s['missing'] if s['missing'] else s['config']}", flush=True)
+        print(f"{args.prog}: {s['name']}: {'missing: ' + s['missing'] if s['missing'] else s['config']}", flush=True)
     run_sweeps(args, scenes)
     written = []
     written += write_table(args, table_rows(args, scenes, "primary"), "primary", "6.1")
@@ -684,6 +658,3 @@ def thesis(args) -> int:
         print(f"wrote {path}")
     return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,17 +1,17 @@
-#!/usr/bin/env python3
-"""The speed/accuracy trade of a sweep (matplotlib: pip install -r scripts/requirements.txt).
+"""The speed/accuracy trade of a sweep (matplotlib, python/requirements.txt).
 
-    tradeoff.py SWEEP_DIR [--out DIR] [--skip-frames K] [--max-error E] [--exact POINT]
-                [--agreement-budgets 0.9999,0.999,0.99] [--psnr-budgets 50,40,30]
+    oqtools tradeoff SWEEP_DIR [--out DIR] [--skip-frames K] [--max-error E] [--exact POINT]
+                     [--agreement-budgets 0.9999,0.999,0.99] [--psnr-budgets 50,40,30]
+                     [--flip-budgets 0.02,0.05,0.1]
 
-Reads every complete point of a sweep (sweep.py, e.g. --preset tradeoff) and, per scene x method
+Reads every complete point of a sweep (oqtools sweep, e.g. --preset tradeoff) and, per scene x method
 x ray type, takes each point's cost (cast ms per frame: the mean over frames of the sum over
 bounces) and its error (1 - the worst frame's agreement with truth: hit_agreement for
 primary/reflection/refraction rays, shadow_agreement for shadow rays, frame_shadow_agreement_exact
 for the frame, and for the primary surface's shadow rays and the frame also 1 - ref_false_occlusion
 - ref_false_light, the lit decisions per pixel against the run's reference; and the worst frame's
 psnr_ref_db, against the reference, or psnr_db where a run has none; with images, the worst mean
-FLIP error of the method's images, scripts/image_metrics.py). A point only counts for the methods its settings
+FLIP error of the method's images, oqtools images). A point only counts for the methods its settings
 reach (oq.* keys: the OQ method; reference.*: the Embree tracers and truth; other sections: every
 method; the frame's own keys, oq.frame_*, only the frame); for the others it is the exact point
 again and is left out. Writes into DIR (default
@@ -34,19 +34,17 @@ import csv
 import json
 import math
 import pathlib
-import sys
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import image_metrics  # noqa: E402 -- the sibling modules
-import summarize  # noqa: E402
+from . import images
+from .common import ToolError, pyplot, run_command
+from .runs import NOT_CAST_CLOCK, RAY_TYPE_ORDER, Run, load_run, read_meta
 
 AGREEMENT_COLUMN = {"primary": "hit_agreement", "reflection": "hit_agreement", "refraction": "hit_agreement",
                     "shadow": "shadow_agreement", "frame": "frame_shadow_agreement_exact"}
-RAY_TYPE_ORDER = ("primary", "shadow", "reflection", "refraction", "frame")
 EXACT = "exact"
 
 
-class TradeoffError(Exception):
+class TradeoffError(ToolError):
     """Bad input: one line, exit status 2."""
 
 
@@ -79,7 +77,7 @@ def load_points(sweep_dir: pathlib.Path) -> list[dict]:
     """The sweep's points whose run is complete: {"name", "values", "run"}."""
     index_path = sweep_dir / "sweep.json"
     if not index_path.is_file():
-        raise TradeoffError(f"{sweep_dir}: no sweep.json (is it a sweep.py --out folder?)")
+        raise TradeoffError(f"{sweep_dir}: no sweep.json (is it an oqtools sweep --out folder?)")
     try:
         index = json.loads(index_path.read_text())
     except ValueError as e:
@@ -87,35 +85,26 @@ def load_points(sweep_dir: pathlib.Path) -> list[dict]:
     points = []
     for p in index.get("points", []):
         run_dir = sweep_dir / p["name"]
-        meta_path = run_dir / "run.json"
-        try:
-            status = json.loads(meta_path.read_text()).get("status")
-        except (OSError, ValueError):
-            status = None
-        if status != "complete":
+        if (read_meta(run_dir) or {}).get("status") != "complete":
             continue
-        try:
-            run = summarize.load_run(run_dir)
-        except summarize.InputError as e:
-            raise TradeoffError(str(e)) from None
-        points.append({"name": p["name"], "values": p.get("values", {}), "run": run})
+        points.append({"name": p["name"], "values": p.get("values", {}), "run": load_run(run_dir)})
     return points
 
 
 def flip_of(run_dir: pathlib.Path) -> dict[tuple, float]:
     """(scene, method, "whitted" | "frame") -> the worst mean FLIP error of the run's images
-    (image_metrics.py; read from its image_metrics.csv, else computed and written); {} without
-    images."""
+    (oqtools images; read from its image_metrics.csv, else computed and written); {} without
+    images or without the packages FLIP needs."""
     cached = run_dir / "image_metrics.csv"
     if cached.is_file():
         with open(cached, newline="") as f:
             rows = [{**r, "flip_mean": float(r["flip_mean"])} for r in csv.DictReader(f)]
     elif (run_dir / "images").is_dir():
         try:
-            rows = image_metrics.evaluate(run_dir)
-        except image_metrics.ImageMetricsError:
+            rows = images.evaluate(run_dir)
+        except images.ImagesError:
             return {}
-        image_metrics.write_csv(cached, rows)
+        images.write_csv(cached, rows)
     else:
         return {}
     worst: dict[tuple, float] = {}
@@ -125,11 +114,11 @@ def flip_of(run_dir: pathlib.Path) -> dict[tuple, float]:
     return worst
 
 
-def measure(run: summarize.Run, skip_frames: int) -> dict[tuple, dict]:
+def measure(run: Run, skip_frames: int) -> dict[tuple, dict]:
     """(scene, method, ray_type) -> {"cost_ms", "agreement", "psnr_db", "frames"} of one run."""
     by_frame: dict[tuple, dict[int, list[dict]]] = {}
     for row in run.rows:
-        if row.get("clock") == summarize.NOT_CAST_CLOCK:
+        if row.get("clock") == NOT_CAST_CLOCK:
             continue
         key = (row["scene"], row["method"], row["ray_type"])
         by_frame.setdefault(key, {}).setdefault(row["frame"], []).append(row)
@@ -299,12 +288,7 @@ def markdown(series: dict[tuple, list[dict]], agreement_budgets: list[float], ps
 
 
 def plot(series: dict[tuple, list[dict]], out: pathlib.Path) -> list[pathlib.Path]:
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as e:  # pragma: no cover -- depends on the environment
-        raise TradeoffError(f"{e.name} is missing: pip install -r {pathlib.Path(__file__).parent / 'requirements.txt'}")
+    plt = pyplot()
     panels = sorted({(k[0], k[2]) for k in series}, key=lambda p: series_order((p[0], "", p[1])))
     if not panels:
         panels = [("", "no validated point")]
@@ -363,10 +347,10 @@ def plot(series: dict[tuple, list[dict]], out: pathlib.Path) -> list[pathlib.Pat
     return written
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="tradeoff.py", description=__doc__.split("\n\n")[0],
+def main(argv: list[str] | None = None, prog: str = "oqtools tradeoff") -> int:
+    parser = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("sweep_dir", help="a sweep.py --out folder")
+    parser.add_argument("sweep_dir", help="an oqtools sweep --out folder")
     parser.add_argument("--out", help="output folder (default SWEEP_DIR/tradeoff)")
     parser.add_argument("--skip-frames", type=int, default=0, help="drop each run's first K frames (warm-up)")
     parser.add_argument("--exact", default=EXACT, help="the point of exact defaults (default: %(default)s)")
@@ -374,32 +358,28 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--agreement-budgets", default="0.9999,0.999,0.99")
     parser.add_argument("--psnr-budgets", default="50,40,30")
     parser.add_argument("--flip-budgets", default="0.02,0.05,0.1",
-                        help="mean FLIP error budgets (runs with images; image_metrics.py)")
+                        help="mean FLIP error budgets (runs with images; oqtools images)")
     args = parser.parse_args(argv)
-    try:
-        if args.skip_frames < 0:
-            raise TradeoffError("--skip-frames must be >= 0")
-        agreement_budgets = parse_floats(args.agreement_budgets, "--agreement-budgets")
-        psnr_budgets = parse_floats(args.psnr_budgets, "--psnr-budgets")
-        flip_budgets = parse_floats(args.flip_budgets, "--flip-budgets")
-        sweep_dir = pathlib.Path(args.sweep_dir)
-        points = load_points(sweep_dir)
-        if not points:
-            raise TradeoffError(f"{sweep_dir}: no complete point (run sweep.py first)")
-        out = pathlib.Path(args.out) if args.out else sweep_dir / "tradeoff"
-        out.mkdir(parents=True, exist_ok=True)
-        series = build_series(points, args.skip_frames, args.max_error, args.exact)
-        n_all = write_csv(out / "tradeoff.csv", series, front_only=False)
-        n_front = write_csv(out / "front.csv", series, front_only=True)
-        (out / "front.md").write_text(markdown(series, agreement_budgets, psnr_budgets, flip_budgets))
-        plots = plot(series, out)
-    except TradeoffError as e:
-        print(f"tradeoff.py: error: {e}", file=sys.stderr)
-        return 2
+    return run_command(prog, lambda: tradeoff(args))
+
+
+def tradeoff(args) -> int:
+    if args.skip_frames < 0:
+        raise TradeoffError("--skip-frames must be >= 0")
+    agreement_budgets = parse_floats(args.agreement_budgets, "--agreement-budgets")
+    psnr_budgets = parse_floats(args.psnr_budgets, "--psnr-budgets")
+    flip_budgets = parse_floats(args.flip_budgets, "--flip-budgets")
+    sweep_dir = pathlib.Path(args.sweep_dir)
+    points = load_points(sweep_dir)
+    if not points:
+        raise TradeoffError(f"{sweep_dir}: no complete point (run oqtools sweep first)")
+    out = pathlib.Path(args.out) if args.out else sweep_dir / "tradeoff"
+    out.mkdir(parents=True, exist_ok=True)
+    series = build_series(points, args.skip_frames, args.max_error, args.exact)
+    n_all = write_csv(out / "tradeoff.csv", series, front_only=False)
+    n_front = write_csv(out / "front.csv", series, front_only=True)
+    (out / "front.md").write_text(markdown(series, agreement_budgets, psnr_budgets, flip_budgets))
+    plots = plot(series, out)
     print(f"wrote {out / 'tradeoff.csv'} ({n_all} rows), {out / 'front.csv'} ({n_front} on the front), "
           f"{out / 'front.md'}, " + ", ".join(str(p) for p in plots))
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,11 +1,11 @@
-"""sweep.py's Slurm backend: the pending points of a sweep as one job array, followed to the end.
+"""The sweep's Slurm backend: the pending points of a sweep as one job array, followed to the end.
 
-    sweep.py CONFIG --grid ... --out DIR --backend slurm [--partition P] [--time T] [--gres gpu:1]
-             [--sbatch-arg ARG ...] [--no-requeue] [--poll SECONDS]
+    oqtools sweep CONFIG --grid ... --out DIR --backend slurm [--partition P] [--time T] [--gres gpu:1]
+                  [--sbatch-arg ARG ...] [--no-requeue] [--poll SECONDS]
 
 Every point that is not complete (pending, failed, cancelled, pre-empted, timed out, interrupted)
-goes into one `sbatch --array`; each task runs `sweep.py --slurm-task` on its point, which runs
-oqbench exactly as the local backend does (and resumes a point stopped after some frames with
+goes into one `sbatch --array`; each task runs `oqtools sweep --slurm-task` on its point (the same
+console entry, from the same environment), which runs oqbench exactly as the local backend does (and resumes a point stopped after some frames with
 `oqbench run --resume`). The array id and each point's job id (ARRAY_TASK) go into sweep.json.
 
 Jobs are followed without accounting (no slurmdbd, so no sacct): `squeue -h -r -t all` and, for a
@@ -26,7 +26,9 @@ import subprocess
 import sys
 import time
 
-import sweep  # the sibling module that imports this one (sweep.py registers itself in sys.modules first)
+from .common import ToolError, oqtools_command, utc_now
+from .points import Terminated, last_line, raise_terminated, run_or_resume
+from .runs import point_is_complete
 
 # Job states after which a task does nothing more (squeue's long names).
 TERMINAL = {"COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "NODE_FAIL", "PREEMPTED", "OUT_OF_MEMORY",
@@ -36,7 +38,7 @@ STATUS_OF = {"CANCELLED": "cancelled", "PREEMPTED": "preempted", "TIMEOUT": "tim
 CANCEL_WAIT_S = 120  # how long Ctrl-C waits for the cancelled tasks to stop (Slurm's KillWait is 30 s)
 
 
-class SlurmError(Exception):
+class SlurmError(ToolError):
     """sbatch refused the array, or a Slurm tool is missing: one line, exit status 2."""
 
 
@@ -83,16 +85,15 @@ def job_states(array_id: str, tasks: int) -> dict[int, str]:
 
 def write_submission(out: pathlib.Path, number: int, tasks: list[dict]) -> pathlib.Path:
     """DIR/slurm/submit-K.json (the tasks: point folder and oqbench command) and submit-K.sh, the
-    job script: `sweep.py --slurm-task` on task $SLURM_ARRAY_TASK_ID."""
+    job script: `oqtools sweep --slurm-task` on task $SLURM_ARRAY_TASK_ID."""
     folder = out / "slurm"
     folder.mkdir(exist_ok=True)
     spec = folder / f"submit-{number}.json"
     spec.write_text(json.dumps({"tasks": tasks}, indent=2) + "\n")
     script = folder / f"submit-{number}.sh"
-    sweep_py = pathlib.Path(__file__).resolve().parent / "sweep.py"
-    script.write_text("#!/bin/sh\n# Written by sweep.py --backend slurm: one point of the sweep per array task.\n"
-                      f"exec {shlex.quote(sys.executable)} {shlex.quote(str(sweep_py))} --slurm-task "
-                      f"{shlex.quote(str(spec.resolve()))}\n")
+    task = shlex.join([*oqtools_command(), "sweep", "--slurm-task", str(spec.resolve())])
+    script.write_text("#!/bin/sh\n# Written by oqtools sweep --backend slurm: one point of the sweep per array task.\n"
+                      f"exec {task}\n")
     script.chmod(0o755)
     return script
 
@@ -103,13 +104,13 @@ def run(args, out: pathlib.Path, points: list[dict], current: list[dict], index:
     (names of the points that did not complete, interrupted)."""
     pending = []
     for p, entry in zip(points, current):
-        if sweep.point_is_complete(out / p["name"]):
+        if point_is_complete(out / p["name"]):
             entry["status"] = "complete"
         else:
             pending.append((p, entry))
     save()
     if not pending:
-        print("sweep.py: every point is complete; nothing to submit", flush=True)
+        print(f"{args.prog}: every point is complete; nothing to submit", flush=True)
         return [], False
     submissions = index.setdefault("slurm_submissions", [])
     tasks = [{"name": p["name"], "dir": str((out / p["name"]).resolve()), "cmd": command_of(p),
@@ -117,8 +118,8 @@ def run(args, out: pathlib.Path, points: list[dict], current: list[dict], index:
     script = write_submission(out, len(submissions) + 1, tasks)
     cmd = sbatch_command(args, script, len(tasks), (out / "slurm").resolve())
     array_id = tool(*cmd).stdout.strip().split(";")[0]
-    print(f"sweep.py: submitted {len(tasks)} point(s) as job array {array_id}: {shlex.join(cmd)}", flush=True)
-    submissions.append({"array_job_id": array_id, "submitted_utc": sweep.utc_now(), "sbatch": cmd,
+    print(f"{args.prog}: submitted {len(tasks)} point(s) as job array {array_id}: {shlex.join(cmd)}", flush=True)
+    submissions.append({"array_job_id": array_id, "submitted_utc": utc_now(), "sbatch": cmd,
                         "points": [p["name"] for p, _ in pending]})
     for i, (p, entry) in enumerate(pending):
         job = f"{array_id}_{i}"
@@ -129,12 +130,12 @@ def run(args, out: pathlib.Path, points: list[dict], current: list[dict], index:
     interrupted = False
     try:
         states = follow(args, array_id, pending, save)
-    except (KeyboardInterrupt, sweep.Terminated):
+    except (KeyboardInterrupt, Terminated):
         interrupted = True
-        print(f"\nsweep.py: cancelling job array {array_id} (scancel)", file=sys.stderr, flush=True)
+        print(f"\n{args.prog}: cancelling job array {array_id} (scancel)", file=sys.stderr, flush=True)
         tool("scancel", array_id, check=False)
         states = wait_cancelled(array_id, len(pending))
-    return finish(out, pending, states, save), interrupted
+    return finish(out, pending, states, save, args.prog), interrupted
 
 
 def follow(args, array_id: str, pending: list[tuple[dict, dict]], save) -> dict[int, str]:
@@ -166,41 +167,42 @@ def wait_cancelled(array_id: str, tasks: int) -> dict[int, str]:
         time.sleep(1)
 
 
-def finish(out: pathlib.Path, pending: list[tuple[dict, dict]], states: dict[int, str], save) -> list[str]:
+def finish(out: pathlib.Path, pending: list[tuple[dict, dict]], states: dict[int, str], save,
+           prog: str = "oqtools sweep") -> list[str]:
     """Each point's status from its run.json (complete or not) and its task's last state."""
     failed = []
     for i, (p, entry) in enumerate(pending):
         state = states.get(i, "GONE")
         entry["slurm_state"] = state
         point_dir = out / p["name"]
-        if sweep.point_is_complete(point_dir):
+        if point_is_complete(point_dir):
             entry["status"] = "complete"
             entry.pop("error", None)
             continue
         entry["status"] = STATUS_OF.get(state, "failed" if state in TERMINAL else "interrupted")
-        entry["error"] = sweep.last_line(point_dir / "oqbench.log") or f"Slurm job state {state}"
+        entry["error"] = last_line(point_dir / "oqbench.log") or f"Slurm job state {state}"
         failed.append(p["name"])
-        print(f"sweep.py: {p['name']}: {entry['status']} (job {entry['slurm_job_id']}, {state}): {entry['error']}",
+        print(f"{prog}: {p['name']}: {entry['status']} (job {entry['slurm_job_id']}, {state}): {entry['error']}",
               file=sys.stderr, flush=True)
     save()
     return failed
 
 
-def run_task(spec_path: str) -> int:
+def run_task(spec_path: str, prog: str = "oqtools sweep") -> int:
     """The body of one array task: the point of $SLURM_ARRAY_TASK_ID, run or resumed as locally.
     Exit status 0 when the point is complete, 1 when it failed, 130 when it was stopped (scancel,
     pre-emption), so that Slurm's state says what happened."""
     task = int(os.environ.get("SLURM_ARRAY_TASK_ID", "-1"))
     tasks = json.loads(pathlib.Path(spec_path).read_text())["tasks"]
     if not 0 <= task < len(tasks):
-        print(f"sweep.py --slurm-task: SLURM_ARRAY_TASK_ID {task} is not a task of {spec_path}", file=sys.stderr)
+        print(f"{prog} --slurm-task: SLURM_ARRAY_TASK_ID {task} is not a task of {spec_path}", file=sys.stderr)
         return 2
     t = tasks[task]
-    signal.signal(signal.SIGTERM, sweep.raise_terminated)  # scancel, pre-emption: stop after the frame
+    signal.signal(signal.SIGTERM, raise_terminated)  # scancel, pre-emption: stop after the frame
     point_dir = pathlib.Path(t["dir"])
-    print(f"sweep.py --slurm-task: {t['name']} on {os.uname().nodename}, job {os.environ.get('SLURM_JOB_ID')}"
+    print(f"{prog} --slurm-task: {t['name']} on {os.uname().nodename}, job {os.environ.get('SLURM_JOB_ID')}"
           f" (restart {os.environ.get('SLURM_RESTART_COUNT', '0')})", flush=True)
-    status, rc, resumed = sweep.run_or_resume(t["oqbench"], t["cmd"], point_dir, t.get("timeout"))
-    print(f"sweep.py --slurm-task: {t['name']}: {status} (oqbench exit {rc}{', resumed' if resumed else ''})",
+    status, rc, resumed = run_or_resume(t["oqbench"], t["cmd"], point_dir, t.get("timeout"))
+    print(f"{prog} --slurm-task: {t['name']}: {status} (oqbench exit {rc}{', resumed' if resumed else ''})",
           flush=True)
     return {"complete": 0, "interrupted": 130}.get(status, 1)

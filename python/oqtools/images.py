@@ -1,9 +1,8 @@
-#!/usr/bin/env python3
 """A perceptual error of a run's images: NVIDIA's FLIP (flip-evaluator, pinned in
-scripts/requirements.txt; Andersson et al., "FLIP: A Difference Evaluator for Alternating Images",
+python/requirements.txt; Andersson et al., "FLIP: A Difference Evaluator for Alternating Images",
 HPG 2020), the mean FLIP error of each method's image against the run's reference.
 
-    image_metrics.py RUN_DIR [--maps]
+    oqtools images RUN_DIR [--maps]
 
 Needs a run with `run.images = true`. Each method's Whitted image `<scene>-<method>-f<frame>.png`
 is compared with `<scene>-reference-f<frame>.png` where the run has a separate reference (see
@@ -20,33 +19,21 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
 import pathlib
-import sys
+
+from .common import ToolError, require, run_command
+from .runs import read_meta
 
 FIELDS = ["scene", "method", "image", "frame", "against", "flip_mean"]
 
 
-class ImageMetricsError(Exception):
-    """Bad input: one line, exit status 2."""
+class ImagesError(ToolError):
+    """Bad input, or flip-evaluator, numpy or Pillow missing: one line, exit status 2."""
 
 
 def _imports():
-    try:
-        import flip_evaluator
-        import numpy
-        from PIL import Image
-    except ImportError as e:  # pragma: no cover -- depends on the environment
-        raise ImageMetricsError(f"{e.name} is missing: pip install -r "
-                                f"{pathlib.Path(__file__).parent / 'requirements.txt'}") from None
-    return flip_evaluator, numpy, Image
-
-
-def read_meta(run_dir: pathlib.Path) -> dict:
-    try:
-        return json.loads((run_dir / "run.json").read_text())
-    except (OSError, ValueError) as e:
-        raise ImageMetricsError(f"{run_dir / 'run.json'}: cannot read it ({e})") from None
+    return (require("flip_evaluator", ImagesError), require("numpy", ImagesError),
+            require("PIL.Image", ImagesError))
 
 
 def pairs(run_dir: pathlib.Path, meta: dict) -> list[dict]:
@@ -75,8 +62,10 @@ def pairs(run_dir: pathlib.Path, meta: dict) -> list[dict]:
 def evaluate(run_dir: pathlib.Path, maps: bool = False) -> list[dict]:
     flip, np, Image = _imports()
     if not (run_dir / "images").is_dir():
-        raise ImageMetricsError(f"{run_dir}: no images/ (run it with --set run.images=true)")
+        raise ImagesError(f"{run_dir}: no images/ (run it with --set run.images=true)")
     meta = read_meta(run_dir)
+    if meta is None:
+        raise ImagesError(f"{run_dir / 'run.json'}: cannot read it as a JSON object")
     nearest = ((meta.get("config") or {}).get("render") or {}).get("reconstruction") == "nearest"
     rows = []
     for p in pairs(run_dir, meta):
@@ -103,26 +92,21 @@ def write_csv(path: pathlib.Path, rows: list[dict]) -> None:
             w.writerow({**r, "flip_mean": f"{r['flip_mean']:.6g}"})
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="image_metrics.py", description=__doc__.split("\n\n")[0],
+def main(argv: list[str] | None = None, prog: str = "oqtools images") -> int:
+    parser = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run_dir", help="an oqbench --out folder run with run.images = true")
     parser.add_argument("--maps", action="store_true", help="also write the FLIP error maps (<image>-flip.png)")
     args = parser.parse_args(argv)
-    run_dir = pathlib.Path(args.run_dir)
-    try:
-        rows = evaluate(run_dir, args.maps)
-        if not rows:
-            raise ImageMetricsError(f"{run_dir / 'images'}: no method image with a ground truth or reference beside it")
-    except ImageMetricsError as e:
-        print(f"image_metrics.py: error: {e}", file=sys.stderr)
-        return 2
+    return run_command(prog, lambda: images(pathlib.Path(args.run_dir), args.maps))
+
+
+def images(run_dir: pathlib.Path, maps: bool) -> int:
+    rows = evaluate(run_dir, maps)
+    if not rows:
+        raise ImagesError(f"{run_dir / 'images'}: no method image with a ground truth or reference beside it")
     write_csv(run_dir / "image_metrics.csv", rows)
     for r in rows:
         print(f"{r['scene']} {r['method']} {r['image']} frame {r['frame']} vs {r['against']}: FLIP {r['flip_mean']:.4f}")
     print(f"wrote {run_dir / 'image_metrics.csv'}")
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

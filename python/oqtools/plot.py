@@ -1,9 +1,8 @@
-#!/usr/bin/env python3
-"""Draws oqbench results (pandas + matplotlib: pip install -r scripts/requirements.txt).
+"""Draws oqbench results (pandas + matplotlib, python/requirements.txt).
 
-    plot.py sweep SWEEP_DIR|sweep.csv [--out DIR] [--method oq] [--stat mean|median|min] [--where KEY=VALUE]
-                  [--bounce N|all]
-    plot.py run RUN_DIR [--out DIR] [--bounce N|all]
+    oqtools plot sweep SWEEP_DIR|sweep.csv [--out DIR] [--method oq] [--stat mean|median|min] [--where KEY=VALUE]
+                       [--bounce N|all]
+    oqtools plot run RUN_DIR [--out DIR] [--bounce N|all]
 
 `sweep` draws the thesis's Figures 6.2 (primary rays) and 6.4 (shadow rays): frame time against
 the maximum triangles per BVH leaf, one curve per SPH depth, one panel per split criterion, one
@@ -20,32 +19,32 @@ import argparse
 import math
 import pathlib
 import sys
+import types
+import typing
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")  # files only, no display needed
-    import matplotlib.pyplot as plt
+from .common import ToolError, pyplot, require, run_command
+from .runs import NOT_CAST_CLOCK
+
+if typing.TYPE_CHECKING:
     import pandas as pd
-except ImportError as e:  # pragma: no cover -- depends on the environment
-    sys.exit(f"plot.py: error: {e.name} is missing: pip install -r {pathlib.Path(__file__).parent / 'requirements.txt'}")
 
 STATS = {"mean": "cast_ms_mean", "median": "cast_ms_median", "min": "cast_ms_min"}
 LABELS = {"oq.max_leaf_triangles": "maximum triangles per BVH leaf", "oq.sph_depth": "SPH depth",
           "oq.split": "split criterion"}
 THESIS_FIGURE = {"primary": "Figure 6.2", "shadow": "Figure 6.4"}
-NOT_CAST_CLOCK = "none"  # rows of a ray type the scene cannot produce (0 rays)
 THESIS_SPLIT_ORDER = ("first_sph", "relative_area")  # the panels of Figures 6.2 and 6.4, left to right
 
 
-class PlotError(Exception):
+class PlotError(ToolError):
     """Bad input: one line, exit status 2."""
 
 
 def read_sweep(path: pathlib.Path) -> tuple[pd.DataFrame, list[str]]:
     """sweep.csv and its grid columns (those between "point" and "scene")."""
+    pd = require("pandas", PlotError)
     csv_path = path / "sweep.csv" if path.is_dir() else path
     if not csv_path.is_file():
-        raise PlotError(f"{csv_path}: no such file (run sweep.py first)")
+        raise PlotError(f"{csv_path}: no such file (run oqtools sweep first)")
     cols = list(pd.read_csv(csv_path, nrows=0).columns)
     if "point" not in cols or "scene" not in cols or cols.index("point") > cols.index("scene"):
         raise PlotError(f"{csv_path}: not a sweep.csv (no point ... scene columns)")
@@ -116,9 +115,9 @@ def pick(df: pd.DataFrame, column: str, wanted: str | None, option: str) -> tupl
     return df[df[column] == wanted], wanted
 
 
-def plot_sweep(args) -> list[pathlib.Path]:
-    src = pathlib.Path(args.sweep)
-    df, grid = read_sweep(src)
+def sweep_view(args, df, grid: list[str]) -> types.SimpleNamespace:
+    """What a sweep plot shows: its grid keys on the x axis, per curve and per panel (the defaults
+    where the sweep has them), its scene and method, the --where rows, and the --reference rows."""
     # Given keys must exist; the default curve and panel keys are used where the sweep has them.
     x = grid_key(args.x, grid, "--x")
     curve = grid_key(args.curve, grid, "--curve") if args.curve else (
@@ -142,63 +141,86 @@ def plot_sweep(args) -> list[pathlib.Path]:
         if g not in (x, curve, panel) and df[g].nunique() > 1:
             raise PlotError(f"the sweep also varies {g} ({', '.join(map(str, sorted(df[g].unique(), key=sort_key)))}): "
                             f"fix it with --where {g}=VALUE or plot it with --curve/--panel")
-    y = STATS[args.stat]
-    out_dir = pathlib.Path(args.out) if args.out else (src if src.is_dir() else src.parent)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    written = []
-    figures = []  # (ray type, bounce, its rows): one file each
+    return types.SimpleNamespace(x=x, curve=curve, panel=panel, scene=scene, method=method, df=df,
+                                 reference=reference, y=STATS[args.stat])
+
+
+def sweep_figures(args, df) -> list[tuple]:
+    """(ray type, bounce, its rows) of every figure to draw: one file each."""
+    figures = []
     for ray_type in args.ray_types:
         of_type = df[df["ray_type"] == ray_type]
         subs = [(b, of_type[of_type["bounce"] == b]) for b in bounces_of(of_type, args.bounce)]
         subs = [(b, sub) for b, sub in subs if not sub.empty]
         if not subs:
             at = "" if args.bounce is None else f" of bounce {args.bounce}"
-            print(f"plot.py: no {ray_type} rays{at} in the sweep; skipped", file=sys.stderr)
+            print(f"{args.prog}: no {ray_type} rays{at} in the sweep; skipped", file=sys.stderr)
         figures += [(ray_type, b, sub) for b, sub in subs]
-    for ray_type, bounce, sub in figures:
-        panels = sorted(sub[panel].unique(), key=sort_key) if panel else [None]
-        if panel == "oq.split":  # the thesis's layout: FirstSPH left, RelativeArea right
-            panels = sorted(panels, key=lambda v: THESIS_SPLIT_ORDER.index(v) if v in THESIS_SPLIT_ORDER else 2)
-        fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2), sharey=True, squeeze=False)
-        for ax, pv in zip(axes[0], panels):
-            part = sub if pv is None else sub[sub[panel] == pv]
-            curves = sorted(part[curve].unique(), key=sort_key) if curve else [None]
-            for cv in curves:
-                line = (part if cv is None else part[part[curve] == cv]).copy()
-                line["_x"] = pd.to_numeric(line[x], errors="coerce")
-                line = line.sort_values("_x")
-                label = method if cv is None else f"{LABELS.get(curve, curve)} {cv}"
-                ax.plot(line["_x"], line[y], marker="o", label=label)
-            if reference is not None and not reference.empty:
-                ref = reference[(reference["ray_type"] == ray_type) & (reference["bounce"] == bounce)][y]
-                if not ref.empty:
-                    ax.axhline(ref.mean(), color="gray", linestyle="--", label=f"{args.reference}")
-            xs = sorted(pd.to_numeric(part[x], errors="coerce").dropna().unique())
-            if xs and min(xs) > 0 and max(xs) / min(xs) >= 8:
-                ax.set_xscale("log", base=2)
-            ax.set_xticks(xs)
-            ax.set_xticklabels([f"{v:g}" for v in xs])
-            ax.minorticks_off()
-            ax.set_xlabel(LABELS.get(x, x))
-            ax.grid(True, alpha=0.3)
-            if pv is not None:
-                ax.set_title(f"{LABELS.get(panel, panel)}: {pv}")
-        axes[0][0].set_ylabel(f"frame time, {args.stat} cast ms")
-        axes[0][0].set_ylim(bottom=0)
-        axes[0][-1].legend(fontsize="small")
-        clock = ",".join(sorted(map(str, sub["clock"].dropna().unique())))
-        res = f"{int(sub['width'].iloc[0])}x{int(sub['height'].iloc[0])}"
-        where = "; " + ", ".join(args.where) if args.where else ""
-        # The thesis's figures are of bounce 0; other bounces say so in the title and file name.
-        rays = f"{ray_type} rays" + (f", bounce {bounce}" if bounce else "")
-        figure = THESIS_FIGURE.get(ray_type, "thesis") if bounce == 0 else "thesis"
-        fig.suptitle(f"{scene}, {method}, {rays}, {res}\n"
-                     f"({figure} layout; clock {clock}{where})", fontsize="medium")
-        fig.tight_layout()
-        path = out_dir / (f"sweep-{ray_type}" + (f"-bounce{bounce}" if bounce else "") + f".{args.format}")
-        fig.savefig(path, dpi=args.dpi)
-        plt.close(fig)
-        written.append(path)
+    return figures
+
+
+def draw_sweep_panel(ax, part, view, args, ray_type: str, bounce: int, title_value) -> None:
+    """One panel: a curve per value of the curve key, the reference's mean as a dashed line."""
+    pd = require("pandas", PlotError)
+    curves = sorted(part[view.curve].unique(), key=sort_key) if view.curve else [None]
+    for cv in curves:
+        line = (part if cv is None else part[part[view.curve] == cv]).copy()
+        line["_x"] = pd.to_numeric(line[view.x], errors="coerce")
+        line = line.sort_values("_x")
+        label = view.method if cv is None else f"{LABELS.get(view.curve, view.curve)} {cv}"
+        ax.plot(line["_x"], line[view.y], marker="o", label=label)
+    if view.reference is not None and not view.reference.empty:
+        ref = view.reference[(view.reference["ray_type"] == ray_type) & (view.reference["bounce"] == bounce)][view.y]
+        if not ref.empty:
+            ax.axhline(ref.mean(), color="gray", linestyle="--", label=f"{args.reference}")
+    xs = sorted(pd.to_numeric(part[view.x], errors="coerce").dropna().unique())
+    if xs and min(xs) > 0 and max(xs) / min(xs) >= 8:
+        ax.set_xscale("log", base=2)
+    ax.set_xticks(xs)
+    ax.set_xticklabels([f"{v:g}" for v in xs])
+    ax.minorticks_off()
+    ax.set_xlabel(LABELS.get(view.x, view.x))
+    ax.grid(True, alpha=0.3)
+    if title_value is not None:
+        ax.set_title(f"{LABELS.get(view.panel, view.panel)}: {title_value}")
+
+
+def sweep_figure(args, view, ray_type: str, bounce: int, sub, out_dir: pathlib.Path) -> pathlib.Path:
+    """The file of one ray type and bounce: a panel per value of the panel key."""
+    plt = pyplot()
+    panel = view.panel
+    panels = sorted(sub[panel].unique(), key=sort_key) if panel else [None]
+    if panel == "oq.split":  # the thesis's layout: FirstSPH left, RelativeArea right
+        panels = sorted(panels, key=lambda v: THESIS_SPLIT_ORDER.index(v) if v in THESIS_SPLIT_ORDER else 2)
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2), sharey=True, squeeze=False)
+    for ax, pv in zip(axes[0], panels):
+        draw_sweep_panel(ax, sub if pv is None else sub[sub[panel] == pv], view, args, ray_type, bounce, pv)
+    axes[0][0].set_ylabel(f"frame time, {args.stat} cast ms")
+    axes[0][0].set_ylim(bottom=0)
+    axes[0][-1].legend(fontsize="small")
+    clock = ",".join(sorted(map(str, sub["clock"].dropna().unique())))
+    res = f"{int(sub['width'].iloc[0])}x{int(sub['height'].iloc[0])}"
+    where = "; " + ", ".join(args.where) if args.where else ""
+    # The thesis's figures are of bounce 0; other bounces say so in the title and file name.
+    rays = f"{ray_type} rays" + (f", bounce {bounce}" if bounce else "")
+    figure = THESIS_FIGURE.get(ray_type, "thesis") if bounce == 0 else "thesis"
+    fig.suptitle(f"{view.scene}, {view.method}, {rays}, {res}\n"
+                 f"({figure} layout; clock {clock}{where})", fontsize="medium")
+    fig.tight_layout()
+    path = out_dir / (f"sweep-{ray_type}" + (f"-bounce{bounce}" if bounce else "") + f".{args.format}")
+    fig.savefig(path, dpi=args.dpi)
+    plt.close(fig)
+    return path
+
+
+def plot_sweep(args) -> list[pathlib.Path]:
+    src = pathlib.Path(args.sweep)
+    df, grid = read_sweep(src)
+    view = sweep_view(args, df, grid)
+    out_dir = pathlib.Path(args.out) if args.out else (src if src.is_dir() else src.parent)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = [sweep_figure(args, view, ray_type, bounce, sub, out_dir)
+               for ray_type, bounce, sub in sweep_figures(args, view.df)]
     if not written:
         bounce = "any bounce" if args.bounce is None else f"bounce {args.bounce}"
         raise PlotError(f"no rows for the ray types {', '.join(args.ray_types)} at {bounce}")
@@ -210,13 +232,15 @@ def plot_run(args) -> list[pathlib.Path]:
     csv_path = run_dir / "frames.csv"
     if not csv_path.is_file():
         raise PlotError(f"{csv_path}: no such file (is {run_dir} an oqbench --out folder?)")
+    pd, plt = require("pandas", PlotError), pyplot()
     df = pd.read_csv(csv_path)
     if df.empty:
         raise PlotError(f"{csv_path}: no frames")
     if "clock" in df.columns:
         not_cast = df.groupby("ray_type", sort=False)["clock"].apply(lambda c: (c == NOT_CAST_CLOCK).all())
         for ray_type in not_cast[not_cast].index:
-            print(f"plot.py: {ray_type} rays were not cast (0 rays; see summarize.py); no panel", file=sys.stderr)
+            print(f"{args.prog}: {ray_type} rays were not cast (0 rays; see oqtools summarize); no panel",
+                  file=sys.stderr)
     df = cast_rows(df)
     if args.bounce is not None:
         df = df[df["bounce"] == args.bounce]
@@ -271,11 +295,11 @@ def plot_run(args) -> list[pathlib.Path]:
     return [path]
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description="Plot oqbench sweeps (thesis Figures 6.2/6.4) and runs.")
+def main(argv: list[str] | None = None, prog: str = "oqtools plot") -> int:
+    parser = argparse.ArgumentParser(prog=prog, description="Plot oqbench sweeps (thesis Figures 6.2/6.4) and runs.")
     sub = parser.add_subparsers(dest="command", required=True)
     s = sub.add_parser("sweep", help="frame time vs a grid key, one curve and one panel per other key")
-    s.add_argument("sweep", metavar="SWEEP", help="a sweep.py --out folder or its sweep.csv")
+    s.add_argument("sweep", metavar="SWEEP", help="an oqtools sweep --out folder or its sweep.csv")
     s.add_argument("--method", default="oq", help="method to plot (default oq)")
     s.add_argument("--scene", help="scene to plot (needed when the sweep has several)")
     s.add_argument("--stat", choices=sorted(STATS), default="mean", help="frame time statistic (default mean)")
@@ -296,16 +320,12 @@ def main(argv: list[str] | None = None) -> int:
         p.add_argument("--out", metavar="DIR", help="output folder (default: the input folder)")
         p.add_argument("--format", choices=("png", "pdf", "svg"), default="png")
         p.add_argument("--dpi", type=int, default=150)
+        p.set_defaults(prog=p.prog)
     args = parser.parse_args(argv)
-    try:
-        written = plot_sweep(args) if args.command == "sweep" else plot_run(args)
-    except PlotError as e:
-        print(f"plot.py: error: {e}", file=sys.stderr)
-        return 2
-    for path in written:
+    return run_command(args.prog, lambda: plot(args))
+
+
+def plot(args) -> int:
+    for path in plot_sweep(args) if args.command == "sweep" else plot_run(args):
         print(f"wrote {path}")
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
