@@ -8,23 +8,13 @@
 //   orbit:     center, radius, height, start_angle, end_angle, up, look_at, fov, near, far
 //   signature: signature | signatures (Aila-Laine strings), axes, scale, translate
 // Unknown keys (including keys of another type) and wrong types are InputErrors naming the key.
+#include "bench/camera_spec.hpp"
 #include "bench/config_table.hpp"
-#include "renderer/camera/camera_path.hpp"
-
-#include <memory>
 
 namespace oqbench {
 
-// `defaults` supplies the value of every view key the table leaves out (position, forward, up, fov,
-// near, far), e.g. the scene's own view; without it CameraPose's defaults apply.
-std::unique_ptr<CameraPath> parse_camera_config(ConfigTable& camera_table, const CameraPose& defaults);
-std::unique_ptr<CameraPath> parse_camera_config(ConfigTable& camera_table);
-
-// Throws InputError "<where>: camera: the position in frame N (...) is beyond +-1e17, ..." for
-// the first frame whose position is outside kMaxCoordinate (renderer/core/coordinate_range.hpp).
-void check_camera_range(const CameraPath& path, const std::string& where);
-
-// For a scene whose config has no [camera] section: `pose` (e.g. a scene's built-in view) repeated.
-std::unique_ptr<CameraPath> default_camera_path(const CameraPose& pose, int frames);
+// Reads and checks the [camera] table: every key, and all that does not need the scene's own view
+// (a path that takes no key from it is built and checked whole: bench/camera_build.hpp).
+CameraSpec parse_camera_spec(ConfigTable& camera_table);
 
 }  // namespace oqbench

@@ -1,7 +1,10 @@
 #include "bench/config.hpp"
 
+#include "bench/camera_config.hpp"
 #include "bench/config_table.hpp"
+#include "bench/method_registry.hpp"
 #include "bench/oq_config.hpp"
+#include "bench/scene_source.hpp"
 #include "reference/embree_device.hpp"
 #include "renderer/core/contains.hpp"
 #include "renderer/core/errors.hpp"
@@ -55,6 +58,12 @@ void set_path(toml::table& doc, const std::vector<std::string>& keys, toml::node
   t->insert_or_assign(keys.back(), std::move(value));
 }
 
+// A copy of the document's table `name` (an empty table when absent).
+toml::table section_of(const toml::table& doc, std::string_view name) {
+  const toml::table* t = doc[name].as_table();
+  return t ? *t : toml::table{};
+}
+
 std::string file_stem_name(const fs::path& p) {
   std::string s = p.filename().string();
   for (const char* ext : {".xz", ".obj", ".toml"})
@@ -98,24 +107,14 @@ fs::path scenes_root(const fs::path& scenes_dir) {
 
 namespace {
 
-BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& base_dir, const fs::path& scenes_dir) {
-  BenchConfig c;
-  c.file = file;
-  c.name = file == "<builtin>" ? "default" : file_stem_name(file);
-  c.input = doc;
-  c.positions = std::make_shared<const SourcePositions>(source_positions(doc));
-  ConfigTable root(doc, "", file);
-
-  for (const auto& [k, v] : doc) {
-    if (!contains(kSections, k.str()))
-      root.fail(k.str(), fmt::format("unknown section (known: {})", fmt::join(kSections, ", ")));
-    if (!v.is_table()) root.fail(k.str(), "expected a table ([" + std::string(k.str()) + "])");
-  }
-
+void read_scene(ConfigTable& root, const fs::path& base_dir, const fs::path& scenes_dir, BenchConfig& c) {
   if (auto t = root.table("scene")) {
     c.scene.path = t->get_string("path", c.scene.path);
     c.scene.name = t->get_string("name", "");
-    if (t->has("light")) c.scene.light = t->get_vec3("light", glm::vec3(0.f));
+    if (t->has("light")) {
+      c.scene.light = t->get_vec3("light", glm::vec3(0.f));
+      check_light_range(*c.scene.light, t->where("light"));
+    }
     c.scene.object_triangles = t->get_int("object_triangles", c.scene.object_triangles, 18, 20'000'000);
     t->finish();
     if (c.scene.path.empty()) t->fail("path", "must not be empty");
@@ -124,7 +123,7 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
   if (p.starts_with("builtin:")) {
     if (p != "builtin:default-room")
       throw InputError(
-          fmt::format("{}: scene.path: unknown builtin scene '{}' (known: builtin:default-room)", file, p));
+          fmt::format("{}: scene.path: unknown builtin scene '{}' (known: builtin:default-room)", c.file, p));
     if (c.scene.name.empty()) c.scene.name = "default-room";
   } else {
     fs::path resolved = p.starts_with("scenes:") ? scenes_root(scenes_dir) / p.substr(7) : fs::path(p);
@@ -132,59 +131,103 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
     c.scene.resolved = fs::weakly_canonical(resolved);
     if (c.scene.name.empty()) c.scene.name = file_stem_name(c.scene.resolved);
   }
+}
 
-  if (auto t = root.table("render")) {
-    c.render.width = int(t->get_int("width", c.render.width, 1, 16384));
-    c.render.height = int(t->get_int("height", c.render.height, 1, 16384));
-    c.render.max_depth = int(t->get_int("max_depth", c.render.max_depth, 0, 8));
-    const double offset = t->get_double("ray_offset_scale", c.render.ray_offset_scale);
-    if (!(offset >= 0.0 && offset <= 1e6)) t->fail("ray_offset_scale", "must be within [0, 1e6]");
-    c.render.ray_offset_scale = float(offset);
-    c.render.resolution_scale = t->get_double("resolution_scale", c.render.resolution_scale);
-    if (!(c.render.resolution_scale > 0.0 && c.render.resolution_scale <= 1.0))
-      t->fail("resolution_scale", "must be within (0, 1]");
-    c.render.reconstruction = t->get_choice("reconstruction", c.render.reconstruction, {"nearest", "bilinear"});
-    t->finish();
+void read_render(ConfigTable& root, RenderConfig& r) {
+  auto t = root.table("render");
+  if (!t) return;
+  r.width = int(t->get_int("width", r.width, 1, 16384));
+  r.height = int(t->get_int("height", r.height, 1, 16384));
+  r.max_depth = int(t->get_int("max_depth", r.max_depth, 0, 8));
+  const double offset = t->get_double("ray_offset_scale", r.ray_offset_scale);
+  if (!(offset >= 0.0 && offset <= 1e6)) t->fail("ray_offset_scale", "must be within [0, 1e6]");
+  r.ray_offset_scale = float(offset);
+  r.resolution_scale = t->get_double("resolution_scale", r.resolution_scale);
+  if (!(r.resolution_scale > 0.0 && r.resolution_scale <= 1.0)) t->fail("resolution_scale", "must be within (0, 1]");
+  r.reconstruction = t->get_choice("reconstruction", r.reconstruction, {"nearest", "bilinear"});
+  t->finish();
+}
+
+void read_run(ConfigTable& root, RunConfig& r) {
+  auto t = root.table("run");
+  if (!t) return;
+  r.methods = t->get_strings("methods", r.methods);
+  r.ray_types_explicit = t->has("ray_types");
+  r.ray_types = t->get_strings("ray_types", r.ray_types);
+  r.validate = t->get_bool("validate", r.validate);
+  r.images = t->get_bool("images", r.images);
+  r.image_frames = t->get_ints("image_frames", r.image_frames);
+  r.deep_reference = t->get_bool("deep_reference", r.deep_reference);
+  r.reference_depth = int(t->get_int("reference_depth", r.reference_depth, 0, 16));
+  r.memory_check = t->get_bool("memory_check", r.memory_check);
+  r.setup_tracer = t->get_choice("setup_tracer", r.setup_tracer, reference_caster_names());
+  t->finish();
+  if (r.methods.empty()) t->fail("methods", "must name at least one method");
+  for (const auto& m : r.methods)
+    if (!contains(method_names(), m))
+      t->fail("methods", fmt::format("unknown method '{}' (known: {})", m, fmt::join(method_names(), ", ")));
+  if (r.ray_types.empty()) t->fail("ray_types", "must name at least one ray type");
+  for (const auto& n : r.ray_types) {
+    if (!contains(kRayTypes, n))
+      t->fail("ray_types", fmt::format("unknown ray type '{}' (known: {})", n, fmt::join(kRayTypes, ", ")));
   }
-  if (auto t = root.table("run")) {
-    c.run.methods = t->get_strings("methods", c.run.methods);
-    c.run.ray_types_explicit = t->has("ray_types");
-    c.run.ray_types = t->get_strings("ray_types", c.run.ray_types);
-    c.run.validate = t->get_bool("validate", c.run.validate);
-    c.run.images = t->get_bool("images", c.run.images);
-    c.run.image_frames = t->get_ints("image_frames", c.run.image_frames);
-    c.run.deep_reference = t->get_bool("deep_reference", c.run.deep_reference);
-    c.run.reference_depth = int(t->get_int("reference_depth", c.run.reference_depth, 0, 16));
-    c.run.memory_check = t->get_bool("memory_check", c.run.memory_check);
-    c.run.setup_tracer = t->get_choice("setup_tracer", c.run.setup_tracer, reference_caster_names());
-    t->finish();
-    if (c.run.methods.empty()) t->fail("methods", "must name at least one method");
-    if (c.run.ray_types.empty()) t->fail("ray_types", "must name at least one ray type");
-    for (const auto& r : c.run.ray_types) {
-      if (!contains(kRayTypes, r))
-        t->fail("ray_types", fmt::format("unknown ray type '{}' (known: {})", r, fmt::join(kRayTypes, ", ")));
-    }
+}
+
+void read_reference(ConfigTable& root, ReferenceOptions& r) {
+  auto t = root.table("reference");
+  if (!t) return;
+  r.embree_robust = t->get_bool("embree_robust", r.embree_robust);
+  r.truth_bvh.max_leaf_triangles =
+      int(t->get_int("truth_max_leaf_triangles", r.truth_bvh.max_leaf_triangles, 1, 1 << 20));
+  r.embree_isa = t->get_choice("embree_isa", r.embree_isa, embree_isa_names());
+  t->finish();
+  if (!cpu_supports_embree_isa(r.embree_isa))
+    t->fail("embree_isa", fmt::format("this CPU does not run Embree's '{}' kernels (it runs up to '{}')", r.embree_isa,
+                                      cpu_embree_isa()));
+}
+
+// [camera], [shading], [oq] and [gl], read from copies of their tables (positions from the
+// document's SourcePositions), as every error about them has always named its line.
+void read_copied_sections(const toml::table& doc, BenchConfig& c) {
+  const auto reader = [&](const toml::table& copy, const char* name) {
+    return ConfigTable(copy, name, c.file, c.positions.get());
+  };
+  const toml::table oq = section_of(doc, "oq"), gl = section_of(doc, "gl");
+  ConfigTable oq_reader = reader(oq, "oq"), gl_reader = reader(gl, "gl");
+  c.oq = parse_oq_config(&oq_reader, &gl_reader);
+  const toml::table camera = section_of(doc, "camera");
+  ConfigTable camera_reader = reader(camera, "camera");
+  c.camera = parse_camera_spec(camera_reader);
+  const toml::table shading = section_of(doc, "shading");
+  ConfigTable shading_reader = reader(shading, "shading");
+  c.shading = parse_shading_config(shading_reader);
+}
+
+BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& base_dir, const fs::path& scenes_dir) {
+  BenchConfig c;
+  c.file = file;
+  c.name = file == "<builtin>" ? "default" : file_stem_name(file);
+  c.input = doc;
+  c.positions = std::make_shared<const SourcePositions>(source_positions(doc));
+  ConfigTable root(doc, "", file);
+  for (const auto& [k, v] : doc) {
+    if (!contains(kSections, k.str()))
+      root.fail(k.str(), fmt::format("unknown section (known: {})", fmt::join(kSections, ", ")));
+    if (!v.is_table()) root.fail(k.str(), "expected a table ([" + std::string(k.str()) + "])");
   }
-  if (auto t = root.table("reference")) {
-    c.reference.embree_robust = t->get_bool("embree_robust", c.reference.embree_robust);
-    c.reference.truth_bvh.max_leaf_triangles =
-        int(t->get_int("truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles, 1, 1 << 20));
-    c.reference.embree_isa = t->get_choice("embree_isa", c.reference.embree_isa, embree_isa_names());
-    t->finish();
-    if (!cpu_supports_embree_isa(c.reference.embree_isa))
-      t->fail("embree_isa", fmt::format("this CPU does not run Embree's '{}' kernels (it runs up to '{}')",
-                                        c.reference.embree_isa, cpu_embree_isa()));
-  }
-  for (const char* s : {"camera", "shading", "oq", "gl"})
-    if (const toml::table* t = doc[s].as_table()) {
-      const std::string_view n(s);
-      (n == "camera" ? c.camera : n == "shading" ? c.shading : n == "oq" ? c.oq : c.gl) = *t;
-    }
-  (void)parse_oq_config(c);  // [oq] and [gl] are checked even when "oq" does not run
+  read_scene(root, base_dir, scenes_dir, c);
+  read_render(root, c.render);
+  read_run(root, c.run);
+  read_reference(root, c.reference);
+  read_copied_sections(doc, c);
   return c;
 }
 
 }  // namespace
+
+toml::table section_as_given(const BenchConfig& config, std::string_view section) {
+  return section_of(config.input, section);
+}
 
 BenchConfig load_config(const fs::path& file, const std::vector<std::string>& overrides, const fs::path& scenes_dir) {
   std::ifstream in(file, std::ios::binary);

@@ -1,11 +1,16 @@
 #pragma once
-// The resolved configuration of a run: [scene], [render], [camera], [run], [oq], [gl].
-// Every key has a default (docs/configuration.md); unknown keys and wrong types are errors.
+// The configuration of a run, read and checked once, before anything is loaded: [scene],
+// [render], [camera], [run], [shading], [reference], [oq], [gl]. Every key has a default
+// (docs/configuration.md); unknown keys, wrong types and bad values are errors. Only what needs
+// the scene is resolved once it is loaded: the camera's view keys left to the scene's own view
+// (bench/camera_build.hpp) and the material names of [shading.materials].
+#include "bench/camera_spec.hpp"
+#include "bench/config_site.hpp"
+#include "bench/whitted_config.hpp"
 #include "reference/reference_casters.hpp"
-#include "renderer/camera/camera_path.hpp"
+#include "renderer/oq/oq_params.hpp"
 
 #include <glm/glm.hpp>
-#include "bench/config_table.hpp"
 
 #include <toml++/toml.h>
 
@@ -65,15 +70,17 @@ struct BenchConfig {
   SceneConfig scene;
   RenderConfig render;
   RunConfig run;
-  ReferenceOptions reference;  // [reference] embree_robust, truth_max_leaf_triangles
-  toml::table camera;          // the [camera] table as given (parsed by the camera code)
-  toml::table shading;         // the [shading] table as given (parsed once the scene is loaded)
-  toml::table oq;              // the [oq] table as given
-  toml::table gl;              // the [gl] table as given
+  ReferenceOptions reference;  // [reference] embree_robust, embree_isa, truth_max_leaf_triangles
+  CameraSpec camera;           // [camera] (bench/camera_config.hpp)
+  ShadingConfig shading;       // [shading] (bench/whitted_config.hpp)
+  oq::OqParams oq;             // [oq] and [gl] (bench/oq_config.hpp), checked even when "oq" does not run
   toml::table input;           // the whole document after --set overrides, for run.json
-  // Where each key of the file was written (for the messages about the copied sections above).
+  // Where each key of the file was written (for the errors found once the scene is loaded).
   std::shared_ptr<const SourcePositions> positions = std::make_shared<SourcePositions>();
 };
+
+// A section of the document as given (an empty table when absent), for run.json.
+toml::table section_as_given(const BenchConfig& config, std::string_view section);
 
 // Where "scenes:<relative>" paths are looked up: `scenes_dir` if non-empty, else $OQBENCH_SCENES,
 // else <source tree>/../shared/scenes, else ./../shared/scenes.

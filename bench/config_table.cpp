@@ -53,9 +53,25 @@ std::string ConfigTable::key_path(std::string_view key) const {
 
 std::string ConfigTable::where(std::string_view key) const {
   const toml::node* n = table_->get(key);
-  const toml::source_region& src = n ? n->source() : table_->source();
+  return n ? where_node(*n, key_path(key)) : where_node(*table_, path_);
+}
+
+std::string ConfigTable::where_node(const toml::node& n, std::string_view path) const {
+  const toml::source_region& src = n.source();
   if (src.begin.line > 0) return fmt::format("{}:{}:{}", file_, src.begin.line, src.begin.column);
-  return config_location(file_, positions_, n ? key_path(key) : path_);  // a copy: its document's positions
+  return config_location(file_, positions_, path);  // a copy: its document's positions
+}
+
+std::vector<std::string> ConfigTable::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : *table_) out.emplace_back(k.str());
+  return out;
+}
+
+ConfigSite ConfigTable::site() const {
+  std::map<std::string, std::string, std::less<>> keys;
+  for (const auto& [k, v] : *table_) keys.emplace(std::string(k.str()), where_node(v, key_path(k.str())));
+  return ConfigSite(path_, where_node(*table_, path_), std::move(keys));
 }
 
 std::string config_location(const std::string& file, const SourcePositions* positions, std::string_view path) {

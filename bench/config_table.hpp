@@ -2,6 +2,7 @@
 // Reading one TOML table of a config with typed getters that take the key's default, remember the
 // keys they read, and reject what they do not know. Every error is an InputError of one line:
 //   "<file>:<line>:<column>: <section.key>: <what is wrong>"
+#include "bench/config_site.hpp"
 #include "renderer/core/errors.hpp"
 
 #include <toml++/toml.h>
@@ -35,6 +36,11 @@ class ConfigTable {
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
   bool has(std::string_view key) const { return table_->contains(key); }
+  // The table's keys, in order.
+  std::vector<std::string> keys() const;
+  // Where the table and each of its keys were written (as where() says), for errors found after
+  // the parse.
+  ConfigSite site() const;
 
   bool get_bool(std::string_view key, bool def);
   long long get_int(std::string_view key, long long def, long long min, long long max);
@@ -60,6 +66,7 @@ class ConfigTable {
 
  private:
   const toml::node* node(std::string_view key);
+  std::string where_node(const toml::node& n, std::string_view path) const;
   const toml::table* table_;
   std::string path_;
   std::string file_;

@@ -1,7 +1,6 @@
 #include "bench/embree_loop.hpp"
 
-#include "bench/camera_config.hpp"
-#include "bench/config_table.hpp"
+#include "bench/camera_build.hpp"
 #include "bench/scene_source.hpp"
 #include "reference/embree_device.hpp"
 #include "reference/embree_scene.hpp"
@@ -73,10 +72,7 @@ std::uint64_t cast_tile(RTCScene scene, const PinholeCamera& camera, const Scree
 
 EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repeat, double idle_ms) {
   const Scene scene = load_scene(config.scene);
-  toml::table camera_table = config.camera;
-  ConfigTable camera_reader(camera_table, "camera", config.file, config.positions.get());
-  const auto path = parse_camera_config(camera_reader, default_pose(config.scene, scene));
-  check_camera_range(*path, config_location(config.file, config.positions.get(), "camera"));
+  const auto path = make_camera_path(config.camera, default_pose(config.scene, scene));
   const EmbreeScene embree(scene, config.reference.embree_robust, embree_device(config.reference.embree_isa));
 
   EmbreeLoopResult r;

@@ -1,6 +1,6 @@
 #include "bench/frame_loop.hpp"
 
-#include "bench/camera_config.hpp"
+#include "bench/camera_build.hpp"
 #include "bench/config_table.hpp"
 #include "bench/csv_writer.hpp"
 #include "bench/error_image.hpp"
@@ -103,10 +103,8 @@ class BenchmarkRun {
 
  private:
   // Before anything is written.
-  void check_methods() const;
   void load_scene();
   void plan_rays();
-  void check_coordinate_range() const;
   void check_memory();
   void open_output();
   // From here on a failure is recorded in run.json.
@@ -187,7 +185,6 @@ class BenchmarkRun {
 };
 
 RunResult BenchmarkRun::run() {
-  check_methods();
   load_scene();
   plan_rays();
   check_memory();
@@ -207,15 +204,6 @@ RunResult BenchmarkRun::run() {
   return result_;
 }
 
-void BenchmarkRun::check_methods() const {
-  for (const auto& m : config_.run.methods) {
-    if (!contains(method_names(), m))
-      throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})",
-                                   config_location(config_.file, config_.positions.get(), "run.methods"), m,
-                                   fmt::join(method_names(), ", ")));
-  }
-}
-
 void BenchmarkRun::load_scene() {
   const Stopwatch t_load;
   scene_ = oqbench::load_scene(config_.scene, &stats_);
@@ -233,11 +221,9 @@ void BenchmarkRun::load_scene() {
 // The camera path, and what the scene needs: materials for ray tracing, the ray plan, the Whitted
 // tracer.
 void BenchmarkRun::plan_rays() {
-  toml::table camera_table = config_.camera;
-  ConfigTable camera_reader(camera_table, "camera", config_.file, config_.positions.get());
-  path_ = parse_camera_config(camera_reader, default_pose(config_.scene, scene_));
+  check_light_range(light_, config_location(config_.file, config_.positions.get(), "scene.light"));
+  path_ = make_camera_path(config_.camera, default_pose(config_.scene, scene_));
   frames_ = path_->frames();
-  check_coordinate_range();
   result_.frames_planned = frames_;
   full_width_ = config_.render.width;
   full_height_ = config_.render.height;
@@ -247,9 +233,8 @@ void BenchmarkRun::plan_rays() {
   reconstruction_ = config_.render.reconstruction == "nearest" ? Reconstruction::Nearest : Reconstruction::Bilinear;
   want_frame_ = contains(config_.run.ray_types, "frame");
 
-  toml::table shading_table = config_.shading;
-  ConfigTable shading_reader(shading_table, "shading", config_.file, config_.positions.get());
-  const ShadingConfig shading = parse_shading_config(shading_reader, scene_);
+  check_shading_materials(config_.shading, scene_);
+  const ShadingConfig& shading = config_.shading;
   const std::vector<OpticalProperties> optics = scene_optics(scene_, shading);
   plan_ = make_ray_plan(scene_, optics, light_, config_.run.ray_types, config_.run.ray_types_explicit,
                         config_.render.max_depth);
@@ -277,20 +262,6 @@ void BenchmarkRun::plan_rays() {
                         run.min_throughput != exact.min_throughput || run.refract_exits != exact.refract_exits ||
                         run.reflection != exact.reflection || run.refraction != exact.refraction;
   if (separate_reference_) reference_tracer_.emplace(scene_, optics, light_, exact);
-}
-
-// The camera's position in every frame and the light within kMaxCoordinate (the scene's vertices
-// are checked when it loads), so that no ray Embree is given can fail its validity assertion.
-void BenchmarkRun::check_coordinate_range() const {
-  const auto where = [this](std::string_view key) {
-    return config_location(config_.file, config_.positions.get(), key);
-  };
-  if (!within_coordinate_range(light_))
-    throw InputError(
-        fmt::format("{}: scene.light ({:.3g}, {:.3g}, {:.3g}) is beyond +-{:.0e}, the range within "
-                    "which every ray stays valid for Embree",
-                    where("scene.light"), light_.x, light_.y, light_.z, double(kMaxCoordinate)));
-  check_camera_range(*path_, where("camera"));
 }
 
 // The memory estimate against what this process may use (bench/memory_estimate.hpp): a run that

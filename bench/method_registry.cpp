@@ -2,9 +2,6 @@
 
 #include "bench/oq_config.hpp"
 #include "reference/reference_casters.hpp"
-#include "renderer/core/errors.hpp"
-
-#include <fmt/format.h>
 
 namespace oqbench {
 
@@ -15,11 +12,8 @@ std::vector<std::string> method_names() {
 }
 
 std::unique_ptr<RayCaster> make_method(const std::string& name, const BenchConfig& config) {
-  if (name == "oq") return make_oq_method(config);
-  for (const auto& n : reference_caster_names())
-    if (n == name) return make_reference_caster(name, config.reference);
-  throw InputError(fmt::format("{}: run.methods: unknown method '{}' (known: {})", config.file, name,
-                               fmt::join(method_names(), ", ")));
+  if (name == "oq") return make_oq_method(config.oq);
+  return make_reference_caster(name, config.reference);
 }
 
 }  // namespace oqbench

@@ -9,8 +9,9 @@
 
 namespace oqbench {
 
+// The names run.methods may give (checked when the config is read, bench/config.cpp).
 std::vector<std::string> method_names();
-// Throws InputError "run.methods: unknown method 'x' (known: ...)" for an unknown name.
+// The method `name`, one of method_names().
 std::unique_ptr<RayCaster> make_method(const std::string& name, const BenchConfig& config);
 
 }  // namespace oqbench

@@ -58,14 +58,6 @@ oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
   return p;
 }
 
-oq::OqParams parse_oq_config(const BenchConfig& config) {
-  ConfigTable oq_table(config.oq, "oq", config.file, config.positions.get());
-  ConfigTable gl(config.gl, "gl", config.file, config.positions.get());
-  return parse_oq_config(&oq_table, &gl);
-}
-
-std::unique_ptr<RayCaster> make_oq_method(const BenchConfig& config) {
-  return std::make_unique<oq::OqMethod>(parse_oq_config(config));
-}
+std::unique_ptr<RayCaster> make_oq_method(const oq::OqParams& params) { return std::make_unique<oq::OqMethod>(params); }
 
 }  // namespace oqbench

@@ -6,7 +6,6 @@
 //        frame_reflections = 0 (mirror bounces of the "frame" ray type, 0..16)
 //   [gl] backend = "auto" | "egl" | "egl-device" | "osmesa", device = 0, debug = false
 // Unknown keys and out-of-range values are InputErrors naming file, line and key.
-#include "bench/config.hpp"
 #include "bench/config_table.hpp"
 #include "renderer/core/ray_caster.hpp"
 #include "renderer/oq/oq_params.hpp"
@@ -17,11 +16,9 @@ namespace oqbench {
 
 // Either table may be null (defaults). Calls finish() on both.
 oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl);
-// The [oq] and [gl] tables of a run's configuration.
-oq::OqParams parse_oq_config(const BenchConfig& config);
 
-// The method "oq" for a run (creates its GL context; throws std::runtime_error naming every
-// backend tried when there is none).
-std::unique_ptr<RayCaster> make_oq_method(const BenchConfig& config);
+// The method "oq" (creates its GL context; throws std::runtime_error naming every backend tried
+// when there is none).
+std::unique_ptr<RayCaster> make_oq_method(const oq::OqParams& params);
 
 }  // namespace oqbench

@@ -44,7 +44,7 @@ toml::table resolved_config(const BenchConfig& c) {
                                             {"ray_offset_scale", double(c.render.ray_offset_scale)},
                                             {"resolution_scale", c.render.resolution_scale},
                                             {"reconstruction", c.render.reconstruction}}},
-                     {"shading", c.shading},
+                     {"shading", section_as_given(c, "shading")},
                      {"run", toml::table{{"methods", strings(c.run.methods)},
                                          {"ray_types", strings(c.run.ray_types)},
                                          {"ray_types_explicit", c.run.ray_types_explicit},
@@ -57,9 +57,9 @@ toml::table resolved_config(const BenchConfig& c) {
                      {"reference", toml::table{{"embree_robust", c.reference.embree_robust},
                                                {"embree_isa", c.reference.embree_isa},
                                                {"truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles}}},
-                     {"camera", c.camera},
-                     {"oq", c.oq},
-                     {"gl", c.gl},
+                     {"camera", section_as_given(c, "camera")},
+                     {"oq", section_as_given(c, "oq")},
+                     {"gl", section_as_given(c, "gl")},
                      {"input", c.input}};
 }
 

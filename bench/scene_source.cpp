@@ -48,6 +48,14 @@ glm::vec3 scene_light(const SceneConfig& config, const Scene& scene) {
   return {c.x, b.lo.y + 0.9f * (b.hi.y - b.lo.y), c.z};
 }
 
+void check_light_range(const glm::vec3& light, const std::string& where) {
+  if (!within_coordinate_range(light))
+    throw InputError(
+        fmt::format("{}: scene.light ({:.3g}, {:.3g}, {:.3g}) is beyond +-{:.0e}, the range within "
+                    "which every ray stays valid for Embree",
+                    where, light.x, light.y, light.z, double(kMaxCoordinate)));
+}
+
 CameraPose default_pose(const SceneConfig& config, const Scene& scene) {
   if (builtin(config)) return default_room_camera();
   const Bounds b = scene.bounds();

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace oqbench {
 
 namespace {
@@ -44,7 +46,7 @@ MaterialOverride parse_override(ConfigTable& t) {
 
 }  // namespace
 
-ShadingConfig parse_shading_config(ConfigTable& t, const Scene& scene) {
+ShadingConfig parse_shading_config(ConfigTable& t) {
   ShadingConfig c;
   if (t.has("environment")) c.environment = t.get_vec3("environment", c.environment);
   for (int i = 0; i < 3; ++i)
@@ -57,25 +59,27 @@ ShadingConfig parse_shading_config(ConfigTable& t, const Scene& scene) {
     t.fail("refraction", fmt::format("'{}': expected \"front_and_back\" or \"front_only\"", faces));
   c.refract_exits = faces == "front_and_back";
   if (auto mats = t.table("materials")) {
-    for (const Material& m : scene.materials)
-      if (mats->has(m.name)) {
-        auto mt_table = mats->table(m.name);
-        c.materials[m.name] = parse_override(*mt_table);
-      }
-    try {
-      mats->finish();
-    } catch (const InputError& e) {
-      std::vector<std::string> names;
-      for (const Material& m : scene.materials) names.push_back(m.name);
-      // finish() says "<where>: <key>: unknown key (...)"; say what the key should have been.
-      std::string msg = e.what();
-      if (const auto pos = msg.find(": unknown key"); pos != std::string::npos) msg.resize(pos);
-      throw InputError(
-          fmt::format("{}: not a material of scene '{}' (its materials: {})", msg, scene.name, fmt::join(names, ", ")));
+    for (const std::string& name : mats->keys()) {
+      std::optional<ConfigTable> m = mats->table(name);
+      c.materials[name] = parse_override(*m);
     }
+    c.materials_site = mats->site();
   }
   t.finish();
   return c;
+}
+
+void check_shading_materials(const ShadingConfig& config, const Scene& scene) {
+  for (const auto& [name, o] : config.materials) {
+    const bool known =
+        std::any_of(scene.materials.begin(), scene.materials.end(), [&](const Material& m) { return m.name == name; });
+    if (known) continue;
+    std::vector<std::string> names;
+    for (const Material& m : scene.materials) names.push_back(m.name);
+    throw InputError(fmt::format("{}: {}: not a material of scene '{}' (its materials: {})",
+                                 config.materials_site.where(name), config.materials_site.key_path(name), scene.name,
+                                 fmt::join(names, ", ")));
+  }
 }
 
 std::vector<OpticalProperties> scene_optics(const Scene& scene, const ShadingConfig& config) {

@@ -14,6 +14,7 @@
 //   ior = 1.5                         # index of refraction, > 0
 //   fresnel = true                    # weight reflection/refraction by the Fresnel equations
 //   direct = 1.0                      # weight of the surface's own Phong term, in [0, 1]
+#include "bench/config_site.hpp"
 #include "bench/config_table.hpp"
 #include "bench/ray_plan.hpp"
 #include "renderer/core/scene.hpp"
@@ -34,11 +35,14 @@ struct ShadingConfig {
   float min_throughput = 1e-3f;
   bool refract_exits = true;                          // refraction = "front_and_back"
   std::map<std::string, MaterialOverride> materials;  // by material name
+  ConfigSite materials_site;                          // [shading.materials], for its names
 };
 
-// Reads the [shading] table. Material names are checked against `scene` (after it is loaded):
-// a name that is not one of its materials is an InputError naming the key and listing them.
-ShadingConfig parse_shading_config(ConfigTable& shading, const Scene& scene);
+// Reads and checks the [shading] table, the overrides of every material it names included.
+ShadingConfig parse_shading_config(ConfigTable& shading);
+// The material names are checked against the scene once it is loaded: a name that is not one of
+// its materials is an InputError naming the key and listing them.
+void check_shading_materials(const ShadingConfig& config, const Scene& scene);
 
 // The optical properties of every scene material: the MTL mapping, then the config's overrides.
 std::vector<OpticalProperties> scene_optics(const Scene& scene, const ShadingConfig& config);

@@ -33,11 +33,24 @@ std::vector<double> field(const std::vector<Keyframe>& keys, F get) {
   return out;
 }
 
-CentripetalSpline spline_of(const std::vector<Keyframe>& keys, glm::dvec3 Keyframe::*member) {
+std::vector<glm::dvec3> positions_of(const std::vector<Keyframe>& keys) {
   std::vector<glm::dvec3> pts;
   pts.reserve(keys.size());
-  for (const Keyframe& k : keys) pts.push_back(k.*member);
-  return CentripetalSpline(std::move(pts));
+  for (const Keyframe& k : keys) pts.push_back(k.view.position);
+  return pts;
+}
+
+// At least 2 keys (validated).
+std::vector<glm::dvec3> targets_of(const std::vector<Keyframe>& keys) {
+  double path_length = 0.0;
+  for (std::size_t i = 1; i < keys.size(); ++i)
+    path_length += glm::length(keys[i].view.position - keys[i - 1].view.position);
+  const double reach = path_length > 0.0 ? path_length / double(keys.size() - 1) : 1.0;
+  std::vector<glm::dvec3> pts;
+  pts.reserve(keys.size());
+  for (const Keyframe& k : keys)
+    pts.push_back(k.view.look_at ? *k.view.look_at : k.view.position + reach * glm::normalize(k.view.forward));
+  return pts;
 }
 
 MonotoneCubic parameter_of(const std::vector<Keyframe>& keys, const CentripetalSpline& s) {
@@ -51,23 +64,24 @@ MonotoneCubic parameter_of(const std::vector<Keyframe>& keys, const CentripetalS
 
 KeyframePath::KeyframePath(std::vector<Keyframe> keys, int frames)
     : keys_(validated(keys)),
+      targets_(targets_of(keys_)),
       frames_(frames),
-      position_(spline_of(keys_, &Keyframe::position)),
-      look_at_(spline_of(keys_, &Keyframe::look_at)),
+      position_(positions_of(keys_)),
+      look_at_(targets_),
       position_param_(parameter_of(keys_, position_)),
       look_at_param_(parameter_of(keys_, look_at_)),
       up_{MonotoneCubic(field(keys_, [](const Keyframe& k) { return k.time; }),
-                        field(keys_, [](const Keyframe& k) { return k.up.x; })),
+                        field(keys_, [](const Keyframe& k) { return k.view.up.x; })),
           MonotoneCubic(field(keys_, [](const Keyframe& k) { return k.time; }),
-                        field(keys_, [](const Keyframe& k) { return k.up.y; })),
+                        field(keys_, [](const Keyframe& k) { return k.view.up.y; })),
           MonotoneCubic(field(keys_, [](const Keyframe& k) { return k.time; }),
-                        field(keys_, [](const Keyframe& k) { return k.up.z; }))},
+                        field(keys_, [](const Keyframe& k) { return k.view.up.z; }))},
       fov_(field(keys_, [](const Keyframe& k) { return k.time; }),
-           field(keys_, [](const Keyframe& k) { return k.fov_y_deg; })),
+           field(keys_, [](const Keyframe& k) { return k.view.fov_y_deg; })),
       near_(field(keys_, [](const Keyframe& k) { return k.time; }),
-            field(keys_, [](const Keyframe& k) { return k.near; })),
+            field(keys_, [](const Keyframe& k) { return k.view.near; })),
       far_(field(keys_, [](const Keyframe& k) { return k.time; }),
-           field(keys_, [](const Keyframe& k) { return k.far; })) {
+           field(keys_, [](const Keyframe& k) { return k.view.far; })) {
   check_frame_count(frames);
   for (std::size_t i = 0; i < keys_.size(); ++i) {
     CameraPose p = at_time(keys_[i].time);
@@ -96,12 +110,13 @@ CameraPose KeyframePath::at_time(double t) const {
   const auto key =
       std::find_if(keys_.begin(), keys_.end(), [&](const Keyframe& k) { return std::abs(k.time - t) <= tol; });
   if (key != keys_.end()) {
-    pos = key->position;
-    target = key->look_at;
-    up = key->up;
-    fov = key->fov_y_deg;
-    znear = key->near;
-    zfar = key->far;
+    const CameraView& v = key->view;
+    pos = v.position;
+    target = targets_[std::size_t(key - keys_.begin())];
+    up = v.up;
+    fov = v.fov_y_deg;
+    znear = v.near;
+    zfar = v.far;
   } else {
     pos = position_(position_param_(t));
     target = look_at_(look_at_param_(t));

@@ -7,6 +7,7 @@
 // Frame f of N is at time t_first + (t_last - t_first) * f / (N - 1): the first and last frames are
 // the first and last keyframes.
 #include "renderer/camera/camera_path.hpp"
+#include "renderer/camera/camera_view.hpp"
 #include "renderer/camera/centripetal_spline.hpp"
 #include "renderer/camera/monotone_cubic.hpp"
 
@@ -17,14 +18,12 @@
 
 namespace oqbench {
 
+// A keyframe given by a direction (no look_at) looks at a point one mean keyframe step ahead
+// (the path's length through the keyframes' positions over the steps between them; 1 when they
+// all coincide), so that look-at points and positions are interpolated at comparable scales.
 struct Keyframe {
   double time = 0.0;  // any unit; strictly increasing along the path
-  glm::dvec3 position{0.0};
-  glm::dvec3 look_at{0.0, 0.0, -1.0};
-  glm::vec3 up{0.f, 1.f, 0.f};
-  float fov_y_deg = 60.f;
-  float near = 0.01f;
-  float far = 1000.f;
+  CameraView view;
 };
 
 class KeyframePath final : public CameraPath {
@@ -39,9 +38,12 @@ class KeyframePath final : public CameraPath {
   CameraPose at_time(double t) const;
   double time_of(int frame) const;
   const std::vector<Keyframe>& keyframes() const { return keys_; }
+  // The point each keyframe looks at (its look_at, or one step along its forward).
+  const std::vector<glm::dvec3>& look_at_points() const { return targets_; }
 
  private:
   std::vector<Keyframe> keys_;
+  std::vector<glm::dvec3> targets_;
   int frames_;
   CentripetalSpline position_, look_at_;
   MonotoneCubic position_param_, look_at_param_;  // time -> curve parameter

@@ -1,6 +1,7 @@
 // [camera] sections: every type, defaults, and errors that name the key (unknown key, wrong type,
 // bad value). Also parses the [camera] section of every shipped config.
 #include "bench/camera_config.hpp"
+#include "bench/camera_build.hpp"
 #include "renderer/camera/aila_laine_signature.hpp"
 #include "renderer/camera/frame_mapping.hpp"
 #include "renderer/camera/keyframe_path.hpp"
@@ -34,7 +35,7 @@ std::unique_ptr<Doc> doc(const std::string& text) {
 
 std::unique_ptr<CameraPath> parse(const std::string& text) {
   auto d = doc(text);
-  return parse_camera_config(*d->camera);
+  return make_camera_path(parse_camera_spec(*d->camera));
 }
 
 std::string error_of(const std::string& text) {
@@ -122,8 +123,8 @@ fov = 70
   const auto* kp = dynamic_cast<const KeyframePath*>(path.get());
   ASSERT_NE(kp, nullptr);
   ASSERT_EQ(kp->keyframes().size(), 3u);
-  EXPECT_EQ(kp->keyframes()[1].look_at, glm::dvec3(0, 1, -10));  // inherited from keyframe 0
-  EXPECT_EQ(kp->keyframes()[1].fov_y_deg, 50.f);                 // from [camera]
+  EXPECT_EQ(kp->keyframes()[1].view.look_at, glm::dvec3(0, 1, -10));  // inherited from keyframe 0
+  EXPECT_EQ(kp->keyframes()[1].view.fov_y_deg, 50.f);                 // from [camera]
   EXPECT_EQ(path->at(0).position, glm::vec3(0, 1, 0));
   EXPECT_EQ(path->at(4).position, glm::vec3(2, 1, -2));  // keyframe 1 at the middle frame
   EXPECT_EQ(path->at(8).position, glm::vec3(4, 1, -2));
@@ -251,22 +252,57 @@ TEST(CameraConfig, OmittedViewKeysComeFromTheGivenDefaults) {
   scene_view.near = 0.25f;
   scene_view.far = 9000.f;
   auto d = doc("[camera]\ntype = \"static\"\nfov = 20\n");
-  const CameraPose p = parse_camera_config(*d->camera, scene_view)->at(0);
+  const CameraPose p = make_camera_path(parse_camera_spec(*d->camera), scene_view)->at(0);
   EXPECT_EQ(p.position, scene_view.position);
   EXPECT_EQ(p.forward, scene_view.forward);
   EXPECT_EQ(p.fov_y_deg, 20.f);
   EXPECT_EQ(p.near, 0.25f);
   EXPECT_EQ(p.far, 9000.f);
   auto o = doc("[camera]\ntype = \"orbit\"\nradius = 3\n");
-  EXPECT_EQ(parse_camera_config(*o->camera, scene_view)->at(0).far, 9000.f);
+  EXPECT_EQ(make_camera_path(parse_camera_spec(*o->camera), scene_view)->at(0).far, 9000.f);
 }
 
-TEST(CameraConfig, DefaultCameraPath) {
-  CameraPose p;
-  p.position = {1, 2, 3};
-  const auto path = default_camera_path(p, 12);
-  EXPECT_EQ(path->frames(), 12);
-  EXPECT_EQ(path->at(11).position, p.position);
+// What only the scene's own view makes wrong is found once it is given, and still names the key;
+// what the section alone makes wrong is found when it is read.
+TEST(CameraConfig, ChecksThatNeedTheScenesViewWaitForIt) {
+  CameraPose scene_view;
+  scene_view.position = {0, 0, 5};
+  scene_view.near = 2.f;
+  scene_view.far = 100.f;
+  auto d = doc("[camera]\nlook_at = [0, 0, 5]\nfar = 1\n");  // far < the scene's near; look_at at its position
+  const CameraSpec spec = parse_camera_spec(*d->camera);     // nothing wrong without the scene
+  try {
+    make_camera_path(spec, scene_view);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_CONTAINS(e.what(), "camera.far: must be greater than near = 2 (got 1)");
+  }
+  auto all = doc("[camera]\nposition = [1, 1, 1]\nlook_at = [1, 1, 1]\nup = [0, 1, 0]\nfov = 40\nnear = 1\nfar = 9\n");
+  EXPECT_THROW(parse_camera_spec(*all->camera), InputError);  // takes nothing from the scene: checked whole
+  auto clip = doc("[camera]\nnear = 5\nfar = 1\n");
+  EXPECT_THROW(parse_camera_spec(*clip->camera), InputError);  // both given
+  auto orbit = doc("[camera]\ntype = \"orbit\"\nradius = 2\n");
+  const CameraSpec o = parse_camera_spec(*orbit->camera);
+  EXPECT_EQ(make_camera_path(o, scene_view)->at(0).near, 2.f);
+}
+
+TEST(CameraConfig, KeyframesGivenByADirectionLookOneMeanStepAhead) {
+  auto d = doc(R"(
+[camera]
+type = "keyframes"
+frames = 2
+[[camera.keyframes]]
+position = [0, 0, 0]
+forward = [0, 0, -2]
+[[camera.keyframes]]
+position = [3, 0, 4]
+look_at = [3, 0, 0]
+)");
+  const auto path = make_camera_path(parse_camera_spec(*d->camera));
+  const auto* kp = dynamic_cast<const KeyframePath*>(path.get());
+  ASSERT_NE(kp, nullptr);
+  EXPECT_EQ(kp->look_at_points()[0], glm::dvec3(0, 0, -5));  // one step of length 5 along -z
+  EXPECT_EQ(kp->look_at_points()[1], glm::dvec3(3, 0, 0));
 }
 
 // Every shipped config's [camera] section parses (scene files are not needed for that).
@@ -281,7 +317,7 @@ TEST(CameraConfig, ShippedConfigsParse) {
     const toml::table* cam = root["camera"].as_table();
     if (!cam) continue;
     ConfigTable t(*cam, "camera", entry.path().string());
-    const auto path = parse_camera_config(t);
+    const auto path = make_camera_path(parse_camera_spec(t));
     EXPECT_GE(path->frames(), 1);
     ++n;
   }

@@ -158,3 +158,29 @@ TEST(Config, OqKeysAreCheckedEvenWithoutTheOqMethod) {
 }
 }  // namespace
 }  // namespace oqbench
+
+namespace oqbench {
+namespace {
+// Every error of a config is found when it is read, before its scene is: the scene file here does
+// not exist, so a check made once it is loaded would report that instead (or nothing, here).
+TEST(Config, EveryErrorIsFoundBeforeTheSceneIsRead) {
+  const std::string missing = "[scene]\npath = \"does-not-exist/scene.obj\"\n";
+  // The error of `text` after the [scene] table: at line 4 of the file, naming `what`.
+  const auto expect_error = [&](const std::string& name, const std::string& text, const std::string& what) {
+    const std::string e = error_of(write_config(name, missing + text));
+    EXPECT_NE(e.find(name + ":4:"), std::string::npos) << e;
+    EXPECT_NE(e.find(what), std::string::npos) << e;
+  };
+  expect_error("c1.toml", "[camera]\nfvo = 30\n", ": camera.fvo: unknown key");
+  expect_error("c2.toml", "[camera]\nradius = 0\ntype = \"orbit\"\n", ": camera.radius: must be > 0");
+  expect_error("c3.toml", "[camera]\nradius = 1\n", ": camera.radius: unknown key");
+  expect_error("s1.toml", "[shading]\nmin_throughput = 2\n", ": shading.min_throughput:");
+  expect_error("s2.toml", "[shading.materials.glass]\nior = 0\n", ": shading.materials.glass.ior:");
+  expect_error("m.toml", "[run]\nmethods = [\"nope\"]\n", ": run.methods: unknown method 'nope'");
+  expect_error("g.toml", "[gl]\nbackend = \"vulkan\"\n", ": gl.backend:");
+  expect_error("o.toml", "[oq]\nsph_depth = 99\n", ": oq.sph_depth:");
+  const BenchConfig fine = load_config(write_config("fine.toml", missing + "[camera]\nfov = 30\n"), {});
+  EXPECT_EQ(fine.camera.view.fov, 30.f);
+}
+}  // namespace
+}  // namespace oqbench

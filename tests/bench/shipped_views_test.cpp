@@ -2,7 +2,7 @@
 // almost every primary ray of every checked frame hits geometry (an interior view), and the
 // Aila-Laine views need their frame mapping (without it Sibenik's views are above the roof).
 // Skipped when the scenes are not there.
-#include "bench/camera_config.hpp"
+#include "bench/camera_build.hpp"
 #include "bench/config.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/scene/obj_loader.hpp"
@@ -57,9 +57,7 @@ void check(const Shipped& s, const std::vector<std::string>& overrides = {}) {
   SCOPED_TRACE(s.config);
   const BenchConfig cfg = load_config(test::source_dir() / "configs" / s.config, overrides, test::shared_scenes_dir());
   OQ_REQUIRE_FILE(cfg.scene.resolved);
-  toml::table camera = cfg.camera;
-  ConfigTable reader(camera, "camera", cfg.file);
-  const auto path = parse_camera_config(reader);
+  const auto path = make_camera_path(cfg.camera);
   EXPECT_EQ(path->frames(), 50);
   EXPECT_EQ(cfg.render.width, 1024);
   EXPECT_EQ(cfg.render.height, 768);
@@ -82,9 +80,7 @@ TEST(ShippedViews, SibenikAilaLaineNeedsItsTranslation) {
   const BenchConfig cfg = load_config(test::source_dir() / "configs" / "sibenik-aila-laine.toml",
                                       {"camera.translate=[0.0, 0.0, 0.0]"}, test::shared_scenes_dir());
   OQ_REQUIRE_FILE(cfg.scene.resolved);
-  toml::table camera = cfg.camera;
-  ConfigTable reader(camera, "camera", cfg.file);
-  const auto path = parse_camera_config(reader);
+  const auto path = make_camera_path(cfg.camera);
   Traced& t = traced(cfg.scene.resolved);
   for (int f : kEveryView) EXPECT_LT(hit_fraction(t, path->at(f)), 0.8) << "frame " << f;
 }

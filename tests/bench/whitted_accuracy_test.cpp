@@ -1,8 +1,7 @@
 // Every Embree variant and the OQ method render the same Whitted image as the ground truth: on its own rays
 // (render_whitted) and on the shared rays of a setup caster, as the harness times them.
-#include "bench/camera_config.hpp"
+#include "bench/camera_build.hpp"
 #include "bench/config.hpp"
-#include "bench/config_table.hpp"
 #include "bench/metrics.hpp"
 #include "bench/scene_source.hpp"
 #include "reference/reference_casters.hpp"
@@ -41,9 +40,7 @@ Case from_config(const std::string& name, int width, int height) {
   Case k;
   k.scene = load_scene(c.scene);
   k.light = scene_light(c.scene, k.scene);
-  toml::table camera = c.camera;
-  ConfigTable t(camera, "camera", c.file);
-  k.pose = parse_camera_config(t, default_pose(c.scene, k.scene))->at(0);
+  k.pose = make_camera_path(c.camera, default_pose(c.scene, k.scene))->at(0);
   return k;
 }
 

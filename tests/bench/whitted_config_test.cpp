@@ -19,7 +19,9 @@ ShadingConfig parse(const std::string& text, const Scene& scene) {
   const toml::table* t = doc["shading"].as_table();
   const toml::table empty;
   ConfigTable table(t ? *t : empty, "shading", "test.toml");
-  return parse_shading_config(table, scene);
+  const ShadingConfig c = parse_shading_config(table);
+  check_shading_materials(c, scene);
+  return c;
 }
 
 std::string error_of(const std::string& text, const Scene& scene) {

@@ -65,9 +65,9 @@ std::vector<Keyframe> walk() {
   const float fov[] = {60, 70, 70, 40};
   for (std::size_t i = 0; i < 4; ++i) {
     k[i].time = double(i);
-    k[i].position = pos[i];
-    k[i].look_at = look[i];
-    k[i].fov_y_deg = fov[i];
+    k[i].view.position = pos[i];
+    k[i].view.look_at = look[i];
+    k[i].view.fov_y_deg = fov[i];
   }
   return k;
 }
@@ -77,9 +77,9 @@ TEST(KeyframePath, PassesThroughEveryKeyframeExactly) {
   const KeyframePath path(keys, 31);  // frames 0, 10, 20, 30 are the keyframes
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const CameraPose p = path.at(int(i) * 10);
-    EXPECT_EQ(p.position, glm::vec3(keys[i].position));
-    EXPECT_EQ(p.forward, glm::vec3(keys[i].look_at - keys[i].position));
-    EXPECT_EQ(p.fov_y_deg, keys[i].fov_y_deg);
+    EXPECT_EQ(p.position, glm::vec3(keys[i].view.position));
+    EXPECT_EQ(p.forward, glm::vec3(*keys[i].view.look_at - keys[i].view.position));
+    EXPECT_EQ(p.fov_y_deg, keys[i].view.fov_y_deg);
   }
 }
 
@@ -87,9 +87,9 @@ TEST(KeyframePath, HonoursGivenTimes) {
   std::vector<Keyframe> keys = walk();
   keys[1].time = 0.2;                 // the second keyframe early
   const KeyframePath path(keys, 16);  // frame f at time f / 5
-  EXPECT_EQ(path.at(1).position, glm::vec3(keys[1].position));
+  EXPECT_EQ(path.at(1).position, glm::vec3(keys[1].view.position));
   EXPECT_DOUBLE_EQ(path.time_of(1), 0.2);
-  EXPECT_EQ(path.at(15).position, glm::vec3(keys[3].position));
+  EXPECT_EQ(path.at(15).position, glm::vec3(keys[3].view.position));
 }
 
 TEST(KeyframePath, MovesContinuouslyWithContinuousVelocity) {
@@ -129,7 +129,7 @@ TEST(KeyframePath, FovDoesNotOvershoot) {
 
 TEST(KeyframePath, UpIsInterpolatedAndNormalised) {
   std::vector<Keyframe> keys = walk();
-  keys[3].up = {1, 1, 0};
+  keys[3].view.up = {1, 1, 0};
   const KeyframePath path(keys, 31);
   EXPECT_NEAR(glm::length(path.at(25).up), 1.f, 1e-6f);
   EXPECT_GT(path.at(25).up.x, 0.f);
@@ -140,11 +140,11 @@ TEST(KeyframePath, PansInPlace) {
   std::vector<Keyframe> keys(3);
   for (std::size_t i = 0; i < 3; ++i) {
     keys[i].time = double(i);
-    keys[i].position = {1, 2, 3};
+    keys[i].view.position = {1, 2, 3};
   }
-  keys[0].look_at = {5, 2, 3};
-  keys[1].look_at = {1, 2, -1};
-  keys[2].look_at = {-3, 2, 3};
+  keys[0].view.look_at = glm::dvec3(5, 2, 3);
+  keys[1].view.look_at = glm::dvec3(1, 2, -1);
+  keys[2].view.look_at = glm::dvec3(-3, 2, 3);
   const KeyframePath path(keys, 21);
   for (int f = 0; f < 21; ++f) {
     const CameraPose p = path.at(f);
@@ -160,7 +160,7 @@ TEST(KeyframePath, RejectsBadKeyframes) {
   keys[2].time = keys[1].time;
   EXPECT_THROW(KeyframePath(keys, 10), InputError);
   keys = walk();
-  keys[1].look_at = keys[1].position;
+  keys[1].view.look_at = keys[1].view.position;
   EXPECT_THROW(KeyframePath(keys, 10), InputError);
 }
 

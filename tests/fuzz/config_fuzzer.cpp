@@ -6,9 +6,8 @@
 // The config is written as c.toml in a scratch folder, which is also the scenes folder.
 // What must hold: either an oqbench::InputError, or a camera path whose every sampled frame has a
 // finite pose.
-#include "bench/camera_config.hpp"
+#include "bench/camera_build.hpp"
 #include "bench/config.hpp"
-#include "bench/config_table.hpp"
 #include "bench/ray_plan.hpp"
 #include "bench/scene_source.hpp"
 #include "bench/whitted_config.hpp"
@@ -31,9 +30,7 @@ using oqbench::fuzz::finite;
 
 void set_up(const oqbench::BenchConfig& config) {
   static const oqbench::Scene room = oqbench::make_default_room();
-  toml::table camera_table = config.camera;
-  oqbench::ConfigTable camera(camera_table, "camera", config.file, config.positions.get());
-  const auto path = oqbench::parse_camera_config(camera, oqbench::default_pose(config.scene, room));
+  const auto path = oqbench::make_camera_path(config.camera, oqbench::default_pose(config.scene, room));
   const int frames = path->frames();
   require(frames >= 1, "a path has a frame");
   for (int f : {0, frames / 2, frames - 1}) {
@@ -42,10 +39,8 @@ void set_up(const oqbench::BenchConfig& config) {
                 std::isfinite(pose.near) && std::isfinite(pose.far),
             "a finite pose");
   }
-  toml::table shading_table = config.shading;
-  oqbench::ConfigTable shading(shading_table, "shading", config.file, config.positions.get());
-  const oqbench::ShadingConfig sc = oqbench::parse_shading_config(shading, room);
-  const auto optics = oqbench::scene_optics(room, sc);
+  oqbench::check_shading_materials(config.shading, room);
+  const auto optics = oqbench::scene_optics(room, config.shading);
   (void)oqbench::make_ray_plan(room, optics, oqbench::scene_light(config.scene, room), config.run.ray_types,
                                config.run.ray_types_explicit, config.render.max_depth);
 }
