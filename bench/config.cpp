@@ -28,12 +28,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kSections = {"scene", "render", "camera", "run", "shading", "reference", "oq", "gl"};
-// run.ray_types: the ray types, and "frame", the OQ method's whole GPU frame.
-const std::vector<std::string> kRayTypes = [] {
-  std::vector<std::string> v = ray_type_names();
-  v.push_back("frame");
-  return v;
-}();
+const std::vector<std::string> kRayTypes = ray_type_names();
 
 toml::table parse_document(const std::string& text, const std::string& file) {
   try {
@@ -154,6 +149,7 @@ void read_run(ConfigTable& root, RunConfig& r) {
   r.methods = t->get_strings("methods", r.methods);
   r.ray_types_explicit = t->has("ray_types");
   r.ray_types = t->get_strings("ray_types", r.ray_types);
+  r.frame_path = t->get_bool("frame_path", r.frame_path);
   r.validate = t->get_bool("validate", r.validate);
   r.images = t->get_bool("images", r.images);
   r.image_frames = t->get_ints("image_frames", r.image_frames);
@@ -166,8 +162,11 @@ void read_run(ConfigTable& root, RunConfig& r) {
   for (const auto& m : r.methods)
     if (!contains(method_names(), m))
       t->fail("methods", fmt::format("unknown method '{}' (known: {})", m, fmt::join(method_names(), ", ")));
-  if (r.ray_types.empty()) t->fail("ray_types", "must name at least one ray type");
+  if (r.ray_types.empty() && !r.frame_path)
+    t->fail("ray_types", "must name at least one ray type (or set run.frame_path = true)");
   for (const auto& n : r.ray_types) {
+    if (n == "frame")
+      t->fail("ray_types", "'frame' is not a ray type: for the OQ method's whole frame set run.frame_path = true");
     if (!contains(kRayTypes, n))
       t->fail("ray_types", fmt::format("unknown ray type '{}' (known: {})", n, fmt::join(kRayTypes, ", ")));
   }

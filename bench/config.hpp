@@ -47,6 +47,10 @@ struct RunConfig {
   std::vector<std::string> methods = {"oq", "embree-single", "embree-packet16", "truth"};
   std::vector<std::string> ray_types = {"primary", "shadow", "reflection", "refraction"};
   bool ray_types_explicit = false;  // ray_types was given: types the scene cannot produce warn
+  // The OQ method's whole GPU frame (rasterized G-buffer, Phong, shadow rays built on the GPU and
+  // cast through its pairing, composite): its rows have ray_type "frame". Methods without a frame
+  // renderer have none.
+  bool frame_path = false;
   bool validate = true;
   bool images = false;
   std::vector<long long> image_frames = {0, -1};  // frames whose images are written; < 0 counts from the end

@@ -231,7 +231,7 @@ void BenchmarkRun::plan_rays() {
   width_ = std::max(1, int(std::lround(full_width_ * s)));
   height_ = std::max(1, int(std::lround(full_height_ * s)));
   reconstruction_ = config_.render.reconstruction == "nearest" ? Reconstruction::Nearest : Reconstruction::Bilinear;
-  want_frame_ = contains(config_.run.ray_types, "frame");
+  want_frame_ = config_.run.frame_path;
 
   check_shading_materials(config_.shading, scene_);
   const ShadingConfig& shading = config_.shading;

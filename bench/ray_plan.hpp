@@ -50,8 +50,7 @@ struct RayPlan {
   bool zero_rows(RayType t) const { return at(t).requested && !at(t).run; }
 };
 
-// `optics`: one per scene material (same index). `requested`: run.ray_types; names that are not
-// ray types (e.g. "frame", the OQ method's whole frame) are left to the harness.
+// `optics`: one per scene material (same index). `requested`: run.ray_types.
 // `explicit_request`: the names come from the
 // user (run.ray_types was set), so types the scene cannot produce are warned about. `light`:
 // nullopt when the scene has no point light.

@@ -48,6 +48,7 @@ toml::table resolved_config(const BenchConfig& c) {
                      {"run", toml::table{{"methods", strings(c.run.methods)},
                                          {"ray_types", strings(c.run.ray_types)},
                                          {"ray_types_explicit", c.run.ray_types_explicit},
+                                         {"frame_path", c.run.frame_path},
                                          {"validate", c.run.validate},
                                          {"images", c.run.images},
                                          {"image_frames", frames},

@@ -184,3 +184,26 @@ TEST(Config, EveryErrorIsFoundBeforeTheSceneIsRead) {
 }
 }  // namespace
 }  // namespace oqbench
+
+namespace oqbench {
+namespace {
+// The OQ method's whole frame is run.frame_path, not a ray type; alone it needs no ray type.
+TEST(Config, FramePathIsAKeyNotARayType) {
+  EXPECT_FALSE(load_config(write_config("fp0.toml", ""), {}).run.frame_path);
+  const BenchConfig c = load_config(write_config("fp1.toml", "[run]\nframe_path = true\n"), {});
+  EXPECT_TRUE(c.run.frame_path);
+  EXPECT_EQ(c.run.ray_types.size(), 4u);
+  const std::string e = error_of(write_config("fp2.toml", "[run]\nray_types = [\"primary\", \"frame\"]\n"));
+  EXPECT_NE(e.find("fp2.toml:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("run.ray_types: 'frame' is not a ray type"), std::string::npos) << e;
+  EXPECT_NE(e.find("run.frame_path = true"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+  const BenchConfig only = load_config(write_config("fp3.toml", "[run]\nray_types = []\nframe_path = true\n"), {});
+  EXPECT_TRUE(only.run.ray_types.empty());
+  EXPECT_NE(error_of(write_config("fp4.toml", "[run]\nray_types = []\n")).find("at least one ray type"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_config("fp5.toml", "[run]\nframe_path = 1\n")).find("run.frame_path: expected a boolean"),
+            std::string::npos);
+}
+}  // namespace
+}  // namespace oqbench

@@ -105,11 +105,6 @@ TEST(RayPlan, LightDepthAndUnusedMaterials) {
   grid.materials.push_back(glass);
   const RayPlan p = make_ray_plan(grid, optical_properties(grid), kLight, kAll, false, 3);
   EXPECT_FALSE(p.runs(RayType::refraction));
-
-  // "frame" (the OQ method's whole frame) is no ray type: left to the harness.
-  const RayPlan frame = make_ray_plan(s, optical_properties(s), kLight, {"frame"}, true, 3);
-  for (RayType t : kAllRayTypes) EXPECT_FALSE(frame.at(t).requested);
-  EXPECT_TRUE(frame.warnings.empty());
 }
 
 TEST(RayPlan, Table) {
