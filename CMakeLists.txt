@@ -82,6 +82,9 @@ oq_library(oq_camera renderer/camera
 # renderer/shading: materials for ray tracing (mirror, transparency, IOR), Fresnel, Snell, Phong
 oq_library(oq_shading renderer/shading
   PUBLIC oq_core)
+# renderer/plan: the ray plan, which ray types, G-buffer channels and passes a scene needs
+oq_library(oq_plan renderer/plan
+  PUBLIC oq_core oq_shading)
 # renderer/bvh: the SAH BVH shared by the ground truth and the OQ method
 oq_library(oq_bvh renderer/bvh
   PUBLIC oq_core)
@@ -104,7 +107,7 @@ oq_library(oq_reference reference
 # bench: configuration, run plan, frame loop, CSV/JSON output (everything but main())
 oq_library(oq_bench bench
   EXCLUDE bench/main.cpp
-  PUBLIC oq_core oq_scene oq_camera oq_shading oq_whitted oq_reference oq_method tomlplusplus::tomlplusplus
+  PUBLIC oq_core oq_scene oq_camera oq_shading oq_plan oq_whitted oq_reference oq_method tomlplusplus::tomlplusplus
   PRIVATE PkgConfig::OIIO TBB::tbb embree nlohmann_json::nlohmann_json)
 
 # git revision and build facts, for run.json

@@ -28,7 +28,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kSections = {"scene", "render", "camera", "run", "shading", "reference", "oq", "gl"};
-const std::vector<std::string> kRayTypes = ray_type_names();
 
 toml::table parse_document(const std::string& text, const std::string& file) {
   try {
@@ -148,7 +147,9 @@ void read_run(ConfigTable& root, RunConfig& r) {
   if (!t) return;
   r.methods = t->get_strings("methods", r.methods);
   r.ray_types_explicit = t->has("ray_types");
-  r.ray_types = t->get_strings("ray_types", r.ray_types);
+  std::vector<std::string> default_types;
+  for (RayType type : r.ray_types) default_types.emplace_back(ray_type_name(type));
+  const std::vector<std::string> ray_types = t->get_strings("ray_types", default_types);
   r.frame_path = t->get_bool("frame_path", r.frame_path);
   r.validate = t->get_bool("validate", r.validate);
   r.images = t->get_bool("images", r.images);
@@ -162,13 +163,16 @@ void read_run(ConfigTable& root, RunConfig& r) {
   for (const auto& m : r.methods)
     if (!contains(method_names(), m))
       t->fail("methods", fmt::format("unknown method '{}' (known: {})", m, fmt::join(method_names(), ", ")));
-  if (r.ray_types.empty() && !r.frame_path)
+  if (ray_types.empty() && !r.frame_path)
     t->fail("ray_types", "must name at least one ray type (or set run.frame_path = true)");
-  for (const auto& n : r.ray_types) {
+  r.ray_types.clear();
+  for (const auto& n : ray_types) {
     if (n == "frame")
       t->fail("ray_types", "'frame' is not a ray type: for the OQ method's whole frame set run.frame_path = true");
-    if (!contains(kRayTypes, n))
-      t->fail("ray_types", fmt::format("unknown ray type '{}' (known: {})", n, fmt::join(kRayTypes, ", ")));
+    const std::optional<RayType> type = ray_type_from_name(n);
+    if (!type)
+      t->fail("ray_types", fmt::format("unknown ray type '{}' (known: {})", n, fmt::join(ray_type_names(), ", ")));
+    r.ray_types.push_back(*type);
   }
 }
 

@@ -8,6 +8,7 @@
 #include "bench/config_site.hpp"
 #include "bench/whitted_config.hpp"
 #include "reference/reference_casters.hpp"
+#include "renderer/core/ray_type.hpp"
 #include "renderer/oq/oq_params.hpp"
 
 #include <glm/glm.hpp>
@@ -45,7 +46,7 @@ struct RenderConfig {
 
 struct RunConfig {
   std::vector<std::string> methods = {"oq", "embree-single", "embree-packet16", "truth"};
-  std::vector<std::string> ray_types = {"primary", "shadow", "reflection", "refraction"};
+  std::vector<RayType> ray_types = {RayType::primary, RayType::shadow, RayType::reflection, RayType::refraction};
   bool ray_types_explicit = false;  // ray_types was given: types the scene cannot produce warn
   // The OQ method's whole GPU frame (rasterized G-buffer, Phong, shadow rays built on the GPU and
   // cast through its pairing, composite): its rows have ray_type "frame". Methods without a frame

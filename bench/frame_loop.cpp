@@ -12,7 +12,7 @@
 #include "bench/method_registry.hpp"
 #include "bench/metrics.hpp"
 #include "bench/progress.hpp"
-#include "bench/ray_plan.hpp"
+#include "bench/ray_plan_table.hpp"
 #include "bench/run_metadata.hpp"
 #include "bench/run_resume.hpp"
 #include "bench/scene_source.hpp"

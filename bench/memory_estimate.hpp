@@ -5,7 +5,7 @@
 // the same). The model is linear in the scene's triangles and in pixels x ray sets, with constants
 // measured on this project's runs (docs/reliability.md, "Memory"); run.json records the estimate
 // next to the peak resident set it measured, and a test holds the two within a factor of two.
-#include "bench/ray_plan.hpp"
+#include "renderer/plan/ray_plan.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -18,6 +18,11 @@ toml::array strings(const std::vector<std::string>& v) {
   for (const auto& s : v) a.push_back(s);
   return a;
 }
+toml::array ray_type_strings(const std::vector<RayType>& v) {
+  toml::array a;
+  for (RayType t : v) a.push_back(std::string(ray_type_name(t)));
+  return a;
+}
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   std::tm tm{};
@@ -46,7 +51,7 @@ toml::table resolved_config(const BenchConfig& c) {
                                             {"reconstruction", c.render.reconstruction}}},
                      {"shading", section_as_given(c, "shading")},
                      {"run", toml::table{{"methods", strings(c.run.methods)},
-                                         {"ray_types", strings(c.run.ray_types)},
+                                         {"ray_types", ray_type_strings(c.run.ray_types)},
                                          {"ray_types_explicit", c.run.ray_types_explicit},
                                          {"frame_path", c.run.frame_path},
                                          {"validate", c.run.validate},

@@ -16,9 +16,9 @@
 //   direct = 1.0                      # weight of the surface's own Phong term, in [0, 1]
 #include "bench/config_site.hpp"
 #include "bench/config_table.hpp"
-#include "bench/ray_plan.hpp"
 #include "renderer/core/scene.hpp"
 #include "renderer/core/shading_params.hpp"
+#include "renderer/plan/ray_plan.hpp"
 #include "renderer/shading/optical_properties.hpp"
 #include "renderer/whitted/whitted_tracer.hpp"
 

@@ -3,6 +3,7 @@
 // shadow rays built on the GPU and cast through its pairing, composite). RayCaster::frame_renderer()
 // says whether a method is one: the frame loop asks instead of casting to a concrete type.
 #include "renderer/core/frame_stats.hpp"
+#include "renderer/core/gbuffer_channel.hpp"
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray_image.hpp"
 #include "renderer/core/rgb_image.hpp"
@@ -25,11 +26,10 @@ class FrameRenderer {
   // can be checked against the ground truth.
   virtual RayImage frame_shadow_rays() const = 0;
   virtual std::vector<std::uint8_t> frame_shadow_occluded() const = 0;
-  // The G-buffer channels the run's ray plan needs ("depth", "normal", "diffuse", "specular",
-  // "shininess", "mirror", "transparency", "ior"; bench/ray_plan.hpp), before the first frame: a
-  // frame renderer allocates and fills only those it supports of them. Without a call it models
-  // what the scene needs.
-  virtual void plan_gbuffer(const std::vector<std::string>& channels) = 0;
+  // The G-buffer channels the run's ray plan needs (renderer/plan/ray_plan.hpp), before the first
+  // frame: a frame renderer allocates and fills only those it supports of them. Without a call it
+  // models what the scene needs.
+  virtual void plan_gbuffer(const std::vector<GBufferChannel>& channels) = 0;
 };
 
 }  // namespace oqbench

@@ -239,9 +239,10 @@ RgbImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& li
   return image;
 }
 
-void OqMethod::plan_gbuffer(const std::vector<std::string>& channels) {
+void OqMethod::plan_gbuffer(const std::vector<GBufferChannel>& channels) {
   bool optical = false;
-  for (const auto& c : channels) optical = optical || c == "mirror" || c == "transparency" || c == "ior";
+  for (GBufferChannel c : channels)
+    optical = optical || c == GBufferChannel::mirror || c == GBufferChannel::transparency || c == GBufferChannel::ior;
   if (optical_planned_ != optical) frame_path_.reset();
   optical_planned_ = optical;
 }

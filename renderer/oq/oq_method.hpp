@@ -87,7 +87,7 @@ class OqMethod : public RayCaster, public FrameRenderer {
   std::vector<std::uint8_t> frame_shadow_occluded() const override;
   // The optical-properties channel only with "mirror", "transparency" or "ior" in `channels`
   // (without a plan: when the scene has mirrors).
-  void plan_gbuffer(const std::vector<std::string>& channels) override;
+  void plan_gbuffer(const std::vector<GBufferChannel>& channels) override;
   // GPU bytes of its GL objects by pool, live now ("gpu_<pool>_bytes", "gpu_total_bytes") and their
   // peak over the process ("gpu_peak_bytes"); renderer/gl/gpu_memory.hpp.
   std::map<std::string, double> memory_info() const override;

@@ -36,7 +36,8 @@ TEST(Config, DefaultsWhenEmpty) {
   EXPECT_EQ(c.render.height, 768);
   EXPECT_TRUE(c.run.validate);
   EXPECT_FALSE(c.run.images);
-  EXPECT_EQ(c.run.ray_types, (std::vector<std::string>{"primary", "shadow", "reflection", "refraction"}));
+  EXPECT_EQ(c.run.ray_types,
+            (std::vector<RayType>{RayType::primary, RayType::shadow, RayType::reflection, RayType::refraction}));
   EXPECT_FALSE(c.run.ray_types_explicit);
   EXPECT_EQ(c.render.max_depth, 3);
   EXPECT_EQ(c.name, "empty");

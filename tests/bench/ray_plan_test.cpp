@@ -1,5 +1,6 @@
 // "Model only what the scene needs": the ray types a run casts and why the others are not cast.
-#include "bench/ray_plan.hpp"
+#include "renderer/plan/ray_plan.hpp"
+#include "bench/ray_plan_table.hpp"
 #include "bench/whitted_config.hpp"
 
 #include "reference/reference_casters.hpp"
@@ -12,7 +13,7 @@
 namespace oqbench {
 namespace {
 
-const std::vector<std::string> kAll = {"primary", "shadow", "reflection", "refraction"};
+const std::vector<RayType> kAll(kAllRayTypes.begin(), kAllRayTypes.end());
 const glm::vec3 kLight(0.f, 2.f, 0.f);
 
 Scene room() {
@@ -21,7 +22,8 @@ Scene room() {
   return make_default_room(p);
 }
 
-bool has(const std::vector<std::string>& v, const std::string& s) {
+template <class T>
+bool has(const std::vector<T>& v, const T& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }
 
@@ -37,12 +39,14 @@ TEST(RayPlan, DefaultRoomNeedsEverything) {
   EXPECT_EQ(plan.at(RayType::reflection).last_bounce, 2);
   EXPECT_EQ(plan.at(RayType::shadow).first_bounce, 0);
   EXPECT_EQ(plan.at(RayType::shadow).last_bounce, 3);
-  EXPECT_TRUE(has(plan.at(RayType::reflection).sources, "mirror"));
-  EXPECT_TRUE(has(plan.at(RayType::reflection).sources, "glass"));
+  EXPECT_TRUE(has(plan.at(RayType::reflection).sources, std::string("mirror")));
+  EXPECT_TRUE(has(plan.at(RayType::reflection).sources, std::string("glass")));
   EXPECT_EQ(plan.at(RayType::refraction).sources, std::vector<std::string>{"glass"});
-  for (const char* c : {"depth", "normal", "diffuse", "mirror", "transparency", "ior"})
-    EXPECT_TRUE(has(plan.gbuffer_channels, c)) << c;
-  for (const char* p : {"gbuffer", "shading", "ray_init", "composite"}) EXPECT_TRUE(has(plan.passes, p)) << p;
+  using C = GBufferChannel;
+  for (C c : {C::depth, C::normal, C::diffuse, C::mirror, C::transparency, C::ior})
+    EXPECT_TRUE(has(plan.gbuffer_channels, c)) << gbuffer_channel_name(c);
+  for (RenderPass p : {RenderPass::gbuffer, RenderPass::shading, RenderPass::ray_init, RenderPass::composite})
+    EXPECT_TRUE(has(plan.passes, p)) << render_pass_name(p);
   EXPECT_TRUE(plan.warnings.empty());
 }
 
@@ -55,10 +59,10 @@ TEST(RayPlan, NoGlassNoRefractionNoMirrorNoReflection) {
   EXPECT_FALSE(plan.runs(RayType::refraction));
   EXPECT_NE(plan.at(RayType::reflection).reason.find("no material with mirror weight"), std::string::npos);
   EXPECT_NE(plan.at(RayType::refraction).reason.find("no transparent material"), std::string::npos);
-  EXPECT_FALSE(has(plan.gbuffer_channels, "transparency"));
-  EXPECT_FALSE(has(plan.gbuffer_channels, "mirror"));
-  EXPECT_FALSE(has(plan.passes, "composite"));
-  EXPECT_TRUE(has(plan.passes, "ray_init"));  // shadow rays
+  EXPECT_FALSE(has(plan.gbuffer_channels, GBufferChannel::transparency));
+  EXPECT_FALSE(has(plan.gbuffer_channels, GBufferChannel::mirror));
+  EXPECT_FALSE(has(plan.passes, RenderPass::composite));
+  EXPECT_TRUE(has(plan.passes, RenderPass::ray_init));  // shadow rays
   EXPECT_TRUE(plan.warnings.empty()) << "the default list is no explicit request";
 
   // A mirror but no glass: reflection only.
@@ -68,13 +72,14 @@ TEST(RayPlan, NoGlassNoRefractionNoMirrorNoReflection) {
   const RayPlan m = make_ray_plan(mirror, optical_properties(mirror), kLight, kAll, false, 3);
   EXPECT_TRUE(m.runs(RayType::reflection));
   EXPECT_FALSE(m.runs(RayType::refraction));
-  EXPECT_TRUE(has(m.gbuffer_channels, "mirror"));
-  EXPECT_FALSE(has(m.gbuffer_channels, "ior"));
+  EXPECT_TRUE(has(m.gbuffer_channels, GBufferChannel::mirror));
+  EXPECT_FALSE(has(m.gbuffer_channels, GBufferChannel::ior));
 }
 
 TEST(RayPlan, ExplicitRequestsTheSceneCannotServeAreWarnedAbout) {
   const Scene grid = make_grid_scene(2);
-  const RayPlan plan = make_ray_plan(grid, optical_properties(grid), kLight, {"primary", "refraction"}, true, 3);
+  const RayPlan plan = make_ray_plan(grid, optical_properties(grid), kLight,
+                                     std::vector<RayType>{RayType::primary, RayType::refraction}, true, 3);
   ASSERT_EQ(plan.warnings.size(), 1u);
   EXPECT_NE(plan.warnings[0].find("'refraction'"), std::string::npos) << plan.warnings[0];
   EXPECT_NE(plan.warnings[0].find("0 rays"), std::string::npos) << plan.warnings[0];
@@ -116,6 +121,15 @@ TEST(RayPlan, Table) {
   EXPECT_EQ(t["ray_types"]["refraction"]["run"].value<bool>(), false);
   EXPECT_NE(t["ray_types"]["refraction"]["reason"].value<std::string>()->find("transparent"), std::string::npos);
   EXPECT_EQ(t["ray_types"]["shadow"]["bounces"][1].value<int64_t>(), 2);
+  // run.json spells the channels and passes as it always has.
+  const toml::table room_table =
+      ray_plan_table(make_ray_plan(room(), optical_properties(room()), kLight, kAll, false, 3));
+  std::vector<std::string> channels, passes;
+  for (const auto& c : *room_table["gbuffer_channels"].as_array()) channels.push_back(*c.value<std::string>());
+  for (const auto& p : *room_table["passes"].as_array()) passes.push_back(*p.value<std::string>());
+  EXPECT_EQ(channels, (std::vector<std::string>{"depth", "normal", "diffuse", "specular", "shininess", "mirror",
+                                                "transparency", "ior"}));
+  EXPECT_EQ(passes, (std::vector<std::string>{"gbuffer", "shading", "ray_init", "composite"}));
 }
 
 // A scene without glass does no refraction work at all: the tree has no refraction set.

@@ -8,11 +8,11 @@
 // finite pose.
 #include "bench/camera_build.hpp"
 #include "bench/config.hpp"
-#include "bench/ray_plan.hpp"
 #include "bench/scene_source.hpp"
 #include "bench/whitted_config.hpp"
 #include "fuzz/fuzz_support.hpp"
 #include "renderer/core/errors.hpp"
+#include "renderer/plan/ray_plan.hpp"
 #include "renderer/scene/default_room.hpp"
 
 #include <cmath>

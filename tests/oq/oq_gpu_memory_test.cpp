@@ -11,7 +11,8 @@
 namespace oqbench::oq {
 namespace {
 
-const std::vector<std::string> kPhong = {"depth", "normal", "diffuse", "specular", "shininess"};
+const std::vector<GBufferChannel> kPhong = {GBufferChannel::depth, GBufferChannel::normal, GBufferChannel::diffuse,
+                                            GBufferChannel::specular, GBufferChannel::shininess};
 
 Scene with_mirror() {
   Scene s = make_box_room(4.f);
@@ -26,7 +27,7 @@ struct FrameBytes {
   int reflections;
 };
 
-FrameBytes frame_bytes(const Scene& scene, const std::vector<std::string>* plan, int w, int h) {
+FrameBytes frame_bytes(const Scene& scene, const std::vector<GBufferChannel>* plan, int w, int h) {
   const GpuBytes before = gpu_bytes();
   OqParams p = test::small_params();
   p.frame_reflections = 1;
@@ -59,8 +60,8 @@ TEST(OqGpuMemory, ASceneWithoutMirrorsOrGlassGetsNoneOfTheirChannelsOrTargets) {
   // Bounce-0 shadow rays only: origin and direction RGBA32F.
   EXPECT_EQ(plain.rays, std::uint64_t(w * h) * 32u);
 
-  std::vector<std::string> mirror_plan = kPhong;
-  mirror_plan.push_back("mirror");
+  std::vector<GBufferChannel> mirror_plan = kPhong;
+  mirror_plan.push_back(GBufferChannel::mirror);
   const FrameBytes mirror = frame_bytes(with_mirror(), &mirror_plan, w, h);
   EXPECT_TRUE(mirror.optical);
   EXPECT_EQ(mirror.reflections, 1);

@@ -2,18 +2,18 @@
 // "Model only what the scene needs": from the scene's materials (those some triangle uses), its
 // point light, the requested ray types and the recursion depth, which ray types a run casts, which
 // G-buffer channels and passes they need, and why each other ray type does not run.
+#include "renderer/core/gbuffer_channel.hpp"
 #include "renderer/core/ray_type.hpp"
 #include "renderer/core/scene.hpp"
+#include "renderer/plan/render_pass.hpp"
 #include "renderer/shading/optical_properties.hpp"
 
-#include <toml++/toml.h>
 #include <glm/glm.hpp>
 
 #include <array>
 #include <optional>
 #include <span>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace oqbench {
@@ -33,13 +33,12 @@ struct RayTypePlan {
 struct RayPlan {
   int max_depth = 0;
   std::array<RayTypePlan, 4> types;  // in kAllRayTypes order
-  // G-buffer channels a rasterizing method needs: "depth", "normal", "diffuse", "specular",
-  // "shininess" always (Phong), "mirror" with reflection rays, "transparency" and "ior" with
+  // G-buffer channels a rasterizing method needs: depth, normal, diffuse, specular, shininess
+  // always (Phong), mirror with reflection rays, transparency and ior with refraction rays.
+  std::vector<GBufferChannel> gbuffer_channels;
+  // Passes: gbuffer, shading; ray_init with any secondary ray type; composite with reflection or
   // refraction rays.
-  std::vector<std::string> gbuffer_channels;
-  // Passes (FrameStats pass names): "gbuffer", "shading"; "ray_init" with any secondary ray type;
-  // "composite" with reflection or refraction rays.
-  std::vector<std::string> passes;
+  std::vector<RenderPass> passes;
   // One line per ray type asked for explicitly that the scene cannot produce; its rows are to
   // show 0 rays.
   std::vector<std::string> warnings;
@@ -51,15 +50,10 @@ struct RayPlan {
 };
 
 // `optics`: one per scene material (same index). `requested`: run.ray_types.
-// `explicit_request`: the names come from the
-// user (run.ray_types was set), so types the scene cannot produce are warned about. `light`:
-// nullopt when the scene has no point light.
+// `explicit_request`: the types come from the user (run.ray_types was set), so types the scene
+// cannot produce are warned about. `light`: nullopt when the scene has no point light.
 RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> optics,
-                      const std::optional<glm::vec3>& light, const std::vector<std::string>& requested,
-                      bool explicit_request, int max_depth);
-
-// The plan for run.json: {max_depth, gbuffer_channels, passes, warnings,
-//   ray_types: {<type>: {run, requested, producible, bounces: [first, last], reason, sources}}}.
-toml::table ray_plan_table(const RayPlan& plan);
+                      const std::optional<glm::vec3>& light, std::span<const RayType> requested, bool explicit_request,
+                      int max_depth);
 
 }  // namespace oqbench
