@@ -109,6 +109,9 @@ oq_library(oq_bench bench
   EXCLUDE bench/main.cpp
   PUBLIC oq_core oq_scene oq_camera oq_shading oq_plan oq_whitted oq_reference oq_method tomlplusplus::tomlplusplus
   PRIVATE PkgConfig::OIIO TBB::tbb embree nlohmann_json::nlohmann_json)
+# bench/run: the run's parts (set-up, frame loop, ground truth, scoring, output), in oq_bench too
+file(GLOB OQ_BENCH_RUN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/run/*.cpp)
+target_sources(oq_bench PRIVATE ${OQ_BENCH_RUN_SOURCES})
 
 # git revision and build facts, for run.json
 add_custom_target(oq_build_info

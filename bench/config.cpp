@@ -138,7 +138,11 @@ void read_render(ConfigTable& root, RenderConfig& r) {
   r.ray_offset_scale = float(offset);
   r.resolution_scale = t->get_double("resolution_scale", r.resolution_scale);
   if (!(r.resolution_scale > 0.0 && r.resolution_scale <= 1.0)) t->fail("resolution_scale", "must be within (0, 1]");
-  r.reconstruction = t->get_choice("reconstruction", r.reconstruction, {"nearest", "bilinear"});
+  const std::string reconstruction =
+      t->get_choice("reconstruction", reconstruction_name(r.reconstruction),
+                    {reconstruction_name(Reconstruction::Nearest), reconstruction_name(Reconstruction::Bilinear)});
+  r.reconstruction = reconstruction == reconstruction_name(Reconstruction::Nearest) ? Reconstruction::Nearest
+                                                                                    : Reconstruction::Bilinear;
   t->finish();
 }
 

@@ -6,6 +6,7 @@
 // (bench/camera_build.hpp) and the material names of [shading.materials].
 #include "bench/camera_spec.hpp"
 #include "bench/config_site.hpp"
+#include "bench/reconstruction.hpp"
 #include "bench/whitted_config.hpp"
 #include "reference/reference_casters.hpp"
 #include "renderer/core/ray_type.hpp"
@@ -41,7 +42,7 @@ struct RenderConfig {
   // resolution ("nearest" | "bilinear").
   float ray_offset_scale = 1.f;
   double resolution_scale = 1.0;
-  std::string reconstruction = "bilinear";
+  Reconstruction reconstruction = Reconstruction::Bilinear;
 };
 
 struct RunConfig {

@@ -1,6 +1,7 @@
 #include "bench/embree_loop.hpp"
 
 #include "bench/camera_build.hpp"
+#include "bench/run/run_setup.hpp"
 #include "bench/scene_source.hpp"
 #include "reference/embree_device.hpp"
 #include "reference/embree_scene.hpp"
@@ -76,9 +77,9 @@ EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repe
   const EmbreeScene embree(scene, config.reference.embree_robust, embree_device(config.reference.embree_isa));
 
   EmbreeLoopResult r;
-  const double s = config.render.resolution_scale;
-  r.width = std::max(1, int(std::lround(config.render.width * s)));
-  r.height = std::max(1, int(std::lround(config.render.height * s)));
+  const Resolution cast = cast_resolution(config.render);
+  r.width = cast.width;
+  r.height = cast.height;
   r.rays_per_frame = std::uint64_t(r.width) * std::uint64_t(r.height);
   std::vector<float> t(r.rays_per_frame);
   std::vector<unsigned> prim(r.rays_per_frame);

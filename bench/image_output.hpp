@@ -1,5 +1,6 @@
 #pragma once
 // Writes shaded frames through OpenImageIO: PNG (8-bit sRGB) and EXR (linear float).
+#include "bench/reconstruction.hpp"
 #include "renderer/whitted/direct_shading.hpp"
 
 #include <filesystem>
@@ -13,7 +14,6 @@ RgbImage side_by_side(const RgbImage& left, const RgbImage& right);
 
 // `image` resampled to width x height (OpenImageIO's ImageBufAlgo::resample, the image windows
 // mapped onto each other): nearest pixel, or bilinear. The image itself when the sizes are equal.
-enum class Reconstruction { Nearest, Bilinear };
 RgbImage resample_image(const RgbImage& image, int width, int height, Reconstruction how);
 
 }  // namespace oqbench

@@ -1,8 +1,8 @@
 // oqbench: the command line. See README.md ("Usage", exit codes) and `oqbench --help`.
 #include "bench/config.hpp"
 #include "bench/embree_loop.hpp"
-#include "bench/frame_loop.hpp"
 #include "bench/method_registry.hpp"
+#include "bench/run/run_benchmark.hpp"
 #include "bench/run_resume.hpp"
 #include "renderer/core/errors.hpp"
 

@@ -48,7 +48,7 @@ toml::table resolved_config(const BenchConfig& c) {
                                             {"max_depth", c.render.max_depth},
                                             {"ray_offset_scale", double(c.render.ray_offset_scale)},
                                             {"resolution_scale", c.render.resolution_scale},
-                                            {"reconstruction", c.render.reconstruction}}},
+                                            {"reconstruction", reconstruction_name(c.render.reconstruction)}}},
                      {"shading", section_as_given(c, "shading")},
                      {"run", toml::table{{"methods", strings(c.run.methods)},
                                          {"ray_types", ray_type_strings(c.run.ray_types)},

@@ -75,7 +75,7 @@ TEST(Config, ApproximateRenderSettingsAndTheReference) {
   const BenchConfig d = load_config(write_config("empty.toml", ""), {});
   EXPECT_EQ(d.render.ray_offset_scale, 1.f);
   EXPECT_EQ(d.render.resolution_scale, 1.0);
-  EXPECT_EQ(d.render.reconstruction, "bilinear");
+  EXPECT_EQ(d.render.reconstruction, Reconstruction::Bilinear);
   EXPECT_TRUE(d.run.deep_reference);
   EXPECT_EQ(d.run.reference_depth, 8);
   const BenchConfig c = load_config(write_config("approx.toml", R"([render]
@@ -89,7 +89,7 @@ reference_depth = 12
                                     {});
   EXPECT_EQ(c.render.ray_offset_scale, 0.f);
   EXPECT_EQ(c.render.resolution_scale, 0.5);
-  EXPECT_EQ(c.render.reconstruction, "nearest");
+  EXPECT_EQ(c.render.reconstruction, Reconstruction::Nearest);
   EXPECT_FALSE(c.run.deep_reference);
   EXPECT_EQ(c.run.reference_depth, 12);
   EXPECT_NE(error_of(write_config("o.toml", "[render]\nray_offset_scale = -1\n")).find("render.ray_offset_scale"),
