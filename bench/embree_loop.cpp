@@ -1,7 +1,7 @@
 #include "bench/embree_loop.hpp"
 
-#include "bench/camera_config.hpp"
-#include "bench/config_table.hpp"
+#include "bench/camera_build.hpp"
+#include "bench/run/run_setup.hpp"
 #include "bench/scene_source.hpp"
 #include "reference/embree_loop_kernel.hpp"
 #include "renderer/core/pinhole_camera.hpp"
@@ -16,15 +16,12 @@ namespace oqbench {
 
 EmbreeLoopResult run_embree_loop(const BenchConfig& config, int frames, int repeat, double idle_ms) {
   const Scene scene = load_scene(config.scene);
-  toml::table camera_table = config.camera;
-  ConfigTable camera_reader(camera_table, "camera", config.file, config.positions.get());
-  const auto path = parse_camera_config(camera_reader, default_pose(config.scene, scene));
-  check_camera_range(*path, config_location(config.file, config.positions.get(), "camera"));
+  const auto path = make_camera_path(config.camera, default_pose(config.scene, scene));
 
   EmbreeLoopResult r;
-  const double s = config.render.resolution_scale;
-  r.width = std::max(1, int(std::lround(config.render.width * s)));
-  r.height = std::max(1, int(std::lround(config.render.height * s)));
+  const Resolution cast = cast_resolution(config.render);
+  r.width = cast.width;
+  r.height = cast.height;
   r.rays_per_frame = std::uint64_t(r.width) * std::uint64_t(r.height);
   EmbreeLoopKernel kernel(scene, config.reference.embree_robust, config.reference.embree_isa, r.width, r.height);
   const int n = frames > 0 ? std::min(frames, path->frames()) : path->frames();

@@ -1,5 +1,6 @@
 #pragma once
 // Writes shaded frames through OpenImageIO: PNG (8-bit sRGB) and EXR (linear float).
+#include "bench/reconstruction.hpp"
 #include "renderer/whitted/direct_shading.hpp"
 
 #include <filesystem>
@@ -11,7 +12,6 @@ void write_image(const RgbImage& image, const std::filesystem::path& base);
 
 // `image` resampled to width x height (OpenImageIO's ImageBufAlgo::resample, the image windows
 // mapped onto each other): nearest pixel, or bilinear. The image itself when the sizes are equal.
-enum class Reconstruction { Nearest, Bilinear };
 RgbImage resample_image(const RgbImage& image, int width, int height, Reconstruction how);
 
 }  // namespace oqbench

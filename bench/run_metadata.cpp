@@ -18,6 +18,11 @@ toml::array strings(const std::vector<std::string>& v) {
   for (const auto& s : v) a.push_back(s);
   return a;
 }
+toml::array ray_type_strings(const std::vector<RayType>& v) {
+  toml::array a;
+  for (RayType t : v) a.push_back(std::string(ray_type_name(t)));
+  return a;
+}
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   std::tm tm{};
@@ -43,11 +48,12 @@ toml::table resolved_config(const BenchConfig& c) {
                                             {"max_depth", c.render.max_depth},
                                             {"ray_offset_scale", double(c.render.ray_offset_scale)},
                                             {"resolution_scale", c.render.resolution_scale},
-                                            {"reconstruction", c.render.reconstruction}}},
-                     {"shading", c.shading},
+                                            {"reconstruction", reconstruction_name(c.render.reconstruction)}}},
+                     {"shading", section_as_given(c, "shading")},
                      {"run", toml::table{{"methods", strings(c.run.methods)},
-                                         {"ray_types", strings(c.run.ray_types)},
+                                         {"ray_types", ray_type_strings(c.run.ray_types)},
                                          {"ray_types_explicit", c.run.ray_types_explicit},
+                                         {"frame_path", c.run.frame_path},
                                          {"validate", c.run.validate},
                                          {"images", c.run.images},
                                          {"image_frames", frames},
@@ -57,9 +63,9 @@ toml::table resolved_config(const BenchConfig& c) {
                      {"reference", toml::table{{"embree_robust", c.reference.embree_robust},
                                                {"embree_isa", c.reference.embree_isa},
                                                {"truth_max_leaf_triangles", c.reference.truth_bvh.max_leaf_triangles}}},
-                     {"camera", c.camera},
-                     {"oq", c.oq},
-                     {"gl", c.gl},
+                     {"camera", section_as_given(c, "camera")},
+                     {"oq", section_as_given(c, "oq")},
+                     {"gl", section_as_given(c, "gl")},
                      {"input", c.input}};
 }
 

@@ -8,7 +8,7 @@
 // frames (the OQ method's query-pair hierarchies: replaying the same casts rebuilds them exactly,
 // with the same re-query random sequence), and the run goes on from frame frames_done.
 #include "bench/config.hpp"
-#include "bench/frame_loop.hpp"
+#include "bench/run/run_benchmark.hpp"
 
 #include <toml++/toml.h>
 

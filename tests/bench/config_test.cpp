@@ -36,7 +36,8 @@ TEST(Config, DefaultsWhenEmpty) {
   EXPECT_EQ(c.render.height, 768);
   EXPECT_TRUE(c.run.validate);
   EXPECT_FALSE(c.run.images);
-  EXPECT_EQ(c.run.ray_types, (std::vector<std::string>{"primary", "shadow", "reflection", "refraction"}));
+  EXPECT_EQ(c.run.ray_types,
+            (std::vector<RayType>{RayType::primary, RayType::shadow, RayType::reflection, RayType::refraction}));
   EXPECT_FALSE(c.run.ray_types_explicit);
   EXPECT_EQ(c.render.max_depth, 3);
   EXPECT_EQ(c.name, "empty");
@@ -74,7 +75,7 @@ TEST(Config, ApproximateRenderSettingsAndTheReference) {
   const BenchConfig d = load_config(write_config("empty.toml", ""), {});
   EXPECT_EQ(d.render.ray_offset_scale, 1.f);
   EXPECT_EQ(d.render.resolution_scale, 1.0);
-  EXPECT_EQ(d.render.reconstruction, "bilinear");
+  EXPECT_EQ(d.render.reconstruction, Reconstruction::Bilinear);
   EXPECT_TRUE(d.run.deep_reference);
   EXPECT_EQ(d.run.reference_depth, 8);
   const BenchConfig c = load_config(write_config("approx.toml", R"([render]
@@ -88,7 +89,7 @@ reference_depth = 12
                                     {});
   EXPECT_EQ(c.render.ray_offset_scale, 0.f);
   EXPECT_EQ(c.render.resolution_scale, 0.5);
-  EXPECT_EQ(c.render.reconstruction, "nearest");
+  EXPECT_EQ(c.render.reconstruction, Reconstruction::Nearest);
   EXPECT_FALSE(c.run.deep_reference);
   EXPECT_EQ(c.run.reference_depth, 12);
   EXPECT_NE(error_of(write_config("o.toml", "[render]\nray_offset_scale = -1\n")).find("render.ray_offset_scale"),
@@ -155,6 +156,55 @@ TEST(Config, ReferenceSection) {
 TEST(Config, OqKeysAreCheckedEvenWithoutTheOqMethod) {
   const std::string e = error_of(write_config("oqk.toml", "[run]\nmethods = [\"truth\"]\n[oq]\nsph_dpth = 3\n"));
   EXPECT_NE(e.find("oq.sph_dpth"), std::string::npos) << e;
+}
+}  // namespace
+}  // namespace oqbench
+
+namespace oqbench {
+namespace {
+// Every error of a config is found when it is read, before its scene is: the scene file here does
+// not exist, so a check made once it is loaded would report that instead (or nothing, here).
+TEST(Config, EveryErrorIsFoundBeforeTheSceneIsRead) {
+  const std::string missing = "[scene]\npath = \"does-not-exist/scene.obj\"\n";
+  // The error of `text` after the [scene] table: at line 4 of the file, naming `what`.
+  const auto expect_error = [&](const std::string& name, const std::string& text, const std::string& what) {
+    const std::string e = error_of(write_config(name, missing + text));
+    EXPECT_NE(e.find(name + ":4:"), std::string::npos) << e;
+    EXPECT_NE(e.find(what), std::string::npos) << e;
+  };
+  expect_error("c1.toml", "[camera]\nfvo = 30\n", ": camera.fvo: unknown key");
+  expect_error("c2.toml", "[camera]\nradius = 0\ntype = \"orbit\"\n", ": camera.radius: must be > 0");
+  expect_error("c3.toml", "[camera]\nradius = 1\n", ": camera.radius: unknown key");
+  expect_error("s1.toml", "[shading]\nmin_throughput = 2\n", ": shading.min_throughput:");
+  expect_error("s2.toml", "[shading.materials.glass]\nior = 0\n", ": shading.materials.glass.ior:");
+  expect_error("m.toml", "[run]\nmethods = [\"nope\"]\n", ": run.methods: unknown method 'nope'");
+  expect_error("g.toml", "[gl]\nbackend = \"vulkan\"\n", ": gl.backend:");
+  expect_error("o.toml", "[oq]\nsph_depth = 99\n", ": oq.sph_depth:");
+  const BenchConfig fine = load_config(write_config("fine.toml", missing + "[camera]\nfov = 30\n"), {});
+  EXPECT_EQ(fine.camera.view.fov, 30.f);
+}
+}  // namespace
+}  // namespace oqbench
+
+namespace oqbench {
+namespace {
+// The OQ method's whole frame is run.frame_path, not a ray type; alone it needs no ray type.
+TEST(Config, FramePathIsAKeyNotARayType) {
+  EXPECT_FALSE(load_config(write_config("fp0.toml", ""), {}).run.frame_path);
+  const BenchConfig c = load_config(write_config("fp1.toml", "[run]\nframe_path = true\n"), {});
+  EXPECT_TRUE(c.run.frame_path);
+  EXPECT_EQ(c.run.ray_types.size(), 4u);
+  const std::string e = error_of(write_config("fp2.toml", "[run]\nray_types = [\"primary\", \"frame\"]\n"));
+  EXPECT_NE(e.find("fp2.toml:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("run.ray_types: 'frame' is not a ray type"), std::string::npos) << e;
+  EXPECT_NE(e.find("run.frame_path = true"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+  const BenchConfig only = load_config(write_config("fp3.toml", "[run]\nray_types = []\nframe_path = true\n"), {});
+  EXPECT_TRUE(only.run.ray_types.empty());
+  EXPECT_NE(error_of(write_config("fp4.toml", "[run]\nray_types = []\n")).find("at least one ray type"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_config("fp5.toml", "[run]\nframe_path = 1\n")).find("run.frame_path: expected a boolean"),
+            std::string::npos);
 }
 }  // namespace
 }  // namespace oqbench

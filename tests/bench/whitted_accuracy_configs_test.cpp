@@ -1,8 +1,7 @@
 // The Whitted accuracy tests (tests/whitted/whitted_accuracy.hpp) on the views of the shipped Cornell
 // box configs, read as oqbench reads them (bench's config, [camera] and [scene] readers).
-#include "bench/camera_config.hpp"
+#include "bench/camera_build.hpp"
 #include "bench/config.hpp"
-#include "bench/config_table.hpp"
 #include "bench/scene_source.hpp"
 #include "test_support.hpp"
 #include "whitted/whitted_accuracy.hpp"
@@ -22,9 +21,7 @@ Case from_config(const std::string& name, int width, int height) {
   Case k;
   k.scene = load_scene(c.scene);
   k.light = scene_light(c.scene, k.scene);
-  toml::table camera = c.camera;
-  ConfigTable t(camera, "camera", c.file);
-  k.pose = parse_camera_config(t, default_pose(c.scene, k.scene))->at(0);
+  k.pose = make_camera_path(c.camera, default_pose(c.scene, k.scene))->at(0);
   return k;
 }
 

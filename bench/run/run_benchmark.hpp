@@ -2,7 +2,16 @@
 // The run: load the scene, build every method once, then for each frame of the camera path cast
 // each requested ray type with each method on the same rays, compare with the ground truth, and
 // append the rows to frames.csv (flushed frame by frame). run.json is written at the start and
-// rewritten at the end (or when the run is interrupted or fails).
+// rewritten at the end (or when the run is interrupted or fails). Its parts, in bench/run/:
+//   run_setup      what the run casts: scene, camera path, resolutions, ray plan, tracer parameters
+//   memory_check   the estimate against the memory available, before anything is written
+//   run_methods    the methods built, the validating truth and the setup tracer
+//   frame_loop     frame by frame: the shared rays, truth, every method's rows, frames.csv
+//   method_rows    one method's rows of a frame
+//   ground_truth   truth's answers and images for a camera pose, and the run's reference
+//   row_scoring    a row against truth and the reference
+//   image_files    the images' names and files
+//   run_totals     the per-(method, ray type, bounce) sums for run.json's summary and stdout
 #include "bench/config.hpp"
 
 #include <atomic>
