@@ -61,7 +61,7 @@ TRADEOFF_POINTS = (
 PRESETS = {
     "tradeoff": {
         "points": TRADEOFF_POINTS,
-        "set": ['run.methods=["oq","embree-packet16"]', 'run.ray_types=["primary","shadow","frame"]',
+        "set": ['run.methods=["oq","embree-packet16"]', 'run.ray_types=["primary","shadow"]', "run.frame_path=true",
                 'run.images=true', 'run.image_frames=[-1]'],
     },
     "thesis-figures": {

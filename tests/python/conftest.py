@@ -69,7 +69,7 @@ SCENES = pathlib.Path(os.environ.get("OQBENCH_SCENES") or ROOT.parent / "shared"
 SCENE_FILES = ("conference/conference.obj.xz", "cornell_box/CornellBox-Mirror.obj", "cornell_box/CornellBox-Sphere.obj",
                "cornell_box/CornellBox-Water.obj", "sibenik/sibenik.obj")
 TINY_W, TINY_H = 32, 24
-ALL_RAY_TYPES = '["primary","shadow","reflection","refraction","frame"]'
+ALL_RAY_TYPES = '["primary","shadow","reflection","refraction"]'
 EMBREE_ALL = ["embree-single", "embree-packet4", "embree-packet8", "embree-packet16"]
 # Every shipped config (configs/*.toml) at a tiny size: name -> (config, frames, methods). The
 # signature cameras show each of their 5 views for frames / 5 frames, so they need 5.
@@ -103,7 +103,7 @@ def tiny_args(config, frames, methods, scenes, out):
     return [*(["run", str(ROOT / "configs" / f"{config}.toml")]), "--scenes", str(scenes), "--out", str(out),
             "--no-progress", "--quiet", "--set", f"render.width={TINY_W}", "--set", f"render.height={TINY_H}",
             "--set", f"camera.frames={frames}", "--set", "run.methods=" + json.dumps(methods),
-            "--set", f"run.ray_types={ALL_RAY_TYPES}"]
+            "--set", f"run.ray_types={ALL_RAY_TYPES}", "--set", "run.frame_path=true"]
 
 
 @pytest.fixture(scope="session")
@@ -146,7 +146,7 @@ def real_sweep(oqbench, real_scenes, tmp_path_factory):
     for g in SWEEP_GRID:
         cmd += ["--grid", g]
     for s in (f"render.width={TINY_W}", f"render.height={TINY_H}", "camera.frames=2",
-              'run.methods=["oq","embree-packet16","truth"]', f"run.ray_types={ALL_RAY_TYPES}", "run.images=true",
+              'run.methods=["oq","embree-packet16","truth"]', f"run.ray_types={ALL_RAY_TYPES}", "run.frame_path=true", "run.images=true",
               "run.image_frames=[-1]"):
         cmd += ["--set", s]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=600, stdin=subprocess.DEVNULL)

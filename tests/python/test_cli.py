@@ -220,7 +220,7 @@ def test_gpu_memory_only_for_what_the_scene_needs(run, tmp_path):
         cfg.write_text(f'[scene]\npath = "{d / "q.obj"}"\nlight = [0, 1.5, 0]\n[camera]\nposition = [0, 1, 3]\n'
                        f'look_at = [0, 0.5, -1]\nframes = 2\n[render]\nwidth = {w}\nheight = {h}\n'
                        '[run]\nmethods = ["oq", "embree-packet16"]\n'
-                       'ray_types = ["primary", "shadow", "reflection", "frame"]\n[oq]\nframe_reflections = 1\n')
+                       'ray_types = ["primary", "shadow", "reflection"]\nframe_path = true\n[oq]\nframe_reflections = 1\n')
         p = run("run", cfg, "--out", d / "out", "--no-progress")
         assert p.returncode == 0, p.stderr
         meta = json.loads((d / "out" / "run.json").read_text())
@@ -259,7 +259,7 @@ def test_zero_rows_say_why(run, tmp_path):
 
 def test_oq_frame_rows_have_every_pass_and_match_truth(run, tmp_path):
     out = tmp_path / "frame"
-    p = run(*SMALL, "--out", out, "--set", 'run.methods=["oq"]', "--set", 'run.ray_types=["frame"]')
+    p = run(*SMALL, "--out", out, "--set", 'run.methods=["oq"]', "--set", 'run.ray_types=[]', "--set", "run.frame_path=true")
     assert p.returncode == 0, p.stderr
     rows = read_csv(out / "frames.csv")
     assert len(rows) == 3 and all(r["ray_type"] == "frame" for r in rows)
@@ -466,7 +466,7 @@ def test_approximate_settings_at_their_exact_values_change_nothing(run, tmp_path
     outs = {}
     for name, sets in (("default", []), ("explicit", exact)):
         args = [*SMALL, "--out", tmp_path / name, "--set", 'run.methods=["oq","embree-packet16","truth"]',
-                "--set", 'run.ray_types=["primary","shadow","reflection","refraction","frame"]']
+                "--set", 'run.ray_types=["primary","shadow","reflection","refraction"]', "--set", "run.frame_path=true"]
         for s in sets:
             args += ["--set", s]
         p = run(*args)
@@ -482,7 +482,7 @@ def test_approximate_settings_at_their_exact_values_change_nothing(run, tmp_path
 # ---------------------------------------------------------------------------------------- --resume
 RESUME = ["--no-progress", "--set", "render.width=64", "--set", "render.height=48", "--set",
           "scene.object_triangles=2000", "--set", 'run.methods=["oq","embree-packet16"]',
-          "--set", 'run.ray_types=["primary","shadow","frame"]']
+          "--set", 'run.ray_types=["primary","shadow"]', "--set", "run.frame_path=true"]
 TIMED = {"cast_ms", "wall_ms", "mrays_s", "build_ms"}
 
 

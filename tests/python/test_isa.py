@@ -15,9 +15,10 @@ from oqtools import common
 from oqtools.perf import gate
 
 METHODS = ["oq", "embree-single", "embree-packet4", "embree-packet8", "embree-packet16", "truth"]
-RAY_TYPES = ["primary", "shadow", "reflection", "refraction", "frame"]
+RAY_TYPES = ["primary", "shadow", "reflection", "refraction"]
 JOB = ["--set", "render.width=64", "--set", "render.height=48", "--set", "camera.frames=2", "--no-progress",
-       "--set", "run.methods=" + json.dumps(METHODS), "--set", "run.ray_types=" + json.dumps(RAY_TYPES)]
+       "--set", "run.methods=" + json.dumps(METHODS), "--set", "run.ray_types=" + json.dumps(RAY_TYPES),
+       "--set", "run.frame_path=true"]
 
 
 def cpu_flags():

@@ -16,7 +16,7 @@ from conftest import OQTOOLS, ROOT
 FRAMES = 5
 ARGS = ["--no-progress", "--set", "render.width=32", "--set", "render.height=24", "--set",
         "scene.object_triangles=500", "--set", 'run.methods=["oq","embree-packet16"]', "--set",
-        'run.ray_types=["primary","shadow","frame"]', "--set", f"camera.frames={FRAMES}", "--set",
+        'run.ray_types=["primary","shadow"]', "--set", "run.frame_path=true", "--set", f"camera.frames={FRAMES}", "--set",
         "run.images=true", "--set", f"run.image_frames={list(range(FRAMES))}"]
 
 # (failpoint, pass at which it kills), in the frame loop, while a frame's rows are written, while

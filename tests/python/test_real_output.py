@@ -69,7 +69,7 @@ def real_run(oqbench, tmp_path_factory):
                         "--set", f"render.width={W}", "--set", f"render.height={H}",
                         "--set", "scene.object_triangles=2000", "--set", f"camera.frames={FRAMES}",
                         "--set", "run.methods=" + json.dumps(METHODS),
-                        "--set", 'run.ray_types=["primary","shadow","reflection","refraction","frame"]',
+                        "--set", 'run.ray_types=["primary","shadow","reflection","refraction"]', "--set", "run.frame_path=true",
                         "--set", "run.images=true", "--set", "run.image_frames=[0, -1]"],
                        capture_output=True, text=True, timeout=600, stdin=subprocess.DEVNULL)
     assert p.returncode == 0, p.stderr

@@ -34,7 +34,8 @@ UPDATE_COMMAND = ".venv/bin/oqtools perf gate --update"
 # of the OQ method and truth is the same on any x86-64 machine (docs/performance-tracking.md).
 GATE_COMMON = ["--set", 'run.setup_tracer="truth"',
                "--set", "camera.frames=3", "--set", 'run.methods=["oq","embree-packet16","truth"]',
-               "--set", 'run.ray_types=["primary","shadow","reflection","refraction","frame"]']
+               "--set", 'run.ray_types=["primary","shadow","reflection","refraction"]',
+               "--set", "run.frame_path=true"]
 GATE_CASES = {
     "default-room": {"config": None, "scene": None,
                      "set": ["--set", "render.width=128", "--set", "render.height=96",
@@ -44,7 +45,7 @@ GATE_CASES = {
     # A moving camera: the kept hierarchy meets a new view every frame (8 of the walk's 50 poses).
     "sibenik-walk": {"config": ROOT / "configs" / "sibenik-walk.toml", "scene": "sibenik/sibenik.obj",
                      "set": ["--set", "render.width=128", "--set", "render.height=96", "--set", "camera.frames=8",
-                             "--set", 'run.ray_types=["primary","shadow"]']},
+                             "--set", 'run.ray_types=["primary","shadow"]', "--set", "run.frame_path=false"]},
 }
 KEY = ("case", "method", "ray_type", "bounce", "frame")
 # Exact outputs: integers compared as integers, agreements as the CSV writes them (6 digits).
