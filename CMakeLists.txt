@@ -94,8 +94,9 @@ oq_library(oq_whitted renderer/whitted
 oq_library(oq_gl renderer/gl
   PUBLIC oq_core oq_glad
   PRIVATE PkgConfig::OSMESA ${CMAKE_DL_LIBS})
-# renderer/oq: the OQ method (Bvh, ScreenPatchHierarchy, QueryPair hierarchy, GL passes)
-oq_library(oq_method renderer/oq
+# renderer/oq: the OQ method (OqMethod, its ray sets) and its subfolders: pairing/ (ScreenPatchHierarchy,
+# QueryPairHierarchy, the four steps), passes/ (the GL pair passes), frame/ (the frame path)
+oq_library(oq_method renderer/oq RECURSE
   PUBLIC oq_core oq_bvh oq_shading oq_gl oq_shaders)
 # reference: Embree tracers and the ground truth
 oq_library(oq_reference reference

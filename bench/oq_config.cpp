@@ -2,7 +2,7 @@
 
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/oq/oq_method.hpp"
-#include "renderer/oq/screen_patch_hierarchy.hpp"
+#include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
 
 namespace oqbench {
 

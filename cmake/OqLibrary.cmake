@@ -1,8 +1,13 @@
-# oq_library(NAME DIR [EXCLUDE files...] [PUBLIC libs...] [PRIVATE libs...])
-# One static library per source folder; every .cpp of the folder belongs to it.
+# oq_library(NAME DIR [RECURSE] [EXCLUDE files...] [PUBLIC libs...] [PRIVATE libs...])
+# One static library per source folder; every .cpp of the folder belongs to it, and with RECURSE
+# every .cpp of its subfolders too (a library whose folder is split by concept, e.g. renderer/oq).
 function(oq_library name dir)
-  cmake_parse_arguments(ARG "" "" "EXCLUDE;PUBLIC;PRIVATE" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+  cmake_parse_arguments(ARG "RECURSE" "" "EXCLUDE;PUBLIC;PRIVATE" ${ARGN})
+  if(ARG_RECURSE)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+  else()
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+  endif()
   foreach(ex IN LISTS ARG_EXCLUDE)
     list(REMOVE_ITEM sources ${CMAKE_SOURCE_DIR}/${ex})
   endforeach()

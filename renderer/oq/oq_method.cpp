@@ -3,9 +3,9 @@
 #include "renderer/core/stopwatch.hpp"
 #include "renderer/gl/gl_error.hpp"
 #include "renderer/gl/gpu_memory.hpp"
-#include "renderer/oq/frame_materials.hpp"
-#include "renderer/oq/frame_path.hpp"
-#include "renderer/oq/live_patches.hpp"
+#include "renderer/oq/frame/frame_materials.hpp"
+#include "renderer/oq/frame/frame_path.hpp"
+#include "renderer/oq/passes/live_patches.hpp"
 
 #include <fmt/format.h>
 

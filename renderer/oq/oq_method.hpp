@@ -1,6 +1,6 @@
 #pragma once
 // The OQ method as a RayCaster: ray casting inside the OpenGL rasterization pipeline by pairing BVH
-// nodes with screen patches through occlusion queries (renderer/oq/pairing.hpp), on a headless
+// nodes with screen patches through occlusion queries (renderer/oq/pairing/pairing.hpp), on a headless
 // GL 4.5 core context. One query-pair hierarchy per ray set (ray type and bounce level, closest or
 // any hit: renderer/oq/ray_set.hpp), created on first use and kept across frames while
 // temporal_coherence is on (off: each is rebuilt from the roots before every use).
@@ -36,11 +36,11 @@
 #include "renderer/core/shading_params.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/pass_clock.hpp"
-#include "renderer/oq/gpu_scene.hpp"
 #include "renderer/oq/oq_params.hpp"
-#include "renderer/oq/pair_programs.hpp"
+#include "renderer/oq/passes/gpu_scene.hpp"
+#include "renderer/oq/passes/pair_programs.hpp"
+#include "renderer/oq/passes/ray_textures.hpp"
 #include "renderer/oq/ray_set_pairings.hpp"
-#include "renderer/oq/ray_textures.hpp"
 
 #include <map>
 #include <memory>

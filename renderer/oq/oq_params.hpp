@@ -1,7 +1,7 @@
 #pragma once
 // Parameters of the OQ method (config tables [oq] and [gl], parsed by bench/oq_config.hpp).
 #include "renderer/gl/gl_debug.hpp"
-#include "renderer/oq/split_criterion.hpp"
+#include "renderer/oq/pairing/split_criterion.hpp"
 
 #include <cstdint>
 #include <string>

@@ -4,8 +4,8 @@
 // rays. Names in use: "primary" (trace_primary), the ray type names of RaySet ("shadow",
 // "reflection", "refraction"; from trace_closest / trace_occluded), and the frame path's own
 // "frame:shadow" and "frame:reflection".
-#include "renderer/oq/pair_programs.hpp"
-#include "renderer/oq/pairing.hpp"
+#include "renderer/oq/pairing/pairing.hpp"
+#include "renderer/oq/passes/pair_programs.hpp"
 
 #include <compare>
 #include <cstddef>

@@ -1,7 +1,7 @@
 #include "renderer/oq/ray_set_pairings.hpp"
 
 #include "renderer/core/stopwatch.hpp"
-#include "renderer/oq/live_patches.hpp"
+#include "renderer/oq/passes/live_patches.hpp"
 
 #include <span>
 #include <utility>

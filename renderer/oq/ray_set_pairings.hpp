@@ -7,14 +7,14 @@
 #include "renderer/bvh/bvh.hpp"
 #include "renderer/core/frame_stats.hpp"
 #include "renderer/gl/pass_clock.hpp"
-#include "renderer/oq/gpu_scene.hpp"
 #include "renderer/oq/oq_params.hpp"
-#include "renderer/oq/pair_passes.hpp"
-#include "renderer/oq/pair_programs.hpp"
-#include "renderer/oq/pairing.hpp"
-#include "renderer/oq/patch_ray_bounds.hpp"
+#include "renderer/oq/pairing/pairing.hpp"
+#include "renderer/oq/pairing/patch_ray_bounds.hpp"
+#include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
+#include "renderer/oq/passes/gpu_scene.hpp"
+#include "renderer/oq/passes/pair_passes.hpp"
+#include "renderer/oq/passes/pair_programs.hpp"
 #include "renderer/oq/ray_set.hpp"
-#include "renderer/oq/screen_patch_hierarchy.hpp"
 
 #include <cstddef>
 #include <cstdint>

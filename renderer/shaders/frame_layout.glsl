@@ -1,5 +1,5 @@
 // The frame path's GPU layout, one file for both sides: C++ includes it as a header
-// (renderer/oq/frame_layout.hpp), the frame path's shaders have it assembled first
+// (renderer/oq/frame/frame_layout.hpp), the frame path's shaders have it assembled first
 // (frame_path.cpp). The material struct (std430: six 16-byte rows), the buffer binding points and
 // the texture units of the full-screen passes are defined here once; C++ checks sizes and offsets.
 #ifdef __cplusplus

@@ -1,6 +1,6 @@
 // Live patches of rays built on the GPU: every pixel whose ray is castable (tfar >= tnear, a
 // non-zero direction, as pair_common.glsl's load_ray) marks the SPH leaf holding it. The C++ side
-// (renderer/oq/live_patches.cpp) reads the leaf flags back and marks their ancestors.
+// (renderer/oq/passes/live_patches.cpp) reads the leaf flags back and marks their ancestors.
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0) uniform sampler2D u_ray_org;  // (org, tnear)
 layout(binding = 1) uniform sampler2D u_ray_dir;  // (dir, tfar)

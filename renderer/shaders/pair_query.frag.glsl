@@ -6,7 +6,7 @@
 // their slab test: any-hit rays already occluded, and boxes whose nearest point (v_near) lies
 // behind the hit so far (the snapshot equals the depth buffer during the queries). With batched
 // queries (u_batched) the depth test is done here and each pair's passing samples are counted into
-// PairSamples (renderer/oq/pair_test_batches.hpp).
+// PairSamples (renderer/oq/passes/batched_queries.hpp).
 flat in uint v_node;
 flat in ivec2 v_patch_origin;
 flat in float v_near;

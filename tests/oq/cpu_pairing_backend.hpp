@@ -7,8 +7,8 @@
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray.hpp"
 #include "renderer/core/scene.hpp"
-#include "renderer/oq/pairing.hpp"
-#include "renderer/oq/screen_patch_hierarchy.hpp"
+#include "renderer/oq/pairing/pairing.hpp"
+#include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
 
 #include <gtest/gtest.h>
 

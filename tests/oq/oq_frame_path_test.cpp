@@ -8,7 +8,7 @@
 #include "bench/image_output.hpp"
 #include "bench/metrics.hpp"
 #include "oq_test_support.hpp"
-#include "renderer/oq/frame_path.hpp"
+#include "renderer/oq/frame/frame_path.hpp"
 #include "renderer/scene/default_room.hpp"
 #include "renderer/scene/obj_loader.hpp"
 #include "renderer/scene/test_scenes.hpp"

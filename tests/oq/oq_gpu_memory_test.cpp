@@ -3,7 +3,7 @@
 // (renderer/gl/gpu_memory.hpp), live and at their peak.
 #include "oq_test_support.hpp"
 #include "renderer/gl/gpu_memory.hpp"
-#include "renderer/oq/frame_path.hpp"
+#include "renderer/oq/frame/frame_path.hpp"
 #include "renderer/scene/test_scenes.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The OQ method on a real GL context (llvmpipe here): hits agree with the double-precision ground
 // truth for every parameter combination, shadows too, and temporal coherence saves queries.
 #include "oq_test_support.hpp"
-#include "renderer/oq/frame_path.hpp"
+#include "renderer/oq/frame/frame_path.hpp"
 #include "renderer/scene/test_scenes.hpp"
 
 #include <gtest/gtest.h>

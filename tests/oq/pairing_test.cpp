@@ -1,11 +1,11 @@
 // The four steps of the pairing against a CPU test double of the GL passes: the hits found through
 // the pairing are exactly those of brute force, for every parameter combination, and temporal
 // coherence saves queries.
-#include "renderer/oq/pairing.hpp"
+#include "renderer/oq/pairing/pairing.hpp"
 #include "cpu_pairing_backend.hpp"
 #include "oq_test_support.hpp"
-#include "renderer/oq/live_patches.hpp"
-#include "renderer/oq/patch_ray_bounds.hpp"
+#include "renderer/oq/pairing/patch_ray_bounds.hpp"
+#include "renderer/oq/passes/live_patches.hpp"
 #include "renderer/scene/test_scenes.hpp"
 
 #include <gtest/gtest.h>

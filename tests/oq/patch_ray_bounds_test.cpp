@@ -1,7 +1,7 @@
 // PatchRayBounds: the bounds of a patch's rays never cull a box that one of its rays hits (random
 // rays, boxes and patches, axis-parallel and grazing rays, camera patches), and they do cull boxes
 // that no ray can reach.
-#include "renderer/oq/patch_ray_bounds.hpp"
+#include "renderer/oq/pairing/patch_ray_bounds.hpp"
 #include "cpu_pairing_backend.hpp"
 #include "oq_test_support.hpp"
 

@@ -1,4 +1,4 @@
-#include "renderer/oq/screen_patch_hierarchy.hpp"
+#include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "renderer/oq/split_criterion.hpp"
+#include "renderer/oq/pairing/split_criterion.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,8 +8,8 @@
 #include "renderer/gl/gl_buffer.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
 #include "renderer/gl/gl_texture.hpp"
-#include "renderer/oq/active_pixel_table.hpp"
-#include "renderer/oq/screen_patch_hierarchy.hpp"
+#include "renderer/oq/pairing/active_pixel_table.hpp"
+#include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
 
 #include <cstdint>
 #include <vector>

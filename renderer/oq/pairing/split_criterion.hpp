@@ -9,7 +9,7 @@
 // otherwise the patch, so that patch size tracks box size. FirstSph splits the patch until it is an
 // SPH leaf, then the node. Either falls back to the other hierarchy when one is at its leaf.
 #include "renderer/bvh/bvh.hpp"
-#include "renderer/oq/screen_patch_hierarchy.hpp"
+#include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
 
 #include <optional>
 #include <string>

@@ -1,10 +1,10 @@
-#include "renderer/oq/frame_gbuffer.hpp"
+#include "renderer/oq/frame/frame_gbuffer.hpp"
 
 #include "oq_shaders.hpp"
 #include "renderer/gl/gl_error.hpp"
-#include "renderer/oq/frame_layout.hpp"
-#include "renderer/oq/frame_materials.hpp"
-#include "renderer/oq/shader_assembly.hpp"
+#include "renderer/oq/frame/frame_layout.hpp"
+#include "renderer/oq/frame/frame_materials.hpp"
+#include "renderer/oq/passes/shader_assembly.hpp"
 
 #include <cstddef>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "renderer/oq/pair_passes.hpp"
+#include "renderer/oq/passes/pair_passes.hpp"
 
 #include "renderer/gl/gl_error.hpp"
 #include "renderer/gl/gl_readback.hpp"

@@ -26,10 +26,10 @@
 //
 // The GL work goes through PairingBackend, so the logic is testable without a GL context.
 #include "renderer/bvh/bvh.hpp"
-#include "renderer/oq/patch_ray_bounds.hpp"
-#include "renderer/oq/query_pair_hierarchy.hpp"
-#include "renderer/oq/screen_patch_hierarchy.hpp"
-#include "renderer/oq/split_criterion.hpp"
+#include "renderer/oq/pairing/patch_ray_bounds.hpp"
+#include "renderer/oq/pairing/query_pair_hierarchy.hpp"
+#include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
+#include "renderer/oq/pairing/split_criterion.hpp"
 
 #include <cstdint>
 #include <deque>

@@ -1,4 +1,4 @@
-#include "renderer/oq/active_pixel_table.hpp"
+#include "renderer/oq/pairing/active_pixel_table.hpp"
 
 namespace oqbench::oq {
 

@@ -1,6 +1,6 @@
-#include "renderer/oq/patch_ray_bounds.hpp"
+#include "renderer/oq/pairing/patch_ray_bounds.hpp"
 
-#include "renderer/oq/active_pixel_table.hpp"
+#include "renderer/oq/pairing/active_pixel_table.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
-#include "renderer/oq/live_patches.hpp"
+#include "renderer/oq/passes/live_patches.hpp"
 
 #include "renderer/gl/gl_error.hpp"
-#include "renderer/oq/shader_assembly.hpp"
+#include "renderer/oq/passes/shader_assembly.hpp"
 
 #include <glm/glm.hpp>
 

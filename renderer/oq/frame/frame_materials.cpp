@@ -1,4 +1,4 @@
-#include "renderer/oq/frame_materials.hpp"
+#include "renderer/oq/frame/frame_materials.hpp"
 
 #include <cstdint>
 

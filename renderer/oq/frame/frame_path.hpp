@@ -1,7 +1,7 @@
 #pragma once
 // The full frame of the thesis on top of the pairing, in three parts:
-//  1. the G-buffer (renderer/oq/frame_gbuffer.hpp: the surface each pixel shows, exact by default);
-//  2. its full-screen passes (renderer/oq/frame_pass.hpp): Phong shading of that surface
+//  1. the G-buffer (renderer/oq/frame/frame_gbuffer.hpp: the surface each pixel shows, exact by default);
+//  2. its full-screen passes (renderer/oq/frame/frame_pass.hpp): Phong shading of that surface
 //     (frame_common.glsl), shadow-ray initialisation into RGBA32F origin/direction textures
 //     (RGB32F is not a colour-renderable format GL requires; the 4th channel carries tnear /
 //     tfar), the shadow rays cast through the pairing straight from those textures
@@ -21,12 +21,12 @@
 #include "renderer/gl/gl_framebuffer.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
 #include "renderer/gl/gl_texture.hpp"
-#include "renderer/oq/frame_gbuffer.hpp"
-#include "renderer/oq/frame_pass.hpp"
-#include "renderer/oq/live_patches.hpp"
+#include "renderer/oq/frame/frame_gbuffer.hpp"
+#include "renderer/oq/frame/frame_pass.hpp"
 #include "renderer/oq/oq_params.hpp"
+#include "renderer/oq/passes/live_patches.hpp"
+#include "renderer/oq/passes/ray_textures.hpp"
 #include "renderer/oq/ray_set_pairings.hpp"
-#include "renderer/oq/ray_textures.hpp"
 
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "renderer/oq/pairing.hpp"
+#include "renderer/oq/pairing/pairing.hpp"
 
 #include "renderer/core/ray.hpp"
 #include "renderer/core/stopwatch.hpp"

@@ -1,7 +1,7 @@
-#include "renderer/oq/ray_textures.hpp"
+#include "renderer/oq/passes/ray_textures.hpp"
 
 #include "renderer/gl/gl_error.hpp"
-#include "renderer/oq/active_pixel_table.hpp"
+#include "renderer/oq/pairing/active_pixel_table.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,7 +1,7 @@
-#include "renderer/oq/pair_programs.hpp"
+#include "renderer/oq/passes/pair_programs.hpp"
 
 #include "oq_shaders.hpp"
-#include "renderer/oq/shader_assembly.hpp"
+#include "renderer/oq/passes/shader_assembly.hpp"
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 // The GL side of the pairing for one ray set: the hit target (RGBA32UI hit record + 32-bit float
-// depth holding the hit distance), the ray textures it reads (renderer/oq/ray_textures.hpp), and
+// depth holding the hit distance), the ray textures it reads (renderer/oq/passes/ray_textures.hpp), and
 // the two pair passes as a PairingBackend:
 //  - query:  per pair one draw of its patch rectangle inside a GL_SAMPLES_PASSED query; the
 //            fragment shader discards inactive pixels and box misses, and the depth test (LEQUAL,
@@ -18,12 +18,12 @@
 #include "renderer/gl/gl_query_pool.hpp"
 #include "renderer/gl/gl_texture.hpp"
 #include "renderer/gl/gl_vertex_array.hpp"
-#include "renderer/oq/active_pixel_table.hpp"
-#include "renderer/oq/gpu_scene.hpp"
-#include "renderer/oq/pair_programs.hpp"
-#include "renderer/oq/pair_test_batches.hpp"
-#include "renderer/oq/pairing.hpp"
-#include "renderer/oq/screen_patch_hierarchy.hpp"
+#include "renderer/oq/pairing/active_pixel_table.hpp"
+#include "renderer/oq/pairing/pairing.hpp"
+#include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
+#include "renderer/oq/passes/batched_queries.hpp"
+#include "renderer/oq/passes/gpu_scene.hpp"
+#include "renderer/oq/passes/pair_programs.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -75,7 +75,7 @@ class GlPairPasses : public PairingBackend {
   // slab test. The hits and the queries' results are those of the thesis's passes; only the work
   // counted in box_tests and tri_tests falls.
   void set_early_out_rounds(int rounds);
-  // The batched pair tests (OqParams::batched_queries; PairTestBatches): each flush_queries() is
+  // The batched queries (OqParams::batched_queries; BatchedQueries): each flush_queries() is
   // one instanced draw whose shader counts each pair's passing samples into an SSBO, instead of
   // one draw inside one occlusion query per pair. The same counts, so the same decisions.
   void set_batched_queries(bool batched);
@@ -149,7 +149,7 @@ class GlPairPasses : public PairingBackend {
   int query_stride_ = 1;
   bool camera_ray_meets(int x, int y, std::int32_t node) const;
   std::vector<std::uint8_t> written_;  // per pixel: covered by a pair rendered this frame
-  PairTestBatches batches_;
+  BatchedQueries batches_;
   const GlTexture2D* rays_org_ = nullptr;  // the textures in use (not owned)
   const GlTexture2D* rays_dir_ = nullptr;
   GlFramebuffer fbo_{"oq-pair-target"};

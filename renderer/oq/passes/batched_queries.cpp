@@ -1,4 +1,4 @@
-#include "renderer/oq/pair_test_batches.hpp"
+#include "renderer/oq/passes/batched_queries.hpp"
 
 #include "renderer/gl/gpu_memory.hpp"
 
@@ -6,12 +6,12 @@
 
 namespace oqbench::oq {
 
-PairTestBatches::~PairTestBatches() {
+BatchedQueries::~BatchedQueries() {
   for (Batch& b : batches_)
     if (b.fence) glDeleteSync(b.fence);
 }
 
-const GlBuffer& PairTestBatches::begin(std::span<const std::int32_t> slots) {
+const GlBuffer& BatchedQueries::begin(std::span<const std::int32_t> slots) {
   std::int32_t k = 0;
   while (std::size_t(k) < batches_.size() && batches_[std::size_t(k)].unread > 0) ++k;
   if (std::size_t(k) == batches_.size()) batches_.emplace_back();
@@ -33,15 +33,15 @@ const GlBuffer& PairTestBatches::begin(std::span<const std::int32_t> slots) {
   return b.counters;
 }
 
-void PairTestBatches::end() {
-  if (open_ < 0) throw std::logic_error("PairTestBatches::end without begin");
+void BatchedQueries::end() {
+  if (open_ < 0) throw std::logic_error("BatchedQueries::end without begin");
   Batch& b = batches_[std::size_t(open_)];
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   b.fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
   open_ = -1;
 }
 
-bool PairTestBatches::ready(std::int32_t slot) const {
+bool BatchedQueries::ready(std::int32_t slot) const {
   const Batch& b = batches_.at(std::size_t(where_.at(std::size_t(slot)).first));
   if (b.read) return true;
   if (!b.fence) return false;
@@ -49,12 +49,12 @@ bool PairTestBatches::ready(std::int32_t slot) const {
   return r == GL_ALREADY_SIGNALED || r == GL_CONDITION_SATISFIED;
 }
 
-std::uint64_t PairTestBatches::samples(std::int32_t slot) {
+std::uint64_t BatchedQueries::samples(std::int32_t slot) {
   const auto [k, i] = where_.at(std::size_t(slot));
-  if (k < 0) throw std::logic_error("PairTestBatches: no test in that slot");
+  if (k < 0) throw std::logic_error("BatchedQueries: no test in that slot");
   Batch& b = batches_[std::size_t(k)];
   if (!b.read) {
-    if (!b.fence) throw std::logic_error("PairTestBatches: result asked for before its batch ended");
+    if (!b.fence) throw std::logic_error("BatchedQueries: result asked for before its batch ended");
     b.values = b.counters.download_as<std::uint32_t>();  // waits for the draw
     b.read = true;
   }
@@ -63,7 +63,7 @@ std::uint64_t PairTestBatches::samples(std::int32_t slot) {
   return b.values.at(std::size_t(i));
 }
 
-void PairTestBatches::retire(Batch& b) {
+void BatchedQueries::retire(Batch& b) {
   if (b.fence) glDeleteSync(b.fence);
   b.fence = nullptr;
 }

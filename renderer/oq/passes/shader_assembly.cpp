@@ -1,4 +1,4 @@
-#include "renderer/oq/shader_assembly.hpp"
+#include "renderer/oq/passes/shader_assembly.hpp"
 
 #include "oq_shaders.hpp"
 

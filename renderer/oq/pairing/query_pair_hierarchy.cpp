@@ -1,4 +1,4 @@
-#include "renderer/oq/query_pair_hierarchy.hpp"
+#include "renderer/oq/pairing/query_pair_hierarchy.hpp"
 
 #include <stdexcept>
 

@@ -1,9 +1,9 @@
-#include "renderer/oq/frame_path.hpp"
+#include "renderer/oq/frame/frame_path.hpp"
 
 #include "renderer/gl/gl_error.hpp"
 #include "renderer/gl/gl_readback.hpp"
-#include "renderer/oq/frame_layout.hpp"
-#include "renderer/oq/frame_materials.hpp"
+#include "renderer/oq/frame/frame_layout.hpp"
+#include "renderer/oq/frame/frame_materials.hpp"
 #include "renderer/oq/oq_method.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// Batched pair tests (OqParams::batched_queries, the thesis's future work): instead of one
+// Batched queries (OqParams::batched_queries, the thesis's future work): instead of one
 // occlusion query per (node, patch) pair, every pair of a flushed batch is drawn in one instanced
 // draw, and the query shader counts the samples that pass its depth test (done in the shader,
 // against the depth snapshot, which equals the depth buffer during step 3) into this batch's
@@ -16,12 +16,12 @@
 
 namespace oqbench::oq {
 
-class PairTestBatches {
+class BatchedQueries {
  public:
-  PairTestBatches() = default;
-  ~PairTestBatches();
-  PairTestBatches(const PairTestBatches&) = delete;
-  PairTestBatches& operator=(const PairTestBatches&) = delete;
+  BatchedQueries() = default;
+  ~BatchedQueries();
+  BatchedQueries(const BatchedQueries&) = delete;
+  BatchedQueries& operator=(const BatchedQueries&) = delete;
 
   // A new batch whose position i is the result of slots[i]; returns its zeroed counter buffer
   // (bind it as the query shader's PairSamples SSBO before the draw).

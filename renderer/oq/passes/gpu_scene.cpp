@@ -1,4 +1,4 @@
-#include "renderer/oq/gpu_scene.hpp"
+#include "renderer/oq/passes/gpu_scene.hpp"
 
 #include <vector>
 

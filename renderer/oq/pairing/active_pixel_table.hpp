@@ -4,7 +4,7 @@
 // rectangle performs exactly one slab test, every active pixel of a rendered pair one triangle
 // test per triangle of the node (a pixel-aligned rectangle rasterizes exactly its pixels).
 #include "renderer/core/ray_image.hpp"
-#include "renderer/oq/screen_patch_hierarchy.hpp"
+#include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -17,7 +17,7 @@
 #include "renderer/gl/gl_texture.hpp"
 #include "renderer/gl/gl_vertex_array.hpp"
 #include "renderer/gl/pass_clock.hpp"
-#include "renderer/oq/frame_pass.hpp"
+#include "renderer/oq/frame/frame_pass.hpp"
 #include "renderer/oq/oq_params.hpp"
 
 namespace oqbench::oq {

@@ -13,7 +13,7 @@
 #include "renderer/core/bounds.hpp"
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray_image.hpp"
-#include "renderer/oq/screen_patch_hierarchy.hpp"
+#include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
 
 #include <glm/glm.hpp>
 
