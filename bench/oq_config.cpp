@@ -13,29 +13,29 @@ oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
     p.bvh_bins = int(oq_table->get_int("bvh_bins", p.bvh_bins, 2, 1024));
     p.sph_depth = int(oq_table->get_int("sph_depth", p.sph_depth, 0, oq::ScreenPatchHierarchy::kMaxDepth));
     p.min_patch_pixels = int(oq_table->get_int("min_patch_pixels", p.min_patch_pixels, 0, 1 << 24));
-    const std::string split =
-        oq_table->get_choice("split", std::string(oq::split_criterion_name(p.split)), {"relative_area", "first_sph"});
-    p.split = *oq::parse_split_criterion(split);
+    const std::string split = oq_table->get_choice("split", std::string(oq::split_criterion_name(p.pairing.split)),
+                                                   {"relative_area", "first_sph"});
+    p.pairing.split = *oq::parse_split_criterion(split);
     p.temporal_coherence = oq_table->get_bool("temporal_coherence", p.temporal_coherence);
     p.cull_pairs = oq_table->get_bool("cull_pairs", p.cull_pairs);
     p.demote_stale_leaves = oq_table->get_bool("demote_stale_leaves", p.demote_stale_leaves);
-    p.max_merge_hold = int(oq_table->get_int("max_merge_hold", p.max_merge_hold, 0, 1 << 16));
+    p.pairing.max_merge_hold = int(oq_table->get_int("max_merge_hold", p.pairing.max_merge_hold, 0, 1 << 16));
     p.early_out_rounds = int(oq_table->get_int("early_out_rounds", p.early_out_rounds, 0, 64));
-    p.query_wave = int(oq_table->get_int("query_wave", p.query_wave, 0, 1 << 20));
+    p.pairing.query_wave = int(oq_table->get_int("query_wave", p.pairing.query_wave, 0, 1 << 20));
     p.batched_queries = oq_table->get_bool("batched_queries", p.batched_queries);
     p.certain_visibility = oq_table->get_bool("certain_visibility", p.certain_visibility);
-    p.requery_probability = oq_table->get_double("requery_probability", p.requery_probability);
-    if (p.requery_probability < 0.0 || p.requery_probability > 1.0)
+    p.pairing.requery_probability = oq_table->get_double("requery_probability", p.pairing.requery_probability);
+    if (p.pairing.requery_probability < 0.0 || p.pairing.requery_probability > 1.0)
       oq_table->fail("requery_probability", "must be within [0, 1]");
-    p.query_batch = int(oq_table->get_int("query_batch", p.query_batch, 1, 1 << 16));
-    p.seed = std::uint64_t(oq_table->get_int("seed", 1, 0, (1LL << 62)));
+    p.pairing.query_batch = int(oq_table->get_int("query_batch", p.pairing.query_batch, 1, 1 << 16));
+    p.pairing.seed = std::uint64_t(oq_table->get_int("seed", 1, 0, (1LL << 62)));
     p.gpu_counters = oq_table->get_bool("gpu_counters", p.gpu_counters);
     p.frame_reflections = int(oq_table->get_int("frame_reflections", p.frame_reflections, 0, 16));
-    p.visibility_threshold =
-        std::uint64_t(oq_table->get_int("visibility_threshold", (long long)p.visibility_threshold, 0, 1LL << 40));
+    p.pairing.visibility_threshold = std::uint64_t(
+        oq_table->get_int("visibility_threshold", (long long)p.pairing.visibility_threshold, 0, 1LL << 40));
     p.query_stride = int(oq_table->get_int("query_stride", p.query_stride, 1, 64));
-    p.invisible_requery_interval =
-        int(oq_table->get_int("invisible_requery_interval", p.invisible_requery_interval, 1, 1 << 16));
+    p.pairing.invisible_requery_interval =
+        int(oq_table->get_int("invisible_requery_interval", p.pairing.invisible_requery_interval, 1, 1 << 16));
     p.robust_numerics = oq_table->get_bool("robust_numerics", p.robust_numerics);
     const std::string depth = oq_table->get_choice("frame_depth", oq::frame_depth_name(p.frame_depth),
                                                    {"auto", "depth32f", "depth24", "depth16"});

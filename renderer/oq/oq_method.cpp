@@ -5,12 +5,12 @@
 #include "renderer/gl/gpu_memory.hpp"
 #include "renderer/oq/frame/frame_materials.hpp"
 #include "renderer/oq/frame/frame_path.hpp"
-#include "renderer/oq/passes/live_patches.hpp"
+#include "renderer/oq/pairing/live_patch_mask.hpp"
+#include "renderer/oq/passes/depth_scale.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -34,14 +34,6 @@ double farthest_corner(const Bounds& b, const glm::vec3& p) {
   return d;
 }
 }  // namespace
-
-float depth_scale_for(double max_distance) {
-  if (!(max_distance > 0.0) || !std::isfinite(max_distance)) return 1.f;
-  int e = 0;
-  std::frexp(2.0 * max_distance, &e);  // 2 * max_distance < 2^e
-  e = std::clamp(e, -120, 120);
-  return std::ldexp(1.f, -e);
-}
 
 OqMethod::OqMethod(const OqParams& params)
     : params_(params), context_(std::make_unique<GlContext>(context_options(params))), clock_(context_->info()) {
@@ -77,20 +69,20 @@ std::map<std::string, double> OqMethod::build_info() const {
   info["oq_gpu_scene_bytes"] = gpu_ ? double(gpu_->bytes()) : 0.0;
   info["oq_sph_depth"] = params_.sph_depth;
   info["oq_min_patch_pixels"] = params_.min_patch_pixels;
-  info["oq_requery_probability"] = params_.requery_probability;
-  info["oq_query_batch"] = params_.query_batch;
+  info["oq_requery_probability"] = params_.pairing.requery_probability;
+  info["oq_query_batch"] = params_.pairing.query_batch;
   info["oq_temporal_coherence"] = params_.temporal_coherence ? 1.0 : 0.0;
   info["oq_frame_reflections"] = params_.frame_reflections;
-  info["oq_seed"] = double(params_.seed);
+  info["oq_seed"] = double(params_.pairing.seed);
   info["oq_gpu_counters"] = params_.gpu_counters ? 1.0 : 0.0;
-  info["oq_visibility_threshold"] = double(params_.visibility_threshold);
+  info["oq_visibility_threshold"] = double(params_.pairing.visibility_threshold);
   info["oq_query_stride"] = params_.query_stride;
-  info["oq_invisible_requery_interval"] = params_.invisible_requery_interval;
+  info["oq_invisible_requery_interval"] = params_.pairing.invisible_requery_interval;
   info["oq_cull_pairs"] = params_.cull_pairs ? 1.0 : 0.0;
-  info["oq_max_merge_hold"] = params_.max_merge_hold;
+  info["oq_max_merge_hold"] = params_.pairing.max_merge_hold;
   info["oq_demote_stale_leaves"] = params_.demote_stale_leaves ? 1.0 : 0.0;
   info["oq_early_out_rounds"] = params_.early_out_rounds;
-  info["oq_query_wave"] = params_.query_wave;
+  info["oq_query_wave"] = params_.pairing.query_wave;
   info["oq_batched_queries"] = params_.batched_queries ? 1.0 : 0.0;
   info["oq_certain_visibility"] = params_.certain_visibility ? 1.0 : 0.0;
   info["oq_robust_numerics"] = params_.robust_numerics ? 1.0 : 0.0;
@@ -108,7 +100,7 @@ std::map<std::string, std::string> OqMethod::description() const {
           {"gl_software", i.software ? "true" : "false"},
           {"gl_debug", i.debug ? "true" : "false"},
           {"oq_clock", clock_.clock_name()},
-          {"oq_split", std::string(split_criterion_name(params_.split))},
+          {"oq_split", std::string(split_criterion_name(params_.pairing.split))},
           {"oq_temporal_coherence", params_.temporal_coherence ? "true" : "false"},
           {"oq_frame_surface", frame_surface_name(params_.frame_surface)},
           {"oq_frame_depth", frame_depth_name(params_.frame_depth)}};

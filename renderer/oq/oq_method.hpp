@@ -132,7 +132,4 @@ class OqMethod : public RayCaster, public FrameRenderer {
   std::optional<bool> optical_planned_;  // plan_gbuffer()'s answer; none: from the scene
 };
 
-// 2^-k with 2^k >= 2 * max_distance (so every hit distance maps into [0, 0.5] exactly).
-float depth_scale_for(double max_distance);
-
 }  // namespace oqbench::oq

@@ -1,7 +1,7 @@
 #pragma once
 // Parameters of the OQ method (config tables [oq] and [gl], parsed by bench/oq_config.hpp).
 #include "renderer/gl/gl_debug.hpp"
-#include "renderer/oq/pairing/split_criterion.hpp"
+#include "renderer/oq/pairing/pairing_options.hpp"
 
 #include <cstdint>
 #include <string>
@@ -41,15 +41,16 @@ struct OqParams {
   // SPH: maximum depth (thesis sweep: 3..6) and minimum patch size (0 = depth only).
   int sph_depth = 4;
   int min_patch_pixels = 0;
-  // QPH.
-  SplitCriterion split = SplitCriterion::RelativeArea;
+  // QPH: the pairing's own parameters (split criterion, re-query probability, query batch and
+  // seed, the merge hysteresis and query waves, the approximate visibility threshold and invisible
+  // re-query interval; renderer/oq/pairing/pairing_options.hpp), with the OQ method's default of
+  // query waves of 64 pairs, and whether the QPH is kept from frame to frame.
+  PairingOptions pairing{.query_wave = 64};
   bool temporal_coherence = true;
   // Levers (exact; each a switch so that a sweep shows what it does): cull_pairs tests each pair's
   // box against the bounds of its patch's rays on the CPU before querying or rendering it
   // (PatchRayBounds; rays known on the CPU only, not the frame path's GPU-built rays).
   bool cull_pairs = true;
-  // max_merge_hold: merge hysteresis (PairingOptions::max_merge_hold; 0 = the thesis's merge).
-  int max_merge_hold = 32;
   // demote_stale_leaves: a visible leaf without a hit of its own becomes invisible after the frame
   // (Pairing::demote_leaves_without_hits).
   bool demote_stale_leaves = true;
@@ -59,27 +60,18 @@ struct OqParams {
   // queries of step 3 skip fragments behind step 2's hits before their slab test
   // (GlPairPasses::set_early_out_rounds). 0: the thesis's passes (no snapshot).
   int early_out_rounds = 64;
-  // query_wave: step 3 in waves of this many pairs, nearest first, the visible leaves of each
-  // rendered before the next (PairingOptions::query_wave; 0: the thesis's step 3).
-  int query_wave = 64;
   // batched_queries: each batch of pair tests is one instanced draw counting every pair's samples
   // into an SSBO instead of one occlusion query per pair (GlPairPasses::set_batched_queries).
   bool batched_queries = true;
   // certain_visibility: step 3 takes a pair of camera rays as visible without a query where one of
   // its rays surely meets its box in a pixel nothing was rendered in yet this frame
-  // (GlPairPasses::certainly_visible; only with visibility_threshold = 0).
+  // (GlPairPasses::certainly_visible; only with pairing.visibility_threshold = 0).
   bool certain_visibility = true;
-  double requery_probability = 0.1;
-  int query_batch = 64;
-  std::uint64_t seed = 1;
-  // Approximations, each measured for what it costs (docs/oq-method.md, "Approximate settings");
-  // the defaults are exact. A query passing at most visibility_threshold samples counts as
-  // invisible; query passes test every query_stride-th ray in x and y; invisible QPH leaves are
-  // re-queried every invisible_requery_interval frames (staggered); robust_numerics = false gives
-  // the pair passes plain float slab and triangle tests.
-  std::uint64_t visibility_threshold = 0;
+  // Approximations of the pair passes, each measured for what it costs (docs/oq-method.md,
+  // "Approximate settings"; the pairing's own are in `pairing`); the defaults are exact. Query
+  // passes test every query_stride-th ray in x and y; robust_numerics = false gives the pair
+  // passes plain float slab and triangle tests.
   int query_stride = 1;
-  int invisible_requery_interval = 1;
   bool robust_numerics = true;
   // Count ray-box and ray-triangle tests in the shaders with atomics (exact); false: estimate
   // them on the CPU from the patch rectangles (see OqMethod) and leave the shaders without atomics.

@@ -1,7 +1,7 @@
 #include "renderer/oq/ray_set_pairings.hpp"
 
 #include "renderer/core/stopwatch.hpp"
-#include "renderer/oq/passes/live_patches.hpp"
+#include "renderer/oq/pairing/live_patch_mask.hpp"
 
 #include <span>
 #include <utility>
@@ -29,16 +29,7 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
   s.passes->set_early_out_rounds(params_.early_out_rounds);
   s.passes->set_batched_queries(params_.batched_queries);
   s.passes->set_certain_visibility(params_.certain_visibility, params_.query_stride);
-  PairingOptions o;
-  o.split = params_.split;
-  o.requery_probability = params_.requery_probability;
-  o.query_batch = params_.query_batch;
-  o.seed = params_.seed;
-  o.visibility_threshold = params_.visibility_threshold;
-  o.invisible_requery_interval = params_.invisible_requery_interval;
-  o.max_merge_hold = params_.max_merge_hold;
-  o.query_wave = params_.query_wave;
-  s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, o);
+  s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, params_.pairing);
   return s;
 }
 

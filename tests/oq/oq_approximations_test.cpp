@@ -47,7 +47,7 @@ OqParams fine_params() {
   OqParams p = test::small_params();
   p.max_leaf_triangles = 2;
   p.sph_depth = 5;
-  p.requery_probability = 0.0;
+  p.pairing.requery_probability = 0.0;
   return p;
 }
 
@@ -86,7 +86,7 @@ TEST(OqApproximations, VisibilityThresholdLosesTrianglesSmallerThanIt) {
   ASSERT_LE(on_quad, 8u);
   for (std::uint64_t threshold : {0u, 8u}) {
     OqParams p = fine_params();
-    p.visibility_threshold = threshold;
+    p.pairing.visibility_threshold = threshold;
     EXPECT_EQ(first_frame_wrong_hits(scene, p, *truth, cam), threshold == 0 ? 0u : on_quad) << threshold;
   }
 }
@@ -120,7 +120,7 @@ TEST(OqApproximations, InvisibleRequeryIntervalMissesWhatComesIntoView) {
   const PinholeCamera after(turned, 64, 48);
   for (int interval : {1, 4}) {
     OqParams p = fine_params();
-    p.invisible_requery_interval = interval;
+    p.pairing.invisible_requery_interval = interval;
     OqMethod oq(p);
     oq.build(scene);
     EXPECT_EQ(primary_errors(oq, *truth, before).wrong_hits, 0u);  // first frame: all queried

@@ -39,14 +39,14 @@ TEST(OqBatchedQueries, SameAsOneOcclusionQueryPerPair) {
       SCOPED_TRACE(testing::Message() << "early_out_rounds " << rounds << " query_wave " << wave);
       OqParams p = test::small_params();
       p.early_out_rounds = rounds;
-      p.query_wave = wave;
+      p.pairing.query_wave = wave;
       expect_same_as_occlusion_queries(scene, cam, moved, p);
     }
 }
 
 TEST(OqBatchedQueries, SameWithAVisibilityThresholdAStrideAndADeepScene) {
   OqParams p = test::small_params();
-  p.visibility_threshold = 3;  // decisions read the sample counts themselves
+  p.pairing.visibility_threshold = 3;  // decisions read the sample counts themselves
   p.query_stride = 2;
   expect_same_as_occlusion_queries(make_grid_scene(10), test::grid_camera(64, 48),
                                    test::look_at({-0.4f, 0.9f, 2.0f}, {0.f, 0.f, 0.f}, 64, 48), p);

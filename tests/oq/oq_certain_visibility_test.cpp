@@ -37,7 +37,7 @@ TEST(OqCertainVisibility, WithoutWavesTheSameDecisionsWithFewerQueries) {
     SCOPED_TRACE(testing::Message() << v.scene.triangle_count() << " triangles");
     for (int stride : {1, 2}) {
       OqParams p = test::small_params();
-      p.query_wave = 0;
+      p.pairing.query_wave = 0;
       p.query_stride = stride;
       p.certain_visibility = false;
       const Cast off = test::cast(v.scene, v.cam, v.moved, Kind::Primary, p);
@@ -79,7 +79,7 @@ TEST(OqCertainVisibility, OnlyForCameraRaysAndExactVisibility) {
   p.certain_visibility = true;
   for (Kind kind : {Kind::Shadow, Kind::Reflection})
     EXPECT_EQ(test::cast(v.scene, v.cam, v.moved, kind, p).stats[0].counters.at("queries_certain"), 0u);
-  p.visibility_threshold = 2;  // an approximate threshold needs the counts: every pair is queried
+  p.pairing.visibility_threshold = 2;  // an approximate threshold needs the counts: every pair is queried
   EXPECT_EQ(test::cast(v.scene, v.cam, v.moved, Kind::Primary, p).stats[0].counters.at("queries_certain"), 0u);
 }
 

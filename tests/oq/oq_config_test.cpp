@@ -29,14 +29,14 @@ TEST(OqConfig, DefaultsWithoutTables) {
   const OqParams p = parse_oq_config(nullptr, nullptr);
   EXPECT_EQ(p.max_leaf_triangles, 16);
   EXPECT_EQ(p.sph_depth, 4);
-  EXPECT_EQ(p.split, SplitCriterion::RelativeArea);
+  EXPECT_EQ(p.pairing.split, SplitCriterion::RelativeArea);
   EXPECT_TRUE(p.temporal_coherence);
   EXPECT_EQ(p.gl_backend, "auto");
   EXPECT_EQ(p.frame_reflections, 0);
   // The approximations default to exact.
-  EXPECT_EQ(p.visibility_threshold, 0u);
+  EXPECT_EQ(p.pairing.visibility_threshold, 0u);
   EXPECT_EQ(p.query_stride, 1);
-  EXPECT_EQ(p.invisible_requery_interval, 1);
+  EXPECT_EQ(p.pairing.invisible_requery_interval, 1);
   EXPECT_TRUE(p.robust_numerics);
   EXPECT_EQ(p.frame_depth, FrameDepth::Auto);
 }
@@ -68,15 +68,15 @@ debug = true
   EXPECT_EQ(p.bvh_bins, 16);
   EXPECT_EQ(p.sph_depth, 5);
   EXPECT_EQ(p.min_patch_pixels, 64);
-  EXPECT_EQ(p.split, SplitCriterion::FirstSph);
+  EXPECT_EQ(p.pairing.split, SplitCriterion::FirstSph);
   EXPECT_FALSE(p.temporal_coherence);
-  EXPECT_EQ(p.requery_probability, 1.0);
-  EXPECT_EQ(p.query_batch, 128);
-  EXPECT_EQ(p.seed, 9u);
+  EXPECT_EQ(p.pairing.requery_probability, 1.0);
+  EXPECT_EQ(p.pairing.query_batch, 128);
+  EXPECT_EQ(p.pairing.seed, 9u);
   EXPECT_EQ(p.frame_reflections, 3);
-  EXPECT_EQ(p.visibility_threshold, 4u);
+  EXPECT_EQ(p.pairing.visibility_threshold, 4u);
   EXPECT_EQ(p.query_stride, 2);
-  EXPECT_EQ(p.invisible_requery_interval, 8);
+  EXPECT_EQ(p.pairing.invisible_requery_interval, 8);
   EXPECT_FALSE(p.robust_numerics);
   EXPECT_EQ(p.frame_depth, FrameDepth::Depth16);
   EXPECT_EQ(p.gl_backend, "osmesa");

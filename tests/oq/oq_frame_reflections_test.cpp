@@ -6,7 +6,7 @@
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame/frame_materials.hpp"
 #include "renderer/oq/frame/frame_path.hpp"
-#include "renderer/oq/passes/live_patches.hpp"
+#include "renderer/oq/pairing/live_patch_mask.hpp"
 #include "renderer/scene/test_scenes.hpp"
 #include "renderer/shading/optical_properties.hpp"
 #include "renderer/shading/scatter.hpp"

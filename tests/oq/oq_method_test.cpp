@@ -59,7 +59,7 @@ TEST(OqMethod, PrimaryHitsAgreeWithTruthForBothSplitsAndCoherence) {
     for (bool coherence : {true, false}) {
       SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence);
       OqParams p = test::small_params();
-      p.split = split;
+      p.pairing.split = split;
       p.temporal_coherence = coherence;
       expect_primary_agreement(scene, cam, p);
     }
@@ -71,7 +71,7 @@ TEST(OqMethod, RequeryProbabilityZeroAndOne) {
   for (double p : {0.0, 1.0}) {
     SCOPED_TRACE(testing::Message() << "requery " << p);
     OqParams params = test::small_params();
-    params.requery_probability = p;
+    params.pairing.requery_probability = p;
     const Frames f = expect_primary_agreement(scene, cam, params, 3);
     if (p == 0.0) {
       EXPECT_LT(f.stats[2].counters.at("queries"), f.stats[0].counters.at("queries"));
@@ -213,9 +213,9 @@ TEST(OqMethod, ShadowRaysAgreeWithTruth) {
         SCOPED_TRACE(testing::Message() << split_criterion_name(split) << " coherence " << coherence << " requery "
                                         << requery);
         OqParams p = test::small_params();
-        p.split = split;
+        p.pairing.split = split;
         p.temporal_coherence = coherence;
-        p.requery_probability = requery;
+        p.pairing.requery_probability = requery;
         OqMethod oq(p);
         oq.build(scene);
         for (int f = 0; f < 2; ++f) {

@@ -58,7 +58,7 @@ TEST(OqSecondaryRays, ReflectionAndRandomRaysFromHitPointsAgreeWithTruth) {
   for (auto split : {SplitCriterion::RelativeArea, SplitCriterion::FirstSph}) {
     SCOPED_TRACE(split_criterion_name(split));
     OqParams p = test::small_params();
-    p.split = split;
+    p.pairing.split = split;
     OqMethod oq(p);
     oq.build(scene);
     const std::vector<Hit> h1 = expect_agreement(oq, *truth, mirror, "reflection", 0);

@@ -41,7 +41,7 @@ TEST(OqSibenik, PrimaryAndShadowRaysAgreeWithTruth) {
       OqParams p = test::test_params();
       p.max_leaf_triangles = 16;
       p.sph_depth = 4;
-      p.split = split;
+      p.pairing.split = split;
       p.temporal_coherence = coherence;
       OqMethod oq(p);
       oq.build(scene);

@@ -4,8 +4,8 @@
 #include "renderer/oq/pairing/pairing.hpp"
 #include "cpu_pairing_backend.hpp"
 #include "oq_test_support.hpp"
+#include "renderer/oq/pairing/live_patch_mask.hpp"
 #include "renderer/oq/pairing/patch_ray_bounds.hpp"
-#include "renderer/oq/passes/live_patches.hpp"
 #include "renderer/scene/test_scenes.hpp"
 
 #include <gtest/gtest.h>

@@ -4,7 +4,7 @@
 #include "renderer/gl/gl_readback.hpp"
 #include "renderer/oq/frame/frame_layout.hpp"
 #include "renderer/oq/frame/frame_materials.hpp"
-#include "renderer/oq/oq_method.hpp"
+#include "renderer/oq/passes/depth_scale.hpp"
 
 #include <algorithm>
 #include <cstddef>

@@ -24,7 +24,7 @@
 #include "renderer/oq/frame/frame_gbuffer.hpp"
 #include "renderer/oq/frame/frame_pass.hpp"
 #include "renderer/oq/oq_params.hpp"
-#include "renderer/oq/passes/live_patches.hpp"
+#include "renderer/oq/passes/gpu_live_patches.hpp"
 #include "renderer/oq/passes/ray_textures.hpp"
 #include "renderer/oq/ray_set_pairings.hpp"
 

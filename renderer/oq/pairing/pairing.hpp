@@ -26,103 +26,21 @@
 //
 // The GL work goes through PairingBackend, so the logic is testable without a GL context.
 #include "renderer/bvh/bvh.hpp"
+#include "renderer/oq/pairing/pairing_backend.hpp"
+#include "renderer/oq/pairing/pairing_counters.hpp"
+#include "renderer/oq/pairing/pairing_options.hpp"
 #include "renderer/oq/pairing/patch_ray_bounds.hpp"
 #include "renderer/oq/pairing/query_pair_hierarchy.hpp"
 #include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
 #include "renderer/oq/pairing/split_criterion.hpp"
+#include "renderer/oq/pairing/traversal_queue.hpp"
 
 #include <cstdint>
-#include <deque>
 #include <random>
 #include <span>
 #include <vector>
 
 namespace oqbench::oq {
-
-struct PairRef {
-  std::int32_t node = 0;   // BVH node
-  std::int32_t patch = 0;  // SPH index
-};
-
-// What the pairing asks of the renderer. Queries are identified by small integer slots that the
-// pairing reuses once their result is read. A backend may defer the work of issue_query() until
-// flush_queries(); the pairing asks for a result only after the flush that follows its issue.
-class PairingBackend {
- public:
-  virtual ~PairingBackend() = default;
-  // Casts the rays of each pair's patch against the triangles of its node.
-  virtual void render_pairs(std::span<const PairRef> pairs) = 0;
-  // Starts an occlusion query in `slot` that counts the patch's rays hitting the node's box.
-  virtual void issue_query(std::int32_t slot, const PairRef& pair) = 0;
-  // Called after each batch of issued queries (e.g. glFlush).
-  virtual void flush_queries() = 0;
-  // A lower bound of the distance along any ray of the pair's patch to the node's box (the order
-  // of step 3's waves, nearest first); 0 where none is known.
-  virtual float near_distance(const PairRef& pair) const {
-    (void)pair;
-    return 0.f;
-  }
-  // Whether a query of the pair would certainly pass a sample now: a ray of its patch surely meets
-  // the box where nothing has been rendered yet this frame (step 3 then takes it as visible
-  // without a query). false where the backend cannot tell.
-  virtual bool certainly_visible(const PairRef& pair) const {
-    (void)pair;
-    return false;
-  }
-  // Whether the result of `slot` can be read without waiting.
-  virtual bool query_ready(std::int32_t slot) = 0;
-  // The number of samples that passed in `slot` (waits for the result).
-  virtual std::uint64_t query_samples(std::int32_t slot) = 0;
-};
-
-struct PairingOptions {
-  SplitCriterion split = SplitCriterion::RelativeArea;
-  double requery_probability = 0.1;  // visible leaves re-queried per frame with this probability
-  int query_batch = 64;              // queries issued before results are read (>= 1)
-  std::uint64_t seed = 1;            // of the re-query random choice (deterministic)
-  // Approximations (the defaults are exact):
-  // a query that passes at most this many samples counts as invisible (CHC++'s approximate
-  // visibility); 0: any sample makes a pair visible.
-  std::uint64_t visibility_threshold = 0;
-  // Invisible leaves that were queried before are re-queried only every k-th frame, staggered by
-  // (node, patch) so each frame re-queries about 1/k of them; in between they stay invisible and
-  // unrendered, so what became visible there is missed until their turn. 1: every frame.
-  int invisible_requery_interval = 1;
-  // Merge hysteresis (exact): a pair that step 1 merges and step 3 splits again in the same frame
-  // (visible while all its children are invisible: churn) keeps its children in step 1 for the
-  // next 1, 2, 4, ... up to max_merge_hold frames. 0: merge whenever the children are invisible.
-  int max_merge_hold = 32;
-  // Step 3 in waves (exact): the query_wave pairs of TraversalQueue nearest the rays
-  // (PairingBackend::near_distance; queue order among equals) are queried, their results handled,
-  // and the leaves they found visible rendered at once, before the next wave is chosen from what
-  // is left and their children; so later queries meet the hits of nearer leaves. Deterministic: a
-  // wave's results are all read before the next. 0: the thesis's step 3 (queries stream, every
-  // newly visible leaf is rendered in step 4).
-  int query_wave = 0;
-};
-
-// Per-frame counters of the pairing (zeroed by begin_frame()).
-struct PairingCounters {
-  std::uint64_t queries = 0;             // occlusion queries issued
-  std::uint64_t queries_visible = 0;     // of those, with samples passed > 0
-  std::uint64_t queries_certain = 0;     // pairs taken as visible without a query (certainly_visible)
-  std::uint64_t requeries = 0;           // queries of visible leaves (part of `queries`)
-  std::uint64_t pairs_rendered = 0;      // pairs rendered in steps 2 and 4
-  std::uint64_t pairs_rendered_new = 0;  // of those, in step 4
-  std::uint64_t splits = 0;              // pairs split in step 3
-  std::uint64_t merges = 0;              // pairs that lost their children in step 1
-  std::uint64_t merges_held = 0;         // merges step 1 left out (merge hysteresis)
-  std::uint64_t leaves_demoted = 0;      // visible leaves made invisible: no hit of theirs (demote_leaves_without_hits)
-  std::uint64_t pairs_skipped = 0;       // leaves left unqueried and unrendered: no live ray in the patch
-  std::uint64_t queries_deferred = 0;    // invisible leaves not re-queried this frame (invisible_requery_interval)
-  std::uint64_t pairs_culled = 0;        // pairs found invisible on the CPU (PatchRayBounds), not by a query
-  double query_wait_ms = 0.0;            // CPU time blocked in query_samples() on unready results
-};
-
-// The two queues of step 3 (thesis names): QPH leaves still to process, and pairs whose query was
-// issued but not yet read.
-using TraversalQueue = std::deque<std::int32_t>;
-using QueryQueue = std::deque<std::int32_t>;
 
 class Pairing {
  public:
