@@ -121,7 +121,7 @@ RaySetKey OqMethod::key_of(RaySet set, bool any_hit) {
   if (set.bounce < 0)
     throw std::invalid_argument(
         fmt::format("OqMethod: bounce {} of the {} rays is negative", set.bounce, ray_type_name(set.type)));
-  return RaySetKey{std::string(ray_type_name(set.type)), set.bounce, any_hit, RaySource::Textures};
+  return RaySetKey::cast(set, any_hit);
 }
 
 void OqMethod::begin_call() {
@@ -144,7 +144,7 @@ void OqMethod::use_uploaded_rays(CastSet& s, const RayImage& rays) {
 
 void OqMethod::report(CastSet& s, FrameStats& stats) {
   stats.gpu_peak_bytes = std::int64_t(gpu_bytes().peak);
-  sets_->report_times(stats);
+  sets_->report_times(stats, CastRow::Rays);
   sets_->add_counters(s, stats, true);
 }
 
@@ -152,7 +152,7 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
   begin_call();
   if (hits.size() != std::size_t(camera.width()) * std::size_t(camera.height()))
     throw std::invalid_argument("OqMethod::trace_primary: hits must hold width * height entries");
-  CastSet& s = sets_->ensure(RaySetKey{"primary", 0, false, RaySource::Camera}, camera.width(), camera.height());
+  CastSet& s = sets_->ensure(RaySetKey::camera(), camera.width(), camera.height());
   {
     auto sc = clock_.scope("upload");
     s.passes->set_camera(camera);

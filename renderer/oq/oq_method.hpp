@@ -5,9 +5,9 @@
 // any hit: renderer/oq/ray_set.hpp), created on first use and kept across frames while
 // temporal_coherence is on (off: each is rebuilt from the roots before every use).
 //
-// Ray sets: trace_primary casts "primary"; trace_closest / trace_occluded cast the RaySet each
-// call names (its type's name and bounce, closest or any hit: renderer/oq/ray_set_pairings.hpp
-// keeps the pairings). A set's rays go through RayTexturePool's pair for
+// Ray sets: trace_primary casts RaySetKey::camera(); trace_closest / trace_occluded cast the RaySet
+// each call names (its type and bounce, closest or any hit: RaySetKey::cast;
+// renderer/oq/ray_set_pairings.hpp keeps the pairings). A set's rays go through RayTexturePool's pair for
 // (type, bounce parity): ping-pong between bounces. Only live rays take part: patches without a
 // castable ray are neither queried nor rendered (Pairing::set_live_patches; the mask comes from
 // the summed-area table of the uploaded rays, or from the GPU for rays built there).
@@ -20,7 +20,8 @@
 //   query_wait      CPU time blocked on unready query results (part of "query")
 //   readback        copying the hits back to the CPU
 //   cast_ms = merge + render_visible + query + render_new (upload and readback excluded, as the
-//   Embree tracers' cast time excludes building their ray packets and storing hits).
+//   Embree tracers' cast time excludes building their ray packets and storing hits); a frame's
+//   is all of its GPU work but the read-back (renderer/oq/cast_time.hpp, the one rule of both).
 // Counters: queries, queries_visible, qph_pairs, qph_leaves (after the frame), pairs_rendered,
 //   box_tests  ray-box (slab) tests: one per active fragment of every query pass, plus one per
 //              active fragment of every render pass (which skips the triangle loop on a miss),

@@ -74,19 +74,18 @@ void RaySetPairings::demote_stale_leaves(CastSet& s) {
   // refraction rays keep re-finding what was demoted. Measured (default room, 256x192, frames
   // 2-7): primary box tests -24%, triangle tests -12%; reflection queries +40%, refraction queries
   // x4, shadow queries +60% with it.
-  if (!params_.demote_stale_leaves || s.key.any_hit || s.key.type != "primary") return;
+  if (!params_.demote_stale_leaves || s.key.any_hit || s.key.type != RayType::primary) return;
   const Stopwatch t0;
   if (leaf_of_triangle_.empty()) leaf_of_triangle_ = bvh_.leaf_of_triangle();  // once, on first use
   s.pairing->demote_leaves_without_hits(s.passes->hit_ids(), leaf_of_triangle_);
   merge_ms_ += t0.ms();
 }
 
-void RaySetPairings::report_times(FrameStats& stats) {
+void RaySetPairings::report_times(FrameStats& stats, CastRow row) {
   clock_.report(stats);
   stats.pass_ms["merge"] += merge_ms_;
   merge_ms_ = 0.0;
-  stats.cast_ms =
-      stats.pass_ms["merge"] + stats.pass_ms["render_visible"] + stats.pass_ms["query"] + stats.pass_ms["render_new"];
+  stats.cast_ms = cast_ms(stats.pass_ms, row);
 }
 
 void RaySetPairings::add_counters(CastSet& s, FrameStats& stats, bool test_counters) {

@@ -7,6 +7,7 @@
 #include "renderer/bvh/bvh.hpp"
 #include "renderer/core/frame_stats.hpp"
 #include "renderer/gl/pass_clock.hpp"
+#include "renderer/oq/cast_time.hpp"
 #include "renderer/oq/oq_params.hpp"
 #include "renderer/oq/pairing/pairing.hpp"
 #include "renderer/oq/pairing/patch_ray_bounds.hpp"
@@ -54,9 +55,9 @@ class RaySetPairings {
   // invisible (Pairing::demote_leaves_without_hits); CPU time, counted with the merge.
   void demote_stale_leaves(CastSet& s);
 
-  // Into `stats`: the pass times since the last report (merge included) and cast_ms = merge +
-  // render_visible + query + render_new.
-  void report_times(FrameStats& stats);
+  // Into `stats`: the pass times since the last report (merge included) and cast_ms by the rule of
+  // `row` (renderer/oq/cast_time.hpp: the four pairing steps of a cast of rays, or a whole frame).
+  void report_times(FrameStats& stats, CastRow row);
   // Into `stats`: one set's counters of its last cast; test_counters adds box_tests / tri_tests
   // (exact with GPU counters or rays known on the CPU, else CPU upper bounds).
   void add_counters(CastSet& s, FrameStats& stats, bool test_counters);

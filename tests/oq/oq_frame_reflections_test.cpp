@@ -45,7 +45,8 @@ const glm::vec3 kLight(0.6f, 1.5f, 0.4f);
 
 std::map<std::string, std::uint64_t> queries_by_set(const OqMethod& oq) {
   std::map<std::string, std::uint64_t> q;
-  for (const RaySetInfo& i : oq.ray_sets()) q[i.key.type + "/" + std::to_string(i.key.bounce)] = i.last.queries;
+  for (const RaySetInfo& i : oq.ray_sets())
+    q[ray_set_name(i.key) + "/" + std::to_string(i.key.bounce)] = i.last.queries;
   return q;
 }
 
@@ -132,7 +133,7 @@ TEST(OqFrameReflections, MirrorsChangeOnlyMirrorPixels) {
     const ScreenPatchHierarchy sph(cam.width(), cam.height(), p.sph_depth, p.min_patch_pixels);
     EXPECT_EQ(fp.shadow_live_mask(), live_patch_mask(sph, active));
     for (const RaySetInfo& i : oq.ray_sets()) {
-      if (i.key.type != "frame:reflection") continue;
+      if (i.key != RaySetKey::frame_reflections(i.key.bounce)) continue;
       active.set_from_rays(fp.read_reflection_rays(i.key.bounce));
       EXPECT_EQ(i.live_patches, live_patch_count(sph, live_patch_mask(sph, active)));
       EXPECT_LT(i.live_patches, live_patch_count(sph, {}));  // only the mirrors' patches
@@ -246,7 +247,7 @@ TEST(OqFrameReflections, NoMirrorsNoReflectionRays) {
   FrameStats s;
   oq.render_frame(mirror_camera(32, 24), kLight, s);
   EXPECT_EQ(oq.frame_path()->reflection_bounces(), 0);
-  for (const RaySetInfo& i : oq.ray_sets()) EXPECT_EQ(i.key.type, "frame:shadow");
+  for (const RaySetInfo& i : oq.ray_sets()) EXPECT_EQ(ray_set_name(i.key), "frame:shadow");
   EXPECT_EQ(oq.ray_sets().size(), 1u);
 }
 

@@ -94,8 +94,8 @@ TEST(OqRaySets, OneQphPerTypeAndBounceKeptAcrossFramesAndIndependent) {
 
   ASSERT_EQ(oq.ray_sets().size(), sets.size());
   for (const RaySetInfo& info : oq.ray_sets()) {
-    EXPECT_EQ(info.frames, 3) << info.key.type << " " << info.key.bounce;
-    EXPECT_EQ(info.key.any_hit, info.key.type == "shadow");
+    EXPECT_EQ(info.frames, 3) << ray_set_name(info.key) << " " << info.key.bounce;
+    EXPECT_EQ(info.key.any_hit, info.key.type == RayType::shadow);
   }
   for (const auto& [key, q] : queries) {
     SCOPED_TRACE(testing::Message() << ray_type_name(key.first) << " " << key.second << ": " << q[0] << " " << q[1]
@@ -146,17 +146,17 @@ TEST(OqRaySets, EachCastNamesItsSetAndBadSetsThrow) {
   auto names = [&] {
     std::vector<std::string> out;
     for (const RaySetInfo& i : oq.ray_sets())
-      out.push_back(i.key.type + "/" + std::to_string(i.key.bounce) + (i.key.any_hit ? "/any" : ""));
+      out.push_back(ray_set_name(i.key) + "/" + std::to_string(i.key.bounce) + (i.key.any_hit ? "/any" : ""));
     return out;
   };
-  EXPECT_EQ(names(), (std::vector<std::string>{"refraction/0", "shadow/0/any"}));
+  EXPECT_EQ(names(), (std::vector<std::string>{"shadow/0/any", "refraction/0"}));  // by RayType
   // The same set cast twice is one set; trace_closest and trace_occluded of one RaySet are
   // separate sets (closest and any hit).
   oq.trace_closest(RaySet{RayType::reflection, 2}, rays, hits, s);
   oq.trace_closest(RaySet{RayType::reflection, 2}, rays, hits, s);
   oq.trace_occluded(RaySet{RayType::reflection, 2}, rays, occ, s);
-  EXPECT_EQ(names(), (std::vector<std::string>{"reflection/2", "reflection/2/any", "refraction/0", "shadow/0/any"}));
-  EXPECT_EQ(oq.ray_sets()[0].frames, 2);
+  EXPECT_EQ(names(), (std::vector<std::string>{"shadow/0/any", "reflection/2", "reflection/2/any", "refraction/0"}));
+  EXPECT_EQ(oq.ray_sets()[1].frames, 2);
   EXPECT_THROW(oq.trace_closest(RaySet{RayType::reflection, -1}, rays, hits, s), std::invalid_argument);
   EXPECT_THROW(oq.trace_occluded(RaySet{RayType::shadow, -1}, rays, occ, s), std::invalid_argument);
 }
@@ -175,7 +175,7 @@ TEST(OqRaySets, PingPongTexturesPerTypeAndBounceParity) {
                                     {RayType::refraction, 0, &rays.refraction0, false}};
   run_sets(oq, *truth, sets, 2);
   std::map<std::pair<std::string, int>, unsigned> tex;
-  for (const RaySetInfo& i : oq.ray_sets()) tex[{i.key.type, i.key.bounce}] = i.ray_origin_texture;
+  for (const RaySetInfo& i : oq.ray_sets()) tex[{ray_set_name(i.key), i.key.bounce}] = i.ray_origin_texture;
   EXPECT_NE(tex.at({"reflection", 0}), 0u);
   EXPECT_NE(tex.at({"reflection", 0}), tex.at({"reflection", 1}));
   EXPECT_EQ(tex.at({"reflection", 0}), tex.at({"reflection", 2}));
@@ -193,7 +193,7 @@ TEST(OqRaySets, PingPongTexturesPerTypeAndBounceParity) {
   oq.trace_closest(RaySet{RayType::reflection, 1}, layered, got, s);
   EXPECT_GE(test::active_hit_agreement(layered, got, closest(*truth, layered)), 0.9995);  // measured: 1.0
   for (const RaySetInfo& i : oq.ray_sets()) {
-    const bool grown = i.key.type == "reflection" && i.key.bounce == 1;
+    const bool grown = i.key.type == RayType::reflection && i.key.bounce == 1;
     EXPECT_EQ(i.height, grown ? 48 : 24);
     EXPECT_EQ(i.frames, grown ? 1 : 2);
   }

@@ -15,15 +15,6 @@
 
 namespace oqbench::oq {
 
-namespace {
-// The frame path's ray sets (RaySetKey names, and the RayTexturePool names of their textures): the
-// shadow rays of the primary surface and of the reflection bounces' hits, the reflection rays, and
-// the ping-pong pair of the textures of the shadow rays at the reflection bounces' hits.
-constexpr const char* kPrimaryShadows = "frame:shadow";
-constexpr const char* kReflections = "frame:reflection";
-constexpr const char* kBounceShadows = "frame:reflection-shadow";
-}  // namespace
-
 OqFramePath::OqFramePath(const OqParams& params, const Scene& scene, RaySetPairings& pairings, int width, int height,
                          bool optical)
     : params_(params),
@@ -66,7 +57,7 @@ void OqFramePath::create_targets() {
   reflected_fbo_.attach_color(0, reflected_);
   reflected_fbo_.check_complete();
   for (int p = 0; p < std::min(reflections_, 2); ++p) {
-    RayTextures& t = rays_.get(kReflections, p);
+    RayTextures& t = reflection_rays_[std::size_t(p)];
     t.reserve(width_, height_);
     throughput_[std::size_t(p)] = GlTexture2D(width_, height_, TextureFormat::RGBA16F, "frame throughput");
     GlFramebuffer& f = reflect_fbo_[std::size_t(p)];
@@ -148,7 +139,7 @@ CastSet& OqFramePath::cast_primary_shadow_rays() {
   reflection_written_ = {-1, -1};
   RayTextures& rays = shadow_textures(0);
   shadow_live_ = live_mask(rays);
-  return cast_gpu_rays(RaySetKey{kPrimaryShadows, 0, true, RaySource::Textures}, rays, 1.f, shadow_live_);
+  return cast_gpu_rays(RaySetKey::frame_shadows(0), rays, 1.f, shadow_live_);
 }
 
 void OqFramePath::cast_reflections(const ShadingParams& shading) {
@@ -160,16 +151,14 @@ void OqFramePath::cast_reflections(const ShadingParams& shading) {
   for (int k = 0; k < reflections_; ++k) {
     init_reflection_rays(k, previous, shading);
     // No live reflection ray left: the later bounces have none either.
-    const RayTextures& rays = rays_.get(kReflections, k);
+    const RayTextures& rays = reflection_textures(k);
     std::vector<std::uint8_t> live = live_mask(rays);
     if (live.empty() || live[0] == 0) break;
-    const CastSet& reflections =
-        cast_gpu_rays(RaySetKey{kReflections, k, false, RaySource::Textures}, rays, depth_scale, std::move(live));
+    const CastSet& reflections = cast_gpu_rays(RaySetKey::frame_reflections(k), rays, depth_scale, std::move(live));
     bounces_cast_ = k + 1;
     init_reflection_shadow_rays(k, reflections);
     const RayTextures& shadow_rays = shadow_textures(k + 1);
-    const CastSet& shadows = cast_gpu_rays(RaySetKey{kPrimaryShadows, k + 1, true, RaySource::Textures}, shadow_rays,
-                                           1.f, live_mask(shadow_rays));
+    const CastSet& shadows = cast_gpu_rays(RaySetKey::frame_shadows(k + 1), shadow_rays, 1.f, live_mask(shadow_rays));
     shade_reflection(k, reflections, shadows, shading);
     previous = &reflections;
   }
@@ -184,7 +173,7 @@ void OqFramePath::init_reflection_rays(int k, const CastSet* previous, const Sha
   reflect_init_.set("u_bounce", k);
   reflect_init_.set("u_min_throughput", shading.min_throughput);
   if (previous) {
-    const RayTextures& prev = rays_.get(kReflections, k - 1);
+    const RayTextures& prev = reflection_textures(k - 1);
     prev.origin().bind_unit(frame_layout::RAYS_ORG_UNIT);
     prev.direction().bind_unit(frame_layout::RAYS_DIR_UNIT);
     previous->passes->hit_texture().bind_unit(frame_layout::HITS_UNIT);
@@ -196,7 +185,7 @@ void OqFramePath::init_reflection_rays(int k, const CastSet* previous, const Sha
 
 void OqFramePath::init_reflection_shadow_rays(int k, const CastSet& reflections) {
   const std::size_t parity = std::size_t((k + 1) & 1);
-  const RayTextures& rays = rays_.get(kReflections, k);
+  const RayTextures& rays = reflection_textures(k);
   auto s = pairings_.clock().scope("ray_init");
   gbuffer_.bind_inputs();
   shadow_fbo(k + 1).bind();
@@ -210,7 +199,7 @@ void OqFramePath::init_reflection_shadow_rays(int k, const CastSet& reflections)
 
 void OqFramePath::shade_reflection(int k, const CastSet& reflections, const CastSet& shadows,
                                    const ShadingParams& shading) {
-  const RayTextures& rays = rays_.get(kReflections, k);
+  const RayTextures& rays = reflection_textures(k);
   const RayTextures& shadow_rays = shadow_textures(k + 1);
   auto s = pairings_.clock().scope("shading");
   gbuffer_.bind_inputs();
@@ -264,12 +253,7 @@ RgbImage OqFramePath::read_color() {
 }
 
 void OqFramePath::report(FrameStats& stats) {
-  pairings_.report_times(stats);
-  // The frame's cast time is all of its GPU work: every pass but the read-back (query_wait is part
-  // of "query"), where a cast of rays counts only the four pairing steps.
-  stats.cast_ms = 0.0;
-  for (const auto& [pass, ms] : stats.pass_ms)
-    if (pass != "readback" && pass != "query_wait") stats.cast_ms += ms;
+  pairings_.report_times(stats, CastRow::Frame);  // cast_ms: all of the frame's GPU work
   for (CastSet* s : cast_sets_) pairings_.add_counters(*s, stats, params_.gpu_counters);
 }
 
@@ -293,10 +277,10 @@ CastSet& OqFramePath::cast_gpu_rays(const RaySetKey& key, const RayTextures& ray
   return s;
 }
 
-RayImage OqFramePath::read_rays(const char* type, int bounce, const std::array<int, 2>& written) const {
-  const RayTextures* t = rays_.find(type, bounce);
-  if (bounce < 0 || !t || written[std::size_t(bounce & 1)] != bounce)
-    throw std::out_of_range(std::string("OqFramePath: the ") + type + " rays of bounce " + std::to_string(bounce) +
+RayImage OqFramePath::read_rays(const RaySetKey& set, const RayTextures* t, const std::array<int, 2>& written) const {
+  const int bounce = set.bounce;
+  if (bounce < 0 || !t || !t->origin() || written[std::size_t(bounce & 1)] != bounce)
+    throw std::out_of_range("OqFramePath: the " + ray_set_name(set) + " rays of bounce " + std::to_string(bounce) +
                             " are not held (each ping-pong pair holds the last bounce written into it)");
   const std::size_t n = std::size_t(width_) * std::size_t(height_);
   const std::vector<float> org = read_texture<float>(t->origin(), width_, height_);
@@ -314,13 +298,14 @@ RayImage OqFramePath::read_rays(const char* type, int bounce, const std::array<i
 }
 
 RayImage OqFramePath::read_reflection_rays(int bounce) const {
-  return read_rays(kReflections, bounce, reflection_written_);
+  return read_rays(RaySetKey::frame_reflections(bounce), bounce >= 0 ? &reflection_textures(bounce) : nullptr,
+                   reflection_written_);
 }
 
 std::vector<Hit> OqFramePath::read_reflection_hits(int bounce) const {
   if (bounce < 0 || bounce >= bounces_cast_)
     throw std::out_of_range("OqFramePath: reflection bounce " + std::to_string(bounce) + " was not cast");
-  const CastSet* s = pairings_.find(RaySetKey{kReflections, bounce, false, RaySource::Textures});
+  const CastSet* s = pairings_.find(RaySetKey::frame_reflections(bounce));
   std::vector<Hit> hits(std::size_t(width_) * std::size_t(height_));
   s->passes->read_hits(hits);
   return hits;
@@ -328,15 +313,15 @@ std::vector<Hit> OqFramePath::read_reflection_hits(int bounce) const {
 
 RayImage OqFramePath::read_shadow_rays(int bounce) const {
   if (bounce == 0) {
-    if (!pairings_.find(RaySetKey{kPrimaryShadows, 0, true, RaySource::Textures}))
-      throw std::out_of_range("OqFramePath: no frame rendered yet");
-    return read_rays(kPrimaryShadows, 0, {0, -1});
+    if (!pairings_.find(RaySetKey::frame_shadows(0))) throw std::out_of_range("OqFramePath: no frame rendered yet");
+    return read_rays(RaySetKey::frame_shadows(0), &primary_shadow_rays_, {0, -1});
   }
-  return read_rays(kBounceShadows, bounce, shadow_written_);
+  return read_rays(RaySetKey::frame_shadows(bounce),
+                   bounce > 0 ? &bounce_shadow_rays_[std::size_t(bounce & 1)] : nullptr, shadow_written_);
 }
 
 RayTextures& OqFramePath::shadow_textures(int bounce) {
-  return bounce == 0 ? rays_.get(kPrimaryShadows, 0) : rays_.get(kBounceShadows, bounce);
+  return bounce == 0 ? primary_shadow_rays_ : bounce_shadow_rays_[std::size_t(bounce & 1)];
 }
 
 GlFramebuffer& OqFramePath::shadow_fbo(int bounce) {
@@ -346,7 +331,7 @@ GlFramebuffer& OqFramePath::shadow_fbo(int bounce) {
 std::vector<std::uint8_t> OqFramePath::read_shadow_occluded(int bounce) const {
   if (bounce < 0 || bounce > bounces_cast_)
     throw std::out_of_range("OqFramePath: shadow bounce " + std::to_string(bounce) + " was not cast");
-  const CastSet* s = pairings_.find(RaySetKey{kPrimaryShadows, bounce, true, RaySource::Textures});
+  const CastSet* s = pairings_.find(RaySetKey::frame_shadows(bounce));
   std::vector<std::uint8_t> occluded(std::size_t(width_) * std::size_t(height_));
   s->passes->read_occluded(occluded);
   return occluded;

@@ -5,14 +5,14 @@
 //     (frame_common.glsl), shadow-ray initialisation into RGBA32F origin/direction textures
 //     (RGB32F is not a colour-renderable format GL requires; the 4th channel carries tnear /
 //     tfar), the shadow rays cast through the pairing straight from those textures
-//     (RaySetPairings, their own QPH "frame:shadow" 0), and the composite;
+//     (RaySetPairings, their own QPH: RaySetKey::frame_shadows(0)), and the composite;
 //  3. the bounce loop of mirror reflections, below.
 //
 // Mirror reflections (OqParams::frame_reflections bounces, only when a material of the scene
 // reflects): per bounce k, reflection rays initialised on the GPU (k = 0 from the G-buffer, k > 0
-// from bounce k - 1's hits) into ping-pong textures (RayTexturePool pair of parity k & 1, so bounce
+// from bounce k - 1's hits) into ping-pong textures (the pair of parity k & 1, so bounce
 // k + 1's rays are written while bounce k's are read), cast through the pairing with their own QPH
-// ("frame:reflection", k), shadow rays at their hits ("frame:shadow", k + 1), and their light added
+// (RaySetKey::frame_reflections(k)), shadow rays at their hits (frame_shadows(k + 1)), and their light added
 // into an accumulation texture. Rays without mirror weight are inactive, and patches without a
 // live ray are never queried (their live mask comes from the GPU: GpuLivePatches). Refraction is
 // not part of the frame path (the CPU Whitted tracer casts it through trace_closest).
@@ -96,10 +96,14 @@ class OqFramePath {
   // Casts one GPU-built ray set through its own QPH.
   CastSet& cast_gpu_rays(const RaySetKey& key, const RayTextures& rays, float depth_scale,
                          std::vector<std::uint8_t> live);
-  RayImage read_rays(const char* type, int bounce, const std::array<int, 2>& written) const;
+  // The rays of `set` in `textures` (nullptr: none), if `written` says they hold its bounce.
+  RayImage read_rays(const RaySetKey& set, const RayTextures* textures, const std::array<int, 2>& written) const;
   // The textures and framebuffer of the shadow rays of a bounce (0: the primary surface's, kept
   // for the composite; k > 0: the ping-pong pair of parity k & 1).
   RayTextures& shadow_textures(int bounce);
+  // The textures of the reflection rays of bounce k: the ping-pong pair of parity k & 1.
+  RayTextures& reflection_textures(int bounce) { return reflection_rays_[std::size_t(bounce & 1)]; }
+  const RayTextures& reflection_textures(int bounce) const { return reflection_rays_[std::size_t(bounce & 1)]; }
   GlFramebuffer& shadow_fbo(int bounce);
 
   const OqParams& params_;
@@ -111,8 +115,11 @@ class OqFramePath {
   ScreenPatchHierarchy sph_;  // the same as every frame set's (same resolution and parameters)
   GpuLivePatches live_;
   FrameGBuffer gbuffer_;
-  FrameView view_;       // this frame's
-  RayTexturePool rays_;  // shadow and reflection rays (frame_path.cpp's names) x bounce parity, screen-sized
+  FrameView view_;  // this frame's
+  // The textures of its GPU-built rays (screen-sized): the shadow rays of the primary surface (kept
+  // for the composite), and per bounce parity the reflection rays and the shadow rays at their hits.
+  RayTextures primary_shadow_rays_;
+  std::array<RayTextures, 2> reflection_rays_, bounce_shadow_rays_;
   GlTexture2D direct_, color_, reflected_;
   std::array<GlTexture2D, 2> throughput_;  // reflection weights, per bounce parity
   GlFramebuffer shading_fbo_{"oq-shading"}, composite_fbo_{"oq-composite"}, reflected_fbo_{"oq-reflected"};

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace oqbench::oq {
 
@@ -44,19 +45,9 @@ void RayTextures::upload(const RayImage& rays) {
   gl_check("uploading rays");
 }
 
-RayTextures& RayTexturePool::get(const std::string& ray_type, int bounce) {
+RayTextures& RayTexturePool::get(RayType ray_type, int bounce) {
   if (bounce < 0) throw std::invalid_argument("RayTexturePool: negative bounce");
   return pairs_[{ray_type, bounce & 1}];
-}
-
-}  // namespace oqbench::oq
-
-namespace oqbench::oq {
-
-const RayTextures* RayTexturePool::find(const std::string& ray_type, int bounce) const {
-  if (bounce < 0) return nullptr;
-  const auto it = pairs_.find({ray_type, bounce & 1});
-  return it == pairs_.end() ? nullptr : &it->second;
 }
 
 }  // namespace oqbench::oq

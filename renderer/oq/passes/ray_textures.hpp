@@ -2,15 +2,15 @@
 // Rays as the pair shaders read them: two RGBA32F textures, (org, tnear) and (dir, tfar); rays
 // that are not castable (inactive, zero direction) are stored with tnear 0, tfar -1.
 //
-// RayTexturePool keeps one pair per ray type and bounce parity (ping-pong): the rays of bounce
-// k + 1 always go into the other pair than those of bounce k, so writing them (an upload, or a
-// GPU pass that builds them from bounce k's rays and hits) never touches the textures a pass of
-// bounce k still reads.
+// RayTexturePool keeps one pair per ray type and bounce parity (ping-pong) for the rays the OQ
+// method's casts upload: the rays of bounce k + 1 always go into the other pair than those of
+// bounce k, so uploading them never touches the textures a pass of bounce k still reads. (The frame
+// path keeps its own GPU-built rays' pairs, by the same rule.)
 #include "renderer/core/ray_image.hpp"
+#include "renderer/core/ray_type.hpp"
 #include "renderer/gl/gl_texture.hpp"
 
 #include <map>
-#include <string>
 #include <utility>
 #include <vector>
 
@@ -37,14 +37,12 @@ class RayTextures {
 class RayTexturePool {
  public:
   // The pair of `ray_type` for `bounce` (parity bounce & 1), created on first use.
-  RayTextures& get(const std::string& ray_type, int bounce);
-  // The pair if it exists (nullptr otherwise).
-  const RayTextures* find(const std::string& ray_type, int bounce) const;
+  RayTextures& get(RayType ray_type, int bounce);
   std::size_t size() const { return pairs_.size(); }
   void clear() { pairs_.clear(); }
 
  private:
-  std::map<std::pair<std::string, int>, RayTextures> pairs_;
+  std::map<std::pair<RayType, int>, RayTextures> pairs_;
 };
 
 }  // namespace oqbench::oq
