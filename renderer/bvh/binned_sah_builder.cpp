@@ -1,12 +1,4 @@
-// Top-down binned SAH construction of a Bvh (Wald 2007, "On fast construction of SAH-based
-// bounding volume hierarchies"): per node, the triangle centroids are binned along each axis and
-// the plane between two bins with the lowest  SA(B1)|P1| + SA(B2)|P2|  wins; the constant Ct and
-// the division by SA(B) are the same for every candidate of a node, so they do not take part.
-// Nodes with at most max_leaf_triangles triangles become leaves; every larger node is split
-// (so leaf sizes never exceed the limit), by the median when binning cannot separate the
-// centroids (all equal, or too close for float bins).
-#include "renderer/bvh/bvh.hpp"
-#include "renderer/core/stopwatch.hpp"
+#include "renderer/bvh/binned_sah_builder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -39,18 +31,14 @@ struct Split {
   int bin = 0;  // the left side takes bins 0..bin-1
 };
 
-}  // namespace
-
 class BinnedSahBuilder {
  public:
   BinnedSahBuilder(const Scene& scene, const BvhBuildParams& params) : scene_(scene), params_(params) {}
 
-  Bvh run() {
-    const Stopwatch start;
-    Bvh bvh;
-    bvh.params_ = params_;
+  BvhTree run() {
+    BvhTree tree;
     const std::size_t n = scene_.triangle_count();
-    if (n == 0) return bvh;
+    if (n == 0) return tree;
     if (n > std::size_t(UINT32_MAX) - 1) throw std::invalid_argument("Bvh: too many triangles");
 
     prims_.resize(n);
@@ -59,13 +47,13 @@ class BinnedSahBuilder {
       for (int k = 0; k < 3; ++k) p.box.grow(scene_.corner(i, k));
       p.centroid = p.box.center();
     }
-    auto& idx = bvh.triangle_indices_;
+    auto& idx = tree.triangle_indices;
     idx.resize(n);
     std::iota(idx.begin(), idx.end(), 0u);
     bins_.resize(3 * std::size_t(params_.bins));
     right_area_.resize(std::size_t(params_.bins));
 
-    auto& nodes = bvh.nodes_;
+    auto& nodes = tree.nodes;
     nodes.reserve(2 * (n / std::size_t(params_.max_leaf_triangles) + 1));
     nodes.emplace_back();
     const auto [root_box, root_centroids] = measure(idx, 0, std::uint32_t(n));
@@ -101,16 +89,7 @@ class BinnedSahBuilder {
       stack.push_back({left + 1, mid, t.end, rcent});  // the left child is processed first
       stack.push_back({left, t.begin, mid, lcent});
     }
-
-    for (const BvhNode& node : nodes) {
-      bvh.max_depth_ = std::max(bvh.max_depth_, node.depth);
-      if (!node.leaf()) continue;
-      ++bvh.leaf_count_;
-      bvh.max_leaf_size_ = std::max(bvh.max_leaf_size_, node.count());
-    }
-    bvh.sah_cost_ = sah_cost(nodes, params_.traversal_cost, params_.intersection_cost);
-    bvh.build_ms_ = start.ms();
-    return bvh;
+    return tree;
   }
 
  private:
@@ -220,7 +199,9 @@ class BinnedSahBuilder {
   std::vector<double> right_area_;  // per bin, reused per node
 };
 
-Bvh Bvh::build(const Scene& scene, const BvhBuildParams& params) {
+}  // namespace
+
+BvhTree build_binned_sah(const Scene& scene, const BvhBuildParams& params) {
   if (params.max_leaf_triangles < 1)
     throw std::invalid_argument("Bvh: max_leaf_triangles must be >= 1, got " +
                                 std::to_string(params.max_leaf_triangles));

@@ -1,6 +1,31 @@
 #include "renderer/bvh/bvh.hpp"
 
+#include "renderer/bvh/binned_sah_builder.hpp"
+#include "renderer/core/stopwatch.hpp"
+
+#include <algorithm>
+#include <utility>
+
 namespace oqbench {
+
+Bvh::Bvh(std::vector<BvhNode> nodes, std::vector<std::uint32_t> triangle_indices, const BvhBuildParams& params)
+    : nodes_(std::move(nodes)), triangle_indices_(std::move(triangle_indices)), params_(params) {
+  for (const BvhNode& node : nodes_) {
+    max_depth_ = std::max(max_depth_, node.depth);
+    if (!node.leaf()) continue;
+    ++leaf_count_;
+    max_leaf_size_ = std::max(max_leaf_size_, node.count());
+  }
+  sah_cost_ = sah_cost(nodes_, params_.traversal_cost, params_.intersection_cost);
+}
+
+Bvh Bvh::build(const Scene& scene, const BvhBuildParams& params) {
+  const Stopwatch start;
+  BvhTree tree = build_binned_sah(scene, params);
+  Bvh bvh(std::move(tree.nodes), std::move(tree.triangle_indices), params);
+  if (!bvh.empty()) bvh.build_ms_ = start.ms();  // an empty scene takes no build time
+  return bvh;
+}
 
 double sah_cost(const std::vector<BvhNode>& nodes, float traversal_cost, float intersection_cost) {
   if (nodes.empty()) return 0.0;

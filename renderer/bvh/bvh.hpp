@@ -1,8 +1,9 @@
 #pragma once
 // A bounding volume hierarchy over the Scene's triangles, built top-down with the binned surface
-// area heuristic. Shared by the ground truth (reference/truth_caster) and the OQ method, which
-// uploads nodes() and triangle_indices() to the GPU as they are: BvhNode is a 64-byte,
-// std430-compatible record (four 16-byte rows, no implicit padding).
+// area heuristic (renderer/bvh/binned_sah_builder.hpp). Shared by the ground truth
+// (reference/truth_caster) and the OQ method, which uploads nodes() and triangle_indices() to the
+// GPU as they are: BvhNode's record is GpuBvhNode, defined once for C++ and the shaders
+// (renderer/shaders/bvh_node.glsl: 64 bytes, four std430 rows, no implicit padding).
 //
 // Every node, inner or leaf, owns the range first..last (inclusive) of ONE reordered triangle
 // array: triangle_indices()[k] for k in first..last are the Scene triangle ids below the node, and
@@ -11,9 +12,11 @@
 // adjacent (right == left + 1). An empty scene has no nodes.
 #include "renderer/core/bounds.hpp"
 #include "renderer/core/scene.hpp"
+#include "renderer/shaders/bvh_node.glsl"
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -28,28 +31,30 @@ struct BvhBuildParams {
   float intersection_cost = 1.f;  // Ci
 };
 
-struct BvhNode {
-  glm::vec3 lo{0.f};        // box of the node's triangles
-  std::uint32_t first = 0;  // first slot in triangle_indices()
-  glm::vec3 hi{0.f};
-  std::uint32_t last = 0;  // last slot in triangle_indices() (inclusive)
-  std::int32_t left = -1;  // children (-1 for a leaf); right == left + 1
-  std::int32_t right = -1;
-  std::int32_t parent = -1;          // -1 for the root
-  std::int32_t depth = 0;            // root = 0
-  std::int32_t axis = -1;            // split axis 0/1/2 of an inner node, -1 for a leaf
-  std::uint32_t pad[3] = {0, 0, 0};  // keeps the record 64 bytes (std430 row)
-
+// A node: its fields are GpuBvhNode's (box lo/hi, triangle slots first..last, left/right children,
+// parent, depth, split axis).
+struct BvhNode : bvh_layout::GpuBvhNode {
   bool leaf() const { return left < 0; }
   std::uint32_t count() const { return last - first + 1; }
   Bounds bounds() const { return Bounds{lo, hi}; }
 };
-static_assert(sizeof(BvhNode) == 64, "BvhNode is uploaded to the GPU as four 16-byte rows");
+// As std430 lays out the GLSL struct: {vec3 lo; uint first}, {vec3 hi; uint last},
+// {int left, right, parent, depth}, {int axis; uint pad0, pad1, pad2}.
+static_assert(sizeof(int) == 4 && sizeof(BvhNode) == 64, "BvhNode is uploaded to the GPU as four 16-byte rows");
+static_assert(offsetof(BvhNode, lo) == 0 && offsetof(BvhNode, first) == 12 && offsetof(BvhNode, hi) == 16 &&
+              offsetof(BvhNode, last) == 28 && offsetof(BvhNode, left) == 32 && offsetof(BvhNode, right) == 36 &&
+              offsetof(BvhNode, parent) == 40 && offsetof(BvhNode, depth) == 44 && offsetof(BvhNode, axis) == 48 &&
+              offsetof(BvhNode, pad0) == 52 && offsetof(BvhNode, pad2) == 60);
 
 class Bvh {
  public:
   Bvh() = default;
-  // Throws std::invalid_argument for max_leaf_triangles < 1 or bins < 2.
+  // The tree a builder made: `nodes` (node 0 the root, children adjacent, each node's slots a
+  // sub-range of its parent's) over the reordered triangle array `triangle_indices`, built with
+  // `params`; the figures (leaves, depth, SAH cost) are measured here, the build time is 0.
+  Bvh(std::vector<BvhNode> nodes, std::vector<std::uint32_t> triangle_indices, const BvhBuildParams& params);
+  // Builds with the binned SAH (build_binned_sah) and times it. Throws std::invalid_argument for
+  // max_leaf_triangles < 1 or bins < 2.
   static Bvh build(const Scene& scene, const BvhBuildParams& params = {});
 
   bool empty() const { return nodes_.empty(); }
@@ -74,7 +79,6 @@ class Bvh {
   std::map<std::string, double> build_info() const;
 
  private:
-  friend class BinnedSahBuilder;
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> triangle_indices_;
   BvhBuildParams params_;

@@ -145,21 +145,6 @@ void GlFramebuffer::clear_attachment(int index, bool integer, GLenum format, GLe
   glClearTexImage(t->id(), levels_[static_cast<std::size_t>(index)], format, type, value);
 }
 
-void GlFramebuffer::clear_color(int index, float r, float g, float b, float a) {
-  const GLfloat v[4] = {r, g, b, a};
-  clear_attachment(index, false, GL_RGBA, GL_FLOAT, v);
-}
-
-void GlFramebuffer::clear_color_uint(int index, unsigned r, unsigned g, unsigned b, unsigned a) {
-  const GLuint v[4] = {r, g, b, a};
-  clear_attachment(index, true, GL_RGBA_INTEGER, GL_UNSIGNED_INT, v);
-}
-
-void GlFramebuffer::clear_color_int(int index, int r, int g, int b, int a) {
-  const GLint v[4] = {r, g, b, a};
-  clear_attachment(index, true, GL_RGBA_INTEGER, GL_INT, v);
-}
-
 void GlFramebuffer::clear_depth(float depth) {
   if (!depth_) throw GlError(fmt::format("framebuffer '{}': no depth attachment to clear", name_));
   if (depth_->format_info().pixel_format == GL_DEPTH_STENCIL) {

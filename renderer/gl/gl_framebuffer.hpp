@@ -4,8 +4,11 @@
 #include "renderer/gl/gl.hpp"
 #include "renderer/gl/gl_texture.hpp"
 
+#include <glm/glm.hpp>
+
 #include <initializer_list>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace oqbench {
@@ -44,11 +47,16 @@ class GlFramebuffer {
   static void unbind();  // back to framebuffer 0
 
   // Clears of single attachments, independent of the draw buffers, masks and scissor test. The
-  // colour value is converted to the attachment's format; float clears of integer attachments (and
-  // the reverse) throw GlError.
-  void clear_color(int index, float r, float g, float b, float a);
-  void clear_color_uint(int index, unsigned r, unsigned g = 0, unsigned b = 0, unsigned a = 0);
-  void clear_color_int(int index, int r, int g = 0, int b = 0, int a = 0);
+  // colour value (glm::vec4 for float and normalized formats, glm::uvec4 / glm::ivec4 for unsigned
+  // and signed integer ones) is converted to the attachment's format; float clears of integer
+  // attachments (and the reverse) throw GlError.
+  template <typename T>
+  void clear_color(int index, const glm::vec<4, T>& value) {
+    static_assert(std::is_same_v<T, float> || std::is_same_v<T, unsigned> || std::is_same_v<T, int>);
+    constexpr bool integer = !std::is_same_v<T, float>;
+    constexpr GLenum type = std::is_same_v<T, float> ? GL_FLOAT : std::is_same_v<T, int> ? GL_INT : GL_UNSIGNED_INT;
+    clear_attachment(index, integer, integer ? GL_RGBA_INTEGER : GL_RGBA, type, &value[0]);
+  }
   void clear_depth(float depth = 1.0f);
 
   // The texture attached at colour `index` (nullptr if none) / the depth texture.

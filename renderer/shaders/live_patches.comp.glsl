@@ -1,12 +1,13 @@
 // Live patches of rays built on the GPU: every pixel whose ray is castable (tfar >= tnear, a
 // non-zero direction, as pair_common.glsl's load_ray) marks the SPH leaf holding it. The C++ side
-// (renderer/oq/passes/live_patches.cpp) reads the leaf flags back and marks their ancestors.
+// (renderer/oq/passes/gpu_live_patches.cpp) reads the leaf flags back and marks their ancestors.
+// Assembled after pair_layout.glsl (the units and binding points).
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0) uniform sampler2D u_ray_org;  // (org, tnear)
-layout(binding = 1) uniform sampler2D u_ray_dir;  // (dir, tfar)
-layout(std430, binding = 4) readonly buffer PatchBuffer { ivec4 patches[]; };  // x0, y0, x1, y1
-layout(std430, binding = 5) readonly buffer LeafBuffer { uint leaf_flags[]; };
-layout(std430, binding = 6) writeonly buffer LiveBuffer { uint live[]; };
+layout(binding = RAY_ORG_UNIT) uniform sampler2D u_ray_org;  // (org, tnear)
+layout(binding = RAY_DIR_UNIT) uniform sampler2D u_ray_dir;  // (dir, tfar)
+layout(std430, binding = PATCH_RECT_BINDING) readonly buffer PatchBuffer { ivec4 patches[]; };  // x0, y0, x1, y1
+layout(std430, binding = PATCH_LEAF_BINDING) readonly buffer LeafBuffer { uint leaf_flags[]; };
+layout(std430, binding = LIVE_PATCH_BINDING) writeonly buffer LiveBuffer { uint live[]; };
 uniform ivec2 u_size;
 
 bool inside(ivec4 r, ivec2 p) { return p.x >= r.x && p.x < r.z && p.y >= r.y && p.y < r.w; }

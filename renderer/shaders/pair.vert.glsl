@@ -1,10 +1,10 @@
-#version 450 core
 // The patch rectangle of one query pair: a 4-vertex strip from gl_VertexID, its rectangle
 // (x0, y0, x1, y1 in pixels, half-open) and BVH node from instanced attributes, so a batch of
 // pairs is one buffer and either one draw per pair (queries) or one instanced draw (rendering).
-layout(location = 0) in ivec4 a_rect;
-layout(location = 1) in uint a_node;
-layout(location = 2) in uint a_near;  // PairItem::near_bits
+// Assembled after pair_layout.glsl (the attribute locations).
+layout(location = ITEM_RECT_LOCATION) in ivec4 a_rect;
+layout(location = ITEM_NODE_LOCATION) in uint a_node;
+layout(location = ITEM_NEAR_LOCATION) in uint a_near;  // PairItem::near_bits
 uniform ivec2 u_size;
 flat out uint v_node;
 flat out ivec2 v_patch_origin;  // the rectangle's first pixel (query_stride samples from it)

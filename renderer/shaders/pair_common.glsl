@@ -1,6 +1,6 @@
 // Shared by the pair passes of the OQ method (query and render): rays, the BVH in an SSBO, the
 // triangles in BVH order, and the robust ray/box and ray/triangle tests. The C++ side assembles
-//   "#version 450 core" + defines + this file + the stage's file
+//   "#version 450 core" + defines + bvh_node.glsl + pair_layout.glsl + this file + the stage's file
 // with the defines RAY_SOURCE_CAMERA (1: primary rays generated from the camera uniforms, 0: rays
 // read from the origin/direction textures), ANY_HIT (1: shadow rays, 0: closest hit),
 // GPU_COUNTERS (1: count ray-box and ray-triangle tests with atomics), QUERY_STRIDE (1: every ray
@@ -9,27 +9,14 @@
 // Framebuffer row y holds image row y (y = 0 the TOP row of the image, as in RayImage and
 // PinholeCamera): nothing is flipped anywhere, the read-back rows come out in image order.
 
-// renderer/bvh/bvh.hpp BvhNode: four 16-byte rows.
-struct BvhNode {
-  vec3 lo; uint first;
-  vec3 hi; uint last;
-  int left; int right; int parent; int depth;
-  int axis; uint pad0; uint pad1; uint pad2;
-};
-layout(std430, binding = 0) readonly buffer NodeBuffer { BvhNode nodes[]; };
-
-// Triangle slot k of the BVH's reordered array: corners, the Scene triangle id and a flag that
-// marks degenerate triangles (zero area in single precision), which never hit.
-struct Triangle {
-  vec3 a; uint id;
-  vec3 b; uint degenerate;
-  vec3 c; uint pad;
-};
-layout(std430, binding = 1) readonly buffer TriangleBuffer { Triangle triangles[]; };
+// The scene (GpuBvhNode: bvh_node.glsl; GpuTriangle and the binding points: pair_layout.glsl).
+layout(std430, binding = NODE_BINDING) readonly buffer NodeBuffer { GpuBvhNode nodes[]; };
+layout(std430, binding = TRIANGLE_BINDING) readonly buffer TriangleBuffer { GpuTriangle triangles[]; };
 
 #if GPU_COUNTERS
-// 64-bit counters as (low, high) pairs: box tests at 0/1, triangle tests at 2/3.
-layout(std430, binding = 3) buffer CounterBuffer { uint counters[4]; };
+// 64-bit counters as (low, high) pairs: box tests at BOX_TESTS_COUNTER, triangle tests at
+// TRIANGLE_TESTS_COUNTER.
+layout(std430, binding = COUNTER_BINDING) buffer CounterBuffer { uint counters[COUNTER_WORDS]; };
 void count_tests(uint which, uint n) {
   if (n == 0u) return;
   const uint old = atomicAdd(counters[which], n);
@@ -38,8 +25,8 @@ void count_tests(uint which, uint n) {
 #else
 void count_tests(uint which, uint n) {}
 #endif
-const uint kBoxTests = 0u;
-const uint kTriangleTests = 2u;
+const uint kBoxTests = uint(BOX_TESTS_COUNTER);
+const uint kTriangleTests = uint(TRIANGLE_TESTS_COUNTER);
 
 float positive_infinity() { return uintBitsToFloat(0x7F800000u); }
 
@@ -48,7 +35,7 @@ float positive_infinity() { return uintBitsToFloat(0x7F800000u); }
 // (u_early_out: its skips) or the batched queries (their depth test); 1.0 where none is kept.
 uniform int u_early_out;
 uniform int u_snapshot;
-layout(binding = 2) uniform sampler2D u_snapshot_depth;
+layout(binding = SNAPSHOT_UNIT) uniform sampler2D u_snapshot_depth;
 float snapshot_depth(ivec2 px) { return u_snapshot != 0 ? texelFetch(u_snapshot_depth, px, 0).r : 1.0; }
 
 struct Ray {
@@ -81,8 +68,8 @@ bool load_ray(ivec2 px, out Ray r) {
 #else
 // RayImage uploaded as two RGBA32F textures: (org, tnear) and (dir, tfar). Inactive rays have
 // tfar < tnear; a zero direction hits nothing either.
-layout(binding = 0) uniform sampler2D u_ray_org;
-layout(binding = 1) uniform sampler2D u_ray_dir;
+layout(binding = RAY_ORG_UNIT) uniform sampler2D u_ray_org;
+layout(binding = RAY_DIR_UNIT) uniform sampler2D u_ray_dir;
 bool load_ray(ivec2 px, out Ray r) {
   const vec4 o = texelFetch(u_ray_org, px, 0);
   const vec4 d = texelFetch(u_ray_dir, px, 0);

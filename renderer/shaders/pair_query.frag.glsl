@@ -12,7 +12,7 @@ flat in ivec2 v_patch_origin;
 flat in float v_near;
 flat in uint v_item;  // the pair's position in its batch (batched queries)
 uniform int u_batched;
-layout(std430, binding = 4) buffer PairSamples { uint pair_samples[]; };
+layout(std430, binding = PAIR_SAMPLES_BINDING) buffer PairSamples { uint pair_samples[]; };
 uniform float u_depth_scale;  // 2^-k: hit distance -> depth, exact in a 32-bit float depth buffer
 void main() {
   const ivec2 px = ivec2(gl_FragCoord.xy);

@@ -1,12 +1,15 @@
 // Structure of the binned SAH Bvh: partition of the triangles over the leaves, boxes, nested
 // ranges, links, leaf-size limits, reported statistics and the SAH cost against a median split.
 #include "renderer/bvh/bvh.hpp"
+
+#include "renderer/bvh/binned_sah_builder.hpp"
 #include "renderer/scene/mesh_builder.hpp"
 #include "renderer/scene/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
@@ -257,6 +260,28 @@ TEST(Bvh, RejectsBadParameters) {
   p = {};
   p.bins = 1;
   EXPECT_THROW(Bvh::build(scene, p), std::invalid_argument);
+}
+
+// A Bvh is its builder's tree: constructed from build_binned_sah's nodes and triangle order, it
+// holds them as they are and measures the same figures as Bvh::build (which also times the build).
+TEST(Bvh, IsTheBuildersTree) {
+  const Scene scene = make_random_soup(300, 4);
+  BvhBuildParams p;
+  p.max_leaf_triangles = 3;
+  const Bvh built = Bvh::build(scene, p);
+  BvhTree tree = build_binned_sah(scene, p);
+  ASSERT_EQ(tree.nodes.size(), built.node_count());
+  EXPECT_EQ(std::memcmp(tree.nodes.data(), built.nodes().data(), tree.nodes.size() * sizeof(BvhNode)), 0);
+  EXPECT_EQ(tree.triangle_indices, built.triangle_indices());
+  const Bvh from(std::move(tree.nodes), std::move(tree.triangle_indices), p);
+  expect_valid(from, scene, p);
+  EXPECT_EQ(from.leaf_count(), built.leaf_count());
+  EXPECT_EQ(from.max_depth(), built.max_depth());
+  EXPECT_EQ(from.max_leaf_size(), built.max_leaf_size());
+  EXPECT_EQ(from.cost(), built.cost());
+  EXPECT_EQ(from.build_ms(), 0.0);
+  EXPECT_GT(built.build_ms(), 0.0);
+  EXPECT_TRUE(build_binned_sah(Scene{}, p).nodes.empty());
 }
 
 TEST(Bvh, BuildInfoReportsTheTree) {

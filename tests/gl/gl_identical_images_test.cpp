@@ -106,8 +106,8 @@ SceneImages render_sphere_scene(GlContext& context) {
   framebuffer.attach_color(1, ids);
   framebuffer.attach_depth(depth);
   framebuffer.check_complete();
-  framebuffer.clear_color(0, 0.0f, 0.0f, 0.0f, 0.0f);
-  framebuffer.clear_color_uint(1, 0);
+  framebuffer.clear_color(0, glm::vec4(0.0f));
+  framebuffer.clear_color(1, glm::uvec4(0u));
   framebuffer.clear_depth(1.0f);
 
   GlShaderProgram program =

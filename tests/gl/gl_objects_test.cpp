@@ -180,11 +180,13 @@ void main() {
   }
   // Clearing addresses attachments, not draw-buffer slots: clear attachment 1 only.
   framebuffer.bind({1});
-  framebuffer.clear_color_uint(1, 42);
-  framebuffer.clear_color(2, 1.0f, 2.0f, 0.0f, 0.0f);
+  framebuffer.clear_color(1, glm::uvec4(42, 0, 0, 0));
+  framebuffer.clear_color(2, glm::vec4(1.0f, 2.0f, 0.0f, 0.0f));
   EXPECT_EQ(read_color_attachment<std::uint32_t>(framebuffer, 1), std::vector<std::uint32_t>(std::size_t(w * h), 42u));
   EXPECT_EQ(read_color_attachment<float>(framebuffer, 2)[1], 2.0f);
-  EXPECT_THROW(framebuffer.clear_color(1, 0, 0, 0, 0), GlError);  // integer attachment
+  EXPECT_THROW(framebuffer.clear_color(1, glm::vec4(0.f)), GlError);  // integer attachment
+  EXPECT_THROW(framebuffer.clear_color(2, glm::uvec4(0u)), GlError);  // float attachment
+  EXPECT_THROW(framebuffer.clear_color(2, glm::ivec4(-1)), GlError);
   EXPECT_THROW(read_color_attachment<float>(framebuffer, 5), GlError);
   gl_check("framebuffer");
 }

@@ -138,8 +138,8 @@ void FrameGBuffer::rasterize(const glm::mat4& view_projection, const glm::vec3& 
   gbuffer_fbo_.bind();
   if (reversed) glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   gbuffer_fbo_.clear_depth(reversed ? 0.f : 1.f);
-  for (int i = 0; i < (optical_ ? 4 : 3); ++i) gbuffer_fbo_.clear_color(i, 0.f, 0.f, 0.f, 0.f);
-  if (triangle_) gbuffer_fbo_.clear_color_uint(4, kNoHit);
+  for (int i = 0; i < (optical_ ? 4 : 3); ++i) gbuffer_fbo_.clear_color(i, glm::vec4(0.f));
+  if (triangle_) gbuffer_fbo_.clear_color(4, glm::uvec4(kNoHit, 0u, 0u, 0u));
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(reversed ? GL_GREATER : GL_LESS);
   glDepthMask(GL_TRUE);

@@ -10,12 +10,13 @@
 
 namespace oqbench::oq {
 
-GlShaderProgram fullscreen_program(const char* fragment_name, const ShaderDefines& defines) {
-  return GlShaderProgram::graphics(
-      fragment_name, {GL_VERTEX_SHADER, "fullscreen.vert.glsl", shader_source("fullscreen.vert.glsl")},
-      {GL_FRAGMENT_SHADER, fragment_name,
-       assemble_shader({"frame_layout.glsl", "frame_hits.glsl", "frame_common.glsl"}, fragment_name)},
-      defines);
+GlShaderProgram fullscreen_program(const char* fragment_name, const ShaderDefines& defines,
+                                   const std::vector<const char*>& shared_parts) {
+  std::vector<const char*> parts = {"frame_layout.glsl", "frame_hits.glsl", "frame_common.glsl"};
+  parts.insert(parts.end(), shared_parts.begin(), shared_parts.end());
+  return GlShaderProgram::graphics(fragment_name,
+                                   {GL_VERTEX_SHADER, "fullscreen.vert.glsl", shader_source("fullscreen.vert.glsl")},
+                                   {GL_FRAGMENT_SHADER, fragment_name, assemble_shader(parts, fragment_name)}, defines);
 }
 
 void set_frame_view(const GlShaderProgram& p, const FrameView& v) {

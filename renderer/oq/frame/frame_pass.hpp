@@ -1,16 +1,20 @@
 #pragma once
 // What every full-screen pass of the frame path shares: the program built from fullscreen.vert.glsl
 // and a fragment body after the shared frame files (frame_layout.glsl, frame_hits.glsl,
-// frame_common.glsl), the frame's view (camera, light, scene size) as uniforms, the draw of one
+// frame_common.glsl, and any the pass names), the frame's view (camera, light, scene size) as uniforms, the draw of one
 // screen-covering triangle, and the G-buffer's view-projection.
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
 
 #include <glm/glm.hpp>
 
+#include <vector>
+
 namespace oqbench::oq {
 
-GlShaderProgram fullscreen_program(const char* fragment_name, const ShaderDefines& defines);
+// `shared_parts`: more shared files, after the frame files (e.g. shadow_ray_init.glsl).
+GlShaderProgram fullscreen_program(const char* fragment_name, const ShaderDefines& defines,
+                                   const std::vector<const char*>& shared_parts = {});
 
 // The uniforms of frame_common.glsl, the same for every pass of a frame.
 struct FrameView {

@@ -72,11 +72,11 @@ void OqFramePath::create_programs() {
   ShaderDefines surface_defines;
   surface_defines.set("EXACT_SURFACE", params_.frame_surface == FrameSurface::Exact ? 1LL : 0LL);
   shading_ = fullscreen_program("shading.frag.glsl", surface_defines);
-  ray_init_ = fullscreen_program("ray_init.frag.glsl", surface_defines);
+  ray_init_ = fullscreen_program("ray_init.frag.glsl", surface_defines, {"shadow_ray_init.glsl"});
   composite_ = fullscreen_program("composite.frag.glsl", surface_defines);
   if (reflections_ == 0) return;
   reflect_init_ = fullscreen_program("reflect_init.frag.glsl", surface_defines);
-  reflect_shadow_ = fullscreen_program("reflect_shadow_init.frag.glsl", surface_defines);
+  reflect_shadow_ = fullscreen_program("reflect_shadow_init.frag.glsl", surface_defines, {"shadow_ray_init.glsl"});
   reflect_shade_ = fullscreen_program("reflect_shade.frag.glsl", surface_defines);
 }
 
@@ -145,7 +145,7 @@ CastSet& OqFramePath::cast_primary_shadow_rays() {
 void OqFramePath::cast_reflections(const ShadingParams& shading) {
   bounces_cast_ = 0;
   if (reflections_ == 0) return;
-  reflected_fbo_.clear_color(0, 0.f, 0.f, 0.f, 0.f);
+  reflected_fbo_.clear_color(0, glm::vec4(0.f));
   const float depth_scale = depth_scale_for(2.0 * double(view_.scene_diagonal));
   const CastSet* previous = nullptr;
   for (int k = 0; k < reflections_; ++k) {

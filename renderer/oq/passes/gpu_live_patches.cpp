@@ -1,6 +1,7 @@
 #include "renderer/oq/passes/gpu_live_patches.hpp"
 
 #include "renderer/gl/gl_error.hpp"
+#include "renderer/oq/passes/pair_layout.hpp"
 #include "renderer/oq/passes/shader_assembly.hpp"
 
 #include <glm/glm.hpp>
@@ -9,7 +10,8 @@ namespace oqbench::oq {
 
 GpuLivePatches::GpuLivePatches(const ScreenPatchHierarchy& sph) : sph_(sph) {
   program_ = GlShaderProgram::compute(
-      "oq-live-patches", {GL_COMPUTE_SHADER, "live_patches.comp.glsl", assemble_shader({}, "live_patches.comp.glsl")});
+      "oq-live-patches",
+      {GL_COMPUTE_SHADER, "live_patches.comp.glsl", assemble_shader({"pair_layout.glsl"}, "live_patches.comp.glsl")});
   std::vector<glm::ivec4> rects(sph.size());
   std::vector<std::uint32_t> leaf(sph.size());
   for (std::size_t i = 0; i < sph.size(); ++i) {
@@ -30,11 +32,11 @@ GpuLivePatches::GpuLivePatches(const ScreenPatchHierarchy& sph) : sph_(sph) {
 std::vector<std::uint8_t> GpuLivePatches::mask(const GlTexture2D& origin, const GlTexture2D& direction) {
   live_.clear_to_zero();
   program_.use();
-  origin.bind_unit(0);
-  direction.bind_unit(1);
-  patches_.bind_base(GL_SHADER_STORAGE_BUFFER, 4);
-  leaf_flags_.bind_base(GL_SHADER_STORAGE_BUFFER, 5);
-  live_.bind_base(GL_SHADER_STORAGE_BUFFER, 6);
+  origin.bind_unit(pair_layout::RAY_ORG_UNIT);
+  direction.bind_unit(pair_layout::RAY_DIR_UNIT);
+  patches_.bind_base(GL_SHADER_STORAGE_BUFFER, pair_layout::PATCH_RECT_BINDING);
+  leaf_flags_.bind_base(GL_SHADER_STORAGE_BUFFER, pair_layout::PATCH_LEAF_BINDING);
+  live_.bind_base(GL_SHADER_STORAGE_BUFFER, pair_layout::LIVE_PATCH_BINDING);
   program_.dispatch_covering(unsigned(sph_.width()), unsigned(sph_.height()));
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   readback_.resize(sph_.size());

@@ -1,11 +1,14 @@
 #include "renderer/oq/passes/gpu_scene.hpp"
 
+#include "renderer/oq/passes/pair_layout.hpp"
+
 #include <vector>
 
 namespace oqbench::oq {
 
 OqGpuScene::OqGpuScene(const Scene& scene, const Bvh& bvh)
     : node_count_(bvh.node_count()), triangle_count_(bvh.triangle_indices().size()) {
+  using pair_layout::GpuTriangle;
   std::vector<GpuTriangle> tris(triangle_count_);
   for (std::size_t k = 0; k < tris.size(); ++k) {
     const std::uint32_t id = bvh.triangle_indices()[k];
@@ -26,8 +29,8 @@ OqGpuScene::OqGpuScene(const Scene& scene, const Bvh& bvh)
 }
 
 void OqGpuScene::bind() const {
-  nodes_.bind_base(GL_SHADER_STORAGE_BUFFER, 0);
-  triangles_.bind_base(GL_SHADER_STORAGE_BUFFER, 1);
+  nodes_.bind_base(GL_SHADER_STORAGE_BUFFER, pair_layout::NODE_BINDING);
+  triangles_.bind_base(GL_SHADER_STORAGE_BUFFER, pair_layout::TRIANGLE_BINDING);
 }
 
 }  // namespace oqbench::oq

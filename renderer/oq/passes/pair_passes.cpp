@@ -26,10 +26,11 @@ GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPa
   fbo_.attach_color(0, hit_);
   fbo_.attach_depth(depth_);
   fbo_.check_complete();
-  glVertexArrayAttribIFormat(vao_.id(), 0, 4, GL_INT, 0);
-  glVertexArrayAttribIFormat(vao_.id(), 1, 1, GL_UNSIGNED_INT, 16);
-  glVertexArrayAttribIFormat(vao_.id(), 2, 1, GL_UNSIGNED_INT, 20);
-  for (GLuint a = 0; a < 3; ++a) {
+  using namespace pair_layout;
+  glVertexArrayAttribIFormat(vao_.id(), ITEM_RECT_LOCATION, 4, GL_INT, offsetof(PairItem, x0));
+  glVertexArrayAttribIFormat(vao_.id(), ITEM_NODE_LOCATION, 1, GL_UNSIGNED_INT, offsetof(PairItem, node));
+  glVertexArrayAttribIFormat(vao_.id(), ITEM_NEAR_LOCATION, 1, GL_UNSIGNED_INT, offsetof(PairItem, near_bits));
+  for (const GLuint a : {ITEM_RECT_LOCATION, ITEM_NODE_LOCATION, ITEM_NEAR_LOCATION}) {
     glVertexArrayAttribBinding(vao_.id(), a, 0);
     glEnableVertexArrayAttrib(vao_.id(), a);
   }
@@ -40,7 +41,7 @@ GlPairPasses::GlPairPasses(const OqGpuScene& gpu, const Bvh& bvh, const ScreenPa
   active_.set_all_active(width_, height_);
   gpu_counters_ = gpu_counters;
   counters_.set_label("pair pass counters");
-  if (gpu_counters_) counters_.allocate(4 * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_READ);
+  if (gpu_counters_) counters_.allocate(pair_layout::COUNTER_WORDS * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_READ);
   reset_counters();
 }
 
@@ -72,7 +73,7 @@ void GlPairPasses::use_ray_textures(const GlTexture2D& origin, const GlTexture2D
 void GlPairPasses::set_depth_scale(float scale) { depth_scale_ = scale; }
 
 void GlPairPasses::clear_target() {
-  fbo_.clear_color_uint(0, kNoHit, 0u, 0u, 0u);
+  fbo_.clear_color(0, glm::uvec4(kNoHit, 0u, 0u, 0u));
   fbo_.clear_depth(1.f);
   written_.assign(certain_ ? std::size_t(width_) * std::size_t(height_) : 0, 0);
   if (snapshot_kept()) snapshot_fbo_.clear_depth(1.f);
@@ -105,7 +106,7 @@ void GlPairPasses::bind_common(const GlShaderProgram& program) {
   program.set("u_depth_scale", depth_scale_);
   program.set("u_early_out", early_out_rounds_ > 0 ? 1 : 0);
   program.set("u_snapshot", snapshot_kept() ? 1 : 0);
-  if (snapshot_kept()) snapshot_.bind_unit(2);
+  if (snapshot_kept()) snapshot_.bind_unit(pair_layout::SNAPSHOT_UNIT);
   if (source_ == RaySource::Camera) {
     if (!camera_) throw std::logic_error("GlPairPasses: a camera pass before set_camera");
     program.set("u_cam_org", camera_->origin());
@@ -114,11 +115,11 @@ void GlPairPasses::bind_common(const GlShaderProgram& program) {
     program.set("u_cam_dv", camera_->dv());
   }
   gpu_.bind();
-  if (gpu_counters_) counters_.bind_base(GL_SHADER_STORAGE_BUFFER, 3);
+  if (gpu_counters_) counters_.bind_base(GL_SHADER_STORAGE_BUFFER, pair_layout::COUNTER_BINDING);
   if (source_ == RaySource::Textures) {
     if (!rays_org_ || !rays_dir_) throw std::logic_error("GlPairPasses: no rays for a texture pass");
-    rays_org_->bind_unit(0);
-    rays_dir_->bind_unit(1);
+    rays_org_->bind_unit(pair_layout::RAY_ORG_UNIT);
+    rays_dir_->bind_unit(pair_layout::RAY_DIR_UNIT);
   }
   vao_.bind();
   glDisable(GL_BLEND);
@@ -263,7 +264,7 @@ void GlPairPasses::flush_queries() {
   if (batched_) {
     // The depth test happens in the shader, against the snapshot (the depth buffer's copy).
     glDisable(GL_DEPTH_TEST);
-    batches_.begin(pending_slots_).bind_base(GL_SHADER_STORAGE_BUFFER, 4);
+    batches_.begin(pending_slots_).bind_base(GL_SHADER_STORAGE_BUFFER, pair_layout::PAIR_SAMPLES_BINDING);
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(pending_items_.size()));
     batches_.end();
     glFlush();
@@ -299,10 +300,11 @@ void GlPairPasses::reset_counters() {
 
 void GlPairPasses::read_counters() {
   if (!gpu_counters_) return;
-  std::uint32_t c[4] = {0, 0, 0, 0};
+  using namespace pair_layout;
+  std::uint32_t c[COUNTER_WORDS] = {};
   counters_.download(c, sizeof(c));
-  box_tests_ = (std::uint64_t(c[1]) << 32) | c[0];
-  tri_tests_ = (std::uint64_t(c[3]) << 32) | c[2];
+  box_tests_ = (std::uint64_t(c[BOX_TESTS_COUNTER + 1]) << 32) | c[BOX_TESTS_COUNTER];
+  tri_tests_ = (std::uint64_t(c[TRIANGLE_TESTS_COUNTER + 1]) << 32) | c[TRIANGLE_TESTS_COUNTER];
 }
 
 void GlPairPasses::read_hits(std::span<Hit> hits) {

@@ -23,6 +23,7 @@
 #include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
 #include "renderer/oq/passes/batched_queries.hpp"
 #include "renderer/oq/passes/gpu_scene.hpp"
+#include "renderer/oq/passes/pair_layout.hpp"
 #include "renderer/oq/passes/pair_programs.hpp"
 
 #include <algorithm>
@@ -32,17 +33,6 @@
 #include <vector>
 
 namespace oqbench::oq {
-
-// One pair as the pair vertex shader reads it (instanced attributes).
-struct PairItem {
-  std::int32_t x0, y0, x1, y1;
-  std::uint32_t node;
-  // A lower bound of the slab entry distance of every ray of the patch into the node's box (the
-  // bits of a float; 0 where none is known: texture rays), for the early-out of the passes.
-  std::uint32_t near_bits;
-  std::uint32_t pad[2];  // unused (std430-like 32-byte rows)
-};
-static_assert(sizeof(PairItem) == 32);
 
 class GlPairPasses : public PairingBackend {
  public:

@@ -1,9 +1,9 @@
 #include "renderer/oq/passes/pair_programs.hpp"
 
-#include "oq_shaders.hpp"
 #include "renderer/oq/passes/shader_assembly.hpp"
 
 #include <string>
+#include <vector>
 
 namespace oqbench::oq {
 
@@ -18,9 +18,12 @@ const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit, bool gp
   defines.set("ROBUST_NUMERICS", options_.robust_numerics ? 1LL : 0LL);
   const std::string variant =
       std::string(source == RaySource::Camera ? "camera" : "textures") + (any_hit ? "-any" : "-closest");
-  const std::string query_src = assemble_shader({"pair_common.glsl"}, "pair_query.frag.glsl");
-  const std::string render_src = assemble_shader({"pair_common.glsl"}, "pair_render.frag.glsl");
-  const ShaderStage vertex{GL_VERTEX_SHADER, "pair.vert.glsl", shader_source("pair.vert.glsl")};
+  // The shared GPU layout (bvh_node.glsl, pair_layout.glsl) first, then what the passes share.
+  const std::vector<const char*> common = {"bvh_node.glsl", "pair_layout.glsl", "pair_common.glsl"};
+  const std::string query_src = assemble_shader(common, "pair_query.frag.glsl");
+  const std::string render_src = assemble_shader(common, "pair_render.frag.glsl");
+  const std::string vertex_src = assemble_shader({"pair_layout.glsl"}, "pair.vert.glsl");
+  const ShaderStage vertex{GL_VERTEX_SHADER, "pair.vert.glsl", vertex_src};
   PairProgramPair p;
   p.query = GlShaderProgram::graphics("pair-query-" + variant, vertex,
                                       {GL_FRAGMENT_SHADER, "pair_query.frag.glsl", query_src}, defines);

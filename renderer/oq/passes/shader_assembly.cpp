@@ -4,7 +4,7 @@
 
 namespace oqbench::oq {
 
-std::string assemble_shader(std::initializer_list<const char*> parts, const char* body) {
+std::string assemble_shader(const std::vector<const char*>& parts, const char* body) {
   std::string s = "#version 450 core\n";
   for (const char* p : parts) {
     s += shader_source(p);
