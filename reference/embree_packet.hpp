@@ -45,30 +45,23 @@ struct Packet<1> {
   static void intersect(const int*, RTCScene s, RTCIntersectContext* c, RayHit* r) { rtcIntersect1(s, c, r); }
   static void occluded(const int*, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded1(s, c, r); }
 };
-template <>
-struct Packet<4> {
-  using Ray = RTCRay4;
-  using RayHit = RTCRayHit4;
-  static constexpr int kW = 2, kH = 2;
-  static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) { rtcIntersect4(v, s, c, r); }
-  static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded4(v, s, c, r); }
+// Widths 4, 8 and 16: Embree's packet types and entry points of that width, and the block.
+template <typename RayK, typename RayHitK, int W, int H,
+          void (*IntersectK)(const int*, RTCScene, RTCIntersectContext*, RayHitK*),
+          void (*OccludedK)(const int*, RTCScene, RTCIntersectContext*, RayK*)>
+struct PacketOfWidth {
+  using Ray = RayK;
+  using RayHit = RayHitK;
+  static constexpr int kW = W, kH = H;
+  static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) { IntersectK(v, s, c, r); }
+  static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) { OccludedK(v, s, c, r); }
 };
 template <>
-struct Packet<8> {
-  using Ray = RTCRay8;
-  using RayHit = RTCRayHit8;
-  static constexpr int kW = 4, kH = 2;
-  static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) { rtcIntersect8(v, s, c, r); }
-  static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded8(v, s, c, r); }
-};
+struct Packet<4> : PacketOfWidth<RTCRay4, RTCRayHit4, 2, 2, rtcIntersect4, rtcOccluded4> {};
 template <>
-struct Packet<16> {
-  using Ray = RTCRay16;
-  using RayHit = RTCRayHit16;
-  static constexpr int kW = 4, kH = 4;
-  static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) { rtcIntersect16(v, s, c, r); }
-  static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded16(v, s, c, r); }
-};
+struct Packet<8> : PacketOfWidth<RTCRay8, RTCRayHit8, 4, 2, rtcIntersect8, rtcOccluded8> {};
+template <>
+struct Packet<16> : PacketOfWidth<RTCRay16, RTCRayHit16, 4, 4, rtcIntersect16, rtcOccluded16> {};
 
 // Lane i of a packet (SoA; the single ray for N = 1) from a Ray.
 template <int N>

@@ -35,6 +35,20 @@ void for_each_tile(int width, int height, FrameStats& stats, const F& body) {
   stats.add("tri_tests", tri_tests.load());
 }
 
+// A pixel's ray in double precision over (tmin, tmax).
+struct PixelRay {
+  glm::dvec3 org{0.0}, dir{0.0};
+  double tmin = 0.0, tmax = 0.0;
+};
+
+// The ray of pixel (x, y) of an image of rays, if it is active.
+bool image_ray(const RayImage& rays, int x, int y, PixelRay& out) {
+  const Ray& r = rays.at(x, y);
+  if (!r.active()) return false;
+  out = PixelRay{glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar};
+  return true;
+}
+
 }  // namespace
 
 TruthCaster::TruthCaster(const BvhBuildParams& params) : params_(params) {}
@@ -116,70 +130,69 @@ bool TruthCaster::traverse(const glm::dvec3& org, const glm::dvec3& dir, double 
   }
 }
 
-Hit TruthCaster::closest(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Work& work) const {
+template <bool AnyHit>
+bool TruthCaster::trace_one(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Hit& hit,
+                            Work& work) const {
   std::vector<StackEntry> stack(stack_size());
+  return traverse<AnyHit>(org, dir, tmin, tmax, hit, work, stack.data());
+}
+
+Hit TruthCaster::closest(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Work& work) const {
   Hit hit;
-  traverse<false>(org, dir, tmin, tmax, hit, work, stack.data());
+  trace_one<false>(org, dir, tmin, tmax, hit, work);
   return hit;
 }
 
 bool TruthCaster::occluded(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Work& work) const {
-  std::vector<StackEntry> stack(stack_size());
   Hit hit;
-  return traverse<true>(org, dir, tmin, tmax, hit, work, stack.data());
+  return trace_one<true>(org, dir, tmin, tmax, hit, work);
+}
+
+template <bool AnyHit, typename RayOf, typename Store>
+void TruthCaster::cast_pixels(int width, int height, FrameStats& stats, const RayOf& ray_of, const Store& store) const {
+  if (!built_) throw std::logic_error("TruthCaster: trace before build");
+  const Stopwatch start;
+  for_each_tile(width, height, stats, [&](const ScreenTile& t, Work& work) {
+    std::vector<StackEntry> stack(stack_size());
+    for (int y = t.y0; y < t.y1; ++y)
+      for (int x = t.x0; x < t.x1; ++x) {
+        PixelRay r;
+        Hit hit;
+        const bool found = ray_of(x, y, r) && traverse<AnyHit>(r.org, r.dir, r.tmin, r.tmax, hit, work, stack.data());
+        store(std::size_t(y) * std::size_t(width) + std::size_t(x), found, hit);
+      }
+  });
+  stats.cast_ms = start.ms();
 }
 
 void TruthCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
   require_size(hits.size(), camera.width(), camera.height(), "hits");
-  if (!built_) throw std::logic_error("TruthCaster: trace before build");
-  const Stopwatch start;
   const glm::dvec3 eye(camera.origin());
-  const auto width = std::size_t(camera.width());
-  for_each_tile(camera.width(), camera.height(), stats, [&](const ScreenTile& t, Work& work) {
-    std::vector<StackEntry> stack(stack_size());
-    for (int y = t.y0; y < t.y1; ++y)
-      for (int x = t.x0; x < t.x1; ++x) {
-        Hit hit;
-        traverse<false>(eye, camera.direction_d(x, y), 0.0, std::numeric_limits<double>::infinity(), hit, work,
-                        stack.data());
-        hits[std::size_t(y) * width + std::size_t(x)] = hit;
-      }
-  });
-  stats.cast_ms = start.ms();
-}
-
-template <bool kAnyHit, typename Result>
-void TruthCaster::cast_image(const RayImage& rays, std::span<Result> out, const char* what, FrameStats& stats) {
-  require_size(rays.rays.size(), rays.width, rays.height, "rays");
-  require_size(out.size(), rays.width, rays.height, what);
-  if (!built_) throw std::logic_error("TruthCaster: trace before build");
-  const Stopwatch start;
-  const auto width = std::size_t(rays.width);
-  for_each_tile(rays.width, rays.height, stats, [&](const ScreenTile& t, Work& work) {
-    std::vector<StackEntry> stack(stack_size());
-    for (int y = t.y0; y < t.y1; ++y)
-      for (int x = t.x0; x < t.x1; ++x) {
-        const Ray& r = rays.at(x, y);
-        Hit hit;
-        const bool found = r.active() && traverse<kAnyHit>(glm::dvec3(r.org), glm::dvec3(r.dir), r.tnear, r.tfar, hit,
-                                                           work, stack.data());
-        if constexpr (kAnyHit)
-          out[std::size_t(y) * width + std::size_t(x)] = found ? 1 : 0;
-        else
-          out[std::size_t(y) * width + std::size_t(x)] = hit;
-      }
-  });
-  stats.cast_ms = start.ms();
+  cast_pixels<false>(
+      camera.width(), camera.height(), stats,
+      [&](int x, int y, PixelRay& r) {
+        r = PixelRay{eye, camera.direction_d(x, y), 0.0, std::numeric_limits<double>::infinity()};
+        return true;
+      },
+      [&](std::size_t i, bool, const Hit& hit) { hits[i] = hit; });
 }
 
 void TruthCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits,
                                 FrameStats& stats) {
-  cast_image<false>(rays, hits, "hits", stats);
+  require_size(rays.rays.size(), rays.width, rays.height, "rays");
+  require_size(hits.size(), rays.width, rays.height, "hits");
+  cast_pixels<false>(
+      rays.width, rays.height, stats, [&](int x, int y, PixelRay& r) { return image_ray(rays, x, y, r); },
+      [&](std::size_t i, bool, const Hit& hit) { hits[i] = hit; });
 }
 
 void TruthCaster::trace_occluded(RaySet /*set: no state per set*/, const RayImage& rays,
                                  std::span<std::uint8_t> occluded, FrameStats& stats) {
-  cast_image<true>(rays, occluded, "occluded", stats);
+  require_size(rays.rays.size(), rays.width, rays.height, "rays");
+  require_size(occluded.size(), rays.width, rays.height, "occluded");
+  cast_pixels<true>(
+      rays.width, rays.height, stats, [&](int x, int y, PixelRay& r) { return image_ray(rays, x, y, r); },
+      [&](std::size_t i, bool found, const Hit&) { occluded[i] = found ? 1 : 0; });
 }
 
 }  // namespace oqbench

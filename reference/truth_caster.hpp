@@ -57,9 +57,15 @@ class TruthCaster final : public RayCaster {
   bool traverse(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Hit& hit, Work& work,
                 StackEntry* stack) const;
   std::size_t stack_size() const { return std::size_t(bvh_.max_depth()) + 2; }
-  // An image of rays, tiles in parallel: out[pixel] = the hit (closest) or 1/0 (any hit, kAnyHit).
-  template <bool kAnyHit, typename Result>
-  void cast_image(const RayImage& rays, std::span<Result> out, const char* what, FrameStats& stats);
+  // One ray, with a stack of its own (closest, occluded).
+  template <bool AnyHit>
+  bool trace_one(const glm::dvec3& org, const glm::dvec3& dir, double tmin, double tmax, Hit& hit, Work& work) const;
+  // One ray per pixel of a width x height image, tiles in parallel, timed into stats.cast_ms:
+  // ray_of(x, y, ray) sets the pixel's ray (a PixelRay, truth_caster.cpp; false: none to cast),
+  // store(pixel, found, hit) keeps
+  // the result (pixel = y * width + x).
+  template <bool AnyHit, typename RayOf, typename Store>
+  void cast_pixels(int width, int height, FrameStats& stats, const RayOf& ray_of, const Store& store) const;
 
   BvhBuildParams params_;
   Bvh bvh_;
