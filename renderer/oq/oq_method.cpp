@@ -142,7 +142,14 @@ void OqMethod::use_uploaded_rays(CastSet& s, const RayImage& rays) {
   if (params_.cull_pairs) sets_->set_patch_bounds(s, PatchRayBounds::from_rays(*s.sph, rays));
 }
 
-void OqMethod::report(CastSet& s, FrameStats& stats) {
+template <typename ReadBack>
+void OqMethod::cast_and_report(CastSet& s, FrameStats& stats, const ReadBack& read_back) {
+  sets_->cast(s);
+  {
+    auto sc = clock_.scope("readback");
+    read_back(*s.passes);
+  }
+  sets_->demote_stale_leaves(s);
   stats.gpu_peak_bytes = std::int64_t(gpu_bytes().peak);
   sets_->report_times(stats, CastRow::Rays);
   sets_->add_counters(s, stats, true);
@@ -161,13 +168,7 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
     sets_->set_live_patches(s, {});  // every camera ray is live
     if (params_.cull_pairs) sets_->set_patch_bounds(s, PatchRayBounds::from_camera(*s.sph, camera));
   }
-  sets_->cast(s);
-  {
-    auto sc = clock_.scope("readback");
-    s.passes->read_hits(hits);
-  }
-  sets_->demote_stale_leaves(s);
-  report(s, stats);
+  cast_and_report(s, stats, [&](GlPairPasses& passes) { passes.read_hits(hits); });
 }
 
 void OqMethod::trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
@@ -189,13 +190,7 @@ void OqMethod::trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hi
     s.passes->set_depth_scale(depth_scale_for(max_t));
     s.passes->clear_target();
   }
-  sets_->cast(s);
-  {
-    auto sc = clock_.scope("readback");
-    s.passes->read_hits(hits);
-  }
-  sets_->demote_stale_leaves(s);
-  report(s, stats);
+  cast_and_report(s, stats, [&](GlPairPasses& passes) { passes.read_hits(hits); });
 }
 
 void OqMethod::trace_occluded(RaySet set, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
@@ -208,12 +203,7 @@ void OqMethod::trace_occluded(RaySet set, const RayImage& rays, std::span<std::u
     use_uploaded_rays(s, rays);
     s.passes->clear_target();
   }
-  sets_->cast(s);
-  {
-    auto sc = clock_.scope("readback");
-    s.passes->read_occluded(occluded);
-  }
-  report(s, stats);
+  cast_and_report(s, stats, [&](GlPairPasses& passes) { passes.read_occluded(occluded); });  // any hit: no demotion
 }
 
 RgbImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,

@@ -117,8 +117,11 @@ class OqMethod : public RayCaster, public FrameRenderer {
   static RaySetKey key_of(RaySet set, bool any_hit);
   // Rays of a texture set from the CPU: upload into the pool, live patches from the active table.
   void use_uploaded_rays(CastSet& s, const RayImage& rays);
-  // Into `stats`: the pass times since the last report and the set's counters.
-  void report(CastSet& s, FrameStats& stats);
+  // The four steps on the set's rays, then (timed as "readback") read_back(*s.passes), the
+  // demotion of stale leaves (RaySetPairings::demote_stale_leaves: primary rays only) and into
+  // `stats` the pass times since the last report, the GPU-bytes peak and the set's counters.
+  template <typename ReadBack>
+  void cast_and_report(CastSet& s, FrameStats& stats, const ReadBack& read_back);
 
   OqParams params_;
   std::unique_ptr<GlContext> context_;

@@ -89,19 +89,22 @@ void RaySetPairings::report_times(FrameStats& stats, CastRow row) {
 }
 
 void RaySetPairings::add_counters(CastSet& s, FrameStats& stats, bool test_counters) {
+  // The pairing's counters that are FrameStats counters of the same names.
+  static constexpr std::pair<const char*, std::uint64_t PairingCounters::*> kCounters[] = {
+      {"queries", &PairingCounters::queries},
+      {"queries_visible", &PairingCounters::queries_visible},
+      {"queries_certain", &PairingCounters::queries_certain},
+      {"pairs_rendered", &PairingCounters::pairs_rendered},
+      {"pairs_skipped", &PairingCounters::pairs_skipped},
+      {"pairs_culled", &PairingCounters::pairs_culled},
+      {"splits", &PairingCounters::splits},
+      {"merges", &PairingCounters::merges},
+      {"merges_held", &PairingCounters::merges_held},
+      {"leaves_demoted", &PairingCounters::leaves_demoted},
+      {"requeries", &PairingCounters::requeries}};
   const PairingCounters& k = s.pairing->counters();
   stats.pass_ms["query_wait"] += k.query_wait_ms;
-  stats.add("queries", k.queries);
-  stats.add("queries_visible", k.queries_visible);
-  stats.add("queries_certain", k.queries_certain);
-  stats.add("pairs_rendered", k.pairs_rendered);
-  stats.add("pairs_skipped", k.pairs_skipped);
-  stats.add("pairs_culled", k.pairs_culled);
-  stats.add("splits", k.splits);
-  stats.add("merges", k.merges);
-  stats.add("merges_held", k.merges_held);
-  stats.add("leaves_demoted", k.leaves_demoted);
-  stats.add("requeries", k.requeries);
+  for (const auto& [name, counter] : kCounters) stats.add(name, k.*counter);
   stats.add("qph_pairs", s.pairing->qph().pair_count());
   stats.add("qph_leaves", s.pairing->qph().leaf_count());
   if (!test_counters) return;

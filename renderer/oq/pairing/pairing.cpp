@@ -50,6 +50,12 @@ bool Pairing::culled(const QueryPair& q) const {
   return bounds_ && !bounds_->may_hit(std::size_t(q.patch), nodes_[std::size_t(q.node)].bounds());
 }
 
+void Pairing::mark_culled(QueryPair& q) {
+  q.visible = false;
+  q.queried_frame = frame_;  // decided this frame, as a query would have
+  ++counters_.pairs_culled;
+}
+
 bool Pairing::terminal(const QueryPair& q) const {
   return nodes_[std::size_t(q.node)].leaf() && sph_->is_leaf(std::size_t(q.patch));
 }
@@ -106,9 +112,7 @@ void Pairing::render_previously_visible_pairs(PairingBackend& backend) {
       continue;
     }
     if (culled(q)) {  // no ray of the patch can reach the box: invisible, nothing to render or query
-      q.visible = false;
-      q.queried_frame = frame_;
-      ++counters_.pairs_culled;
+      mark_culled(q);
       continue;
     }
     traversal_queue_.push_back(i);
@@ -284,8 +288,7 @@ void Pairing::split(std::int32_t id, SplitChoice choice) {
 void Pairing::queue_child(std::int32_t id) {
   QueryPair& c = qph_.pair(id);
   if (patch_live(c.patch) && culled(c)) {
-    c.queried_frame = frame_;
-    ++counters_.pairs_culled;
+    mark_culled(c);
     return;
   }
   traversal_queue_.push_back(id);

@@ -93,6 +93,8 @@ class Pairing {
   void handle_result(std::int32_t id, bool visible, bool queried = true);
   void split(std::int32_t id, SplitChoice choice);
   void queue_child(std::int32_t id);
+  // A pair that culled() found invisible: an invisible leaf, counted in pairs_culled.
+  void mark_culled(QueryPair& q);
   std::int32_t acquire_slot();
   // Step 3's query loop over `queue` (TraversalQueue itself, or a wave taken from it); split
   // children always go into TraversalQueue.
