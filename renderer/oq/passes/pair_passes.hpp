@@ -19,7 +19,7 @@
 #include "renderer/gl/gl_texture.hpp"
 #include "renderer/gl/gl_vertex_array.hpp"
 #include "renderer/oq/pairing/active_pixel_table.hpp"
-#include "renderer/oq/pairing/pairing.hpp"
+#include "renderer/oq/pairing/pairing_backend.hpp"
 #include "renderer/oq/pairing/screen_patch_hierarchy.hpp"
 #include "renderer/oq/passes/batched_queries.hpp"
 #include "renderer/oq/passes/gpu_scene.hpp"
