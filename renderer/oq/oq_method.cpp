@@ -3,14 +3,14 @@
 #include "renderer/core/stopwatch.hpp"
 #include "renderer/gl/gl_error.hpp"
 #include "renderer/gl/gpu_memory.hpp"
-#include "renderer/oq/frame_materials.hpp"
-#include "renderer/oq/frame_path.hpp"
-#include "renderer/oq/live_patches.hpp"
+#include "renderer/oq/frame/frame_materials.hpp"
+#include "renderer/oq/frame/frame_path.hpp"
+#include "renderer/oq/pairing/live_patch_mask.hpp"
+#include "renderer/oq/passes/depth_scale.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -34,14 +34,6 @@ double farthest_corner(const Bounds& b, const glm::vec3& p) {
   return d;
 }
 }  // namespace
-
-float depth_scale_for(double max_distance) {
-  if (!(max_distance > 0.0) || !std::isfinite(max_distance)) return 1.f;
-  int e = 0;
-  std::frexp(2.0 * max_distance, &e);  // 2 * max_distance < 2^e
-  e = std::clamp(e, -120, 120);
-  return std::ldexp(1.f, -e);
-}
 
 OqMethod::OqMethod(const OqParams& params)
     : params_(params), context_(std::make_unique<GlContext>(context_options(params))), clock_(context_->info()) {
@@ -77,20 +69,20 @@ std::map<std::string, double> OqMethod::build_info() const {
   info["oq_gpu_scene_bytes"] = gpu_ ? double(gpu_->bytes()) : 0.0;
   info["oq_sph_depth"] = params_.sph_depth;
   info["oq_min_patch_pixels"] = params_.min_patch_pixels;
-  info["oq_requery_probability"] = params_.requery_probability;
-  info["oq_query_batch"] = params_.query_batch;
+  info["oq_requery_probability"] = params_.pairing.requery_probability;
+  info["oq_query_batch"] = params_.pairing.query_batch;
   info["oq_temporal_coherence"] = params_.temporal_coherence ? 1.0 : 0.0;
   info["oq_frame_reflections"] = params_.frame_reflections;
-  info["oq_seed"] = double(params_.seed);
+  info["oq_seed"] = double(params_.pairing.seed);
   info["oq_gpu_counters"] = params_.gpu_counters ? 1.0 : 0.0;
-  info["oq_visibility_threshold"] = double(params_.visibility_threshold);
+  info["oq_visibility_threshold"] = double(params_.pairing.visibility_threshold);
   info["oq_query_stride"] = params_.query_stride;
-  info["oq_invisible_requery_interval"] = params_.invisible_requery_interval;
+  info["oq_invisible_requery_interval"] = params_.pairing.invisible_requery_interval;
   info["oq_cull_pairs"] = params_.cull_pairs ? 1.0 : 0.0;
-  info["oq_max_merge_hold"] = params_.max_merge_hold;
+  info["oq_max_merge_hold"] = params_.pairing.max_merge_hold;
   info["oq_demote_stale_leaves"] = params_.demote_stale_leaves ? 1.0 : 0.0;
   info["oq_early_out_rounds"] = params_.early_out_rounds;
-  info["oq_query_wave"] = params_.query_wave;
+  info["oq_query_wave"] = params_.pairing.query_wave;
   info["oq_batched_queries"] = params_.batched_queries ? 1.0 : 0.0;
   info["oq_certain_visibility"] = params_.certain_visibility ? 1.0 : 0.0;
   info["oq_robust_numerics"] = params_.robust_numerics ? 1.0 : 0.0;
@@ -108,7 +100,7 @@ std::map<std::string, std::string> OqMethod::description() const {
           {"gl_software", i.software ? "true" : "false"},
           {"gl_debug", i.debug ? "true" : "false"},
           {"oq_clock", clock_.clock_name()},
-          {"oq_split", std::string(split_criterion_name(params_.split))},
+          {"oq_split", std::string(split_criterion_name(params_.pairing.split))},
           {"oq_temporal_coherence", params_.temporal_coherence ? "true" : "false"},
           {"oq_frame_surface", frame_surface_name(params_.frame_surface)},
           {"oq_frame_depth", frame_depth_name(params_.frame_depth)}};
@@ -129,7 +121,7 @@ RaySetKey OqMethod::key_of(RaySet set, bool any_hit) {
   if (set.bounce < 0)
     throw std::invalid_argument(
         fmt::format("OqMethod: bounce {} of the {} rays is negative", set.bounce, ray_type_name(set.type)));
-  return RaySetKey{std::string(ray_type_name(set.type)), set.bounce, any_hit, RaySource::Textures};
+  return RaySetKey::cast(set, any_hit);
 }
 
 void OqMethod::begin_call() {
@@ -150,9 +142,16 @@ void OqMethod::use_uploaded_rays(CastSet& s, const RayImage& rays) {
   if (params_.cull_pairs) sets_->set_patch_bounds(s, PatchRayBounds::from_rays(*s.sph, rays));
 }
 
-void OqMethod::report(CastSet& s, FrameStats& stats) {
+template <typename ReadBack>
+void OqMethod::cast_and_report(CastSet& s, FrameStats& stats, const ReadBack& read_back) {
+  sets_->cast(s);
+  {
+    auto sc = clock_.scope("readback");
+    read_back(*s.passes);
+  }
+  sets_->demote_stale_leaves(s);
   stats.gpu_peak_bytes = std::int64_t(gpu_bytes().peak);
-  sets_->report_times(stats);
+  sets_->report_times(stats, CastRow::Rays);
   sets_->add_counters(s, stats, true);
 }
 
@@ -160,7 +159,7 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
   begin_call();
   if (hits.size() != std::size_t(camera.width()) * std::size_t(camera.height()))
     throw std::invalid_argument("OqMethod::trace_primary: hits must hold width * height entries");
-  CastSet& s = sets_->ensure(RaySetKey{"primary", 0, false, RaySource::Camera}, camera.width(), camera.height());
+  CastSet& s = sets_->ensure(RaySetKey::camera(), camera.width(), camera.height());
   {
     auto sc = clock_.scope("upload");
     s.passes->set_camera(camera);
@@ -169,13 +168,7 @@ void OqMethod::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, F
     sets_->set_live_patches(s, {});  // every camera ray is live
     if (params_.cull_pairs) sets_->set_patch_bounds(s, PatchRayBounds::from_camera(*s.sph, camera));
   }
-  sets_->cast(s);
-  {
-    auto sc = clock_.scope("readback");
-    s.passes->read_hits(hits);
-  }
-  sets_->demote_stale_leaves(s);
-  report(s, stats);
+  cast_and_report(s, stats, [&](GlPairPasses& passes) { passes.read_hits(hits); });
 }
 
 void OqMethod::trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hits, FrameStats& stats) {
@@ -197,13 +190,7 @@ void OqMethod::trace_closest(RaySet set, const RayImage& rays, std::span<Hit> hi
     s.passes->set_depth_scale(depth_scale_for(max_t));
     s.passes->clear_target();
   }
-  sets_->cast(s);
-  {
-    auto sc = clock_.scope("readback");
-    s.passes->read_hits(hits);
-  }
-  sets_->demote_stale_leaves(s);
-  report(s, stats);
+  cast_and_report(s, stats, [&](GlPairPasses& passes) { passes.read_hits(hits); });
 }
 
 void OqMethod::trace_occluded(RaySet set, const RayImage& rays, std::span<std::uint8_t> occluded, FrameStats& stats) {
@@ -216,12 +203,7 @@ void OqMethod::trace_occluded(RaySet set, const RayImage& rays, std::span<std::u
     use_uploaded_rays(s, rays);
     s.passes->clear_target();
   }
-  sets_->cast(s);
-  {
-    auto sc = clock_.scope("readback");
-    s.passes->read_occluded(occluded);
-  }
-  report(s, stats);
+  cast_and_report(s, stats, [&](GlPairPasses& passes) { passes.read_occluded(occluded); });  // any hit: no demotion
 }
 
 RgbImage OqMethod::render_frame(const PinholeCamera& camera, const glm::vec3& light, FrameStats& stats,

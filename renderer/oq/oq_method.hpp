@@ -1,13 +1,13 @@
 #pragma once
 // The OQ method as a RayCaster: ray casting inside the OpenGL rasterization pipeline by pairing BVH
-// nodes with screen patches through occlusion queries (renderer/oq/pairing.hpp), on a headless
+// nodes with screen patches through occlusion queries (renderer/oq/pairing/pairing.hpp), on a headless
 // GL 4.5 core context. One query-pair hierarchy per ray set (ray type and bounce level, closest or
 // any hit: renderer/oq/ray_set.hpp), created on first use and kept across frames while
 // temporal_coherence is on (off: each is rebuilt from the roots before every use).
 //
-// Ray sets: trace_primary casts "primary"; trace_closest / trace_occluded cast the RaySet each
-// call names (its type's name and bounce, closest or any hit: renderer/oq/ray_set_pairings.hpp
-// keeps the pairings). A set's rays go through RayTexturePool's pair for
+// Ray sets: trace_primary casts RaySetKey::camera(); trace_closest / trace_occluded cast the RaySet
+// each call names (its type and bounce, closest or any hit: RaySetKey::cast;
+// renderer/oq/ray_set_pairings.hpp keeps the pairings). A set's rays go through RayTexturePool's pair for
 // (type, bounce parity): ping-pong between bounces. Only live rays take part: patches without a
 // castable ray are neither queried nor rendered (Pairing::set_live_patches; the mask comes from
 // the summed-area table of the uploaded rays, or from the GPU for rays built there).
@@ -20,7 +20,8 @@
 //   query_wait      CPU time blocked on unready query results (part of "query")
 //   readback        copying the hits back to the CPU
 //   cast_ms = merge + render_visible + query + render_new (upload and readback excluded, as the
-//   Embree tracers' cast time excludes building their ray packets and storing hits).
+//   Embree tracers' cast time excludes building their ray packets and storing hits); a frame's
+//   is all of its GPU work but the read-back (renderer/oq/cast_time.hpp, the one rule of both).
 // Counters: queries, queries_visible, qph_pairs, qph_leaves (after the frame), pairs_rendered,
 //   box_tests  ray-box (slab) tests: one per active fragment of every query pass, plus one per
 //              active fragment of every render pass (which skips the triangle loop on a miss),
@@ -36,11 +37,11 @@
 #include "renderer/core/shading_params.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/pass_clock.hpp"
-#include "renderer/oq/gpu_scene.hpp"
 #include "renderer/oq/oq_params.hpp"
-#include "renderer/oq/pair_programs.hpp"
+#include "renderer/oq/passes/gpu_scene.hpp"
+#include "renderer/oq/passes/pair_programs.hpp"
+#include "renderer/oq/passes/ray_textures.hpp"
 #include "renderer/oq/ray_set_pairings.hpp"
-#include "renderer/oq/ray_textures.hpp"
 
 #include <map>
 #include <memory>
@@ -116,8 +117,11 @@ class OqMethod : public RayCaster, public FrameRenderer {
   static RaySetKey key_of(RaySet set, bool any_hit);
   // Rays of a texture set from the CPU: upload into the pool, live patches from the active table.
   void use_uploaded_rays(CastSet& s, const RayImage& rays);
-  // Into `stats`: the pass times since the last report and the set's counters.
-  void report(CastSet& s, FrameStats& stats);
+  // The four steps on the set's rays, then (timed as "readback") read_back(*s.passes), the
+  // demotion of stale leaves (RaySetPairings::demote_stale_leaves: primary rays only) and into
+  // `stats` the pass times since the last report, the GPU-bytes peak and the set's counters.
+  template <typename ReadBack>
+  void cast_and_report(CastSet& s, FrameStats& stats, const ReadBack& read_back);
 
   OqParams params_;
   std::unique_ptr<GlContext> context_;
@@ -131,8 +135,5 @@ class OqMethod : public RayCaster, public FrameRenderer {
   std::unique_ptr<OqFramePath> frame_path_;
   std::optional<bool> optical_planned_;  // plan_gbuffer()'s answer; none: from the scene
 };
-
-// 2^-k with 2^k >= 2 * max_distance (so every hit distance maps into [0, 0.5] exactly).
-float depth_scale_for(double max_distance);
 
 }  // namespace oqbench::oq

@@ -1,7 +1,7 @@
 #include "renderer/oq/ray_set_pairings.hpp"
 
 #include "renderer/core/stopwatch.hpp"
-#include "renderer/oq/live_patches.hpp"
+#include "renderer/oq/pairing/live_patch_mask.hpp"
 
 #include <span>
 #include <utility>
@@ -29,16 +29,7 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
   s.passes->set_early_out_rounds(params_.early_out_rounds);
   s.passes->set_batched_queries(params_.batched_queries);
   s.passes->set_certain_visibility(params_.certain_visibility, params_.query_stride);
-  PairingOptions o;
-  o.split = params_.split;
-  o.requery_probability = params_.requery_probability;
-  o.query_batch = params_.query_batch;
-  o.seed = params_.seed;
-  o.visibility_threshold = params_.visibility_threshold;
-  o.invisible_requery_interval = params_.invisible_requery_interval;
-  o.max_merge_hold = params_.max_merge_hold;
-  o.query_wave = params_.query_wave;
-  s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, o);
+  s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, params_.pairing);
   return s;
 }
 
@@ -83,35 +74,37 @@ void RaySetPairings::demote_stale_leaves(CastSet& s) {
   // refraction rays keep re-finding what was demoted. Measured (default room, 256x192, frames
   // 2-7): primary box tests -24%, triangle tests -12%; reflection queries +40%, refraction queries
   // x4, shadow queries +60% with it.
-  if (!params_.demote_stale_leaves || s.key.any_hit || s.key.type != "primary") return;
+  if (!params_.demote_stale_leaves || s.key.any_hit || s.key.type != RayType::primary) return;
   const Stopwatch t0;
   if (leaf_of_triangle_.empty()) leaf_of_triangle_ = bvh_.leaf_of_triangle();  // once, on first use
   s.pairing->demote_leaves_without_hits(s.passes->hit_ids(), leaf_of_triangle_);
   merge_ms_ += t0.ms();
 }
 
-void RaySetPairings::report_times(FrameStats& stats) {
+void RaySetPairings::report_times(FrameStats& stats, CastRow row) {
   clock_.report(stats);
   stats.pass_ms["merge"] += merge_ms_;
   merge_ms_ = 0.0;
-  stats.cast_ms =
-      stats.pass_ms["merge"] + stats.pass_ms["render_visible"] + stats.pass_ms["query"] + stats.pass_ms["render_new"];
+  stats.cast_ms = cast_ms(stats.pass_ms, row);
 }
 
 void RaySetPairings::add_counters(CastSet& s, FrameStats& stats, bool test_counters) {
+  // The pairing's counters that are FrameStats counters of the same names.
+  static constexpr std::pair<const char*, std::uint64_t PairingCounters::*> kCounters[] = {
+      {"queries", &PairingCounters::queries},
+      {"queries_visible", &PairingCounters::queries_visible},
+      {"queries_certain", &PairingCounters::queries_certain},
+      {"pairs_rendered", &PairingCounters::pairs_rendered},
+      {"pairs_skipped", &PairingCounters::pairs_skipped},
+      {"pairs_culled", &PairingCounters::pairs_culled},
+      {"splits", &PairingCounters::splits},
+      {"merges", &PairingCounters::merges},
+      {"merges_held", &PairingCounters::merges_held},
+      {"leaves_demoted", &PairingCounters::leaves_demoted},
+      {"requeries", &PairingCounters::requeries}};
   const PairingCounters& k = s.pairing->counters();
   stats.pass_ms["query_wait"] += k.query_wait_ms;
-  stats.add("queries", k.queries);
-  stats.add("queries_visible", k.queries_visible);
-  stats.add("queries_certain", k.queries_certain);
-  stats.add("pairs_rendered", k.pairs_rendered);
-  stats.add("pairs_skipped", k.pairs_skipped);
-  stats.add("pairs_culled", k.pairs_culled);
-  stats.add("splits", k.splits);
-  stats.add("merges", k.merges);
-  stats.add("merges_held", k.merges_held);
-  stats.add("leaves_demoted", k.leaves_demoted);
-  stats.add("requeries", k.requeries);
+  for (const auto& [name, counter] : kCounters) stats.add(name, k.*counter);
   stats.add("qph_pairs", s.pairing->qph().pair_count());
   stats.add("qph_leaves", s.pairing->qph().leaf_count());
   if (!test_counters) return;

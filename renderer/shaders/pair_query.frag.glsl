@@ -6,13 +6,13 @@
 // their slab test: any-hit rays already occluded, and boxes whose nearest point (v_near) lies
 // behind the hit so far (the snapshot equals the depth buffer during the queries). With batched
 // queries (u_batched) the depth test is done here and each pair's passing samples are counted into
-// PairSamples (renderer/oq/pair_test_batches.hpp).
+// PairSamples (renderer/oq/passes/batched_queries.hpp).
 flat in uint v_node;
 flat in ivec2 v_patch_origin;
 flat in float v_near;
 flat in uint v_item;  // the pair's position in its batch (batched queries)
 uniform int u_batched;
-layout(std430, binding = 4) buffer PairSamples { uint pair_samples[]; };
+layout(std430, binding = PAIR_SAMPLES_BINDING) buffer PairSamples { uint pair_samples[]; };
 uniform float u_depth_scale;  // 2^-k: hit distance -> depth, exact in a 32-bit float depth buffer
 void main() {
   const ivec2 px = ivec2(gl_FragCoord.xy);

@@ -3,9 +3,9 @@
 // own QPHs, shadow rays at their hits; checked against rays built on the CPU and against truth.
 #include "evaluation/metrics.hpp"
 #include "oq_test_support.hpp"
-#include "renderer/oq/frame_materials.hpp"
-#include "renderer/oq/frame_path.hpp"
-#include "renderer/oq/live_patches.hpp"
+#include "renderer/oq/frame/frame_materials.hpp"
+#include "renderer/oq/frame/frame_path.hpp"
+#include "renderer/oq/pairing/live_patch_mask.hpp"
 #include "renderer/scene/test_scenes.hpp"
 #include "renderer/shading/optical_properties.hpp"
 #include "renderer/shading/scatter.hpp"
@@ -44,7 +44,8 @@ const glm::vec3 kLight(0.6f, 1.5f, 0.4f);
 
 std::map<std::string, std::uint64_t> queries_by_set(const OqMethod& oq) {
   std::map<std::string, std::uint64_t> q;
-  for (const RaySetInfo& i : oq.ray_sets()) q[i.key.type + "/" + std::to_string(i.key.bounce)] = i.last.queries;
+  for (const RaySetInfo& i : oq.ray_sets())
+    q[ray_set_name(i.key) + "/" + std::to_string(i.key.bounce)] = i.last.queries;
   return q;
 }
 
@@ -131,7 +132,7 @@ TEST(OqFrameReflections, MirrorsChangeOnlyMirrorPixels) {
     const ScreenPatchHierarchy sph(cam.width(), cam.height(), p.sph_depth, p.min_patch_pixels);
     EXPECT_EQ(fp.shadow_live_mask(), live_patch_mask(sph, active));
     for (const RaySetInfo& i : oq.ray_sets()) {
-      if (i.key.type != "frame:reflection") continue;
+      if (i.key != RaySetKey::frame_reflections(i.key.bounce)) continue;
       active.set_from_rays(fp.read_reflection_rays(i.key.bounce));
       EXPECT_EQ(i.live_patches, live_patch_count(sph, live_patch_mask(sph, active)));
       EXPECT_LT(i.live_patches, live_patch_count(sph, {}));  // only the mirrors' patches
@@ -245,7 +246,7 @@ TEST(OqFrameReflections, NoMirrorsNoReflectionRays) {
   FrameStats s;
   oq.render_frame(mirror_camera(32, 24), kLight, s);
   EXPECT_EQ(oq.frame_path()->reflection_bounces(), 0);
-  for (const RaySetInfo& i : oq.ray_sets()) EXPECT_EQ(i.key.type, "frame:shadow");
+  for (const RaySetInfo& i : oq.ray_sets()) EXPECT_EQ(ray_set_name(i.key), "frame:shadow");
   EXPECT_EQ(oq.ray_sets().size(), 1u);
 }
 
