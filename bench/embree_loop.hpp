@@ -1,7 +1,7 @@
 #pragma once
 // The bare Embree loop: `oqbench embree-loop`, a benchmark of its own that casts a config's primary
 // rays with nothing of the harness around it, so that the harness's embree-packet16 can be held
-// against what Embree reaches by itself (scripts/embree_overhead.py runs the two in turn).
+// against what Embree reaches by itself (`oqtools embree-overhead` runs the two in turn).
 //
 // This is the harness (config, camera path, timing); the loop that casts, with the same rays, tiles
 // and flags as embree-packet16, is its kernel in reference/embree_loop_kernel.hpp. Each frame is

@@ -14,7 +14,7 @@ void print_summary(const RunTotals& totals, const std::vector<MethodState>& meth
                fmt::format("{}/{}", key.ray_type, key.bounce), t.frames, t.frames ? t.cast_ms / t.frames : 0.0,
                t.cast_ms > 0 ? double(t.rays) / (t.cast_ms * 1e3) : 0.0,
                t.validated ? fmt::format("{:.5f}", t.min_agreement) : std::string("-"));
-  // A packet width Embree has no kernel for on this device is named, as summarize.py labels it.
+  // A packet width Embree has no kernel for on this device is named, as `oqtools summarize` labels it.
   for (const auto& m : methods) {
     const auto d = m.caster->description();
     if (const auto it = d.find("embree_packets"); it != d.end() && it->second.find("emulated") != std::string::npos)
