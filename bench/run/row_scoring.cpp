@@ -1,7 +1,7 @@
 #include "bench/run/row_scoring.hpp"
 
-#include "evaluation/frame_accuracy.hpp"
 #include "bench/image_output.hpp"
+#include "evaluation/frame_accuracy.hpp"
 #include "evaluation/metrics.hpp"
 #include "renderer/core/ray_type.hpp"
 

@@ -3,9 +3,9 @@
 // went wrong, the image error its ray type causes) and against the run's reference (its image
 // reconstructed to the full resolution, its per-pixel lit decisions).
 #include "bench/frame_row.hpp"
-#include "evaluation/metrics.hpp"
 #include "bench/run/ground_truth.hpp"
 #include "bench/run/run_setup.hpp"
+#include "evaluation/metrics.hpp"
 #include "renderer/core/frame_renderer.hpp"
 #include "renderer/core/rgb_image.hpp"
 #include "renderer/whitted/ray_tree.hpp"
