@@ -61,7 +61,7 @@ def run(oqbench, tmp_path):
     return _run
 
 
-# ---- real scenes: every shipped config, run once per session ----------------------------------
+# ---- real scenes: every shipped config, run once per pytest session -------------------------
 
 # The real scenes (third-party, not in the repository): $OQBENCH_SCENES, else ../shared/scenes beside
 # the checkout, where oqbench itself looks for "scenes:" paths. CI has them.

@@ -3,7 +3,7 @@ three Cornell boxes, Sibenik and sibenik-glass, the walks and the Aila-Laine vie
 at 32x24 and 2 frames (5 for the signature views) with every ray type and the OQ method's frame;
 a run killed by SIGKILL; a real `oqtools sweep` over render.max_depth = 0, 1 (local backend, and the
 Slurm backend's result reading on the same folder); tradeoff, images and plot on it; perf check,
-record and export on every run. The runs are made once per session (conftest.py: real_runs,
+record and export on every run. The runs are made once per pytest session (conftest.py: real_runs,
 real_sweep) and skipped with the reason where ../shared/scenes is absent.
 
 Synthetic CSVs test the parsers (test_runs.py, test_summarize.py, ...); these show the workflows
