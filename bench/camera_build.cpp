@@ -3,6 +3,7 @@
 #include "renderer/camera/camera_view.hpp"
 #include "renderer/camera/keyframe_path.hpp"
 #include "renderer/camera/orbit_path.hpp"
+#include "renderer/camera/pose_check.hpp"
 #include "renderer/camera/static_path.hpp"
 #include "renderer/camera/view_sequence_path.hpp"
 #include "renderer/core/coordinate_range.hpp"
@@ -13,6 +14,9 @@
 namespace oqbench {
 
 namespace {
+
+constexpr const char* kUpParallel =
+    "is parallel to the view direction, which leaves the image's orientation undefined: give an up across it";
 
 ViewKeys keys_of(const CameraPose& pose) {
   const CameraView v = view_of(pose);
@@ -71,6 +75,7 @@ std::unique_ptr<CameraPath> static_path(const CameraSpec& s, const ViewKeys& def
   if (!view_known(v)) return nullptr;
   const CameraPose p = pose_of(view_of_keys(v));
   if (glm::length(p.forward) <= 0.f) s.view.site.fail("look_at", "equals position: the camera would look nowhere");
+  if (up_parallel_to_view(p)) s.view.site.fail("up", kUpParallel);
   return std::make_unique<StaticPath>(p, s.frames);
 }
 
@@ -88,6 +93,7 @@ std::unique_ptr<CameraPath> keyframe_path(const CameraSpec& s, const ViewKeys& d
     const CameraView& v = keys[i].view;
     if (v.look_at && glm::length(*v.look_at - v.position) <= 0.0)
       s.keyframes[i].view.site.fail("look_at", "equals position: the camera would look nowhere");
+    if (up_parallel_to_view(pose_of(v))) s.keyframes[i].view.site.fail("up", kUpParallel);
   }
   try {
     return std::make_unique<KeyframePath>(std::move(keys), s.frames);
@@ -107,7 +113,7 @@ std::unique_ptr<CameraPath> orbit_path(const CameraSpec& s, const ViewKeys& defa
   try {
     return std::make_unique<OrbitPath>(o, s.frames);
   } catch (const InputError& e) {
-    s.site.fail("look_at", e.what());  // the only pose left to fail: look_at on the circle
+    s.site.fail("look_at", e.what());  // the poses left to fail: look_at on the circle, or straight along up
   }
 }
 

@@ -4,6 +4,7 @@
 #include "bench/config_table.hpp"
 #include "bench/method_registry.hpp"
 #include "bench/oq_config.hpp"
+#include "bench/path_name.hpp"
 #include "bench/scene_source.hpp"
 #include "reference/embree_device.hpp"
 #include "renderer/core/contains.hpp"
@@ -95,7 +96,11 @@ fs::path scenes_root(const fs::path& scenes_dir) {
   if (!scenes_dir.empty()) return fs::absolute(scenes_dir);
   if (const char* env = std::getenv("OQBENCH_SCENES"); env && *env) return fs::absolute(env);
   const fs::path beside_source = fs::path(OQ_SOURCE_DIR) / ".." / "shared" / "scenes";
-  if (fs::exists(beside_source)) return fs::weakly_canonical(beside_source);
+  std::error_code ec;
+  if (fs::exists(beside_source, ec)) {
+    const fs::path canonical = fs::weakly_canonical(beside_source, ec);
+    if (!ec) return canonical;
+  }
   return fs::absolute(fs::path("..") / "shared" / "scenes");
 }
 
@@ -105,6 +110,9 @@ void read_scene(ConfigTable& root, const fs::path& base_dir, const fs::path& sce
   if (auto t = root.table("scene")) {
     c.scene.path = t->get_string("path", c.scene.path);
     c.scene.name = t->get_string("name", "");
+    if (const std::string why = path_name_problem(c.scene.name); !c.scene.name.empty() && !why.empty())
+      t->fail("name", fmt::format("'{}' {}: the scene name begins the name of every image the run writes",
+                                  printable_name(c.scene.name), why));
     if (t->has("light")) {
       c.scene.light = t->get_vec3("light", glm::vec3(0.f));
       check_light_range(*c.scene.light, t->where("light"));
@@ -122,8 +130,17 @@ void read_scene(ConfigTable& root, const fs::path& base_dir, const fs::path& sce
   } else {
     fs::path resolved = p.starts_with("scenes:") ? scenes_root(scenes_dir) / p.substr(7) : fs::path(p);
     if (resolved.is_relative()) resolved = base_dir / resolved;
-    c.scene.resolved = fs::weakly_canonical(resolved);
+    std::error_code ec;
+    c.scene.resolved = fs::weakly_canonical(resolved, ec);
+    if (ec)
+      throw InputError(
+          fmt::format("{}: scene.path: {} cannot be resolved: {}", c.file, resolved.string(), ec.message()));
     if (c.scene.name.empty()) c.scene.name = file_stem_name(c.scene.resolved);
+    if (const std::string why = path_name_problem(c.scene.name); !why.empty())
+      throw InputError(
+          fmt::format("{}: scene.path: the file's name gives the scene name '{}', which {}: give "
+                      "[scene] name",
+                      c.file, printable_name(c.scene.name), why));
   }
 }
 
@@ -214,6 +231,11 @@ BenchConfig resolve(toml::table doc, const std::string& file, const fs::path& ba
   BenchConfig c;
   c.file = file;
   c.name = file == "<builtin>" ? "default" : file_stem_name(file);
+  if (const std::string why = path_name_problem(c.name); !why.empty())
+    throw InputError(
+        fmt::format("{}: the file's name gives the config name '{}', which {}: it names the run's "
+                    "folder; rename the file",
+                    file, printable_name(c.name), why));
   c.input = doc;
   c.positions = std::make_shared<const SourcePositions>(source_positions(doc));
   ConfigTable root(doc, "", file);
@@ -237,6 +259,11 @@ toml::table section_as_given(const BenchConfig& config, std::string_view section
 }
 
 BenchConfig load_config(const fs::path& file, const std::vector<std::string>& overrides, const fs::path& scenes_dir) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(fmt::format("{}: cannot read the config file: {}", file.string(), ec.message()));
+  if (fs::is_directory(status)) throw InputError(fmt::format("{}: is a directory, not a config file", file.string()));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open the config file", file.string()));
   std::stringstream ss;

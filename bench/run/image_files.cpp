@@ -1,6 +1,8 @@
 #include "bench/run/image_files.hpp"
 
 #include "bench/image_output.hpp"
+#include "bench/path_name.hpp"
+#include "renderer/core/errors.hpp"
 
 #include <fmt/format.h>
 
@@ -25,7 +27,12 @@ std::string image_stem(std::string_view scene, std::string_view subject, ImageKi
 }
 
 ImageFiles::ImageFiles(std::filesystem::path out_dir, std::string scene)
-    : dir_(std::move(out_dir) / "images"), scene_(std::move(scene)) {}
+    : dir_(std::move(out_dir) / "images"), scene_(std::move(scene)) {
+  // The config reader rejects such a name (bench/config.cpp); this keeps every writer under --out.
+  if (const std::string why = path_name_problem(scene_); !why.empty())
+    throw InputError(
+        fmt::format("scene name '{}' {}: it cannot begin an image's file name", printable_name(scene_), why));
+}
 
 void ImageFiles::write(const RgbImage& image, std::string_view subject, ImageKind kind, int frame) const {
   std::filesystem::create_directories(dir_);

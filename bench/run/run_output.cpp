@@ -4,6 +4,9 @@
 #include "bench/ray_plan_table.hpp"
 #include "bench/run_resume.hpp"
 #include "bench/system_info.hpp"
+#include "renderer/core/errors.hpp"
+
+#include <fmt/format.h>
 
 namespace oqbench {
 
@@ -14,7 +17,9 @@ RunOutput::RunOutput(fs::path dir, const BenchConfig& config, const RunOptions& 
     : dir_(std::move(dir)),
       meta_(config, setup.scene, setup.stats, setup.light, options.command_line),
       kept_(options.resume_frames) {
-  fs::create_directories(dir_);
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot make the run folder: {}", dir_.string(), ec.message()));
   meta_.set_ray_plan(ray_plan_table(setup.plan));
   meta_.set_memory_estimate(memory.estimate, memory.available);
   meta_.set_invocation(options.config_file, options.overrides, options.scenes_dir);

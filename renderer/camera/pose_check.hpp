@@ -1,6 +1,6 @@
 #pragma once
 // Validation shared by the camera paths: a pose the ray generation and the rasterization passes can
-// use (finite, a non-zero forward, 0 < fov < 180, 0 < near < far). Failures are InputErrors whose
+// use (finite, a non-zero forward, an up not parallel to it, 0 < fov < 180, 0 < near < far). Failures are InputErrors whose
 // message starts with `what` (e.g. "keyframe 2").
 #include "renderer/core/pinhole_camera.hpp"
 
@@ -9,6 +9,8 @@
 namespace oqbench {
 
 void check_pose(const CameraPose& pose, std::string_view what);
+// True when up is (within a sine of 1e-6) parallel to the non-zero view direction.
+bool up_parallel_to_view(const CameraPose& pose);
 // Throws InputError unless frames >= 1.
 void check_frame_count(int frames);
 

@@ -8,10 +8,13 @@
 
 #include <algorithm>
 #include <charconv>
+#include <limits>
 #include <sstream>
 
 namespace oqbench {
 namespace {
+
+constexpr float kFloatMax = std::numeric_limits<float>::max();
 
 // Checks one MTL file's text and records the keys of each material.
 std::vector<MtlMaterialFacts> check_mtl_text(std::string_view text, const std::filesystem::path& file,
@@ -30,17 +33,21 @@ std::vector<MtlMaterialFacts> check_mtl_text(std::string_view text, const std::f
     if (tok.empty() || tok[0].front() == '#') continue;
     const std::string_view key = tok[0];
     MtlMaterialFacts& cur = out.empty() ? none : out.back();
-    auto numbers = [&](std::size_t max_count) {
+    // The numbers of the line (at most max_count are read), each within [lo, hi]: the MTL
+    // specification's range for the field (docs/scenes.md, "Material values").
+    auto numbers = [&](std::size_t max_count, float lo, float hi, const char* range) {
       if (tok.size() < 2) fail(n, fmt::format("'{}' needs a value", key));
       for (std::size_t i = 1; i < tok.size() && i <= max_count; ++i) {
         float v;
         const char* why = "";
         if (!parse_float_token(tok[i], v, why)) fail(n, fmt::format("'{}' value '{}' is {}", key, tok[i], why));
+        if (!(v >= lo && v <= hi)) fail(n, fmt::format("'{}' value '{}' is outside {}", key, tok[i], range));
       }
       return tok.size() - 1;
     };
+    // A reflectance or transmittance: a fraction of the light, in [0, 1] per channel.
     auto colour = [&](bool& present, bool& single) {
-      const std::size_t count = numbers(3);
+      const std::size_t count = numbers(3, 0.f, 1.f, "[0, 1] (a fraction of the light)");
       if (count == 2) fail(n, fmt::format("'{}' needs 1 or 3 numbers, has 2", key));
       present = true;
       single = count == 1;
@@ -60,21 +67,24 @@ std::vector<MtlMaterialFacts> check_mtl_text(std::string_view text, const std::f
       colour(cur.kd, cur.kd1);
     } else if (key == "Ks") {
       colour(cur.ks, cur.ks1);
-    } else if (key == "Ke") {
-      colour(cur.ke, cur.ke1);
+    } else if (key == "Ke") {  // emitted radiance: any non-negative value
+      const std::size_t count = numbers(3, 0.f, kFloatMax, "[0, inf) (emitted light is not negative)");
+      if (count == 2) fail(n, "'Ke' needs 1 or 3 numbers, has 2");
+      cur.ke = true;
+      cur.ke1 = count == 1;
     } else if (key == "Tf" || key == "Kt") {
       colour(cur.tf, cur.tf1);
     } else if (key == "Ns") {
-      numbers(1);
+      numbers(1, 0.f, kFloatMax, "[0, inf) (a Phong exponent)");
       cur.ns = true;
     } else if (key == "Ni") {
-      numbers(1);
+      numbers(1, 0.001f, 10.f, "[0.001, 10] (the MTL specification's range of an index of refraction)");
       cur.ni = true;
     } else if (key == "d") {
-      numbers(1);
+      numbers(1, 0.f, 1.f, "[0, 1] (an opacity)");
       cur.d = true;
     } else if (key == "Tr") {
-      numbers(1);
+      numbers(1, 0.f, 1.f, "[0, 1] (a transparency)");
       cur.tr = true;
     } else if (key == "illum") {
       int v = 0;
@@ -82,6 +92,8 @@ std::vector<MtlMaterialFacts> check_mtl_text(std::string_view text, const std::f
       const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
       if (t.empty() || ec != std::errc() || end != t.data() + t.size())
         fail(n, fmt::format("'illum' value '{}' is not an integer", t));
+      if (v < 0 || v > 10)
+        fail(n, fmt::format("'illum' value '{}' is outside [0, 10] (the MTL illumination models)", t));
       cur.illum = true;
     } else if (key == "map_Kd") {
       if (tok.size() < 2) fail(n, "map_Kd without a file name");
@@ -106,8 +118,10 @@ std::filesystem::path MtlReader::resolve(const std::string& mtl_name) const {
 bool MtlReader::operator()(const std::string& mtl_name, std::vector<tinyobj::material_t>* materials,
                            std::map<std::string, int>* material_map, std::string* warn, std::string* err) {
   const std::filesystem::path file = resolve(mtl_name);
+  // Not there is a warning (the default material stands in); any other file-system error (a symlink
+  // loop, no permission) is bad input, raised by read_text_file below.
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) {
+  if (!std::filesystem::exists(file, ec) && (!ec || ec == std::errc::no_such_file_or_directory)) {
     missing_.push_back(mtl_name);
     return false;
   }
@@ -156,7 +170,11 @@ Material to_material(const tinyobj::material_t& m, const MtlMaterialFacts* facts
     std::replace(name.begin(), name.end(), '\\', '/');
     std::error_code ec;
     const std::filesystem::path texture = std::filesystem::absolute(f.file.parent_path() / name, ec).lexically_normal();
-    if (std::filesystem::exists(texture, ec))
+    const bool there = std::filesystem::exists(texture, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory)
+      throw InputError(fmt::format("{}:{}: map_Kd '{}' cannot be read: {}: {}", f.file.string(), f.map_kd_line,
+                                   m.diffuse_texname, texture.string(), ec.message()));
+    if (there)
       out.diffuse_texture = texture.string();
     else
       warnings.push_back(

@@ -69,6 +69,9 @@ std::string read_text_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
+  // A path the file system cannot resolve (a symlink loop, a file used as a folder, no permission).
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(fmt::format("{}: cannot be read: {}", name, ec.message()));
   if (!std::filesystem::exists(status)) throw InputError(fmt::format("{}: file not found", name));
   if (std::filesystem::is_directory(status)) throw InputError(fmt::format("{}: is a directory, not a file", name));
   std::ifstream in(path, std::ios::binary);

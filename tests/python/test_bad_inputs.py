@@ -120,6 +120,40 @@ CASES = [
      "oqbench: error: {f}:4: face has 2 vertices (needs at least 3)", 2),
     ("mtl-bad-kd", obj("mtllib m.mtl\nusemtl a\n" + TRI + "f 1 2 3\n", "newmtl a\nKd x 0 0\n"),
      ["--set", 'scene.path="FILE"'], "oqbench: error: {d}/m.mtl:2: 'Kd' value 'x' is not a number", 2),
+    ("mtl-negative-ior", obj("mtllib m.mtl\nusemtl a\n" + TRI + "f 1 2 3\n", "newmtl a\nKd 0.5\nNi -1.5\n"),
+     ["--set", 'scene.path="FILE"'], "oqbench: error: {d}/m.mtl:3: 'Ni' value '-1.5' is outside [0.001, 10] (the MTL "
+     "specification's range of an index of refraction)", 2),
+    ("mtl-negative-kd", obj("mtllib m.mtl\nusemtl a\n" + TRI + "f 1 2 3\n", "newmtl a\nKd 0.5 -0.2 0.5\n"),
+     ["--set", 'scene.path="FILE"'], "oqbench: error: {d}/m.mtl:2: 'Kd' value '-0.2' is outside [0, 1] (a fraction of "
+     "the light)", 2),
+    ("mtl-illum-out-of-range", obj("mtllib m.mtl\nusemtl a\n" + TRI + "f 1 2 3\n", "newmtl a\nillum 12\n"),
+     ["--set", 'scene.path="FILE"'], "oqbench: error: {d}/m.mtl:2: 'illum' value '12' is outside [0, 10] (the MTL "
+     "illumination models)", 2),
+    # a degenerate camera basis
+    ("toml-camera-up-parallel", toml("[camera]\nposition = [0, 1, 0]\nlook_at = [0, 5, 0]\nup = [0, 2, 0]\n"),
+     ["run", "FILE"], "oqbench: error: {f}:4:6: camera.up: is parallel to the view direction, which leaves the image's "
+     "orientation undefined: give an up across it", 2),
+    ("toml-keyframe-up-parallel", toml('[camera]\ntype = "keyframes"\n[[camera.keyframes]]\nposition = [0, 1, 3]\n'
+                                       'look_at = [0, 1, 0]\n[[camera.keyframes]]\nposition = [0, 4, 0]\n'
+                                       'look_at = [0, 1, 0]\nup = [0, 1, 0]\n'),
+     ["run", "FILE"], "oqbench: error: {f}:9:6: camera.keyframes[1].up: is parallel to the view direction, which leaves "
+     "the image's orientation undefined: give an up across it", 2),
+    # names that become part of a path (docs/reliability.md, "Runs write only under --out")
+    ("toml-scene-name-escapes", toml('[scene]\nname = "../../escaped"\n'), ["run", "FILE"],
+     "oqbench: error: {f}:2:8: scene.name: '../../escaped' holds a path separator '/': the scene name begins the "
+     "name of every image the run writes", 2),
+    ("toml-scene-name-dotdot", toml('[scene]\nname = ".."\n'), ["run", "FILE"],
+     "oqbench: error: {f}:2:8: scene.name: '..' is '..', which names a folder: the scene name begins the name of "
+     "every image the run writes", 2),
+    ("toml-scene-name-backslash", toml('[scene]\nname = "a\\\\b"\n'), ["run", "FILE"],
+     "oqbench: error: {f}:2:8: scene.name: 'a\\b' holds a path separator '\\': the scene name begins the name of "
+     "every image the run writes", 2),
+    ("toml-scene-name-control", toml('[scene]\nname = "a\\nb"\n'), ["run", "FILE"],
+     "oqbench: error: {f}:2:8: scene.name: 'a\\x0ab' holds a control character (byte 0x0a): the scene name begins "
+     "the name of every image the run writes", 2),
+    ("set-scene-name-escapes", None, ["--set", 'scene.name="../x"'],
+     "oqbench: error: <builtin>:1:5: scene.name: '../x' holds a path separator '/': the scene name begins the name of "
+     "every image the run writes", 2),
     # Aila-Laine signatures
     ("signature-bad-character", toml('[camera]\ntype = "signature"\nsignature = "!!!not a signature"\n'),
      ["run", "FILE"],
@@ -206,6 +240,95 @@ def test_a_missing_material_library_is_a_warning_and_the_run_goes_on(oqbench, tm
                                              f"({tmp_path}/nothere.mtl); its materials are replaced by the default "
                                              "material"]
     assert (tmp_path / "out" / "frames.csv").exists()
+
+
+def run_oqbench(oqbench, args, cwd, timeout=120):
+    return subprocess.run([str(oqbench), *args], cwd=cwd, capture_output=True, text=True, timeout=timeout,
+                          stdin=subprocess.DEVNULL)
+
+
+def test_file_system_errors_on_inputs_exit_2_naming_the_file(oqbench, tmp_path):
+    """A path the file system cannot resolve is bad input (exit 2, the file named), not exit 1 with
+    libstdc++'s 'filesystem error: status: ...'."""
+    loop = tmp_path / "loop.obj"
+    loop.symlink_to(tmp_path / "loop.obj")
+    p = run_oqbench(oqbench, ["--set", f'scene.path="{loop}"', *ONE], tmp_path)
+    assert (p.returncode, p.stderr.strip()) == (
+        2, f"oqbench: error: <builtin>: scene.path: {loop} cannot be resolved: Too many levels of symbolic links"), \
+        p.stderr
+    # A material library or a texture that is a symlink loop: an error, where a missing one is a warning.
+    (tmp_path / "loop.mtl").symlink_to(tmp_path / "loop.mtl")
+    (tmp_path / "m.obj").write_text("mtllib loop.mtl\n" + TRI + "f 1 2 3\n")
+    p = run_oqbench(oqbench, ["--set", f'scene.path="{tmp_path}/m.obj"', *ONE], tmp_path)
+    assert (p.returncode, p.stderr.strip()) == (
+        2, f"oqbench: error: {tmp_path}/m.obj:1: material library 'loop.mtl' cannot be read: {tmp_path}/loop.mtl: "
+           "cannot be read: Too many levels of symbolic links"), p.stderr
+    (tmp_path / "loop.png").symlink_to(tmp_path / "loop.png")
+    (tmp_path / "t.mtl").write_text("newmtl a\nmap_Kd loop.png\n")
+    (tmp_path / "t.obj").write_text("mtllib t.mtl\nusemtl a\n" + TRI + "f 1 2 3\n")
+    p = run_oqbench(oqbench, ["--set", f'scene.path="{tmp_path}/t.obj"', *ONE], tmp_path)
+    assert (p.returncode, p.stderr.strip()) == (
+        2, f"oqbench: error: {tmp_path}/t.mtl:2: map_Kd 'loop.png' cannot be read: {tmp_path}/loop.png: "
+           "Too many levels of symbolic links"), p.stderr
+    # A folder of the path is a symlink loop.
+    (tmp_path / "d").symlink_to(tmp_path / "d")
+    inside = tmp_path / "d" / "s.obj"
+    p = run_oqbench(oqbench, ["--set", f'scene.path="{inside}"', *ONE], tmp_path)
+    assert p.returncode == 2, p.stderr
+    assert p.stderr.startswith("oqbench: error: <builtin>: scene.path: ") and str(inside) in p.stderr and \
+        p.stderr.strip().endswith("Too many levels of symbolic links"), p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
+    # A file used as a folder, and a config file that is a loop or a folder.
+    (tmp_path / "plain").write_text("x")
+    p = run_oqbench(oqbench, ["--set", f'scene.path="{tmp_path}/plain/s.obj"', *ONE], tmp_path)
+    assert p.returncode == 2 and "Not a directory" in p.stderr and len(p.stderr.strip().splitlines()) == 1, p.stderr
+    (tmp_path / "c.toml").symlink_to(tmp_path / "c.toml")
+    p = run_oqbench(oqbench, ["run", str(tmp_path / "c.toml")], tmp_path)
+    assert (p.returncode, p.stderr.strip()) == (
+        2, f"oqbench: error: {tmp_path}/c.toml: cannot read the config file: Too many levels of symbolic links")
+    (tmp_path / "folder.toml").mkdir()
+    p = run_oqbench(oqbench, ["run", str(tmp_path / "folder.toml")], tmp_path)
+    assert (p.returncode, p.stderr.strip()) == (
+        2, f"oqbench: error: {tmp_path}/folder.toml: is a directory, not a config file")
+    # --out that cannot be a folder: a plain file.
+    p = run_oqbench(oqbench, [*ONE, "--out", str(tmp_path / "plain")], tmp_path)
+    assert p.returncode == 2 and p.stderr.startswith(f"oqbench: error: {tmp_path}/plain: cannot make the run folder: "), \
+        p.stderr
+
+
+def test_a_config_name_that_is_not_one_file_name_component_is_an_error(oqbench, tmp_path):
+    config = tmp_path / "bad\x01name.toml"
+    config.write_text("[render]\nwidth = 16\n")
+    p = run_oqbench(oqbench, ["run", str(config)], tmp_path)
+    assert (p.returncode, p.stderr.strip()) == (
+        2, f"oqbench: error: {config}: the file's name gives the config name 'bad\\x01name', which holds a control "
+           "character (byte 0x01): it names the run's folder; rename the file"), p.stderr
+
+
+def test_a_run_writes_only_under_out(oqbench, tmp_path):
+    """Each class of name that would leave the run folder is refused before anything is written;
+    an odd but legal name (dots, spaces, a leading dash) stays inside."""
+    work = tmp_path / "a" / "b"
+    work.mkdir(parents=True)
+    small = [*ONE, "--set", "render.width=16", "--set", "render.height=12", "--set", "run.images=true"]
+    for name in ["../../escaped", "..", "/tmp/abs", "x/../../y", "a\\b", "a\tb", ""]:
+        config = work / "c.toml"
+        config.write_text(f"[scene]\nname = {json.dumps(name)}\n")
+        p = run_oqbench(oqbench, ["run", str(config), *small, "--out", str(work / "out")], work)
+        if name == "":  # empty means "the default": the builtin scene's own name
+            assert p.returncode == 0, p.stderr
+            continue
+        assert p.returncode == 2 and "scene.name" in p.stderr, (name, p.stderr)
+        assert not (work / "out").exists()
+    legal = "-odd name..v2"
+    (work / "c.toml").write_text(f"[scene]\nname = {json.dumps(legal)}\n")
+    p = run_oqbench(oqbench, ["run", str(work / "c.toml"), *small, "--out", str(work / "odd")], work)
+    assert p.returncode == 0, p.stderr
+    images = sorted(f.name for f in (work / "odd" / "images").iterdir())
+    assert images and all(i.startswith(legal + "-") for i in images), images
+    written = {f.relative_to(tmp_path) for f in tmp_path.rglob("*") if f.is_file()}
+    outside = {f for f in written if f.parts[:3] not in {("a", "b", "out"), ("a", "b", "odd")} and f.name != "c.toml"}
+    assert outside == set(), outside
 
 
 @pytest.mark.parametrize("name,args,message,status", SCRIPT_CASES, ids=[c[0] for c in SCRIPT_CASES])

@@ -153,6 +153,44 @@ TEST_F(ObjErrors, MalformedMtlNamesTheMtlFileAndLine) {
   }
 }
 
+// Every numeric field of the MTL within its range (docs/scenes.md, "Material values"): a value
+// outside it is an error naming the file, line and field; the range's ends are accepted.
+TEST_F(ObjErrors, PhysicallyInvalidMtlValuesNameTheFileLineAndField) {
+  const std::string obj = "mtllib range.mtl\n" + std::string(kTriangle) + "usemtl a\nf 1 2 3\n";
+  const std::filesystem::path file = write("r.obj", obj);
+  const struct {
+    const char* line;  // line 2 of the MTL, after "newmtl a"
+    const char* message;
+  } bad[] = {
+      {"Kd -0.5 0 0", "'Kd' value '-0.5' is outside [0, 1] (a fraction of the light)"},
+      {"Kd 0.2 0.3 1.5", "'Kd' value '1.5' is outside [0, 1] (a fraction of the light)"},
+      {"Ka -1", "'Ka' value '-1' is outside [0, 1] (a fraction of the light)"},
+      {"Ks 0 2 0", "'Ks' value '2' is outside [0, 1] (a fraction of the light)"},
+      {"Tf -0.1", "'Tf' value '-0.1' is outside [0, 1] (a fraction of the light)"},
+      {"Kt 1.01", "'Kt' value '1.01' is outside [0, 1] (a fraction of the light)"},
+      {"Ke 0 -3 0", "'Ke' value '-3' is outside [0, inf) (emitted light is not negative)"},
+      {"Ns -1", "'Ns' value '-1' is outside [0, inf) (a Phong exponent)"},
+      {"Ni -1.5", "'Ni' value '-1.5' is outside [0.001, 10] (the MTL specification's range of an index of refraction)"},
+      {"Ni 0", "'Ni' value '0' is outside [0.001, 10] (the MTL specification's range of an index of refraction)"},
+      {"Ni 11", "'Ni' value '11' is outside [0.001, 10] (the MTL specification's range of an index of refraction)"},
+      {"d 1.5", "'d' value '1.5' is outside [0, 1] (an opacity)"},
+      {"d -0.01", "'d' value '-0.01' is outside [0, 1] (an opacity)"},
+      {"Tr 2", "'Tr' value '2' is outside [0, 1] (a transparency)"},
+      {"illum -1", "'illum' value '-1' is outside [0, 10] (the MTL illumination models)"},
+      {"illum 11", "'illum' value '11' is outside [0, 10] (the MTL illumination models)"},
+  };
+  for (const auto& c : bad) {
+    SCOPED_TRACE(c.line);
+    const std::filesystem::path mtl = write("range.mtl", std::string("newmtl a\n") + c.line + "\n");
+    EXPECT_EQ(error_of(file), mtl.string() + ":2: " + c.message);
+  }
+  // The ends of every range load.
+  write("range.mtl",
+        "newmtl a\nKa 0 0 0\nKd 1 1 1\nKs 0 1 0\nTf 1\nKe 0 1e30 0\nNs 0\nNi 0.001\nd 0\nTr 1\nillum 0\n"
+        "newmtl b\nNi 10\nd 1\nTr 0\nillum 10\nNs 1e30\n");
+  EXPECT_NO_THROW(load_obj(file));
+}
+
 TEST_F(ObjErrors, UnreadableMtlNamesTheMtllibLine) {
   const std::filesystem::path file = write("u.obj", "# x\nmtllib lib.mtl\n" + std::string(kTriangle) + "f 1 2 3\n");
   std::filesystem::create_directories(dir_ / "lib.mtl");
