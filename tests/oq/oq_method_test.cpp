@@ -22,6 +22,12 @@ struct Frames {
   std::vector<FrameStats> stats;
 };
 
+// The largest relative hit-distance error (|t - t_truth| / t_truth, frames.csv's t_rel_err_max)
+// the OQ method's float intersection reaches on the procedural scenes of this file: measured
+// 2.4e-7 .. 4.13e-7 (StaticCameraLaterFramesIssueFarFewerQueries), a few float ulps; the bound is
+// 1.2x that. A distance computed in lower precision or off by 1e-6 fails it where t_off (1e-4) does not.
+constexpr double kMaxTRelErr = 5e-7;
+
 // Traces `frames` primary frames with oq and checks each against truth. Measured: 1.0 in every
 // test but ExtremeLeafSizesAndSphDepths (0.99956: one ray of 61x37 on a grid edge, a tie), so the
 // default bound allows one ray in 2,000.
@@ -46,6 +52,7 @@ Frames expect_primary_agreement(const Scene& scene, const PinholeCamera& cam, co
     EXPECT_GE(ties ? g.fraction_with_ties() : g.fraction(), required)
         << "frame " << f << ": " << g.agree << " (+" << g.ties << " ties) of " << g.rays;
     EXPECT_LE(g.t_off, n / 1000) << "frame " << f;
+    EXPECT_LE(g.t_rel_max, kMaxTRelErr) << "frame " << f;
     EXPECT_GT(s.cast_ms, 0.0);
     out.stats.push_back(s);
   }

@@ -57,6 +57,7 @@ TEST(OqSibenik, PrimaryAndShadowRaysAgreeWithTruth) {
         EXPECT_GE(g.fraction_with_ties(), 0.9998) << g.agree << " + " << g.ties << " ties of " << g.rays;
         EXPECT_GE(g.fraction(), 0.994) << g.agree << " of " << g.rays;  // measured 0.99528 (ties)
         EXPECT_LE(g.t_off, g.rays / 1000);
+        EXPECT_LE(g.t_rel_max, 1e-6) << "relative hit-distance error";  // measured 8.03e-7 in every case
         FrameStats ss;
         oq.trace_occluded(RaySet{RayType::shadow, 0}, rays, occ_got, ss);
         const auto o = test::compare_occlusion(rays, occ_got, occ_expected);

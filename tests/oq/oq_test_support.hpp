@@ -22,11 +22,12 @@ namespace oqbench::oq::test {
 using namespace oqbench::test;
 
 struct Agreement {
-  std::size_t rays = 0;   // compared rays (active ones for secondary rays)
-  std::size_t agree = 0;  // same triangle (or same occlusion)
-  std::size_t ties = 0;   // different triangles hit at the same distance (coplanar overlapping or
-                          // duplicate triangles, or a shared edge): either answer is right
-  std::size_t t_off = 0;  // same triangle but t off by more than 1e-4 relative
+  std::size_t rays = 0;    // compared rays (active ones for secondary rays)
+  std::size_t agree = 0;   // same triangle (or same occlusion)
+  std::size_t ties = 0;    // different triangles hit at the same distance (coplanar overlapping or
+                           // duplicate triangles, or a shared edge): either answer is right
+  std::size_t t_off = 0;   // same triangle but t off by more than 1e-4 relative
+  double t_rel_max = 0.0;  // max |t - t_truth| / t_truth over the rays both hit (frames.csv's t_rel_err_max)
   double fraction() const { return rays ? double(agree) / double(rays) : 1.0; }
   double fraction_with_ties() const { return rays ? double(agree + ties) / double(rays) : 1.0; }
 };
@@ -37,6 +38,8 @@ inline Agreement compare_hits(std::span<const Hit> oq, std::span<const Hit> trut
     ++g.rays;
     const Hit& a = oq[i];
     const Hit& b = truth[i];
+    if (a.hit() && b.hit())
+      g.t_rel_max = std::max(g.t_rel_max, std::abs(double(a.t) - double(b.t)) / (b.t > 0.f ? double(b.t) : 1.0));
     if (a.prim == b.prim) {
       ++g.agree;
       if (a.hit() && std::abs(a.t - b.t) > 1e-4f * std::max(1.f, std::abs(b.t))) ++g.t_off;

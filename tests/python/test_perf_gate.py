@@ -37,6 +37,27 @@ def test_diff_rows_reports_what_moved():
     assert "queries" in table and "1.5" in table and "new/old" in table.splitlines()[0]
 
 
+def test_the_accuracy_columns_move_as_stated():
+    """wrong_hits exactly and t_rel_err_max within gate.T_REL_ERR_FACTOR on the OQ method's and
+    truth's rows; on Embree's, wrong_hits within the tie tolerance of the rays, t_rel_err_max not."""
+    def moved(method, column, old, new):
+        return [m["column"] for m in gate.diff_rows([row(method=method, **{column: old})],
+                                                    [row(method=method, **{column: new})])]
+    assert moved("oq", "wrong_hits", "0", "1") == ["wrong_hits"]
+    assert moved("oq", "t_rel_err_max", "4e-07", "5.9e-07") == []       # a last-bit difference
+    assert moved("oq", "t_rel_err_max", "4e-07", "1.4e-06") == ["t_rel_err_max"]  # a distance off by 1e-6
+    assert moved("oq", "t_rel_err_max", "4e-07", "3e-07") == []
+    assert moved("oq", "t_rel_err_max", "4e-07", "2.6e-07") == ["t_rel_err_max"]
+    assert moved("truth", "t_rel_err_max", "0", "1e-09") == ["t_rel_err_max"]   # truth against itself is 0
+    assert moved("oq", "t_rel_err_max", "", "1e-07") == ["t_rel_err_max"]
+    # 100 rays: Embree's wrong_hits may move by 0.5 (none), its t_rel_err_max any amount.
+    assert moved("embree-packet16", "wrong_hits", "0", "1") == ["wrong_hits"]
+    assert moved("embree-packet16", "t_rel_err_max", "4e-07", "4e-05") == []
+    tied = gate.diff_rows([row(method="embree-single", rays="1000", wrong_hits="2")],
+                          [row(method="embree-single", rays="1000", wrong_hits="7")])
+    assert tied == []
+
+
 def test_gate_passes_on_the_committed_baseline_and_fails_on_a_changed_counter(tmp_path, oqbench):
     base = ROOT / "results" / "ci" / "counters.csv"
     p = oqtools("perf", "gate", "--oqbench", oqbench)

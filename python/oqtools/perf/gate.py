@@ -5,11 +5,12 @@
 It runs a small fixed workload (GATE_CASES: the default room and Sibenik at small sizes, a few
 frames, oq, embree-packet16 and truth, every ray type the scene needs and the OQ method's frame)
 and compares what is exact and machine-independent - rays, hits, every work counter, the
-agreements with the ground truth, the ray plan - with the committed baseline
-(results/ci/counters.csv), row by row. Any difference fails (exit 1) with a table of what moved;
-`--update` writes the new baseline, to commit with the change that moved the work. A case whose
-scene is missing is skipped with a warning (its baseline rows are not checked). Standard library
-only; see docs/performance-tracking.md.
+agreements with the ground truth, wrong_hits and the hit distance's t_rel_err_max (within
+T_REL_ERR_FACTOR), the ray plan - with the committed baseline (results/ci/counters.csv), row by
+row. Any difference fails (exit 1) with a table of what moved; `--update` writes the new baseline,
+to commit with the change that moved the work. A case whose scene is missing is skipped with a
+warning (its baseline rows are not checked). Standard library only; see
+docs/performance-tracking.md.
 """
 from __future__ import annotations
 
@@ -54,7 +55,19 @@ EXACT_INT = ("rays", "hits", "queries", "queries_visible", "qph_pairs", "qph_lea
              "requeries", "merges_held", "leaves_demoted", "queries_certain")
 EXACT_TEXT = ("hit_agreement", "triangle_agreement", "shadow_agreement", "frame_shadow_agreement",
               "frame_shadow_agreement_exact", "plan")
-COLUMNS = list(KEY) + list(EXACT_INT) + list(EXACT_TEXT)
+# Accuracy against truth: wrong_hits exactly, t_rel_err_max (the OQ method's hit distance) within
+# T_REL_ERR_FACTOR. Both were bit-identical under llvmpipe's AVX2, SSE4.1 and SSE3 JIT targets;
+# but one float ulp of a hit distance is 15-25% of the measured maxima (2.5e-7 .. 2.1e-6
+# relative), so the factor absorbs a last-bit difference of another Mesa build, while a distance
+# off by 1e-6 (3.5x the default room's primary maximum) or computed in half precision fails. The
+# tight bounds are the C++ tests' (tests/oq/oq_method_test.cpp, kMaxTRelErr).
+# On the rows of embree-* methods, wrong_hits is compared within EMBREE_TIE_TOLERANCE of the rays
+# and t_rel_err_max not at all: both follow Embree's ISA (t_rel_err_max moved by factors 0.69-1.50
+# between its sse4.2 and avx2 kernels on the same rays).
+ACCURACY = ("wrong_hits", "t_rel_err_max")
+T_REL_ERR_FACTOR = 1.5
+COLUMNS = list(KEY) + list(EXACT_INT) + list(EXACT_TEXT) + list(ACCURACY)
+COMPARED = EXACT_INT + EXACT_TEXT + ACCURACY
 # Embree's agreement with truth depends on which of two tied triangles it reports, and that
 # follows its ISA (BVH width, packet emulation) and the CPU (its rcp approximations): Sibenik's
 # embree-packet16 triangle_agreement is 0.997396 on an AVX-512 Xeon, 0.997477 on an AVX2 EPYC and
@@ -64,15 +77,26 @@ EMBREE_TIE_COLUMNS = ("hit_agreement", "triangle_agreement", "shadow_agreement")
 EMBREE_TIE_TOLERANCE = 0.005
 
 
-def same_value(method: str, column: str, old: str, new: str) -> bool:
-    """Whether a baseline cell and a new one count as equal (exactly, but for Embree's ties)."""
+def same_value(method: str, column: str, old: str, new: str, rays: str = "") -> bool:
+    """Whether a baseline cell and a new one count as equal: exactly, but for Embree's ties and the
+    hit distance's last bits (ACCURACY). `rays` is the row's ray count (for Embree's wrong_hits)."""
     if old == new:
         return True
-    if method.startswith("embree-") and column in EMBREE_TIE_COLUMNS and old and new:
-        try:
-            return abs(float(old) - float(new)) <= EMBREE_TIE_TOLERANCE
-        except ValueError:
-            return False
+    embree = method.startswith("embree-")
+    if embree and column == "t_rel_err_max":
+        return True
+    if not (old and new):
+        return False
+    try:
+        a, b = float(old), float(new)
+        if embree and column in EMBREE_TIE_COLUMNS:
+            return abs(a - b) <= EMBREE_TIE_TOLERANCE
+        if embree and column == "wrong_hits":
+            return abs(a - b) <= EMBREE_TIE_TOLERANCE * float(rays or 0)
+        if column == "t_rel_err_max":
+            return a > 0 and b > 0 and max(a, b) <= T_REL_ERR_FACTOR * min(a, b)
+    except ValueError:
+        return False
     return False
 
 
@@ -98,7 +122,7 @@ def exact_rows(case: str, run_dir: pathlib.Path) -> list[dict]:
     rows = []
     for r in frames:
         row = {"case": case, **{k: r.get(k, "") for k in KEY if k != "case"}}
-        for c in EXACT_INT + EXACT_TEXT[:-1]:
+        for c in EXACT_INT + EXACT_TEXT[:-1] + ACCURACY:
             row[c] = r.get(c, "")
         rows.append(row)
     return rows + plan_rows(case, read_meta(run_dir) or {})
@@ -140,7 +164,7 @@ def read_rows(path: pathlib.Path) -> list[dict]:
                 n = len(reader.fieldnames) + len(extra) if extra is not None else sum(v is not None for v in r.values())
                 raise InputError(f"{where}: {n} fields, the header has {len(reader.fieldnames)}")
             row = {c: r.get(c) or "" for c in COLUMNS}
-            for c in EXACT_INT:
+            for c in EXACT_INT + ("wrong_hits",):
                 if row[c] and not re.fullmatch(r"-?[0-9]+", row[c]):
                     raise InputError(f"{where}: {c}: {row[c]!r} is not an integer")
             key = key_of(row)
@@ -178,11 +202,11 @@ def diff_rows(old: list[dict], new: list[dict], skipped: list[str] = ()) -> list
             moved.append({"key": k, "column": "(row)", "old": "present" if a else "absent",
                           "new": "present" if b else "absent", "ratio": ""})
             continue
-        for c in EXACT_INT + EXACT_TEXT:
-            if not same_value(k[1], c, a.get(c) or "", b.get(c) or ""):
+        for c in COMPARED:
+            if not same_value(k[1], c, a.get(c) or "", b.get(c) or "", a.get("rays") or ""):
                 ratio = ""
-                if c in EXACT_INT and a.get(c) and b.get(c) and int(a[c]) != 0:
-                    ratio = f"{int(b[c]) / int(a[c]):.6g}"
+                if c in EXACT_INT + ACCURACY and a.get(c) and b.get(c) and float(a[c]) != 0:
+                    ratio = f"{float(b[c]) / float(a[c]):.6g}"
                 moved.append({"key": k, "column": c, "old": a.get(c) or "-", "new": b.get(c) or "-",
                               "ratio": ratio})
     return moved
