@@ -16,89 +16,107 @@ namespace {
 
 constexpr float kFloatMax = std::numeric_limits<float>::max();
 
+// One line of an MTL file: its tokens, and the checks of its values against the MTL
+// specification's range for the field (docs/scenes.md, "Material values").
+struct MtlLine {
+  const std::string& file;
+  std::size_t number;
+  std::vector<std::string_view> tok;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(fmt::format("{}:{}: {}", file, number, what));
+  }
+  // The line's numbers (at most max_count are read), each within [lo, hi]; returns how many it has.
+  std::size_t numbers(std::size_t max_count, float lo, float hi, const char* range) const {
+    if (tok.size() < 2) fail(fmt::format("'{}' needs a value", tok[0]));
+    for (std::size_t i = 1; i < tok.size() && i <= max_count; ++i) {
+      float v;
+      const char* why = "";
+      if (!parse_float_token(tok[i], v, why)) fail(fmt::format("'{}' value '{}' is {}", tok[0], tok[i], why));
+      if (!(v >= lo && v <= hi)) fail(fmt::format("'{}' value '{}' is outside {}", tok[0], tok[i], range));
+    }
+    return tok.size() - 1;
+  }
+  // A colour: 1 or 3 numbers within [lo, hi]; returns whether it is one (a grey).
+  bool colour(float lo, float hi, const char* range) const {
+    const std::size_t count = numbers(3, lo, hi, range);
+    if (count == 2) fail(fmt::format("'{}' needs 1 or 3 numbers, has 2", tok[0]));
+    return count == 1;
+  }
+  void integer(int lo, int hi, const char* range) const {
+    int v = 0;
+    const std::string_view t = tok.size() > 1 ? tok[1] : std::string_view();
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (t.empty() || ec != std::errc() || end != t.data() + t.size())
+      fail(fmt::format("'{}' value '{}' is not an integer", tok[0], t));
+    if (v < lo || v > hi) fail(fmt::format("'{}' value '{}' is outside {}", tok[0], t, range));
+  }
+};
+
+// Checks the values of one material key and records it in `cur`; other keys are left to
+// tinyobjloader, which ignores what it does not know.
+void check_material_key(const MtlLine& l, MtlMaterialFacts& cur) {
+  constexpr const char* kFraction = "[0, 1] (a fraction of the light)";  // a reflectance or transmittance
+  const std::string_view key = l.tok[0];
+  if (key == "Ka") {
+    cur.ka1 = l.colour(0.f, 1.f, kFraction);
+    cur.ka = true;
+  } else if (key == "Kd") {
+    cur.kd1 = l.colour(0.f, 1.f, kFraction);
+    cur.kd = true;
+  } else if (key == "Ks") {
+    cur.ks1 = l.colour(0.f, 1.f, kFraction);
+    cur.ks = true;
+  } else if (key == "Tf" || key == "Kt") {
+    cur.tf1 = l.colour(0.f, 1.f, kFraction);
+    cur.tf = true;
+  } else if (key == "Ke") {  // emitted radiance: any non-negative value
+    cur.ke1 = l.colour(0.f, kFloatMax, "[0, inf) (emitted light is not negative)");
+    cur.ke = true;
+  } else if (key == "Ns") {
+    l.numbers(1, 0.f, kFloatMax, "[0, inf) (a Phong exponent)");
+    cur.ns = true;
+  } else if (key == "Ni") {
+    l.numbers(1, 0.001f, 10.f, "[0.001, 10] (the MTL specification's range of an index of refraction)");
+    cur.ni = true;
+  } else if (key == "d") {
+    l.numbers(1, 0.f, 1.f, "[0, 1] (an opacity)");
+    cur.d = true;
+  } else if (key == "Tr") {
+    l.numbers(1, 0.f, 1.f, "[0, 1] (a transparency)");
+    cur.tr = true;
+  } else if (key == "illum") {
+    l.integer(0, 10, "[0, 10] (the MTL illumination models)");
+    cur.illum = true;
+  } else if (key == "map_Kd") {
+    if (l.tok.size() < 2) l.fail("map_Kd without a file name");
+    cur.map_kd_line = l.number;
+  }
+}
+
 // Checks one MTL file's text and records the keys of each material.
 std::vector<MtlMaterialFacts> check_mtl_text(std::string_view text, const std::filesystem::path& file,
                                              std::vector<std::string>& names) {
   const std::string f = file.string();
-  auto fail = [&](std::size_t line, const std::string& what) {
-    throw InputError(fmt::format("{}:{}: {}", f, line, what));
-  };
   std::vector<MtlMaterialFacts> out;
   MtlMaterialFacts none;  // keys before the first newmtl (tinyobjloader drops them)
   LineReader lines(text);
   std::string_view line;
   while (lines.next(line)) {
-    const std::size_t n = lines.number();
-    const std::vector<std::string_view> tok = split_tokens(line);
-    if (tok.empty() || tok[0].front() == '#') continue;
-    const std::string_view key = tok[0];
-    MtlMaterialFacts& cur = out.empty() ? none : out.back();
-    // The numbers of the line (at most max_count are read), each within [lo, hi]: the MTL
-    // specification's range for the field (docs/scenes.md, "Material values").
-    auto numbers = [&](std::size_t max_count, float lo, float hi, const char* range) {
-      if (tok.size() < 2) fail(n, fmt::format("'{}' needs a value", key));
-      for (std::size_t i = 1; i < tok.size() && i <= max_count; ++i) {
-        float v;
-        const char* why = "";
-        if (!parse_float_token(tok[i], v, why)) fail(n, fmt::format("'{}' value '{}' is {}", key, tok[i], why));
-        if (!(v >= lo && v <= hi)) fail(n, fmt::format("'{}' value '{}' is outside {}", key, tok[i], range));
-      }
-      return tok.size() - 1;
-    };
-    // A reflectance or transmittance: a fraction of the light, in [0, 1] per channel.
-    auto colour = [&](bool& present, bool& single) {
-      const std::size_t count = numbers(3, 0.f, 1.f, "[0, 1] (a fraction of the light)");
-      if (count == 2) fail(n, fmt::format("'{}' needs 1 or 3 numbers, has 2", key));
-      present = true;
-      single = count == 1;
-    };
-    if (key == "newmtl") {
-      if (tok.size() < 2) fail(n, "newmtl without a name");
-      // tinyobjloader names the material by the rest of the line.
-      std::string_view name = line.substr(std::size_t(tok[1].data() - line.data()));
-      name = name.substr(0, name.find_last_not_of(" \t") + 1);
-      names.emplace_back(name);
-      out.emplace_back();
-      out.back().file = file;
-      out.back().line = n;
-    } else if (key == "Ka") {
-      colour(cur.ka, cur.ka1);
-    } else if (key == "Kd") {
-      colour(cur.kd, cur.kd1);
-    } else if (key == "Ks") {
-      colour(cur.ks, cur.ks1);
-    } else if (key == "Ke") {  // emitted radiance: any non-negative value
-      const std::size_t count = numbers(3, 0.f, kFloatMax, "[0, inf) (emitted light is not negative)");
-      if (count == 2) fail(n, "'Ke' needs 1 or 3 numbers, has 2");
-      cur.ke = true;
-      cur.ke1 = count == 1;
-    } else if (key == "Tf" || key == "Kt") {
-      colour(cur.tf, cur.tf1);
-    } else if (key == "Ns") {
-      numbers(1, 0.f, kFloatMax, "[0, inf) (a Phong exponent)");
-      cur.ns = true;
-    } else if (key == "Ni") {
-      numbers(1, 0.001f, 10.f, "[0.001, 10] (the MTL specification's range of an index of refraction)");
-      cur.ni = true;
-    } else if (key == "d") {
-      numbers(1, 0.f, 1.f, "[0, 1] (an opacity)");
-      cur.d = true;
-    } else if (key == "Tr") {
-      numbers(1, 0.f, 1.f, "[0, 1] (a transparency)");
-      cur.tr = true;
-    } else if (key == "illum") {
-      int v = 0;
-      const std::string_view t = tok.size() > 1 ? tok[1] : std::string_view();
-      const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-      if (t.empty() || ec != std::errc() || end != t.data() + t.size())
-        fail(n, fmt::format("'illum' value '{}' is not an integer", t));
-      if (v < 0 || v > 10)
-        fail(n, fmt::format("'illum' value '{}' is outside [0, 10] (the MTL illumination models)", t));
-      cur.illum = true;
-    } else if (key == "map_Kd") {
-      if (tok.size() < 2) fail(n, "map_Kd without a file name");
-      cur.map_kd_line = n;
+    const MtlLine l{f, lines.number(), split_tokens(line)};
+    if (l.tok.empty() || l.tok[0].front() == '#') continue;
+    if (l.tok[0] != "newmtl") {
+      check_material_key(l, out.empty() ? none : out.back());
+      continue;
     }
+    if (l.tok.size() < 2) l.fail("newmtl without a name");
+    // tinyobjloader names the material by the rest of the line.
+    std::string_view name = line.substr(std::size_t(l.tok[1].data() - line.data()));
+    name = name.substr(0, name.find_last_not_of(" \t") + 1);
+    names.emplace_back(name);
+    out.emplace_back();
+    out.back().file = file;
+    out.back().line = l.number;
   }
   return out;
 }
