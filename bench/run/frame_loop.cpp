@@ -50,7 +50,7 @@ bool FrameLoop::writes_images(int frame) const {
 }
 
 void FrameLoop::run_frame(int frame) {
-  failpoint("frame");
+  failpoint("frame", options_.stop);
   const PinholeCamera camera(setup_.path->at(frame), setup_.cast.width, setup_.cast.height);
   const bool write_images = writes_images(frame);
   // The shared rays of this frame: every (ray type, bounce) set the plan casts.

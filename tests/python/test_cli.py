@@ -1,6 +1,7 @@
 """End-to-end checks of the oqbench command line: output shape, metadata, errors, interruption."""
 import csv
 import json
+import os
 import pathlib
 import signal
 import subprocess
@@ -492,22 +493,15 @@ def untimed(rows):
 
 
 def start_and_stop(oqbench, tmp_path, out, frames, stop_after, sig, args=()):
-    """Starts a run of `frames` frames and stops it with `sig` once run.json says `stop_after`
-    frames are done."""
-    proc = subprocess.Popen([str(oqbench), *map(str, args), *RESUME, "--set", f"camera.frames={frames}",
-                             "--out", str(out)], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
-    deadline = time.time() + 120
-    while time.time() < deadline:
-        try:
-            if json.loads((out / "run.json").read_text()).get("frames_done", 0) >= stop_after:
-                break
-        except (OSError, ValueError):
-            pass
-        time.sleep(0.02)
-    proc.send_signal(sig)
-    proc.communicate(timeout=120)
-    return proc.returncode
+    """Runs `frames` frames and stops the run with `sig` once exactly `stop_after` frames are done,
+    at a failpoint (bench/failpoint.hpp) rather than by watching the clock: SIGKILL at the start of
+    the next frame, or SIGINT (as Ctrl-C) at the start of the last kept one, which then completes."""
+    point = f"frame:{stop_after + 1}" if sig == signal.SIGKILL else f"frame:{stop_after}:int"
+    assert sig in (signal.SIGKILL, signal.SIGINT)
+    p = subprocess.run([str(oqbench), *map(str, args), *RESUME, "--set", f"camera.frames={frames}",
+                        "--out", str(out)], cwd=tmp_path, capture_output=True, text=True, timeout=300,
+                       env={**os.environ, "OQBENCH_FAILPOINT": point}, stdin=subprocess.DEVNULL)
+    return p.returncode
 
 
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT], ids=["kill-9", "SIGINT"])
@@ -524,7 +518,7 @@ def test_resume_continues_a_stopped_run_with_the_same_counters(oqbench, run, tmp
     assert rc == (-9 if sig == signal.SIGKILL else 130)
     meta = json.loads((cut / "run.json").read_text())
     kept = meta["frames_done"]
-    assert 2 <= kept < frames, kept
+    assert kept == 2, kept
     assert meta["status"] == ("running" if sig == signal.SIGKILL else "interrupted")
     assert meta["process"]["pid"] > 0 and meta["process"]["host"]
     said = subprocess.run([*OQTOOLS, "summarize", str(cut)], capture_output=True,

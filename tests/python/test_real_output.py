@@ -7,11 +7,10 @@ import csv
 import datetime
 import json
 import math
+import os
 import pathlib
-import signal
 import struct
 import subprocess
-import time
 import zlib
 
 import pytest
@@ -216,15 +215,6 @@ LONG = ["--set", "render.width=160", "--set", "render.height=120", "--set", "sce
         "--set", 'run.methods=["truth"]', "--set", 'run.ray_types=["primary","shadow"]']
 
 
-def wait_for_rows(csv_path, rows, proc, seconds=120):
-    deadline = time.time() + seconds
-    while time.time() < deadline and proc.poll() is None:
-        if csv_path.exists() and len(csv_path.read_text().splitlines()) > rows:
-            return
-        time.sleep(0.05)
-    raise AssertionError(f"{csv_path}: fewer than {rows} rows in {seconds} s")
-
-
 def sweep(*args, **kw):
     return subprocess.Popen([*OQTOOLS, "sweep", *map(str, args)], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, **kw)
@@ -253,11 +243,11 @@ def test_sweep_timeout_stops_a_point_and_goes_on(oqbench, tmp_path):
 def test_sweep_sigterm_records_the_point_and_resumes(oqbench, tmp_path):
     cfg = ROOT / "configs" / "default.toml"
     out = tmp_path / "sw"
-    # 300 frames take about 2 s here: SIGTERM arrives after the second.
+    # SIGTERM reaches the sweep at a known frame, not by the clock: at the start of the point's
+    # third frame its oqbench sends it to the sweep and waits for the sweep's stop (a failpoint,
+    # bench/failpoint.hpp), so the point keeps exactly 3 frames.
     args = [cfg, "--grid", "camera.frames=300,2", "--out", out, "--oqbench", oqbench, *LONG]
-    p = sweep(*args)
-    wait_for_rows(out / "frames-300" / "frames.csv", 4, p)
-    p.send_signal(signal.SIGTERM)
+    p = sweep(*args, env={**os.environ, "OQBENCH_FAILPOINT": "frame:3:term-parent"})
     stdout, stderr = p.communicate(timeout=120)
     assert p.returncode == 130, stdout + stderr
     assert "interrupted; rerun the same command to resume" in stderr
@@ -266,7 +256,7 @@ def test_sweep_sigterm_records_the_point_and_resumes(oqbench, tmp_path):
     assert second["status"] == "pending", second
     assert not (out / "frames-2").exists()  # the sweep stopped: the next point never started
     rows = read_csv(out / "frames-300" / "frames.csv")
-    assert 4 <= len(rows) < 600 and len(rows) % 2 == 0
+    assert len(rows) == 6  # 3 frames of 2 rows
     # The same command again: the interrupted point resumes after its last frame (oqbench run
     # --resume: its frames stay), then the one never started runs.
     p = sweep(*args)
