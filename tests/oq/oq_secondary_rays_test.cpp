@@ -33,7 +33,7 @@ PinholeCamera camera_towards(const glm::vec3& at, int w, int h, float fov = 60.f
 }
 
 // Casts `rays` as set (type, bounce) with `oq` over two frames, checks both against truth
-// (>= 99.9% of the active rays, same-distance ties counted) and returns the last hits.
+// (>= 99.95% of the active rays, same-distance ties counted) and returns the last hits.
 std::vector<Hit> expect_agreement(OqMethod& oq, RayCaster& truth, const RayImage& rays, const char* type, int bounce,
                                   double required = 0.9995) {  // measured: 1.0
   const std::vector<Hit> expected = closest(truth, rays);
