@@ -70,12 +70,17 @@ def oqtools_command() -> list[str]:
 
 
 def run_command(prog: str, body: typing.Callable[[], int]) -> int:
-    """body()'s exit status; a ToolError is printed as one line `<prog>: error: ...` and gives 2."""
+    """body()'s exit status; a ToolError is printed as one line `<prog>: error: ...` and gives 2.
+    A reader that closed the pipe early (`oqtools ... | head`) ends the command quietly with 141,
+    the status of a process killed by SIGPIPE, instead of a traceback."""
     try:
         return body()
     except ToolError as e:
         print(f"{prog}: error: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no second error at exit's flush
+        return 141
 
 
 def require(name: str, error: type[ToolError] = ToolError):

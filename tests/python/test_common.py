@@ -1,6 +1,8 @@
 """oqtools.common: the formatting every command shares, the agreement that fits a ray type, and
 where oqbench is."""
 import pathlib
+import subprocess
+import sys
 
 from oqtools import common
 
@@ -37,3 +39,15 @@ def test_tables_and_names():
     assert common.safe_name("a b/c") == "a_b_c" and common.safe_name("//") == "_"
     assert common.fmt_value(float("inf"), "ms") == "inf" and common.fmt_value(None, "ms") == "-"
     assert common.fmt_value(1234.5, "count") == "1,234" and common.fmt_value(2.0, "ratio") == "2.00x"
+
+
+def test_a_reader_that_closes_the_pipe_ends_the_command_quietly():
+    """`oqtools ... | head`: exit 141 (as a SIGPIPE kill) and nothing on stderr, not a traceback."""
+    body = ("import sys\nfrom oqtools.common import run_command\n"
+            "def body():\n    for _ in range(100000):\n        print('x' * 100)\n    return 0\n"
+            "sys.exit(run_command('t', body))\n")
+    p = subprocess.Popen([sys.executable, "-c", body], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p.stdout.read(10)
+    p.stdout.close()
+    assert p.wait(timeout=60) == 141
+    assert p.stderr.read() == b""
