@@ -3,7 +3,8 @@
     oqtools perf gate [--update] [--oqbench PATH] [--baseline CSV] [--scenes DIR] [--work DIR] [--embree-isa ISA]
 
 It runs a small fixed workload (GATE_CASES: the default room and Sibenik at small sizes, a few
-frames, oq, embree-packet16 and truth, every ray type the scene needs and the OQ method's frame)
+frames, oq, embree-packet16 and truth, every ray type the scene needs and the OQ method's frame;
+the room again with the approximate settings on and with the exact levers off)
 and compares what is exact and machine-independent - rays, hits, every work counter, the
 agreements with the ground truth, wrong_hits and the hit distance's t_rel_err_max (within
 T_REL_ERR_FACTOR), the ray plan - with the committed baseline (results/ci/counters.csv), row by
@@ -47,6 +48,25 @@ GATE_CASES = {
     "sibenik-walk": {"config": ROOT / "configs" / "sibenik-walk.toml", "scene": "sibenik/sibenik.obj",
                      "set": ["--set", "render.width=128", "--set", "render.height=96", "--set", "camera.frames=8",
                              "--set", 'run.ray_types=["primary","shadow"]', "--set", "run.frame_path=false"]},
+    # Beyond the defaults: the approximate settings on (their saving and their error are held too),
+    # and the exact levers off (the thesis's method as written), so that a regression in either
+    # path moves a row. 4 frames: the requery interval defers queries from the second frame on.
+    "default-room-approximate": {"config": None, "scene": None,
+                                 "set": ["--set", "render.width=128", "--set", "render.height=96",
+                                         "--set", "scene.object_triangles=2000", "--set", "camera.frames=4",
+                                         "--set", 'run.methods=["oq","truth"]',
+                                         "--set", 'run.ray_types=["primary","shadow","reflection"]',
+                                         "--set", "oq.query_stride=2", "--set", "oq.visibility_threshold=2",
+                                         "--set", "oq.invisible_requery_interval=3",
+                                         "--set", "oq.robust_numerics=false", "--set", 'oq.frame_depth="depth24"']},
+    "default-room-levers-off": {"config": None, "scene": None,
+                                "set": ["--set", "render.width=128", "--set", "render.height=96",
+                                        "--set", "scene.object_triangles=2000", "--set", 'run.methods=["oq","truth"]',
+                                        "--set", 'run.ray_types=["primary","shadow","reflection"]',
+                                        "--set", "oq.cull_pairs=false", "--set", "oq.demote_stale_leaves=false",
+                                        "--set", "oq.max_merge_hold=0", "--set", "oq.early_out_rounds=0",
+                                        "--set", "oq.query_wave=0", "--set", "oq.batched_queries=false",
+                                        "--set", "oq.certain_visibility=false"]},
 }
 KEY = ("case", "method", "ray_type", "bounce", "frame")
 # Exact outputs: integers compared as integers, agreements as the CSV writes them (6 digits).
