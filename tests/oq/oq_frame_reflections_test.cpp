@@ -6,6 +6,8 @@
 #include "renderer/oq/frame/frame_materials.hpp"
 #include "renderer/oq/frame/frame_path.hpp"
 #include "renderer/oq/pairing/live_patch_mask.hpp"
+#include "renderer/scene/default_room.hpp"
+#include "renderer/scene/obj_loader.hpp"
 #include "renderer/scene/test_scenes.hpp"
 #include "renderer/shading/optical_properties.hpp"
 #include "renderer/shading/scatter.hpp"
@@ -322,6 +324,105 @@ TEST(OqFrameReflections, TheFramePathHonoursTheShadingParameters) {
   const double other = psnr_db(rmse(frame, shade_direct(scene, cam, kLight, primary, &shadows, occ)));
   EXPECT_GT(same, 56.0);          // measured 59.2 dB (the 8-bit frame)
   EXPECT_LT(other, same - 10.0);  // measured 23.5 dB against ambient 0.1
+}
+
+// The reflected frame (frame_reflections = N) against truth's Whitted composite of the same
+// model: N mirror bounces, no refraction (the frame path shades glass as opaque), shadows. The
+// frame without reflections against the same image shows what the mirrors add.
+struct ReflectedFrameError {
+  double psnr_db = 0.0;         // the reflected frame against that composite
+  double direct_psnr_db = 0.0;  // the frame without reflections against it: what the mirrors add
+  double fewer_psnr_db = 0.0;   // the frame of N - 1 bounces against it: what the last bounce adds
+  std::size_t off_pixels = 0;   // pixels of the reflected frame more than 2/255 off in a channel
+};
+
+std::size_t pixels_off(const RgbImage& a, const RgbImage& b, float by) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    const glm::vec3 d = glm::abs(a.pixels[i] - b.pixels[i]);
+    n += std::max(d.x, std::max(d.y, d.z)) > by;
+  }
+  return n;
+}
+
+ReflectedFrameError reflected_frame_error(const Scene& scene, const PinholeCamera& cam, const glm::vec3& light,
+                                          int bounces) {
+  auto truth = test::truth_for(scene);
+  WhittedParams wp;
+  wp.max_depth = bounces;
+  wp.refraction = false;
+  const WhittedTracer tracer(scene, optical_properties(scene), light, wp);
+  const RgbImage reference = render_whitted(*truth, tracer, cam);
+  auto frame = [&](int n) {
+    OqParams p = test::small_params();
+    p.frame_reflections = n;
+    OqMethod oq(p);
+    oq.build(scene);
+    FrameStats s;
+    return oq.render_frame(cam, light, s, tracer.params());
+  };
+  ReflectedFrameError e;
+  const RgbImage reflected = frame(bounces);
+  e.psnr_db = psnr_db(rmse(reflected, reference));
+  e.off_pixels = pixels_off(reflected, reference, 2.f / 255.f);
+  e.direct_psnr_db = psnr_db(rmse(frame(0), reference));
+  e.fewer_psnr_db = bounces > 1 ? psnr_db(rmse(frame(bounces - 1), reference)) : e.direct_psnr_db;
+  return e;
+}
+
+TEST(OqFrameReflections, TheReflectedFrameIsTruthsWhittedImageInTheDefaultRoom) {
+  const Scene room = make_default_room({.object_triangles = 2000});
+  const PinholeCamera cam(default_room_camera(), 160, 120);
+  for (int bounces : {1, 3}) {
+    SCOPED_TRACE(testing::Message() << bounces << " bounces");
+    const ReflectedFrameError e = reflected_frame_error(room, cam, default_room_light(), bounces);
+    // Measured 58.52 dB with 1 and with 3 bounces (8-bit quantisation alone allows 59), 21.0 dB
+    // without reflections; 1 pixel of 19,200 more than 2/255 off. Reflected light 5% too bright
+    // (a mutation of reflect_shade.frag.glsl) gives 46.8 dB and 870 pixels.
+    EXPECT_GE(e.psnr_db, 57.5);
+    EXPECT_LE(e.off_pixels, 4u);
+    EXPECT_LT(e.direct_psnr_db, e.psnr_db - 30.0);
+  }
+}
+
+// Facing mirrors: every bounce adds light, so 1, 2 and 3 bounces are three different images.
+TEST(OqFrameReflections, TheReflectedFrameIsTruthsWhittedImageBetweenFacingMirrors) {
+  const Scene scene = mirror_room();
+  const PinholeCamera cam = mirror_camera(96, 72);
+  for (int bounces : {1, 2, 3}) {
+    SCOPED_TRACE(testing::Message() << bounces << " bounces");
+    const ReflectedFrameError e = reflected_frame_error(scene, cam, kLight, bounces);
+    // Measured 58.79 / 58.76 / 58.76 dB, no pixel more than 2/255 off; one bounce fewer gives
+    // 13.0 / 21.5 / 28.8 dB.
+    EXPECT_GE(e.psnr_db, 57.5);
+    EXPECT_LE(e.off_pixels, 2u);
+    EXPECT_LT(e.fewer_psnr_db, e.psnr_db - 25.0);
+  }
+}
+
+TEST(OqFrameReflections, TheReflectedFrameIsTruthsWhittedImageInTheMirrorCornellBox) {
+  const auto path = test::shared_scenes_dir() / "cornell_box" / "CornellBox-Mirror.obj";
+  OQ_REQUIRE_FILE(path);
+  const Scene scene = load_obj(path);
+  CameraPose pose;  // configs/cornellbox-mirror.toml's view and light
+  pose.position = {0.f, 1.f, 2.6f};
+  pose.forward = glm::vec3(0.f, 0.f, -2.6f);
+  pose.fov_y_deg = 50.f;
+  pose.near = 0.001f;
+  pose.far = 20.f;
+  const PinholeCamera cam(pose, 128, 128);
+  for (int bounces : {1, 3}) {
+    SCOPED_TRACE(testing::Message() << bounces << " bounces");
+    const ReflectedFrameError e = reflected_frame_error(scene, cam, {-0.005f, 1.95f, -0.03f}, bounces);
+    // Measured 36.97 dB with 1 and with 3 bounces, 19.3 dB without reflections. The error is a few
+    // dozen edge pixels (of the light's frame in the ceiling, a block's edge on the floor) where
+    // the rasterized surface and truth's ray meet different triangles; the frame without mirrors
+    // reaches 35 dB against truth's direct light there too. 17 pixels of 16,384 more than 2/255
+    // off; with reflected light 5% too bright 36.4 dB (the edges dominate) but 494 pixels.
+    EXPECT_GE(e.psnr_db, 36.0);
+    EXPECT_LE(e.off_pixels, 26u);
+    EXPECT_LT(e.direct_psnr_db, e.psnr_db - 15.0);
+  }
 }
 
 }  // namespace
