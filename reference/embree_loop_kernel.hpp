@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -33,6 +34,10 @@ class EmbreeLoopKernel {
   // Casts the primary ray of every pixel of `camera` (width x height as constructed), keeping each
   // hit's distance and primitive id; returns the rays that hit something.
   std::uint64_t cast(const PinholeCamera& camera);
+  // The last cast's answers, per pixel in row-major order: the hit distance and the primitive id
+  // (~0u where the ray hit nothing). For the tests that hold the loop against embree-packet16.
+  std::span<const float> distances() const { return t_; }
+  std::span<const unsigned> primitives() const { return prim_; }
 
  private:
   std::unique_ptr<EmbreeScene> scene_;

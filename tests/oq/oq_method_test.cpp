@@ -2,6 +2,7 @@
 // truth for every parameter combination, shadows too, and temporal coherence saves queries.
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame/frame_path.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 #include "renderer/scene/test_scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,6 @@
 
 #include <bit>
 #include <memory>
-#include <set>
 
 namespace oqbench::oq {
 namespace {
@@ -321,15 +321,22 @@ TEST(OqMethod, RenderFrameShadesAndTimesEveryPass) {
   OqMethod oq(test::small_params());
   oq.build(scene);
   FrameStats s;
-  const RgbImage img = oq.render_frame(grid_camera(64, 48), glm::vec3(1.5f, 0.45f, 1.2f), s);
+  const PinholeCamera cam = grid_camera(64, 48);
+  const glm::vec3 light(1.5f, 0.45f, 1.2f);
+  const RgbImage img = oq.render_frame(cam, light, s);
   ASSERT_EQ(img.pixels.size(), 64u * 48u);
   for (const char* k :
        {"gbuffer", "shading", "ray_init", "merge", "render_visible", "query", "render_new", "composite"})
     EXPECT_TRUE(s.pass_ms.contains(k)) << k;
-  // Lit floor, shadowed floor and background differ.
-  std::set<int> levels;
-  for (const glm::vec3& c : img.pixels) levels.insert(int(std::lround(c.r * 255.f)) / 16);
-  EXPECT_GE(levels.size(), 4u);
+  // The frame is truth's direct light with shadows (shade_direct from truth's hits and occlusion).
+  auto truth = test::truth_for(scene);
+  const std::vector<Hit> primary = test::primary_hits(*truth, cam);
+  const RayImage shadows = make_shadow_rays(scene, primary, 64, 48, cam.origin(), light);
+  std::vector<std::uint8_t> occ(shadows.rays.size());
+  FrameStats ts;
+  truth->trace_occluded(RaySet{RayType::shadow, 0}, shadows, occ, ts);
+  // Measured 58.4 dB: the 8-bit frame's quantisation (59 dB alone) and a few edge pixels.
+  EXPECT_GE(psnr_db(rmse(img, shade_direct(scene, cam, light, primary, &shadows, occ))), 57.5);
   EXPECT_GT(s.counters["queries"], 0u);
 }
 

@@ -1,7 +1,7 @@
 """Memory limits (docs/reliability.md): a run too large for the memory this process may use is
 refused up front (exit 2, one line with the estimate, nothing written) instead of being killed
-part-way; the estimate it is refused on stays within a factor of two of the peak resident set that
-runs measure (run.json: memory_estimate.bytes against peak_rss_bytes)."""
+part-way; the estimate it is refused on is never below the peak resident set that
+runs measure, and at most 1.6x it (run.json: memory_estimate.bytes against peak_rss_bytes)."""
 import json
 import os
 import pathlib
@@ -47,14 +47,17 @@ CASES = [
 
 
 @pytest.mark.parametrize("sets,what", CASES, ids=[w for _, w in CASES])
-def test_the_estimate_is_within_a_factor_of_two_of_the_measured_peak(oqbench, tmp_path, sets, what):
+def test_the_estimate_covers_the_measured_peak_by_at_most_60_percent(oqbench, tmp_path, sets, what):
+    """Never below the peak (a refusal that came too late would be an out-of-memory kill) and at most
+    1.6x it. Measured on 2 cores (AMD EPYC, llvmpipe): 1.10, 1.06, 1.46 (camera rays of one method:
+    the fixed GL and Embree overheads weigh most there), 1.15, 1.09."""
     p = run(oqbench, tmp_path, *sets)
     assert p.returncode == 0, p.stderr
     meta = json.loads((tmp_path / "run" / "run.json").read_text())
     estimate, peak = meta["memory_estimate"]["bytes"], meta["peak_rss_bytes"]
     assert meta["memory_estimate"]["available_bytes"] > estimate
     print(f"{what}: estimate {estimate / 2**20:.0f} MiB, peak {peak / 2**20:.0f} MiB, ratio {estimate / peak:.2f}")
-    assert 0.5 <= estimate / peak <= 2.0, (what, estimate / 2**20, peak / 2**20)
+    assert 1.0 <= estimate / peak <= 1.6, (what, estimate / 2**20, peak / 2**20)
 
 
 def memory_cgroup_dir() -> pathlib.Path | None:
