@@ -118,14 +118,32 @@ def test_figures_and_the_compiled_pdf(quick, tmp_path):
         assert (out / f"figure-{n}.pdf").stat().st_size > 1000
         image = mpimg.imread(out / f"figure-{n}.png")
         assert image.std() > 0.05, n  # not blank
-    # 6.6: front-face-only refraction differs from the exact image (the glass sphere of the room).
-    front = mpimg.imread(next((out / "images").glob("6.6-*-front-face-only/images/*-oq-f0000.png")))
-    both = mpimg.imread(next((out / "images").glob("6.6-*-front-and-back-faces/images/*-oq-f0000.png")))
-    assert np.abs(front - both).max() > 0.1
-    # 6.3 without shadows is brighter than with them.
-    without = mpimg.imread(next((out / "images").glob("6.3-*-without-shadows/images/*-oq-f0000.png")))
-    with_ = mpimg.imread(next((out / "images").glob("6.3-*-with-shadows/images/*-oq-f0000.png")))
-    assert without.mean() > with_.mean()
+    # Every figure's rendered image is truth's image of the same setting (the run's own
+    # groundtruth image) to within one 8-bit step: measured identical in all seven runs.
+    runs = sorted((out / "images").iterdir())
+    assert len(runs) == 7, runs
+    for run in runs:
+        oq = mpimg.imread(next((run / "images").glob("*-oq-f0000.png")))[..., :3]
+        truth = mpimg.imread(next((run / "images").glob("*-groundtruth-f0000.png")))[..., :3]
+        assert oq.shape == truth.shape and np.abs(oq - truth).max() <= 1.5 / 255, run.name
+
+    # And each figure's two settings give two different pictures, in truth's images too (the
+    # default room stands in for every figure's scene: the fixture has no scenes).
+    def truth_of(figure, variant):
+        run = out / "images" / f"{figure}-default-room-{variant}"
+        return mpimg.imread(run / "images" / "default-room-groundtruth-f0000.png")[..., :3]
+
+    def pixels_apart(a, b):
+        return int((np.abs(a - b).max(axis=2) > 2 / 255).sum())
+
+    # 6.6: front-face-only refraction against the exact image: the glass sphere (measured 612 of
+    # 12,288 pixels at 128x96).
+    assert pixels_apart(truth_of("6.6", "front-face-only"), truth_of("6.6", "front-and-back-faces")) > 300
+    # 6.3: without shadow rays every surface facing the light is lit: brighter, never darker.
+    without, with_ = truth_of("6.3", "without-shadows"), truth_of("6.3", "with-shadows")
+    assert pixels_apart(without, with_) > 400 and (without >= with_ - 1.5 / 255).all()  # measured 727
+    # 6.5: the mirror block and the glass sphere without their rays (measured 1,185 pixels).
+    assert pixels_apart(truth_of("6.5", "no-reflection-rays"), truth_of("6.5", "reflection-rays")) > 600
     pdf = out / "thesis.pdf"
     assert pdf.stat().st_size > 10000
     # Every float is in the PDF (LaTeX may put two on a page, so pages are not counted).
