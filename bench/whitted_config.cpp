@@ -70,7 +70,8 @@ ShadingConfig parse_shading_config(ConfigTable& t) {
 }
 
 void check_shading_materials(const ShadingConfig& config, const Scene& scene) {
-  for (const auto& [name, o] : config.materials) {
+  for (const auto& entry : config.materials) {
+    const std::string& name = entry.first;  // not a structured binding: clang 14 cannot capture one
     const bool known =
         std::any_of(scene.materials.begin(), scene.materials.end(), [&](const Material& m) { return m.name == name; });
     if (known) continue;
