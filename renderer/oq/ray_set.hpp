@@ -59,6 +59,9 @@ struct RaySetInfo {
   int width = 0, height = 0;  // its SPH and hit target
   int frames = 0;             // casts since it was created (or its resolution changed)
   PairingCounters last;       // of its last cast
+  // The box tests of its last cast's query pass, as the CPU counts them (GlPairPasses::
+  // query_box_tests: the rays on the query_stride grid; 0 with gpu_counters).
+  std::uint64_t query_box_tests = 0;
   std::size_t qph_pairs = 0, qph_leaves = 0;
   std::size_t live_patches = 0;     // patches with a live ray in its last cast
   unsigned ray_origin_texture = 0;  // GL name of the origin texture its last cast read (0: camera)

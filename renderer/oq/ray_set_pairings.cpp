@@ -131,6 +131,7 @@ std::vector<RaySetInfo> RaySetPairings::infos() const {
     i.qph_leaves = s.pairing->qph().leaf_count();
     i.live_patches = s.live_patches;
     i.ray_origin_texture = s.passes->ray_origin_texture();
+    i.query_box_tests = s.passes->query_box_tests();
     out.push_back(i);
   }
   return out;

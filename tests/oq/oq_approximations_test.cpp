@@ -2,9 +2,12 @@
 // invisible_requery_interval, robust_numerics): at their exact defaults nothing moves (the counters
 // gate, results/ci/counters.csv, holds them bit for bit); at an approximate value, on a scene built
 // so that the approximation must fail, the error metrics (evaluation/metrics.hpp) report the loss.
+#include "evaluation/frame_accuracy.hpp"
 #include "evaluation/metrics.hpp"
 #include "oq_test_support.hpp"
+#include "renderer/scene/default_room.hpp"
 #include "renderer/scene/test_scenes.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 #include "secondary_ray_builders.hpp"
 
 #include <gtest/gtest.h>
@@ -128,7 +131,8 @@ TEST(OqApproximations, InvisibleRequeryIntervalMissesWhatComesIntoView) {
     if (interval == 1) {
       EXPECT_EQ(e.wrong_hits, 0u);
     } else {
-      EXPECT_GT(e.wrong_hits, 20u) << "interval " << interval;
+      // Measured 156 of 3,072: the quad's pixels whose leaves wait for their turn.
+      EXPECT_GE(e.wrong_hits, 140u) << "interval " << interval;
       EXPECT_GT(oq.last_counters().queries_deferred, 0u);
     }
     // Frames later every leaf has had its turn: exact again.
@@ -174,44 +178,237 @@ TEST(OqApproximations, PlainNumericsMissRaysInsideBoxFaces) {
     if (robust)
       EXPECT_EQ(e.wrong_hits, 0u);
     else
-      EXPECT_GT(e.wrong_hits, 0u) << "of " << rays.rays.size();
+      EXPECT_GE(e.wrong_hits, 47u) << "of " << rays.rays.size();  // measured 52 of 60
   }
 }
 
-// A green quad 1 mm in front of a red wall 2 units away: the 32-bit float depth with reversed Z
-// (the exact default) keeps the quad, a 16-bit depth (a step of about 6 mm there with near 0.01 and
-// far 100) cannot tell them apart and lets the wall through.
-TEST(OqApproximations, ShallowFrameDepthLetsTheSurfaceBehindThrough) {
+// A green quad `gap` in front of a red wall 2 units away (near 0.01, far 100): the frame against
+// truth's direct light by the frame rows' own metrics (psnr_db, frame_shadow_agreement_exact) and
+// the quad's pixels the wall shows through.
+struct ShallowDepth {
+  double red_on_quad = 0.0, psnr_db = 0.0, shadow_agreement_exact = 0.0;
+};
+
+ShallowDepth shallow_depth(float gap, FrameDepth depth) {
   Scene scene = wall_and_quad(0.f, 0.f, 1.2f, 1.2f);
   for (glm::vec3& p : scene.positions)
-    if (p.z == -1.f) p.z = -2.f + 1e-3f;
+    if (p.z == -1.f) p.z = -2.f + gap;
   scene.materials[0].kd = {0.8f, 0.f, 0.f};
   scene.materials[1].kd = {0.f, 0.8f, 0.f};
   CameraPose pose = front_camera(64, 48).pose();
   pose.near = 0.01f;
   pose.far = 100.f;
   const PinholeCamera cam(pose, 64, 48);
+  const glm::vec3 light(0.f, 0.f, 0.5f);
   auto truth = test::truth_for(scene);
   const std::vector<Hit> h = test::primary_hits(*truth, cam);
-  auto red_on_quad = [&](FrameDepth depth) {
-    OqParams p = test::small_params();
-    p.frame_depth = depth;
-    OqMethod oq(p);
-    oq.build(scene);
-    FrameStats s;
-    const RgbImage img = oq.render_frame(cam, glm::vec3(0.f, 0.f, 0.5f), s);
-    std::size_t quad = 0, red = 0;
-    for (std::size_t i = 0; i < h.size(); ++i) {
-      if (!h[i].hit() || scene.material_ids[h[i].prim] != 1) continue;
-      ++quad;
-      red += img.pixels[i].r > img.pixels[i].g;
+  const RayImage shadows = make_shadow_rays(scene, h, 64, 48, cam.origin(), light);
+  std::vector<std::uint8_t> occ(shadows.rays.size());
+  FrameStats ts;
+  truth->trace_occluded(RaySet{RayType::shadow, 0}, shadows, occ, ts);
+  OqParams p = test::small_params();
+  p.frame_depth = depth;
+  OqMethod oq(p);
+  oq.build(scene);
+  FrameStats s;
+  const RgbImage img = oq.render_frame(cam, light, s);
+  std::size_t quad = 0, red = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    if (!h[i].hit() || scene.material_ids[h[i].prim] != 1) continue;
+    ++quad;
+    red += img.pixels[i].r > img.pixels[i].g;
+  }
+  EXPECT_GT(quad, h.size() / 8);
+  ShallowDepth d;
+  d.red_on_quad = double(red) / double(quad);
+  d.psnr_db = psnr_db(rmse(img, shade_direct(scene, cam, light, h, &shadows, occ)));
+  d.shadow_agreement_exact = frame_shadow_agreement(oq, *truth, lit_pixels(shadows, occ), h).exact;
+  return d;
+}
+
+// The 32-bit float depth with reversed Z (the exact default, `auto`) keeps the quad at both gaps.
+// A 16-bit depth (a step of about 6 mm at 2 units) loses it at 1 mm, a 24-bit one (about 24 um)
+// at 2 um: the wall shows on every pixel of the quad. Measured: 63.16 dB and agreement 1 where the
+// quad is kept; 13.25 dB and lit agreement 0.8125 (the wall's light differs) with depth16 at 1 mm,
+// 10.28 dB with depth24 at 2 um.
+TEST(OqApproximations, ShallowFrameDepthLetsTheSurfaceBehindThrough) {
+  for (FrameDepth exact : {FrameDepth::Auto, FrameDepth::Depth32F})
+    for (float gap : {1e-3f, 2e-6f}) {
+      const ShallowDepth d = shallow_depth(gap, exact);
+      EXPECT_EQ(d.red_on_quad, 0.0) << gap;
+      EXPECT_GE(d.psnr_db, 62.0) << gap;
+      EXPECT_EQ(d.shadow_agreement_exact, 1.0) << gap;
     }
-    EXPECT_GT(quad, h.size() / 8);
-    return double(red) / double(quad);
+  const ShallowDepth d24_mm = shallow_depth(1e-3f, FrameDepth::Depth24);
+  EXPECT_EQ(d24_mm.red_on_quad, 0.0);
+  EXPECT_GE(d24_mm.psnr_db, 62.0);
+  const ShallowDepth d24 = shallow_depth(2e-6f, FrameDepth::Depth24);
+  EXPECT_GE(d24.red_on_quad, 0.9);
+  EXPECT_LE(d24.psnr_db, 12.0);
+  const ShallowDepth d16 = shallow_depth(1e-3f, FrameDepth::Depth16);
+  EXPECT_GE(d16.red_on_quad, 0.9);
+  EXPECT_LE(d16.psnr_db, 15.0);
+  EXPECT_LE(d16.shadow_agreement_exact, 0.85);
+}
+
+// ---- what each approximate setting saves, and what it costs, on the default room -------------
+// The room with a 2,000-triangle knot at 128x96, three frames of primary and shadow rays (truth's
+// hits give the shadow rays), the default [oq] but one setting: every figure below is an exact,
+// deterministic count (the gate's default-room-approximate case holds them combined).
+
+struct SetCast {
+  PairingCounters counters;
+  std::uint64_t query_box_tests = 0;
+};
+
+struct RoomCast {
+  std::vector<SetCast> primary, shadow;  // per frame
+  HitErrors hits;                        // the last frame's primary rays against truth
+  ShadowErrors shadows;                  // and its shadow rays
+};
+
+SetCast last_cast(const OqMethod& oq, const RaySetKey& key) {
+  for (const RaySetInfo& i : oq.ray_sets())
+    if (i.key == key) return {i.last, i.query_box_tests};
+  ADD_FAILURE() << "no ray set " << ray_set_name(key);
+  return {};
+}
+
+RoomCast cast_room(const OqParams& params) {
+  static const Scene room = make_default_room({.object_triangles = 2000});
+  const PinholeCamera cam(default_room_camera(), 128, 96);
+  auto truth = test::truth_for(room);
+  const std::vector<Hit> expected = test::primary_hits(*truth, cam);
+  const RayImage shadow_rays = make_shadow_rays(room, expected, 128, 96, cam.origin(), default_room_light());
+  std::vector<std::uint8_t> occ_expected(shadow_rays.rays.size()), occ(shadow_rays.rays.size());
+  FrameStats ts;
+  truth->trace_occluded(RaySet{RayType::shadow, 0}, shadow_rays, occ_expected, ts);
+  OqMethod oq(params);
+  oq.build(room);
+  RoomCast r;
+  for (int f = 0; f < 3; ++f) {
+    std::vector<Hit> got(expected.size());
+    FrameStats s;
+    oq.trace_primary(cam, got, s);
+    r.primary.push_back(last_cast(oq, RaySetKey::camera()));
+    r.hits = hit_errors(got, expected, RayImage(128, 96), true);
+    oq.trace_occluded(RaySet{RayType::shadow, 0}, shadow_rays, occ, s);
+    r.shadow.push_back(last_cast(oq, RaySetKey::cast(RaySet{RayType::shadow, 0}, true)));
+    r.shadows = shadow_errors(shadow_rays, occ, occ_expected);
+  }
+  return r;
+}
+
+OqParams room_params() {
+  OqParams p = test::small_params();
+  p.max_leaf_triangles = 16;  // the [oq] defaults the gate's room case runs
+  p.sph_depth = 4;
+  return p;
+}
+
+double fragments_per_query(const SetCast& c) {
+  return double(c.query_box_tests) / double(std::max<std::uint64_t>(1, c.counters.queries));
+}
+
+// Within 10% of a measured count or fraction: a setting ignored (no loss, no saving) or a loss
+// that grew fails, a last-bit change of another Mesa build does not.
+void expect_about(double got, double measured, const char* what) {
+  EXPECT_NEAR(got, measured, 0.1 * measured) << what << " (measured " << measured << ")";
+}
+
+TEST(OqApproximationSavings, ExactDefaultsAreExact) {
+  const RoomCast exact = cast_room(room_params());
+  EXPECT_EQ(exact.hits.wrong_hits, 0u);
+  EXPECT_LE(exact.hits.t_rel_err_max, 2e-6);  // measured 1.43e-6
+  EXPECT_EQ(exact.shadows.false_light, 0.0);
+  EXPECT_EQ(exact.shadows.false_occlusion, 0.0);
+}
+
+// query_stride k: a query tests the rays on a k-grid of its patch, about 1/k^2 of them (a little
+// more: a patch of 8 x 6 pixels keeps ceil(8/k) x ceil(6/k)). Measured per query against the
+// exact run's, first frame: k = 2 primary 0.264, shadow 0.281; k = 4 0.0836, 0.0917.
+TEST(OqApproximationSavings, QueryStrideTestsAboutOneInKSquaredOfTheQueriedRays) {
+  OqParams base = room_params();
+  base.gpu_counters = false;  // the CPU's count of the query pass's box tests (query_box_tests)
+  const RoomCast exact = cast_room(base);
+  for (int k : {2, 4}) {
+    SCOPED_TRACE(testing::Message() << "query_stride " << k);
+    OqParams p = base;
+    p.query_stride = k;
+    const RoomCast r = cast_room(p);
+    const double kk = double(k * k);
+    for (double ratio : {fragments_per_query(r.primary[0]) / fragments_per_query(exact.primary[0]),
+                         fragments_per_query(r.shadow[0]) / fragments_per_query(exact.shadow[0])}) {
+      EXPECT_GE(ratio, 1.0 / kk);
+      EXPECT_LE(ratio, 1.6 / kk);
+    }
+    // What falls between the queried rays is lost: wrong primary hits (197 and 573 of 12,288, on
+    // other surfaces: t off by 1.19 and 1.20 of the distance), light through thin occluders
+    // (false_light 0.0117 and 0.0239 of the shadow rays), never a false shadow.
+    expect_about(double(r.hits.wrong_hits), k == 2 ? 197.0 : 573.0, "wrong_hits");
+    EXPECT_GT(r.hits.t_rel_err_max, 1.0);
+    expect_about(r.shadows.false_light, k == 2 ? 0.0117302 : 0.0238793, "false_light");
+    EXPECT_EQ(r.shadows.false_occlusion, 0.0);
+  }
+}
+
+// visibility_threshold T: a query with at most T samples is invisible, so fewer pairs are visible
+// and rendered. Measured, first frame (exact: 2,768 visible, 1,183 rendered; shadow 4,579, 1,548):
+// T = 2: 2,742 and 913, shadow 3,378 and 999; T = 8: 1,848 and 580, shadow 1,895 and 561.
+TEST(OqApproximationSavings, VisibilityThresholdFindsFewerPairsVisible) {
+  const RoomCast exact = cast_room(room_params());
+  struct Measured {
+    std::uint64_t threshold;
+    double visible, rendered, shadow_visible, shadow_rendered, wrong_hits, false_light;
   };
-  EXPECT_EQ(red_on_quad(FrameDepth::Auto), 0.0);
-  EXPECT_EQ(red_on_quad(FrameDepth::Depth32F), 0.0);
-  EXPECT_GE(red_on_quad(FrameDepth::Depth16), 0.9);  // measured 1.0: the wall wins every pixel
+  for (const Measured m :
+       {Measured{2, 2742, 913, 3378, 999, 153, 0.00754085}, Measured{8, 1848, 580, 1895, 561, 734, 0.026393}}) {
+    SCOPED_TRACE(testing::Message() << "visibility_threshold " << m.threshold);
+    OqParams p = room_params();
+    p.pairing.visibility_threshold = m.threshold;
+    const RoomCast r = cast_room(p);
+    EXPECT_LT(r.primary[0].counters.queries_visible, exact.primary[0].counters.queries_visible);
+    EXPECT_LT(r.primary[0].counters.pairs_rendered, exact.primary[0].counters.pairs_rendered);
+    EXPECT_LT(r.shadow[0].counters.pairs_rendered, exact.shadow[0].counters.pairs_rendered);
+    expect_about(double(r.primary[0].counters.queries_visible), m.visible, "queries_visible");
+    expect_about(double(r.primary[0].counters.pairs_rendered), m.rendered, "pairs_rendered");
+    expect_about(double(r.shadow[0].counters.queries_visible), m.shadow_visible, "shadow queries_visible");
+    expect_about(double(r.shadow[0].counters.pairs_rendered), m.shadow_rendered, "shadow pairs_rendered");
+    // The pairs seen by at most T rays are lost with their rays: wrong hits on other surfaces
+    // (t off by 1.21 of the distance), light through small occluders, never a false shadow.
+    expect_about(double(r.hits.wrong_hits), m.wrong_hits, "wrong_hits");
+    EXPECT_GT(r.hits.t_rel_err_max, 1.0);
+    expect_about(r.shadows.false_light, m.false_light, "false_light");
+    EXPECT_EQ(r.shadows.false_occlusion, 0.0);
+  }
+}
+
+// invisible_requery_interval 3: after the first frame, an invisible leaf is queried only in one
+// frame of three. Measured (queries with it / exact, deferred): frame 1 primary 360 / 940, 938;
+// shadow 607 / 1,533, 948; frame 2 primary 443 / 489, 712; shadow 676 / 1,554, 1,028. The view
+// does not move, so primary rays lose nothing; the shadow rays of frame 2 let light through where
+// a deferred leaf would have become visible (false_light 0.00059).
+TEST(OqApproximationSavings, InvisibleRequeryIntervalDefersQueries) {
+  const RoomCast exact = cast_room(room_params());
+  OqParams p = room_params();
+  p.pairing.invisible_requery_interval = 3;
+  const RoomCast r = cast_room(p);
+  EXPECT_EQ(r.primary[0].counters.queries, exact.primary[0].counters.queries);  // frame 0 queries all
+  EXPECT_EQ(r.primary[0].counters.queries_deferred, 0u);
+  const double primary_queries[] = {360, 443}, primary_deferred[] = {938, 712};
+  const double shadow_queries[] = {607, 676}, shadow_deferred[] = {948, 1028};
+  for (int f = 1; f < 3; ++f) {
+    SCOPED_TRACE(testing::Message() << "frame " << f);
+    EXPECT_LT(r.primary[std::size_t(f)].counters.queries, exact.primary[std::size_t(f)].counters.queries);
+    EXPECT_LT(r.shadow[std::size_t(f)].counters.queries, exact.shadow[std::size_t(f)].counters.queries);
+    expect_about(double(r.primary[std::size_t(f)].counters.queries), primary_queries[f - 1], "queries");
+    expect_about(double(r.primary[std::size_t(f)].counters.queries_deferred), primary_deferred[f - 1], "deferred");
+    expect_about(double(r.shadow[std::size_t(f)].counters.queries), shadow_queries[f - 1], "shadow queries");
+    expect_about(double(r.shadow[std::size_t(f)].counters.queries_deferred), shadow_deferred[f - 1], "shadow deferred");
+  }
+  EXPECT_EQ(r.hits.wrong_hits, 0u);
+  expect_about(r.shadows.false_light, 0.00058651, "false_light");
+  EXPECT_EQ(r.shadows.false_occlusion, 0.0);
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 // truth for every parameter combination, shadows too, and temporal coherence saves queries.
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame/frame_path.hpp"
-#include "renderer/whitted/direct_shading.hpp"
 #include "renderer/scene/test_scenes.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 
 #include <gtest/gtest.h>
 
@@ -344,10 +344,11 @@ TEST(OqMethod, GpuCountersMatchTheCpuCount) {
   const Scene scene = make_grid_scene(8);
   const PinholeCamera cam = grid_camera(64, 48);
   std::vector<Hit> a(64 * 48), b(64 * 48);
-  for (int rounds : {0, 64}) {
-    SCOPED_TRACE(testing::Message() << "early_out_rounds " << rounds);
+  for (auto [rounds, stride] : {std::pair{0, 1}, std::pair{64, 1}, std::pair{0, 2}, std::pair{0, 3}}) {
+    SCOPED_TRACE(testing::Message() << "early_out_rounds " << rounds << ", query_stride " << stride);
     OqParams p = test::small_params();
     p.early_out_rounds = rounds;
+    p.query_stride = stride;  // the CPU counts the queried rays on the stride's grid
     p.gpu_counters = true;
     OqMethod gpu(p);
     p.gpu_counters = false;

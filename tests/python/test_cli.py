@@ -440,6 +440,8 @@ def test_resolution_scale_and_deep_reference(run, tmp_path):
     shallow, _ = go("shallow", "render.max_depth=1")
     flat, _ = go("flat", "render.max_depth=0")
     plain, _ = go("plain", "run.deep_reference=false")
+    weak, _ = go("weak", "shading.min_throughput=0.3")
+    faint, _ = go("faint", "shading.min_throughput=0.9")
     primary = ("primary", "0")
     assert (int(half[primary]["width"]), int(half[primary]["height"]), int(half[primary]["rays"])) == (32, 24, 32 * 24)
     assert meta["config"]["render"]["resolution_scale"] == 0.5
@@ -448,11 +450,22 @@ def test_resolution_scale_and_deep_reference(run, tmp_path):
            {"full": full, "half": half, "nearest": nearest, "shallow": shallow}.items()}
     assert ref["half"] < ref["full"] - 3 and ref["nearest"] < ref["full"] - 3, ref
     assert ref["half"] != ref["nearest"]
-    assert ref["shallow"] < ref["full"], ref  # max_depth 1 against depth 8; the default 3 is closer
+    # max_depth 1 against depth 8: measured 21.6 dB, the default 3 53.7 dB.
+    assert ref["full"] - 35 < ref["shallow"] < ref["full"] - 25, ref
     # max_depth 0 casts no reflection or refraction rays, but its reference still has the mirror
     # and the glass (the reference once had none, and the run was its own exact reference).
     ref["flat"] = float(flat[primary]["psnr_ref_db"])
     assert ref["flat"] < ref["shallow"] - 3, ref  # measured 17.8 dB at 0, 21.6 dB at 1, 53.7 dB at 3
+    # min_throughput: rays whose weight is under it are not cast (reflection and refraction rays
+    # of bounces 0-2, 304/160/161/160/168/160 at the default 0.001; 149/158/0/157/8/0 at 0.3;
+    # 144/0/0/0/0/0 at 0.9), and the image loses what they brought: measured 36.0 and 20.9 dB
+    # against the reference (53.7 at 0.001).
+    def secondary_rays(rows):
+        return sum(int(r["rays"]) for (t, _), r in rows.items() if t in ("reflection", "refraction"))
+    assert secondary_rays(faint) < secondary_rays(weak) < secondary_rays(full)
+    # (within 10%: the rays come from embree-packet16's hits, whose ties follow Embree's ISA)
+    assert abs(secondary_rays(weak) - 472) < 47 and abs(secondary_rays(faint) - 144) < 14
+    assert 33 < float(weak[primary]["psnr_ref_db"]) < 39 and 18 < float(faint[primary]["psnr_ref_db"]) < 23
     # Without the deep reference (and without approximations) the reference is truth itself.
     assert float(plain[primary]["psnr_ref_db"]) > 120 and float(full[primary]["psnr_ref_db"]) < 100
     assert float(half[primary]["hit_agreement"]) >= 0.9996  # the rays it casts are right

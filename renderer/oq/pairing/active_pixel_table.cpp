@@ -35,6 +35,16 @@ std::uint64_t ActivePixelTable::count(const ScreenPatch& p) const {
   return at(p.x1, p.y1) - at(p.x0, p.y1) - at(p.x1, p.y0) + at(p.x0, p.y0);
 }
 
+std::uint64_t ActivePixelTable::count_strided(const ScreenPatch& p, int k) const {
+  if (k <= 1 || p.empty()) return count(p);
+  const auto steps = [k](int n) { return std::uint64_t((n + k - 1) / k); };
+  if (all_active_) return steps(p.width()) * steps(p.height());
+  std::uint64_t n = 0;
+  for (int y = p.y0; y < p.y1; y += k)
+    for (int x = p.x0; x < p.x1; x += k) n += count(ScreenPatch{x, y, x + 1, y + 1});
+  return n;
+}
+
 std::uint64_t ActivePixelTable::total() const { return count(ScreenPatch{0, 0, width_, height_}); }
 
 }  // namespace oqbench::oq

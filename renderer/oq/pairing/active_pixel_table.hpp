@@ -20,6 +20,8 @@ class ActivePixelTable {
   void set_from_rays(const RayImage& rays);
 
   std::uint64_t count(const ScreenPatch& p) const;
+  // The active pixels of `p` at (x0 + k i, y0 + k j): the rays a query with query_stride k tests.
+  std::uint64_t count_strided(const ScreenPatch& p, int k) const;
   std::uint64_t total() const;
   // True after set_all_active() (camera rays, or rays whose activity the CPU does not know).
   bool all_active() const { return all_active_; }

@@ -252,7 +252,11 @@ void GlPairPasses::issue_query(std::int32_t slot, const PairRef& pair) {
   }
   pending_slots_.push_back(slot);
   pending_items_.push_back(item(pair));
-  if (!gpu_counters_) box_tests_ += active_.count(sph_.patch(std::size_t(pair.patch)));
+  if (gpu_counters_) return;
+  // The rays the query's fragments test: with query_stride k, those on its grid only.
+  const std::uint64_t tested = active_.count_strided(sph_.patch(std::size_t(pair.patch)), query_stride_);
+  box_tests_ += tested;
+  query_box_tests_ += tested;
 }
 
 void GlPairPasses::flush_queries() {
@@ -294,7 +298,7 @@ std::uint64_t GlPairPasses::query_samples(std::int32_t slot) {
 }
 
 void GlPairPasses::reset_counters() {
-  box_tests_ = tri_tests_ = 0;
+  box_tests_ = tri_tests_ = query_box_tests_ = 0;
   if (gpu_counters_) counters_.clear_to_zero();
 }
 

@@ -80,13 +80,16 @@ class GlPairPasses : public PairingBackend {
   std::span<const std::uint32_t> hit_ids() const { return ids_; }
 
   // Ray-box and ray-triangle tests since reset_counters(): counted by the shaders (exact) with
-  // gpu_counters, else estimated on the CPU: box tests = active pixels of the queried and rendered
-  // patches (exact for the query pass), triangle tests = active pixels x triangles of the rendered
-  // pairs (an upper bound: pixels missing the node's box skip the loop).
+  // gpu_counters, else estimated on the CPU: box tests = active pixels of the queried patches (on
+  // the query_stride grid: exact for the query pass without the early-out) and of the rendered
+  // patches, triangle tests = active pixels x triangles of the rendered pairs (an upper bound:
+  // pixels missing the node's box skip the loop). query_box_tests(): the query pass's part of the
+  // CPU count (0 with gpu_counters).
   // read_counters() fetches the GPU counts (a sync); call it after the frame's passes.
   void reset_counters();
   void read_counters();
   std::uint64_t box_tests() const { return box_tests_; }
+  std::uint64_t query_box_tests() const { return query_box_tests_; }
   std::uint64_t tri_tests() const { return tri_tests_; }
   bool gpu_counters() const { return gpu_counters_; }
 
@@ -154,7 +157,7 @@ class GlPairPasses : public PairingBackend {
   std::vector<std::uint32_t> ids_;
   bool gpu_counters_;
   GlBuffer counters_;
-  std::uint64_t box_tests_ = 0, tri_tests_ = 0;
+  std::uint64_t box_tests_ = 0, tri_tests_ = 0, query_box_tests_ = 0;
   // The camera of a camera set (its uniforms go on the shared programs before each pass).
   std::optional<PinholeCamera> camera_;
   float depth_scale_ = 1.f;
