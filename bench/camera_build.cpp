@@ -15,8 +15,7 @@ namespace oqbench {
 
 namespace {
 
-constexpr const char* kUpParallel =
-    "is parallel to the view direction, which leaves the image's orientation undefined: give an up across it";
+std::string up_parallel() { return std::string(kUpParallelToView) + ": give an up across it"; }
 
 ViewKeys keys_of(const CameraPose& pose) {
   const CameraView v = view_of(pose);
@@ -75,7 +74,7 @@ std::unique_ptr<CameraPath> static_path(const CameraSpec& s, const ViewKeys& def
   if (!view_known(v)) return nullptr;
   const CameraPose p = pose_of(view_of_keys(v));
   if (glm::length(p.forward) <= 0.f) s.view.site.fail("look_at", "equals position: the camera would look nowhere");
-  if (up_parallel_to_view(p)) s.view.site.fail("up", kUpParallel);
+  if (up_parallel_to_view(p)) s.view.site.fail("up", up_parallel());
   return std::make_unique<StaticPath>(p, s.frames);
 }
 
@@ -93,7 +92,7 @@ std::unique_ptr<CameraPath> keyframe_path(const CameraSpec& s, const ViewKeys& d
     const CameraView& v = keys[i].view;
     if (v.look_at && glm::length(*v.look_at - v.position) <= 0.0)
       s.keyframes[i].view.site.fail("look_at", "equals position: the camera would look nowhere");
-    if (up_parallel_to_view(pose_of(v))) s.keyframes[i].view.site.fail("up", kUpParallel);
+    if (up_parallel_to_view(pose_of(v))) s.keyframes[i].view.site.fail("up", up_parallel());
   }
   try {
     return std::make_unique<KeyframePath>(std::move(keys), s.frames);

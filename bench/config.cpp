@@ -135,7 +135,8 @@ void read_scene(ConfigTable& root, const fs::path& base_dir, const fs::path& sce
     if (ec)
       throw InputError(
           fmt::format("{}: scene.path: {} cannot be resolved: {}", c.file, resolved.string(), ec.message()));
-    if (c.scene.name.empty()) c.scene.name = file_stem_name(c.scene.resolved);
+    if (!c.scene.name.empty()) return;  // given, and checked above
+    c.scene.name = file_stem_name(c.scene.resolved);
     if (const std::string why = path_name_problem(c.scene.name); !why.empty())
       throw InputError(
           fmt::format("{}: scene.path: the file's name gives the scene name '{}', which {}: give "

@@ -28,11 +28,7 @@ void check_pose(const CameraPose& pose, std::string_view what) {
   if (glm::length(pose.forward) <= 0.f)
     throw InputError(fmt::format("{}: the view direction is zero (look_at equals position?)", what));
   if (glm::length(pose.up) <= 0.f) throw InputError(fmt::format("{}: the up vector is zero", what));
-  if (up_parallel_to_view(pose))
-    throw InputError(
-        fmt::format("{}: up is parallel to the view direction, which leaves the image's orientation "
-                    "undefined",
-                    what));
+  if (up_parallel_to_view(pose)) throw InputError(fmt::format("{}: up {}", what, kUpParallelToView));
   if (!(pose.fov_y_deg > 0.f && pose.fov_y_deg < 180.f))
     throw InputError(fmt::format("{}: fov {} must be in (0, 180) degrees", what, pose.fov_y_deg));
   if (!(pose.near > 0.f && pose.far > pose.near && std::isfinite(pose.far)))

@@ -9,8 +9,11 @@
 namespace oqbench {
 
 void check_pose(const CameraPose& pose, std::string_view what);
-// True when up is (within a sine of 1e-6) parallel to the non-zero view direction.
+// True when up is (within a sine of 1e-6) parallel to the non-zero view direction; what is wrong
+// then, for a message that names up first.
 bool up_parallel_to_view(const CameraPose& pose);
+inline constexpr const char* kUpParallelToView =
+    "is parallel to the view direction, which leaves the image's orientation undefined";
 // Throws InputError unless frames >= 1.
 void check_frame_count(int frames);
 

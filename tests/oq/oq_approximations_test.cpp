@@ -7,7 +7,6 @@
 #include "oq_test_support.hpp"
 #include "renderer/scene/default_room.hpp"
 #include "renderer/scene/test_scenes.hpp"
-#include "renderer/whitted/direct_shading.hpp"
 #include "secondary_ray_builders.hpp"
 
 #include <gtest/gtest.h>
@@ -201,11 +200,8 @@ ShallowDepth shallow_depth(float gap, FrameDepth depth) {
   const PinholeCamera cam(pose, 64, 48);
   const glm::vec3 light(0.f, 0.f, 0.5f);
   auto truth = test::truth_for(scene);
-  const std::vector<Hit> h = test::primary_hits(*truth, cam);
-  const RayImage shadows = make_shadow_rays(scene, h, 64, 48, cam.origin(), light);
-  std::vector<std::uint8_t> occ(shadows.rays.size());
-  FrameStats ts;
-  truth->trace_occluded(RaySet{RayType::shadow, 0}, shadows, occ, ts);
+  const test::TruthDirect direct = test::truth_direct(scene, *truth, cam, light);
+  const std::vector<Hit>& h = direct.primary;
   OqParams p = test::small_params();
   p.frame_depth = depth;
   OqMethod oq(p);
@@ -221,8 +217,8 @@ ShallowDepth shallow_depth(float gap, FrameDepth depth) {
   EXPECT_GT(quad, h.size() / 8);
   ShallowDepth d;
   d.red_on_quad = double(red) / double(quad);
-  d.psnr_db = psnr_db(rmse(img, shade_direct(scene, cam, light, h, &shadows, occ)));
-  d.shadow_agreement_exact = frame_shadow_agreement(oq, *truth, lit_pixels(shadows, occ), h).exact;
+  d.psnr_db = psnr_db(rmse(img, direct.image(scene, cam, light)));
+  d.shadow_agreement_exact = frame_shadow_agreement(oq, *truth, lit_pixels(direct.shadows, direct.occluded), h).exact;
   return d;
 }
 
@@ -278,11 +274,10 @@ RoomCast cast_room(const OqParams& params) {
   static const Scene room = make_default_room({.object_triangles = 2000});
   const PinholeCamera cam(default_room_camera(), 128, 96);
   auto truth = test::truth_for(room);
-  const std::vector<Hit> expected = test::primary_hits(*truth, cam);
-  const RayImage shadow_rays = make_shadow_rays(room, expected, 128, 96, cam.origin(), default_room_light());
-  std::vector<std::uint8_t> occ_expected(shadow_rays.rays.size()), occ(shadow_rays.rays.size());
-  FrameStats ts;
-  truth->trace_occluded(RaySet{RayType::shadow, 0}, shadow_rays, occ_expected, ts);
+  const test::TruthDirect direct = test::truth_direct(room, *truth, cam, default_room_light());
+  const std::vector<Hit>& expected = direct.primary;
+  const RayImage& shadow_rays = direct.shadows;
+  std::vector<std::uint8_t> occ(shadow_rays.rays.size());
   OqMethod oq(params);
   oq.build(room);
   RoomCast r;
@@ -294,7 +289,7 @@ RoomCast cast_room(const OqParams& params) {
     r.hits = hit_errors(got, expected, RayImage(128, 96), true);
     oq.trace_occluded(RaySet{RayType::shadow, 0}, shadow_rays, occ, s);
     r.shadow.push_back(last_cast(oq, RaySetKey::cast(RaySet{RayType::shadow, 0}, true)));
-    r.shadows = shadow_errors(shadow_rays, occ, occ_expected);
+    r.shadows = shadow_errors(shadow_rays, occ, direct.occluded);
   }
   return r;
 }

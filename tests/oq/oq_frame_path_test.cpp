@@ -12,7 +12,6 @@
 #include "renderer/scene/default_room.hpp"
 #include "renderer/scene/obj_loader.hpp"
 #include "renderer/scene/test_scenes.hpp"
-#include "renderer/whitted/direct_shading.hpp"
 #include "test_images.hpp"
 #include "test_support.hpp"
 
@@ -36,12 +35,11 @@ FrameAccuracy measure_frame(const Scene& scene, const CameraPose& pose, const gl
                             OqParams params) {
   const PinholeCamera cam(pose, w, h);
   auto truth = test::truth_for(scene);
-  const std::vector<Hit> primary = test::primary_hits(*truth, cam);
-  const RayImage exact = make_shadow_rays(scene, primary, w, h, cam.origin(), light);
-  std::vector<std::uint8_t> exact_occ(exact.rays.size());
-  FrameStats ts;
-  truth->trace_occluded(RaySet{RayType::shadow, 0}, exact, exact_occ, ts);
-  const RgbImage expected = shade_direct(scene, cam, light, primary, &exact, exact_occ);
+  const test::TruthDirect direct = test::truth_direct(scene, *truth, cam, light);
+  const std::vector<Hit>& primary = direct.primary;
+  const RayImage& exact = direct.shadows;
+  const std::vector<std::uint8_t>& exact_occ = direct.occluded;
+  const RgbImage expected = direct.image(scene, cam, light);
 
   OqMethod oq(params);
   oq.build(scene);

@@ -11,7 +11,6 @@
 #include "renderer/scene/test_scenes.hpp"
 #include "renderer/shading/optical_properties.hpp"
 #include "renderer/shading/scatter.hpp"
-#include "renderer/whitted/direct_shading.hpp"
 #include "renderer/whitted/whitted_render.hpp"
 #include "renderer/whitted/whitted_tracer.hpp"
 #include "secondary_ray_builders.hpp"
@@ -316,12 +315,9 @@ TEST(OqFrameReflections, TheFramePathHonoursTheShadingParameters) {
   oq.build(scene);
   FrameStats s;
   const RgbImage frame = oq.render_frame(cam, kLight, s, bright);
-  const std::vector<Hit> primary = test::primary_hits(*truth, cam);
-  const RayImage shadows = make_shadow_rays(scene, primary, w, h, cam.origin(), kLight);
-  std::vector<std::uint8_t> occ(shadows.rays.size());
-  truth->trace_occluded(RaySet{RayType::shadow, 0}, shadows, occ, s);
-  const double same = psnr_db(rmse(frame, shade_direct(scene, cam, kLight, primary, &shadows, occ, bright)));
-  const double other = psnr_db(rmse(frame, shade_direct(scene, cam, kLight, primary, &shadows, occ)));
+  const test::TruthDirect direct = test::truth_direct(scene, *truth, cam, kLight);
+  const double same = psnr_db(rmse(frame, direct.image(scene, cam, kLight, bright)));
+  const double other = psnr_db(rmse(frame, direct.image(scene, cam, kLight)));
   EXPECT_GT(same, 56.0);          // measured 59.2 dB (the 8-bit frame)
   EXPECT_LT(other, same - 10.0);  // measured 23.5 dB against ambient 0.1
 }

@@ -3,7 +3,6 @@
 #include "oq_test_support.hpp"
 #include "renderer/oq/frame/frame_path.hpp"
 #include "renderer/scene/test_scenes.hpp"
-#include "renderer/whitted/direct_shading.hpp"
 
 #include <gtest/gtest.h>
 
@@ -330,13 +329,9 @@ TEST(OqMethod, RenderFrameShadesAndTimesEveryPass) {
     EXPECT_TRUE(s.pass_ms.contains(k)) << k;
   // The frame is truth's direct light with shadows (shade_direct from truth's hits and occlusion).
   auto truth = test::truth_for(scene);
-  const std::vector<Hit> primary = test::primary_hits(*truth, cam);
-  const RayImage shadows = make_shadow_rays(scene, primary, 64, 48, cam.origin(), light);
-  std::vector<std::uint8_t> occ(shadows.rays.size());
-  FrameStats ts;
-  truth->trace_occluded(RaySet{RayType::shadow, 0}, shadows, occ, ts);
+  const test::TruthDirect direct = test::truth_direct(scene, *truth, cam, light);
   // Measured 58.4 dB: the 8-bit frame's quantisation (59 dB alone) and a few edge pixels.
-  EXPECT_GE(psnr_db(rmse(img, shade_direct(scene, cam, light, primary, &shadows, occ))), 57.5);
+  EXPECT_GE(psnr_db(rmse(img, direct.image(scene, cam, light))), 57.5);
   EXPECT_GT(s.counters["queries"], 0u);
 }
 

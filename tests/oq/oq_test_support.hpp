@@ -5,6 +5,7 @@
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/oq/oq_method.hpp"
 #include "renderer/scene/test_scenes.hpp"
+#include "renderer/whitted/direct_shading.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -166,6 +167,31 @@ inline std::vector<Hit> primary_hits(RayCaster& caster, const PinholeCamera& cam
   FrameStats s;
   caster.trace_primary(camera, hits, s);
   return hits;
+}
+
+// Truth's direct light with shadows, the reference of the OQ method's frame: truth's primary hits
+// of `camera`, the shadow rays from them to `light` (make_shadow_rays) and their occlusion.
+struct TruthDirect {
+  std::vector<Hit> primary;
+  RayImage shadows;
+  std::vector<std::uint8_t> occluded;
+
+  // Its image (shade_direct), with `shading`'s parameters.
+  RgbImage image(const Scene& scene, const PinholeCamera& camera, const glm::vec3& light,
+                 const ShadingParams& shading = {}) const {
+    return shade_direct(scene, camera, light, primary, &shadows, occluded, shading);
+  }
+};
+
+inline TruthDirect truth_direct(const Scene& scene, RayCaster& truth, const PinholeCamera& camera,
+                                const glm::vec3& light) {
+  TruthDirect d;
+  d.primary = primary_hits(truth, camera);
+  d.shadows = make_shadow_rays(scene, d.primary, camera.width(), camera.height(), camera.origin(), light);
+  d.occluded.resize(d.shadows.rays.size());
+  FrameStats s;
+  truth.trace_occluded(RaySet{RayType::shadow, 0}, d.shadows, d.occluded, s);
+  return d;
 }
 
 }  // namespace oqbench::oq::test
