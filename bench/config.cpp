@@ -274,6 +274,16 @@ BenchConfig load_config(const fs::path& file, const std::vector<std::string>& ov
   return resolve(std::move(doc), file.string(), fs::absolute(file).parent_path(), scenes_dir);
 }
 
+std::vector<std::string> config_keys() {
+  toml::table doc;
+  for (const std::string& s : kSections) doc.insert(s, toml::table{});
+  resolve(std::move(doc), "<builtin>", fs::current_path(), {});
+  std::vector<std::string> keys;
+  for (const std::string& k : config_keys_asked())
+    if (k.find('.') != std::string::npos) keys.push_back(k);
+  return keys;
+}
+
 BenchConfig default_config(const std::vector<std::string>& overrides, const fs::path& scenes_dir) {
   // The embedded default run: configs/default.toml written out (10 frames of the room's view).
   toml::table doc{{"camera", toml::table{{"frames", 10}}}};

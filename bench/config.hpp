@@ -99,6 +99,12 @@ BenchConfig load_config(const std::filesystem::path& file, const std::vector<std
 // The embedded default run (builtin:default-room) with the overrides applied.
 BenchConfig default_config(const std::vector<std::string>& overrides, const std::filesystem::path& scenes_dir = {});
 
+// Every key of every section ("render.width", ..., sorted): the keys the parser reads from a config
+// whose sections are all present and empty, the default camera path's (`oqbench config-keys`; a
+// key read only when another is set, like a material's, is not among them; [shading.materials] is,
+// as "shading.materials").
+std::vector<std::string> config_keys();
+
 // Applies one "section.key=value" override to a document (exposed for tests).
 void apply_override(toml::table& doc, const std::string& assignment);
 

@@ -7,6 +7,11 @@
 namespace oqbench {
 
 namespace {
+std::set<std::string>& asked_keys() {
+  static std::set<std::string> keys;
+  return keys;
+}
+
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::string: return "a string";
@@ -86,8 +91,11 @@ void ConfigTable::fail(std::string_view key, const std::string& message) const {
   throw InputError(fmt::format("{}: {}: {}", where(key), key_path(key), message));
 }
 
+std::set<std::string> config_keys_asked() { return asked_keys(); }
+
 const toml::node* ConfigTable::node(std::string_view key) {
   used_.insert(std::string(key));
+  asked_keys().insert(key_path(key));
   return table_->get(key);
 }
 

@@ -28,6 +28,10 @@ SourcePositions source_positions(const toml::table& doc);
 // not in `positions`).
 std::string config_location(const std::string& file, const SourcePositions* positions, std::string_view path);
 
+// Every key path ("render.width", "shading.materials") a ConfigTable getter or table() has asked for
+// in this process, for `oqbench config-keys` (config_keys() in bench/config.hpp).
+std::set<std::string> config_keys_asked();
+
 class ConfigTable {
  public:
   // `table` belongs to a document parsed from `file`; `path` is its dotted name ("camera").

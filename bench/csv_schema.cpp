@@ -128,9 +128,9 @@ const std::vector<std::string>& pass_names() {
 
 const std::vector<std::string>& counter_names() {
   static const std::vector<std::string> names = {
-      "queries",   "queries_visible", "qph_pairs",      "qph_leaves",     "pairs_rendered", "pairs_skipped",
-      "box_tests", "tri_tests",       "nodes_visited",  "pairs_culled",   "splits",         "merges",
-      "requeries", "merges_held",     "leaves_demoted", "queries_certain"};
+      "queries",   "queries_visible", "qph_pairs",      "qph_leaves",      "pairs_rendered", "pairs_skipped",
+      "box_tests", "tri_tests",       "nodes_visited",  "pairs_culled",    "splits",         "merges",
+      "requeries", "merges_held",     "leaves_demoted", "queries_certain", "query_draws"};
   return names;
 }
 

@@ -39,6 +39,7 @@ struct CommandLine {
 struct Subcommands {
   CLI::App* run = nullptr;
   CLI::App* methods = nullptr;
+  CLI::App* config_keys = nullptr;
   CLI::App* embree_loop = nullptr;
 };
 
@@ -63,6 +64,7 @@ Subcommands add_subcommands(CLI::App& app, CommandLine& c) {
                     "settings; give nothing else)");
   add_common_options(s.run, c);
   s.methods = app.add_subcommand("methods", "list the method names");
+  s.config_keys = app.add_subcommand("config-keys", "list every config key (section.key), one a line");
   s.embree_loop = app.add_subcommand(
       "embree-loop",
       "the bare Embree loop: cast the config's primary rays as embree-packet16 does, with nothing of "
@@ -174,6 +176,10 @@ int main(int argc, char** argv) {
   if (const std::optional<int> status = parse_command_line(app, argc, argv)) return *status;
   try {
     if (*sub.methods) return list_methods();
+    if (*sub.config_keys) {
+      for (const std::string& k : oqbench::config_keys()) fmt::print("{}\n", k);
+      return 0;
+    }
     if (*sub.embree_loop) return embree_loop(c);
     return run(c, bool(*sub.run), argc, argv);
   } catch (const oqbench::InputError& e) {

@@ -7,12 +7,17 @@
 #include "reference/embree_device.hpp"
 #include "reference/reference_casters.hpp"
 
+#include <fmt/format.h>
+
 #include <ctime>
 
 namespace oqbench {
 
 namespace {
-toml::array vec3(const glm::vec3& v) { return toml::array{double(v.x), double(v.y), double(v.z)}; }
+// A float as the double its shortest decimal form reads as (0.001f is written 0.001, not
+// 0.0010000000474974513).
+double as_written(float f) { return std::stod(fmt::format("{}", f)); }
+toml::array vec3(const glm::vec3& v) { return toml::array{as_written(v.x), as_written(v.y), as_written(v.z)}; }
 toml::array strings(const std::vector<std::string>& v) {
   toml::array a;
   for (const auto& s : v) a.push_back(s);
@@ -31,6 +36,15 @@ std::string utc_now() {
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
 }
+// [shading] as the run uses it: every key with its value, the material overrides as given.
+toml::table resolved_shading(const BenchConfig& c) {
+  toml::table t{{"environment", vec3(c.shading.environment)},
+                {"min_throughput", as_written(c.shading.min_throughput)},
+                {"refraction", c.shading.refract_exits ? "front_and_back" : "front_only"}};
+  const toml::table given = section_as_given(c, "shading");
+  if (const toml::node* m = given.get("materials")) t.insert("materials", *m);
+  return t;
+}
 }  // namespace
 
 toml::table resolved_config(const BenchConfig& c) {
@@ -46,10 +60,10 @@ toml::table resolved_config(const BenchConfig& c) {
                      {"render", toml::table{{"width", c.render.width},
                                             {"height", c.render.height},
                                             {"max_depth", c.render.max_depth},
-                                            {"ray_offset_scale", double(c.render.ray_offset_scale)},
+                                            {"ray_offset_scale", as_written(c.render.ray_offset_scale)},
                                             {"resolution_scale", c.render.resolution_scale},
                                             {"reconstruction", reconstruction_name(c.render.reconstruction)}}},
-                     {"shading", section_as_given(c, "shading")},
+                     {"shading", resolved_shading(c)},
                      {"run", toml::table{{"methods", strings(c.run.methods)},
                                          {"ray_types", ray_type_strings(c.run.ray_types)},
                                          {"ray_types_explicit", c.run.ray_types_explicit},

@@ -48,7 +48,7 @@ MaterialOverride parse_override(ConfigTable& t) {
 
 ShadingConfig parse_shading_config(ConfigTable& t) {
   ShadingConfig c;
-  if (t.has("environment")) c.environment = t.get_vec3("environment", c.environment);
+  c.environment = t.get_vec3("environment", c.environment);
   for (int i = 0; i < 3; ++i)
     if (!(c.environment[i] >= 0.f)) t.fail("environment", "expected non-negative numbers");
   const double mt = t.get_double("min_throughput", c.min_throughput);

@@ -88,6 +88,8 @@ std::map<std::string, double> EmbreeCaster::build_info() const {
           {"embree_degenerate_triangles", double(scene_.degenerate())},
           {"embree_packet_width", double(packet_width_)},
           {"embree_robust", robust_ ? 1.0 : 0.0},
+          // What the built scene says of itself (rtcGetSceneFlags): RTC_SCENE_FLAG_ROBUST is 4.
+          {"embree_scene_flags", double(rtcGetSceneFlags(scene_.handle()))},
           {"embree_packet_native", embree_native_width(device_, packet_width_) ? 1.0 : 0.0},
           {"embree_kernel_width", double(embree_kernel_width(device_, packet_width_))}};
 }

@@ -1,6 +1,7 @@
 #include "bench/run/method_rows.hpp"
 
 #include "bench/image_output.hpp"
+#include "bench/slowdown.hpp"
 #include "evaluation/error_image.hpp"
 #include "evaluation/side_by_side.hpp"
 #include "renderer/core/frame_renderer.hpp"
@@ -16,6 +17,16 @@ namespace {
 // A row's cast_ms: the method's own measurement of its casting (FrameStats::cast_ms: the pairing
 // steps of the OQ method, its whole frame for a frame row, a CPU tracer's cast), else the wall time.
 double cast_ms_of(const FrameRow& row) { return row.stats.cast_ms >= 0.0 ? row.stats.cast_ms : row.wall_ms; }
+
+// OQBENCH_SLOWDOWN (bench/slowdown.hpp): the known delay of the timing verdicts' test, a fraction
+// of the set's own cast time added to it (and to the wall time).
+void slow_down(const std::string& method, FrameRow& row) {
+  const double f = slowdown_fraction(method);
+  if (f <= 0.0) return;
+  const double waited = busy_wait_ms(f * cast_ms_of(row));
+  row.wall_ms += waited;
+  if (row.stats.cast_ms >= 0.0) row.stats.cast_ms += waited;
+}
 }  // namespace
 
 MethodRows::MethodRows(const RunSetup& setup, const WhittedTracer& tracer, const GroundTruth* truth,
@@ -54,6 +65,7 @@ void MethodRows::cast_ray_sets(MethodState& m, const FrameInput& in, RayTreeResu
     const Stopwatch t0;
     trace_set(*m.caster, in.camera, tree, i, res, row.stats);
     row.wall_ms = t0.ms();
+    slow_down(m.name, row);
     row.rays = set.camera ? tree.pixels() : set.active;
     row.hits = set_hits(tree, i, res);
     if (scorer_) scorer_->score_set(row, tree, i, res);

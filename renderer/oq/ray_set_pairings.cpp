@@ -107,6 +107,7 @@ void RaySetPairings::add_counters(CastSet& s, FrameStats& stats, bool test_count
   for (const auto& [name, counter] : kCounters) stats.add(name, k.*counter);
   stats.add("qph_pairs", s.pairing->qph().pair_count());
   stats.add("qph_leaves", s.pairing->qph().leaf_count());
+  stats.add("query_draws", s.passes->query_draws());
   if (!test_counters) return;
   s.passes->read_counters();
   stats.add("box_tests", s.passes->box_tests());

@@ -2,7 +2,8 @@
 // each pair's passing samples into an SSBO must give exactly what one occlusion query per pair
 // gives (the same sample counts, so the same decisions): every hit and every counter, bit for bit,
 // with the early-out and the waves on and off, with a visibility threshold (which reads the counts
-// themselves) and with a query stride.
+// themselves) and with a query stride. Only the draw calls differ (query_draws): one per query
+// without batching, one per batch of query_batch with it.
 #include "oq_test_support.hpp"
 #include "three_frame_casts.hpp"
 
@@ -24,7 +25,14 @@ void expect_same_as_occlusion_queries(const Scene& scene, const PinholeCamera& c
     const Cast batched = test::cast(scene, cam, moved, kind, p);
     for (std::size_t f = 0; f < 3; ++f) {
       EXPECT_EQ(test::differing_answers(batched, queries, f), 0u) << "frame " << f;
-      EXPECT_EQ(batched.stats[f].counters, queries.stats[f].counters) << "frame " << f;
+      auto one_each = queries.stats[f].counters, in_batches = batched.stats[f].counters;
+      const std::uint64_t n = one_each.at("queries");
+      EXPECT_EQ(one_each.at("query_draws"), n) << "frame " << f;
+      EXPECT_LE(in_batches.at("query_draws"), n) << "frame " << f;
+      EXPECT_GE(in_batches.at("query_draws") * std::uint64_t(p.pairing.query_batch), n) << "frame " << f;
+      one_each.erase("query_draws");
+      in_batches.erase("query_draws");
+      EXPECT_EQ(in_batches, one_each) << "frame " << f;
     }
     EXPECT_GT(batched.stats[0].counters.at("queries"), 0u);
   }

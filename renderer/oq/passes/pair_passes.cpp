@@ -270,6 +270,7 @@ void GlPairPasses::flush_queries() {
     glDisable(GL_DEPTH_TEST);
     batches_.begin(pending_slots_).bind_base(GL_SHADER_STORAGE_BUFFER, pair_layout::PAIR_SAMPLES_BINDING);
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(pending_items_.size()));
+    ++query_draws_;
     batches_.end();
     glFlush();
     pending_slots_.clear();
@@ -283,6 +284,7 @@ void GlPairPasses::flush_queries() {
     glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, 1, GLuint(i));
     query_pool_.end();
   }
+  query_draws_ += pending_slots_.size();
   glDepthMask(GL_TRUE);
   glFlush();
   pending_slots_.clear();
@@ -298,7 +300,7 @@ std::uint64_t GlPairPasses::query_samples(std::int32_t slot) {
 }
 
 void GlPairPasses::reset_counters() {
-  box_tests_ = tri_tests_ = query_box_tests_ = 0;
+  box_tests_ = tri_tests_ = query_box_tests_ = query_draws_ = 0;
   if (gpu_counters_) counters_.clear_to_zero();
 }
 

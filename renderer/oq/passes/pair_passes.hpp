@@ -90,6 +90,9 @@ class GlPairPasses : public PairingBackend {
   void read_counters();
   std::uint64_t box_tests() const { return box_tests_; }
   std::uint64_t query_box_tests() const { return query_box_tests_; }
+  // The draw calls of the query pass since reset_counters(): one per flush_queries() with batched
+  // queries, one per query without (exact on any backend; the CSV's query_draws).
+  std::uint64_t query_draws() const { return query_draws_; }
   std::uint64_t tri_tests() const { return tri_tests_; }
   bool gpu_counters() const { return gpu_counters_; }
 
@@ -157,7 +160,7 @@ class GlPairPasses : public PairingBackend {
   std::vector<std::uint32_t> ids_;
   bool gpu_counters_;
   GlBuffer counters_;
-  std::uint64_t box_tests_ = 0, tri_tests_ = 0, query_box_tests_ = 0;
+  std::uint64_t box_tests_ = 0, tri_tests_ = 0, query_box_tests_ = 0, query_draws_ = 0;
   // The camera of a camera set (its uniforms go on the shared programs before each pass).
   std::optional<PinholeCamera> camera_;
   float depth_scale_ = 1.f;
