@@ -206,7 +206,32 @@ def test_plot_run_draws_the_real_run(real_run, tmp_path):
     p = oqtools("plot", "run", real_run, "--out", tmp_path)
     assert p.returncode == 0, p.stderr
     png = tmp_path / "frames.png"
-    assert png.exists() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+    assert png.exists() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_plot_run_draws_every_cast_ms_of_the_real_run(real_run, tmp_path, monkeypatch):
+    """The plotted lines are frames.csv's: a panel per ray type and bounce cast, in each a line per
+    method whose points are its cast_ms frame by frame (and below, the OQ method's queries)."""
+    pytest.importorskip("matplotlib")
+    pytest.importorskip("pandas")
+    import plot_capture
+    [axes] = plot_capture.drawn(monkeypatch, ["run", real_run, "--out", tmp_path])
+    rows = [r for r in read_csv(real_run / "frames.csv") if r["clock"] != "none" and r["bounce"] == "0"]  # --bounce 0
+    panels = list(dict.fromkeys((r["ray_type"], int(r["bounce"])) for r in rows))
+    top = axes[:len(panels)]
+    assert len(axes) == 2 * len(panels)  # cast ms above, queries below
+    for (ray_type, bounce), ax in zip(sorted(panels, key=lambda p: ([t for t, _ in panels].index(p[0]), p[1])), top):
+        assert ax["title"].startswith("whole frame" if ray_type == "frame" else f"{ray_type} rays"), ax["title"]
+        of = [r for r in rows if (r["ray_type"], int(r["bounce"])) == (ray_type, bounce)]
+        methods = list(dict.fromkeys(r["method"] for r in of))
+        assert sorted(ax["lines"]) == sorted(methods), (ray_type, bounce, ax["lines"].keys())
+        for m in methods:
+            mine = [r for r in of if r["method"] == m]
+            assert ax["lines"][m] == ([float(r["frame"]) for r in mine], [float(r["cast_ms"]) for r in mine]), (ray_type, m)
+    queries = axes[len(panels)]["lines"]["oq"]
+    first = panels[0]
+    assert queries[1] == [float(r["queries"]) for r in rows if r["method"] == "oq"
+                          and (r["ray_type"], int(r["bounce"])) == first]
 
 
 # ---- runs stopped from outside --------------------------------------------------------------

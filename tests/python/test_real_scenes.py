@@ -390,4 +390,33 @@ def test_plot_sweep_draws_the_real_sweep(real_sweep, tmp_path):
     assert p.returncode == 0, p.stderr
     for t in ("primary", "shadow", "reflection", "frame"):
         png = tmp_path / f"sweep-{t}.png"
-        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000, t
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", t
+
+
+def test_plot_sweep_draws_every_point_of_the_real_sweep(real_sweep, tmp_path, monkeypatch):
+    """The plotted curves are sweep.csv's: per ray type a curve per max_depth, its points the OQ
+    method's median cast ms over query_stride, and the reference's mean as a flat line."""
+    pytest.importorskip("matplotlib")
+    pytest.importorskip("pandas")
+    import plot_capture
+    out, _ = real_sweep
+    types = ("primary", "shadow", "reflection", "frame")
+    figures = plot_capture.drawn(monkeypatch, ["sweep", out, "--x", "query_stride", "--curve", "max_depth",
+                                               "--reference", "embree-packet16", "--ray-types", ",".join(types),
+                                               "--out", tmp_path])
+    with open(out / "sweep.csv", newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r["clock"] != "none" and r["bounce"] == "0"]
+    assert len(figures) == len(types)
+    for t, [ax] in zip(types, figures):
+        of = [r for r in rows if r["ray_type"] == t]
+        curves = {}
+        for r in sorted((r for r in of if r["method"] == "oq"), key=lambda r: int(r["oq.query_stride"])):
+            xs, ys = curves.setdefault(f"render.max_depth {r['render.max_depth']}", ([], []))
+            xs.append(float(r["oq.query_stride"]))
+            ys.append(float(r["cast_ms_median"]))
+        assert curves, t
+        ref = [float(r["cast_ms_median"]) for r in of if r["method"] == "embree-packet16"]
+        lines = dict(ax["lines"])
+        if ref:  # not for the frame, which only the OQ method has
+            assert lines.pop("embree-packet16")[1] == pytest.approx([sum(ref) / len(ref)] * 2), t
+        assert lines == curves, t  # reflection rays: no curve at max_depth 0, where none are cast
