@@ -21,15 +21,21 @@ glm::vec3 offset_origin(const glm::vec3& p, const glm::vec3& unit_normal, float 
   return p + offset_epsilon(p, scene_diagonal, scale) * unit_normal;
 }
 
+std::optional<ViewedSurface> viewed_surface(const Scene& scene, const Hit& hit, const glm::vec3& eye) {
+  if (!hit.hit()) return std::nullopt;
+  const glm::vec3 ng = scene.geometric_normal(hit.prim);
+  const float len = glm::length(ng);
+  if (!(len > 0.f)) return std::nullopt;
+  const glm::vec3 p = hit_position(scene, hit);
+  const glm::vec3 n = ng / len;
+  return ViewedSurface{p, glm::dot(n, eye - p) < 0.f ? -n : n};  // the viewer's side of the surface
+}
+
 Ray shadow_ray(const Scene& scene, const Hit& h, const glm::vec3& eye, const glm::vec3& light, float scene_diagonal,
                float offset_scale) {
-  if (!h.hit()) return Ray::inactive();
-  const glm::vec3 ng = scene.geometric_normal(h.prim);
-  const float len = glm::length(ng);
-  if (!(len > 0.f)) return Ray::inactive();
-  const glm::vec3 p = hit_position(scene, h);
-  glm::vec3 n = ng / len;
-  if (glm::dot(n, eye - p) < 0.f) n = -n;                       // the viewer's side of the surface
+  const std::optional<ViewedSurface> s = viewed_surface(scene, h, eye);
+  if (!s) return Ray::inactive();
+  const glm::vec3 p = s->p, n = s->n;
   if (!(glm::dot(n, light - p) > 0.f)) return Ray::inactive();  // faces away from the light: unlit
   const glm::vec3 o = offset_origin(p, n, scene_diagonal, offset_scale);
   Ray r;

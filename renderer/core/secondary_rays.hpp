@@ -7,12 +7,20 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <span>
 
 namespace oqbench {
 
 // The hit point from the triangle's corners and barycentrics (more accurate than org + t dir).
 glm::vec3 hit_position(const Scene& scene, const Hit& hit);
+
+// A hit's point and its unit geometric normal turned to the side `eye` sees; nullopt for a miss
+// and for a degenerate triangle (no normal). Where every secondary ray of a primary hit starts.
+struct ViewedSurface {
+  glm::vec3 p, n;
+};
+std::optional<ViewedSurface> viewed_surface(const Scene& scene, const Hit& hit, const glm::vec3& eye);
 
 // Offset rule: push p along the geometric normal n (unit, on the side the new ray leaves) by
 //   eps = scale * (1e-5 * scene_diagonal + 64 ulp(max |p_i|))
