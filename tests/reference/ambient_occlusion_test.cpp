@@ -5,6 +5,7 @@
 // rays from a camera's primary hits, their inactive pixels and degenerate triangles, and Embree
 // on the same rays.
 #include "reference_test_support.hpp"
+#include "renderer/core/sampled_images.hpp"
 #include "renderer/core/sampled_rays.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/scene/mesh_builder.hpp"
@@ -12,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -149,6 +151,61 @@ TEST(AmbientOcclusion, RaysFromPrimaryHitsAreTheSameForEveryMethodAndSkipMissesA
   EXPECT_GT(misses, 0u);
   EXPECT_GT(active, 1000u);
   (void)degenerate;  // a degenerate triangle is never hit by truth (its test rejects zero area)
+}
+
+// The AO image of the arcade hall's view from `samples` samples a pixel, cast by `caster`.
+RgbImage hall_ao(RayCaster& caster, const Scene& hall, const std::vector<Hit>& hits, const PinholeCamera& cam,
+                 int samples, float radius, const SampleSpec& spec = {}) {
+  std::vector<RayImage> rays;
+  std::vector<std::vector<std::uint8_t>> occ;
+  for (int s = 0; s < samples; ++s) {
+    rays.push_back(make_sampled_rays(hall, hits, cam.width(), cam.height(), cam.origin(), s, spec, radius));
+    occ.push_back(test::trace_occluded(caster, rays.back()));
+  }
+  return ao_image(rays, occ);
+}
+
+double rmse_of(const RgbImage& a, const RgbImage& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    sum += double(a.pixels[i].x - b.pixels[i].x) * (a.pixels[i].x - b.pixels[i].x);
+  return std::sqrt(sum / double(a.pixels.size()));
+}
+
+TEST(AmbientOcclusion, FewerSamplesConvergeToTruthsManySampleImage) {
+  // The speed/accuracy setting: the AO image from N samples against truth's 256-sample image of
+  // the same view (the converged reference), at 48x36. Measured RMSE: 0.1667 (4 samples), 0.0663
+  // (16), 0.0216 (64), falling about as N^-0.8 (Halton points with rotations; random ones would
+  // fall as N^-0.5). At 64x48 against 1,024 samples: 0.164, 0.068, 0.0228, 0.0073 (256).
+  const Scene hall = make_arcade_hall();
+  const PinholeCamera cam(hall_camera_pose(), 48, 36);
+  auto truth = test::built("truth", hall);
+  const std::vector<Hit> hits = test::trace_primary(*truth, cam);
+  const float radius = 0.25f * hall.bounds().diagonal();
+  const RgbImage reference = hall_ao(*truth, hall, hits, cam, 256, radius);
+  const double e4 = rmse_of(hall_ao(*truth, hall, hits, cam, 4, radius), reference);
+  const double e16 = rmse_of(hall_ao(*truth, hall, hits, cam, 16, radius), reference);
+  const double e64 = rmse_of(hall_ao(*truth, hall, hits, cam, 64, radius), reference);
+  EXPECT_NEAR(e4, 0.1667, 0.02);
+  EXPECT_NEAR(e16, 0.0663, 0.008);
+  EXPECT_NEAR(e64, 0.0216, 0.003);
+  // Every pixel is a fraction; the view has open and occluded parts.
+  double lo = 1.0, hi = 0.0;
+  for (const glm::vec3& p : reference.pixels) lo = std::min(lo, double(p.x)), hi = std::max(hi, double(p.x));
+  EXPECT_GE(lo, 0.0);
+  EXPECT_LE(hi, 1.0);
+  EXPECT_LT(lo, 0.6);
+  EXPECT_GT(hi, 0.9);
+}
+
+TEST(AmbientOcclusion, ImagesOfNoRayAreOpenForAoAndEmptyForDiffuse) {
+  RayImage none(3, 2);  // every ray inactive
+  const std::vector<RayImage> rays = {none, none};
+  const RgbImage ao = ao_image(rays, std::vector<std::vector<std::uint8_t>>(2, std::vector<std::uint8_t>(6, 1)));
+  const RgbImage diffuse = diffuse_hit_image(rays, std::vector<std::vector<Hit>>(2, std::vector<Hit>(6)));
+  for (const glm::vec3& p : ao.pixels) EXPECT_EQ(p, glm::vec3(1.f));
+  for (const glm::vec3& p : diffuse.pixels) EXPECT_EQ(p, glm::vec3(0.f));
+  EXPECT_THROW((void)ao_image(rays, std::vector<std::vector<std::uint8_t>>(1)), std::invalid_argument);
 }
 
 }  // namespace
