@@ -189,6 +189,12 @@ TEST(AmbientOcclusion, FewerSamplesConvergeToTruthsManySampleImage) {
   EXPECT_NEAR(e4, 0.1667, 0.02);
   EXPECT_NEAR(e16, 0.0663, 0.008);
   EXPECT_NEAR(e64, 0.0216, 0.003);
+  // Without the per-pixel rotation every pixel takes the same directions: an error of about the
+  // same size (measured 0.1528, 0.0687, 0.0249), but the same in neighbouring pixels (structured
+  // noise, which an RMSE does not see), and a different image of the same rays' expectation.
+  const SampleSpec fixed{1, false};
+  EXPECT_NEAR(rmse_of(hall_ao(*truth, hall, hits, cam, 4, radius, fixed), reference), 0.1528, 0.02);
+  EXPECT_NEAR(rmse_of(hall_ao(*truth, hall, hits, cam, 64, radius, fixed), reference), 0.0249, 0.003);
   // Every pixel is a fraction; the view has open and occluded parts.
   double lo = 1.0, hi = 0.0;
   for (const glm::vec3& p : reference.pixels) lo = std::min(lo, double(p.x)), hi = std::max(hi, double(p.x));
