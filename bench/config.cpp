@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #ifndef OQ_SOURCE_DIR
@@ -161,6 +162,16 @@ void read_render(ConfigTable& root, RenderConfig& r) {
                     {reconstruction_name(Reconstruction::Nearest), reconstruction_name(Reconstruction::Bilinear)});
   r.reconstruction = reconstruction == reconstruction_name(Reconstruction::Nearest) ? Reconstruction::Nearest
                                                                                     : Reconstruction::Bilinear;
+  r.ao_samples = int(t->get_int("ao_samples", r.ao_samples, 0, 4096));
+  r.diffuse_samples = int(t->get_int("diffuse_samples", r.diffuse_samples, 0, 4096));
+  const double radius = t->get_double("ao_radius", 0.0);  // asked for even when absent (config_keys)
+  if (t->has("ao_radius")) {
+    if (!(radius > 0.0 && radius <= 1e30)) t->fail("ao_radius", "must be a positive number of scene units");
+    r.ao_radius = radius;
+  }
+  r.sample_seed =
+      std::uint64_t(t->get_int("sample_seed", (long long)r.sample_seed, 0, std::numeric_limits<long long>::max()));
+  r.sample_rotation = t->get_bool("sample_rotation", r.sample_rotation);
   t->finish();
 }
 

@@ -16,6 +16,7 @@
 
 #include <toml++/toml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -43,6 +44,15 @@ struct RenderConfig {
   float ray_offset_scale = 1.f;
   double resolution_scale = 1.0;
   Reconstruction reconstruction = Reconstruction::Bilinear;
+  // Aila and Laine's ambient-occlusion and diffuse rays (ray types "ao" and "diffuse",
+  // renderer/core/sampled_rays.hpp): samples per pixel (their framework's 32), the AO rays' reach in
+  // scene units (unset: a tenth of the scene's bounding-box diagonal), the seed of the per-pixel
+  // rotation, and whether to rotate at all.
+  int ao_samples = 32;
+  int diffuse_samples = 32;
+  std::optional<double> ao_radius;
+  std::uint64_t sample_seed = 1;
+  bool sample_rotation = true;
 };
 
 struct RunConfig {

@@ -18,6 +18,10 @@ constexpr std::uint64_t kMethodBytesPerPixel = 30;  // each further method's hit
 // Reflection and refraction: the ray tree's sets (and the deep reference's) grow with the square
 // of the bounce levels cast (3 levels: 770 bytes a pixel; 6: 3,050).
 constexpr std::uint64_t kSecondaryBytesPerPixel = 85;  // times levels squared
+// AO and diffuse rays: each sample's set holds a ray per pixel (32 bytes) and every method's
+// answers on it (a byte or a 24-byte hit).
+constexpr std::uint64_t kSampledRayBytesPerPixel = 32;
+constexpr std::uint64_t kSampledAnswerBytesPerPixel = 24;  // per method
 
 std::uint64_t read_u64(const std::string& path) {
   std::ifstream in(path);
@@ -99,9 +103,12 @@ MemoryEstimate estimate_run_memory(std::size_t triangles, int width, int height,
   const std::uint64_t per_pixel = kBytesPerPixel + (plan.runs(RayType::shadow) ? kShadowBytesPerPixel : 0) +
                                   kMethodBytesPerPixel * (methods > 1 ? methods - 1 : 0) +
                                   kSecondaryBytesPerPixel * std::uint64_t(e.secondary_sets) * e.secondary_sets;
+  e.sampled_sets = plan.at(RayType::ao).samples + plan.at(RayType::diffuse).samples;
+  const std::uint64_t per_sampled_set = kSampledRayBytesPerPixel + kSampledAnswerBytesPerPixel * methods;
   e.base_bytes = kBaseBytes;
   e.scene_bytes = kBytesPerTriangle * triangles;
-  e.pixel_bytes = per_pixel * std::uint64_t(std::max(width, 0)) * std::uint64_t(std::max(height, 0));
+  e.pixel_bytes = (per_pixel + per_sampled_set * std::uint64_t(e.sampled_sets)) * std::uint64_t(std::max(width, 0)) *
+                  std::uint64_t(std::max(height, 0));
   e.total_bytes = e.base_bytes + e.scene_bytes + e.pixel_bytes;
   return e;
 }

@@ -20,6 +20,7 @@ struct MemoryEstimate {
   std::uint64_t pixel_bytes = 0;  // ray sets, hits, G-buffer, images: per pixel and ray set
   std::uint64_t total_bytes = 0;  // the sum
   int secondary_sets = 0;         // reflection and refraction bounce levels cast
+  int sampled_sets = 0;           // ao and diffuse sets cast (one per sample)
 };
 
 // `methods`: how many methods the run casts with (truth included).

@@ -1,5 +1,9 @@
 #include "bench/ray_plan_table.hpp"
 
+#include <fmt/format.h>
+
+#include <string>
+
 namespace oqbench {
 
 namespace {
@@ -10,9 +14,10 @@ toml::array names(const std::vector<T>& v, Name name) {
   return a;
 }
 std::string_view same(const std::string& s) { return s; }
+double shortest(float f) { return std::stod(fmt::format("{}", f)); }
 }  // namespace
 
-toml::table ray_plan_table(const RayPlan& plan) {
+toml::table ray_plan_table(const RayPlan& plan, const SampledRayParams& sampled) {
   toml::table types;
   for (const RayTypePlan& t : plan.types) {
     toml::table e;
@@ -22,6 +27,8 @@ toml::table ray_plan_table(const RayPlan& plan) {
     e.insert("bounces", toml::array{t.first_bounce, t.last_bounce});
     e.insert("reason", t.reason);
     e.insert("sources", names(t.sources, same));
+    if (is_sampled(t.type)) e.insert("samples", t.samples);
+    if (t.type == RayType::ao) e.insert("radius", shortest(sampled.ao_radius));
     types.insert(std::string(ray_type_name(t.type)), std::move(e));
   }
   toml::table out;

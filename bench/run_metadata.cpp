@@ -53,16 +53,23 @@ toml::table resolved_config(const BenchConfig& c) {
                     {"name", c.scene.name},
                     {"object_triangles", c.scene.object_triangles}};
   if (c.scene.light) scene.insert("light", vec3(*c.scene.light));
+  toml::table render{{"width", c.render.width},
+                     {"height", c.render.height},
+                     {"max_depth", c.render.max_depth},
+                     {"ray_offset_scale", as_written(c.render.ray_offset_scale)},
+                     {"resolution_scale", c.render.resolution_scale},
+                     {"reconstruction", reconstruction_name(c.render.reconstruction)},
+                     {"ao_samples", c.render.ao_samples},
+                     {"diffuse_samples", c.render.diffuse_samples},
+                     {"sample_seed", std::int64_t(c.render.sample_seed)},
+                     {"sample_rotation", c.render.sample_rotation}};
+  // Unset: a tenth of the scene's diagonal, resolved in ray_plan.ray_types.ao.radius.
+  if (c.render.ao_radius) render.insert("ao_radius", *c.render.ao_radius);
   toml::array frames;
   for (long long f : c.run.image_frames) frames.push_back(int64_t(f));
   return toml::table{{"file", c.file},
                      {"scene", scene},
-                     {"render", toml::table{{"width", c.render.width},
-                                            {"height", c.render.height},
-                                            {"max_depth", c.render.max_depth},
-                                            {"ray_offset_scale", as_written(c.render.ray_offset_scale)},
-                                            {"resolution_scale", c.render.resolution_scale},
-                                            {"reconstruction", reconstruction_name(c.render.reconstruction)}}},
+                     {"render", render},
                      {"shading", resolved_shading(c)},
                      {"run", toml::table{{"methods", strings(c.run.methods)},
                                          {"ray_types", ray_type_strings(c.run.ray_types)},
@@ -171,11 +178,9 @@ void RunMetadata::set_method_memory(const std::string& name, const std::map<std:
 }
 
 void RunMetadata::set_memory_estimate(const MemoryEstimate& e, const std::optional<AvailableMemory>& available) {
-  toml::table t{{"bytes", double(e.total_bytes)},
-                {"base_bytes", double(e.base_bytes)},
-                {"scene_bytes", double(e.scene_bytes)},
-                {"pixel_bytes", double(e.pixel_bytes)},
-                {"secondary_sets", e.secondary_sets}};
+  toml::table t{{"bytes", double(e.total_bytes)},       {"base_bytes", double(e.base_bytes)},
+                {"scene_bytes", double(e.scene_bytes)}, {"pixel_bytes", double(e.pixel_bytes)},
+                {"secondary_sets", e.secondary_sets},   {"sampled_sets", e.sampled_sets}};
   if (available) {
     t.insert("available_bytes", double(available->bytes));
     t.insert("available_source", available->source);

@@ -3,6 +3,7 @@
 #include "evaluation/metrics.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/whitted/direct_shading.hpp"
+#include "renderer/whitted/sampled_sets.hpp"
 #include "renderer/whitted/whitted_render.hpp"
 
 #include <span>
@@ -27,6 +28,7 @@ void GroundTruth::update(const PinholeCamera& camera, const RayTree& tree) {
   // The reference: truth builds and casts its own exact, deep rays at the full resolution.
   const PinholeCamera full(camera.pose(), setup_.full.width, setup_.full.height);
   const RayTree reference_tree = trace_ray_tree(*truth_, *reference_tracer_, full, &reference_frame_.res);
+  trace_sampled_sets(*truth_, full, reference_tree, reference_frame_.res);
   shade(reference_frame_, *reference_tracer_, full, reference_tree);
 }
 
@@ -34,6 +36,8 @@ void GroundTruth::shade(TruthFrame& t, const WhittedTracer& tracer, const Pinhol
   t.image = tracer.composite(tree, t.res);
   const std::optional<std::size_t> primary_set = tree.find(RayType::primary, 0);
   t.primary = t.res.hits[*primary_set];
+  t.ao = sampled_image(tree, t.res, RayType::ao);
+  t.diffuse = sampled_image(tree, t.res, RayType::diffuse);
   // Direct light with shadows only (what the OQ method's frame path renders) and the lit decisions;
   // when the plan casts no shadow rays the ground truth casts its own, by the same rule.
   const std::optional<std::size_t> shadow0 = tree.find(RayType::shadow, 0);

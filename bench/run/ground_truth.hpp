@@ -23,6 +23,7 @@ struct TruthFrame {
   RgbImage direct;                // direct light with shadows only (with the frame path, or shadow rays)
   std::vector<std::uint8_t> lit;  // its direct-light decisions per pixel (with direct)
   std::vector<Hit> primary;       // its primary hits
+  RgbImage ao, diffuse;           // its AO and diffuse-hit images (empty without those rays)
   bool valid = false;
   CameraPose pose;
 };

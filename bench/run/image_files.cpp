@@ -17,6 +17,8 @@ std::string_view infix(ImageKind kind) {
     case ImageKind::frame: return "-frame";
     case ImageKind::frame_vs_groundtruth_direct: return "-frame-vs-groundtruth-direct";
     case ImageKind::direct: return "-direct";
+    case ImageKind::ao: return "-ao";
+    case ImageKind::diffuse: return "-diffuse";
   }
   return "";
 }

@@ -17,6 +17,8 @@ enum class ImageKind {
   frame,                        // "-frame": the OQ method's own frame (run.frame_path)
   frame_vs_groundtruth_direct,  // "-frame-vs-groundtruth-direct": its frame left, truth's direct light right
   direct,                       // "-direct": direct light with shadows (what the frame is compared with)
+  ao,                           // "-ao": the AO image (unoccluded fraction; ray type ao)
+  diffuse,                      // "-diffuse": the diffuse-hit image (fraction of diffuse rays that hit)
 };
 
 inline constexpr std::string_view kGroundTruthImages = "groundtruth";

@@ -7,7 +7,10 @@
 #include "renderer/core/frame_renderer.hpp"
 #include "renderer/core/ray_type.hpp"
 #include "renderer/core/stopwatch.hpp"
+#include "renderer/whitted/sampled_sets.hpp"
 #include "renderer/whitted/whitted_render.hpp"
+
+#include <algorithm>
 
 #include <fmt/format.h>
 
@@ -26,6 +29,14 @@ void slow_down(const std::string& method, FrameRow& row) {
   const double waited = busy_wait_ms(f * cast_ms_of(row));
   row.wall_ms += waited;
   if (row.stats.cast_ms >= 0.0) row.stats.cast_ms += waited;
+}
+// `to` += `from`: one sample's set added to its type's row.
+void add_stats(FrameStats& to, const FrameStats& from) {
+  if (from.cast_ms >= 0.0) to.cast_ms = std::max(to.cast_ms, 0.0) + from.cast_ms;
+  to.clock = from.clock;
+  for (const auto& [pass, ms] : from.pass_ms) to.pass_ms[pass] += ms;
+  for (const auto& [counter, n] : from.counters) to.counters[counter] += n;
+  to.gpu_peak_bytes = std::max(to.gpu_peak_bytes, from.gpu_peak_bytes);
 }
 }  // namespace
 
@@ -52,6 +63,7 @@ void MethodRows::cast_ray_sets(MethodState& m, const FrameInput& in, RayTreeResu
   const RayTree& tree = in.tree;
   for (std::size_t i = 0; i < tree.sets.size(); ++i) {
     const RayTreeSet& set = tree.sets[i];
+    if (set.sampled()) continue;  // one row per type below
     if (!setup_.plan.at(set.type).run) {
       // Not benchmarked in this run (e.g. primary rays of a shadow-only run): the shared answers
       // stand in, so the image shows only what the method did cast.
@@ -73,6 +85,32 @@ void MethodRows::cast_ray_sets(MethodState& m, const FrameInput& in, RayTreeResu
     row.clock = row.stats.clock;
     rows.push_back(std::move(row));
   }
+  for (RayType type : {RayType::ao, RayType::diffuse})
+    if (setup_.plan.runs(type)) rows.push_back(sampled_row(m, in, res, type));
+}
+
+// The ao or diffuse row: every sample's set cast (one call each, as a bounce of reflection rays is),
+// the times, counters, rays and hits summed over the samples.
+FrameRow MethodRows::sampled_row(MethodState& m, const FrameInput& in, RayTreeResults& res, RayType type) const {
+  const RayTree& tree = in.tree;
+  const std::string name(ray_type_name(type));
+  const std::vector<std::size_t> sets = sampled_sets(tree, type);
+  FrameRow row = new_row(m, name, 0, in.frame);
+  for (std::size_t i : sets) {
+    progress_.update(in.frame, fmt::format("frame {} {} {} sample {}", in.frame, m.name, name, tree.sets[i].sample));
+    FrameStats stats;
+    const Stopwatch t0;
+    trace_set(*m.caster, in.camera, tree, i, res, stats);
+    row.wall_ms += t0.ms();
+    add_stats(row.stats, stats);
+    row.rays += tree.sets[i].active;
+    row.hits += set_hits(tree, i, res);
+  }
+  slow_down(m.name, row);
+  if (scorer_ && !sets.empty()) scorer_->score_sampled(row, tree, sets, res);
+  row.cast_ms = cast_ms_of(row);
+  row.clock = row.stats.clock;
+  return row;
 }
 
 // Ray types asked for that the scene cannot produce: rows with zero rays.
@@ -94,6 +132,8 @@ void MethodRows::whitted_image(const MethodState& m, const FrameInput& in, const
   if (scorer_) scorer_->score_image(rows, in.tree, res, img);
   if (!in.write_images) return;
   images_.write(img, m.name, ImageKind::whitted, in.frame);
+  for (const auto& [type, kind] : kSampledImages)
+    if (setup_.plan.runs(type)) images_.write(sampled_image(in.tree, res, type), m.name, kind, in.frame);
   if (!truth_) return;
   const TruthFrame& truth = truth_->truth();
   images_.write(side_by_side(img, truth.image), m.name, ImageKind::vs_groundtruth, in.frame);

@@ -1,5 +1,6 @@
 #pragma once
-// One method's rows of a frame: a row per ray set it casts (timed), zero rows for the ray types
+// One method's rows of a frame: a row per ray set it casts (timed; the ao and diffuse sets one row
+// per type, summed over their samples), zero rows for the ray types
 // asked for that the scene cannot produce, its Whitted image from its own answers scored against
 // truth's, and its own whole frame (run.frame_path; only a FrameRenderer has one). Images into
 // images/ when the frame is one of run.image_frames.
@@ -16,9 +17,14 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace oqbench {
+
+// The images of the sampled ray types (with run.images), by type.
+inline constexpr std::pair<RayType, ImageKind> kSampledImages[] = {{RayType::ao, ImageKind::ao},
+                                                                   {RayType::diffuse, ImageKind::diffuse}};
 
 // What every method's rows of one frame share.
 struct FrameInput {
@@ -39,6 +45,7 @@ class MethodRows {
 
  private:
   void cast_ray_sets(MethodState& m, const FrameInput& in, RayTreeResults& res, std::vector<FrameRow>& rows) const;
+  FrameRow sampled_row(MethodState& m, const FrameInput& in, RayTreeResults& res, RayType type) const;
   void add_zero_rows(const MethodState& m, int frame, std::vector<FrameRow>& rows) const;
   void whitted_image(const MethodState& m, const FrameInput& in, const RayTreeResults& res,
                      std::vector<FrameRow>& rows) const;

@@ -4,6 +4,9 @@
 #include "evaluation/frame_accuracy.hpp"
 #include "evaluation/metrics.hpp"
 #include "renderer/core/ray_type.hpp"
+#include "renderer/whitted/sampled_sets.hpp"
+
+#include <algorithm>
 
 #include <map>
 #include <string>
@@ -47,6 +50,44 @@ void RowScorer::score_set(FrameRow& row, const RayTree& tree, std::size_t i, con
   }
 }
 
+void RowScorer::score_sampled(FrameRow& row, const RayTree& tree, std::span<const std::size_t> sets,
+                              const RayTreeResults& res) const {
+  const RayTreeResults& truth = truth_.truth().res;
+  double active = 0, agree = 0, occlusion = 0, light = 0, hit = 0, triangle = 0, t_sum = 0, both = 0, t_max = 0;
+  std::uint64_t wrong = 0;
+  for (std::size_t i : sets) {
+    const RayTreeSet& set = tree.sets[i];
+    const double n = double(set.active);
+    active += n;
+    if (set.occlusion()) {
+      agree += n * set_agreement(tree, i, res, truth);
+      const ShadowErrors e = shadow_errors(set.rays, res.occluded[i], truth.occluded[i]);
+      occlusion += n * e.false_occlusion;
+      light += n * e.false_light;
+    } else {
+      hit += n * hit_agreement(res.hits[i], truth.hits[i], set.rays, false);
+      triangle += n * triangle_agreement(res.hits[i], truth.hits[i], set.rays, false);
+      const HitErrors e = hit_errors(res.hits[i], truth.hits[i], set.rays, false);
+      wrong += e.wrong_hits;
+      t_max = std::max(t_max, e.t_rel_err_max);
+      t_sum += double(e.both_hit) * e.t_rel_err_mean;
+      both += double(e.both_hit);
+    }
+  }
+  const auto mean = [&](double sum) { return active > 0 ? sum / active : 1.0; };
+  if (is_any_hit(tree.sets[sets.front()].type)) {
+    row.shadow_agreement = mean(agree);
+    row.false_occlusion = active > 0 ? occlusion / active : 0.0;
+    row.false_light = active > 0 ? light / active : 0.0;
+  } else {
+    row.hit_agreement = mean(hit);
+    row.triangle_agreement = mean(triangle);
+    row.wrong_hits = wrong;
+    row.t_rel_err_max = t_max;
+    row.t_rel_err_mean = both > 0 ? t_sum / both : 0.0;
+  }
+}
+
 void RowScorer::score_image(std::vector<FrameRow>& rows, const RayTree& tree, const RayTreeResults& res,
                             const RgbImage& image) const {
   const TruthFrame& truth = truth_.truth();
@@ -55,6 +96,10 @@ void RowScorer::score_image(std::vector<FrameRow>& rows, const RayTree& tree, co
   std::map<std::string, double> by_type;
   for (const auto& r : rows) {
     if (r.clock == "none" || by_type.contains(r.ray_type)) continue;
+    if (const std::optional<RayType> type = ray_type_from_name(r.ray_type); type && is_sampled(*type)) {
+      by_type[r.ray_type] = rmse(sampled_image(tree, res, *type), *type == RayType::ao ? truth.ao : truth.diffuse);
+      continue;
+    }
     RayTreeResults mixed = truth.res;
     for (std::size_t i = 0; i < tree.sets.size(); ++i)
       if (ray_type_name(tree.sets[i].type) == r.ray_type) {
@@ -63,14 +108,21 @@ void RowScorer::score_image(std::vector<FrameRow>& rows, const RayTree& tree, co
       }
     by_type[r.ray_type] = rmse(tracer_.composite(tree, mixed), truth.image);
   }
-  // psnr_ref_db: the method's whole image (all its answers) against the reference.
-  const double ref = psnr_against_reference(image, truth_.reference().image);
+  // psnr_ref_db: the method's whole image (all its answers) against the reference; of an ao or
+  // diffuse row, its AO or diffuse-hit image against the reference's.
+  const TruthFrame& reference = truth_.reference();
+  const double ref = psnr_against_reference(image, reference.image);
   for (auto& r : rows) {
     if (const auto it = by_type.find(r.ray_type); it != by_type.end()) {
       r.rmse = it->second;
       r.psnr_db = psnr_db(it->second);
     }
-    r.psnr_ref_db = ref;
+    const std::optional<RayType> type = ray_type_from_name(r.ray_type);
+    if (type && is_sampled(*type) && r.clock != "none")
+      r.psnr_ref_db = psnr_against_reference(sampled_image(tree, res, *type),
+                                             *type == RayType::ao ? reference.ao : reference.diffuse);
+    else
+      r.psnr_ref_db = ref;
   }
 }
 

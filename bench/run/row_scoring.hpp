@@ -27,9 +27,14 @@ class RowScorer {
   // their hit and triangle agreement and hit errors, shadow rows their agreement and false
   // occlusion / light (bounce 0 also against the reference's lit decisions).
   void score_set(FrameRow& row, const RayTree& tree, std::size_t set, const RayTreeResults& res) const;
+  // The row of the ao or diffuse sets `sets` (every sample of one type): as score_set over all
+  // their rays together (ao rows as shadow rows, diffuse rows as closest-hit rows).
+  void score_sampled(FrameRow& row, const RayTree& tree, std::span<const std::size_t> sets,
+                     const RayTreeResults& res) const;
   // Every row of the method (`image`: its Whitted image from `res`): rmse / psnr_db of the image
   // with its answers for the row's ray type and truth's for the rest, against truth's;
-  // psnr_ref_db of `image` against the reference's.
+  // psnr_ref_db of `image` against the reference's. An ao or diffuse row instead: its AO or
+  // diffuse-hit image (renderer/whitted/sampled_sets.hpp) against truth's and the reference's.
   void score_image(std::vector<FrameRow>& rows, const RayTree& tree, const RayTreeResults& res,
                    const RgbImage& image) const;
   // The frame row of `frame` (its last frame `image`, of the frame whose primary rays are `tree`'s):

@@ -20,7 +20,7 @@ RunOutput::RunOutput(fs::path dir, const BenchConfig& config, const RunOptions& 
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) throw InputError(fmt::format("{}: cannot make the run folder: {}", dir_.string(), ec.message()));
-  meta_.set_ray_plan(ray_plan_table(setup.plan));
+  meta_.set_ray_plan(ray_plan_table(setup.plan, setup.tracer.sampled));
   meta_.set_memory_estimate(memory.estimate, memory.available);
   meta_.set_invocation(options.config_file, options.overrides, options.scenes_dir);
   if (kept_ > 0) {

@@ -11,6 +11,8 @@ namespace oqbench {
 
 namespace {
 
+SampleCounts sample_counts(const RenderConfig& render) { return {render.ao_samples, render.diffuse_samples}; }
+
 // The reference's parameters: exact, and with deep_reference, as deep as the scene's mirrors and
 // glass go at run.reference_depth (whatever the run's render.max_depth: at 0 the run casts no
 // reflection or refraction, and its reference must still show them, so that the loss is measured).
@@ -19,8 +21,9 @@ WhittedParams exact_params(const BenchConfig& config, const RunSetup& s) {
   exact.ray_offset_scale = 1.f;
   exact.refract_exits = true;
   if (!config.run.deep_reference) return exact;
-  const RayPlan deep = make_ray_plan(s.scene, s.optics, s.light, config.run.ray_types, false,
-                                     std::max(config.render.max_depth, config.run.reference_depth));
+  const RayPlan deep =
+      make_ray_plan(s.scene, s.optics, s.light, config.run.ray_types, false,
+                    std::max(config.render.max_depth, config.run.reference_depth), sample_counts(config.render));
   exact.reflection = deep.runs(RayType::reflection);
   exact.refraction = deep.runs(RayType::refraction);
   if (exact.reflection || exact.refraction) {
@@ -28,6 +31,17 @@ WhittedParams exact_params(const BenchConfig& config, const RunSetup& s) {
     exact.min_throughput = 0.f;
   }
   return exact;
+}
+
+// The ao and diffuse sets the plan casts, and how they are drawn.
+SampledRayParams sampled_params(const RenderConfig& render, const RayPlan& plan, const Scene& scene) {
+  SampledRayParams p;
+  p.ao_samples = plan.at(RayType::ao).samples;
+  p.diffuse_samples = plan.at(RayType::diffuse).samples;
+  p.ao_radius = render.ao_radius ? float(*render.ao_radius) : 0.1f * scene.bounds().diagonal();
+  p.spec.seed = render.sample_seed;
+  p.spec.rotate = render.sample_rotation;
+  return p;
 }
 
 bool same_rays(const WhittedParams& a, const WhittedParams& b) {
@@ -57,8 +71,9 @@ RunSetup make_run_setup(const BenchConfig& config, Scene scene, const SceneStats
   check_shading_materials(config.shading, s.scene);
   s.optics = scene_optics(s.scene, config.shading);
   s.plan = make_ray_plan(s.scene, s.optics, s.light, config.run.ray_types, config.run.ray_types_explicit,
-                         config.render.max_depth);
+                         config.render.max_depth, sample_counts(config.render));
   s.tracer = whitted_params(s.plan, config.shading, config.render.ray_offset_scale);
+  s.tracer.sampled = sampled_params(config.render, s.plan, s.scene);
   const WhittedParams exact = exact_params(config, s);
   if (s.cast != s.full || !same_rays(s.tracer, exact)) s.reference = exact;
   return s;

@@ -3,7 +3,8 @@
 namespace oqbench {
 
 namespace {
-constexpr std::array<std::string_view, 4> kNames = {"primary", "shadow", "reflection", "refraction"};
+constexpr std::array<std::string_view, kAllRayTypes.size()> kNames = {"primary",    "shadow", "reflection",
+                                                                      "refraction", "ao",     "diffuse"};
 }  // namespace
 
 std::string_view ray_type_name(RayType type) { return kNames[std::size_t(type)]; }

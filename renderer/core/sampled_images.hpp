@@ -16,6 +16,9 @@
 namespace oqbench {
 
 // `occluded[s]`: the answers of trace_occluded on `rays[s]` (1 = occluded), every set of one size.
+// The forms with pointers read the sets where they lie (a frame's ray tree).
+RgbImage ao_image(std::span<const RayImage* const> rays, std::span<const std::vector<std::uint8_t>* const> occluded);
+RgbImage diffuse_hit_image(std::span<const RayImage* const> rays, std::span<const std::vector<Hit>* const> hits);
 RgbImage ao_image(std::span<const RayImage> rays, std::span<const std::vector<std::uint8_t>> occluded);
 // `hits[s]`: the answers of trace_closest on `rays[s]`.
 RgbImage diffuse_hit_image(std::span<const RayImage> rays, std::span<const std::vector<Hit>> hits);

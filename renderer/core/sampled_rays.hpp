@@ -17,6 +17,17 @@
 
 namespace oqbench {
 
+// What a run samples ([render] ao_samples, ao_radius, diffuse_samples, sample_seed,
+// sample_rotation): how many sets of each type, the AO rays' reach, and how the directions are
+// drawn. A count of 0 casts no rays of the type.
+struct SampledRayParams {
+  int ao_samples = 0;
+  int diffuse_samples = 0;
+  float ao_radius = 0.f;  // scene units: an AO ray's tfar
+  SampleSpec spec;
+  int samples(bool ao) const { return ao ? ao_samples : diffuse_samples; }
+};
+
 // The ray of sample `sample` from one primary hit seen from `eye`: origin offset along the
 // geometric normal flipped towards the viewer, direction sampled about that normal, tnear = 0,
 // tfar = `tfar` (the AO radius, or kInfinity for a diffuse ray). Ray::inactive() for a miss and a

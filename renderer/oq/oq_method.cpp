@@ -118,9 +118,9 @@ const PairingCounters& OqMethod::last_counters() const {
 }
 
 RaySetKey OqMethod::key_of(RaySet set, bool any_hit) {
-  if (set.bounce < 0)
-    throw std::invalid_argument(
-        fmt::format("OqMethod: bounce {} of the {} rays is negative", set.bounce, ray_type_name(set.type)));
+  if (set.bounce < 0 || set.sample < 0)
+    throw std::invalid_argument(fmt::format("OqMethod: bounce {} or sample {} of the {} rays is negative", set.bounce,
+                                            set.sample, ray_type_name(set.type)));
   return RaySetKey::cast(set, any_hit);
 }
 

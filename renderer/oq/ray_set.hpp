@@ -1,6 +1,6 @@
 #pragma once
 // A set of rays the OQ method casts with its own query-pair hierarchy, kept across frames: one per
-// ray type and bounce level (the RaySet a cast names), closest or any hit, camera or texture rays,
+// ray type, bounce level and sample index (the RaySet a cast names), closest or any hit, camera or texture rays,
 // and who initialised the rays: the caller of a cast, or the frame path on the GPU (whose shadow
 // rays are not those of a trace_occluded of the same bounce). Listed in key order: the caller's
 // sets first, each kind by RayType, then bounce.
@@ -29,13 +29,14 @@ struct RaySetKey {
   int bounce = 0;
   bool any_hit = false;
   RaySource source = RaySource::Textures;
+  int sample = 0;  // of an ao or diffuse set (RaySet::sample)
   auto operator<=>(const RaySetKey&) const = default;
 
   // trace_primary's set: the camera's rays, closest hit.
   static RaySetKey camera() { return {RayInit::Caller, RayType::primary, 0, false, RaySource::Camera}; }
   // The set of a trace_closest (any_hit false) or trace_occluded (any_hit true) call.
   static RaySetKey cast(RaySet set, bool any_hit) {
-    return {RayInit::Caller, set.type, set.bounce, any_hit, RaySource::Textures};
+    return {RayInit::Caller, set.type, set.bounce, any_hit, RaySource::Textures, set.sample};
   }
   // The frame path's shadow rays (any hit): bounce 0 from the primary surface, k + 1 at the hits of
   // reflection bounce k.
@@ -49,7 +50,7 @@ struct RaySetKey {
 };
 
 // The set's name in diagnostics: the ray type's name ("primary", "shadow", "reflection",
-// "refraction") for the caller's sets, "frame:" and the ray type's name for the frame path's
+// "refraction"; "ao:3", "diffuse:0" with the sample index) for the caller's sets, "frame:" and the ray type's name for the frame path's
 // ("frame:shadow", "frame:reflection").
 std::string ray_set_name(const RaySetKey& key);
 

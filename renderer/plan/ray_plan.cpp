@@ -78,10 +78,22 @@ void plan_reflection(RayTypePlan& reflection, const RayTypePlan& refraction, con
   }
 }
 
+// AO and diffuse rays leave every primary hit: only a sample count of 0 stops them.
+void plan_sampled(RayTypePlan& t, int samples) {
+  if (samples <= 0) {
+    t.reason = fmt::format("render.{}_samples = 0", ray_type_name(t.type));
+    return;
+  }
+  t.producible = true;
+  t.sources = {"camera"};
+  t.samples = samples;
+}
+
 // Which types run, why the others do not, and a warning for each explicit request in vain.
 void settle_types(RayPlan& plan, const Scene& scene, bool explicit_request) {
   for (RayTypePlan& t : plan.types) {
     t.run = t.requested && t.producible;
+    if (!t.run) t.samples = 0;
     if (t.run) continue;
     if (t.producible) {
       t.reason = fmt::format("not in run.ray_types (the scene could produce it: {})", join(t.sources));
@@ -111,7 +123,7 @@ void plan_raster(RayPlan& plan) {
 
 RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> optics,
                       const std::optional<glm::vec3>& light, std::span<const RayType> requested, bool explicit_request,
-                      int max_depth) {
+                      int max_depth, const SampleCounts& samples) {
   if (optics.size() != scene.materials.size())
     throw std::invalid_argument("make_ray_plan: one OpticalProperties per material expected");
   RayPlan plan;
@@ -127,6 +139,8 @@ RayPlan make_ray_plan(const Scene& scene, std::span<const OpticalProperties> opt
   RayTypePlan& refraction = plan.types[std::size_t(RayType::refraction)];
   plan_refraction(refraction, roles, plan.max_depth);
   plan_reflection(plan.types[std::size_t(RayType::reflection)], refraction, roles, plan.max_depth);
+  plan_sampled(plan.types[std::size_t(RayType::ao)], samples.ao);
+  plan_sampled(plan.types[std::size_t(RayType::diffuse)], samples.diffuse);
   settle_types(plan, scene, explicit_request);
   plan_raster(plan);
   return plan;

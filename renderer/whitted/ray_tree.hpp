@@ -14,6 +14,8 @@
 // keeps the screen's layout (coherent for packet tracers and for screen-patch methods; layer 0
 // holds every pixel's first ray). Every (type, bounce) the plan runs is present in every frame,
 // with at least one layer (possibly no active ray), so CSV rows stay the same from frame to frame.
+// After them come the ao and diffuse sets (renderer/whitted/sampled_sets.hpp): one per sample
+// index, of one layer, bounce 0, from the primary hits.
 #include "renderer/core/frame_stats.hpp"
 #include "renderer/core/pinhole_camera.hpp"
 #include "renderer/core/ray_caster.hpp"
@@ -37,12 +39,17 @@ struct RayTreeSet {
   int layers = 1;                 // rays.height == height * layers
   RayImage rays;                  // primary: the camera's rays (methods generate their own)
   std::vector<glm::vec3> weight;  // closest-hit sets: each ray's throughput (0 when inactive)
-  int shadow_set = -1;            // closest-hit sets: the set holding the shadow rays of their
+  int shadow_set = -1;            // Whitted closest-hit sets: the set holding the shadow rays of their
   std::size_t shadow_offset = 0;  //   hits, and where in it their ray 0 is (-1: no shadow rays)
   std::size_t active = 0;         // active rays
 
-  bool occlusion() const { return type == RayType::shadow; }  // cast with trace_occluded
-  RaySet ray_set() const { return {type, bounce}; }           // what each cast names
+  int sample = 0;  // ao and diffuse sets: the sample index (RaySet::sample)
+
+  bool occlusion() const { return is_any_hit(type); }  // shadow and ao: cast with trace_occluded
+  // ao and diffuse sets: rays sampled from the primary hits (sampled_sets.hpp), which shade nothing
+  // in the Whitted image and start no further rays.
+  bool sampled() const { return is_sampled(type); }
+  RaySet ray_set() const { return {type, bounce, sample}; }  // what each cast names
   // Level of the hits these rays find (closest-hit sets): 0 for primary rays, bounce + 1 for
   // reflection and refraction rays.
   int hit_level() const { return type == RayType::primary ? 0 : bounce + 1; }

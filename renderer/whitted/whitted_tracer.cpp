@@ -3,6 +3,7 @@
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/shading/phong.hpp"
 #include "renderer/shading/scatter.hpp"
+#include "renderer/whitted/sampled_sets.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -22,7 +23,7 @@ float max_component(const glm::vec3& v) { return std::max({v.x, v.y, v.z}); }
 std::vector<std::size_t> closest_sets(const RayTree& tree, int level) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < tree.sets.size(); ++i)
-    if (!tree.sets[i].occlusion() && tree.sets[i].hit_level() == level) out.push_back(i);
+    if (!tree.sets[i].occlusion() && !tree.sets[i].sampled() && tree.sets[i].hit_level() == level) out.push_back(i);
   return out;
 }
 
@@ -236,6 +237,7 @@ RayTree WhittedTracer::trace(RayCaster& setup, const PinholeCamera& camera, RayT
     done = tree.sets.size();
     if (add_next_bounce(tree, level, feed) == 0) break;
   }
+  add_sampled_sets(tree, *scene_, feed, params_.sampled, params_.ray_offset_scale);
   feed.resize_for(tree);
   return tree;
 }
@@ -248,7 +250,7 @@ RgbImage WhittedTracer::composite(const RayTree& tree, const RayTreeResults& res
   img.pixels.assign(P, glm::vec3(0.f));
   std::vector<std::size_t> sets;
   for (std::size_t s = 0; s < tree.sets.size(); ++s) {
-    if (tree.sets[s].occlusion()) continue;
+    if (tree.sets[s].occlusion() || tree.sets[s].sampled()) continue;
     hits_of(results, tree, s);
     const int sh = tree.sets[s].shadow_set;
     if (sh >= 0 && (std::size_t(sh) >= results.occluded.size() ||

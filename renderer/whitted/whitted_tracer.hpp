@@ -14,6 +14,7 @@
 // adds throughput x background (primary rays) or x environment (secondary rays); the sum is
 // clamped to [0, 1].
 #include "renderer/core/pinhole_camera.hpp"
+#include "renderer/core/sampled_rays.hpp"
 #include "renderer/core/scene.hpp"
 #include "renderer/shading/optical_properties.hpp"
 #include "renderer/whitted/direct_shading.hpp"
@@ -33,6 +34,9 @@ struct WhittedParams : ShadingParams {
   bool shadows = true;     // cast shadow rays (else a surface facing the light is lit)
   bool reflection = true;  // cast reflection rays
   bool refraction = true;  // cast refraction rays
+  // The ao and diffuse sets added after the Whitted ones (renderer/whitted/sampled_sets.hpp); none
+  // by default.
+  SampledRayParams sampled;
 };
 
 class WhittedTracer {
@@ -53,7 +57,9 @@ class WhittedTracer {
   // The frame's ray tree grown from `tree` (begin()), one bounce at a time: the closest-hit sets
   // whose hits are at hit level `level` are answered by `setup`, the shadow set of those hits is
   // added (and cast by `setup` when `setup_results` is given, which then receives every answer),
-  // then the reflection and refraction sets of the next bounce, until none is added.
+  // then the reflection and refraction sets of the next bounce, until none is added; last, the ao
+  // and diffuse sets of params().sampled from the primary hits (not cast by `setup`: nothing
+  // grows from them; `setup_results` gets empty answers for them).
   RayTree trace(RayCaster& setup, const PinholeCamera& camera, RayTree tree,
                 RayTreeResults* setup_results = nullptr) const;
 

@@ -29,11 +29,15 @@ bool has(const std::vector<T>& v, const T& s) {
 
 TEST(RayPlan, DefaultRoomNeedsEverything) {
   const Scene s = room();
-  const RayPlan plan = make_ray_plan(s, optical_properties(s), kLight, kAll, false, 3);
+  const RayPlan plan = make_ray_plan(s, optical_properties(s), kLight, kAll, false, 3, SampleCounts{4, 2});
   for (RayType t : kAllRayTypes) {
     EXPECT_TRUE(plan.runs(t)) << ray_type_name(t);
     EXPECT_TRUE(plan.at(t).reason.empty()) << plan.at(t).reason;
   }
+  EXPECT_EQ(plan.at(RayType::ao).samples, 4);
+  EXPECT_EQ(plan.at(RayType::diffuse).samples, 2);
+  EXPECT_EQ(plan.at(RayType::ao).last_bounce, 0);
+  EXPECT_EQ(plan.at(RayType::primary).samples, 0);
   // Bounces as RaySet counts them: from the hits at level 0 (primary) on.
   EXPECT_EQ(plan.at(RayType::reflection).first_bounce, 0);
   EXPECT_EQ(plan.at(RayType::reflection).last_bounce, 2);
@@ -91,10 +95,20 @@ TEST(RayPlan, ExplicitRequestsTheSceneCannotServeAreWarnedAbout) {
 
 TEST(RayPlan, LightDepthAndUnusedMaterials) {
   const Scene s = room();
-  const RayPlan dark = make_ray_plan(s, optical_properties(s), std::nullopt, kAll, true, 3);
+  const RayPlan dark = make_ray_plan(s, optical_properties(s), std::nullopt, kAll, true, 3, SampleCounts{1, 1});
   EXPECT_FALSE(dark.runs(RayType::shadow));
   EXPECT_NE(dark.at(RayType::shadow).reason.find("no point light"), std::string::npos);
   EXPECT_EQ(dark.warnings.size(), 1u);
+  EXPECT_TRUE(dark.runs(RayType::ao));  // AO and diffuse rays need no light
+
+  // A sample count of 0 casts none: asked for, they are zero rows, with the reason.
+  const RayPlan none = make_ray_plan(s, optical_properties(s), kLight, kAll, true, 3, SampleCounts{0, 3});
+  EXPECT_TRUE(none.zero_rows(RayType::ao));
+  EXPECT_EQ(none.at(RayType::ao).reason, "render.ao_samples = 0");
+  EXPECT_EQ(none.at(RayType::ao).samples, 0);
+  ASSERT_EQ(none.warnings.size(), 1u);
+  EXPECT_NE(none.warnings[0].find("'ao'"), std::string::npos) << none.warnings[0];
+  EXPECT_TRUE(none.runs(RayType::diffuse));
 
   const RayPlan flat = make_ray_plan(s, optical_properties(s), kLight, kAll, false, 0);
   EXPECT_FALSE(flat.runs(RayType::reflection));

@@ -42,7 +42,10 @@ TEST(RunSetup, TheDefaultRoom) {
   EXPECT_EQ(s.cast, (Resolution{64, 48}));
   EXPECT_EQ(s.full, (Resolution{64, 48}));
   EXPECT_EQ(s.optics.size(), s.scene.materials.size());
-  for (RayType t : kAllRayTypes) EXPECT_TRUE(s.plan.runs(t)) << ray_type_name(t);
+  for (RayType t : kAllRayTypes) EXPECT_EQ(s.plan.runs(t), !is_sampled(t)) << ray_type_name(t);
+  // AO and diffuse rays only when run.ray_types names them: the default run's cost stays.
+  EXPECT_EQ(s.plan.at(RayType::ao).reason, "not in run.ray_types (the scene could produce it: camera)");
+  EXPECT_EQ(s.tracer.sampled.ao_samples, 0);
   EXPECT_EQ(s.tracer.max_depth, 3);
   EXPECT_TRUE(s.tracer.shadows && s.tracer.reflection && s.tracer.refraction);
   EXPECT_FALSE(s.frame_path);
@@ -94,6 +97,25 @@ TEST(RunSetup, PlanFollowsRayTypesDepthAndFramePath) {
   // A [shading.materials] override reaches the optics: the glass made opaque casts no refraction.
   const RunSetup opaque = setup_of({"shading.materials.glass.transmission=0", "shading.materials.glass.mirror=0"});
   EXPECT_FALSE(opaque.plan.runs(RayType::refraction));
+}
+
+TEST(RunSetup, SampledRaysFollowTheRenderKeys) {
+  const RunSetup s = setup_of({"run.ray_types=[\"primary\",\"ao\",\"diffuse\"]", "render.ao_samples=5",
+                               "render.diffuse_samples=3", "render.sample_seed=7", "render.sample_rotation=false"});
+  EXPECT_EQ(s.tracer.sampled.ao_samples, 5);
+  EXPECT_EQ(s.tracer.sampled.diffuse_samples, 3);
+  EXPECT_EQ(s.tracer.sampled.spec.seed, 7u);
+  EXPECT_FALSE(s.tracer.sampled.spec.rotate);
+  EXPECT_FLOAT_EQ(s.tracer.sampled.ao_radius, 0.1f * s.scene.bounds().diagonal());  // unset: a tenth of it
+  EXPECT_FALSE(s.tracer.shadows);
+  const RunSetup r = setup_of({"run.ray_types=[\"ao\"]", "render.ao_radius=2.5"});
+  EXPECT_EQ(r.tracer.sampled.ao_radius, 2.5f);
+  EXPECT_EQ(r.tracer.sampled.diffuse_samples, 0);  // not asked for
+  EXPECT_TRUE(r.plan.runs(RayType::ao));
+  EXPECT_FALSE(r.plan.runs(RayType::primary));
+  EXPECT_NE(error_of({"render.ao_radius=0"}).find("render.ao_radius: must be a positive number"), std::string::npos)
+      << error_of({"render.ao_radius=0"});
+  EXPECT_NE(error_of({"render.ao_samples=-1"}).find("render.ao_samples"), std::string::npos);
 }
 
 TEST(RunSetup, WhatOnlyTheSceneShowsNamesTheKey) {

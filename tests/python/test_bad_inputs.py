@@ -41,7 +41,7 @@ CASES = [
      "embree-packet8, embree-packet16, truth, oq)", 2),
     ("toml-unknown-ray-type", toml('[run]\nray_types = ["ultraviolet"]\n'), ["run", "FILE"],
      "oqbench: error: {f}:2:13: run.ray_types: unknown ray type 'ultraviolet' (known: primary, shadow, "
-     "reflection, refraction)", 2),
+     "reflection, refraction, ao, diffuse)", 2),
     ("toml-camera-type", toml('[camera]\ntype = "spline"\n'), ["run", "FILE"],
      "oqbench: error: {f}:2:8: camera.type: 'spline' is not one of: static, keyframes, orbit, signature", 2),
     ("toml-camera-fov", toml("[camera]\nfov = 0\n"), ["run", "FILE"],

@@ -30,6 +30,7 @@ W, H = 64, 48
 BASE = ["--set", f"render.width={W}", "--set", f"render.height={H}", "--set", "camera.frames=3",
         "--set", "scene.object_triangles=2000", "--set", 'run.methods=["oq","embree-packet16","truth"]']
 FRAME = ("run.frame_path=true",)
+SAMPLED = ('run.ray_types=["primary","ao","diffuse"]', "render.ao_samples=2", "render.diffuse_samples=2")
 MIRROR_FLOOR = ROOT / "tests" / "data" / "scene" / "mirror_floor.obj"
 # Where each section's keys are documented.
 DOCS = {"oq": "docs/oq-method.md", "render": "docs/configuration.md", "reference": "docs/configuration.md",
@@ -174,6 +175,27 @@ KEYS = {
     "render.reconstruction": Row('"nearest"', config_is("render.reconstruction", "nearest"),
                                  lambda b, n: n.total("truth", "psnr_ref_db") != b.total("truth", "psnr_ref_db"),
                                  context=("render.resolution_scale=0.5",)),
+    # the sampled rays (docs/sampled-rays.md): two samples each in both runs' context
+    "render.ao_samples": Row("3", config_is("render.ao_samples", 3),
+                             lambda b, n: 2 * n.rays("ao") == 3 * b.rays("ao") > 0, context=SAMPLED),
+    "render.diffuse_samples": Row("3", config_is("render.diffuse_samples", 3),
+                                  lambda b, n: 2 * n.rays("diffuse") == 3 * b.rays("diffuse") > 0, context=SAMPLED),
+    # a shorter reach finds fewer occluders (the default: a tenth of the diagonal, 1.5 here)
+    "render.ao_radius": Row("0.05", lambda n: n.config("render.ao_radius") == 0.05
+                            and n.meta["ray_plan"]["ray_types"]["ao"]["radius"] == 0.05,
+                            lambda b, n: 0 < n.total("truth", "hits", "ao") < b.total("truth", "hits", "ao"),
+                            context=SAMPLED),
+    # other directions: truth's occluded AO rays and its traversal move, the rays cast do not
+    "render.sample_seed": Row("7", config_is("render.sample_seed", 7),
+                              lambda b, n: n.rays("ao") == b.rays("ao")
+                              and n.total("truth", "hits", "ao") != b.total("truth", "hits", "ao")
+                              and n.total("truth", "box_tests", "diffuse") != b.total("truth", "box_tests", "diffuse"),
+                              context=SAMPLED),
+    # no rotation: a patch's rays parallel on a plane, fewer queries for the OQ method (measured
+    # 17,488 -> 12,656 AO and 54,028 -> 28,910 diffuse queries in 3 frames)
+    "render.sample_rotation": Row("false", config_is("render.sample_rotation", False),
+                                  lambda b, n: fewer("queries", ray_type="ao")(b, n)
+                                  and fewer("queries", ray_type="diffuse")(b, n), context=SAMPLED),
     # [shading] (docs/whitted.md)
     # environment: what reflection rays leaving the scene see; the default room is closed, so a
     # mirror floor in the open (tests/data/scene/mirror_floor.obj): 34 pixels of truth's image

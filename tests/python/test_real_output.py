@@ -93,8 +93,12 @@ def test_run_json_has_every_documented_field(real_run):
     assert all(lo < hi for lo, hi in zip(s["bounds_min"], s["bounds_max"])) and len(s["light"]) == 3
     assert meta["config"]["render"]["width"] == W and meta["config"]["run"]["methods"] == METHODS
     plan = meta["ray_plan"]
-    assert set(plan["ray_types"]) == {"primary", "shadow", "reflection", "refraction"}
-    assert all(v["run"] for v in plan["ray_types"].values())  # the room has a mirror and glass
+    assert set(plan["ray_types"]) == {"primary", "shadow", "reflection", "refraction", "ao", "diffuse"}
+    # the room has a mirror and glass; AO and diffuse rays only when run.ray_types names them
+    assert {t for t, v in plan["ray_types"].items() if v["run"]} == {"primary", "shadow", "reflection", "refraction"}
+    assert plan["ray_types"]["ao"]["reason"].startswith("not in run.ray_types")
+    assert plan["ray_types"]["ao"]["samples"] == plan["ray_types"]["diffuse"]["samples"] == 0
+    assert plan["ray_types"]["ao"]["radius"] > 0 and meta["memory_estimate"]["sampled_sets"] == 0
     assert "depth" in plan["gbuffer_channels"] and plan["max_depth"] == 3
     assert set(meta["methods"]) == set(METHODS)
     for name, method in meta["methods"].items():

@@ -106,7 +106,9 @@ def test_summarize_every_real_run(real_runs, name):
     check_summary(run, rows)
     # The ray types: what the plan casts, what it cannot (a note), and the OQ method's frame.
     plan = meta["ray_plan"]["ray_types"]
-    assert {t for t, e in plan.items() if not e["run"]} == not_cast_expected(name)
+    # (types asked for: the shipped configs do not ask for AO and diffuse rays)
+    assert {t for t, e in plan.items() if not e["run"] and e["requested"]} == not_cast_expected(name)
+    assert not plan["ao"]["run"] and not plan["diffuse"]["run"]
     notes = {r["ray_type"] for r in rows if r["note"]}
     assert notes == not_cast_expected(name)
     assert {r["ray_type"] for r in rows} == {"primary", "shadow", "reflection", "refraction", "frame"}

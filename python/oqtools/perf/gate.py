@@ -67,6 +67,14 @@ GATE_CASES = {
                                         "--set", "oq.max_merge_hold=0", "--set", "oq.early_out_rounds=0",
                                         "--set", "oq.query_wave=0", "--set", "oq.batched_queries=false",
                                         "--set", "oq.certain_visibility=false"]},
+    # Aila and Laine's AO and diffuse rays (docs/sampled-rays.md): one ray set per sample, each
+    # with its own pairing kept across frames; 8 samples each, the rows summed over them.
+    "default-room-sampled": {"config": None, "scene": None,
+                             "set": ["--set", "render.width=128", "--set", "render.height=96",
+                                     "--set", "scene.object_triangles=2000", "--set", 'run.methods=["oq","truth"]',
+                                     "--set", 'run.ray_types=["primary","ao","diffuse"]',
+                                     "--set", "render.ao_samples=8", "--set", "render.diffuse_samples=8",
+                                     "--set", "run.frame_path=false"]},
 }
 KEY = ("case", "method", "ray_type", "bounce", "frame")
 # Exact outputs: integers compared as integers, agreements as the CSV writes them (6 digits).
