@@ -189,6 +189,7 @@ void read_run(ConfigTable& root, RunConfig& r) {
   r.image_frames = t->get_ints("image_frames", r.image_frames);
   r.deep_reference = t->get_bool("deep_reference", r.deep_reference);
   r.reference_depth = int(t->get_int("reference_depth", r.reference_depth, 0, 16));
+  r.reference_samples = int(t->get_int("reference_samples", r.reference_samples, 0, 4096));
   r.memory_check = t->get_bool("memory_check", r.memory_check);
   r.setup_tracer = t->get_choice("setup_tracer", r.setup_tracer, reference_caster_names());
   t->finish();

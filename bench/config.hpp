@@ -71,6 +71,10 @@ struct RunConfig {
   // refraction down to reference_depth bounces with min_throughput 0.
   bool deep_reference = true;
   int reference_depth = 8;
+  // The reference's AO and diffuse samples a pixel (0: the run's own counts): with more, its AO
+  // and diffuse-hit images converge, and psnr_ref_db of the ao and diffuse rows measures what the
+  // run's sample count costs (the reference's first samples are the run's rays).
+  int reference_samples = 0;
   // Refuse a run whose memory estimate (bench/memory_estimate.hpp) exceeds the memory available.
   bool memory_check = true;
   // The tracer whose hits every frame's secondary rays are derived from (untimed), so that every

@@ -80,6 +80,7 @@ toml::table resolved_config(const BenchConfig& c) {
                                          {"image_frames", frames},
                                          {"deep_reference", c.run.deep_reference},
                                          {"reference_depth", c.run.reference_depth},
+                                         {"reference_samples", c.run.reference_samples},
                                          {"setup_tracer", c.run.setup_tracer}}},
                      {"reference", toml::table{{"embree_robust", c.reference.embree_robust},
                                                {"embree_isa", c.reference.embree_isa},

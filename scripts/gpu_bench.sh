@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
 # The one prepared benchmark for a machine with an NVIDIA GPU: the Sibenik and Conference primary
 # and shadow benchmarks (thesis protocol: 1024x768, 50 frames of one view) for oq, embree-packet16
-# and truth, through NVIDIA's EGL (gl.backend = "egl-device", the first hardware device).
+# and truth, through NVIDIA's EGL (gl.backend = "egl-device", the first hardware device); then
+# Aila and Laine's AO and diffuse rays of the same views (--samples a pixel each, default 8; 0
+# leaves them out; at most 10 frames), as <scene>-sampled.
 #
 #   scripts/gpu_bench.sh --bundle          here: build, then copy the shared libraries oqbench needs
 #                                          (what ldd lists, but the C library and the GL vendor-neutral
 #                                          dispatch libraries) into build/release/bundle-lib
 #   scripts/gpu_bench.sh [--frames N] [--resolution WxH] [--scenes DIR] [--config CONFIG ...]
-#                        [--allow-software]  on the GPU machine: run, write into $OUT (default results/gpu)
+#                        [--samples N] [--allow-software]
+#                                          on the GPU machine: run, write into $OUT (default results/gpu)
 #
 # The GPU machine reaches no package registry and may have other libraries: carry build/release
 # (the binary and bundle-lib) and run it there; the script finds NVIDIA's libEGL_nvidia (through
 # libglvnd's vendor file, or one it writes when the driver is there without it) and refuses to
 # run on a software renderer unless --allow-software (the tests use that, here, on llvmpipe).
-# Writes $OUT/<scene>/{frames.csv,run.json}, $OUT/summary.md (oqtools summarize) and $OUT/gpu.txt
+# Writes $OUT/<scene>/{frames.csv,run.json}, $OUT/<scene>-sampled/..., $OUT/summary.md (oqtools summarize) and $OUT/gpu.txt
 # (nvidia-smi, the EGL vendor, the GL renderer). Each scene is limited to $OQBENCH_SCENE_TIMEOUT
 # seconds (default 200), so the whole script fits in 8 minutes.
 set -euo pipefail
@@ -24,6 +27,7 @@ bin="${OQBENCH_BIN:-build/release/oqbench}"
 libdir="$(dirname "$bin")/bundle-lib"
 out="${OUT:-results/gpu}"
 frames=50
+samples=8
 resolution=""
 scenes=""
 software=0
@@ -36,12 +40,14 @@ while [[ $# -gt 0 ]]; do
     --resolution) resolution="${2:?}"; shift 2 ;;
     --scenes) scenes="${2:?}"; shift 2 ;;
     --config) configs+=("${2:?}"); shift 2 ;;
+    --samples) samples="${2:?}"; shift 2 ;;
     --allow-software) software=1; shift ;;
     *) die "unknown option $1 (see the top of scripts/gpu_bench.sh)" ;;
   esac
 done
 [[ "$frames" =~ ^[0-9]+$ && "$frames" -ge 1 ]] || die "--frames $frames: expected a number >= 1"
 [[ -z "$resolution" || "$resolution" =~ ^[0-9]+x[0-9]+$ ]] || die "--resolution $resolution: expected WxH"
+[[ "$samples" =~ ^[0-9]+$ ]] || die "--samples $samples: expected a number >= 0"
 [[ ${#configs[@]} -gt 0 ]] || configs=(configs/sibenik.toml configs/conference.toml)
 
 if [[ "$bundle" -eq 1 ]]; then
@@ -99,6 +105,15 @@ for config in "${configs[@]}"; do
     --set 'run.methods=["oq","embree-packet16","truth"]' --set 'run.ray_types=["primary","shadow"]' \
     "${gl_sets[@]}" "${protocol[@]}" || echo "gpu_bench.sh: $name stopped with exit $? (frames done are kept)" >&2
   [[ -f "$out/$name/frames.csv" ]] && runs+=("$out/$name")
+  [[ "$samples" -gt 0 ]] || continue
+  echo "gpu_bench.sh: $name AO and diffuse rays, $samples samples ..."
+  rm -rf "${out:?}/$name-sampled"
+  timeout "${OQBENCH_SCENE_TIMEOUT:-200}" "$bin" run "$config" --out "$out/$name-sampled" --no-progress \
+    "${scene_args[@]}" --set 'run.methods=["oq","embree-packet16","truth"]' --set 'run.ray_types=["ao","diffuse"]' \
+    --set "render.ao_samples=$samples" --set "render.diffuse_samples=$samples" "${gl_sets[@]}" "${protocol[@]}" \
+    --set "camera.frames=$((frames < 10 ? frames : 10))" \
+    || echo "gpu_bench.sh: $name-sampled stopped with exit $? (frames done are kept)" >&2
+  [[ -f "$out/$name-sampled/frames.csv" ]] && runs+=("$out/$name-sampled")
 done
 [[ ${#runs[@]} -gt 0 ]] || die "no scene ran (see above)"
 # .venv/bin/oqtools where bootstrap.sh made it; else the package straight from python/ (summarize

@@ -20,6 +20,10 @@ WhittedParams exact_params(const BenchConfig& config, const RunSetup& s) {
   WhittedParams exact = s.tracer;
   exact.ray_offset_scale = 1.f;
   exact.refract_exits = true;
+  if (const int n = config.run.reference_samples; n > 0) {
+    if (exact.sampled.ao_samples > 0) exact.sampled.ao_samples = n;
+    if (exact.sampled.diffuse_samples > 0) exact.sampled.diffuse_samples = n;
+  }
   if (!config.run.deep_reference) return exact;
   const RayPlan deep =
       make_ray_plan(s.scene, s.optics, s.light, config.run.ray_types, false,
@@ -47,7 +51,8 @@ SampledRayParams sampled_params(const RenderConfig& render, const RayPlan& plan,
 bool same_rays(const WhittedParams& a, const WhittedParams& b) {
   return a.ray_offset_scale == b.ray_offset_scale && a.max_depth == b.max_depth &&
          a.min_throughput == b.min_throughput && a.refract_exits == b.refract_exits && a.reflection == b.reflection &&
-         a.refraction == b.refraction;
+         a.refraction == b.refraction && a.sampled.ao_samples == b.sampled.ao_samples &&
+         a.sampled.diffuse_samples == b.sampled.diffuse_samples;
 }
 
 }  // namespace

@@ -137,8 +137,8 @@ def read_text(path: pathlib.Path) -> str:
 
 def agreement(rec: dict) -> float | None:
     """The minimum agreement with the ground truth that fits the ray type of a summary record
-    (min_hit_agreement, min_shadow_agreement): occlusion for shadow rays, hits for the others."""
-    if rec["ray_type"] == "shadow" or rec.get("min_hit_agreement") is None:
+    (min_hit_agreement, min_shadow_agreement): occlusion for shadow and AO rays, hits for the others."""
+    if rec["ray_type"] in ("shadow", "ao") or rec.get("min_hit_agreement") is None:
         return rec.get("min_shadow_agreement")
     return rec["min_hit_agreement"]
 

@@ -31,7 +31,7 @@ FLOAT_COLUMNS = ("cast_ms", "wall_ms", "mrays_s", "build_ms", "hit_agreement", "
                  "shadow_agreement", "rmse", "psnr_db")
 BASE_COLUMNS = TEXT_COLUMNS + INT_COLUMNS + FLOAT_COLUMNS
 REQUIRED_COLUMNS = ("scene", "method", "ray_type", "frame", "rays", "cast_ms")
-RAY_TYPE_ORDER = ("primary", "shadow", "reflection", "refraction", "frame")
+RAY_TYPE_ORDER = ("primary", "shadow", "reflection", "refraction", "ao", "diffuse", "frame")
 NOT_CAST_CLOCK = "none"  # the clock of rows whose ray type the scene cannot produce (0 rays)
 
 # Order of the per-frame summary fields; pass_*_ms means and counter means follow, in CSV order,

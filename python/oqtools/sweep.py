@@ -37,7 +37,8 @@ from .runs import load_run, point_is_complete, point_is_resumable, summarize_run
 # tradeoff: the speed/accuracy trade (`oqtools tradeoff` draws it). Not a grid but a list of
 # points: the exact default, each approximate setting alone over its values, and a few
 # combinations. Runs the OQ method and the Embree 16-wide tracer (whose own approximation is
-# [reference] embree_robust = false) on primary and shadow rays and the frame, validated by truth;
+# [reference] embree_robust = false) on primary, shadow, AO and diffuse rays (4 samples each, against
+# a 64-sample reference) and the frame, validated by truth;
 # the [render] and [shading] approximations are measured against the run's exact deep reference
 # (max_depth and min_throughput only matter with reflection or refraction rays in run.ray_types).
 TRADEOFF_POINTS = (
@@ -54,6 +55,10 @@ TRADEOFF_POINTS = (
     + [{"render.max_depth": v} for v in ("1", "2")]
     + [{"shading.min_throughput": v} for v in ("0.01", "0.1")]
     + [{"shading.refraction": '"front_only"'}]
+    # Aila and Laine's AO and diffuse rays: the sample count (the preset's 4 a pixel) and the
+    # per-pixel rotation, against a 64-sample reference (run.reference_samples)
+    + [{"render.ao_samples": v, "render.diffuse_samples": v} for v in ("1", "16")]
+    + [{"render.sample_rotation": "false"}]
     + [{"oq.query_stride": "2", "oq.invisible_requery_interval": "4"},
        {"oq.visibility_threshold": "4", "oq.robust_numerics": "false"},
        {"oq.query_stride": "2", "oq.invisible_requery_interval": "4", "oq.robust_numerics": "false"}]
@@ -61,7 +66,8 @@ TRADEOFF_POINTS = (
 PRESETS = {
     "tradeoff": {
         "points": TRADEOFF_POINTS,
-        "set": ['run.methods=["oq","embree-packet16"]', 'run.ray_types=["primary","shadow"]', "run.frame_path=true",
+        "set": ['run.methods=["oq","embree-packet16"]', 'run.ray_types=["primary","shadow","ao","diffuse"]',
+                "render.ao_samples=4", "render.diffuse_samples=4", "run.reference_samples=64", "run.frame_path=true",
                 'run.images=true', 'run.image_frames=[-1]'],
     },
     "thesis-figures": {

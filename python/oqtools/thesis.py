@@ -3,6 +3,7 @@
     oqtools thesis --out DIR [--quick] [--scene NAME=CONFIG ...] [--scenes DIR] [--oqbench PATH]
                    [--leaf-sizes 4,8,...] [--sph-depths 3,4,5,6] [--splits first_sph,relative_area]
                    [--frames N] [--resolution WxH] [--set KEY=VALUE ...] [--skip-frames K] [--sweep-arg ARG ...] [--no-images] [--pdf]
+                   [--al-samples N]
 
 Runs (through oqtools sweep, so that a rerun skips what is complete and resumes what stopped) or reads:
   DIR/sweeps/<scene>-oq      the OQ method over max triangles per leaf x SPH depth x split
@@ -12,6 +13,8 @@ Runs (through oqtools sweep, so that a rerun skips what is complete and resumes 
   DIR/images/<figure>-<variant>  one-frame runs with images, for Figures 6.1, 6.3, 6.5 and 6.6;
 and writes into DIR:
   table-6-1.{tex,md,csv}, table-6-2.{tex,md,csv}, figure-6-2.{pdf,png}, figure-6-4.{pdf,png},
+  table-aila-laine.{tex,md,csv} (primary, AO and diffuse rays per method at Aila and Laine's views,
+  beside their published figures: python/oqtools/aila_laine.py; runs DIR/sweeps/<scene>-aila-laine),
   figure-6-1/6-3/6-5/6-6.{pdf,png}, thesis.tex (inputs them all; --pdf compiles it with pdflatex).
 
 The protocol is the thesis's: the scene's config (configs/sibenik.toml: 1024x768, one primary ray
@@ -34,6 +37,7 @@ import tomllib
 
 from .common import (ROOT, ToolError, agreement, check_oqbench, default_oqbench, markdown_table, obj,
                      oqtools_command, pyplot, require, run_command, safe_name, scenes_dir)
+from . import aila_laine
 from .runs import embree_packets, gl_description, packet_emulation, point_is_complete, read_meta
 
 THESIS_RESULTS = ROOT.parent / "shared" / "docs" / "thesis-results.csv"
@@ -44,6 +48,7 @@ FULL_GRID = {"leaf": ["4", "8", "12", "16", "20", "24", "32", "44", "64"], "dept
              "split": ["first_sph", "relative_area"]}
 QUICK_GRID = {"leaf": ["8", "32"], "depth": ["3", "4"], "split": ["first_sph", "relative_area"]}
 QUICK_FRAMES, QUICK_RESOLUTION = 3, (128, 96)
+QUICK_AL_SAMPLES = 2  # AO and diffuse samples of the Aila-Laine table's runs with --quick
 EMBREE_METHODS = ["embree-single", "embree-packet4", "embree-packet8", "embree-packet16"]
 EMBREE_LABELS = {"embree-single": "Embree 3, single rays (rtcIntersect1)",
                  "embree-packet4": "Embree 3, 4-wide packets (rtcIntersect4)",
@@ -118,21 +123,23 @@ def slug(name: str) -> str:
 # Running the sweeps
 
 
-def protocol_sets(args) -> list[str]:
-    """The overrides of every run: --set, then the protocol's frames and resolution."""
+def protocol_sets(args, with_frames: bool = True) -> list[str]:
+    """The overrides of every run: --set, then the protocol's frames (unless the caller sets its own)
+    and resolution."""
     sets = list(args.set)
-    if args.frames:
+    if args.frames and with_frames:
         sets.append(f"camera.frames={args.frames}")
     if args.resolution:
         sets += [f"render.width={args.resolution[0]}", f"render.height={args.resolution[1]}"]
     return sets
 
 
-def run_sweep(args, config: pathlib.Path, out: pathlib.Path, grid: list[str], sets: list[str]) -> None:
+def run_sweep(args, config: pathlib.Path, out: pathlib.Path, grid: list[str], sets: list[str],
+              with_frames: bool = True) -> None:
     cmd = [*oqtools_command(), "sweep", str(config), "--out", str(out), "--oqbench", args.oqbench]
     for g in grid:
         cmd += ["--grid", g]
-    for s in sets + protocol_sets(args):
+    for s in sets + protocol_sets(args, with_frames):
         cmd += ["--set", s]
     if args.scenes:
         cmd += ["--scenes", args.scenes]
@@ -549,7 +556,7 @@ def thesis_tex(args, images: bool) -> pathlib.Path:
             r"\usepackage{booktabs}", r"\usepackage{graphicx}", r"\usepackage[T1]{fontenc}",
             r"\renewcommand{\thetable}{6.\arabic{table}}", r"\renewcommand{\thefigure}{6.\arabic{figure}}",
             r"\begin{document}", r"\section*{oqbench: the thesis's tables and figures}",
-            r"\input{table-6-1.tex}", r"\input{table-6-2.tex}", r"\clearpage"]
+            r"\input{table-6-1.tex}", r"\input{table-6-2.tex}", r"\input{table-aila-laine.tex}", r"\clearpage"]
     for number, text in figs:
         body += [r"\setcounter{figure}{" + str(int(number.split(".")[1]) - 1) + "}", r"\begin{figure}[htbp]", r"\centering",
                  r"\includegraphics[width=\textwidth,height=0.8\textheight,keepaspectratio]{figure-" + number.replace(".", "-")
@@ -610,6 +617,9 @@ def main(argv: list[str] | None = None, prog: str = "oqtools thesis") -> int:
     p.add_argument("--skip-frames", type=int, default=0, metavar="K", help="warm-up frames left out of the means")
     p.add_argument("--sweep-arg", action="append", default=[], metavar="ARG",
                    help="passed to oqtools sweep, e.g. --sweep-arg=--backend=slurm (repeatable)")
+    p.add_argument("--al-samples", type=int, metavar="N",
+                   help="AO and diffuse samples a pixel of the Aila-Laine table's runs (default: the configs' 32; "
+                        f"--quick: {QUICK_AL_SAMPLES})")
     p.add_argument("--thesis-results", type=pathlib.Path, default=THESIS_RESULTS, metavar="CSV",
                    help="the thesis's published figures (default ../shared/docs/thesis-results.csv)")
     p.add_argument("--no-run", action="store_true", help="only read existing sweeps and image runs")
@@ -634,6 +644,9 @@ def thesis(args) -> int:
     if args.frames is not None and args.frames < 1:
         raise ThesisError("--frames must be >= 1")
     args.frames = args.frames or (QUICK_FRAMES if args.quick else None)
+    if args.al_samples is not None and args.al_samples < 1:
+        raise ThesisError("--al-samples must be >= 1")
+    args.al_samples = args.al_samples or (QUICK_AL_SAMPLES if args.quick else None)
     if args.skip_frames < 0 or (args.frames and args.skip_frames >= args.frames):
         raise ThesisError("--skip-frames must be >= 0 and leave at least one frame")
     if not args.no_run:
@@ -643,9 +656,12 @@ def thesis(args) -> int:
     for s in scenes:
         print(f"{args.prog}: {s['name']}: {'missing: ' + s['missing'] if s['missing'] else s['config']}", flush=True)
     run_sweeps(args, scenes)
+    al_scenes = aila_laine.scenes(args)
+    aila_laine.run_sweeps(args, al_scenes, run_sweep)
     written = []
     written += write_table(args, table_rows(args, scenes, "primary"), "primary", "6.1")
     written += write_table(args, table_rows(args, scenes, "shadow"), "shadow", "6.2")
+    written += aila_laine.write(args, aila_laine.table_rows(args, al_scenes))
     written += sweep_figure(args, scenes, "primary", "6.2")
     written += sweep_figure(args, scenes, "shadow", "6.4")
     if not args.no_images:

@@ -40,7 +40,8 @@ from .common import ToolError, pyplot, run_command
 from .runs import NOT_CAST_CLOCK, RAY_TYPE_ORDER, Run, load_run, read_meta
 
 AGREEMENT_COLUMN = {"primary": "hit_agreement", "reflection": "hit_agreement", "refraction": "hit_agreement",
-                    "shadow": "shadow_agreement", "frame": "frame_shadow_agreement_exact"}
+                    "shadow": "shadow_agreement", "ao": "shadow_agreement", "diffuse": "hit_agreement",
+                    "frame": "frame_shadow_agreement_exact"}
 EXACT = "exact"
 
 

@@ -33,15 +33,15 @@ def test_refuses_a_machine_without_nvidia_egl(oqbench, tmp_path):
 
 def test_bad_options_exit_2(oqbench, tmp_path):
     for args, text in ((["--frames", "0"], "--frames 0"), (["--resolution", "big"], "--resolution big"),
-                       (["--fast"], "unknown option --fast")):
+                       (["--samples", "many"], "--samples many"), (["--fast"], "unknown option --fast")):
         done = run(oqbench, tmp_path / "out", *args)
         assert done.returncode == 2 and text in done.stderr, done.stderr
 
 
 def test_runs_the_three_methods_and_summarizes(oqbench, tmp_path):
     out = tmp_path / "out"
-    done = run(oqbench, out, "--allow-software", "--frames", "2", "--resolution", "64x48", "--config",
-               "configs/default.toml")
+    done = run(oqbench, out, "--allow-software", "--frames", "2", "--resolution", "64x48", "--samples", "2",
+               "--config", "configs/default.toml")
     assert done.returncode == 0, done.stdout + done.stderr
     meta = json.loads((out / "default" / "run.json").read_text())
     assert meta["status"] == "complete" and meta["frames_done"] == 2
@@ -55,5 +55,9 @@ def test_runs_the_three_methods_and_summarizes(oqbench, tmp_path):
             kernel = int(meta["methods"][method]["build_info"]["embree_kernel_width"])
             label = f"{method} (emulated {16 // kernel}x{kernel})"
         assert f"| {label} | primary |" in summary and f"| {label} | shadow |" in summary, (label, summary)
+        assert f"| {label} | ao |" in summary and f"| {label} | diffuse |" in summary, (label, summary)
+    sampled = json.loads((out / "default-sampled" / "run.json").read_text())
+    assert sampled["status"] == "complete" and sampled["frames_done"] == 2
+    assert sampled["ray_plan"]["ray_types"]["ao"]["samples"] == 2 == sampled["ray_plan"]["ray_types"]["diffuse"]["samples"]
     gpu = (out / "gpu.txt").read_text()
     assert "git: " in gpu and "nvidia EGL: " in gpu

@@ -157,3 +157,18 @@ def test_bad_sampling_values_exit_2_naming_the_key(oqbench, tmp_path, assignment
                        capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
     assert p.returncode == 2, p.stderr
     assert message in p.stderr and len(p.stderr.strip().splitlines()) == 1, p.stderr
+
+
+def test_the_sample_count_costs_what_a_converged_reference_shows(oqbench, tmp_path):
+    """run.reference_samples = 64: the reference's AO image converges, and the ao row's psnr_ref_db
+    measures the run's sample count (measured 18.59 dB at 4 samples, 27.37 at 16, inf at 64: the same
+    rays); psnr_db, against truth on the run's own rays, stays inf."""
+    psnr = {}
+    for n in (4, 16, 64):
+        rows = oqbench_run(oqbench, tmp_path / f"n{n}", "--set", 'run.methods=["truth"]', "--set", "camera.frames=1",
+                           "--set", f"render.ao_samples={n}", "--set", "run.reference_samples=64")
+        ao = next(r for r in rows if r["ray_type"] == "ao")
+        assert float(ao["psnr_db"]) == math.inf and int(ao["rays"]) == n * W * H
+        psnr[n] = float(ao["psnr_ref_db"])
+    assert psnr[4] == pytest.approx(18.59, abs=0.3) and psnr[16] == pytest.approx(27.37, abs=0.3), psnr
+    assert psnr[64] == math.inf

@@ -39,6 +39,8 @@ def expected_embree_labels(sweep_dir):
     for path in sorted(sweep_dir.glob("*/run.json")):
         meta = json.loads(path.read_text())
         for method in meta["config"]["run"]["methods"]:
+            if method not in EMBREE_NAMES:  # the Aila-Laine runs' oq and truth
+                continue
             info = meta["methods"][method]["build_info"]
             label = EMBREE_NAMES[method]
             if info.get("embree_packet_native") == 0:
@@ -96,6 +98,24 @@ def test_tables_hold_the_best_point_and_the_published_rows(quick):
     assert float(oq["time_ms"]) == pytest.approx(float(best["cast_ms_mean"]), rel=1e-6)
     assert float(oq["mrays_pixels"]) == pytest.approx(128 * 96 / (float(oq["time_ms"]) * 1e3), rel=1e-6)
     assert float(oq["agreement"]) >= 0.999
+
+
+def test_the_aila_laine_table_marks_missing_scenes_and_holds_the_published_rows(quick):
+    out, _ = quick
+    rows = read_csv(out / "table-aila-laine.csv")
+    for scene in ("Sibenik", "Conference"):
+        mine = [r for r in rows if r["scene"] == scene]
+        assert [r["status"] for r in mine if r["status"] != "published"] == ["missing"], scene
+        pub = {r["method"]: r for r in mine if r["status"] == "published"}
+        assert len(pub) == 5, pub  # 3 kernels of HPG 2009 and 2 of the 2012 addendum
+    # As the framework's results.txt prints them (Sibenik, the addendum's Fermi kernel; HPG 2009's
+    # speculative while-while on the GTX 285), every digit.
+    fermi = next(r for r in rows if r["scene"] == "Sibenik" and r["method"] == "fermi_speculative_while_while (published)")
+    assert (fermi["primary_mrays_s"], fermi["ao_mrays_s"], fermi["diffuse_mrays_s"]) == ("243.4", "244.1", "94.7")
+    assert fermi["hardware"] == "GeForce GTX 480, 2012" and "NVR-2012-02" in fermi["note"]
+    md = (out / "table-aila-laine.md").read_text()
+    assert "| 117.5 | 119.6 | 46.8 |" in md and "GTX 285 (2009)" in md
+    assert r"\input{table-aila-laine.tex}" in (out / "thesis.tex").read_text()
 
 
 def test_shadow_table_reports_both_ray_counts(quick):
@@ -193,7 +213,7 @@ def real(oqbench, real_scenes, tmp_path_factory):
     published.write_text(PUBLISHED)
     cmd = [*THESIS, "--out", str(out / "thesis"), "--scenes", str(real_scenes),
            "--leaf-sizes", "8", "--sph-depths", "3", "--splits", "first_sph", "--resolution", "32x24",
-           "--frames", "1", "--thesis-results", str(published), "--oqbench", str(oqbench)]
+           "--frames", "1", "--al-samples", "4", "--thesis-results", str(published), "--oqbench", str(oqbench)]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
     assert done.returncode == 0, done.stdout + done.stderr
     return out / "thesis"
@@ -223,6 +243,31 @@ def test_real_scenes_tables(real):
             md = (real / f"table-{number}.md").read_text()
             if any(", emulated as " in label for label in labels.values()):
                 assert "Rows marked emulated" in md
+
+
+def test_real_scenes_aila_laine_table(real):
+    """Every method on the same primary, AO and diffuse rays of the five views (4 samples, 32x24,
+    5 frames): a rate for each type, the OQ method's and truth's agreement with truth 1.000000
+    (measured on both scenes), and the OQ method's queries per ray growing from primary to AO to
+    diffuse (Sibenik: 4.0, 11.1, 36.9)."""
+    rows = read_csv(real / "table-aila-laine.csv")
+    for scene, slug in (("Sibenik", "sibenik"), ("Conference", "conference")):
+        mine = {r["method"]: r for r in rows if r["scene"] == scene and r["status"] == "measured"}
+        labels = expected_embree_labels(real / "sweeps" / f"{slug}-aila-laine")
+        assert set(mine) == {"OQ method (this build)", "truth (double-precision single rays)", *labels.values()}
+        for r in mine.values():
+            assert r["resolution"] == "32x24" and r["frames"] == "5" and r["samples"] == "4", r
+            for t in ("primary", "ao", "diffuse"):
+                assert float(r[f"{t}_mrays_s"]) > 0, (t, r)
+                assert float(r[f"{t}_agreement"]) >= (0.9999 if "Embree" not in r["method"] else 0.99), (t, r)
+        oq = mine["OQ method (this build)"]
+        q = [float(oq[f"{t}_queries_per_ray"]) for t in ("primary", "ao", "diffuse")]
+        assert q[0] < q[1] < q[2], q
+        sweep = read_csv(real / "sweeps" / f"{slug}-aila-laine" / "sweep.csv")
+        ao = next(r for r in sweep if r["method"] == "oq" and r["ray_type"] == "ao")
+        assert float(oq["ao_mrays_s"]) == pytest.approx(float(ao["mrays_s"]))
+        meta = json.loads(next((real / "sweeps" / f"{slug}-aila-laine").glob("*/run.json")).read_text())
+        assert meta["ray_plan"]["ray_types"]["ao"]["radius"] == (5.0 if slug == "sibenik" else 362.0)
 
 
 def test_real_scenes_image_figures(real):
