@@ -19,9 +19,11 @@ constexpr std::uint64_t kMethodBytesPerPixel = 30;  // each further method's hit
 // of the bounce levels cast (3 levels: 770 bytes a pixel; 6: 3,050).
 constexpr std::uint64_t kSecondaryBytesPerPixel = 85;  // times levels squared
 // AO and diffuse rays: each sample's set holds a ray per pixel (32 bytes) and every method's
-// answers on it (a byte or a 24-byte hit).
+// answers on it (a byte per AO ray, a 16-byte hit per diffuse ray). Sibenik at 1024x768 with 32 +
+// 32 samples and three CPU methods peaked at 3.03 GiB; this gives 3.58 GiB.
 constexpr std::uint64_t kSampledRayBytesPerPixel = 32;
-constexpr std::uint64_t kSampledAnswerBytesPerPixel = 24;  // per method
+constexpr std::uint64_t kAoAnswerBytesPerPixel = 1;        // per method
+constexpr std::uint64_t kDiffuseAnswerBytesPerPixel = 16;  // per method
 
 std::uint64_t read_u64(const std::string& path) {
   std::ifstream in(path);
@@ -103,12 +105,15 @@ MemoryEstimate estimate_run_memory(std::size_t triangles, int width, int height,
   const std::uint64_t per_pixel = kBytesPerPixel + (plan.runs(RayType::shadow) ? kShadowBytesPerPixel : 0) +
                                   kMethodBytesPerPixel * (methods > 1 ? methods - 1 : 0) +
                                   kSecondaryBytesPerPixel * std::uint64_t(e.secondary_sets) * e.secondary_sets;
-  e.sampled_sets = plan.at(RayType::ao).samples + plan.at(RayType::diffuse).samples;
-  const std::uint64_t per_sampled_set = kSampledRayBytesPerPixel + kSampledAnswerBytesPerPixel * methods;
+  const std::uint64_t ao = std::uint64_t(plan.at(RayType::ao).samples),
+                      diffuse = std::uint64_t(plan.at(RayType::diffuse).samples);
+  e.sampled_sets = int(ao + diffuse);
+  const std::uint64_t sampled_per_pixel = ao * (kSampledRayBytesPerPixel + kAoAnswerBytesPerPixel * methods) +
+                                          diffuse * (kSampledRayBytesPerPixel + kDiffuseAnswerBytesPerPixel * methods);
   e.base_bytes = kBaseBytes;
   e.scene_bytes = kBytesPerTriangle * triangles;
-  e.pixel_bytes = (per_pixel + per_sampled_set * std::uint64_t(e.sampled_sets)) * std::uint64_t(std::max(width, 0)) *
-                  std::uint64_t(std::max(height, 0));
+  e.pixel_bytes =
+      (per_pixel + sampled_per_pixel) * std::uint64_t(std::max(width, 0)) * std::uint64_t(std::max(height, 0));
   e.total_bytes = e.base_bytes + e.scene_bytes + e.pixel_bytes;
   return e;
 }

@@ -172,3 +172,12 @@ def test_the_sample_count_costs_what_a_converged_reference_shows(oqbench, tmp_pa
         psnr[n] = float(ao["psnr_ref_db"])
     assert psnr[4] == pytest.approx(18.59, abs=0.3) and psnr[16] == pytest.approx(27.37, abs=0.3), psnr
     assert psnr[64] == math.inf
+
+
+def test_a_run_too_large_for_its_sample_sets_is_refused_naming_them(oqbench, tmp_path):
+    p = subprocess.run([str(oqbench), "--set", "render.width=16384", "--set", "render.height=16384",
+                        "--set", 'run.ray_types=["ao","diffuse"]', "--out", str(tmp_path / "r"), "--quiet"],
+                       capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+    assert p.returncode == 2, p.stderr
+    assert "and 64 AO/diffuse sample sets" in p.stderr and "render.ao_samples, render.diffuse_samples" in p.stderr
+    assert not (tmp_path / "r" / "frames.csv").exists()
