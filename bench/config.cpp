@@ -166,7 +166,8 @@ void read_render(ConfigTable& root, RenderConfig& r) {
   r.diffuse_samples = int(t->get_int("diffuse_samples", r.diffuse_samples, 0, 4096));
   const double radius = t->get_double("ao_radius", 0.0);  // asked for even when absent (config_keys)
   if (t->has("ao_radius")) {
-    if (!(radius > 0.0 && radius <= 1e30)) t->fail("ao_radius", "must be a positive number of scene units");
+    if (!(radius > 0.0 && float(radius) > 0.f && radius <= 1e30))
+      t->fail("ao_radius", "must be a positive number of scene units (at least 1e-45, at most 1e30)");
     r.ao_radius = radius;
   }
   r.sample_seed =

@@ -1,6 +1,7 @@
 #pragma once
 // One row of frames.csv: one frame x method x ray type.
 #include "renderer/core/frame_stats.hpp"
+#include "renderer/core/ray_type.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -37,6 +38,12 @@ struct FrameRow {
   FrameStats stats;
 
   double mrays_s() const { return cast_ms > 0.0 ? double(rays) / (cast_ms * 1e3) : 0.0; }
+  // The agreement that fits the row's ray type: occlusion for any-hit rays (shadow, ao), hits for
+  // the others.
+  std::optional<double> agreement() const {
+    const std::optional<RayType> type = ray_type_from_name(ray_type);
+    return type && is_any_hit(*type) ? shadow_agreement : hit_agreement;
+  }
 };
 
 }  // namespace oqbench

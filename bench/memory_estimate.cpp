@@ -24,6 +24,10 @@ constexpr std::uint64_t kSecondaryBytesPerPixel = 85;  // times levels squared
 constexpr std::uint64_t kSampledRayBytesPerPixel = 32;
 constexpr std::uint64_t kAoAnswerBytesPerPixel = 1;        // per method
 constexpr std::uint64_t kDiffuseAnswerBytesPerPixel = 16;  // per method
+// The OQ method's hit target (RGBA32UI) and depth (32F) per set; a reference set: truth's ray and
+// at most a hit.
+constexpr std::uint64_t kOqSetBytesPerPixel = 20;
+constexpr std::uint64_t kReferenceSetBytesPerPixel = kSampledRayBytesPerPixel + kDiffuseAnswerBytesPerPixel;
 
 std::uint64_t read_u64(const std::string& path) {
   std::ifstream in(path);
@@ -96,7 +100,7 @@ std::optional<CgroupMemory> own_cgroup_memory() {
 }  // namespace
 
 MemoryEstimate estimate_run_memory(std::size_t triangles, int width, int height, const RayPlan& plan,
-                                   std::size_t methods) {
+                                   std::size_t methods, const SampledMemory& sampled) {
   MemoryEstimate e;
   const auto levels = [&](RayType t) {
     return plan.runs(t) ? plan.at(t).last_bounce - plan.at(t).first_bounce + 1 : 0;
@@ -108,8 +112,11 @@ MemoryEstimate estimate_run_memory(std::size_t triangles, int width, int height,
   const std::uint64_t ao = std::uint64_t(plan.at(RayType::ao).samples),
                       diffuse = std::uint64_t(plan.at(RayType::diffuse).samples);
   e.sampled_sets = int(ao + diffuse);
-  const std::uint64_t sampled_per_pixel = ao * (kSampledRayBytesPerPixel + kAoAnswerBytesPerPixel * methods) +
-                                          diffuse * (kSampledRayBytesPerPixel + kDiffuseAnswerBytesPerPixel * methods);
+  const std::uint64_t sampled_per_pixel =
+      ao * (kSampledRayBytesPerPixel + kAoAnswerBytesPerPixel * methods) +
+      diffuse * (kSampledRayBytesPerPixel + kDiffuseAnswerBytesPerPixel * methods) +
+      (sampled.oq ? (ao + diffuse) * kOqSetBytesPerPixel : 0) +
+      std::uint64_t(std::max(sampled.reference_sets, 0)) * kReferenceSetBytesPerPixel;
   e.base_bytes = kBaseBytes;
   e.scene_bytes = kBytesPerTriangle * triangles;
   e.pixel_bytes =

@@ -23,9 +23,17 @@ struct MemoryEstimate {
   int sampled_sets = 0;           // ao and diffuse sets cast (one per sample)
 };
 
+// What the AO and diffuse sets cost beyond the run's own rays and answers: a separate reference's
+// sets (run.reference_samples; truth's rays and answers at the full resolution), and the OQ
+// method's per-set targets (a pairing per sample: its hit and depth targets).
+struct SampledMemory {
+  int reference_sets = 0;
+  bool oq = false;
+};
+
 // `methods`: how many methods the run casts with (truth included).
 MemoryEstimate estimate_run_memory(std::size_t triangles, int width, int height, const RayPlan& plan,
-                                   std::size_t methods);
+                                   std::size_t methods, const SampledMemory& sampled = {});
 
 struct AvailableMemory {
   std::uint64_t bytes = 0;

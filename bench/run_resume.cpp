@@ -103,7 +103,7 @@ KeptRow kept_row(const FrameRow& r) {
   k.bounce = r.bounce;
   k.rays = r.rays;
   k.cast_ms = r.cast_ms;
-  k.agreement = r.ray_type == "shadow" ? r.shadow_agreement : r.hit_agreement;
+  k.agreement = r.agreement();
   return k;
 }
 

@@ -17,8 +17,9 @@
 # libglvnd's vendor file, or one it writes when the driver is there without it) and refuses to
 # run on a software renderer unless --allow-software (the tests use that, here, on llvmpipe).
 # Writes $OUT/<scene>/{frames.csv,run.json}, $OUT/<scene>-sampled/..., $OUT/summary.md (oqtools summarize) and $OUT/gpu.txt
-# (nvidia-smi, the EGL vendor, the GL renderer). Each scene is limited to $OQBENCH_SCENE_TIMEOUT
-# seconds (default 200), so the whole script fits in 8 minutes.
+# (nvidia-smi, the EGL vendor, the GL renderer). Each scene's primary and shadow run is limited to
+# $OQBENCH_SCENE_TIMEOUT seconds (default 200), its AO and diffuse run to $OQBENCH_SAMPLED_TIMEOUT
+# (default 60), so the whole script fits in 9 minutes (one device call is at most 10).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 die() { echo "gpu_bench.sh: error: $*" >&2; exit 2; }
@@ -108,7 +109,7 @@ for config in "${configs[@]}"; do
   [[ "$samples" -gt 0 ]] || continue
   echo "gpu_bench.sh: $name AO and diffuse rays, $samples samples ..."
   rm -rf "${out:?}/$name-sampled"
-  timeout "${OQBENCH_SCENE_TIMEOUT:-200}" "$bin" run "$config" --out "$out/$name-sampled" --no-progress \
+  timeout "${OQBENCH_SAMPLED_TIMEOUT:-60}" "$bin" run "$config" --out "$out/$name-sampled" --no-progress \
     "${scene_args[@]}" --set 'run.methods=["oq","embree-packet16","truth"]' --set 'run.ray_types=["ao","diffuse"]' \
     --set "render.ao_samples=$samples" --set "render.diffuse_samples=$samples" "${gl_sets[@]}" "${protocol[@]}" \
     --set "camera.frames=$((frames < 10 ? frames : 10))" \

@@ -4,15 +4,26 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <string>
 
 namespace oqbench {
 
+namespace {
+SampledMemory sampled_memory(const BenchConfig& config, const RunSetup& setup) {
+  SampledMemory m;
+  if (setup.reference)
+    m.reference_sets = setup.reference->sampled.ao_samples + setup.reference->sampled.diffuse_samples;
+  m.oq = std::find(config.run.methods.begin(), config.run.methods.end(), "oq") != config.run.methods.end();
+  return m;
+}
+}  // namespace
+
 MemoryCheck check_run_memory(const BenchConfig& config, const RunSetup& setup) {
   const std::size_t methods = config.run.methods.size() + (config.run.validate ? 1 : 0);
   MemoryCheck m;
-  m.estimate =
-      estimate_run_memory(setup.scene.triangle_count(), setup.full.width, setup.full.height, setup.plan, methods);
+  m.estimate = estimate_run_memory(setup.scene.triangle_count(), setup.full.width, setup.full.height, setup.plan,
+                                   methods, sampled_memory(config, setup));
   m.available = available_memory();
   if (!config.run.memory_check || !m.available || m.estimate.total_bytes <= m.available->bytes) return m;
   const auto gib = [](std::uint64_t b) { return double(b) / double(1ull << 30); };

@@ -20,9 +20,12 @@ WhittedParams exact_params(const BenchConfig& config, const RunSetup& s) {
   WhittedParams exact = s.tracer;
   exact.ray_offset_scale = 1.f;
   exact.refract_exits = true;
+  // A converged reference is drawn the default way (rotated, the default seed), so that every point
+  // of a sweep over the sampling keys is judged against the same image.
   if (const int n = config.run.reference_samples; n > 0) {
     if (exact.sampled.ao_samples > 0) exact.sampled.ao_samples = n;
     if (exact.sampled.diffuse_samples > 0) exact.sampled.diffuse_samples = n;
+    exact.sampled.spec = SampleSpec{};
   }
   if (!config.run.deep_reference) return exact;
   const RayPlan deep =
@@ -52,7 +55,8 @@ bool same_rays(const WhittedParams& a, const WhittedParams& b) {
   return a.ray_offset_scale == b.ray_offset_scale && a.max_depth == b.max_depth &&
          a.min_throughput == b.min_throughput && a.refract_exits == b.refract_exits && a.reflection == b.reflection &&
          a.refraction == b.refraction && a.sampled.ao_samples == b.sampled.ao_samples &&
-         a.sampled.diffuse_samples == b.sampled.diffuse_samples;
+         a.sampled.diffuse_samples == b.sampled.diffuse_samples && a.sampled.spec.seed == b.sampled.spec.seed &&
+         a.sampled.spec.rotate == b.sampled.spec.rotate;
 }
 
 }  // namespace

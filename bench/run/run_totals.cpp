@@ -14,8 +14,7 @@ void Totals::add(std::uint64_t row_rays, double row_cast_ms, std::optional<doubl
 }
 
 void RunTotals::add(const FrameRow& r) {
-  totals_[TotalsKey{r.method, r.ray_type, r.bounce}].add(r.rays, r.cast_ms,
-                                                         r.ray_type == "shadow" ? r.shadow_agreement : r.hit_agreement);
+  totals_[TotalsKey{r.method, r.ray_type, r.bounce}].add(r.rays, r.cast_ms, r.agreement());
 }
 
 void RunTotals::add(const KeptRow& r) {

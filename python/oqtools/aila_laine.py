@@ -5,7 +5,7 @@ Runs (through oqtools sweep, so that a rerun skips what is complete) DIR/sweeps/
 the scene's configs/*-aila-laine.toml (1024x768, their five views, AO radius 5 of their units),
 every method of METHODS in one run on the same rays, ray types primary, ao and diffuse, one frame
 per view (5 frames, or --frames when it is more), --al-samples AO and diffuse samples a pixel
-(default: the config's, the framework's 32). Writes DIR/table-aila-laine.{tex,md,csv}.
+(default FRAMEWORK_SAMPLES, the framework's 32). Writes DIR/table-aila-laine.{tex,md,csv}.
 
 The published figures (data/aila-laine-published.csv) are the framework's own results.txt,
 "Published results, in millions of rays per second" (Fast GPU Ray Traversal 1.4, NVIDIA
@@ -29,6 +29,7 @@ SCENES = [("Sibenik", "configs/sibenik-aila-laine.toml"), ("Conference", "config
 METHODS = ["oq", "embree-single", "embree-packet4", "embree-packet8", "embree-packet16", "truth"]
 RAY_TYPES = ("primary", "ao", "diffuse")
 VIEWS = 5
+FRAMEWORK_SAMPLES = 32  # their secondary rays per primary hit
 LABELS = {"oq": "OQ method (this build)", "truth": "truth (double-precision single rays)"}
 CSV_FIELDS = ["scene", "method", "hardware", "status", "resolution", "frames", "samples", "primary_mrays_s",
               "ao_mrays_s", "diffuse_mrays_s", "primary_agreement", "ao_agreement", "diffuse_agreement",
@@ -57,8 +58,7 @@ def run_sweeps(args, al_scenes: list[dict], run_sweep) -> None:
             continue
         sets = [f"run.methods={json.dumps(METHODS)}", 'run.ray_types=["primary","ao","diffuse"]',
                 "run.frame_path=false", f"camera.frames={frames(args)}"]
-        grid = [f"render.ao_samples={args.al_samples}", f"render.diffuse_samples={args.al_samples}"] \
-            if args.al_samples else []
+        grid = [f"render.ao_samples={args.al_samples}", f"render.diffuse_samples={args.al_samples}"]
         run_sweep(args, s["config"], sweep_dir(args, s["name"]), grid, sets, with_frames=False)
 
 

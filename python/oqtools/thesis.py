@@ -618,7 +618,7 @@ def main(argv: list[str] | None = None, prog: str = "oqtools thesis") -> int:
     p.add_argument("--sweep-arg", action="append", default=[], metavar="ARG",
                    help="passed to oqtools sweep, e.g. --sweep-arg=--backend=slurm (repeatable)")
     p.add_argument("--al-samples", type=int, metavar="N",
-                   help="AO and diffuse samples a pixel of the Aila-Laine table's runs (default: the configs' 32; "
+                   help="AO and diffuse samples a pixel of the Aila-Laine table's runs (default: the framework's 32; "
                         f"--quick: {QUICK_AL_SAMPLES})")
     p.add_argument("--thesis-results", type=pathlib.Path, default=THESIS_RESULTS, metavar="CSV",
                    help="the thesis's published figures (default ../shared/docs/thesis-results.csv)")
@@ -646,7 +646,7 @@ def thesis(args) -> int:
     args.frames = args.frames or (QUICK_FRAMES if args.quick else None)
     if args.al_samples is not None and args.al_samples < 1:
         raise ThesisError("--al-samples must be >= 1")
-    args.al_samples = args.al_samples or (QUICK_AL_SAMPLES if args.quick else None)
+    args.al_samples = args.al_samples or (QUICK_AL_SAMPLES if args.quick else aila_laine.FRAMEWORK_SAMPLES)
     if args.skip_frames < 0 or (args.frames and args.skip_frames >= args.frames):
         raise ThesisError("--skip-frames must be >= 0 and leave at least one frame")
     if not args.no_run:

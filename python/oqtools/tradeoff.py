@@ -55,11 +55,19 @@ IMAGE_ONLY_KEYS = ("render.max_depth", "shading.min_throughput", "shading.refrac
 FRAME_ONLY_KEYS = ("oq.frame_depth", "oq.frame_surface", "oq.frame_reflections")
 
 
+# The keys of Aila and Laine's sampled rays (docs/sampled-rays.md) and the ray types each reaches.
+SAMPLED_KEYS = {"render.ao_samples": ("ao",), "render.ao_radius": ("ao",), "render.diffuse_samples": ("diffuse",),
+                "render.sample_seed": ("ao", "diffuse"), "render.sample_rotation": ("ao", "diffuse"),
+                "run.reference_samples": ("ao", "diffuse")}
+
+
 def affects(method: str, ray_type: str, key: str) -> bool:
     """Whether a config key can change what `method` does for `ray_type` rays."""
     section = key.split(".", 1)[0]
     if key in FRAME_ONLY_KEYS:
         return method == "oq" and ray_type == "frame"
+    if key in SAMPLED_KEYS:  # the AO and diffuse rays' own settings touch no other ray
+        return ray_type in SAMPLED_KEYS[key]
     if section in ("oq", "gl"):
         return method == "oq"
     if section == "reference":
@@ -178,7 +186,10 @@ def build_series(points: list[dict], skip_frames: int, max_error: float | None,
                 "point": p["name"], "values": p["values"], "cost_ms": m["cost_ms"],
                 "agreement": agreement, "error": None if agreement is None else max(0.0, 1.0 - agreement),
                 "psnr_db": m["psnr_db"], "frames": m["frames"],
-                "flip": flips.get((key[0], key[1], "frame" if key[2] == "frame" else "whitted"))})
+                # FLIP of the image the ray type shades: the frame, the Whitted image; none of the
+                # AO and diffuse images (FLIP is for colour images, and images.py does not compute it)
+                "flip": None if key[2] in ("ao", "diffuse")
+                else flips.get((key[0], key[1], "frame" if key[2] == "frame" else "whitted"))})
     for key, entries in series.items():
         entries.sort(key=lambda e: (e["point"] != exact_point, e["cost_ms"]))
         exact = next((e for e in entries if e["point"] == exact_point), None)

@@ -14,6 +14,7 @@ import csv
 import json
 import math
 import pathlib
+import re
 import subprocess
 
 import numpy as np
@@ -59,6 +60,10 @@ def test_one_row_per_frame_method_and_type_summed_over_the_samples(sampled_run):
     assert (plan["ao"]["samples"], plan["diffuse"]["samples"]) == (AO, DIFFUSE)
     assert plan["ao"]["radius"] == pytest.approx(1.5, rel=1e-6)  # a tenth of the room's diagonal
     assert meta["memory_estimate"]["sampled_sets"] == AO + DIFFUSE
+    # run.json's summary (and the console's) judges an ao row by its occlusion agreement
+    summary = {(e["method"], e["ray_type"]): e for e in meta["summary"]}
+    for m in METHODS:
+        assert summary[(m, "ao")]["min_agreement"] == 1.0 and summary[(m, "diffuse")]["min_agreement"] == 1.0, m
     for ray_type, samples in (("ao", AO), ("diffuse", DIFFUSE)):
         got = rows_of(rows, ray_type)
         assert sorted((int(r["frame"]), r["method"]) for r in got) == sorted(
@@ -160,24 +165,34 @@ def test_bad_sampling_values_exit_2_naming_the_key(oqbench, tmp_path, assignment
 
 
 def test_the_sample_count_costs_what_a_converged_reference_shows(oqbench, tmp_path):
-    """run.reference_samples = 64: the reference's AO image converges, and the ao row's psnr_ref_db
-    measures the run's sample count (measured 18.59 dB at 4 samples, 27.37 at 16, inf at 64: the same
-    rays); psnr_db, against truth on the run's own rays, stays inf."""
+    """run.reference_samples = 128: the reference's AO image converges, and the ao row's psnr_ref_db
+    measures the run's sample count (measured 18.44 dB at 4 samples, 27.43 at 16, 38.32 at 64);
+    psnr_db, against truth on the run's own rays, stays inf. The reference is drawn rotated whatever
+    the run says: 128 samples without the rotation are 38.45 dB from it, not the same image."""
+    def ao_row(tag, *sets):
+        rows = oqbench_run(oqbench, tmp_path / tag, "--set", 'run.methods=["truth"]', "--set", "camera.frames=1",
+                           "--set", "run.reference_samples=128", *sets)
+        return next(r for r in rows if r["ray_type"] == "ao")
     psnr = {}
     for n in (4, 16, 64):
-        rows = oqbench_run(oqbench, tmp_path / f"n{n}", "--set", 'run.methods=["truth"]', "--set", "camera.frames=1",
-                           "--set", f"render.ao_samples={n}", "--set", "run.reference_samples=64")
-        ao = next(r for r in rows if r["ray_type"] == "ao")
+        ao = ao_row(f"n{n}", "--set", f"render.ao_samples={n}")
         assert float(ao["psnr_db"]) == math.inf and int(ao["rays"]) == n * W * H
         psnr[n] = float(ao["psnr_ref_db"])
-    assert psnr[4] == pytest.approx(18.59, abs=0.3) and psnr[16] == pytest.approx(27.37, abs=0.3), psnr
-    assert psnr[64] == math.inf
+    assert psnr[4] == pytest.approx(18.44, abs=0.3) and psnr[16] == pytest.approx(27.43, abs=0.3), psnr
+    assert psnr[64] == pytest.approx(38.32, abs=0.3), psnr
+    fixed = ao_row("fixed", "--set", "render.ao_samples=128", "--set", "render.sample_rotation=false")
+    assert float(fixed["psnr_ref_db"]) == pytest.approx(38.45, abs=0.3)
+    same = ao_row("same", "--set", "render.ao_samples=128")
+    assert float(same["psnr_ref_db"]) == math.inf  # the same rays as the reference's
 
 
 def test_a_run_too_large_for_its_sample_sets_is_refused_naming_them(oqbench, tmp_path):
-    p = subprocess.run([str(oqbench), "--set", "render.width=16384", "--set", "render.height=16384",
+    # 4096x4096: without sample sets about 5 GiB (310 bytes a pixel); with 32 + 32 about 99 GiB
+    p = subprocess.run([str(oqbench), "--set", "render.width=4096", "--set", "render.height=4096",
                         "--set", 'run.ray_types=["ao","diffuse"]', "--out", str(tmp_path / "r"), "--quiet"],
                        capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
     assert p.returncode == 2, p.stderr
     assert "and 64 AO/diffuse sample sets" in p.stderr and "render.ao_samples, render.diffuse_samples" in p.stderr
+    pixels = float(re.search(r"([0-9.]+) GiB for 4096x4096 pixels", p.stderr).group(1))
+    assert pixels > 60, p.stderr  # the sets' rays and answers, not the camera rays alone
     assert not (tmp_path / "r" / "frames.csv").exists()

@@ -290,3 +290,27 @@ def test_real_scenes_image_figures(real):
     assert np.abs(mirror - flat).max() > 0.1  # the mirror shows the room only with reflection rays
     for n in ("6-1", "6-2", "6-3", "6-4", "6-5", "6-6"):
         assert mpimg.imread(real / f"figure-{n}.png").std() > 0.05, n
+
+
+def test_the_aila_laine_runs_take_the_framework_samples_by_default(tmp_path, monkeypatch):
+    """Without --al-samples the table's runs cast the framework's 32 samples (and always name them in
+    a grid: a sweep needs one), --quick 2."""
+    from oqtools import aila_laine, thesis
+    seen = []
+
+    def fake_sweep(args, config, out, grid, sets, with_frames=True):
+        seen.append((config.name, grid, sets, with_frames))
+
+    empty = tmp_path / "none"
+    empty.mkdir()
+    monkeypatch.setattr(aila_laine, "scenes", lambda args: [{"name": "Sibenik", "config": tmp_path / "s.toml",
+                                                             "missing": None}])
+    monkeypatch.setattr(thesis, "run_sweeps", lambda args, scenes: None)
+    monkeypatch.setattr(thesis, "check_oqbench", lambda path: None)
+    monkeypatch.setattr(thesis, "run_sweep", fake_sweep)
+    for extra, samples in (([], 32), (["--quick"], 2), (["--al-samples", "7"], 7)):
+        seen.clear()
+        assert thesis.main(["--out", str(tmp_path / "out"), "--scenes", str(empty), "--no-images", *extra]) == 0
+        (name, grid, sets, with_frames), = seen
+        assert grid == [f"render.ao_samples={samples}", f"render.diffuse_samples={samples}"], grid
+        assert "camera.frames=5" in sets and not with_frames

@@ -74,6 +74,10 @@ def test_settings_count_only_for_the_methods_they_reach(tmp_path):
     assert set(by_point(series[("room", "embree-packet16", "primary")])) == {"exact", "embree_robust-false"}
     assert tradeoff.affects("oq", "frame", "oq.frame_depth") and not tradeoff.affects("oq", "primary", "oq.frame_depth")
     assert tradeoff.affects("truth", "primary", "render.max_depth") and not tradeoff.affects("oq", "shadow", "reference.x")
+    # the sampled rays' keys reach their own ray types only
+    assert tradeoff.affects("oq", "ao", "render.ao_samples") and not tradeoff.affects("oq", "diffuse", "render.ao_samples")
+    assert not tradeoff.affects("oq", "shadow", "render.sample_rotation")
+    assert tradeoff.affects("embree-packet16", "diffuse", "render.sample_rotation")
 
 
 def test_front_dominated_points_cost_and_speedup(tmp_path):
