@@ -22,7 +22,9 @@ import csv
 import json
 import pathlib
 
-from .common import agreement, markdown_table
+from .common import ROOT, agreement, markdown_table
+from .thesis_common import (embree_label, first_run_json, hardware, latex_table, read_sweep_csv, scene_missing,
+                            short_hardware, slug)
 
 PUBLISHED = pathlib.Path(__file__).resolve().parent / "data" / "aila-laine-published.csv"
 SCENES = [("Sibenik", "configs/sibenik-aila-laine.toml"), ("Conference", "configs/conference-aila-laine.toml")]
@@ -37,13 +39,10 @@ CSV_FIELDS = ["scene", "method", "hardware", "status", "resolution", "frames", "
 
 
 def sweep_dir(args, name: str) -> pathlib.Path:
-    from .thesis import slug
     return args.out / "sweeps" / f"{slug(name)}-aila-laine"
 
 
 def scenes(args) -> list[dict]:
-    from .common import ROOT
-    from .thesis import scene_missing
     return [{"name": n, "config": ROOT / c, "missing": scene_missing(ROOT / c, args.scenes)} for n, c in SCENES]
 
 
@@ -75,7 +74,6 @@ def per_ray(r: dict | None, counter: str) -> float | None:
 
 
 def measured_rows(args, s: dict) -> list[dict]:
-    from .thesis import embree_label, first_run_json, hardware, read_sweep_csv
     d = sweep_dir(args, s["name"])
     rows = read_sweep_csv(d)
     meta = first_run_json(d)
@@ -122,7 +120,6 @@ def fmt(v, spec: str) -> str:
 
 
 def write(args, rows: list[dict]) -> list[pathlib.Path]:
-    from .thesis import latex_table, short_hardware
     head = ["Scene", "Method", "Hardware", "Resolution", "Samples", "Primary", "AO", "Diffuse"]
     body = []
     for r in rows:
