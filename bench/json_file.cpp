@@ -9,8 +9,11 @@
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace oqbench {
+
+double as_written(float f) { return std::stod(fmt::format("{}", f)); }
 
 void write_json_file(const toml::table& doc, const std::filesystem::path& file) {
   const std::filesystem::path tmp = file.string() + ".tmp";

@@ -9,4 +9,8 @@ namespace oqbench {
 
 void write_json_file(const toml::table& doc, const std::filesystem::path& file);
 
+// A float as the double its shortest decimal form reads as, for a JSON number (0.001f is written
+// 0.001, not 0.0010000000474974513).
+double as_written(float f);
+
 }  // namespace oqbench

@@ -1,8 +1,6 @@
 #include "bench/ray_plan_table.hpp"
 
-#include <fmt/format.h>
-
-#include <string>
+#include "bench/json_file.hpp"
 
 namespace oqbench {
 
@@ -14,7 +12,6 @@ toml::array names(const std::vector<T>& v, Name name) {
   return a;
 }
 std::string_view same(const std::string& s) { return s; }
-double shortest(float f) { return std::stod(fmt::format("{}", f)); }
 }  // namespace
 
 toml::table ray_plan_table(const RayPlan& plan, const SampledRayParams& sampled) {
@@ -28,7 +25,7 @@ toml::table ray_plan_table(const RayPlan& plan, const SampledRayParams& sampled)
     e.insert("reason", t.reason);
     e.insert("sources", names(t.sources, same));
     if (is_sampled(t.type)) e.insert("samples", t.samples);
-    if (t.type == RayType::ao) e.insert("radius", shortest(sampled.ao_radius));
+    if (t.type == RayType::ao) e.insert("radius", as_written(sampled.ao_radius));
     types.insert(std::string(ray_type_name(t.type)), std::move(e));
   }
   toml::table out;

@@ -3,20 +3,16 @@
 #include <unistd.h>
 
 #include "bench/csv_schema.hpp"
+#include "bench/json_file.hpp"
 #include "bench/system_info.hpp"
 #include "reference/embree_device.hpp"
 #include "reference/reference_casters.hpp"
-
-#include <fmt/format.h>
 
 #include <ctime>
 
 namespace oqbench {
 
 namespace {
-// A float as the double its shortest decimal form reads as (0.001f is written 0.001, not
-// 0.0010000000474974513).
-double as_written(float f) { return std::stod(fmt::format("{}", f)); }
 toml::array vec3(const glm::vec3& v) { return toml::array{as_written(v.x), as_written(v.y), as_written(v.z)}; }
 toml::array strings(const std::vector<std::string>& v) {
   toml::array a;

@@ -66,8 +66,7 @@ void FrameLoop::run_frame(int frame) {
     const TruthFrame& t = truth_->truth();
     image_files_.write(t.image, kGroundTruthImages, ImageKind::whitted, frame);
     for (const auto& [type, kind] : kSampledImages)
-      if (setup_.plan.runs(type))
-        image_files_.write(type == RayType::ao ? t.ao : t.diffuse, kGroundTruthImages, kind, frame);
+      if (setup_.plan.runs(type)) image_files_.write(t.sampled.of(type), kGroundTruthImages, kind, frame);
     if (setup_.frame_path) image_files_.write(t.direct, kGroundTruthImages, ImageKind::direct, frame);
     if (truth_->separate_reference()) {
       const TruthFrame& r = truth_->reference();

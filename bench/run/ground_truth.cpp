@@ -36,8 +36,7 @@ void GroundTruth::shade(TruthFrame& t, const WhittedTracer& tracer, const Pinhol
   t.image = tracer.composite(tree, t.res);
   const std::optional<std::size_t> primary_set = tree.find(RayType::primary, 0);
   t.primary = t.res.hits[*primary_set];
-  t.ao = sampled_image(tree, t.res, RayType::ao);
-  t.diffuse = sampled_image(tree, t.res, RayType::diffuse);
+  t.sampled = sampled_images(tree, t.res);
   // Direct light with shadows only (what the OQ method's frame path renders) and the lit decisions;
   // when the plan casts no shadow rays the ground truth casts its own, by the same rule.
   const std::optional<std::size_t> shadow0 = tree.find(RayType::shadow, 0);

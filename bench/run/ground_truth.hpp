@@ -10,6 +10,7 @@
 #include "renderer/core/ray_caster.hpp"
 #include "renderer/core/rgb_image.hpp"
 #include "renderer/whitted/ray_tree.hpp"
+#include "renderer/whitted/sampled_sets.hpp"
 #include "renderer/whitted/whitted_tracer.hpp"
 
 #include <cstdint>
@@ -23,7 +24,7 @@ struct TruthFrame {
   RgbImage direct;                // direct light with shadows only (with the frame path, or shadow rays)
   std::vector<std::uint8_t> lit;  // its direct-light decisions per pixel (with direct)
   std::vector<Hit> primary;       // its primary hits
-  RgbImage ao, diffuse;           // its AO and diffuse-hit images (empty without those rays)
+  SampledImages sampled;          // its AO and diffuse-hit images (empty without those rays)
   bool valid = false;
   CameraPose pose;
 };

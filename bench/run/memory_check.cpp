@@ -1,10 +1,10 @@
 #include "bench/run/memory_check.hpp"
 
+#include "renderer/core/contains.hpp"
 #include "renderer/core/errors.hpp"
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <string>
 
 namespace oqbench {
@@ -14,7 +14,7 @@ SampledMemory sampled_memory(const BenchConfig& config, const RunSetup& setup) {
   SampledMemory m;
   if (setup.reference)
     m.reference_sets = setup.reference->sampled.ao_samples + setup.reference->sampled.diffuse_samples;
-  m.oq = std::find(config.run.methods.begin(), config.run.methods.end(), "oq") != config.run.methods.end();
+  m.oq = contains(config.run.methods, "oq");
   return m;
 }
 }  // namespace

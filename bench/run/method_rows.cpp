@@ -129,11 +129,12 @@ void MethodRows::add_zero_rows(const MethodState& m, int frame, std::vector<Fram
 void MethodRows::whitted_image(const MethodState& m, const FrameInput& in, const RayTreeResults& res,
                                std::vector<FrameRow>& rows) const {
   const RgbImage img = tracer_.composite(in.tree, res);
-  if (scorer_) scorer_->score_image(rows, in.tree, res, img);
+  const SampledImages sampled = sampled_images(in.tree, res);
+  if (scorer_) scorer_->score_image(rows, in.tree, res, img, sampled);
   if (!in.write_images) return;
   images_.write(img, m.name, ImageKind::whitted, in.frame);
   for (const auto& [type, kind] : kSampledImages)
-    if (setup_.plan.runs(type)) images_.write(sampled_image(in.tree, res, type), m.name, kind, in.frame);
+    if (setup_.plan.runs(type)) images_.write(sampled.of(type), m.name, kind, in.frame);
   if (!truth_) return;
   const TruthFrame& truth = truth_->truth();
   images_.write(side_by_side(img, truth.image), m.name, ImageKind::vs_groundtruth, in.frame);

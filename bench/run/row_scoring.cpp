@@ -4,7 +4,6 @@
 #include "evaluation/frame_accuracy.hpp"
 #include "evaluation/metrics.hpp"
 #include "renderer/core/ray_type.hpp"
-#include "renderer/whitted/sampled_sets.hpp"
 
 #include <algorithm>
 
@@ -89,7 +88,7 @@ void RowScorer::score_sampled(FrameRow& row, const RayTree& tree, std::span<cons
 }
 
 void RowScorer::score_image(std::vector<FrameRow>& rows, const RayTree& tree, const RayTreeResults& res,
-                            const RgbImage& image) const {
+                            const RgbImage& image, const SampledImages& sampled) const {
   const TruthFrame& truth = truth_.truth();
   // A row's rmse / psnr_db: the image with the method's answers for that ray type (every bounce)
   // and truth's for every other set, against truth's: the error its own rays cause.
@@ -97,7 +96,7 @@ void RowScorer::score_image(std::vector<FrameRow>& rows, const RayTree& tree, co
   for (const auto& r : rows) {
     if (r.clock == "none" || by_type.contains(r.ray_type)) continue;
     if (const std::optional<RayType> type = ray_type_from_name(r.ray_type); type && is_sampled(*type)) {
-      by_type[r.ray_type] = rmse(sampled_image(tree, res, *type), *type == RayType::ao ? truth.ao : truth.diffuse);
+      by_type[r.ray_type] = rmse(sampled.of(*type), truth.sampled.of(*type));
       continue;
     }
     RayTreeResults mixed = truth.res;
@@ -119,8 +118,7 @@ void RowScorer::score_image(std::vector<FrameRow>& rows, const RayTree& tree, co
     }
     const std::optional<RayType> type = ray_type_from_name(r.ray_type);
     if (type && is_sampled(*type) && r.clock != "none")
-      r.psnr_ref_db = psnr_against_reference(sampled_image(tree, res, *type),
-                                             *type == RayType::ao ? reference.ao : reference.diffuse);
+      r.psnr_ref_db = psnr_against_reference(sampled.of(*type), reference.sampled.of(*type));
     else
       r.psnr_ref_db = ref;
   }

@@ -34,9 +34,10 @@ class RowScorer {
   // Every row of the method (`image`: its Whitted image from `res`): rmse / psnr_db of the image
   // with its answers for the row's ray type and truth's for the rest, against truth's;
   // psnr_ref_db of `image` against the reference's. An ao or diffuse row instead: its AO or
-  // diffuse-hit image (renderer/whitted/sampled_sets.hpp) against truth's and the reference's.
-  void score_image(std::vector<FrameRow>& rows, const RayTree& tree, const RayTreeResults& res,
-                   const RgbImage& image) const;
+  // diffuse-hit image of `sampled` (renderer/whitted/sampled_sets.hpp, from `res`) against truth's
+  // and the reference's.
+  void score_image(std::vector<FrameRow>& rows, const RayTree& tree, const RayTreeResults& res, const RgbImage& image,
+                   const SampledImages& sampled) const;
   // The frame row of `frame` (its last frame `image`, of the frame whose primary rays are `tree`'s):
   // against truth's direct light and lit decisions, and the reference's.
   void score_frame(FrameRow& row, const FrameRenderer& frame, const RgbImage& image, const RayTree& tree) const;

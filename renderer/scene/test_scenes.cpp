@@ -163,6 +163,13 @@ Scene make_arcade_hall() {
 
 glm::vec3 hall_light() { return {40.f, 11.f, 0.5f}; }
 
+CameraPose soup_camera_pose() {
+  CameraPose pose;
+  pose.position = {0.5f, 0.5f, 2.2f};
+  pose.fov_y_deg = 45.f;
+  return pose;
+}
+
 CameraPose hall_camera_pose() {
   CameraPose pose;
   pose.position = {1.f, 3.f, 0.7f};

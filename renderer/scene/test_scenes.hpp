@@ -20,6 +20,8 @@ Scene make_grid_scene(int n);
 // round(degenerate_fraction * triangles) of them, spread evenly, have exactly zero area in single
 // precision: alternately a repeated corner and three collinear corners. Face normals.
 Scene make_random_soup(std::size_t triangles, std::uint32_t seed, float degenerate_fraction = 0.f);
+// A view of the soup's unit cube from in front (+z), looking down -z at its middle, 45 degrees.
+CameraPose soup_camera_pose();
 
 // A closed axis-aligned room [-size/2, size/2]^3 (6 walls of 2 triangles, inward normals, one
 // material each) around one floating axis-aligned box (12 triangles, outward): axis-parallel rays

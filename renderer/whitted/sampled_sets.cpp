@@ -83,4 +83,8 @@ RgbImage sampled_image(const RayTree& tree, const RayTreeResults& results, RayTy
   return type == RayType::ao ? ao_image(rays, occluded) : diffuse_hit_image(rays, hits);
 }
 
+SampledImages sampled_images(const RayTree& tree, const RayTreeResults& results) {
+  return {sampled_image(tree, results, RayType::ao), sampled_image(tree, results, RayType::diffuse)};
+}
+
 }  // namespace oqbench

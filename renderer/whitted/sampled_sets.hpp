@@ -32,4 +32,11 @@ void trace_sampled_sets(RayCaster& caster, const PinholeCamera& camera, const Ra
 // of that type (renderer/core/sampled_images.hpp); an empty image when the tree has none.
 RgbImage sampled_image(const RayTree& tree, const RayTreeResults& results, RayType type);
 
+// Both images of one method's (or truth's) answers on a tree, made once and read by type.
+struct SampledImages {
+  RgbImage ao, diffuse;
+  const RgbImage& of(RayType type) const { return type == RayType::ao ? ao : diffuse; }
+};
+SampledImages sampled_images(const RayTree& tree, const RayTreeResults& results);
+
 }  // namespace oqbench

@@ -5,7 +5,6 @@
 // on Sibenik where ../shared is there.
 #include "oq_test_support.hpp"
 #include "renderer/core/sampled_rays.hpp"
-#include "renderer/scene/obj_loader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -55,6 +54,15 @@ SampledCast cast_samples(OqMethod& oq, RayCaster& truth, const Scene& scene, con
   return out;
 }
 
+// One frame of cast_samples by a new OQ method of `params` and truth, both built on `scene`.
+SampledCast cast_on(const Scene& scene, const PinholeCamera& cam, const OqParams& params, const SampleSpec& spec,
+                    int samples, float radius) {
+  auto truth = test::truth_for(scene);
+  OqMethod oq(params);
+  oq.build(scene);
+  return cast_samples(oq, *truth, scene, cam, spec, samples, radius, 1);
+}
+
 TEST(OqSampledRays, EverySampleIsItsOwnSetKeptAcrossFramesAndAgreesWithTruth) {
   const Scene hall = make_arcade_hall();
   const PinholeCamera cam(hall_camera_pose(), 64, 48);
@@ -82,13 +90,9 @@ TEST(OqSampledRays, EverySampleIsItsOwnSetKeptAcrossFramesAndAgreesWithTruth) {
 TEST(OqSampledRays, WithoutTheRotationAPatchsRaysAreParallelAndNeedFewerQueries) {
   const Scene hall = make_arcade_hall();
   const PinholeCamera cam(hall_camera_pose(), 64, 48);
-  auto truth = test::truth_for(hall);
   const float radius = 0.25f * hall.bounds().diagonal();
-  OqMethod rotated(test::test_params()), fixed(test::test_params());
-  rotated.build(hall);
-  fixed.build(hall);
-  const SampledCast r = cast_samples(rotated, *truth, hall, cam, SampleSpec{1, true}, 4, radius, 1);
-  const SampledCast f = cast_samples(fixed, *truth, hall, cam, SampleSpec{1, false}, 4, radius, 1);
+  const SampledCast r = cast_on(hall, cam, test::test_params(), SampleSpec{1, true}, 4, radius);
+  const SampledCast f = cast_on(hall, cam, test::test_params(), SampleSpec{1, false}, 4, radius);
   EXPECT_GE(f.worst_ao, 0.9999);
   EXPECT_GE(f.worst_diffuse, 0.9999);
   // Measured 8,724 against the rotated rays' 15,363 (0.57): the same agreement for fewer queries.
@@ -97,14 +101,8 @@ TEST(OqSampledRays, WithoutTheRotationAPatchsRaysAreParallelAndNeedFewerQueries)
 
 TEST(OqSampledRays, DegenerateTrianglesAndGrazingHitsCastNothingWrong) {
   const Scene soup = make_random_soup(3000, 5, 0.2f);  // a fifth of the triangles degenerate
-  CameraPose pose;
-  pose.position = {0.5f, 0.5f, 2.2f};
-  pose.fov_y_deg = 45.f;
-  const PinholeCamera cam(pose, 64, 48);
-  auto truth = test::truth_for(soup);
-  OqMethod oq(test::small_params());
-  oq.build(soup);
-  const SampledCast c = cast_samples(oq, *truth, soup, cam, SampleSpec{3, true}, 3, 0.3f, 1);
+  const SampledCast c =
+      cast_on(soup, PinholeCamera(soup_camera_pose(), 64, 48), test::small_params(), SampleSpec{3, true}, 3, 0.3f);
   // Measured 1.000000 for both (7,308 active rays: misses and degenerate hits cast none).
   EXPECT_GE(c.worst_ao, 0.9999);
   EXPECT_GE(c.worst_diffuse, 0.9999);
@@ -113,17 +111,9 @@ TEST(OqSampledRays, DegenerateTrianglesAndGrazingHitsCastNothingWrong) {
 
 TEST(OqSampledRays, SibenikAgreesWithTruth) {
   OQ_REQUIRE_FILE(test::shared_scenes_dir() / "sibenik" / "sibenik.obj");
-  const Scene scene = load_obj(test::shared_scenes_dir() / "sibenik" / "sibenik.obj");
-  CameraPose pose;  // inside the nave, looking down it towards the altar
-  pose.position = {-18.f, -10.f, 0.f};
-  pose.forward = {1.f, 0.1f, 0.f};
-  pose.fov_y_deg = 60.f;
-  const PinholeCamera cam(pose, 96, 72);
-  auto truth = test::truth_for(scene);
-  OqMethod oq(test::test_params());
-  oq.build(scene);
   // The framework's radius for Sibenik: 5 units.
-  const SampledCast c = cast_samples(oq, *truth, scene, cam, SampleSpec{}, 2, 5.f, 1);
+  const SampledCast c =
+      cast_on(test::sibenik(), test::sibenik_nave_camera(96, 72), test::test_params(), SampleSpec{}, 2, 5.f);
   // Measured 1.000000 for both (27,624 active rays).
   EXPECT_GE(c.worst_ao, 0.9999);
   EXPECT_GE(c.worst_diffuse, 0.9999);

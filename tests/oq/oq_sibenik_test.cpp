@@ -1,6 +1,5 @@
 // The OQ method on a real scene at a small resolution: Sibenik (skipped when ../shared is absent).
 #include "oq_test_support.hpp"
-#include "renderer/scene/obj_loader.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -8,25 +7,11 @@
 namespace oqbench::oq {
 namespace {
 
-const Scene& sibenik() {
-  static const Scene scene = load_obj(test::shared_scenes_dir() / "sibenik" / "sibenik.obj");
-  return scene;
-}
-
-// Inside the nave, looking down it towards the altar.
-PinholeCamera nave_camera(int w, int h) {
-  CameraPose pose;
-  pose.position = {-18.f, -10.f, 0.f};
-  pose.forward = {1.f, 0.1f, 0.f};
-  pose.fov_y_deg = 60.f;
-  return PinholeCamera(pose, w, h);
-}
-
 TEST(OqSibenik, PrimaryAndShadowRaysAgreeWithTruth) {
   OQ_REQUIRE_FILE(test::shared_scenes_dir() / "sibenik" / "sibenik.obj");
-  const Scene& scene = sibenik();
+  const Scene& scene = test::sibenik();
   const int w = 128, h = 96;
-  const PinholeCamera cam = nave_camera(w, h);
+  const PinholeCamera cam = test::sibenik_nave_camera(w, h);
   auto truth = test::truth_for(scene);
   std::vector<Hit> expected(std::size_t(w) * h), got(expected.size());
   FrameStats ts;

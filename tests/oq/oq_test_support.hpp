@@ -4,6 +4,7 @@
 #include "reference/reference_casters.hpp"
 #include "renderer/core/secondary_rays.hpp"
 #include "renderer/oq/oq_method.hpp"
+#include "renderer/scene/obj_loader.hpp"
 #include "renderer/scene/test_scenes.hpp"
 #include "renderer/whitted/direct_shading.hpp"
 #include "test_support.hpp"
@@ -63,6 +64,20 @@ inline Agreement compare_occlusion(const RayImage& rays, std::span<const std::ui
     g.agree += a[i] == b[i];
   }
   return g;
+}
+
+// Sibenik from ../shared/scenes, loaded once per test binary (check OQ_REQUIRE_FILE first), and
+// a view inside its nave, looking down it towards the altar.
+inline const Scene& sibenik() {
+  static const Scene scene = load_obj(shared_scenes_dir() / "sibenik" / "sibenik.obj");
+  return scene;
+}
+inline PinholeCamera sibenik_nave_camera(int w, int h) {
+  CameraPose pose;
+  pose.position = {-18.f, -10.f, 0.f};
+  pose.forward = {1.f, 0.1f, 0.f};
+  pose.fov_y_deg = 60.f;
+  return PinholeCamera(pose, w, h);
 }
 
 // Small leaves and patches, and a debug context: a GL error aborts in the call that caused it.

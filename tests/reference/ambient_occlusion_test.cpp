@@ -113,10 +113,7 @@ TEST(AmbientOcclusion, GrazingHitsOfAnOpenPlaneSeeEverything) {
 
 TEST(AmbientOcclusion, RaysFromPrimaryHitsAreTheSameForEveryMethodAndSkipMissesAndDegenerates) {
   const Scene soup = make_random_soup(3000, 5, 0.2f);  // a fifth of the triangles degenerate
-  CameraPose pose;
-  pose.position = {0.5f, 0.5f, 2.2f};
-  pose.fov_y_deg = 45.f;
-  const PinholeCamera cam(pose, 96, 72);
+  const PinholeCamera cam(soup_camera_pose(), 96, 72);
   auto truth = test::built("truth", soup);
   auto embree = test::built("embree-packet16", soup);
   const std::vector<Hit> hits = test::trace_primary(*truth, cam);
