@@ -23,7 +23,7 @@ import json
 import pathlib
 
 from .common import ROOT, agreement, markdown_table
-from .thesis_common import (embree_label, first_run_json, hardware, latex_table, read_sweep_csv, scene_missing,
+from .thesis_common import (cell, embree_label, first_run_json, hardware, latex_table, read_sweep_csv, scene_missing,
                             short_hardware, slug)
 
 PUBLISHED = pathlib.Path(__file__).resolve().parent / "data" / "aila-laine-published.csv"
@@ -115,10 +115,6 @@ def table_rows(args, al_scenes: list[dict]) -> list[dict]:
     return out
 
 
-def fmt(v, spec: str) -> str:
-    return "" if v is None or v == "" else format(v, spec)
-
-
 def write(args, rows: list[dict]) -> list[pathlib.Path]:
     head = ["Scene", "Method", "Hardware", "Resolution", "Samples", "Primary", "AO", "Diffuse"]
     body = []
@@ -127,7 +123,7 @@ def write(args, rows: list[dict]) -> list[pathlib.Path]:
             body.append([r["scene"], f"missing: {r['note']}", "", "", "", "", "", ""])
             continue
         body.append([r["scene"], r["method"], short_hardware(r["hardware"]), r["resolution"], str(r.get("samples") or ""),
-                     *(fmt(r.get(f"{t}_mrays_s"), ".4g") for t in RAY_TYPES)])
+                     *(cell(r.get(f"{t}_mrays_s"), ".4g") for t in RAY_TYPES)])
     measured = [r for r in rows if r["status"] == "measured"]
     samples = sorted({r.get("samples") for r in measured if r.get("samples")})
     text = ("Table A-L: MRays/s of primary, AO and diffuse rays at Aila and Laine's five views "

@@ -38,7 +38,7 @@ from . import aila_laine
 from .common import (ROOT, agreement, check_oqbench, default_oqbench, markdown_table, oqtools_command, pyplot, require,
                      run_command)
 from .runs import point_is_complete
-from .thesis_common import (ThesisError, embree_device, embree_label, first_run_json, hardware, latex_escape,
+from .thesis_common import (ThesisError, cell, embree_device, embree_label, first_run_json, hardware, latex_escape,
                             latex_table, point_run_json, read_sweep_csv, scene_missing, short_hardware, slug)
 
 THESIS_RESULTS = ROOT.parent / "shared" / "docs" / "thesis-results.csv"
@@ -226,12 +226,6 @@ def measured(r: dict) -> dict:
 CSV_FIELDS = ["scene", "triangles", "method", "hardware", "configuration", "status", "resolution", "frames",
               "pixels", "active_rays", "time_ms", "mrays_pixels", "mrays_active", "agreement", "note",
               "embree_isa", "embree_packets"]
-
-
-def cell(v, spec: str = "") -> str:
-    if v is None or v == "":
-        return ""
-    return format(v, spec) if spec and isinstance(v, (int, float)) else str(v)
 
 
 def display(rows: list[dict], ray_type: str) -> tuple[list[str], list[list[str]]]:

@@ -109,6 +109,13 @@ def short_hardware(text: str) -> str:
     return f"{head} ({year})"
 
 
+# A table cell: empty for a missing value, a number in `spec`, anything else as text.
+def cell(v, spec: str = "") -> str:
+    if v is None or v == "":
+        return ""
+    return format(v, spec) if spec and isinstance(v, (int, float)) else str(v)
+
+
 LATEX_SPECIAL = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "#": r"\#", "_": r"\_", "$": r"\$",
                  "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\^{}"}
 
