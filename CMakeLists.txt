@@ -95,12 +95,16 @@ oq_library(oq_whitted renderer/whitted
   PRIVATE TBB::tbb)
 # renderer/gl: headless contexts (EGL surfaceless / EGL device / OSMesa), loader, shader programs
 oq_library(oq_gl renderer/gl
-  PUBLIC oq_core oq_glad
+  PUBLIC oq_core oq_glad oq_shaders
   PRIVATE PkgConfig::OSMESA ${CMAKE_DL_LIBS})
 # renderer/oq: the OQ method (OqMethod, its ray sets) and its subfolders: pairing/ (ScreenPatchHierarchy,
 # QueryPairHierarchy, the four steps), passes/ (the GL pair passes), frame/ (the frame path)
 oq_library(oq_method renderer/oq RECURSE
   PUBLIC oq_core oq_bvh oq_shading oq_gl oq_shaders)
+# reference/gl_kernels: Aila and Laine's while-while traversal kernels in GLSL compute, on the GL
+# device the OQ method runs on
+oq_library(oq_gl_kernels reference/gl_kernels
+  PUBLIC oq_core oq_bvh oq_gl)
 # reference: Embree tracers, the bare Embree loop's kernel and the ground truth
 oq_library(oq_reference reference
   PUBLIC oq_core oq_bvh
@@ -113,7 +117,7 @@ oq_library(oq_evaluation evaluation
 # bench: configuration, run plan, frame loop, CSV/JSON output (everything but main())
 oq_library(oq_bench bench
   EXCLUDE bench/main.cpp
-  PUBLIC oq_core oq_scene oq_camera oq_shading oq_plan oq_whitted oq_reference oq_method oq_evaluation
+  PUBLIC oq_core oq_scene oq_camera oq_shading oq_plan oq_whitted oq_reference oq_gl_kernels oq_method oq_evaluation
          tomlplusplus::tomlplusplus
   PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json)
 # bench/run: the run's parts (set-up, frame loop, ground truth, scoring, output), in oq_bench too

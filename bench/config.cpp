@@ -218,6 +218,8 @@ void read_reference(ConfigTable& root, ReferenceOptions& r) {
   r.truth_bvh.max_leaf_triangles =
       int(t->get_int("truth_max_leaf_triangles", r.truth_bvh.max_leaf_triangles, 1, 1 << 20));
   r.embree_isa = t->get_choice("embree_isa", r.embree_isa, embree_isa_names());
+  r.gl_max_leaf_triangles = int(t->get_int("gl_max_leaf_triangles", r.gl_max_leaf_triangles, 0, 1 << 20));
+  r.gl_count_work = t->get_bool("gl_count_work", r.gl_count_work);
   t->finish();
   if (!cpu_supports_embree_isa(r.embree_isa))
     t->fail("embree_isa", fmt::format("this CPU does not run Embree's '{}' kernels (it runs up to '{}')", r.embree_isa,

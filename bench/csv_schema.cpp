@@ -122,7 +122,7 @@ void append_stats_columns(std::vector<CsvColumn>& c) {
 const std::vector<std::string>& pass_names() {
   static const std::vector<std::string> names = {"gbuffer",   "shading",        "ray_init", "upload",
                                                  "merge",     "render_visible", "query",    "render_new",
-                                                 "composite", "query_wait",     "readback"};
+                                                 "composite", "query_wait",     "readback", "traverse"};
   return names;
 }
 

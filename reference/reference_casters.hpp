@@ -22,6 +22,11 @@ struct ReferenceOptions {
   std::string embree_isa = "auto";
   // The ground truth's BVH.
   BvhBuildParams truth_bvh;
+  // The GL traversal kernels (reference/gl_kernels, made by bench/method_registry): their BVH's
+  // leaf size (0: the OQ method's [oq] max_leaf_triangles) and whether they count their box and
+  // triangle tests.
+  int gl_max_leaf_triangles = 0;
+  bool gl_count_work = true;
 };
 
 // Throws InputError "unknown reference method 'x' (known: ...)" for an unknown name.

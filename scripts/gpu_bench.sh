@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The one prepared benchmark for a machine with an NVIDIA GPU: the Sibenik and Conference primary
-# and shadow benchmarks (thesis protocol: 1024x768, 50 frames of one view) for oq, embree-packet16
-# and truth, through NVIDIA's EGL (gl.backend = "egl-device", the first hardware device); then
-# Aila and Laine's AO and diffuse rays of the same views (--samples a pixel each, default 8; 0
-# leaves them out; at most 10 frames), as <scene>-sampled.
+# and shadow benchmarks (thesis protocol: 1024x768, 50 frames of one view) for oq, Aila and Laine's
+# while-while and speculative while-while kernels as GLSL compute shaders (gl-while-while,
+# gl-speculative-while-while: on the OQ method's GL device and clock, so their ratio to it is the
+# thesis's kind), embree-packet16 and truth, through NVIDIA's EGL (gl.backend = "egl-device", the
+# first hardware device); then Aila and Laine's AO and diffuse rays of the same views (--samples a
+# pixel each, default 8; 0 leaves them out; at most 10 frames) for the same methods, as <scene>-sampled.
 #
 #   scripts/gpu_bench.sh --bundle          here: build, then copy the shared libraries oqbench needs
 #                                          (what ldd lists, but the C library and the GL vendor-neutral
@@ -19,7 +21,10 @@
 # Writes $OUT/<scene>/{frames.csv,run.json}, $OUT/<scene>-sampled/..., $OUT/summary.md (oqtools summarize) and $OUT/gpu.txt
 # (nvidia-smi, the EGL vendor, the GL renderer). Each scene's primary and shadow run is limited to
 # $OQBENCH_SCENE_TIMEOUT seconds (default 200), its AO and diffuse run to $OQBENCH_SAMPLED_TIMEOUT
-# (default 60), so the whole script fits in 9 minutes (one device call is at most 10).
+# (default 60), so the whole script fits in 9 minutes (one device call is at most 10); a run stopped
+# there keeps its frames. On a GPU the two GL kernels should take a few ms a frame, little of those
+# limits (Aila and Laine's CUDA kernels took 3-9 ms at 1024x768 on a GTX 470); on llvmpipe
+# (--allow-software) each takes about as long as the OQ method.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 die() { echo "gpu_bench.sh: error: $*" >&2; exit 2; }
@@ -83,6 +88,8 @@ elif [[ "$software" -eq 0 ]]; then
   die "no NVIDIA EGL library (libEGL_nvidia.so.0) on this machine; --allow-software runs on whatever GL there is"
 fi
 
+# One run casts every method on the same rays: the GL kernels beside the OQ method on its device.
+methods='["oq","gl-while-while","gl-speculative-while-while","embree-packet16","truth"]'
 scene_args=()
 if [[ -n "$scenes" ]]; then scene_args=(--scenes "$scenes")
 elif [[ -z "${OQBENCH_SCENES:-}" && -d shared/scenes ]]; then scene_args=(--scenes shared/scenes)
@@ -103,14 +110,14 @@ for config in "${configs[@]}"; do
   rm -rf "${out:?}/$name"
   echo "gpu_bench.sh: $name ..."
   timeout "${OQBENCH_SCENE_TIMEOUT:-200}" "$bin" run "$config" --out "$out/$name" --no-progress "${scene_args[@]}" \
-    --set 'run.methods=["oq","embree-packet16","truth"]' --set 'run.ray_types=["primary","shadow"]' \
+    --set "run.methods=$methods" --set 'run.ray_types=["primary","shadow"]' \
     "${gl_sets[@]}" "${protocol[@]}" || echo "gpu_bench.sh: $name stopped with exit $? (frames done are kept)" >&2
   [[ -f "$out/$name/frames.csv" ]] && runs+=("$out/$name")
   [[ "$samples" -gt 0 ]] || continue
   echo "gpu_bench.sh: $name AO and diffuse rays, $samples samples ..."
   rm -rf "${out:?}/$name-sampled"
   timeout "${OQBENCH_SAMPLED_TIMEOUT:-60}" "$bin" run "$config" --out "$out/$name-sampled" --no-progress \
-    "${scene_args[@]}" --set 'run.methods=["oq","embree-packet16","truth"]' --set 'run.ray_types=["ao","diffuse"]' \
+    "${scene_args[@]}" --set "run.methods=$methods" --set 'run.ray_types=["ao","diffuse"]' \
     --set "render.ao_samples=$samples" --set "render.diffuse_samples=$samples" "${gl_sets[@]}" "${protocol[@]}" \
     --set "camera.frames=$((frames < 10 ? frames : 10))" \
     || echo "gpu_bench.sh: $name-sampled stopped with exit $? (frames done are kept)" >&2

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test executable per area (tests/<area>/*.cpp -> test_<area>), so that a broken area
 # does not hide the others.
-set(OQ_TEST_AREAS core scene camera shading bvh reference gl whitted oq evaluation bench)
+set(OQ_TEST_AREAS core scene camera shading bvh reference gl gl_kernels whitted oq evaluation bench)
 # Each area links its own library and what its tests use beside it (a BVH test needs no GL, Embree
 # or OIIO); only the bench's own tests link the bench. The Whitted and OQ tests compare with truth
 # (oq_reference) through the evaluation's metrics; the Whitted tests also cast with the OQ method.
@@ -16,6 +16,8 @@ set(OQ_TEST_LIBS_gl oq_gl)
 set(OQ_TEST_LIBS_whitted oq_whitted oq_reference oq_evaluation oq_method oq_scene)
 set(OQ_TEST_LIBS_oq oq_method oq_reference oq_evaluation oq_whitted oq_scene)
 set(OQ_TEST_LIBS_evaluation oq_evaluation)
+# The GL kernels' tests share the OQ tests' helpers (tests/oq/oq_test_support.hpp) against truth.
+set(OQ_TEST_LIBS_gl_kernels oq_gl_kernels oq_method oq_reference oq_evaluation oq_whitted oq_scene)
 set(OQ_TEST_LIBS_bench oq_bench)
 foreach(area IN LISTS OQ_TEST_AREAS)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)

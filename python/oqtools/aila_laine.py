@@ -3,9 +3,11 @@ Sibenik and Conference at Aila and Laine's benchmark views, beside the figures t
 
 Runs (through oqtools sweep, so that a rerun skips what is complete) DIR/sweeps/<scene>-aila-laine:
 the scene's configs/*-aila-laine.toml (1024x768, their five views, AO radius 5 of their units),
-every method of METHODS in one run on the same rays, ray types primary, ao and diffuse, one frame
-per view (5 frames, or --frames when it is more), --al-samples AO and diffuse samples a pixel
-(default FRAMEWORK_SAMPLES, the framework's 32). Writes DIR/table-aila-laine.{tex,md,csv}.
+every method of METHODS in one run on the same rays (the OQ method, the Embree tracers, Aila and
+Laine's while-while and speculative while-while kernels as GLSL compute shaders on the OQ method's GL
+device, truth), ray types primary, ao and diffuse, one frame per view (5 frames, or --frames when it
+is more), --al-samples AO and diffuse samples a pixel (default FRAMEWORK_SAMPLES, the framework's 32).
+Writes DIR/table-aila-laine.{tex,md,csv}.
 
 The published figures (data/aila-laine-published.csv) are the framework's own results.txt,
 "Published results, in millions of rays per second" (Fast GPU Ray Traversal 1.4, NVIDIA
@@ -23,16 +25,16 @@ import json
 import pathlib
 
 from .common import ROOT, agreement, markdown_table
-from .thesis_common import (cell, embree_label, first_run_json, hardware, latex_table, read_sweep_csv, scene_missing,
-                            short_hardware, slug)
+from .thesis_common import (GL_KERNEL_LABELS, cell, embree_label, first_run_json, hardware, latex_table,
+                            read_sweep_csv, scene_missing, short_hardware, slug)
 
 PUBLISHED = pathlib.Path(__file__).resolve().parent / "data" / "aila-laine-published.csv"
 SCENES = [("Sibenik", "configs/sibenik-aila-laine.toml"), ("Conference", "configs/conference-aila-laine.toml")]
-METHODS = ["oq", "embree-single", "embree-packet4", "embree-packet8", "embree-packet16", "truth"]
+METHODS = ["oq", "embree-single", "embree-packet4", "embree-packet8", "embree-packet16", *GL_KERNEL_LABELS, "truth"]
 RAY_TYPES = ("primary", "ao", "diffuse")
 VIEWS = 5
 FRAMEWORK_SAMPLES = 32  # their secondary rays per primary hit
-LABELS = {"oq": "OQ method (this build)", "truth": "truth (double-precision single rays)"}
+LABELS = {"oq": "OQ method (this build)", "truth": "truth (double-precision single rays)", **GL_KERNEL_LABELS}
 CSV_FIELDS = ["scene", "method", "hardware", "status", "resolution", "frames", "samples", "primary_mrays_s",
               "ao_mrays_s", "diffuse_mrays_s", "primary_agreement", "ao_agreement", "diffuse_agreement",
               "ao_queries_per_ray", "diffuse_queries_per_ray", "primary_queries_per_ray", "note"]
@@ -84,8 +86,9 @@ def measured_rows(args, s: dict) -> list[dict]:
         if not any(by_type.values()):
             continue
         any_row = next(r for r in by_type.values() if r)
+        on_gl = m == "oq" or m in GL_KERNEL_LABELS  # hardware: the GL renderer and the CPU
         row = {"scene": s["name"], "status": "measured",
-               "method": LABELS.get(m) or embree_label(meta, m), "hardware": hardware(meta, m == "oq"),
+               "method": LABELS.get(m) or embree_label(meta, m), "hardware": hardware(meta, on_gl),
                "resolution": f"{any_row['width']}x{any_row['height']}", "frames": any_row["frames"],
                "samples": (plan.get("ao") or {}).get("samples")}
         for t, r in by_type.items():
@@ -115,6 +118,14 @@ def table_rows(args, al_scenes: list[dict]) -> list[dict]:
     return out
 
 
+def kernels_note(measured: list[dict]) -> str:
+    """The caption's word on the GL kernels' rows, where there are any (runs before them have none)."""
+    if not any(r["method"] in GL_KERNEL_LABELS.values() for r in measured):
+        return ""
+    return ("; the GLSL compute rows are Aila and Laine's while-while and speculative while-while kernels in "
+            "this build, on the OQ method's GL device and clock")
+
+
 def write(args, rows: list[dict]) -> list[pathlib.Path]:
     head = ["Scene", "Method", "Hardware", "Resolution", "Samples", "Primary", "AO", "Diffuse"]
     body = []
@@ -129,7 +140,8 @@ def write(args, rows: list[dict]) -> list[pathlib.Path]:
     text = ("Table A-L: MRays/s of primary, AO and diffuse rays at Aila and Laine's five views "
             f"(the mean over {frames(args)} frames, one view each; "
             f"{', '.join(map(str, samples)) or 'no'} AO and diffuse samples a pixel here, their 32); "
-            "each method of this build casts the same rays, a sampled type's rays summed over its samples. "
+            "each method of this build casts the same rays, a sampled type's rays summed over its samples"
+            f"{kernels_note(measured)}. "
             "Published: their framework's results.txt (HPG 2009, GTX 285; NVR-2012-02, GTX 480 and GTX 680), "
             "on their GPUs, with their secondary rays sorted in Morton order")
     stem = args.out / "table-aila-laine"

@@ -10,6 +10,9 @@ Runs (through oqtools sweep, so that a rerun skips what is complete and resumes 
                              criterion, primary and shadow rays (the thesis's Figures 6.2 and 6.4);
   DIR/sweeps/<scene>-embree  each Embree 3 tracer on the same rays (where Aila & Laine's kernels
                              stood in Table 6.1);
+  DIR/sweeps/<scene>-gl      Aila & Laine's while-while and speculative while-while kernels as GLSL
+                             compute shaders on the same rays and the OQ method's GL device (beside
+                             their published CUDA rows);
   DIR/images/<figure>-<variant>  one-frame runs with images, for Figures 6.1, 6.3, 6.5 and 6.6;
 and writes into DIR:
   table-6-1.{tex,md,csv}, table-6-2.{tex,md,csv}, figure-6-2.{pdf,png}, figure-6-4.{pdf,png},
@@ -35,11 +38,12 @@ import subprocess
 import sys
 
 from . import aila_laine
-from .common import (ROOT, agreement, check_oqbench, default_oqbench, markdown_table, oqtools_command, pyplot, require,
-                     run_command)
+from .common import (ROOT, agreement, check_oqbench, default_oqbench, markdown_table, obj, oqtools_command, pyplot,
+                     require, run_command)
 from .runs import point_is_complete
-from .thesis_common import (ThesisError, cell, embree_device, embree_label, first_run_json, hardware, latex_escape,
-                            latex_table, point_run_json, read_sweep_csv, scene_missing, short_hardware, slug)
+from .thesis_common import (GL_KERNEL_LABELS, ThesisError, cell, embree_device, embree_label, first_run_json, hardware,
+                            latex_escape, latex_table, point_run_json, read_sweep_csv, scene_missing, short_hardware,
+                            slug)
 
 THESIS_RESULTS = ROOT.parent / "shared" / "docs" / "thesis-results.csv"
 THESIS_YEAR = 2014
@@ -51,6 +55,8 @@ QUICK_GRID = {"leaf": ["8", "32"], "depth": ["3", "4"], "split": ["first_sph", "
 QUICK_FRAMES, QUICK_RESOLUTION = 3, (128, 96)
 QUICK_AL_SAMPLES = 2  # AO and diffuse samples of the Aila-Laine table's runs with --quick
 EMBREE_METHODS = ["embree-single", "embree-packet4", "embree-packet8", "embree-packet16"]
+GL_METHODS = list(GL_KERNEL_LABELS)  # Aila & Laine's kernels on the OQ method's GL device
+OQ_LABEL = "OQ method (this build)"
 SPLIT_LABELS = {"first_sph": "FirstSPH", "relative_area": "RelativeArea"}
 # Image figures: candidates in order (the first whose scene is there is used; the embedded default
 # room, which has a mirror and glass, is the last resort) and the variants shown side by side.
@@ -129,6 +135,11 @@ def oq_grid(args) -> list[str]:
             f"oq.split={','.join(args.splits)}"]
 
 
+def method_grid(methods: list[str]) -> list[str]:
+    """A sweep grid of one point per method (each method measured in a process of its own)."""
+    return ["run.methods=" + ",".join(f'["{m}"]' for m in methods)]
+
+
 def run_sweeps(args, scenes: list[dict]) -> None:
     for s in scenes:
         if s["missing"] or args.no_run:
@@ -136,8 +147,10 @@ def run_sweeps(args, scenes: list[dict]) -> None:
         base = args.out / "sweeps"
         run_sweep(args, s["config"], base / f"{slug(s['name'])}-oq", oq_grid(args),
                   ['run.methods=["oq"]', 'run.ray_types=["primary","shadow"]'])
-        methods = ",".join(f'["{m}"]' for m in EMBREE_METHODS)
-        run_sweep(args, s["config"], base / f"{slug(s['name'])}-embree", [f"run.methods={methods}"],
+        run_sweep(args, s["config"], base / f"{slug(s['name'])}-embree", method_grid(EMBREE_METHODS),
+                  ['run.ray_types=["primary","shadow"]'])
+        # The config's [gl] settings as the OQ method's sweep: the same device and clock.
+        run_sweep(args, s["config"], base / f"{slug(s['name'])}-gl", method_grid(GL_METHODS),
                   ['run.ray_types=["primary","shadow"]'])
 
 
@@ -175,7 +188,8 @@ def published_label(method: str) -> str:
 
 def table_rows(args, scenes: list[dict], ray_type: str) -> list[dict]:
     """The rows of Table 6.1 (primary) or 6.2 (shadow): per scene ours (OQ best point, the Embree
-    tracers) and the thesis's published figures."""
+    tracers), the thesis's published figures, and the GL kernels beside the published CUDA kernels
+    (before the first; after ours where the table has none)."""
     thesis_rows = [r for r in published(args.thesis_results) if r["rays"] == ray_type]
     out = []
     for s in scenes:
@@ -187,31 +201,67 @@ def table_rows(args, scenes: list[dict], ray_type: str) -> list[dict]:
         meta = first_run_json(oq_dir) if oq_rows else {}
         triangles = (meta.get("scene") or {}).get("triangles") or pub_triangles
         base = {"scene": name, "triangles": triangles, "thesis_triangles": pub_triangles}
+        kernels = []
         if s["missing"] or not oq_rows:
-            out.append({**base, "method": "OQ method (this build)", "status": "missing",
+            out.append({**base, "method": OQ_LABEL, "status": "missing",
                         "note": s["missing"] or f"no complete point in {oq_dir}"})
         else:
             b = best(oq_rows, ray_type)
-            out.append({**base, **measured(b), "method": "OQ method (this build)", "hardware": hardware(meta, True),
+            out.append({**base, **measured(b), "method": OQ_LABEL, "hardware": hardware(meta, True),
                         "configuration": configuration(b), "status": "measured"})
-            emb_dir = args.out / "sweeps" / f"{slug(name)}-embree"
-            emb_meta = first_run_json(emb_dir)
-            emb_rows = read_sweep_csv(emb_dir)
-            for m in EMBREE_METHODS:
-                r = next((r for r in emb_rows if r["method"] == m and r["ray_type"] == ray_type), None)
-                if r:
-                    point_meta = point_run_json(emb_dir, r) or emb_meta
-                    out.append({**base, **measured(r), "method": embree_label(point_meta, m),
-                                "hardware": hardware(point_meta, False), "configuration": "", "status": "measured",
-                                **embree_device(point_meta, m)})
-        for r in pub:
-            ms = float(r["time_ms"])
-            out.append({**base, "method": published_label(r["method"]), "hardware": f"{r['hardware']}, {THESIS_YEAR}",
-                        "configuration": (r["source_note"].removeprefix("best configuration: ")
-                                          if r["source_note"].startswith("best") else ""),
-                        "mrays_pixels": float(r["mrays_s"]), "time_ms": ms, "status": "published",
-                        "note": r["source_note"]})
+            out += embree_rows(args, name, base, ray_type)
+            kernels = gl_rows(args, name, base, ray_type)
+        pub_rows = [published_row(base, r) for r in pub]
+        at = next((i for i, r in enumerate(pub_rows) if r["published_kernel"]), 0)
+        out += pub_rows[:at] + kernels + pub_rows[at:]
     return out
+
+
+def embree_rows(args, name: str, base: dict, ray_type: str) -> list[dict]:
+    """The Embree tracers' rows from DIR/sweeps/<scene>-embree (a tracer without a row is left out)."""
+    emb_dir = args.out / "sweeps" / f"{slug(name)}-embree"
+    emb_meta = first_run_json(emb_dir)
+    emb_rows = read_sweep_csv(emb_dir)
+    out = []
+    for m in EMBREE_METHODS:
+        r = next((r for r in emb_rows if r["method"] == m and r["ray_type"] == ray_type), None)
+        if r:
+            point_meta = point_run_json(emb_dir, r) or emb_meta
+            out.append({**base, **measured(r), "method": embree_label(point_meta, m),
+                        "hardware": hardware(point_meta, False), "configuration": "", "status": "measured",
+                        **embree_device(point_meta, m)})
+    return out
+
+
+def gl_rows(args, name: str, base: dict, ray_type: str) -> list[dict]:
+    """The GL kernels' rows from DIR/sweeps/<scene>-gl, with the GL renderer as the OQ row's hardware
+    (a kernel without a row, or a folder written before the kernels, is left out, as for Embree)."""
+    gl_dir = args.out / "sweeps" / f"{slug(name)}-gl"
+    gl_meta = first_run_json(gl_dir)
+    gl_sweep = read_sweep_csv(gl_dir)
+    out = []
+    for m in GL_METHODS:
+        r = next((r for r in gl_sweep if r["method"] == m and r["ray_type"] == ray_type), None)
+        if r:
+            point_meta = point_run_json(gl_dir, r) or gl_meta
+            out.append({**base, **measured(r), "method": GL_KERNEL_LABELS[m], "hardware": hardware(point_meta, True),
+                        "configuration": kernel_configuration(point_meta, m), "status": "measured", "gl_kernel": m})
+    return out
+
+
+def kernel_configuration(meta: dict, method: str) -> str:
+    """A GL kernel's BVH leaf size ("16 tris/leaf"), from run.json."""
+    info = obj(obj(obj(meta.get("methods")).get(method)).get("build_info"))
+    leaf = info.get("bvh_max_leaf_triangles")
+    return f"{int(leaf)} tris/leaf" if isinstance(leaf, (int, float)) else ""
+
+
+def published_row(base: dict, r: dict) -> dict:
+    return {**base, "method": published_label(r["method"]), "hardware": f"{r['hardware']}, {THESIS_YEAR}",
+            "configuration": (r["source_note"].removeprefix("best configuration: ")
+                              if r["source_note"].startswith("best") else ""),
+            "mrays_pixels": float(r["mrays_s"]), "time_ms": float(r["time_ms"]), "status": "published",
+            "note": r["source_note"], "published_kernel": r["method"].startswith("AL09 ")}
 
 
 def measured(r: dict) -> dict:
@@ -220,7 +270,7 @@ def measured(r: dict) -> dict:
     return {"time_ms": ms, "frames": r["frames"], "resolution": f"{r['width']}x{r['height']}",
             "active_rays": r["rays_per_frame"], "pixels": pixels,
             "mrays_active": r["mrays_s"], "mrays_pixels": pixels / (ms * 1e3) if ms else None,
-            "agreement": agreement(r)}
+            "agreement": agreement(r), "clock": r.get("clock")}
 
 
 CSV_FIELDS = ["scene", "triangles", "method", "hardware", "configuration", "status", "resolution", "frames",
@@ -272,10 +322,53 @@ def caption(ray_type: str, args, rows: list[dict]) -> str:
                  "brackets) and cast each packet as narrower ones; they measure those, not a native width.")
     if ray_type == "primary":
         return ("Table 6.1: primary rays, one per pixel. " + rule +
-                " The Embree 3 tracers stand where the thesis had Aila and Laine's GPU kernels.")
+                " The Embree 3 tracers stand where the thesis had Aila and Laine's GPU kernels." +
+                kernel_sentence(rows))
     return ("Table 6.2: hard shadows. MRays/s per pixel (width x height rays a frame, the thesis's "
             "convention: 786,432 rays / 0.14 s gives its 5.4 MRays/s) and per active ray (shadow rays "
-            "actually cast: from primary hits facing the light); the tables use the per-pixel one. " + rule)
+            "actually cast: from primary hits facing the light); the tables use the per-pixel one. " + rule +
+            kernel_sentence(rows))
+
+
+def kernel_sentence(rows: list[dict]) -> str:
+    """What the GL kernels' rows are against the OQ method's: the same device and clock (checked, per
+    scene, from their hardware without the year and their clock) make their ratio the thesis's kind,
+    which it took against Aila and Laine's CUDA kernels on its one GTX 470; "" without such rows."""
+    kernels = [r for r in rows if r["status"] == "measured" and r.get("gl_kernel")]
+    if not kernels:
+        return ""
+    oq = {r["scene"]: r for r in rows if r["status"] == "measured" and r["method"] == OQ_LABEL}
+
+    def device(r: dict) -> tuple:
+        return r["hardware"].rpartition(", ")[0], r.get("clock")
+
+    if any(r["scene"] not in oq or device(r) != device(oq[r["scene"]]) for r in kernels):
+        return (" The GLSL compute rows ran on another GL device or clock than the OQ method's (see Hardware): "
+                "their ratio to it is not the thesis's kind.")
+    pub_oq = {r["scene"]: r for r in rows if r["status"] == "published" and r["method"] == "OQ method (published)"}
+    theirs = ratios([r for r in rows if r.get("published_kernel")], pub_oq)
+    theirs = f"the published rows here: those kernels cast {theirs} its OQ method's MRays/s" if theirs \
+        else "its Table 6.1"
+    here = ratios(kernels, oq)
+    here = f"; here the GLSL kernels cast {here} the OQ method's MRays/s" if here else ""
+    clocks = ", ".join(sorted({str(r.get("clock")) for r in kernels}))
+    return (" The GLSL compute rows (Aila and Laine's while-while and speculative while-while kernels in this "
+            f"build) ran on the same GL device and clock ({clocks}) as the OQ method, so their ratio to it is the "
+            "thesis's kind of ratio, the one it took against Aila and Laine's CUDA kernels on its own GTX 470 "
+            f"({theirs}){here}.")
+
+
+def ratios(rows: list[dict], oq: dict) -> str:
+    """The span of the rows' MRays/s over their scene's OQ row's in `oq` ("" where none has both)."""
+    found = [r["mrays_pixels"] / oq[r["scene"]]["mrays_pixels"] for r in rows
+             if r.get("mrays_pixels") and r["scene"] in oq and oq[r["scene"]].get("mrays_pixels")]
+    return ratio_span(found) if found else ""
+
+
+def ratio_span(found: list[float]) -> str:
+    """"0.52-0.8x", "12-35x", "3x": two significant digits below 10, whole numbers above."""
+    lo, hi = (f"{x:.0f}" if x >= 10 else f"{x:.2g}" for x in (min(found), max(found)))
+    return f"{lo}x" if lo == hi else f"{lo}-{hi}x"
 
 
 def write_table(args, rows: list[dict], ray_type: str, number: str) -> list[pathlib.Path]:

@@ -1,6 +1,6 @@
 """What the thesis's tables share (oqtools thesis, python/oqtools/thesis.py, and its Aila-Laine table,
-python/oqtools/aila_laine.py): where a scene is, the sweeps' rows and run.json, the hardware and the
-Embree tracers' labels, and the LaTeX of a table."""
+python/oqtools/aila_laine.py): where a scene is, the sweeps' rows and run.json, the hardware, the
+Embree tracers' and the GL kernels' labels, and the LaTeX of a table."""
 from __future__ import annotations
 
 import csv
@@ -14,6 +14,12 @@ EMBREE_LABELS = {"embree-single": "Embree 3, single rays (rtcIntersect1)",
                  "embree-packet4": "Embree 3, 4-wide packets (rtcIntersect4)",
                  "embree-packet8": "Embree 3, 8-wide packets (rtcIntersect8)",
                  "embree-packet16": "Embree 3, 16-wide packets (rtcIntersect16)"}
+# Aila and Laine's traversal kernels as GLSL compute shaders (reference/gl_kernels/): they run on the
+# GL device and clock of the OQ method, so they, not the Embree tracers, give the thesis's kind of
+# ratio (its OQ method against Aila and Laine's CUDA kernels on one GTX 470).
+GL_KERNEL_LABELS = {"gl-while-while": "While-while kernel, GLSL compute (this build, same GL device as OQ)",
+                    "gl-speculative-while-while":
+                        "Speculative while-while kernel, GLSL compute (this build, same GL device as OQ)"}
 
 
 class ThesisError(ToolError):

@@ -27,6 +27,17 @@ Bvh Bvh::build(const Scene& scene, const BvhBuildParams& params) {
   return bvh;
 }
 
+GpuTriangle gpu_triangle(const Scene& scene, std::uint32_t id) {
+  GpuTriangle t;
+  t.a = scene.corner(id, 0);
+  t.b = scene.corner(id, 1);
+  t.c = scene.corner(id, 2);
+  t.id = id;
+  t.degenerate = is_degenerate(t.a, t.b, t.c) ? 1u : 0u;
+  t.pad = 0;
+  return t;
+}
+
 double sah_cost(const std::vector<BvhNode>& nodes, float traversal_cost, float intersection_cost) {
   if (nodes.empty()) return 0.0;
   const double root_area = double(nodes.front().bounds().area());

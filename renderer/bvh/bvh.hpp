@@ -41,6 +41,11 @@ struct BvhNode : bvh_layout::GpuBvhNode {
 // As std430 lays out the GLSL struct: {vec3 lo; uint first}, {vec3 hi; uint last},
 // {int left, right, parent, depth}, {int axis; uint pad0, pad1, pad2}.
 static_assert(sizeof(int) == 4 && sizeof(BvhNode) == 64, "BvhNode is uploaded to the GPU as four 16-byte rows");
+using bvh_layout::GpuTriangle;
+static_assert(sizeof(GpuTriangle) == 48, "three 16-byte rows, as std430 lays out the GLSL struct");
+static_assert(offsetof(GpuTriangle, a) == 0 && offsetof(GpuTriangle, id) == 12 && offsetof(GpuTriangle, b) == 16 &&
+              offsetof(GpuTriangle, degenerate) == 28 && offsetof(GpuTriangle, c) == 32 &&
+              offsetof(GpuTriangle, pad) == 44);
 static_assert(offsetof(BvhNode, lo) == 0 && offsetof(BvhNode, first) == 12 && offsetof(BvhNode, hi) == 16 &&
               offsetof(BvhNode, last) == 28 && offsetof(BvhNode, left) == 32 && offsetof(BvhNode, right) == 36 &&
               offsetof(BvhNode, parent) == 40 && offsetof(BvhNode, depth) == 44 && offsetof(BvhNode, axis) == 48 &&
@@ -88,6 +93,9 @@ class Bvh {
   double sah_cost_ = 0.0;
   double build_ms_ = 0.0;
 };
+
+// Scene triangle `id` as the GPU reads it (corners, id, the degenerate flag).
+GpuTriangle gpu_triangle(const Scene& scene, std::uint32_t id);
 
 // SAH cost of a tree: sum over inner nodes of Ct * SA(n)/SA(root) plus sum over leaves of
 // Ci * |n| * SA(n)/SA(root). When the root box has zero area (all triangles on one point or

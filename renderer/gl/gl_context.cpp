@@ -98,6 +98,17 @@ std::unique_ptr<GlContext::Backend> open_backend(const std::string& name, const 
 
 }  // namespace
 
+std::map<std::string, std::string> gl_description(const GlContextInfo& i) {
+  return {{"gl_backend", i.backend},
+          {"gl_device", i.device},
+          {"gl_vendor", i.vendor},
+          {"gl_renderer", i.renderer},
+          {"gl_version", i.version},
+          {"gl_glsl_version", i.glsl_version},
+          {"gl_software", i.software ? "true" : "false"},
+          {"gl_debug", i.debug ? "true" : "false"}};
+}
+
 const std::vector<std::string>& gl_backend_names() {
   static const std::vector<std::string> names = {"auto", "egl", "egl-device", "osmesa"};
   return names;

@@ -4,6 +4,7 @@
 // usable default framebuffer. Single-threaded: one context current at a time on the calling thread.
 #include "renderer/gl/gl_debug.hpp"
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,6 +38,10 @@ struct GlContextOptions {
   // Debug context + KHR_debug callback that aborts on GL errors; unset: gl_debug_build().
   std::optional<bool> debug;
 };
+
+// The context's facts as run.json's method descriptions give them: gl_backend, gl_device,
+// gl_vendor, gl_renderer, gl_version, gl_glsl_version, gl_software, gl_debug.
+std::map<std::string, std::string> gl_description(const GlContextInfo& info);
 
 // The backend names accepted by GlContextOptions::backend (for config validation and messages).
 const std::vector<std::string>& gl_backend_names();

@@ -10,7 +10,7 @@ GpuPool g_current = GpuPool::other;
 }  // namespace
 
 const char* gpu_pool_name(GpuPool pool) {
-  static const char* const names[kGpuPools] = {"other", "scene", "pairing", "gbuffer", "rays", "frame"};
+  static const char* const names[kGpuPools] = {"other", "scene", "pairing", "gbuffer", "rays", "frame", "kernels"};
   return names[std::size_t(pool)];
 }
 
@@ -23,6 +23,7 @@ GpuPoolScope::~GpuPoolScope() { g_current = saved_; }
 
 GpuPool gpu_bytes_allocated(std::size_t bytes) {
   g_bytes.live[std::size_t(g_current)] += bytes;
+  if (g_current == GpuPool::kernels) return g_current;  // kept apart (gpu_memory.hpp)
   g_bytes.total += bytes;
   g_bytes.peak = std::max(g_bytes.peak, g_bytes.total);
   g_bytes.peak_ever = std::max(g_bytes.peak_ever, g_bytes.total);
@@ -31,7 +32,7 @@ GpuPool gpu_bytes_allocated(std::size_t bytes) {
 
 void gpu_bytes_freed(GpuPool pool, std::size_t bytes) {
   g_bytes.live[std::size_t(pool)] -= bytes;
-  g_bytes.total -= bytes;
+  if (pool != GpuPool::kernels) g_bytes.total -= bytes;
 }
 
 }  // namespace oqbench

@@ -10,20 +10,22 @@
 // wins; a GlBuffer that is resized later stays in the pool it was created in):
 // the OQ method puts its scene buffers in `scene`, its pairing targets in `pairing`, the frame
 // path's G-buffer in `gbuffer`, ray textures in `rays` and the frame path's other targets in
-// `frame` (run.json's gpu_bytes; docs/output.md).
+// `frame` (run.json's gpu_bytes; docs/output.md). The GL traversal kernels (reference/gl_kernels),
+// another method in the same process, put theirs in `kernels`, which is kept apart: its bytes are
+// not in `total` nor the peaks, so the OQ method's figures are its own.
 #include <array>
 #include <cstddef>
 #include <cstdint>
 
 namespace oqbench {
 
-enum class GpuPool : std::uint8_t { other, scene, pairing, gbuffer, rays, frame };
-inline constexpr std::size_t kGpuPools = 6;
+enum class GpuPool : std::uint8_t { other, scene, pairing, gbuffer, rays, frame, kernels };
+inline constexpr std::size_t kGpuPools = 7;
 const char* gpu_pool_name(GpuPool pool);  // "other", "scene", ...
 
 struct GpuBytes {
   std::array<std::uint64_t, kGpuPools> live{};  // per pool, by GpuPool index
-  std::uint64_t total = 0;                      // live bytes of every pool
+  std::uint64_t total = 0;                      // live bytes of every pool but `kernels`
   std::uint64_t peak = 0;                       // the largest total since reset_gpu_peak()
   std::uint64_t peak_ever = 0;                  // the largest total since the process started
   std::uint64_t of(GpuPool p) const { return live[std::size_t(p)]; }

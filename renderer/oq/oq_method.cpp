@@ -90,20 +90,13 @@ std::map<std::string, double> OqMethod::build_info() const {
 }
 
 std::map<std::string, std::string> OqMethod::description() const {
-  const GlContextInfo& i = context_->info();
-  return {{"gl_backend", i.backend},
-          {"gl_device", i.device},
-          {"gl_vendor", i.vendor},
-          {"gl_renderer", i.renderer},
-          {"gl_version", i.version},
-          {"gl_glsl_version", i.glsl_version},
-          {"gl_software", i.software ? "true" : "false"},
-          {"gl_debug", i.debug ? "true" : "false"},
-          {"oq_clock", clock_.clock_name()},
-          {"oq_split", std::string(split_criterion_name(params_.pairing.split))},
-          {"oq_temporal_coherence", params_.temporal_coherence ? "true" : "false"},
-          {"oq_frame_surface", frame_surface_name(params_.frame_surface)},
-          {"oq_frame_depth", frame_depth_name(params_.frame_depth)}};
+  auto d = gl_description(context_->info());
+  d.merge(std::map<std::string, std::string>{{"oq_clock", clock_.clock_name()},
+                                             {"oq_split", std::string(split_criterion_name(params_.pairing.split))},
+                                             {"oq_temporal_coherence", params_.temporal_coherence ? "true" : "false"},
+                                             {"oq_frame_surface", frame_surface_name(params_.frame_surface)},
+                                             {"oq_frame_depth", frame_depth_name(params_.frame_depth)}});
+  return d;
 }
 
 void OqMethod::reset_pairing() {
@@ -233,7 +226,8 @@ std::map<std::string, double> OqMethod::memory_info() const {
   const GpuBytes b = gpu_bytes();
   std::map<std::string, double> m;
   for (std::size_t p = 0; p < kGpuPools; ++p)
-    m[std::string("gpu_") + gpu_pool_name(GpuPool(p)) + "_bytes"] = double(b.live[p]);
+    if (GpuPool(p) != GpuPool::kernels)  // another method's (gpu_memory.hpp)
+      m[std::string("gpu_") + gpu_pool_name(GpuPool(p)) + "_bytes"] = double(b.live[p]);
   m["gpu_total_bytes"] = double(b.total);
   m["gpu_peak_bytes"] = double(b.peak_ever);
   return m;

@@ -1,7 +1,9 @@
-// The BVH node as the GPU reads it, one definition for both sides: C++ includes this file as a
-// header (renderer/bvh/bvh.hpp, where BvhNode adds its methods to GpuBvhNode and checks every
-// offset), the pair shaders have it assembled first (renderer/oq/passes/pair_programs.cpp), so
-// Bvh::nodes() is uploaded as it is (OqGpuScene). std430: four 16-byte rows, no implicit padding.
+// The BVH node and triangle as the GPU reads them, one definition for both sides: C++ includes
+// this file as a header (renderer/bvh/bvh.hpp, where BvhNode adds its methods to GpuBvhNode and
+// every offset is checked), the pair shaders have it assembled first
+// (renderer/oq/passes/pair_programs.cpp), so Bvh::nodes() is uploaded as it is (OqGpuScene); the
+// GL traversal kernels read their triangles as GpuTriangle too (reference/gl_kernels). std430: the
+// node four 16-byte rows, the triangle three, no implicit padding.
 #ifdef __cplusplus
 #include <glm/glm.hpp>
 
@@ -27,6 +29,17 @@ struct GpuBvhNode {
   uint pad0 BVH_NODE_INIT(0u);   // keep the record at four 16-byte rows
   uint pad1 BVH_NODE_INIT(0u);
   uint pad2 BVH_NODE_INIT(0u);
+};
+
+// Triangle slot k of the BVH's reordered array: corners, the Scene triangle id and a flag that
+// marks degenerate triangles (zero area in single precision), which never hit.
+struct GpuTriangle {
+  vec3 a;
+  uint id;
+  vec3 b;
+  uint degenerate;
+  vec3 c;
+  uint pad;
 };
 
 #undef BVH_NODE_INIT

@@ -1,9 +1,8 @@
 // The pair passes' GPU layout, one file for both sides: C++ includes it as a header
 // (renderer/oq/passes/pair_layout.hpp, which checks sizes and offsets), the pair shaders and the
 // live-patch pass have it assembled first, after bvh_node.glsl (pair_programs.cpp,
-// gpu_live_patches.cpp). The triangle record (std430: three 16-byte rows), the shader storage
-// buffer binding points, the texture units and the pair vertex shader's attribute locations are
-// defined here once.
+// gpu_live_patches.cpp). The shader storage buffer binding points, the texture units and the pair
+// vertex shader's attribute locations are defined here once.
 #ifdef __cplusplus
 #include <glm/glm.hpp>
 
@@ -15,17 +14,6 @@ using uint = std::uint32_t;
 #else
 #define PAIR_LAYOUT_CONST(name, value) const int name = value;
 #endif
-
-// Triangle slot k of the BVH's reordered array: corners, the Scene triangle id and a flag that
-// marks degenerate triangles (zero area in single precision), which never hit.
-struct GpuTriangle {
-  vec3 a;
-  uint id;
-  vec3 b;
-  uint degenerate;
-  vec3 c;
-  uint pad;
-};
 
 // Shader storage buffers of the pair passes: the scene (OqGpuScene), the GPU test counters and
 // the batched queries' sample counts (GlPairPasses).

@@ -150,6 +150,15 @@ TEST(Config, ReferenceSection) {
   const BenchConfig c = load_config(p, {});
   EXPECT_FALSE(c.reference.embree_robust);
   EXPECT_EQ(c.reference.truth_bvh.max_leaf_triangles, 4);
+  EXPECT_EQ(c.reference.gl_max_leaf_triangles, 0);  // the GL kernels' defaults
+  EXPECT_TRUE(c.reference.gl_count_work);
+  const BenchConfig g =
+      load_config(write_config("gl.toml", "[reference]\ngl_max_leaf_triangles = 8\ngl_count_work = false\n"), {});
+  EXPECT_EQ(g.reference.gl_max_leaf_triangles, 8);
+  EXPECT_FALSE(g.reference.gl_count_work);
+  EXPECT_NE(error_of(write_config("ref3.toml", "[reference]\ngl_max_leaf_triangles = -1\n"))
+                .find("reference.gl_max_leaf_triangles"),
+            std::string::npos);
   EXPECT_NE(error_of(write_config("ref2.toml", "[reference]\nrobust = false\n")).find("reference.robust"),
             std::string::npos);
 }

@@ -8,8 +8,8 @@
 #include "renderer/gl/gl.hpp"
 #include "renderer/gl/gl_context.hpp"
 #include "renderer/gl/gl_shader_program.hpp"
+#include "renderer/gl/shader_assembly.hpp"
 #include "renderer/oq/passes/pair_programs.hpp"
-#include "renderer/oq/passes/shader_assembly.hpp"
 
 #include <gtest/gtest.h>
 

@@ -31,6 +31,7 @@ BASE = ["--set", f"render.width={W}", "--set", f"render.height={H}", "--set", "c
         "--set", "scene.object_triangles=2000", "--set", 'run.methods=["oq","embree-packet16","truth"]']
 FRAME = ("run.frame_path=true",)
 SAMPLED = ('run.ray_types=["primary","ao","diffuse"]', "render.ao_samples=2", "render.diffuse_samples=2")
+GL_KERNEL = ('run.methods=["gl-while-while","truth"]',)
 MIRROR_FLOOR = ROOT / "tests" / "data" / "scene" / "mirror_floor.obj"
 # Where each section's keys are documented.
 DOCS = {"oq": "docs/oq-method.md", "render": "docs/configuration.md", "reference": "docs/configuration.md",
@@ -100,6 +101,11 @@ def differs(*columns, method="oq"):
 
 def to_zero(column):
     return lambda b, n: b.total("oq", column) > 0 and n.total("oq", column) == 0
+
+
+def same_hits(method):
+    return lambda b, n: [r["hits"] for r in n.rows if r["method"] == method] == \
+        [r["hits"] for r in b.rows if r["method"] == method] and any(r["method"] == method for r in b.rows)
 
 
 def red_pixels(run: Run) -> int:
@@ -221,6 +227,17 @@ KEYS = {
     "reference.truth_max_leaf_triangles": Row("2", config_is("reference.truth_max_leaf_triangles", 2),
                                               lambda b, n: n.info("truth")["bvh_max_leaf_triangles"] == 2
                                               and fewer("tri_tests", method="truth")(b, n)),
+    # the GL traversal kernels (docs/gl-kernels.md), in runs of their own
+    "reference.gl_max_leaf_triangles": Row("2", lambda n: n.config("reference.gl_max_leaf_triangles") == 2
+                                           and n.info("gl-while-while")["bvh_max_leaf_triangles"] == 2,
+                                           lambda b, n: b.info("gl-while-while")["bvh_max_leaf_triangles"] == 16
+                                           and fewer("tri_tests", method="gl-while-while")(b, n)
+                                           and same_hits("gl-while-while")(b, n), context=GL_KERNEL),
+    "reference.gl_count_work": Row("false", lambda n: n.config("reference.gl_count_work") is False
+                                   and n.info("gl-while-while")["gl_kernel_count_work"] == 0,
+                                   lambda b, n: b.total("gl-while-while", "box_tests") > 0
+                                   and all(r["box_tests"] == "" for r in n.rows if r["method"] == "gl-while-while")
+                                   and same_hits("gl-while-while")(b, n), context=GL_KERNEL),
 }
 
 
@@ -248,7 +265,7 @@ def base_runs(oqbench, tmp_path_factory):
 def test_every_key_has_a_row(oqbench):
     p = subprocess.run([str(oqbench), "config-keys"], capture_output=True, text=True, check=True)
     listed = [k for k in p.stdout.split() if k.split(".")[0] in SECTIONS]
-    assert len(listed) >= 35, p.stdout  # 24 [oq], 6 [render], 4 [shading], 3 [reference] today
+    assert len(listed) >= 35, p.stdout  # 24 [oq], 6 [render], 4 [shading], 6 [reference] today
     assert sorted(listed) == sorted(KEYS), (
         f"keys without a row in KEYS: {sorted(set(listed) - set(KEYS))}; rows without a key: "
         f"{sorted(set(KEYS) - set(listed))}")

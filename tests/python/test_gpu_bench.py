@@ -1,6 +1,8 @@
 """scripts/gpu_bench.sh, the prepared GPU benchmark, as far as this machine can run it: it refuses a
-machine without NVIDIA's EGL unless --allow-software, and with it runs oq, embree-packet16 and
-truth on primary and shadow rays and writes the runs, the summary and gpu.txt."""
+machine without NVIDIA's EGL unless --allow-software, and with it runs oq, the two GL kernels
+(gl-while-while, gl-speculative-while-while), embree-packet16 and truth on primary and shadow rays,
+then on AO and diffuse rays, and writes the runs, the summary and gpu.txt."""
+import csv
 import json
 import os
 import pathlib
@@ -11,6 +13,8 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "scripts" / "gpu_bench.sh"
+GL_KERNELS = ("gl-while-while", "gl-speculative-while-while")
+METHODS = ("oq", *GL_KERNELS, "embree-packet16", "truth")
 
 
 def has_nvidia_egl():
@@ -38,18 +42,18 @@ def test_bad_options_exit_2(oqbench, tmp_path):
         assert done.returncode == 2 and text in done.stderr, done.stderr
 
 
-def test_runs_the_three_methods_and_summarizes(oqbench, tmp_path):
+def test_runs_the_methods_and_summarizes(oqbench, tmp_path):
     out = tmp_path / "out"
     done = run(oqbench, out, "--allow-software", "--frames", "2", "--resolution", "64x48", "--samples", "2",
                "--config", "configs/default.toml")
     assert done.returncode == 0, done.stdout + done.stderr
     meta = json.loads((out / "default" / "run.json").read_text())
     assert meta["status"] == "complete" and meta["frames_done"] == 2
-    assert set(meta["methods"]) == {"oq", "embree-packet16", "truth"}
+    assert set(meta["methods"]) == set(METHODS)
     summary = (out / "summary.md").read_text()
     # An Embree width the device emulates is labelled so (oqtools summarize): "embree-packet16 (emulated 2x8)".
     emulated = meta["methods"]["embree-packet16"]["build_info"]["embree_packet_native"] == 0
-    for method in ("oq", "embree-packet16", "truth"):
+    for method in METHODS:
         label = method
         if method == "embree-packet16" and emulated:
             kernel = int(meta["methods"][method]["build_info"]["embree_kernel_width"])
@@ -58,6 +62,20 @@ def test_runs_the_three_methods_and_summarizes(oqbench, tmp_path):
         assert f"| {label} | ao |" in summary and f"| {label} | diffuse |" in summary, (label, summary)
     sampled = json.loads((out / "default-sampled" / "run.json").read_text())
     assert sampled["status"] == "complete" and sampled["frames_done"] == 2
+    assert set(sampled["methods"]) == set(METHODS)
+    # The GL kernels on the OQ method's GL context: one renderer, one clock, rays cast in every row.
+    renderer = meta["methods"]["oq"]["description"]["gl_renderer"]
+    for name in ("default", "default-sampled"):
+        with open(out / name / "frames.csv", newline="") as f:
+            rows = list(csv.DictReader(f))
+        oq_clocks = {r["clock"] for r in rows if r["method"] == "oq"}
+        for method in GL_KERNELS:
+            desc = json.loads((out / name / "run.json").read_text())["methods"][method]["description"]
+            assert desc["gl_renderer"] == renderer, desc
+            mine = [r for r in rows if r["method"] == method]
+            types = {"primary", "shadow"} if name == "default" else {"ao", "diffuse"}
+            assert {r["ray_type"] for r in mine} == types, mine
+            assert all(float(r["mrays_s"]) > 0 and r["clock"] in oq_clocks for r in mine), mine
     assert sampled["ray_plan"]["ray_types"]["ao"]["samples"] == 2 == sampled["ray_plan"]["ray_types"]["diffuse"]["samples"]
     gpu = (out / "gpu.txt").read_text()
     assert "git: " in gpu and "nvidia EGL: " in gpu

@@ -1,6 +1,6 @@
 """`oqtools thesis --quick` end to end with the real oqbench: the sweeps, Tables 6.1/6.2 (best
-point, both shadow conventions, published rows, missing scenes), Figures 6.1-6.6, and thesis.tex
-compiled by pdflatex and looked at through pdftoppm."""
+point, both shadow conventions, published rows, the GL kernels on the OQ method's device, missing
+scenes), Figures 6.1-6.6, and thesis.tex compiled by pdflatex and looked at through pdftoppm."""
 import csv
 import json
 import shutil
@@ -29,6 +29,10 @@ EMBREE_NAMES = {"embree-single": "Embree 3, single rays (rtcIntersect1)",
                 "embree-packet4": "Embree 3, 4-wide packets (rtcIntersect4)",
                 "embree-packet8": "Embree 3, 8-wide packets (rtcIntersect8)",
                 "embree-packet16": "Embree 3, 16-wide packets (rtcIntersect16)"}
+GL_NAMES = {"gl-while-while": "While-while kernel, GLSL compute (this build, same GL device as OQ)",
+            "gl-speculative-while-while":
+                "Speculative while-while kernel, GLSL compute (this build, same GL device as OQ)"}
+SAME_DEVICE = "ran on the same GL device and clock"
 
 
 def expected_embree_labels(sweep_dir):
@@ -86,7 +90,8 @@ def test_tables_hold_the_best_point_and_the_published_rows(quick):
                                                 "Aila & Laine 2009 kernel: Kepler dynamic fetch (published)"]
     assert published[0]["hardware"].endswith(", 2014") and published[0]["time_ms"] == "122.01"
     room = {r["method"]: r for r in by_scene["Room"]}
-    assert set(room) == {"OQ method (this build)", *expected_embree_labels(out / "sweeps" / "room-embree").values()}
+    assert set(room) == {"OQ method (this build)", *expected_embree_labels(out / "sweeps" / "room-embree").values(),
+                         *GL_NAMES.values()}
     oq = room["OQ method (this build)"]
     assert oq["resolution"] == "128x96" and oq["frames"] == "3"
     # The best-point rule: the lowest mean cast time of the sweep's primary rows.
@@ -98,6 +103,79 @@ def test_tables_hold_the_best_point_and_the_published_rows(quick):
     assert float(oq["time_ms"]) == pytest.approx(float(best["cast_ms_mean"]), rel=1e-6)
     assert float(oq["mrays_pixels"]) == pytest.approx(128 * 96 / (float(oq["time_ms"]) * 1e3), rel=1e-6)
     assert float(oq["agreement"]) >= 0.999
+
+
+def test_the_gl_kernels_run_on_the_oq_methods_device(quick):
+    """Both tables hold Aila and Laine's two kernels as measured on the OQ method's GL renderer and
+    clock (from DIR/sweeps/room-gl, a point each), and the caption says so: their ratio to the OQ
+    method is the thesis's kind."""
+    out, _ = quick
+    oq_clock = {r["ray_type"]: r["clock"] for r in read_csv(out / "sweeps" / "room-oq" / "sweep.csv")}
+    gl_sweep = read_csv(out / "sweeps" / "room-gl" / "sweep.csv")
+    assert {r["method"] for r in gl_sweep} == set(GL_NAMES) and len(gl_sweep) == 4  # 2 kernels x primary, shadow
+    oq_renderer = json.loads(next((out / "sweeps" / "room-oq").glob("*/run.json")).read_text())
+    oq_renderer = oq_renderer["methods"]["oq"]["description"]["gl_renderer"]
+    for point in (out / "sweeps" / "room-gl").glob("*/run.json"):
+        meta = json.loads(point.read_text())
+        (method,) = meta["config"]["run"]["methods"]
+        assert meta["methods"][method]["description"]["gl_renderer"] == oq_renderer, point
+    for number, ray_type in (("6-1", "primary"), ("6-2", "shadow")):
+        rows = [r for r in read_csv(out / f"table-{number}.csv") if r["scene"] == "Room"]
+        oq = next(r for r in rows if r["method"] == "OQ method (this build)")
+        for method, label in GL_NAMES.items():
+            r = next(r for r in rows if r["method"] == label)
+            assert r["status"] == "measured" and float(r["mrays_pixels"]) > 0, r
+            assert r["hardware"] == oq["hardware"] and oq_renderer in r["hardware"], (r, oq)
+            assert (r["resolution"], r["frames"], r["pixels"]) == ("128x96", "3", str(128 * 96)), r
+            assert r["configuration"] == "16 tris/leaf" and float(r["agreement"]) >= 0.999, r
+            row = next(x for x in gl_sweep if x["method"] == method and x["ray_type"] == ray_type)
+            assert row["clock"] == oq_clock[ray_type], (row, oq_clock)
+            assert float(r["time_ms"]) == pytest.approx(float(row["cast_ms_mean"]), rel=1e-6)
+        md = (out / f"table-{number}.md").read_text()
+        assert f"{SAME_DEVICE} ({oq_clock[ray_type]}) as the OQ method" in md, md
+        assert "here the GLSL kernels cast " in md, md
+        # The thesis's ratio beside ours: Sibenik's published Kepler kernel, 120.8 / 6.4 MRays/s; Table
+        # 6.2 has no published kernel.
+        assert ("those kernels cast 19x its OQ method's MRays/s" if number == "6-1" else "(its Table 6.1)") in md, md
+        assert SAME_DEVICE in (out / f"table-{number}.tex").read_text()
+
+
+def test_gl_rows_sit_beside_the_published_kernels(quick, oqbench, tmp_path):
+    """--no-run on copies of the quick run's sweeps: Room with published rows (the GL kernels go just
+    before Aila and Laine's CUDA rows; in Table 6.2, which has none, after ours), NoGL without a gl
+    sweep (its rows are left out, not an error), Elsewhere whose GL renderer differs (the caption no
+    longer claims the thesis's kind of ratio)."""
+    out, _ = quick
+    sweeps = tmp_path / "thesis" / "sweeps"
+    for scene in ("room", "nogl", "elsewhere"):
+        for kind in ("oq", "embree", "gl"):
+            if (scene, kind) != ("nogl", "gl"):
+                shutil.copytree(out / "sweeps" / f"room-{kind}", sweeps / f"{scene}-{kind}")
+    for point in (sweeps / "elsewhere-gl").glob("*/run.json"):
+        meta = json.loads(point.read_text())
+        for info in meta["methods"].values():
+            info.get("description", {})["gl_renderer"] = "Another GPU"
+        point.write_text(json.dumps(meta))
+    published = tmp_path / "published.csv"
+    published.write_text(PUBLISHED.replace("Sibenik,75283", "Room,12042"))
+    done = subprocess.run([*THESIS, "--quick", "--out", str(tmp_path / "thesis"), "--no-run", "--no-images",
+                           "--scenes", str(out.parent / "no-scenes"), "--thesis-results", str(published),
+                           "--oqbench", str(oqbench),
+                           *(f"--scene={n}=configs/default.toml" for n in ("Room", "NoGL", "Elsewhere"))],
+                          cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+    embree = expected_embree_labels(out / "sweeps" / "room-embree")
+    labels = [embree[m] for m in EMBREE_NAMES]  # the tables' order
+    gl = list(GL_NAMES.values())
+    for number, room_order in (("6-1", ["OQ method (this build)", *labels, "OQ method (published)", *gl,
+                                        "Aila & Laine 2009 kernel: Kepler dynamic fetch (published)"]),
+                               ("6-2", ["OQ method (this build)", *labels, *gl, "OQ method (published)"])):
+        rows = read_csv(tmp_path / "thesis" / f"table-{number}.csv")
+        assert [r["method"] for r in rows if r["scene"] == "Room"] == room_order, number
+        assert [r["method"] for r in rows if r["scene"] == "NoGL"] == ["OQ method (this build)", *labels], number
+        assert [r["method"] for r in rows if r["scene"] == "Elsewhere"][-2:] == gl, number
+        md = (tmp_path / "thesis" / f"table-{number}.md").read_text()
+        assert SAME_DEVICE not in md and "ran on another GL device or clock" in md, md
 
 
 def test_the_aila_laine_table_marks_missing_scenes_and_holds_the_published_rows(quick):
@@ -225,7 +303,8 @@ def test_real_scenes_tables(real):
         for scene, slug in (("Sibenik", "sibenik"), ("Conference", "conference")):
             mine = {r["method"]: r for r in rows if r["scene"] == scene and r["status"] == "measured"}
             labels = expected_embree_labels(real / "sweeps" / f"{slug}-embree")
-            assert set(mine) == {"OQ method (this build)", *labels.values()}, (scene, set(mine))
+            assert set(mine) == {"OQ method (this build)", *labels.values(), *GL_NAMES.values()}, \
+                (scene, set(mine))
             point = next((real / "sweeps" / f"{slug}-oq").glob("*/run.json"))
             meta = json.loads(point.read_text())
             sweep = [r for r in read_csv(real / "sweeps" / f"{slug}-oq" / "sweep.csv")
@@ -240,7 +319,12 @@ def test_real_scenes_tables(real):
                 assert r["embree_isa"] and float(r["agreement"]) >= 0.99, r
                 emulated = ", emulated as " in label
                 assert ("emulated" in r["embree_packets"]) == emulated, r
+            for label in GL_NAMES.values():
+                r = mine[label]
+                assert r["hardware"] == oq["hardware"] and r["resolution"] == "32x24", r
+                assert float(r["mrays_pixels"]) > 0 and float(r["agreement"]) >= 0.99, r
             md = (real / f"table-{number}.md").read_text()
+            assert SAME_DEVICE in md
             if any(", emulated as " in label for label in labels.values()):
                 assert "Rows marked emulated" in md
 
@@ -248,19 +332,24 @@ def test_real_scenes_tables(real):
 def test_real_scenes_aila_laine_table(real):
     """Every method on the same primary, AO and diffuse rays of the five views (4 samples, 32x24,
     5 frames): a rate for each type, the OQ method's and truth's agreement with truth 1.000000
-    (measured on both scenes), and the OQ method's queries per ray growing from primary to AO to
-    diffuse (Sibenik: 4.0, 11.1, 36.9)."""
+    (measured on both scenes), the GL kernels on the OQ method's GL renderer, and the OQ method's
+    queries per ray growing from primary to AO to diffuse (Sibenik: 4.0, 11.1, 36.9)."""
     rows = read_csv(real / "table-aila-laine.csv")
     for scene, slug in (("Sibenik", "sibenik"), ("Conference", "conference")):
         mine = {r["method"]: r for r in rows if r["scene"] == scene and r["status"] == "measured"}
         labels = expected_embree_labels(real / "sweeps" / f"{slug}-aila-laine")
-        assert set(mine) == {"OQ method (this build)", "truth (double-precision single rays)", *labels.values()}
+        assert set(mine) == {"OQ method (this build)", "truth (double-precision single rays)", *labels.values(),
+                             *GL_NAMES.values()}
         for r in mine.values():
             assert r["resolution"] == "32x24" and r["frames"] == "5" and r["samples"] == "4", r
+            # The OQ method and truth agree to 1.000000; the float tracers (Embree, the GL kernels) to 0.99.
+            exact = r["method"] in ("OQ method (this build)", "truth (double-precision single rays)")
             for t in ("primary", "ao", "diffuse"):
                 assert float(r[f"{t}_mrays_s"]) > 0, (t, r)
-                assert float(r[f"{t}_agreement"]) >= (0.9999 if "Embree" not in r["method"] else 0.99), (t, r)
+                assert float(r[f"{t}_agreement"]) >= (0.9999 if exact else 0.99), (t, r)
         oq = mine["OQ method (this build)"]
+        for label in GL_NAMES.values():
+            assert mine[label]["hardware"] == oq["hardware"], mine[label]
         q = [float(oq[f"{t}_queries_per_ray"]) for t in ("primary", "ao", "diffuse")]
         assert q[0] < q[1] < q[2], q
         sweep = read_csv(real / "sweeps" / f"{slug}-aila-laine" / "sweep.csv")

@@ -2,9 +2,9 @@
 
 #include "oq_shaders.hpp"
 #include "renderer/gl/gl_error.hpp"
+#include "renderer/gl/shader_assembly.hpp"
 #include "renderer/oq/frame/frame_layout.hpp"
 #include "renderer/oq/frame/frame_materials.hpp"
-#include "renderer/oq/passes/shader_assembly.hpp"
 
 #include <cstddef>
 #include <vector>

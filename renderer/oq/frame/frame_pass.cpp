@@ -1,7 +1,7 @@
 #include "renderer/oq/frame/frame_pass.hpp"
 
 #include "oq_shaders.hpp"
-#include "renderer/oq/passes/shader_assembly.hpp"
+#include "renderer/gl/shader_assembly.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 

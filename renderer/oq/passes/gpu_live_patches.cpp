@@ -1,8 +1,8 @@
 #include "renderer/oq/passes/gpu_live_patches.hpp"
 
 #include "renderer/gl/gl_error.hpp"
+#include "renderer/gl/shader_assembly.hpp"
 #include "renderer/oq/passes/pair_layout.hpp"
-#include "renderer/oq/passes/shader_assembly.hpp"
 
 #include <glm/glm.hpp>
 

@@ -8,18 +8,8 @@ namespace oqbench::oq {
 
 OqGpuScene::OqGpuScene(const Scene& scene, const Bvh& bvh)
     : node_count_(bvh.node_count()), triangle_count_(bvh.triangle_indices().size()) {
-  using pair_layout::GpuTriangle;
   std::vector<GpuTriangle> tris(triangle_count_);
-  for (std::size_t k = 0; k < tris.size(); ++k) {
-    const std::uint32_t id = bvh.triangle_indices()[k];
-    GpuTriangle& t = tris[k];
-    t.a = scene.corner(id, 0);
-    t.b = scene.corner(id, 1);
-    t.c = scene.corner(id, 2);
-    t.id = id;
-    t.degenerate = is_degenerate(t.a, t.b, t.c) ? 1u : 0u;
-    t.pad = 0;
-  }
+  for (std::size_t k = 0; k < tris.size(); ++k) tris[k] = gpu_triangle(scene, bvh.triangle_indices()[k]);
   // Empty buffers still get storage, so binding them is valid.
   const GpuPoolScope pool(GpuPool::scene);
   nodes_.set_label("BVH nodes");

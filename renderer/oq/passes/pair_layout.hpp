@@ -11,10 +11,6 @@
 namespace oqbench::oq {
 
 namespace pair_layout {
-static_assert(sizeof(GpuTriangle) == 48, "three 16-byte rows, as std430 lays out the GLSL struct");
-static_assert(offsetof(GpuTriangle, a) == 0 && offsetof(GpuTriangle, id) == 12 && offsetof(GpuTriangle, b) == 16 &&
-              offsetof(GpuTriangle, degenerate) == 28 && offsetof(GpuTriangle, c) == 32 &&
-              offsetof(GpuTriangle, pad) == 44);
 static_assert(BOX_TESTS_COUNTER + 1 < COUNTER_WORDS && TRIANGLE_TESTS_COUNTER + 1 < COUNTER_WORDS &&
               BOX_TESTS_COUNTER + 1 != TRIANGLE_TESTS_COUNTER && TRIANGLE_TESTS_COUNTER + 1 != BOX_TESTS_COUNTER);
 }  // namespace pair_layout

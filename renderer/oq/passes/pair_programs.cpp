@@ -1,6 +1,6 @@
 #include "renderer/oq/passes/pair_programs.hpp"
 
-#include "renderer/oq/passes/shader_assembly.hpp"
+#include "renderer/gl/shader_assembly.hpp"
 
 #include <string>
 #include <vector>
@@ -18,8 +18,10 @@ const PairProgramPair& PairPrograms::get(RaySource source, bool any_hit, bool gp
   defines.set("ROBUST_NUMERICS", options_.robust_numerics ? 1LL : 0LL);
   const std::string variant =
       std::string(source == RaySource::Camera ? "camera" : "textures") + (any_hit ? "-any" : "-closest");
-  // The shared GPU layout (bvh_node.glsl, pair_layout.glsl) first, then what the passes share.
-  const std::vector<const char*> common = {"bvh_node.glsl", "pair_layout.glsl", "pair_common.glsl"};
+  // The shared GPU layout (bvh_node.glsl, pair_layout.glsl) first, then the ray tests and camera
+  // rays the GL traversal kernels share, then what the passes share.
+  const std::vector<const char*> common = {"bvh_node.glsl", "pair_layout.glsl", "ray_tests.glsl", "camera_ray.glsl",
+                                           "pair_common.glsl"};
   const std::string query_src = assemble_shader(common, "pair_query.frag.glsl");
   const std::string render_src = assemble_shader(common, "pair_render.frag.glsl");
   const std::string vertex_src = assemble_shader({"pair_layout.glsl"}, "pair.vert.glsl");

@@ -1,8 +1,8 @@
-#include "renderer/oq/passes/shader_assembly.hpp"
+#include "renderer/gl/shader_assembly.hpp"
 
 #include "oq_shaders.hpp"
 
-namespace oqbench::oq {
+namespace oqbench {
 
 std::string assemble_shader(const std::vector<const char*>& parts, const char* body) {
   std::string s = "#version 450 core\n";
@@ -15,4 +15,4 @@ std::string assemble_shader(const std::vector<const char*>& parts, const char* b
   return s;
 }
 
-}  // namespace oqbench::oq
+}  // namespace oqbench
