@@ -159,8 +159,9 @@ void traverse(inout State st, Ray r) {
       if (all_hold_a_leaf(leaf < 0)) break;
     }
     while (leaf < 0) {
-      if (intersect_leaf(st, r, sh, leaf)) {  // occluded: done
+      if (intersect_leaf(st, r, sh, leaf)) {  // occluded: done (no leaf is left pending either)
         node = KERNEL_SENTINEL;
+        leaf = 0;
         break;
       }
       leaf = node;  // another leaf was reached: processed next

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <tuple>
@@ -61,9 +62,20 @@ std::unique_ptr<TruthCaster> truth_for(const Scene& scene, int leaf = 8) {
 // The largest relative distance error measured on the procedural scenes: 4.1e-7 (the OQ method's
 // float tests, which the kernels share; tests/oq/oq_method_test.cpp); the bound is 1.2x that.
 constexpr double kMaxTRelErr = 5e-7;
-void expect_primary_agreement(const Scene& scene, const PinholeCamera& cam, double required = 1.0, bool ties = false) {
+// The any-hit path too, with `light`: shadow rays from truth's primary hits towards it, the same
+// occlusion as truth's for every ray.
+void expect_primary_agreement(const Scene& scene, const PinholeCamera& cam, double required = 1.0, bool ties = false,
+                              std::optional<glm::vec3> light = std::nullopt) {
   auto truth = truth_for(scene);
   const std::vector<Hit> expected = oq::test::primary_hits(*truth, cam);
+  RayImage shadows;
+  std::vector<std::uint8_t> occ_truth;
+  if (light) {
+    shadows = make_shadow_rays(scene, expected, cam.width(), cam.height(), cam.origin(), *light);
+    occ_truth.resize(shadows.rays.size());
+    FrameStats s;
+    truth->trace_occluded(RaySet{RayType::shadow, 0}, shadows, occ_truth, s);
+  }
   for (const Variant& v : kVariants) {
     SCOPED_TRACE(v.name);
     auto k = kernel_for(scene, v);
@@ -72,6 +84,11 @@ void expect_primary_agreement(const Scene& scene, const PinholeCamera& cam, doub
     EXPECT_GE(ties ? g.fraction_with_ties() : g.fraction(), required)
         << g.agree << " (+" << g.ties << ") of " << g.rays;
     EXPECT_LE(g.t_rel_max, kMaxTRelErr);
+    if (!light) continue;
+    std::vector<std::uint8_t> occ(shadows.rays.size());
+    FrameStats s;
+    k->trace_occluded(RaySet{RayType::shadow, 0}, shadows, occ, s);
+    EXPECT_EQ(compare_occlusion(shadows, occ, occ_truth).fraction(), 1.0) << "shadow rays";
   }
 }
 
@@ -156,7 +173,8 @@ TEST(GlKernels, AxisParallelRaysInABoxRoom) {
     pose.up = std::abs(fwd.y) > 0.5f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
     pose.fov_y_deg = 90.f;
     // The room's wall diagonals are hit exactly: either triangle of the shared edge is right.
-    expect_primary_agreement(scene, PinholeCamera(pose, 63, 47), 1.0, true);
+    // Shadow rays to a light on the room's centre lines run parallel to walls too.
+    expect_primary_agreement(scene, PinholeCamera(pose, 63, 47), 1.0, true, glm::vec3(0.f, 1.5f, 0.f));
   }
 }
 
@@ -167,7 +185,7 @@ TEST(GlKernels, DegenerateTrianglesNeverHit) {
   pose.forward = {0.f, 0.f, -1.f};
   pose.fov_y_deg = 45.f;
   const PinholeCamera cam(pose, 64, 48);
-  expect_primary_agreement(scene, cam);
+  expect_primary_agreement(scene, cam, 1.0, false, glm::vec3(0.5f, 3.f, 2.f));
   for (const Variant& v : kVariants)
     for (const Hit& h : oq::test::primary_hits(*kernel_for(scene, v), cam))
       if (h.hit()) {
@@ -179,7 +197,8 @@ TEST(GlKernels, TinyAndHugeScenes) {
   for (float scale : {1e-4f, 1e4f}) {
     SCOPED_TRACE(testing::Message() << "scale " << scale);
     const oq::test::ScaledGrid g = oq::test::scaled_grid(scale);
-    expect_primary_agreement(g.scene, PinholeCamera(g.pose, 64, 48));
+    expect_primary_agreement(g.scene, PinholeCamera(g.pose, 64, 48), 1.0, false,
+                             (glm::vec3(1.5f, 0.45f, 1.2f) + glm::vec3(3.f, -2.f, 5.f)) * scale);
   }
 }
 
@@ -244,21 +263,23 @@ TEST(GlKernels, StatsNameTheirPassesAndClock) {
 TEST(GlKernels, EglAndOsMesaGiveIdenticalHitsThatAgreeWithTruth) {
   const Scene scene = make_grid_scene(8);
   const PinholeCamera cam = grid_camera(64, 48);
-  std::vector<std::vector<Hit>> per_backend;
-  for (const char* backend : {"egl", "osmesa"}) {
-    std::unique_ptr<RayCaster> k;
-    try {
-      k = make_gl_kernel("gl-speculative-while-while", options(8, backend));
-    } catch (const std::exception& e) {
-      GTEST_SKIP() << backend << " is not available here: " << e.what();
-    }
-    k->build(scene);
-    per_backend.push_back(oq::test::primary_hits(*k, cam));
-  }
-  const auto g = compare_hits(per_backend[0], per_backend[1]);
-  EXPECT_EQ(g.fraction(), 1.0);
   const std::vector<Hit> expected = oq::test::primary_hits(*truth_for(scene), cam);
-  for (const auto& hits : per_backend) EXPECT_EQ(compare_hits(hits, expected).fraction(), 1.0);
+  for (const Variant& v : kVariants) {
+    SCOPED_TRACE(v.name);
+    std::vector<std::vector<Hit>> per_backend;
+    for (const char* backend : {"egl", "osmesa"}) {
+      std::unique_ptr<RayCaster> k;
+      try {
+        k = make_gl_kernel(v.name, options(8, backend));
+      } catch (const std::exception& e) {
+        GTEST_SKIP() << backend << " is not available here: " << e.what();
+      }
+      k->build(scene);
+      per_backend.push_back(oq::test::primary_hits(*k, cam));
+    }
+    EXPECT_EQ(compare_hits(per_backend[0], per_backend[1]).fraction(), 1.0);
+    for (const auto& hits : per_backend) EXPECT_EQ(compare_hits(hits, expected).fraction(), 1.0);
+  }
 }
 
 }  // namespace
@@ -288,6 +309,7 @@ void expect_work_like_truth(const Scene& scene, const PinholeCamera& cam, const 
   const RayImage shadows = make_shadow_rays(scene, primary, cam.width(), cam.height(), cam.origin(), light);
   std::vector<std::uint8_t> occ_truth(shadows.rays.size()), occ(shadows.rays.size());
   truth->trace_occluded(RaySet{RayType::shadow, 0}, shadows, occ_truth, ts);
+  Work plain_shadow;
   for (const Variant& v : kVariants) {
     SCOPED_TRACE(v.name);
     FrameStats kp, ks;
@@ -296,7 +318,15 @@ void expect_work_like_truth(const Scene& scene, const PinholeCamera& cam, const 
     k->trace_occluded(RaySet{RayType::shadow, 0}, shadows, occ, ks);
     EXPECT_GE(compare_hits(got, primary).fraction_with_ties(), b.agreement);
     EXPECT_GE(compare_occlusion(shadows, occ, occ_truth).fraction(), b.agreement);
-    if (v.traversal() != Traversal::while_while) continue;  // its own order: more work (docs/gl-kernels.md)
+    if (v.traversal() != Traversal::while_while) {
+      // Its own order, so its own work; but an any-hit ray culls nothing (its closest hit only
+      // changes on the hit that ends it), so it tests the plain kernel's leaves in the plain
+      // kernel's order: the same triangles; only its inner traversal may run ahead.
+      EXPECT_EQ(work_of(ks).tri, plain_shadow.tri) << "shadow triangle tests";
+      EXPECT_GE(work_of(ks).box, plain_shadow.box) << "shadow box tests";
+      continue;
+    }
+    plain_shadow = work_of(ks);
     for (auto [name, t, w] :
          {std::tuple{"primary", work_of(tp), work_of(kp)}, std::tuple{"shadow", work_of(ts), work_of(ks)}}) {
       EXPECT_LE(rel(w.box, t.box), b.box) << name << ": " << w.box << " box tests, truth " << t.box;

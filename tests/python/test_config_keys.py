@@ -265,7 +265,7 @@ def base_runs(oqbench, tmp_path_factory):
 def test_every_key_has_a_row(oqbench):
     p = subprocess.run([str(oqbench), "config-keys"], capture_output=True, text=True, check=True)
     listed = [k for k in p.stdout.split() if k.split(".")[0] in SECTIONS]
-    assert len(listed) >= 35, p.stdout  # 24 [oq], 6 [render], 4 [shading], 6 [reference] today
+    assert len(listed) >= 35, p.stdout  # 24 [oq], 6 [render], 4 [shading], 5 [reference] today
     assert sorted(listed) == sorted(KEYS), (
         f"keys without a row in KEYS: {sorted(set(listed) - set(KEYS))}; rows without a key: "
         f"{sorted(set(KEYS) - set(listed))}")

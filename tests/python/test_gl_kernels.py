@@ -51,7 +51,7 @@ def test_a_kernel_agrees_with_truth_on_every_ray_type(room, kernel):
                                                                    "ao", "diffuse"}
     for key, r in mine.items():
         assert int(r["rays"]) == int(oq[key]["rays"]), key  # the same rays
-        assert agreement(r) >= min(0.9999, agreement(oq[key])), (key, agreement(r))
+        assert agreement(r) >= 0.9999 and agreement(r) >= agreement(oq[key]), (key, agreement(r))
         assert db(r) >= db(oq[key]) - 1e-9, (key, r["psnr_db"], oq[key]["psnr_db"])
         assert float(r["cast_ms"]) > 0 and float(r["pass_traverse_ms"]) == pytest.approx(float(r["cast_ms"]))
         assert r["pass_upload_ms"] != "" and r["pass_readback_ms"] != ""
