@@ -59,7 +59,7 @@ bool load_ray(uint i, out Ray r) {
 }
 
 // The traversal stacks, in shared memory, entry k of invocation j at k * LOCAL_SIZE + j: a private
-// array indexed by a variable costs llvmpipe a select over all its entries at every access (the
+// array indexed by a variable costs llvmpipe in proportion to its length at every access (the
 // kernel ran 2.3x slower with 43 more entries), shared memory an indexed load; one array of pairs
 // is a load a pop, not two.
 shared ivec2 stack[STACK_SIZE * LOCAL_SIZE];  // (node, bits of its box's entry distance)
