@@ -71,16 +71,17 @@ SCENE_FILES = ("conference/conference.obj.xz", "cornell_box/CornellBox-Mirror.ob
 TINY_W, TINY_H = 32, 24
 ALL_RAY_TYPES = '["primary","shadow","reflection","refraction"]'
 EMBREE_ALL = ["embree-single", "embree-packet4", "embree-packet8", "embree-packet16"]
+GL_KERNELS = ["gl-while-while", "gl-speculative-while-while"]  # docs/gl-kernels.md
 # Every shipped config (configs/*.toml) at a tiny size: name -> (config, frames, methods). The
 # signature cameras show each of their 5 views for frames / 5 frames, so they need 5.
 REAL_RUNS = {
-    "conference": ("conference", 2, ["oq", *EMBREE_ALL, "truth"]),
+    "conference": ("conference", 2, ["oq", *EMBREE_ALL, *GL_KERNELS, "truth"]),
     "conference-walk": ("conference-walk", 2, ["oq", "embree-packet16", "truth"]),
     "conference-aila-laine": ("conference-aila-laine", 5, ["oq", "embree-packet16", "truth"]),
     "cornellbox-mirror": ("cornellbox-mirror", 2, ["oq", "embree-packet16", "truth"]),
     "cornellbox-sphere": ("cornellbox-sphere", 2, ["oq", "embree-packet16", "truth"]),
     "cornellbox-water": ("cornellbox-water", 2, ["oq", "embree-single", "embree-packet16", "truth"]),
-    "sibenik": ("sibenik", 2, ["oq", *EMBREE_ALL, "truth"]),
+    "sibenik": ("sibenik", 2, ["oq", *EMBREE_ALL, *GL_KERNELS, "truth"]),
     "sibenik-glass": ("sibenik-glass", 2, ["oq", "embree-packet16", "truth"]),
     "sibenik-walk": ("sibenik-walk", 2, ["oq", "embree-packet16", "truth"]),
     "sibenik-aila-laine": ("sibenik-aila-laine", 5, ["oq", "embree-packet16", "truth"]),

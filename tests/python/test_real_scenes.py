@@ -422,3 +422,21 @@ def test_plot_sweep_draws_every_point_of_the_real_sweep(real_sweep, tmp_path, mo
         if ref:  # not for the frame, which only the OQ method has
             assert lines.pop("embree-packet16")[1] == pytest.approx([sum(ref) / len(ref)] * 2), t
         assert lines == curves, t  # reflection rays: no curve at max_depth 0, where none are cast
+
+
+@pytest.mark.parametrize("name", ["conference", "sibenik"])
+def test_the_gl_kernels_agree_with_truth_on_the_real_scenes(real_runs, name):
+    """The GL traversal kernels (docs/gl-kernels.md) on Conference and Sibenik: on every row with
+    rays, agreement >= 0.9999 and no less than the OQ method's on the same rays (measured at
+    1024x768: 0.999997-1.000000, the report's; at 32x24 every ray agrees)."""
+    with open(real_runs[name] / "frames.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    oq = {(r["frame"], r["ray_type"], r["bounce"]): r for r in rows if r["method"] == "oq"}
+    for kernel in ("gl-while-while", "gl-speculative-while-while"):
+        mine = [r for r in rows if r["method"] == kernel and int(r["rays"]) > 0]
+        assert {r["ray_type"] for r in mine} >= {"primary", "shadow"}, kernel
+        for r in mine:
+            column = "hit_agreement" if r["ray_type"] in CLOSEST else "shadow_agreement"
+            other = oq[(r["frame"], r["ray_type"], r["bounce"])]
+            assert r["rays"] == other["rays"], (kernel, r["ray_type"])  # the same rays
+            assert float(r[column]) >= 0.9999 and float(r[column]) >= float(other[column]), (kernel, r)
