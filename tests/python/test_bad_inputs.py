@@ -38,7 +38,7 @@ CASES = [
      "oqbench: error: {f}:1:8: Error while parsing table header: expected ']', saw '\\n'", 2),
     ("toml-unknown-method", toml('[run]\nmethods = ["nope"]\n'), ["run", "FILE"],
      "oqbench: error: {f}:2:11: run.methods: unknown method 'nope' (known: embree-single, embree-packet4, "
-     "embree-packet8, embree-packet16, truth, oq)", 2),
+     "embree-packet8, embree-packet16, truth, gl-while-while, gl-speculative-while-while, oq)", 2),
     ("toml-unknown-ray-type", toml('[run]\nray_types = ["ultraviolet"]\n'), ["run", "FILE"],
      "oqbench: error: {f}:2:13: run.ray_types: unknown ray type 'ultraviolet' (known: primary, shadow, "
      "reflection, refraction, ao, diffuse)", 2),
