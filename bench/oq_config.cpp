@@ -18,6 +18,7 @@ oq::OqParams parse_oq_config(ConfigTable* oq_table, ConfigTable* gl) {
     p.pairing.split = *oq::parse_split_criterion(split);
     p.temporal_coherence = oq_table->get_bool("temporal_coherence", p.temporal_coherence);
     p.cull_pairs = oq_table->get_bool("cull_pairs", p.cull_pairs);
+    p.clip_footprint = oq_table->get_bool("clip_footprint", p.clip_footprint);
     p.demote_stale_leaves = oq_table->get_bool("demote_stale_leaves", p.demote_stale_leaves);
     p.pairing.max_merge_hold = int(oq_table->get_int("max_merge_hold", p.pairing.max_merge_hold, 0, 1 << 16));
     p.early_out_rounds = int(oq_table->get_int("early_out_rounds", p.early_out_rounds, 0, 64));

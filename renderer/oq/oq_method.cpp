@@ -79,6 +79,7 @@ std::map<std::string, double> OqMethod::build_info() const {
   info["oq_query_stride"] = params_.query_stride;
   info["oq_invisible_requery_interval"] = params_.pairing.invisible_requery_interval;
   info["oq_cull_pairs"] = params_.cull_pairs ? 1.0 : 0.0;
+  info["oq_clip_footprint"] = params_.clip_footprint ? 1.0 : 0.0;
   info["oq_max_merge_hold"] = params_.pairing.max_merge_hold;
   info["oq_demote_stale_leaves"] = params_.demote_stale_leaves ? 1.0 : 0.0;
   info["oq_early_out_rounds"] = params_.early_out_rounds;

@@ -51,6 +51,10 @@ struct OqParams {
   // box against the bounds of its patch's rays on the CPU before querying or rendering it
   // (PatchRayBounds; rays known on the CPU only, not the frame path's GPU-built rays).
   bool cull_pairs = true;
+  // clip_footprint: camera rays draw each pair over its patch clipped to the pixels its box can
+  // cover (the box's corners projected, padded by a pixel; GlPairPasses::set_clip_footprint), not
+  // the whole patch: the pixels left out are those whose rays miss the box.
+  bool clip_footprint = true;
   // demote_stale_leaves: a visible leaf without a hit of its own becomes invisible after the frame
   // (Pairing::demote_leaves_without_hits).
   bool demote_stale_leaves = true;

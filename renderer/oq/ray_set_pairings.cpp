@@ -27,6 +27,7 @@ CastSet& RaySetPairings::ensure(const RaySetKey& key, int width, int height) {
       std::make_unique<GlPairPasses>(gpu_, bvh_, *s.sph, programs_.get(key.source, key.any_hit, params_.gpu_counters),
                                      key.source, key.any_hit, params_.gpu_counters);
   s.passes->set_early_out_rounds(params_.early_out_rounds);
+  s.passes->set_clip_footprint(params_.clip_footprint);
   s.passes->set_batched_queries(params_.batched_queries);
   s.passes->set_certain_visibility(params_.certain_visibility, params_.query_stride);
   s.pairing = std::make_unique<Pairing>(std::span<const BvhNode>(bvh_.nodes()), *s.sph, params_.pairing);

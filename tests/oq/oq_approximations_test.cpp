@@ -325,6 +325,9 @@ TEST(OqApproximationSavings, ExactDefaultsAreExact) {
 TEST(OqApproximationSavings, QueryStrideTestsAboutOneInKSquaredOfTheQueriedRays) {
   OqParams base = room_params();
   base.gpu_counters = false;  // the CPU's count of the query pass's box tests (query_box_tests)
+  // Whole patches on both sides: a stride keeps the whole patch (its grid starts at the patch's
+  // first pixel), so the exact side without the footprint lever is what the stride thins.
+  base.clip_footprint = false;
   const RoomCast exact = cast_room(base);
   for (int k : {2, 4}) {
     SCOPED_TRACE(testing::Message() << "query_stride " << k);

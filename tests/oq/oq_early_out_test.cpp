@@ -71,10 +71,7 @@ TEST(OqEarlyOut, SameAnswersWithDegenerateTrianglesAndAtTinyAndHugeScales) {
   for (float scale : {1e-4f, 1e4f}) {
     SCOPED_TRACE(testing::Message() << "scale " << scale);
     const test::ScaledGrid g = test::scaled_grid(scale);
-    CameraPose moved = g.pose;
-    const glm::vec3 offset = glm::vec3(3.f, -2.f, 5.f) * scale;
-    moved.position = glm::vec3(-0.5f, 1.0f, 2.0f) * scale + offset;
-    moved.forward = offset - moved.position;
+    const CameraPose moved = test::scaled_grid_moved_pose(g, scale);
     expect_same_answers_less_work(g.scene, PinholeCamera(g.pose, 48, 36), PinholeCamera(moved, 48, 36));
   }
 }

@@ -142,6 +142,15 @@ inline ScaledGrid scaled_grid(float scale) {
   return g;
 }
 
+// scaled_grid(scale)'s view moved, for the tests that cast a second camera pose.
+inline CameraPose scaled_grid_moved_pose(const ScaledGrid& g, float scale) {
+  CameraPose moved = g.pose;
+  const glm::vec3 offset = glm::vec3(3.f, -2.f, 5.f) * scale;
+  moved.position = glm::vec3(-0.5f, 1.0f, 2.0f) * scale + offset;
+  moved.forward = offset - moved.position;
+  return moved;
+}
+
 inline Scene merged(Scene a, const Scene& b) {
   const auto base = std::uint32_t(a.materials.size());
   a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());

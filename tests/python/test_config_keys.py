@@ -140,6 +140,8 @@ KEYS = {
                            and n.total("oq", "queries") == b.total("oq", "queries"), exact=True),
     # the exact levers ("Levers")
     "oq.cull_pairs": Row("false", info_is("oq_cull_pairs", 0), to_zero("pairs_culled"), exact=True),
+    "oq.clip_footprint": Row("false", info_is("oq_clip_footprint", 0), more("box_tests", ray_type="primary"),
+                             exact=True),
     "oq.demote_stale_leaves": Row("false", info_is("oq_demote_stale_leaves", 0), to_zero("leaves_demoted"),
                                   exact=True),
     "oq.max_merge_hold": Row("0", info_is("oq_max_merge_hold", 0), to_zero("merges_held"), exact=True),

@@ -66,7 +66,7 @@ GATE_CASES = {
                                         "--set", "oq.cull_pairs=false", "--set", "oq.demote_stale_leaves=false",
                                         "--set", "oq.max_merge_hold=0", "--set", "oq.early_out_rounds=0",
                                         "--set", "oq.query_wave=0", "--set", "oq.batched_queries=false",
-                                        "--set", "oq.certain_visibility=false"]},
+                                        "--set", "oq.certain_visibility=false", "--set", "oq.clip_footprint=false"]},
     # Aila and Laine's AO and diffuse rays (docs/sampled-rays.md): one ray set per sample, each
     # with its own pairing kept across frames; 8 samples each, the rows summed over them.
     "default-room-sampled": {"config": None, "scene": None,

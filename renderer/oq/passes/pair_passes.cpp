@@ -92,8 +92,39 @@ float GlPairPasses::near_bound(std::int32_t node) const {
   return near > 0.0 ? std::nextafter(float(near), 0.f) : 0.f;
 }
 
+ScreenPatch GlPairPasses::footprint(const PairRef& p) const {
+  ScreenPatch s = sph_.patch(std::size_t(p.patch));
+  if (!clip_footprint_ || source_ != RaySource::Camera || !camera_ || query_stride_ != 1) return s;
+  // A point q is seen through the image point (sx, sy) (PinholeCamera: the ray eye + t (w + sx du
+  // + sy dv)) where q - eye = t w + (t sx) du + (t sy) dv: solved for each corner of the box.
+  const BvhNode& n = bvh_.node(std::size_t(p.node));
+  const glm::dvec3 eye(camera_->origin()), w(camera_->forward_d()), du(camera_->du_d()), dv(camera_->dv_d());
+  const glm::dmat3 to_camera = glm::inverse(glm::dmat3(w, du, dv));
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 c((k & 1) ? n.hi.x : n.lo.x, (k & 2) ? n.hi.y : n.lo.y, (k & 4) ? n.hi.z : n.lo.z);
+    const glm::dvec3 a = to_camera * (c - eye);
+    if (!(a.x > 1e-9 * glm::length(c - eye))) return s;  // a corner not in front of the eye
+    // As pixel indices (the pixel whose centre it is): sx = x + 0.5 - W/2, sy = H/2 - y - 0.5.
+    const double x = a.y / a.x + 0.5 * width_ - 0.5, y = 0.5 * height_ - a.z / a.x - 0.5;
+    x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x), y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+  }
+  // The box's projection lies within the corners' bounds, so the pixels that see it are
+  // ceil(x_lo) .. floor(x_hi) (and so in y); one more on each side covers the float directions and
+  // the shaders' padded box, which are far closer than a pixel. A tighter footprint fails
+  // tests/oq/oq_footprint_test.cpp.
+  const auto clamp = [](double v, int lo, int hi) { return int(std::clamp(v, double(lo), double(hi))); };
+  s.x0 = std::max(s.x0, clamp(std::ceil(x_lo) - 1.0, s.x0, s.x1));
+  s.x1 = std::min(s.x1, clamp(std::floor(x_hi) + 2.0, s.x0, s.x1));
+  s.y0 = std::max(s.y0, clamp(std::ceil(y_lo) - 1.0, s.y0, s.y1));
+  s.y1 = std::min(s.y1, clamp(std::floor(y_hi) + 2.0, s.y0, s.y1));
+  if (s.x1 < s.x0) s.x1 = s.x0;
+  if (s.y1 < s.y0) s.y1 = s.y0;
+  return s;
+}
+
 PairItem GlPairPasses::item(const PairRef& p) const {
-  const ScreenPatch& s = sph_.patch(std::size_t(p.patch));
+  const ScreenPatch s = footprint(p);
   return PairItem{s.x0,  s.y0, s.x1, s.y1, std::uint32_t(p.node), std::bit_cast<std::uint32_t>(near_bound(p.node)),
                   {0, 0}};
 }
@@ -164,7 +195,7 @@ void GlPairPasses::render_pairs(std::span<const PairRef> pairs) {
                     s.x1 - s.x0, std::uint8_t(1));
     }
     if (gpu_counters_) continue;
-    const std::uint64_t active = active_.count(sph_.patch(std::size_t(p.patch)));
+    const std::uint64_t active = active_.count(footprint(p));
     box_tests_ += active;
     tri_tests_ += active * bvh_.node(std::size_t(p.node)).count();
   }
@@ -254,7 +285,7 @@ void GlPairPasses::issue_query(std::int32_t slot, const PairRef& pair) {
   pending_items_.push_back(item(pair));
   if (gpu_counters_) return;
   // The rays the query's fragments test: with query_stride k, those on its grid only.
-  const std::uint64_t tested = active_.count_strided(sph_.patch(std::size_t(pair.patch)), query_stride_);
+  const std::uint64_t tested = active_.count_strided(footprint(pair), query_stride_);
   box_tests_ += tested;
   query_box_tests_ += tested;
 }

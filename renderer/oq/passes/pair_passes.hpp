@@ -65,6 +65,11 @@ class GlPairPasses : public PairingBackend {
   // slab test. The hits and the queries' results are those of the thesis's passes; only the work
   // counted in box_tests and tri_tests falls.
   void set_early_out_rounds(int rounds);
+  // The footprint lever (OqParams::clip_footprint): camera rays draw a pair over its patch clipped
+  // to its box's projection (footprint()), with query_stride 1 only (the stride's grid starts at
+  // the patch's first pixel). The pixels left out are those whose rays miss the box: the hits,
+  // occlusion and query results stay the same, and box_tests falls.
+  void set_clip_footprint(bool clip) { clip_footprint_ = clip; }
   // The batched queries (OqParams::batched_queries; BatchedQueries): each flush_queries() is
   // one instanced draw whose shader counts each pair's passing samples into an SSBO, instead of
   // one draw inside one occlusion query per pair. The same counts, so the same decisions.
@@ -118,6 +123,10 @@ class GlPairPasses : public PairingBackend {
 
  private:
   PairItem item(const PairRef& p) const;
+  // The pixels a pair is drawn over: its patch, clipped for camera rays (set_clip_footprint) to
+  // the pixels whose centres may see the node's box (its eight corners projected with the camera,
+  // in double, widened by a pixel; the whole patch when a corner is not in front of the eye).
+  ScreenPatch footprint(const PairRef& p) const;
   // A lower bound of the entry distance of the camera's rays into the node's box (0 for texture
   // rays), rounded down so the shaders' slab entries never fall below it.
   float near_bound(std::int32_t node) const;
@@ -140,6 +149,7 @@ class GlPairPasses : public PairingBackend {
   GlTexture2D snapshot_;  // early-out: the depth of the hits of the rounds drawn so far
   GlFramebuffer snapshot_fbo_{"oq-pair-snapshot"};
   int early_out_rounds_ = 0;
+  bool clip_footprint_ = false;
   bool batched_ = false;
   bool certain_ = false;
   int query_stride_ = 1;
