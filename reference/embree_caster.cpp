@@ -58,11 +58,6 @@ void cast_image(int packet_width, RTCScene scene, RTCIntersectContextFlags flags
   });
 }
 
-void require_size(std::size_t got, int width, int height, const char* what) {
-  if (width < 0 || height < 0 || got != std::size_t(width) * std::size_t(height))
-    throw std::invalid_argument(std::string("EmbreeCaster: ") + what + " span does not match the image size");
-}
-
 }  // namespace
 
 EmbreeCaster::EmbreeCaster(int packet_width, bool robust, std::string isa)
@@ -105,7 +100,7 @@ std::map<std::string, std::string> EmbreeCaster::description() const {
 }
 
 void EmbreeCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
-  require_size(hits.size(), camera.width(), camera.height(), "hits");
+  require_image_span("EmbreeCaster", hits.size(), camera.width(), camera.height(), "hits");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
   const Stopwatch start;
   cast_image<ClosestHits>(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_COHERENT, camera.width(),
@@ -115,8 +110,8 @@ void EmbreeCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hit
 
 void EmbreeCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits,
                                  FrameStats& stats) {
-  require_size(rays.rays.size(), rays.width, rays.height, "rays");
-  require_size(hits.size(), rays.width, rays.height, "hits");
+  require_image_span("EmbreeCaster", rays.rays.size(), rays.width, rays.height, "rays");
+  require_image_span("EmbreeCaster", hits.size(), rays.width, rays.height, "hits");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
   const Stopwatch start;
   cast_image<ClosestHits>(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, rays.width,
@@ -126,8 +121,8 @@ void EmbreeCaster::trace_closest(RaySet /*set: no state per set*/, const RayImag
 
 void EmbreeCaster::trace_occluded(RaySet /*set: no state per set*/, const RayImage& rays,
                                   std::span<std::uint8_t> occluded, FrameStats& stats) {
-  require_size(rays.rays.size(), rays.width, rays.height, "rays");
-  require_size(occluded.size(), rays.width, rays.height, "occluded");
+  require_image_span("EmbreeCaster", rays.rays.size(), rays.width, rays.height, "rays");
+  require_image_span("EmbreeCaster", occluded.size(), rays.width, rays.height, "occluded");
   if (!scene_.handle()) throw std::logic_error("EmbreeCaster: trace before build");
   const Stopwatch start;
   cast_image<AnyHits>(packet_width_, scene_.handle(), RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, rays.width, rays.height,

@@ -15,11 +15,6 @@ namespace oqbench {
 
 namespace {
 
-void require_size(std::size_t got, int width, int height, const char* what) {
-  if (width < 0 || height < 0 || got != std::size_t(width) * std::size_t(height))
-    throw std::invalid_argument(std::string("TruthCaster: ") + what + " span does not match the image size");
-}
-
 // Runs body(tile, work) over all tiles in parallel and adds the work to `stats`.
 template <typename F>
 void for_each_tile(int width, int height, FrameStats& stats, const F& body) {
@@ -166,7 +161,7 @@ void TruthCaster::cast_pixels(int width, int height, FrameStats& stats, const Ra
 }
 
 void TruthCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
-  require_size(hits.size(), camera.width(), camera.height(), "hits");
+  require_image_span("TruthCaster", hits.size(), camera.width(), camera.height(), "hits");
   const glm::dvec3 eye(camera.origin());
   cast_pixels<false>(
       camera.width(), camera.height(), stats,
@@ -179,8 +174,8 @@ void TruthCaster::trace_primary(const PinholeCamera& camera, std::span<Hit> hits
 
 void TruthCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits,
                                 FrameStats& stats) {
-  require_size(rays.rays.size(), rays.width, rays.height, "rays");
-  require_size(hits.size(), rays.width, rays.height, "hits");
+  require_image_span("TruthCaster", rays.rays.size(), rays.width, rays.height, "rays");
+  require_image_span("TruthCaster", hits.size(), rays.width, rays.height, "hits");
   cast_pixels<false>(
       rays.width, rays.height, stats, [&](int x, int y, PixelRay& r) { return image_ray(rays, x, y, r); },
       [&](std::size_t i, bool, const Hit& hit) { hits[i] = hit; });
@@ -188,8 +183,8 @@ void TruthCaster::trace_closest(RaySet /*set: no state per set*/, const RayImage
 
 void TruthCaster::trace_occluded(RaySet /*set: no state per set*/, const RayImage& rays,
                                  std::span<std::uint8_t> occluded, FrameStats& stats) {
-  require_size(rays.rays.size(), rays.width, rays.height, "rays");
-  require_size(occluded.size(), rays.width, rays.height, "occluded");
+  require_image_span("TruthCaster", rays.rays.size(), rays.width, rays.height, "rays");
+  require_image_span("TruthCaster", occluded.size(), rays.width, rays.height, "occluded");
   cast_pixels<true>(
       rays.width, rays.height, stats, [&](int x, int y, PixelRay& r) { return image_ray(rays, x, y, r); },
       [&](std::size_t i, bool found, const Hit&) { occluded[i] = found ? 1 : 0; });

@@ -217,36 +217,30 @@ def table_rows(args, scenes: list[dict], ray_type: str) -> list[dict]:
     return out
 
 
-def embree_rows(args, name: str, base: dict, ray_type: str) -> list[dict]:
-    """The Embree tracers' rows from DIR/sweeps/<scene>-embree (a tracer without a row is left out)."""
-    emb_dir = args.out / "sweeps" / f"{slug(name)}-embree"
-    emb_meta = first_run_json(emb_dir)
-    emb_rows = read_sweep_csv(emb_dir)
-    out = []
-    for m in EMBREE_METHODS:
-        r = next((r for r in emb_rows if r["method"] == m and r["ray_type"] == ray_type), None)
+def sweep_points(args, name: str, suffix: str, methods: list[str], ray_type: str):
+    """(method, sweep row, the run.json of its point) for each of `methods` with a row of `ray_type`
+    in DIR/sweeps/<scene>-<suffix>; a method without one (or a folder written before it) is left out."""
+    folder = args.out / "sweeps" / f"{slug(name)}-{suffix}"
+    first = first_run_json(folder)
+    rows = read_sweep_csv(folder)
+    for m in methods:
+        r = next((r for r in rows if r["method"] == m and r["ray_type"] == ray_type), None)
         if r:
-            point_meta = point_run_json(emb_dir, r) or emb_meta
-            out.append({**base, **measured(r), "method": embree_label(point_meta, m),
-                        "hardware": hardware(point_meta, False), "configuration": "", "status": "measured",
-                        **embree_device(point_meta, m)})
-    return out
+            yield m, r, point_run_json(folder, r) or first
+
+
+def embree_rows(args, name: str, base: dict, ray_type: str) -> list[dict]:
+    """The Embree tracers' rows from DIR/sweeps/<scene>-embree."""
+    return [{**base, **measured(r), "method": embree_label(meta, m), "hardware": hardware(meta, False),
+             "configuration": "", "status": "measured", **embree_device(meta, m)}
+            for m, r, meta in sweep_points(args, name, "embree", EMBREE_METHODS, ray_type)]
 
 
 def gl_rows(args, name: str, base: dict, ray_type: str) -> list[dict]:
-    """The GL kernels' rows from DIR/sweeps/<scene>-gl, with the GL renderer as the OQ row's hardware
-    (a kernel without a row, or a folder written before the kernels, is left out, as for Embree)."""
-    gl_dir = args.out / "sweeps" / f"{slug(name)}-gl"
-    gl_meta = first_run_json(gl_dir)
-    gl_sweep = read_sweep_csv(gl_dir)
-    out = []
-    for m in GL_METHODS:
-        r = next((r for r in gl_sweep if r["method"] == m and r["ray_type"] == ray_type), None)
-        if r:
-            point_meta = point_run_json(gl_dir, r) or gl_meta
-            out.append({**base, **measured(r), "method": GL_KERNEL_LABELS[m], "hardware": hardware(point_meta, True),
-                        "configuration": kernel_configuration(point_meta, m), "status": "measured", "gl_kernel": m})
-    return out
+    """The GL kernels' rows from DIR/sweeps/<scene>-gl, with the GL renderer as the OQ row's hardware."""
+    return [{**base, **measured(r), "method": GL_KERNEL_LABELS[m], "hardware": hardware(meta, True),
+             "configuration": kernel_configuration(meta, m), "status": "measured", "gl_kernel": m}
+            for m, r, meta in sweep_points(args, name, "gl", GL_METHODS, ray_type)]
 
 
 def kernel_configuration(meta: dict, method: str) -> str:

@@ -19,11 +19,6 @@ namespace {
 // GL guarantees at least 65,535 work groups in x; more rays go on in y.
 constexpr std::size_t kMaxGroupsX = 65535;
 
-void require_size(std::size_t got, int width, int height, const char* what) {
-  if (width < 0 || height < 0 || got != std::size_t(width) * std::size_t(height))
-    throw std::invalid_argument(std::string("GlTraversalKernel: ") + what + " span does not match the image size");
-}
-
 // The largest work group (at most `wanted`, halved from it) whose stacks of `stack` (node, entry)
 // pairs fit the shared memory the context offers.
 int fitting_local_size(int wanted, int stack) {
@@ -72,7 +67,7 @@ void GlTraversalKernel::build(const Scene& scene) {
   bvh_ = Bvh::build(scene, options_.bvh);
   layout_ = KernelBvh::from(bvh_, scene);
   programs_.clear();  // the stack size follows the tree's depth
-  local_size_ = fitting_local_size(options_.local_size, bvh_.max_depth() + 2);
+  local_size_ = fitting_local_size(options_.local_size, stack_size());
   const GpuPoolScope pool(GpuPool::kernels);
   // Empty buffers still get storage, so binding them is valid.
   nodes_.set_label("kernel BVH nodes");
@@ -97,7 +92,7 @@ std::map<std::string, double> GlTraversalKernel::build_info() const {
   auto info = bvh_.build_info();
   info["gl_kernel_nodes"] = double(layout_.nodes.size());
   info["gl_kernel_build_ms"] = build_ms_;
-  info["gl_kernel_stack_size"] = double(bvh_.max_depth() + 2);
+  info["gl_kernel_stack_size"] = double(stack_size());
   info["gl_kernel_local_size"] = double(local_size_);
   info["gl_kernel_count_work"] = options_.count_work ? 1.0 : 0.0;
   return info;
@@ -125,7 +120,7 @@ const GlShaderProgram& GlTraversalKernel::program(bool any_hit, bool camera) {
   d.set("ANY_HIT", any_hit ? 1LL : 0LL);
   d.set("RAY_SOURCE_CAMERA", camera ? 1LL : 0LL);
   d.set("COUNT_WORK", options_.count_work ? 1LL : 0LL);
-  d.set("STACK_SIZE", (long long)(bvh_.max_depth() + 2));
+  d.set("STACK_SIZE", (long long)stack_size());
   d.set("LOCAL_SIZE", (long long)local_size_);
   d.set("ROBUST_NUMERICS", 1LL);
   const std::string source = assemble_shader(
@@ -194,7 +189,7 @@ void GlTraversalKernel::cast(const GlShaderProgram& p, std::size_t count, void* 
 }
 
 void GlTraversalKernel::trace_primary(const PinholeCamera& camera, std::span<Hit> hits, FrameStats& stats) {
-  require_size(hits.size(), camera.width(), camera.height(), "hits");
+  require_image_span("GlTraversalKernel", hits.size(), camera.width(), camera.height(), "hits");
   begin_call();
   const GlShaderProgram& p = program(false, true);
   p.set("u_cam_org", camera.origin());
@@ -210,8 +205,8 @@ void GlTraversalKernel::trace_primary(const PinholeCamera& camera, std::span<Hit
 
 void GlTraversalKernel::trace_closest(RaySet /*set: no state per set*/, const RayImage& rays, std::span<Hit> hits,
                                       FrameStats& stats) {
-  require_size(rays.rays.size(), rays.width, rays.height, "rays");
-  require_size(hits.size(), rays.width, rays.height, "hits");
+  require_image_span("GlTraversalKernel", rays.rays.size(), rays.width, rays.height, "rays");
+  require_image_span("GlTraversalKernel", hits.size(), rays.width, rays.height, "hits");
   begin_call();
   const GlShaderProgram& p = program(false, false);
   upload(&rays);
@@ -221,8 +216,8 @@ void GlTraversalKernel::trace_closest(RaySet /*set: no state per set*/, const Ra
 
 void GlTraversalKernel::trace_occluded(RaySet /*set: no state per set*/, const RayImage& rays,
                                        std::span<std::uint8_t> occluded, FrameStats& stats) {
-  require_size(rays.rays.size(), rays.width, rays.height, "rays");
-  require_size(occluded.size(), rays.width, rays.height, "occluded");
+  require_image_span("GlTraversalKernel", rays.rays.size(), rays.width, rays.height, "rays");
+  require_image_span("GlTraversalKernel", occluded.size(), rays.width, rays.height, "occluded");
   begin_call();
   const GlShaderProgram& p = program(true, false);
   upload(&rays);

@@ -71,6 +71,8 @@ class GlTraversalKernel final : public RayCaster {
   // The program for (any hit, camera rays), compiled on first use.
   const GlShaderProgram& program(bool any_hit, bool camera);
   void begin_call();
+  // The traversal stack's entries: at most one push a level, and the root.
+  int stack_size() const { return bvh_.max_depth() + 2; }
   // Clears the counters ("upload", with the rays' upload when `rays` is given).
   void upload(const RayImage* rays);
   // Dispatches `count` rays ("traverse"), then reads `result_bytes` into `out` ("readback") and

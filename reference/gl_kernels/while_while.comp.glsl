@@ -54,7 +54,7 @@ bool load_ray(uint i, out Ray r) {
   return true;
 #else
   r = rays[i];
-  return r.tfar >= r.tnear && (r.dir.x != 0.0 || r.dir.y != 0.0 || r.dir.z != 0.0);
+  return ray_is_castable(r);
 #endif
 }
 

@@ -3,6 +3,8 @@
 #include "renderer/core/ray.hpp"
 
 #include <cstddef>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace oqbench {
@@ -21,5 +23,12 @@ struct RayImage {
     return n;
   }
 };
+
+// The casters' check of their spans: throws std::invalid_argument "<caster>: <what> span does not
+// match the image size" unless `got` is one element per pixel of a width x height image.
+inline void require_image_span(const char* caster, std::size_t got, int width, int height, const char* what) {
+  if (width < 0 || height < 0 || got != std::size_t(width) * std::size_t(height))
+    throw std::invalid_argument(std::string(caster) + ": " + what + " span does not match the image size");
+}
 
 }  // namespace oqbench

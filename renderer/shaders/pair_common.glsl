@@ -54,6 +54,6 @@ bool load_ray(ivec2 px, out Ray r) {
   r.tnear = o.w;
   r.dir = d.xyz;
   r.tfar = d.w;
-  return r.tfar >= r.tnear && (r.dir.x != 0.0 || r.dir.y != 0.0 || r.dir.z != 0.0);
+  return ray_is_castable(r);
 }
 #endif

@@ -13,6 +13,9 @@ struct Ray {
   float tfar;
 };
 
+// Whether a ray is cast at all: inactive rays have tfar < tnear, and a zero direction hits nothing.
+bool ray_is_castable(Ray r) { return r.tfar >= r.tnear && (r.dir.x != 0.0 || r.dir.y != 0.0 || r.dir.z != 0.0); }
+
 // Conservative slab test (Ize, "Robust BVH Ray Traversal", JCGT 2013): the far slab distances get
 // a relative slack, and since GPU reciprocals may be approximate and the triangle test rounds too,
 // the box is also padded by ~8 float ulps of the largest coordinate involved. Zero direction

@@ -180,11 +180,7 @@ TEST(GlKernels, AxisParallelRaysInABoxRoom) {
 
 TEST(GlKernels, DegenerateTrianglesNeverHit) {
   const Scene scene = make_random_soup(2000, 11, 0.2f);
-  CameraPose pose;
-  pose.position = {0.5f, 0.5f, 2.4f};
-  pose.forward = {0.f, 0.f, -1.f};
-  pose.fov_y_deg = 45.f;
-  const PinholeCamera cam(pose, 64, 48);
+  const PinholeCamera cam = oq::test::soup_front_camera(64, 48);
   expect_primary_agreement(scene, cam, 1.0, false, glm::vec3(0.5f, 3.f, 2.f));
   for (const Variant& v : kVariants)
     for (const Hit& h : oq::test::primary_hits(*kernel_for(scene, v), cam))
@@ -340,12 +336,8 @@ TEST(GlKernels, WorkEqualsTruthsTraversal) {
   // equal. The bound is twice that; the hits all agree.
   const Bounds procedural{5e-5, 5e-5, 1.0};
   expect_work_like_truth(make_grid_scene(8), grid_camera(96, 72), glm::vec3(1.5f, 0.45f, 1.2f), procedural);
-  CameraPose pose;
-  pose.position = {0.5f, 0.5f, 2.4f};
-  pose.forward = {0.f, 0.f, -1.f};
-  pose.fov_y_deg = 45.f;
-  expect_work_like_truth(make_random_soup(2000, 11, 0.2f), PinholeCamera(pose, 64, 48), glm::vec3(0.5f, 3.f, 2.f),
-                         procedural);
+  expect_work_like_truth(make_random_soup(2000, 11, 0.2f), oq::test::soup_front_camera(64, 48),
+                         glm::vec3(0.5f, 3.f, 2.f), procedural);
 }
 
 TEST(GlKernelsSibenik, PrimaryAndShadowRaysAgreeAndWorkEqualsTruths) {

@@ -133,11 +133,7 @@ TEST(OqMethod, AxisParallelRaysInABoxRoom) {
 
 TEST(OqMethod, DegenerateTrianglesNeverHit) {
   const Scene scene = make_random_soup(2000, 11, 0.2f);
-  CameraPose pose;
-  pose.position = {0.5f, 0.5f, 2.4f};
-  pose.forward = {0.f, 0.f, -1.f};
-  pose.fov_y_deg = 45.f;
-  const PinholeCamera cam(pose, 64, 48);
+  const PinholeCamera cam = test::soup_front_camera(64, 48);
   expect_primary_agreement(scene, cam, test::small_params());
   OqMethod oq(test::small_params());
   oq.build(scene);

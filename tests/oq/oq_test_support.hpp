@@ -90,6 +90,16 @@ inline PinholeCamera grid_camera(int w, int h) {
   return PinholeCamera(pose, w, h);
 }
 
+// The view of make_random_soup's unit cube the degenerate-triangle tests use: from in front of it,
+// straight down -z.
+inline PinholeCamera soup_front_camera(int w, int h) {
+  CameraPose pose;
+  pose.position = {0.5f, 0.5f, 2.4f};
+  pose.forward = {0.f, 0.f, -1.f};
+  pose.fov_y_deg = 45.f;
+  return PinholeCamera(pose, w, h);
+}
+
 inline OqParams test_params() {
   OqParams p;
   p.gl_debug = true;

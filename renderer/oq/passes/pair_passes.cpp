@@ -52,6 +52,7 @@ void GlPairPasses::set_camera(const PinholeCamera& camera) {
   if (camera.width() != width_ || camera.height() != height_)
     throw std::logic_error("GlPairPasses: camera resolution differs from the target");
   camera_ = camera;
+  to_camera_ = glm::inverse(glm::dmat3(camera.forward_d(), camera.du_d(), camera.dv_d()));
   active_.set_all_active(width_, height_);
 }
 
@@ -96,14 +97,13 @@ ScreenPatch GlPairPasses::footprint(const PairRef& p) const {
   ScreenPatch s = sph_.patch(std::size_t(p.patch));
   if (!clip_footprint_ || source_ != RaySource::Camera || !camera_ || query_stride_ != 1) return s;
   // A point q is seen through the image point (sx, sy) (PinholeCamera: the ray eye + t (w + sx du
-  // + sy dv)) where q - eye = t w + (t sx) du + (t sy) dv: solved for each corner of the box.
+  // + sy dv)) where q - eye = t w + (t sx) du + (t sy) dv (to_camera_): solved for each corner.
   const BvhNode& n = bvh_.node(std::size_t(p.node));
-  const glm::dvec3 eye(camera_->origin()), w(camera_->forward_d()), du(camera_->du_d()), dv(camera_->dv_d());
-  const glm::dmat3 to_camera = glm::inverse(glm::dmat3(w, du, dv));
+  const glm::dvec3 eye(camera_->origin());
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
   for (int k = 0; k < 8; ++k) {
     const glm::dvec3 c((k & 1) ? n.hi.x : n.lo.x, (k & 2) ? n.hi.y : n.lo.y, (k & 4) ? n.hi.z : n.lo.z);
-    const glm::dvec3 a = to_camera * (c - eye);
+    const glm::dvec3 a = to_camera_ * (c - eye);
     if (!(a.x > 1e-9 * glm::length(c - eye))) return s;  // a corner not in front of the eye
     // As pixel indices (the pixel whose centre it is): sx = x + 0.5 - W/2, sy = H/2 - y - 0.5.
     const double x = a.y / a.x + 0.5 * width_ - 0.5, y = 0.5 * height_ - a.z / a.x - 0.5;
@@ -122,6 +122,8 @@ ScreenPatch GlPairPasses::footprint(const PairRef& p) const {
   if (s.y1 < s.y0) s.y1 = s.y0;
   return s;
 }
+
+ScreenPatch GlPairPasses::drawn_over(const PairItem& item) { return ScreenPatch{item.x0, item.y0, item.x1, item.y1}; }
 
 PairItem GlPairPasses::item(const PairRef& p) const {
   const ScreenPatch s = footprint(p);
@@ -195,7 +197,7 @@ void GlPairPasses::render_pairs(std::span<const PairRef> pairs) {
                     s.x1 - s.x0, std::uint8_t(1));
     }
     if (gpu_counters_) continue;
-    const std::uint64_t active = active_.count(footprint(p));
+    const std::uint64_t active = active_.count(drawn_over(render_items_.back()));
     box_tests_ += active;
     tri_tests_ += active * bvh_.node(std::size_t(p.node)).count();
   }
@@ -285,7 +287,7 @@ void GlPairPasses::issue_query(std::int32_t slot, const PairRef& pair) {
   pending_items_.push_back(item(pair));
   if (gpu_counters_) return;
   // The rays the query's fragments test: with query_stride k, those on its grid only.
-  const std::uint64_t tested = active_.count_strided(footprint(pair), query_stride_);
+  const std::uint64_t tested = active_.count_strided(drawn_over(pending_items_.back()), query_stride_);
   box_tests_ += tested;
   query_box_tests_ += tested;
 }

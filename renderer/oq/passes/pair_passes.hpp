@@ -127,6 +127,8 @@ class GlPairPasses : public PairingBackend {
   // the pixels whose centres may see the node's box (its eight corners projected with the camera,
   // in double, widened by a pixel; the whole patch when a corner is not in front of the eye).
   ScreenPatch footprint(const PairRef& p) const;
+  // The rectangle an item is drawn over (its footprint), for the CPU's counts.
+  static ScreenPatch drawn_over(const PairItem& item);
   // A lower bound of the entry distance of the camera's rays into the node's box (0 for texture
   // rays), rounded down so the shaders' slab entries never fall below it.
   float near_bound(std::int32_t node) const;
@@ -173,6 +175,9 @@ class GlPairPasses : public PairingBackend {
   std::uint64_t box_tests_ = 0, tri_tests_ = 0, query_box_tests_ = 0, query_draws_ = 0;
   // The camera of a camera set (its uniforms go on the shared programs before each pass).
   std::optional<PinholeCamera> camera_;
+  // Eye space of camera_ (set_camera): q - eye = t w + (t sx) du + (t sy) dv solved for (t, t sx,
+  // t sy), for the footprints.
+  glm::dmat3 to_camera_{1.0};
   float depth_scale_ = 1.f;
 };
 
